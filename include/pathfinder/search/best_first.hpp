@@ -46,11 +46,14 @@ static_assert(search_state_bytes_per_cell == 16, "search state must stay at 16 b
 /// first, fewer expansions on plateaus), then y and x (16 bits each, since max_grid_side is
 /// 2^16). The order is total, so the heap's result never depends on insertion order, and an
 /// integer compare is cheaper than a floating-point one. The node array holds the exact g; the
-/// float here only breaks ties.
+/// float here only breaks ties. Searches whose costs are integers (orthogonal steps, integer
+/// heuristic, weight 1) store f and g as plain integers instead, which order the same way and
+/// cost no conversions; one search never mixes the two forms.
 struct open_entry {
     std::uint64_t lo;
     std::uint64_t hi;
 
+    /// The key of a node with estimate `f` and cost so far `g` at (x, y).
     [[nodiscard]] static PATHFINDER_HOT_INLINE open_entry make(double f, double g, std::int32_t x, std::int32_t y) noexcept {
         std::uint64_t f_bits = 0;
         const auto g_float = static_cast<float>(g);
@@ -62,7 +65,16 @@ struct open_entry {
                                  static_cast<std::uint16_t>(x);
         return open_entry{lo, f_bits};
     }
+    /// The same key for integer f and g (the start node's key, f = g = 0, is the same in both).
+    [[nodiscard]] static PATHFINDER_HOT_INLINE open_entry make_integral(std::uint64_t f, std::uint32_t g, std::int32_t x, std::int32_t y) noexcept {
+        const std::uint64_t lo = (static_cast<std::uint64_t>(~g) << 32) |
+                                 (static_cast<std::uint64_t>(static_cast<std::uint16_t>(y)) << 16) |
+                                 static_cast<std::uint16_t>(x);
+        return open_entry{lo, f};
+    }
+    /// Column of the node.
     [[nodiscard]] std::int32_t x() const noexcept { return static_cast<std::int32_t>(lo & 0xFFFFu); }
+    /// Row of the node.
     [[nodiscard]] std::int32_t y() const noexcept { return static_cast<std::int32_t>((lo >> 16) & 0xFFFFu); }
 };
 static_assert(sizeof(open_entry) == 16, "open list entries must stay at 16 bytes");
@@ -79,39 +91,48 @@ static_assert(sizeof(open_entry) == 16, "open list entries must stay at 16 bytes
 #endif
 }
 
-/// A binary min-heap of open_entry, best entry at index 0. Pop uses Floyd's method (walk the
+/// A binary min-heap of open_entry, best entry at index 1 (index 0 unused, so a node's children
+/// are 2i and 2i + 1). The search loop works on a copy of this small handle held in local
+/// variables: the compiler then keeps the pointer and size in registers, where members of an
+/// object reached through `this` would be reloaded after every store to the node arrays. The
+/// storage vector stays outside; `commit` hands the size back. Pop uses Floyd's method (walk the
 /// hole down to a leaf choosing the better child without branching, then sift the last entry
 /// up), which needs about half the comparisons of the textbook sift-down. The operation
 /// sequence is fixed, so the order of equal entries, and every result, is deterministic.
 class open_heap {
 public:
-    open_heap() { items_.resize(1); }
-    void clear() noexcept { items_.resize(1); }
-    [[nodiscard]] bool empty() const noexcept { return items_.size() == 1; }
-    [[nodiscard]] const open_entry &top() const noexcept { return items_[1]; }
+    /// A heap over `storage` (at least one element) holding entries 1 .. end - 1.
+    open_heap(std::vector<open_entry> &storage, std::size_t end) noexcept
+        : storage_{&storage}, data_{storage.data()}, end_{end}, capacity_{storage.size()} {}
+
+    [[nodiscard]] PATHFINDER_HOT_INLINE bool empty() const noexcept { return end_ == 1; }
+    [[nodiscard]] PATHFINDER_HOT_INLINE const open_entry &top() const noexcept { return data_[1]; }
+    /// One past the last entry, to store between calls.
+    [[nodiscard]] std::size_t end() const noexcept { return end_; }
 
     PATHFINDER_HOT_INLINE void push(const open_entry &entry) {
-        items_.push_back(entry);
-        sift_up(items_.size() - 1, entry);
+        if (end_ == capacity_) {
+            data_ = grow(*storage_);
+            capacity_ = storage_->size();
+        }
+        ++end_;
+        sift_up(end_ - 1, entry);
     }
 
     PATHFINDER_HOT_INLINE void pop() noexcept {
-        const std::size_t last = items_.size() - 1;
-        const open_entry moving = items_[last];
-        items_.pop_back();
+        const std::size_t last = --end_;
         if (last == 1) { return; }
-        const std::size_t end = last; // valid indices 1 .. end - 1
-        open_entry *data = items_.data();
+        const open_entry moving = data_[last];
+        open_entry *const data = data_;
         std::size_t hole = 1;
         std::size_t child = 2;
-        while (child + 1 < end) {
-
+        while (child + 1 < last) { // valid indices 1 .. last - 1
             child += static_cast<std::size_t>(open_before(data[child + 1], data[child]));
             data[hole] = data[child];
             hole = child;
             child = 2 * hole;
         }
-        if (child < end) {
+        if (child < last) {
             data[hole] = data[child];
             hole = child;
         }
@@ -122,9 +143,9 @@ public:
     /// `entry` belongs, usually near the top since it is a fresh, good successor). Returns the old
     /// top. Precondition: not empty.
     [[nodiscard]] PATHFINDER_HOT_INLINE open_entry replace_top(const open_entry &entry) noexcept {
-        open_entry *data = items_.data();
+        open_entry *const data = data_;
         const open_entry old_top = data[1];
-        const std::size_t end = items_.size();
+        const std::size_t end = end_;
         std::size_t hole = 1;
         for (std::size_t child = 2; child < end; child = 2 * hole) {
             child += static_cast<std::size_t>(child + 1 < end && open_before(data[child + 1], data[child]));
@@ -138,7 +159,7 @@ public:
 
 private:
     PATHFINDER_HOT_INLINE void sift_up(std::size_t hole, const open_entry &entry) noexcept {
-        open_entry *data = items_.data();
+        open_entry *const data = data_;
         while (hole > 1) {
             const std::size_t parent = hole / 2;
             if (!open_before(entry, data[parent])) { break; }
@@ -148,7 +169,20 @@ private:
         data[hole] = entry;
     }
 
-    std::vector<open_entry> items_{};
+    /// Doubles the storage; rare, so kept out of the loop (and static, so the handle's address
+    /// never escapes and its fields can live in registers).
+#if defined(__GNUC__) || defined(__clang__)
+    __attribute__((noinline))
+#endif
+    static open_entry *grow(std::vector<open_entry> &storage) {
+        storage.resize(std::max<std::size_t>(16, 2 * storage.size()));
+        return storage.data();
+    }
+
+    std::vector<open_entry> *storage_;
+    open_entry *data_;
+    std::size_t end_;
+    std::size_t capacity_;
 };
 
 /// True for expansion policies whose steps are all orthogonal with integer costs
@@ -199,7 +233,7 @@ public:
             search_id_ = 0;
         }
         ++search_id_;
-        open_.clear();
+        open_end_ = 1;
         has_next_ = false;
         start_ = start;
         goal_ = goal;
@@ -224,6 +258,21 @@ public:
     template<typename Policy, typename Heuristic>
     search_status run(const Policy &policy, const Heuristic &heuristic, double weight,
                       std::uint64_t max_expansions) {
+        // Orthogonal steps, an integer heuristic and weight 1: g and f are integers, and a loop
+        // compiled for that case computes them without floating point.
+        if constexpr (orthogonal_unit_steps<Policy>::value && integral_heuristic<Heuristic>::value) {
+            if (weight == 1.0) { return run_loop<true>(policy, heuristic, weight, max_expansions); }
+        }
+        return run_loop<false>(policy, heuristic, weight, max_expansions);
+    }
+
+    /// The result so far (complete once run() returned found or no_path).
+    [[nodiscard]] search_result &result() noexcept { return result_; }
+
+private:
+    template<bool IntegralCosts, typename Policy, typename Heuristic>
+    search_status run_loop(const Policy &policy, const Heuristic &heuristic, double weight,
+                           std::uint64_t max_expansions) {
         if (done_) { return result_.status; }
         const std::uint32_t open_mark = open_stamp();
         const std::uint32_t closed_mark = open_mark + 1;
@@ -234,7 +283,9 @@ public:
         std::uint64_t expanded = result_.expanded, generated = result_.generated;
         open_entry next_entry = next_;
         bool has_next = has_next_;
+        open_heap open{open_storage_, open_end_};
         const auto save = [&] {
+            open_end_ = open.end();
             result_.expanded = expanded;
             result_.generated = generated;
             next_ = next_entry;
@@ -242,20 +293,17 @@ public:
         };
         const std::uint32_t goal_key = (static_cast<std::uint32_t>(static_cast<std::uint16_t>(gy)) << 16) |
                                        static_cast<std::uint16_t>(gx);
-        constexpr bool integral_costs = orthogonal_unit_steps<Policy>::value && integral_heuristic<Heuristic>::value;
-        const bool unit_weight = weight == 1.0;
-        (void)unit_weight;
         search_node *const nodes = nodes_.data();
         std::uint32_t *const stamps = stamps_.data();
         const std::size_t width = static_cast<std::size_t>(width_);
-        while (has_next || !open_.empty()) {
+        while (has_next || !open.empty()) {
             open_entry top;
             if (has_next) {
                 top = next_entry;
                 has_next = false;
             } else {
-                top = open_.top();
-                open_.pop();
+                top = open.top();
+                open.pop();
             }
             const std::int32_t top_x = top.x(), top_y = top.y();
             const cell_id current = static_cast<cell_id>(static_cast<std::size_t>(top_y) * width + static_cast<std::size_t>(top_x));
@@ -287,10 +335,10 @@ public:
                     best = entry;
                     have_best = true;
                 } else if (open_before(entry, best)) {
-                    open_.push(best);
+                    open.push(best);
                     best = entry;
                 } else {
-                    open_.push(entry);
+                    open.push(entry);
                 }
             };
             policy.expand(top_x, top_y, node.parent,
@@ -301,18 +349,15 @@ public:
                               // improve a closed node, so nothing else needs reading.
                               if (next_stamp == closed_mark) { return; }
                               search_node &next = nodes[next_id];
-                              if constexpr (integral_costs) {
-                                  if (unit_weight) {
-                                      // Orthogonal steps and an integer heuristic: g and f are
-                                      // integers, the same values the general path computes.
-                                      const std::uint32_t next_orth = g_orth + orth;
-                                      if (next_stamp == open_mark && next_orth >= next.orth) { return; }
-                                      next = search_node{next_orth, 0u, current};
-                                      next_stamp = open_mark;
-                                      const std::uint32_t f = next_orth + heuristic.integral(std::abs(nx - gx), std::abs(ny - gy));
-                                      offer(open_entry::make(static_cast<double>(f), static_cast<double>(next_orth), nx, ny));
-                                      return;
-                                  }
+                              if constexpr (IntegralCosts) {
+                                  // The same values the general path computes, in integers.
+                                  const std::uint32_t next_orth = g_orth + orth;
+                                  if (next_stamp == open_mark && next_orth >= next.orth) { return; }
+                                  next = search_node{next_orth, 0u, current};
+                                  next_stamp = open_mark;
+                                  const std::uint64_t f = std::uint64_t{next_orth} + heuristic.integral(std::abs(nx - gx), std::abs(ny - gy));
+                                  offer(open_entry::make_integral(f, next_orth, nx, ny));
+                                  return;
                               }
                               const std::uint32_t next_orth = g_orth + orth, next_diag = g_diag + diag;
                               const double next_g = exact_cost(next_orth, next_diag);
@@ -329,7 +374,7 @@ public:
                 // The next node to expand is `best` if it beats the heap's top (then it skips the
                 // heap), else the top, which `best` replaces in one sift-down instead of a push
                 // and a pop.
-                next_entry = open_.empty() || open_before(best, open_.top()) ? best : open_.replace_top(best);
+                next_entry = open.empty() || open_before(best, open.top()) ? best : open.replace_top(best);
                 has_next = true;
             }
         }
@@ -339,10 +384,6 @@ public:
         return result_.status;
     }
 
-    /// The result so far (complete once run() returned found or no_path).
-    [[nodiscard]] search_result &result() noexcept { return result_; }
-
-private:
     [[nodiscard]] std::size_t dense(std::int32_t x, std::int32_t y) const noexcept {
         return static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(x);
     }
@@ -374,7 +415,8 @@ private:
     std::int32_t height_{-1};
     std::vector<search_node> nodes_{};
     std::vector<std::uint32_t> stamps_{};
-    open_heap open_{};
+    std::vector<open_entry> open_storage_ = std::vector<open_entry>(16); // the heap's entries; [0] unused
+    std::size_t open_end_{1};                                            // one past the heap's last entry
     std::uint32_t search_id_{0};
     point start_{};
     point goal_{};
