@@ -239,6 +239,24 @@ inline constexpr std::int32_t jps_dy[8] = {-1, 0, 1, 0, -1, 1, 1, -1};
     return sy > 0 ? 6 : 7;
 }
 
+/// floor(2^32 / width), with which cell_of divides cell ids by a multiply.
+[[nodiscard]] constexpr std::uint64_t width_reciprocal(std::int32_t width) noexcept {
+    return width > 0 ? (std::uint64_t{1} << 32) / static_cast<std::uint64_t>(width) : 0;
+}
+
+/// The cell of dense id `id` on a map `width` wide, without a division: the row from a multiply
+/// by width_reciprocal(width), which is at most one too small, then one correction.
+[[nodiscard]] PATHFINDER_HOT_INLINE point cell_of(cell_id id, std::int32_t width, std::uint64_t reciprocal) noexcept {
+    const auto w = static_cast<std::uint32_t>(width);
+    auto row = static_cast<std::uint32_t>((static_cast<std::uint64_t>(id) * reciprocal) >> 32);
+    std::uint32_t column = id - row * w;
+    if (column >= w) {
+        column -= w;
+        ++row;
+    }
+    return point{static_cast<std::int32_t>(column), static_cast<std::int32_t>(row)};
+}
+
 /// The directions JPS explores from (x, y) under 8-connectivity without corner cutting, given
 /// the parent (invalid_cell for the start: all eight). The arrival direction is that of the last
 /// segment: a segment is diagonal steps then straight ones, so the larger offset's axis wins
@@ -252,13 +270,14 @@ inline constexpr std::int32_t jps_dy[8] = {-1, 0, 1, 0, -1, 1, 1, -1};
 ///   free and (x - sx, y + sy) is blocked, the forced (0, sy) and (sx, sy); along y the same
 ///   with the axes swapped. A diagonal successor is only followed when its step is legal.
 template<typename Cell>
-[[nodiscard]] std::uint8_t jps_successor_directions(const Cell *cells, std::int32_t stride,
-                                                    std::int32_t width, std::int32_t x, std::int32_t y,
-                                                    cell_id parent) noexcept {
+[[nodiscard]] PATHFINDER_HOT_INLINE std::uint8_t jps_successor_directions(const Cell *cells, std::int32_t stride,
+                                                                          std::int32_t width, std::uint64_t reciprocal,
+                                                                          std::int32_t x, std::int32_t y,
+                                                                          cell_id parent) noexcept {
     if (parent == invalid_cell) { return 0xFF; }
-    const auto w = static_cast<cell_id>(width);
-    const std::int32_t dx = x - static_cast<std::int32_t>(parent % w);
-    const std::int32_t dy = y - static_cast<std::int32_t>(parent / w);
+    const point from = cell_of(parent, width, reciprocal);
+    const std::int32_t dx = x - from.x;
+    const std::int32_t dy = y - from.y;
     const std::int32_t ax = std::abs(dx), ay = std::abs(dy);
     const std::int32_t sx = dx > 0 ? 1 : (dx < 0 ? -1 : 0), sy = dy > 0 ? 1 : (dy < 0 ? -1 : 0);
     if (ax == ay) {
@@ -368,20 +387,13 @@ private:
         return ((row[static_cast<std::size_t>(bit) / 64] >> (static_cast<unsigned>(bit) % 64)) & 1u) != 0;
     }
 
-    /// jps_successor_directions without its division: the parent's row comes from a multiply by
-    /// width_reciprocal, which is at most one too small, then one correction.
+    /// jps_successor_directions on the bit rows.
     [[nodiscard]] PATHFINDER_HOT_INLINE std::uint8_t successor_directions(const jump_view &v, std::int32_t x,
                                                                         std::int32_t y, cell_id parent) const noexcept {
         if (parent == invalid_cell) { return 0xFF; }
-        const auto w = static_cast<std::uint32_t>(width);
-        auto py = static_cast<std::uint32_t>((static_cast<std::uint64_t>(parent) * width_reciprocal) >> 32);
-        std::uint32_t px = parent - py * w;
-        if (px >= w) {
-            px -= w;
-            ++py;
-        }
-        const std::int32_t dx = x - static_cast<std::int32_t>(px);
-        const std::int32_t dy = y - static_cast<std::int32_t>(py);
+        const point from = cell_of(parent, width, width_reciprocal);
+        const std::int32_t dx = x - from.x;
+        const std::int32_t dy = y - from.y;
         const std::int32_t ax = std::abs(dx), ay = std::abs(dy);
         if (ax == ay) { // diagonal: (sx, 0), (0, sy), (sx, sy)
             if (dx > 0) { return dy < 0 ? dir_east | dir_north | dir_north_east : dir_east | dir_south | dir_south_east; }
@@ -593,9 +605,7 @@ public:
     const search_result &resume(std::uint64_t max_expansions) {
         const detail::jps_policy<Cell> policy{this->map_->padded_data(), this->map_->padded_width(),
                                               this->map_->width(), &rows_, &columns_, this->goal_,
-                                              this->map_->width() > 0
-                                                  ? (std::uint64_t{1} << 32) / static_cast<std::uint64_t>(this->map_->width())
-                                                  : 0};
+                                              detail::width_reciprocal(this->map_->width())};
         return this->run(policy, max_expansions);
     }
 

@@ -152,71 +152,95 @@ private:
 /// (the "target jump point"), when the diagonal reaches that cell.
 template<typename Cell>
 struct jps_plus_policy {
-    const Cell *cells;       ///< Padded cell array of the map.
-    std::int32_t stride;     ///< Its row stride.
-    std::int32_t width;      ///< Map width.
-    const jump_table *table; ///< Jump distances.
-    point goal;              ///< Goal of the query.
+    const Cell *cells;              ///< Padded cell array of the map.
+    std::int32_t stride;            ///< Its row stride.
+    std::int32_t width;             ///< Map width.
+    const jump_table *table;        ///< Jump distances.
+    point goal;                     ///< Goal of the query.
+    std::uint64_t width_reciprocal; ///< detail::width_reciprocal(width), for cell_of.
 
     /// Successors of (x, y) reached from `parent`.
     template<typename Visit>
-    void expand(std::int32_t x, std::int32_t y, cell_id parent, Visit &&visit) const {
-        const std::uint8_t dirs = jps_successor_directions(cells, stride, width, x, y, parent);
-        for (int i = 0; i < 4; ++i) {
-            if ((dirs & (1u << i)) != 0) { straight(i, x, y, 0u, visit); }
-        }
-        for (int i = 4; i < 8; ++i) {
-            if ((dirs & (1u << i)) != 0) { diagonal(i, x, y, visit); }
-        }
+    PATHFINDER_HOT_INLINE void expand(std::int32_t x, std::int32_t y, cell_id parent, Visit &&visit) const {
+        // What the walks read, copied to locals: the visits store to the search's arrays, which
+        // the compiler cannot tell apart from this policy's members.
+        const table_view v{table->cell(0, 0), static_cast<std::ptrdiff_t>(width) * 8, goal.x, goal.y};
+        const std::uint8_t dirs = jps_successor_directions(cells, stride, width, width_reciprocal, x, y, parent);
+        const std::int16_t *here = table->cell(x, y);
+        if ((dirs & dir_north) != 0) { straight<0, -1>(v, here, x, y, 0u, visit); }
+        if ((dirs & dir_east) != 0) { straight<1, 0>(v, here, x, y, 0u, visit); }
+        if ((dirs & dir_south) != 0) { straight<0, 1>(v, here, x, y, 0u, visit); }
+        if ((dirs & dir_west) != 0) { straight<-1, 0>(v, here, x, y, 0u, visit); }
+        if ((dirs & dir_north_east) != 0) { diagonal<1, -1>(v, here, x, y, visit); }
+        if ((dirs & dir_south_east) != 0) { diagonal<1, 1>(v, here, x, y, visit); }
+        if ((dirs & dir_south_west) != 0) { diagonal<-1, 1>(v, here, x, y, visit); }
+        if ((dirs & dir_north_west) != 0) { diagonal<-1, -1>(v, here, x, y, visit); }
     }
 
 private:
-    /// The straight move `dir` from (x, y), reached after `diagonals` diagonal steps from the
-    /// node being expanded.
-    template<typename Visit>
-    void straight(int dir, std::int32_t x, std::int32_t y, std::uint32_t diagonals, Visit &visit) const {
-        const std::int32_t d = table->cell(x, y)[dir];
-        const std::int32_t sx = jps_dx[dir], sy = jps_dy[dir];
-        // Distance to the goal along this ray, or 0 when it is not on it.
-        const std::int32_t gdx = goal.x - x, gdy = goal.y - y;
-        const std::int32_t to_goal = sx == 0 ? (gdx == 0 ? gdy * sy : 0) : (gdy == 0 ? gdx * sx : 0);
+    /// The table and goal as plain values.
+    struct table_view {
+        const std::int16_t *jumps; ///< Distances of cell (0, 0); a cell's 8 follow each other.
+        std::ptrdiff_t row_step;   ///< Distances per table row (8 * width).
+        std::int32_t goal_x;       ///< Goal of the query.
+        std::int32_t goal_y;
+    };
+
+    /// The straight move (SX, SY) from (x, y), whose distances are at `here`, reached after
+    /// `diagonals` diagonal steps from the node being expanded.
+    template<std::int32_t SX, std::int32_t SY, typename Visit>
+    static PATHFINDER_HOT_INLINE void straight(const table_view &v, const std::int16_t *here, std::int32_t x,
+                                               std::int32_t y, std::uint32_t diagonals, Visit &visit) {
+        constexpr int dir = jps_direction_index(SX, SY);
+        const std::int32_t d = here[dir];
+        // Distance to the goal along this ray, or <= 0 when it is not on it.
+        std::int32_t to_goal = 0;
+        if constexpr (SY == 0) {
+            to_goal = v.goal_y == y ? (v.goal_x - x) * SX : 0;
+        } else {
+            to_goal = v.goal_x == x ? (v.goal_y - y) * SY : 0;
+        }
         if (to_goal > 0 && to_goal <= std::abs(d)) {
-            visit(goal.x, goal.y, static_cast<std::uint32_t>(to_goal), diagonals);
+            visit(v.goal_x, v.goal_y, static_cast<std::uint32_t>(to_goal), diagonals);
         } else if (d > 0) {
-            visit(x + d * sx, y + d * sy, static_cast<std::uint32_t>(d), diagonals);
+            visit(x + d * SX, y + d * SY, static_cast<std::uint32_t>(d), diagonals);
         }
     }
 
-    template<typename Visit>
-    void diagonal(int dir, std::int32_t x, std::int32_t y, Visit &visit) const {
-        const std::int32_t sx = jps_dx[dir], sy = jps_dy[dir];
-        const int along_x = jps_direction_index(sx, 0), along_y = jps_direction_index(0, sy);
+    /// The diagonal walk (SX, SY) from (x, y), whose distances are at `here`.
+    template<std::int32_t SX, std::int32_t SY, typename Visit>
+    static PATHFINDER_HOT_INLINE void diagonal(const table_view &v, const std::int16_t *here, std::int32_t x,
+                                               std::int32_t y, Visit &visit) {
+        constexpr int dir = jps_direction_index(SX, SY);
+        constexpr int along_x = jps_direction_index(SX, 0), along_y = jps_direction_index(0, SY);
+        const std::ptrdiff_t step = SY * v.row_step + SX * 8; // one diagonal step in the table
         // Steps to the goal's row or column when the goal lies in this diagonal's quadrant.
-        const std::int32_t ux = (goal.x - x) * sx, uy = (goal.y - y) * sy;
+        const std::int32_t ux = (v.goal_x - x) * SX, uy = (v.goal_y - y) * SY;
         const std::int32_t target = ux > 0 && uy > 0 ? std::min(ux, uy) : 0;
         std::int32_t walked = 0;
         for (;;) {
-            const std::int32_t d = table->cell(x, y)[dir];
+            const std::int32_t d = here[dir];
             if (target > walked && target - walked <= std::abs(d)) { // the target cell is on this stretch
                 const std::int32_t k = target - walked;
-                const std::int32_t tx = x + k * sx, ty = y + k * sy;
-                if (tx == goal.x && ty == goal.y) {
+                const std::int32_t tx = x + k * SX, ty = y + k * SY;
+                if (tx == v.goal_x && ty == v.goal_y) {
                     visit(tx, ty, 0u, static_cast<std::uint32_t>(target));
                     return;
                 }
                 // The goal is straight ahead of the target cell, on one axis.
-                const int ray = tx == goal.x ? along_y : along_x;
-                const std::int32_t rest = std::abs(goal.x - tx) + std::abs(goal.y - ty);
-                if (rest <= std::abs(table->cell(tx, ty)[ray])) {
-                    visit(goal.x, goal.y, static_cast<std::uint32_t>(rest), static_cast<std::uint32_t>(target));
+                const int ray = tx == v.goal_x ? along_y : along_x;
+                const std::int32_t rest = std::abs(v.goal_x - tx) + std::abs(v.goal_y - ty);
+                if (rest <= std::abs(here[k * step + ray])) {
+                    visit(v.goal_x, v.goal_y, static_cast<std::uint32_t>(rest), static_cast<std::uint32_t>(target));
                 }
             }
             if (d <= 0) { return; }
-            x += d * sx;
-            y += d * sy;
+            x += d * SX;
+            y += d * SY;
+            here += d * step;
             walked += d;
-            straight(along_x, x, y, static_cast<std::uint32_t>(walked), visit);
-            straight(along_y, x, y, static_cast<std::uint32_t>(walked), visit);
+            straight<SX, 0>(v, here, x, y, static_cast<std::uint32_t>(walked), visit);
+            straight<0, SY>(v, here, x, y, static_cast<std::uint32_t>(walked), visit);
         }
     }
 };
@@ -289,7 +313,8 @@ public:
     /// Continues a search that returned limit_reached, for up to `max_expansions` more.
     const search_result &resume(std::uint64_t max_expansions) {
         const detail::jps_plus_policy<Cell> policy{this->map_->padded_data(), this->map_->padded_width(),
-                                                   this->map_->width(), &table_, this->goal_};
+                                                   this->map_->width(), &table_, this->goal_,
+                                                   detail::width_reciprocal(this->map_->width())};
         return this->run(policy, max_expansions);
     }
 
