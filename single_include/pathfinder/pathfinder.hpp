@@ -3728,7 +3728,7 @@ static_assert(sizeof(open_entry) == 16, "open list entries must stay at 16 bytes
 /// are 2i and 2i + 1). The search loop works on a copy of this small handle held in local
 /// variables: the compiler then keeps the pointer and size in registers, where members of an
 /// object reached through `this` would be reloaded after every store to the node arrays. The
-/// storage vector stays outside; `commit` hands the size back. Pop uses Floyd's method (walk the
+/// storage vector stays with the search state, which keeps end() between calls. Pop uses Floyd's method (walk the
 /// hole down to a leaf choosing the better child without branching, then sift the last entry
 /// up), which needs about half the comparisons of the textbook sift-down. The operation
 /// sequence is fixed, so the order of equal entries, and every result, is deterministic.
@@ -3738,11 +3738,14 @@ public:
     open_heap(std::vector<open_entry> &storage, std::size_t end) noexcept
         : storage_{&storage}, data_{storage.data()}, end_{end}, capacity_{storage.size()} {}
 
+    /// True when no entry is left.
     [[nodiscard]] PATHFINDER_HOT_INLINE bool empty() const noexcept { return end_ == 1; }
+    /// The best entry. Precondition: not empty.
     [[nodiscard]] PATHFINDER_HOT_INLINE const open_entry &top() const noexcept { return data_[1]; }
     /// One past the last entry, to store between calls.
     [[nodiscard]] std::size_t end() const noexcept { return end_; }
 
+    /// Adds `entry`, doubling the storage when it is full.
     PATHFINDER_HOT_INLINE void push(const open_entry &entry) {
         if (end_ == capacity_) {
             data_ = grow(*storage_);
@@ -3752,6 +3755,7 @@ public:
         sift_up(end_ - 1, entry);
     }
 
+    /// Removes the best entry. Precondition: not empty.
     PATHFINDER_HOT_INLINE void pop() noexcept {
         const std::size_t last = --end_;
         if (last == 1) { return; }
