@@ -164,7 +164,7 @@ struct jps_plus_policy {
     PATHFINDER_HOT_INLINE void expand(std::int32_t x, std::int32_t y, cell_id parent, Visit &&visit) const {
         // What the walks read, copied to locals: the visits store to the search's arrays, which
         // the compiler cannot tell apart from this policy's members.
-        const table_view v{table->cell(0, 0), static_cast<std::ptrdiff_t>(width) * 8, goal.x, goal.y};
+        const table_view v{static_cast<std::ptrdiff_t>(width) * 8, goal.x, goal.y};
         const std::uint8_t dirs = jps_successor_directions(cells, stride, width, width_reciprocal, x, y, parent);
         const std::int16_t *here = table->cell(x, y);
         if ((dirs & dir_north) != 0) { straight<0, -1>(v, here, x, y, 0u, visit); }
@@ -178,10 +178,9 @@ struct jps_plus_policy {
     }
 
 private:
-    /// The table and goal as plain values.
+    /// The table's geometry and the goal as plain values.
     struct table_view {
-        const std::int16_t *jumps; ///< Distances of cell (0, 0); a cell's 8 follow each other.
-        std::ptrdiff_t row_step;   ///< Distances per table row (8 * width).
+        std::ptrdiff_t row_step;   ///< Distances per table row (8 * width; a cell's 8 are adjacent).
         std::int32_t goal_x;       ///< Goal of the query.
         std::int32_t goal_y;
     };
