@@ -1575,9 +1575,9 @@ static_assert(search_state_bytes_per_cell == 16, "search state must stay at 16 b
 /// first, fewer expansions on plateaus), then y and x (16 bits each, since max_grid_side is
 /// 2^16). The order is total, so the heap's result never depends on insertion order, and an
 /// integer compare is cheaper than a floating-point one. The node array holds the exact g; the
-/// float here only breaks ties. Searches whose costs are integers (orthogonal steps, integer
-/// heuristic, weight 1) store f and g as plain integers instead, which order the same way and
-/// cost no conversions; one search never mixes the two forms.
+/// float here only breaks ties. Searches whose costs are integers compute f and g in integers
+/// but build the same key, so a search resumed under other options still compares its old
+/// entries correctly, and results never depend on which loop ran.
 struct open_entry {
     std::uint64_t lo;
     std::uint64_t hi;
@@ -1593,13 +1593,6 @@ struct open_entry {
                                  (static_cast<std::uint64_t>(static_cast<std::uint16_t>(y)) << 16) |
                                  static_cast<std::uint16_t>(x);
         return open_entry{lo, f_bits};
-    }
-    /// The same key for integer f and g (the start node's key, f = g = 0, is the same in both).
-    [[nodiscard]] static PATHFINDER_HOT_INLINE open_entry make_integral(std::uint64_t f, std::uint32_t g, std::int32_t x, std::int32_t y) noexcept {
-        const std::uint64_t lo = (static_cast<std::uint64_t>(~g) << 32) |
-                                 (static_cast<std::uint64_t>(static_cast<std::uint16_t>(y)) << 16) |
-                                 static_cast<std::uint16_t>(x);
-        return open_entry{lo, f};
     }
     /// Column of the node.
     [[nodiscard]] std::int32_t x() const noexcept { return static_cast<std::int32_t>(lo & 0xFFFFu); }
@@ -1621,8 +1614,8 @@ static_assert(sizeof(open_entry) == 16, "open list entries must stay at 16 bytes
 }
 
 /// A binary min-heap of open_entry, best entry at index 1 (index 0 unused, so a node's children
-/// are 2i and 2i + 1). The search loop works on a copy of this small handle held in local
-/// variables: the compiler then keeps the pointer and size in registers, where members of an
+/// are 2i and 2i + 1). Each call of the search loop builds this small handle as a local
+/// variable: the compiler then keeps the pointer and size in registers, where members of an
 /// object reached through `this` would be reloaded after every store to the node arrays. The
 /// storage vector stays with the search state, which keeps end() between calls. Pop uses Floyd's method (walk the
 /// hole down to a leaf choosing the better child without branching, then sift the last entry
@@ -1643,7 +1636,7 @@ public:
 
     /// Adds `entry`, doubling the storage when it is full.
     PATHFINDER_HOT_INLINE void push(const open_entry &entry) {
-        if (end_ == capacity_) {
+        if (end_ >= capacity_) { // >=: a moved-from storage is empty
             data_ = grow(*storage_);
             capacity_ = storage_->size();
         }
@@ -1807,6 +1800,11 @@ private:
     search_status run_loop(const Policy &policy, const Heuristic &heuristic, double weight,
                            std::uint64_t max_expansions) {
         if (done_) { return result_.status; }
+        // While the loop runs the search reads as finished without a path: if an allocation
+        // throws, the heap size and counters in locals are lost, and a resume() must not
+        // continue from that state. The budget exit restores limit_reached.
+        done_ = true;
+        result_.status = search_status::no_path;
         const std::uint32_t open_mark = open_stamp();
         const std::uint32_t closed_mark = open_mark + 1;
         const std::int32_t gx = goal_.x, gy = goal_.y;
@@ -1853,6 +1851,8 @@ private:
                 next_entry = top;
                 has_next = true;
                 save();
+                done_ = false;
+                result_.status = search_status::limit_reached;
                 return result_.status;
             }
             --budget;
@@ -1888,8 +1888,8 @@ private:
                                   if (next_stamp == open_mark && next_orth >= next.orth) { return; }
                                   next = search_node{next_orth, 0u, current};
                                   next_stamp = open_mark;
-                                  const std::uint64_t f = std::uint64_t{next_orth} + heuristic.integral(std::abs(nx - gx), std::abs(ny - gy));
-                                  offer(open_entry::make_integral(f, next_orth, nx, ny));
+                                  const std::int64_t f = std::int64_t{next_orth} + heuristic.integral(std::abs(nx - gx), std::abs(ny - gy));
+                                  offer(open_entry::make(static_cast<double>(f), static_cast<double>(next_orth), nx, ny));
                                   return;
                               }
                               const std::uint32_t next_orth = g_orth + orth, next_diag = g_diag + diag;
@@ -1912,9 +1912,7 @@ private:
             }
         }
         save();
-        done_ = true;
-        result_.status = search_status::no_path;
-        return result_.status;
+        return result_.status; // no_path, set above
     }
 
     [[nodiscard]] std::size_t dense(std::int32_t x, std::int32_t y) const noexcept {
@@ -1931,10 +1929,9 @@ private:
         result_.generated = 0;
     }
 
+    /// Builds the path back from the goal; the status says found only once it is complete.
     void finish_found(double cost) {
         done_ = true;
-        result_.status = search_status::found;
-        result_.cost = cost;
         auto &path = result_.path;
         path.clear();
         for (cell_id at = dense(goal_.x, goal_.y); at != invalid_cell; at = nodes_[at].parent) {
@@ -1942,6 +1939,8 @@ private:
                                  static_cast<std::int32_t>(at / static_cast<cell_id>(width_))});
         }
         std::reverse(path.begin(), path.end());
+        result_.cost = cost;
+        result_.status = search_status::found;
     }
 
     std::int32_t width_{-1};
@@ -2677,6 +2676,8 @@ inline constexpr std::int32_t jps_dy[8] = {-1, 0, 1, 0, -1, 1, 1, -1};
 /// - arriving straight along x with sign sx: (sx, 0), and for each side sy where (x, y + sy) is
 ///   free and (x - sx, y + sy) is blocked, the forced (0, sy) and (sx, sy); along y the same
 ///   with the axes swapped. A diagonal successor is only followed when its step is legal.
+///
+/// `reciprocal` is width_reciprocal(width): the parent's cell is found without a division.
 template<typename Cell>
 [[nodiscard]] PATHFINDER_HOT_INLINE std::uint8_t jps_successor_directions(const Cell *cells, std::int32_t stride,
                                                                           std::int32_t width, std::uint64_t reciprocal,
@@ -2771,8 +2772,8 @@ private:
         const std::uint64_t *column_up;    ///< Their stops_up.
         const std::uint64_t *column_down;  ///< Their stops_down.
         std::size_t column_words;          ///< Words per column there.
-        std::int32_t goal_x;               ///< Goal of the query.
-        std::int32_t goal_y;
+        std::int32_t goal_x;               ///< Goal of the query: column,
+        std::int32_t goal_y;               ///< and row.
     };
 
     [[nodiscard]] PATHFINDER_HOT_INLINE jump_view view() const noexcept {
@@ -3227,8 +3228,8 @@ private:
     /// The table's geometry and the goal as plain values.
     struct table_view {
         std::ptrdiff_t row_step;   ///< Distances per table row (8 * width; a cell's 8 are adjacent).
-        std::int32_t goal_x;       ///< Goal of the query.
-        std::int32_t goal_y;
+        std::int32_t goal_x;       ///< Goal of the query: column,
+        std::int32_t goal_y;       ///< and row.
     };
 
     /// The straight move (SX, SY) from (x, y), whose distances are at `here`, reached after

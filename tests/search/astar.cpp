@@ -224,10 +224,11 @@ TEST_CASE("path_cost rejects illegal paths", "[astar]") {
 
 namespace {
 
-/// The 4-connected grid policy with its `orthogonal_steps` trait hidden, so the search runs its
-/// general loop (floating-point keys) instead of the integer one.
+/// A 4-connected grid policy with its `orthogonal_steps` trait hidden, so the search runs its
+/// general loop (floating-point costs) instead of the integer one.
+template<typename Policy>
 struct general_loop_neighbours {
-    detail::grid_neighbours<std::uint8_t, false, false, false> inner;
+    Policy inner;
 
     template<typename Visit>
     void expand(std::int32_t x, std::int32_t y, cell_id parent, Visit &&visit) const {
@@ -235,35 +236,50 @@ struct general_loop_neighbours {
     }
 };
 
+/// Runs the same queries through the integer and the general compilation of the search loop
+/// and requires identical results.
+template<typename Policy>
+void check_integer_loop_matches_general(const grid &map, const Policy &policy, std::uint64_t seed) {
+    const general_loop_neighbours<Policy> general_policy{policy};
+    detail::best_first_state integer_state, general_state;
+    integer_state.resize(map.width(), map.height());
+    general_state.resize(map.width(), map.height());
+    rng random{seed * 31}; // fixed seed
+    for (int query = 0; query < 40; ++query) {
+        const point a = random_free_cell(map, random), b = random_free_cell(map, random);
+        integer_state.begin(a, b);
+        general_state.begin(a, b);
+        const search_status integer_status = integer_state.run(policy, heuristics::manhattan{}, 1.0, unlimited_expansions);
+        const search_status general_status = general_state.run(general_policy, heuristics::manhattan{}, 1.0, unlimited_expansions);
+        REQUIRE(integer_status == general_status);
+        CHECK(integer_state.result().path == general_state.result().path);
+        CHECK(integer_state.result().cost == general_state.result().cost);
+        CHECK(integer_state.result().expanded == general_state.result().expanded);
+        CHECK(integer_state.result().generated == general_state.result().generated);
+    }
+}
+
 } // namespace
 
 TEST_CASE("4-connected searches: the integer loop expands exactly like the general one", "[astar][oracle]") {
     // Two compilations of the one loop: integer f and g for orthogonal steps, doubles otherwise.
-    // They must agree node for node, so the integer keys order exactly as the general ones.
+    // Both build the same keys, so they must agree node for node, on unit and weighted maps.
     for (std::uint64_t seed = 1; seed <= 6; ++seed) { // fixed seeds; 150x150 maps grow the heap
         obstacle_map_spec spec;
         spec.width = spec.height = 150;
         spec.goal = {149, 149};
         spec.density = 0.1 + 0.05 * static_cast<double>(seed);
         spec.seed = seed;
-        const grid map = random_obstacle_map(spec);
-        const detail::grid_neighbours<std::uint8_t, false, false, false> grid_policy{map.padded_data(), map.padded_width()};
-        const general_loop_neighbours general_policy{grid_policy};
-        detail::best_first_state integer_state, general_state;
-        integer_state.resize(map.width(), map.height());
-        general_state.resize(map.width(), map.height());
-        rng random{seed * 31}; // fixed seed
-        for (int query = 0; query < 40; ++query) {
-            const point a = random_free_cell(map, random), b = random_free_cell(map, random);
-            integer_state.begin(a, b);
-            general_state.begin(a, b);
-            const search_status integer_status = integer_state.run(grid_policy, heuristics::manhattan{}, 1.0, unlimited_expansions);
-            const search_status general_status = general_state.run(general_policy, heuristics::manhattan{}, 1.0, unlimited_expansions);
-            REQUIRE(integer_status == general_status);
-            CHECK(integer_state.result().path == general_state.result().path);
-            CHECK(integer_state.result().cost == general_state.result().cost);
-            CHECK(integer_state.result().expanded == general_state.result().expanded);
-            CHECK(integer_state.result().generated == general_state.result().generated);
+        grid map = random_obstacle_map(spec);
+        check_integer_loop_matches_general(
+            map, detail::grid_neighbours<std::uint8_t, false, false, false>{map.padded_data(), map.padded_width()}, seed);
+        rng costs{seed + 1000}; // fixed seed
+        for (std::int32_t y = 0; y < map.height(); ++y) {
+            for (std::int32_t x = 0; x < map.width(); ++x) {
+                if (map.passable(x, y)) { map.set_cost(x, y, static_cast<std::uint8_t>(1 + costs.uniform_below(9))); }
+            }
         }
+        check_integer_loop_matches_general(
+            map, detail::grid_neighbours<std::uint8_t, false, false, true>{map.padded_data(), map.padded_width()}, seed);
     }
 }

@@ -269,6 +269,8 @@ inline constexpr std::int32_t jps_dy[8] = {-1, 0, 1, 0, -1, 1, 1, -1};
 /// - arriving straight along x with sign sx: (sx, 0), and for each side sy where (x, y + sy) is
 ///   free and (x - sx, y + sy) is blocked, the forced (0, sy) and (sx, sy); along y the same
 ///   with the axes swapped. A diagonal successor is only followed when its step is legal.
+///
+/// `reciprocal` is width_reciprocal(width): the parent's cell is found without a division.
 template<typename Cell>
 [[nodiscard]] PATHFINDER_HOT_INLINE std::uint8_t jps_successor_directions(const Cell *cells, std::int32_t stride,
                                                                           std::int32_t width, std::uint64_t reciprocal,
@@ -363,8 +365,8 @@ private:
         const std::uint64_t *column_up;    ///< Their stops_up.
         const std::uint64_t *column_down;  ///< Their stops_down.
         std::size_t column_words;          ///< Words per column there.
-        std::int32_t goal_x;               ///< Goal of the query.
-        std::int32_t goal_y;
+        std::int32_t goal_x;               ///< Goal of the query: column,
+        std::int32_t goal_y;               ///< and row.
     };
 
     [[nodiscard]] PATHFINDER_HOT_INLINE jump_view view() const noexcept {

@@ -181,8 +181,8 @@ private:
     /// The table's geometry and the goal as plain values.
     struct table_view {
         std::ptrdiff_t row_step;   ///< Distances per table row (8 * width; a cell's 8 are adjacent).
-        std::int32_t goal_x;       ///< Goal of the query.
-        std::int32_t goal_y;
+        std::int32_t goal_x;       ///< Goal of the query: column,
+        std::int32_t goal_y;       ///< and row.
     };
 
     /// The straight move (SX, SY) from (x, y), whose distances are at `here`, reached after
