@@ -2161,7 +2161,8 @@ struct grid_neighbours {
 /// A reusable A* searcher over one grid: a binary-heap open list and dense per-cell state
 /// (16 bytes a cell) that lives here, not in the grid, and resets lazily, so each query costs
 /// what it touches. Use one per thread; the grid is shared read-only and must outlive the
-/// searcher. Ties on f go to the larger g, so results are deterministic.
+/// searcher. Ties on f go to the larger g, so results are deterministic. Movable; a searcher
+/// that was moved from may only be assigned to or destroyed.
 template<typename Cell = std::uint8_t>
 class basic_astar {
 public:
@@ -2986,8 +2987,8 @@ protected:
 /// Precondition: the map is uniform-cost. A weighted map (map.weighted()) is refused: every
 /// query returns no_path and error() says jps_error::weighted_map. The searcher keeps a
 /// bit-packed copy of the passability with the stops of its scans (6 bits per cell, row-major
-/// and transposed), rebuilt at
-/// the next query after a cell changes (grid revision).
+/// and transposed), rebuilt at the next query after a cell changes (grid revision). A searcher
+/// that was moved from may only be assigned to or destroyed.
 template<typename Cell = std::uint8_t>
 class basic_jps : public detail::jump_searcher_base<Cell, jps_options> {
     using base = detail::jump_searcher_base<Cell, jps_options>;
@@ -3301,7 +3302,8 @@ private:
 /// precompute() is called.
 ///
 /// Preconditions: a uniform-cost map (a weighted one is refused with jps_error::weighted_map)
-/// with both sides at most 32767 (larger maps are refused with jps_error::map_too_large).
+/// with both sides at most 32767 (larger maps are refused with jps_error::map_too_large). A
+/// searcher that was moved from may only be assigned to or destroyed.
 template<typename Cell = std::uint8_t>
 class basic_jps_plus : public detail::jump_searcher_base<Cell, jps_plus_options> {
     using base = detail::jump_searcher_base<Cell, jps_plus_options>;

@@ -72,7 +72,8 @@ struct grid_neighbours {
 /// A reusable A* searcher over one grid: a binary-heap open list and dense per-cell state
 /// (16 bytes a cell) that lives here, not in the grid, and resets lazily, so each query costs
 /// what it touches. Use one per thread; the grid is shared read-only and must outlive the
-/// searcher. Ties on f go to the larger g, so results are deterministic.
+/// searcher. Ties on f go to the larger g, so results are deterministic. Movable; a searcher
+/// that was moved from may only be assigned to or destroyed.
 template<typename Cell = std::uint8_t>
 class basic_astar {
 public:

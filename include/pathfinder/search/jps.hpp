@@ -579,8 +579,8 @@ protected:
 /// Precondition: the map is uniform-cost. A weighted map (map.weighted()) is refused: every
 /// query returns no_path and error() says jps_error::weighted_map. The searcher keeps a
 /// bit-packed copy of the passability with the stops of its scans (6 bits per cell, row-major
-/// and transposed), rebuilt at
-/// the next query after a cell changes (grid revision).
+/// and transposed), rebuilt at the next query after a cell changes (grid revision). A searcher
+/// that was moved from may only be assigned to or destroyed.
 template<typename Cell = std::uint8_t>
 class basic_jps : public detail::jump_searcher_base<Cell, jps_options> {
     using base = detail::jump_searcher_base<Cell, jps_options>;

@@ -254,7 +254,8 @@ private:
 /// precompute() is called.
 ///
 /// Preconditions: a uniform-cost map (a weighted one is refused with jps_error::weighted_map)
-/// with both sides at most 32767 (larger maps are refused with jps_error::map_too_large).
+/// with both sides at most 32767 (larger maps are refused with jps_error::map_too_large). A
+/// searcher that was moved from may only be assigned to or destroyed.
 template<typename Cell = std::uint8_t>
 class basic_jps_plus : public detail::jump_searcher_base<Cell, jps_plus_options> {
     using base = detail::jump_searcher_base<Cell, jps_plus_options>;
