@@ -2841,14 +2841,28 @@ private:
     template<std::int32_t SX, std::int32_t SY>
     [[nodiscard]] static PATHFINDER_HOT_INLINE std::int32_t jump_straight(const jump_view &v, std::int32_t x,
                                                                         std::int32_t y) noexcept {
+        return jump_straight<SX, SY>(v, x, y, line_offset<SY == 0>(v, x, y));
+    }
+
+    /// Word offset of the line a straight jump from (x, y) scans: row y + 1 of the padded row
+    /// bits for a horizontal jump, column x + 1 of the transposed bits for a vertical one.
+    template<bool Horizontal>
+    [[nodiscard]] static PATHFINDER_HOT_INLINE std::size_t line_offset(const jump_view &v, std::int32_t x,
+                                                                     std::int32_t y) noexcept {
+        return Horizontal ? static_cast<std::size_t>(y + 1) * v.row_words : static_cast<std::size_t>(x + 1) * v.column_words;
+    }
+
+    /// jump_straight with the scanned line's line_offset given: a diagonal walk keeps both
+    /// offsets up to date by addition.
+    template<std::int32_t SX, std::int32_t SY>
+    [[nodiscard]] static PATHFINDER_HOT_INLINE std::int32_t jump_straight(const jump_view &v, std::int32_t x,
+                                                                        std::int32_t y, std::size_t offset) noexcept {
         static_assert((SX == 0) != (SY == 0), "a straight direction");
         // In bit terms: `along` is the coordinate that moves, `line` the fixed one.
         constexpr bool horizontal = SY == 0;
         constexpr std::int32_t step = horizontal ? SX : SY;
-        const std::size_t words = horizontal ? v.row_words : v.column_words;
         const std::int32_t line = horizontal ? y : x;
         const std::int32_t along = horizontal ? x : y;
-        const std::size_t offset = static_cast<std::size_t>(line + 1) * words;
         const std::uint64_t *mid = (horizontal ? v.row_bits : v.column_bits) + offset;
         const std::int32_t from = along + 1 + step; // padded bit of the first cell entered
         std::size_t k = static_cast<std::size_t>(from) / 64;
@@ -2861,7 +2875,7 @@ private:
         } else {
             const std::uint64_t *stops = (horizontal ? v.row_down : v.column_down) + offset;
             const unsigned top = static_cast<unsigned>(from) % 64;
-            std::uint64_t stop = stops[k] & (top == 63 ? ~std::uint64_t{0} : (std::uint64_t{1} << (top + 1)) - 1);
+            std::uint64_t stop = stops[k] & (~std::uint64_t{0} >> (63 - top));
             while (stop == 0) { stop = stops[--k]; }
             stop_bit = static_cast<std::int32_t>(k * 64) + highest_bit(stop);
         }
@@ -2879,7 +2893,14 @@ private:
     template<std::int32_t SX, std::int32_t SY, typename Visit>
     static PATHFINDER_HOT_INLINE void straight(const jump_view &v, std::int32_t x, std::int32_t y,
                                                std::uint32_t diagonals, Visit &visit) {
-        if (const std::int32_t d = jump_straight<SX, SY>(v, x, y); d > 0) {
+        straight<SX, SY>(v, x, y, line_offset<SY == 0>(v, x, y), diagonals, visit);
+    }
+
+    /// straight() with the scanned line's offset given (see jump_straight).
+    template<std::int32_t SX, std::int32_t SY, typename Visit>
+    static PATHFINDER_HOT_INLINE void straight(const jump_view &v, std::int32_t x, std::int32_t y, std::size_t offset,
+                                               std::uint32_t diagonals, Visit &visit) {
+        if (const std::int32_t d = jump_straight<SX, SY>(v, x, y, offset); d > 0) {
             visit(x + d * SX, y + d * SY, static_cast<std::uint32_t>(d), diagonals);
         }
     }
@@ -2891,18 +2912,25 @@ private:
         const std::ptrdiff_t stride = v.stride;
         const Cell *here = v.cells + static_cast<std::ptrdiff_t>(y + 1) * stride + (x + 1);
         const std::ptrdiff_t advance = SY * stride + SX;
+        // Word offsets of the row and the column the two scans read, moved along by addition.
+        const auto row_words = static_cast<std::ptrdiff_t>(v.row_words);
+        const auto column_words = static_cast<std::ptrdiff_t>(v.column_words);
+        std::ptrdiff_t row_offset = (y + 1) * row_words;
+        std::ptrdiff_t column_offset = (x + 1) * column_words;
         std::uint32_t diagonals = 0;
         while (diagonal_free(here, static_cast<std::int32_t>(stride), SX, SY)) {
             here += advance;
             x += SX;
             y += SY;
+            row_offset += SY * row_words;
+            column_offset += SX * column_words;
             ++diagonals;
             if (x == v.goal_x && y == v.goal_y) {
                 visit(x, y, 0u, diagonals);
                 return;
             }
-            straight<SX, 0>(v, x, y, diagonals, visit);
-            straight<0, SY>(v, x, y, diagonals, visit);
+            straight<SX, 0>(v, x, y, static_cast<std::size_t>(row_offset), diagonals, visit);
+            straight<0, SY>(v, x, y, static_cast<std::size_t>(column_offset), diagonals, visit);
         }
     }
 };
