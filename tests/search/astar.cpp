@@ -175,24 +175,31 @@ TEST_CASE("the corner rule: no squeezing past a wall corner unless allowed", "[a
 }
 
 TEST_CASE("an expansion limit slices a search without changing its answer", "[astar]") {
-    const grid map = maze_map(41, 41, 3); // fixed seed
-    astar whole{map};
-    const search_result full = whole.find_path({1, 1}, {39, 39});
-    REQUIRE(full.found());
-    search_options sliced_options;
-    sliced_options.expansion_limit = 7;
-    astar sliced{map, sliced_options};
-    const search_result *result = &sliced.find_path({1, 1}, {39, 39});
-    int slices = 1;
-    while (result->status == search_status::limit_reached) {
-        result = &sliced.resume(7);
-        ++slices;
+    // Both compilations of the loop: 8-connected (general) and 4-connected (integer costs).
+    for (const connectivity moves : {connectivity::eight, connectivity::four}) {
+        CAPTURE(moves == connectivity::four ? 4 : 8);
+        const grid map = maze_map(41, 41, 3); // fixed seed
+        search_options options;
+        options.moves.connectivity = moves;
+        astar whole{map, options};
+        const search_result full = whole.find_path({1, 1}, {39, 39});
+        REQUIRE(full.found());
+        search_options sliced_options = options;
+        sliced_options.expansion_limit = 7;
+        astar sliced{map, sliced_options};
+        const search_result *result = &sliced.find_path({1, 1}, {39, 39});
+        int slices = 1;
+        while (result->status == search_status::limit_reached) {
+            result = &sliced.resume(7);
+            ++slices;
+        }
+        CHECK(slices > 10);
+        CHECK(result->found());
+        CHECK(result->cost == full.cost);
+        CHECK(result->path == full.path);
+        CHECK(result->expanded == full.expanded);
+        CHECK(result->generated == full.generated);
     }
-    CHECK(slices > 10);
-    CHECK(result->found());
-    CHECK(result->cost == full.cost);
-    CHECK(result->path == full.path);
-    CHECK(result->expanded == full.expanded);
 }
 
 TEST_CASE("one searcher answers many queries exactly like fresh ones (lazy reset)", "[astar]") {
