@@ -1617,10 +1617,11 @@ static_assert(sizeof(open_entry) == 16, "open list entries must stay at 16 bytes
 /// are 2i and 2i + 1). Each call of the search loop builds this small handle as a local
 /// variable: the compiler then keeps the pointer and size in registers, where members of an
 /// object reached through `this` would be reloaded after every store to the node arrays. The
-/// storage vector stays with the search state, which keeps end() between calls. Pop uses Floyd's method (walk the
-/// hole down to a leaf choosing the better child without branching, then sift the last entry
-/// up), which needs about half the comparisons of the textbook sift-down. The operation
-/// sequence is fixed, so the order of equal entries, and every result, is deterministic.
+/// storage vector stays with the search state, which keeps end() between calls. Pop uses
+/// Floyd's method (walk the hole down to a leaf choosing the better child without branching,
+/// then sift the last entry up), which needs about half the comparisons of the textbook
+/// sift-down. The operation sequence is fixed, so the order of equal entries, and every
+/// result, is deterministic.
 class open_heap {
 public:
     /// A heap over `storage` (at least one element) holding entries 1 .. end - 1.
@@ -1714,9 +1715,9 @@ private:
 /// True for expansion policies whose steps are all orthogonal with integer costs
 /// (`static constexpr bool orthogonal_steps = true;`): then g has no sqrt(2) part.
 template<typename Policy, typename = void>
-struct orthogonal_unit_steps : std::false_type {};
+struct orthogonal_integer_steps : std::false_type {};
 template<typename Policy>
-struct orthogonal_unit_steps<Policy, std::void_t<decltype(Policy::orthogonal_steps)>>
+struct orthogonal_integer_steps<Policy, std::void_t<decltype(Policy::orthogonal_steps)>>
     : std::bool_constant<Policy::orthogonal_steps> {};
 
 /// True for heuristics with an integer `integral(dx, dy)` equal to their value.
@@ -1742,11 +1743,12 @@ struct integral_heuristic<Heuristic, std::void_t<decltype(std::declval<const Heu
 /// is the heap's order, so both change speed only.
 class best_first_state {
 public:
+    /// Sizes the state for a width x height map; O(1) when it already is.
     void resize(std::int32_t width, std::int32_t height) {
-        if (width == width_ && height == height_) { return; }
+        const std::size_t cells = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+        if (width == width_ && height == height_ && nodes_.size() == cells) { return; }
         width_ = width;
         height_ = height;
-        const std::size_t cells = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
         nodes_.assign(cells, search_node{0, 0, invalid_cell});
         stamps_.assign(cells, 0);
         search_id_ = 0;
@@ -1761,7 +1763,6 @@ public:
         ++search_id_;
         open_end_ = 1;
         has_next_ = false;
-        start_ = start;
         goal_ = goal;
         reset_result();
         done_ = false;
@@ -1786,7 +1787,7 @@ public:
                       std::uint64_t max_expansions) {
         // Orthogonal steps, an integer heuristic and weight 1: g and f are integers, and a loop
         // compiled for that case computes them without floating point.
-        if constexpr (orthogonal_unit_steps<Policy>::value && integral_heuristic<Heuristic>::value) {
+        if constexpr (orthogonal_integer_steps<Policy>::value && integral_heuristic<Heuristic>::value) {
             if (weight == 1.0) { return run_loop<true>(policy, heuristic, weight, max_expansions); }
         }
         return run_loop<false>(policy, heuristic, weight, max_expansions);
@@ -1950,7 +1951,6 @@ private:
     std::vector<open_entry> open_storage_ = std::vector<open_entry>(16); // the heap's entries; [0] unused
     std::size_t open_end_{1};                                            // one past the heap's last entry
     std::uint32_t search_id_{0};
-    point start_{};
     point goal_{};
     search_result result_{};
     bool done_{true};
@@ -2191,11 +2191,7 @@ public:
                                                        std::numeric_limits<Cell>::max() <
                                                    (std::uint64_t{1} << 32),
                           "weighted map too large for exact 32-bit costs");
-        if (map_->width() != last_width_ || map_->height() != last_height_) {
-            state_.resize(map_->width(), map_->height());
-            last_width_ = map_->width();
-            last_height_ = map_->height();
-        }
+        state_.resize(map_->width(), map_->height()); // O(1) when the size is unchanged
         if (!map_->passable(start) || !map_->passable(goal) ||
             (components_ != nullptr && !components_->connected(start, goal))) {
             state_.begin_empty();
@@ -2258,8 +2254,6 @@ private:
     search_options options_;
     const connected_components *components_{nullptr};
     detail::best_first_state state_{};
-    std::int32_t last_width_{-1};
-    std::int32_t last_height_{-1};
 };
 
 /// The A* searcher for the default one-byte grid.
@@ -2736,13 +2730,6 @@ struct jps_policy {
     point goal;                     ///< Goal of the query.
     std::uint64_t width_reciprocal; ///< floor(2^32 / width): divides cell ids by a multiply.
 
-    /// Straight jump from (x, y) (not included) in direction (SX, SY), one of them 0. Returns
-    /// the distance to the jump point (or the goal) that ends it, or 0 for a dead end.
-    template<std::int32_t SX, std::int32_t SY>
-    [[nodiscard]] std::int32_t jump_straight(std::int32_t x, std::int32_t y) const noexcept {
-        return jump_straight<SX, SY>(view(), x, y);
-    }
-
     /// Successors of (x, y) reached from `parent`.
     template<typename Visit>
     PATHFINDER_HOT_INLINE void expand(std::int32_t x, std::int32_t y, cell_id parent, Visit &&visit) const {
@@ -2836,14 +2823,6 @@ private:
         return static_cast<std::uint8_t>(dirs);
     }
 
-    /// jump_straight on a view: the scans of passability_bits on the precomputed stop words,
-    /// one load per 64 cells.
-    template<std::int32_t SX, std::int32_t SY>
-    [[nodiscard]] static PATHFINDER_HOT_INLINE std::int32_t jump_straight(const jump_view &v, std::int32_t x,
-                                                                        std::int32_t y) noexcept {
-        return jump_straight<SX, SY>(v, x, y, line_offset<SY == 0>(v, x, y));
-    }
-
     /// Word offset of the line a straight jump from (x, y) scans: row y + 1 of the padded row
     /// bits for a horizontal jump, column x + 1 of the transposed bits for a vertical one.
     template<bool Horizontal>
@@ -2852,8 +2831,10 @@ private:
         return Horizontal ? static_cast<std::size_t>(y + 1) * v.row_words : static_cast<std::size_t>(x + 1) * v.column_words;
     }
 
-    /// jump_straight with the scanned line's line_offset given: a diagonal walk keeps both
-    /// offsets up to date by addition.
+    /// Straight jump from (x, y) (not included) in direction (SX, SY), one of them 0: the scans
+    /// of passability_bits on the precomputed stop words, one load per 64 cells. `offset` is
+    /// the scanned line's line_offset (a diagonal walk keeps both up to date by addition).
+    /// Returns the distance to the jump point (or the goal) that ends it, or 0 for a dead end.
     template<std::int32_t SX, std::int32_t SY>
     [[nodiscard]] static PATHFINDER_HOT_INLINE std::int32_t jump_straight(const jump_view &v, std::int32_t x,
                                                                         std::int32_t y, std::size_t offset) noexcept {
@@ -2962,11 +2943,7 @@ protected:
     /// Checks the query; true when the search should run (state begun), false when it was
     /// answered (no_path) at once.
     [[nodiscard]] bool begin(point start, point goal) {
-        if (map_->width() != last_width_ || map_->height() != last_height_) {
-            state_.resize(map_->width(), map_->height());
-            last_width_ = map_->width();
-            last_height_ = map_->height();
-        }
+        state_.resize(map_->width(), map_->height()); // O(1) when the size is unchanged
         error_ = jps_error::none;
         if (map_->weighted()) { error_ = jps_error::weighted_map; }
         if (error_ != jps_error::none || !map_->passable(start) || !map_->passable(goal) ||
@@ -3000,8 +2977,6 @@ protected:
     const connected_components *components_{nullptr};
     jps_error error_{jps_error::none};
     point goal_{};
-    std::int32_t last_width_{-1};
-    std::int32_t last_height_{-1};
 };
 
 } // namespace detail

@@ -102,11 +102,7 @@ public:
                                                        std::numeric_limits<Cell>::max() <
                                                    (std::uint64_t{1} << 32),
                           "weighted map too large for exact 32-bit costs");
-        if (map_->width() != last_width_ || map_->height() != last_height_) {
-            state_.resize(map_->width(), map_->height());
-            last_width_ = map_->width();
-            last_height_ = map_->height();
-        }
+        state_.resize(map_->width(), map_->height()); // O(1) when the size is unchanged
         if (!map_->passable(start) || !map_->passable(goal) ||
             (components_ != nullptr && !components_->connected(start, goal))) {
             state_.begin_empty();
@@ -169,8 +165,6 @@ private:
     search_options options_;
     const connected_components *components_{nullptr};
     detail::best_first_state state_{};
-    std::int32_t last_width_{-1};
-    std::int32_t last_height_{-1};
 };
 
 /// The A* searcher for the default one-byte grid.

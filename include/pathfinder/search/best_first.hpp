@@ -88,10 +88,11 @@ static_assert(sizeof(open_entry) == 16, "open list entries must stay at 16 bytes
 /// are 2i and 2i + 1). Each call of the search loop builds this small handle as a local
 /// variable: the compiler then keeps the pointer and size in registers, where members of an
 /// object reached through `this` would be reloaded after every store to the node arrays. The
-/// storage vector stays with the search state, which keeps end() between calls. Pop uses Floyd's method (walk the
-/// hole down to a leaf choosing the better child without branching, then sift the last entry
-/// up), which needs about half the comparisons of the textbook sift-down. The operation
-/// sequence is fixed, so the order of equal entries, and every result, is deterministic.
+/// storage vector stays with the search state, which keeps end() between calls. Pop uses
+/// Floyd's method (walk the hole down to a leaf choosing the better child without branching,
+/// then sift the last entry up), which needs about half the comparisons of the textbook
+/// sift-down. The operation sequence is fixed, so the order of equal entries, and every
+/// result, is deterministic.
 class open_heap {
 public:
     /// A heap over `storage` (at least one element) holding entries 1 .. end - 1.
@@ -185,9 +186,9 @@ private:
 /// True for expansion policies whose steps are all orthogonal with integer costs
 /// (`static constexpr bool orthogonal_steps = true;`): then g has no sqrt(2) part.
 template<typename Policy, typename = void>
-struct orthogonal_unit_steps : std::false_type {};
+struct orthogonal_integer_steps : std::false_type {};
 template<typename Policy>
-struct orthogonal_unit_steps<Policy, std::void_t<decltype(Policy::orthogonal_steps)>>
+struct orthogonal_integer_steps<Policy, std::void_t<decltype(Policy::orthogonal_steps)>>
     : std::bool_constant<Policy::orthogonal_steps> {};
 
 /// True for heuristics with an integer `integral(dx, dy)` equal to their value.
@@ -213,11 +214,12 @@ struct integral_heuristic<Heuristic, std::void_t<decltype(std::declval<const Heu
 /// is the heap's order, so both change speed only.
 class best_first_state {
 public:
+    /// Sizes the state for a width x height map; O(1) when it already is.
     void resize(std::int32_t width, std::int32_t height) {
-        if (width == width_ && height == height_) { return; }
+        const std::size_t cells = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+        if (width == width_ && height == height_ && nodes_.size() == cells) { return; }
         width_ = width;
         height_ = height;
-        const std::size_t cells = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
         nodes_.assign(cells, search_node{0, 0, invalid_cell});
         stamps_.assign(cells, 0);
         search_id_ = 0;
@@ -232,7 +234,6 @@ public:
         ++search_id_;
         open_end_ = 1;
         has_next_ = false;
-        start_ = start;
         goal_ = goal;
         reset_result();
         done_ = false;
@@ -257,7 +258,7 @@ public:
                       std::uint64_t max_expansions) {
         // Orthogonal steps, an integer heuristic and weight 1: g and f are integers, and a loop
         // compiled for that case computes them without floating point.
-        if constexpr (orthogonal_unit_steps<Policy>::value && integral_heuristic<Heuristic>::value) {
+        if constexpr (orthogonal_integer_steps<Policy>::value && integral_heuristic<Heuristic>::value) {
             if (weight == 1.0) { return run_loop<true>(policy, heuristic, weight, max_expansions); }
         }
         return run_loop<false>(policy, heuristic, weight, max_expansions);
@@ -421,7 +422,6 @@ private:
     std::vector<open_entry> open_storage_ = std::vector<open_entry>(16); // the heap's entries; [0] unused
     std::size_t open_end_{1};                                            // one past the heap's last entry
     std::uint32_t search_id_{0};
-    point start_{};
     point goal_{};
     search_result result_{};
     bool done_{true};

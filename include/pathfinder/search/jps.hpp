@@ -328,13 +328,6 @@ struct jps_policy {
     point goal;                     ///< Goal of the query.
     std::uint64_t width_reciprocal; ///< floor(2^32 / width): divides cell ids by a multiply.
 
-    /// Straight jump from (x, y) (not included) in direction (SX, SY), one of them 0. Returns
-    /// the distance to the jump point (or the goal) that ends it, or 0 for a dead end.
-    template<std::int32_t SX, std::int32_t SY>
-    [[nodiscard]] std::int32_t jump_straight(std::int32_t x, std::int32_t y) const noexcept {
-        return jump_straight<SX, SY>(view(), x, y);
-    }
-
     /// Successors of (x, y) reached from `parent`.
     template<typename Visit>
     PATHFINDER_HOT_INLINE void expand(std::int32_t x, std::int32_t y, cell_id parent, Visit &&visit) const {
@@ -428,14 +421,6 @@ private:
         return static_cast<std::uint8_t>(dirs);
     }
 
-    /// jump_straight on a view: the scans of passability_bits on the precomputed stop words,
-    /// one load per 64 cells.
-    template<std::int32_t SX, std::int32_t SY>
-    [[nodiscard]] static PATHFINDER_HOT_INLINE std::int32_t jump_straight(const jump_view &v, std::int32_t x,
-                                                                        std::int32_t y) noexcept {
-        return jump_straight<SX, SY>(v, x, y, line_offset<SY == 0>(v, x, y));
-    }
-
     /// Word offset of the line a straight jump from (x, y) scans: row y + 1 of the padded row
     /// bits for a horizontal jump, column x + 1 of the transposed bits for a vertical one.
     template<bool Horizontal>
@@ -444,8 +429,10 @@ private:
         return Horizontal ? static_cast<std::size_t>(y + 1) * v.row_words : static_cast<std::size_t>(x + 1) * v.column_words;
     }
 
-    /// jump_straight with the scanned line's line_offset given: a diagonal walk keeps both
-    /// offsets up to date by addition.
+    /// Straight jump from (x, y) (not included) in direction (SX, SY), one of them 0: the scans
+    /// of passability_bits on the precomputed stop words, one load per 64 cells. `offset` is
+    /// the scanned line's line_offset (a diagonal walk keeps both up to date by addition).
+    /// Returns the distance to the jump point (or the goal) that ends it, or 0 for a dead end.
     template<std::int32_t SX, std::int32_t SY>
     [[nodiscard]] static PATHFINDER_HOT_INLINE std::int32_t jump_straight(const jump_view &v, std::int32_t x,
                                                                         std::int32_t y, std::size_t offset) noexcept {
@@ -554,11 +541,7 @@ protected:
     /// Checks the query; true when the search should run (state begun), false when it was
     /// answered (no_path) at once.
     [[nodiscard]] bool begin(point start, point goal) {
-        if (map_->width() != last_width_ || map_->height() != last_height_) {
-            state_.resize(map_->width(), map_->height());
-            last_width_ = map_->width();
-            last_height_ = map_->height();
-        }
+        state_.resize(map_->width(), map_->height()); // O(1) when the size is unchanged
         error_ = jps_error::none;
         if (map_->weighted()) { error_ = jps_error::weighted_map; }
         if (error_ != jps_error::none || !map_->passable(start) || !map_->passable(goal) ||
@@ -592,8 +575,6 @@ protected:
     const connected_components *components_{nullptr};
     jps_error error_{jps_error::none};
     point goal_{};
-    std::int32_t last_width_{-1};
-    std::int32_t last_height_{-1};
 };
 
 } // namespace detail
