@@ -98,69 +98,6 @@
 #include <system_error>
 
 // (../config/config.hpp: already included)
-
-#if defined(_WIN32)
-#include <process.h>
-#define PATHFINDER_DETAIL_PROCESS_ID() static_cast<long>(_getpid())
-#else
-#include <unistd.h>
-#define PATHFINDER_DETAIL_PROCESS_ID() static_cast<long>(getpid())
-#endif
-
-namespace pathfinder {
-
-/// Writes `contents` to `path` atomically without throwing: into a temporary file beside it,
-/// flushed, then renamed over `path`. A reader, or a run killed half-way, sees the old file or
-/// the new one, never a half-written one. Returns an empty string on success, else a message
-/// naming the file.
-[[nodiscard]] inline std::string try_write_file_atomically(const std::filesystem::path &path,
-                                                           std::string_view contents) {
-    static std::atomic<unsigned> counter{0};
-    std::filesystem::path temporary = path;
-    // Process id and a per-process counter: two writers of the same file never share a temporary.
-    temporary += ".tmp." + std::to_string(PATHFINDER_DETAIL_PROCESS_ID()) + "." +
-                 std::to_string(counter.fetch_add(1)) + "~";
-    std::error_code ignored;
-    {
-        std::ofstream out{temporary, std::ios::binary | std::ios::trunc};
-        if (!out) { return temporary.string() + ": cannot create the file"; }
-        out.write(contents.data(), static_cast<std::streamsize>(contents.size()));
-        out.close(); // a full disk can show only at close
-        if (!out) {
-            std::filesystem::remove(temporary, ignored);
-            return temporary.string() + ": write failed";
-        }
-    }
-    std::error_code ec;
-    std::filesystem::rename(temporary, path, ec);
-    if (ec) {
-        std::filesystem::remove(temporary, ignored);
-        return path.string() + ": cannot replace the file: " + ec.message();
-    }
-    return {};
-}
-
-#if PATHFINDER_HAS_EXCEPTIONS
-/// Writes `contents` to `path` atomically (see try_write_file_atomically); throws
-/// std::runtime_error naming the file on failure.
-inline void write_file_atomically(const std::filesystem::path &path, std::string_view contents) {
-    if (auto error = try_write_file_atomically(path, contents); !error.empty()) {
-        throw std::runtime_error{error};
-    }
-}
-
-/// Reads a whole file; throws std::runtime_error naming it when it cannot be opened.
-[[nodiscard]] inline std::string read_file(const std::filesystem::path &path) {
-    std::ifstream in{path, std::ios::binary};
-    if (!in) { throw std::runtime_error{path.string() + ": cannot open the file"}; }
-    return std::string{std::istreambuf_iterator<char>{in}, std::istreambuf_iterator<char>{}};
-}
-#endif
-
-} // namespace pathfinder
-
-#endif
-// ---- end pathfinder/core/atomic_file.hpp ----
 // ---- begin pathfinder/core/error.hpp ----
 // SPDX-License-Identifier: MIT
 #ifndef PATHFINDER_CORE_ERROR_HPP
@@ -168,6 +105,7 @@ inline void write_file_atomically(const std::filesystem::path &path, std::string
 
 #include <cstddef>
 #include <filesystem>
+#include <fstream>
 #include <stdexcept>
 #include <system_error>
 #include <string>
@@ -260,10 +198,14 @@ namespace detail {
     return parse_failure{path.string(), 0, 0, "cannot open the file"};
 }
 
-/// True when `path` names something other than a directory (so an ifstream on it reads a file).
-[[nodiscard]] inline bool openable_file(const std::filesystem::path &path) {
+/// `path` opened for binary reading, or why it cannot be (see open_failure). A directory is
+/// refused here: an ifstream opens one without complaint and fails only at the first read.
+[[nodiscard]] inline parse_result<std::ifstream> open_input(const std::filesystem::path &path) {
     std::error_code ec;
-    return !std::filesystem::is_directory(path, ec);
+    if (std::filesystem::is_directory(path, ec)) { return open_failure(path); }
+    std::ifstream in{path, std::ios::binary};
+    if (!in) { return open_failure(path); }
+    return parse_result<std::ifstream>{std::move(in)};
 }
 
 } // namespace detail
@@ -272,6 +214,71 @@ namespace detail {
 
 #endif
 // ---- end pathfinder/core/error.hpp ----
+
+#if defined(_WIN32)
+#include <process.h>
+#define PATHFINDER_DETAIL_PROCESS_ID() static_cast<long>(_getpid())
+#else
+#include <unistd.h>
+#define PATHFINDER_DETAIL_PROCESS_ID() static_cast<long>(getpid())
+#endif
+
+namespace pathfinder {
+
+/// Writes `contents` to `path` atomically without throwing: into a temporary file beside it,
+/// flushed, then renamed over `path`. A reader, or a run killed half-way, sees the old file or
+/// the new one, never a half-written one. Returns an empty string on success, else a message
+/// naming the file.
+[[nodiscard]] inline std::string try_write_file_atomically(const std::filesystem::path &path,
+                                                           std::string_view contents) {
+    static std::atomic<unsigned> counter{0};
+    std::filesystem::path temporary = path;
+    // Process id and a per-process counter: two writers of the same file never share a temporary.
+    temporary += ".tmp." + std::to_string(PATHFINDER_DETAIL_PROCESS_ID()) + "." +
+                 std::to_string(counter.fetch_add(1)) + "~";
+    std::error_code ignored;
+    {
+        std::ofstream out{temporary, std::ios::binary | std::ios::trunc};
+        if (!out) { return temporary.string() + ": cannot create the file"; }
+        out.write(contents.data(), static_cast<std::streamsize>(contents.size()));
+        out.close(); // a full disk can show only at close
+        if (!out) {
+            std::filesystem::remove(temporary, ignored);
+            return temporary.string() + ": write failed";
+        }
+    }
+    std::error_code ec;
+    std::filesystem::rename(temporary, path, ec);
+    if (ec) {
+        std::filesystem::remove(temporary, ignored);
+        return path.string() + ": cannot replace the file: " + ec.message();
+    }
+    return {};
+}
+
+#if PATHFINDER_HAS_EXCEPTIONS
+/// Writes `contents` to `path` atomically (see try_write_file_atomically); throws
+/// std::runtime_error naming the file on failure.
+inline void write_file_atomically(const std::filesystem::path &path, std::string_view contents) {
+    if (auto error = try_write_file_atomically(path, contents); !error.empty()) {
+        throw std::runtime_error{error};
+    }
+}
+
+/// Reads a whole file; throws std::runtime_error naming it when it cannot be opened (missing,
+/// a directory, unreadable).
+[[nodiscard]] inline std::string read_file(const std::filesystem::path &path) {
+    auto in = detail::open_input(path);
+    if (!in) { throw std::runtime_error{in.error().to_string()}; }
+    return std::string{std::istreambuf_iterator<char>{in.value()}, std::istreambuf_iterator<char>{}};
+}
+#endif
+
+} // namespace pathfinder
+
+#endif
+// ---- end pathfinder/core/atomic_file.hpp ----
+// (core/error.hpp: already included)
 // ---- begin pathfinder/core/point.hpp ----
 // SPDX-License-Identifier: MIT
 #ifndef PATHFINDER_CORE_POINT_HPP
@@ -1824,9 +1831,9 @@ struct ascii_map {
 
 /// Loads an ASCII map file without throwing.
 [[nodiscard]] inline parse_result<ascii_map> try_load_ascii_map(const std::filesystem::path &path) {
-    std::ifstream in{path, std::ios::binary};
-    if (!in || !detail::openable_file(path)) { return detail::open_failure(path); }
-    return try_read_ascii_map(in, path.string());
+    auto in = detail::open_input(path);
+    if (!in) { return in.error(); }
+    return try_read_ascii_map(in.value(), path.string());
 }
 
 /// The symbol the writer uses for (x, y), or 0 when the cell has no ASCII form (a cost above 9,
@@ -2023,9 +2030,9 @@ struct movingai_options {
 /// Loads a MovingAI `.map` file without throwing.
 [[nodiscard]] inline parse_result<grid> try_load_movingai_map(const std::filesystem::path &path,
                                                               movingai_options options = {}) {
-    std::ifstream in{path, std::ios::binary};
-    if (!in || !detail::openable_file(path)) { return detail::open_failure(path); }
-    return try_read_movingai_map(in, path.string(), options);
+    auto in = detail::open_input(path);
+    if (!in) { return in.error(); }
+    return try_read_movingai_map(in.value(), path.string(), options);
 }
 
 /// One problem of a MovingAI `.scen` file.
@@ -2120,9 +2127,9 @@ struct scenario {
 
 /// Loads a `.scen` file without throwing.
 [[nodiscard]] inline parse_result<scenario> try_load_scenario(const std::filesystem::path &path) {
-    std::ifstream in{path, std::ios::binary};
-    if (!in || !detail::openable_file(path)) { return detail::open_failure(path); }
-    return try_read_scenario(in, path.string());
+    auto in = detail::open_input(path);
+    if (!in) { return in.error(); }
+    return try_read_scenario(in.value(), path.string());
 }
 
 /// Where the map of the scenario file `scen_path` is: `X.map` beside `X.map.scen` when it
@@ -2248,9 +2255,9 @@ struct loaded_map {
 /// Loads a map file of either format without throwing.
 [[nodiscard]] inline parse_result<loaded_map> try_load_map(const std::filesystem::path &path,
                                                            movingai_options options = {}) {
-    std::ifstream in{path, std::ios::binary};
-    if (!in || !detail::openable_file(path)) { return detail::open_failure(path); }
-    return try_read_map(in, path.string(), options);
+    auto in = detail::open_input(path);
+    if (!in) { return in.error(); }
+    return try_read_map(in.value(), path.string(), options);
 }
 
 #if PATHFINDER_HAS_EXCEPTIONS
@@ -2689,9 +2696,13 @@ private:
 /// file's directory and stored as absolute paths. A file that cannot be opened is a parse_error
 /// too.
 [[nodiscard]] inline study_settings load_study(const std::filesystem::path &path) {
-    std::ifstream in{path, std::ios::binary};
-    if (!in) { throw parse_error{parse_failure{path.string(), 0, 0, "cannot open the study file"}}; }
-    const std::string text{std::istreambuf_iterator<char>{in}, std::istreambuf_iterator<char>{}};
+    auto in = pathfinder::detail::open_input(path);
+    if (!in) {
+        parse_failure failure = in.error();
+        failure.message = "cannot open the study file (" + failure.message + ")";
+        throw parse_error{failure};
+    }
+    const std::string text{std::istreambuf_iterator<char>{in.value()}, std::istreambuf_iterator<char>{}};
     return parse_study(text, path.string(), std::filesystem::absolute(path).parent_path());
 }
 
@@ -3166,11 +3177,6 @@ public:
                                    std::to_string(*expected_states) + " were expected (wrong map?)",
                                header[1].column);
         }
-        if (*rows > max_grid_cells) { // one state a cell: refuse before allocating
-            return reader.fail("state count " + std::to_string(count) + " exceeds the limit of " +
-                                   std::to_string(max_grid_cells),
-                               header[1].column);
-        }
         basic_q_table table{count};
         for (std::size_t s = 0; s < count; ++s) {
             if (!reader.next(line)) {
@@ -3202,9 +3208,9 @@ public:
     /// Loads a table file without throwing (see try_read).
     [[nodiscard]] static parse_result<basic_q_table>
     try_load(const std::filesystem::path &path, std::optional<std::size_t> expected_states = std::nullopt) {
-        std::ifstream in{path, std::ios::binary};
-        if (!in || !detail::openable_file(path)) { return detail::open_failure(path); }
-        return try_read(in, path.string(), expected_states);
+        auto in = detail::open_input(path);
+        if (!in) { return in.error(); }
+        return try_read(in.value(), path.string(), expected_states);
     }
 
 #if PATHFINDER_HAS_EXCEPTIONS
@@ -9946,8 +9952,9 @@ namespace detail {
 /// Reads the file at `path` as try_parse_numbers does; a file that cannot be opened is a
 /// failure at line 0.
 [[nodiscard]] inline parse_result<number_list> try_read_numbers(const std::string &path) {
-    std::ifstream in{path, std::ios::binary};
-    if (!in || !pathfinder::detail::openable_file(path)) { return pathfinder::detail::open_failure(path); }
+    auto opened = pathfinder::detail::open_input(path);
+    if (!opened) { return opened.error(); }
+    std::ifstream &in = opened.value();
     std::ostringstream text;
     text << in.rdbuf();
     if (in.bad()) { return parse_failure{path, 0, 0, "cannot read the file"}; }

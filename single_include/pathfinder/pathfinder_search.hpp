@@ -105,6 +105,7 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <fstream>
 #include <stdexcept>
 #include <system_error>
 #include <string>
@@ -197,10 +198,14 @@ namespace detail {
     return parse_failure{path.string(), 0, 0, "cannot open the file"};
 }
 
-/// True when `path` names something other than a directory (so an ifstream on it reads a file).
-[[nodiscard]] inline bool openable_file(const std::filesystem::path &path) {
+/// `path` opened for binary reading, or why it cannot be (see open_failure). A directory is
+/// refused here: an ifstream opens one without complaint and fails only at the first read.
+[[nodiscard]] inline parse_result<std::ifstream> open_input(const std::filesystem::path &path) {
     std::error_code ec;
-    return !std::filesystem::is_directory(path, ec);
+    if (std::filesystem::is_directory(path, ec)) { return open_failure(path); }
+    std::ifstream in{path, std::ios::binary};
+    if (!in) { return open_failure(path); }
+    return parse_result<std::ifstream>{std::move(in)};
 }
 
 } // namespace detail
@@ -668,9 +673,9 @@ struct ascii_map {
 
 /// Loads an ASCII map file without throwing.
 [[nodiscard]] inline parse_result<ascii_map> try_load_ascii_map(const std::filesystem::path &path) {
-    std::ifstream in{path, std::ios::binary};
-    if (!in || !detail::openable_file(path)) { return detail::open_failure(path); }
-    return try_read_ascii_map(in, path.string());
+    auto in = detail::open_input(path);
+    if (!in) { return in.error(); }
+    return try_read_ascii_map(in.value(), path.string());
 }
 
 /// The symbol the writer uses for (x, y), or 0 when the cell has no ASCII form (a cost above 9,
@@ -1196,9 +1201,9 @@ struct movingai_options {
 /// Loads a MovingAI `.map` file without throwing.
 [[nodiscard]] inline parse_result<grid> try_load_movingai_map(const std::filesystem::path &path,
                                                               movingai_options options = {}) {
-    std::ifstream in{path, std::ios::binary};
-    if (!in || !detail::openable_file(path)) { return detail::open_failure(path); }
-    return try_read_movingai_map(in, path.string(), options);
+    auto in = detail::open_input(path);
+    if (!in) { return in.error(); }
+    return try_read_movingai_map(in.value(), path.string(), options);
 }
 
 /// One problem of a MovingAI `.scen` file.
@@ -1293,9 +1298,9 @@ struct scenario {
 
 /// Loads a `.scen` file without throwing.
 [[nodiscard]] inline parse_result<scenario> try_load_scenario(const std::filesystem::path &path) {
-    std::ifstream in{path, std::ios::binary};
-    if (!in || !detail::openable_file(path)) { return detail::open_failure(path); }
-    return try_read_scenario(in, path.string());
+    auto in = detail::open_input(path);
+    if (!in) { return in.error(); }
+    return try_read_scenario(in.value(), path.string());
 }
 
 /// Where the map of the scenario file `scen_path` is: `X.map` beside `X.map.scen` when it
@@ -1421,9 +1426,9 @@ struct loaded_map {
 /// Loads a map file of either format without throwing.
 [[nodiscard]] inline parse_result<loaded_map> try_load_map(const std::filesystem::path &path,
                                                            movingai_options options = {}) {
-    std::ifstream in{path, std::ios::binary};
-    if (!in || !detail::openable_file(path)) { return detail::open_failure(path); }
-    return try_read_map(in, path.string(), options);
+    auto in = detail::open_input(path);
+    if (!in) { return in.error(); }
+    return try_read_map(in.value(), path.string(), options);
 }
 
 #if PATHFINDER_HAS_EXCEPTIONS

@@ -13,6 +13,7 @@
 #include <system_error>
 
 #include "../config/config.hpp"
+#include "error.hpp"
 
 #if defined(_WIN32)
 #include <process.h>
@@ -64,11 +65,12 @@ inline void write_file_atomically(const std::filesystem::path &path, std::string
     }
 }
 
-/// Reads a whole file; throws std::runtime_error naming it when it cannot be opened.
+/// Reads a whole file; throws std::runtime_error naming it when it cannot be opened (missing,
+/// a directory, unreadable).
 [[nodiscard]] inline std::string read_file(const std::filesystem::path &path) {
-    std::ifstream in{path, std::ios::binary};
-    if (!in) { throw std::runtime_error{path.string() + ": cannot open the file"}; }
-    return std::string{std::istreambuf_iterator<char>{in}, std::istreambuf_iterator<char>{}};
+    auto in = detail::open_input(path);
+    if (!in) { throw std::runtime_error{in.error().to_string()}; }
+    return std::string{std::istreambuf_iterator<char>{in.value()}, std::istreambuf_iterator<char>{}};
 }
 #endif
 

@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <fstream>
 #include <stdexcept>
 #include <system_error>
 #include <string>
@@ -96,10 +97,14 @@ namespace detail {
     return parse_failure{path.string(), 0, 0, "cannot open the file"};
 }
 
-/// True when `path` names something other than a directory (so an ifstream on it reads a file).
-[[nodiscard]] inline bool openable_file(const std::filesystem::path &path) {
+/// `path` opened for binary reading, or why it cannot be (see open_failure). A directory is
+/// refused here: an ifstream opens one without complaint and fails only at the first read.
+[[nodiscard]] inline parse_result<std::ifstream> open_input(const std::filesystem::path &path) {
     std::error_code ec;
-    return !std::filesystem::is_directory(path, ec);
+    if (std::filesystem::is_directory(path, ec)) { return open_failure(path); }
+    std::ifstream in{path, std::ios::binary};
+    if (!in) { return open_failure(path); }
+    return parse_result<std::ifstream>{std::move(in)};
 }
 
 } // namespace detail

@@ -308,9 +308,13 @@ private:
 /// file's directory and stored as absolute paths. A file that cannot be opened is a parse_error
 /// too.
 [[nodiscard]] inline study_settings load_study(const std::filesystem::path &path) {
-    std::ifstream in{path, std::ios::binary};
-    if (!in) { throw parse_error{parse_failure{path.string(), 0, 0, "cannot open the study file"}}; }
-    const std::string text{std::istreambuf_iterator<char>{in}, std::istreambuf_iterator<char>{}};
+    auto in = pathfinder::detail::open_input(path);
+    if (!in) {
+        parse_failure failure = in.error();
+        failure.message = "cannot open the study file (" + failure.message + ")";
+        throw parse_error{failure};
+    }
+    const std::string text{std::istreambuf_iterator<char>{in.value()}, std::istreambuf_iterator<char>{}};
     return parse_study(text, path.string(), std::filesystem::absolute(path).parent_path());
 }
 

@@ -132,9 +132,9 @@ struct ascii_map {
 
 /// Loads an ASCII map file without throwing.
 [[nodiscard]] inline parse_result<ascii_map> try_load_ascii_map(const std::filesystem::path &path) {
-    std::ifstream in{path, std::ios::binary};
-    if (!in || !detail::openable_file(path)) { return detail::open_failure(path); }
-    return try_read_ascii_map(in, path.string());
+    auto in = detail::open_input(path);
+    if (!in) { return in.error(); }
+    return try_read_ascii_map(in.value(), path.string());
 }
 
 /// The symbol the writer uses for (x, y), or 0 when the cell has no ASCII form (a cost above 9,

@@ -54,9 +54,9 @@ struct loaded_map {
 /// Loads a map file of either format without throwing.
 [[nodiscard]] inline parse_result<loaded_map> try_load_map(const std::filesystem::path &path,
                                                            movingai_options options = {}) {
-    std::ifstream in{path, std::ios::binary};
-    if (!in || !detail::openable_file(path)) { return detail::open_failure(path); }
-    return try_read_map(in, path.string(), options);
+    auto in = detail::open_input(path);
+    if (!in) { return in.error(); }
+    return try_read_map(in.value(), path.string(), options);
 }
 
 #if PATHFINDER_HAS_EXCEPTIONS

@@ -120,9 +120,9 @@ struct movingai_options {
 /// Loads a MovingAI `.map` file without throwing.
 [[nodiscard]] inline parse_result<grid> try_load_movingai_map(const std::filesystem::path &path,
                                                               movingai_options options = {}) {
-    std::ifstream in{path, std::ios::binary};
-    if (!in || !detail::openable_file(path)) { return detail::open_failure(path); }
-    return try_read_movingai_map(in, path.string(), options);
+    auto in = detail::open_input(path);
+    if (!in) { return in.error(); }
+    return try_read_movingai_map(in.value(), path.string(), options);
 }
 
 /// One problem of a MovingAI `.scen` file.
@@ -217,9 +217,9 @@ struct scenario {
 
 /// Loads a `.scen` file without throwing.
 [[nodiscard]] inline parse_result<scenario> try_load_scenario(const std::filesystem::path &path) {
-    std::ifstream in{path, std::ios::binary};
-    if (!in || !detail::openable_file(path)) { return detail::open_failure(path); }
-    return try_read_scenario(in, path.string());
+    auto in = detail::open_input(path);
+    if (!in) { return in.error(); }
+    return try_read_scenario(in.value(), path.string());
 }
 
 /// Where the map of the scenario file `scen_path` is: `X.map` beside `X.map.scen` when it

@@ -218,11 +218,6 @@ public:
                                    std::to_string(*expected_states) + " were expected (wrong map?)",
                                header[1].column);
         }
-        if (*rows > max_grid_cells) { // one state a cell: refuse before allocating
-            return reader.fail("state count " + std::to_string(count) + " exceeds the limit of " +
-                                   std::to_string(max_grid_cells),
-                               header[1].column);
-        }
         basic_q_table table{count};
         for (std::size_t s = 0; s < count; ++s) {
             if (!reader.next(line)) {
@@ -254,9 +249,9 @@ public:
     /// Loads a table file without throwing (see try_read).
     [[nodiscard]] static parse_result<basic_q_table>
     try_load(const std::filesystem::path &path, std::optional<std::size_t> expected_states = std::nullopt) {
-        std::ifstream in{path, std::ios::binary};
-        if (!in || !detail::openable_file(path)) { return detail::open_failure(path); }
-        return try_read(in, path.string(), expected_states);
+        auto in = detail::open_input(path);
+        if (!in) { return in.error(); }
+        return try_read(in.value(), path.string(), expected_states);
     }
 
 #if PATHFINDER_HAS_EXCEPTIONS

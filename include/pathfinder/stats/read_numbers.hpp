@@ -109,8 +109,9 @@ namespace detail {
 /// Reads the file at `path` as try_parse_numbers does; a file that cannot be opened is a
 /// failure at line 0.
 [[nodiscard]] inline parse_result<number_list> try_read_numbers(const std::string &path) {
-    std::ifstream in{path, std::ios::binary};
-    if (!in || !pathfinder::detail::openable_file(path)) { return pathfinder::detail::open_failure(path); }
+    auto opened = pathfinder::detail::open_input(path);
+    if (!opened) { return opened.error(); }
+    std::ifstream &in = opened.value();
     std::ostringstream text;
     text << in.rdbuf();
     if (in.bad()) { return parse_failure{path, 0, 0, "cannot read the file"}; }
