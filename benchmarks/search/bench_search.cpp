@@ -35,7 +35,6 @@
 
 #include "pathfinder/grid/movingai.hpp"
 #include "pathfinder/io/atomic_file.hpp"
-#include "pathfinder/io/atomic_file.hpp"
 #include "pathfinder/search/astar.hpp"
 #include "pathfinder/search/jps.hpp"
 #include "pathfinder/search/jps_plus.hpp"

@@ -129,8 +129,9 @@ public:
             jps_plus_options plus_options;
             plus_options.expand_path = s.expand;
             plus_options.expansion_limit = options.expansion_limit;
-            if (map.width() > 32767 || map.height() > 32767) {
-                throw cli::usage_error{"--algorithm jps-plus: the map is larger than JPS+'s 32767 cells a side; use jps"};
+            if (map.width() > jps_plus::max_side || map.height() > jps_plus::max_side) {
+                throw cli::usage_error{"--algorithm jps-plus: the map is larger than JPS+'s " +
+                                       std::to_string(jps_plus::max_side) + " cells a side; use jps"};
             }
             jps_plus_ = std::make_unique<jps_plus>(map, plus_options);
         } else {

@@ -758,6 +758,10 @@ enum class hazard_mode : std::uint8_t {
     restart,   ///< The agent is put back on the start cell and the episode goes on.
 };
 
+/// Largest reward or initial value magnitude the programs and the study accept: beyond it the
+/// Q-values' sums lose all precision (and near the double range overflow to infinity and NaN).
+inline constexpr double max_reward_magnitude = 1e6;
+
 /// The reward of one move. Exactly one of goal, hazard, bump or step applies to a move (they
 /// replace each other, they do not add up); the terrain term is added to every move that enters
 /// a cell (all but bumps).
@@ -775,10 +779,6 @@ enum class hazard_mode : std::uint8_t {
 /// at distance d), so the optimum is still the shortest path. The price: the undiscounted return
 /// of an episode is 1 on success and 0 otherwise (minus hazards), i.e. it measures success, not
 /// path length (use the episode's step count for that).
-/// Largest reward or initial value magnitude the programs and the study accept: beyond it the
-/// Q-values' sums lose all precision (and near the double range overflow to infinity and NaN).
-inline constexpr double max_reward_magnitude = 1e6;
-
 struct reward_config {
     double goal{1.0};            ///< Entering the goal cell (ends the episode).
     double step{0.0};            ///< An ordinary move into a free cell.
@@ -9608,6 +9608,9 @@ class basic_jps_plus : public detail::jump_searcher_base<Cell, jps_plus_options>
     using base = detail::jump_searcher_base<Cell, jps_plus_options>;
 
 public:
+    /// Largest map side JPS+ accepts (its jump distances are 16-bit).
+    static constexpr std::int32_t max_side = detail::jump_table::max_side;
+
     /// A searcher for `map` with `options`; builds the jump table.
     explicit basic_jps_plus(const basic_grid<Cell> &map, jps_plus_options options = {})
         : base{map, options} {

@@ -3317,6 +3317,9 @@ class basic_jps_plus : public detail::jump_searcher_base<Cell, jps_plus_options>
     using base = detail::jump_searcher_base<Cell, jps_plus_options>;
 
 public:
+    /// Largest map side JPS+ accepts (its jump distances are 16-bit).
+    static constexpr std::int32_t max_side = detail::jump_table::max_side;
+
     /// A searcher for `map` with `options`; builds the jump table.
     explicit basic_jps_plus(const basic_grid<Cell> &map, jps_plus_options options = {})
         : base{map, options} {

@@ -20,6 +20,10 @@ enum class hazard_mode : std::uint8_t {
     restart,   ///< The agent is put back on the start cell and the episode goes on.
 };
 
+/// Largest reward or initial value magnitude the programs and the study accept: beyond it the
+/// Q-values' sums lose all precision (and near the double range overflow to infinity and NaN).
+inline constexpr double max_reward_magnitude = 1e6;
+
 /// The reward of one move. Exactly one of goal, hazard, bump or step applies to a move (they
 /// replace each other, they do not add up); the terrain term is added to every move that enters
 /// a cell (all but bumps).
@@ -37,10 +41,6 @@ enum class hazard_mode : std::uint8_t {
 /// at distance d), so the optimum is still the shortest path. The price: the undiscounted return
 /// of an episode is 1 on success and 0 otherwise (minus hazards), i.e. it measures success, not
 /// path length (use the episode's step count for that).
-/// Largest reward or initial value magnitude the programs and the study accept: beyond it the
-/// Q-values' sums lose all precision (and near the double range overflow to infinity and NaN).
-inline constexpr double max_reward_magnitude = 1e6;
-
 struct reward_config {
     double goal{1.0};            ///< Entering the goal cell (ends the episode).
     double step{0.0};            ///< An ordinary move into a free cell.
