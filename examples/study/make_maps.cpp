@@ -7,7 +7,6 @@
 #include <cstdio>
 #include <exception>
 #include <filesystem>
-#include <sstream>
 #include <string>
 
 #include <fmt/core.h>
@@ -48,10 +47,7 @@ int main(int argc, char **argv) {
             spec.goal = point{r.side - 1, r.side - 1};
             spec.seed = r.seed;
             ascii_map map{random_obstacle_map(spec), spec.start, spec.goal, {}};
-            std::size_t walls = 0;
-            for (std::int32_t y = 0; y < r.side; ++y) {
-                for (std::int32_t x = 0; x < r.side; ++x) { walls += map.map.passable(x, y) ? 0 : 1; }
-            }
+            const std::size_t walls = map.map.size() - map.map.passable_count();
             map.comments = {
                 " SPDX-License-Identifier: MIT",
                 fmt::format(" pathfinder study map {0}x{0}, made by pathfinder_make_maps", r.side),
@@ -60,10 +56,8 @@ int main(int argc, char **argv) {
                 fmt::format(" start ({}, {}) goal ({}, {}); {} walls of {} cells ({:.1f} %)", spec.start.x,
                             spec.start.y, spec.goal.x, spec.goal.y, walls, r.side * r.side,
                             100.0 * static_cast<double>(walls) / static_cast<double>(r.side * r.side))};
-            std::ostringstream text;
-            write_ascii_map(text, map);
             const auto path = dir / fmt::format("study_{0}x{0}.txt", r.side);
-            io::write_file_atomically(path, text.str());
+            io::write_file_atomically(path, to_ascii(map));
             fmt::print("wrote {}\n", path.string());
         }
     } catch (const std::exception &error) {

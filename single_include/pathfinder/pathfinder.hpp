@@ -4699,9 +4699,6 @@ struct study_data {
     }
 };
 
-/// The key columns of runs.csv: a run is identified by these, never by its row or index.
-inline constexpr std::string_view run_key_columns = "map,algorithm,alpha,gamma,epsilon0,episodes,seed";
-
 /// Header of runs.csv.
 inline constexpr std::string_view runs_csv_header =
     "run,map,algorithm,alpha,gamma,epsilon0,episodes,seed_index,seed,success,steps,optimal_steps,deviation,"
@@ -4909,8 +4906,6 @@ inline read_summary read_run_files(const std::filesystem::path &dir, study_data 
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <boost/math/distributions/students_t.hpp>
 
 // ---- begin pathfinder/stats/compare.hpp ----
 // SPDX-License-Identifier: MIT
@@ -5952,6 +5947,7 @@ struct summary {
 
 #endif
 // ---- end pathfinder/stats/descriptive.hpp ----
+// (../stats/t_test.hpp: already included)
 // (fwd.hpp: already included)
 // (results_file.hpp: already included)
 
@@ -5984,10 +5980,7 @@ struct group_summary {
     }
     /// Mean of `v`, NaN when empty.
     [[nodiscard]] static double mean_of(const std::vector<double> &v) {
-        if (v.empty()) { return std::numeric_limits<double>::quiet_NaN(); }
-        double sum = 0.0;
-        for (const double x : v) { sum += x; }
-        return sum / static_cast<double>(v.size());
+        return v.empty() ? std::numeric_limits<double>::quiet_NaN() : stats::mean(v);
     }
     /// Sample standard deviation of `v`, NaN below two values.
     [[nodiscard]] static double sd_of(const std::vector<double> &v) {
@@ -6043,10 +6036,8 @@ struct mean_interval {
     if (values.size() < 2) { return m; }
     const double sd = stats::standard_deviation(values);
     if (!(sd > 0.0)) { return m; }
-    const boost::math::students_t t{static_cast<double>(values.size() - 1)};
-    const double half = boost::math::quantile(boost::math::complement(t, 0.025)) * sd / std::sqrt(static_cast<double>(values.size()));
-    m.low = m.mean - half;
-    m.high = m.mean + half;
+    stats::detail::t_interval(m.mean, sd / std::sqrt(static_cast<double>(values.size())),
+                              static_cast<double>(values.size() - 1), stats::t_test_options{}, m.low, m.high);
     return m;
 }
 
@@ -8356,7 +8347,7 @@ namespace pathfinder::experiment {
     d.settings = settings;
     d.timing = timing;
     d.maps = load_study_maps(settings);
-    for (const auto &m : d.maps) { d.astar.push_back(run_astar(m)); }
+    for (const auto &m : d.maps) { d.astar.push_back(run_astar(m, timing ? 200 : 1)); } // untimed: one search
     d.runs = enumerate_runs(settings);
     d.results.assign(d.runs.size(), run_result{});
     return d;

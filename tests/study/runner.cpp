@@ -20,14 +20,7 @@ using namespace pathfinder::experiment;
 
 study_data small_study() {
     study_settings s = load_study(std::string{PATHFINDER_SOURCE_DIR} + "/tests/study/data/quick.txt");
-    study_data d;
-    d.settings = s;
-    d.maps = load_study_maps(s);
-    for (const auto &m : d.maps) { d.astar.push_back(run_astar(m, 1)); }
-    d.runs = enumerate_runs(s);
-    d.results.assign(d.runs.size(), run_result{});
-    d.timing = false;
-    return d;
+    return prepare_study(s, false);
 }
 
 std::vector<std::size_t> all_of(const study_data &d) {

@@ -10,10 +10,9 @@
 #include <string>
 #include <vector>
 
-#include <boost/math/distributions/students_t.hpp>
-
 #include "../stats/compare.hpp"
 #include "../stats/descriptive.hpp"
+#include "../stats/t_test.hpp"
 #include "fwd.hpp"
 #include "results_file.hpp"
 
@@ -46,10 +45,7 @@ struct group_summary {
     }
     /// Mean of `v`, NaN when empty.
     [[nodiscard]] static double mean_of(const std::vector<double> &v) {
-        if (v.empty()) { return std::numeric_limits<double>::quiet_NaN(); }
-        double sum = 0.0;
-        for (const double x : v) { sum += x; }
-        return sum / static_cast<double>(v.size());
+        return v.empty() ? std::numeric_limits<double>::quiet_NaN() : stats::mean(v);
     }
     /// Sample standard deviation of `v`, NaN below two values.
     [[nodiscard]] static double sd_of(const std::vector<double> &v) {
@@ -105,10 +101,8 @@ struct mean_interval {
     if (values.size() < 2) { return m; }
     const double sd = stats::standard_deviation(values);
     if (!(sd > 0.0)) { return m; }
-    const boost::math::students_t t{static_cast<double>(values.size() - 1)};
-    const double half = boost::math::quantile(boost::math::complement(t, 0.025)) * sd / std::sqrt(static_cast<double>(values.size()));
-    m.low = m.mean - half;
-    m.high = m.mean + half;
+    stats::detail::t_interval(m.mean, sd / std::sqrt(static_cast<double>(values.size())),
+                              static_cast<double>(values.size() - 1), stats::t_test_options{}, m.low, m.high);
     return m;
 }
 

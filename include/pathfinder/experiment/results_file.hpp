@@ -40,9 +40,6 @@ struct study_data {
     }
 };
 
-/// The key columns of runs.csv: a run is identified by these, never by its row or index.
-inline constexpr std::string_view run_key_columns = "map,algorithm,alpha,gamma,epsilon0,episodes,seed";
-
 /// Header of runs.csv.
 inline constexpr std::string_view runs_csv_header =
     "run,map,algorithm,alpha,gamma,epsilon0,episodes,seed_index,seed,success,steps,optimal_steps,deviation,"

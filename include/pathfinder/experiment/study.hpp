@@ -27,7 +27,7 @@ namespace pathfinder::experiment {
     d.settings = settings;
     d.timing = timing;
     d.maps = load_study_maps(settings);
-    for (const auto &m : d.maps) { d.astar.push_back(run_astar(m)); }
+    for (const auto &m : d.maps) { d.astar.push_back(run_astar(m, timing ? 200 : 1)); } // untimed: one search
     d.runs = enumerate_runs(settings);
     d.results.assign(d.runs.size(), run_result{});
     return d;
