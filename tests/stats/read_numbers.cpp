@@ -21,7 +21,7 @@ TEST_CASE("numbers separated by whitespace, commas and newlines, with comments",
 }
 
 TEST_CASE("a comma without a number on each side is a missing value", "[stats][read_numbers]") {
-    for (const char *text : {"1,,2", "1, ,2", "1,2,\n3", ",1", "1\n, 2"}) {
+    for (const char *text : {"1,,2", "1, ,2", "1,2,\n3", ",1", "1\n, 2", "1,\v,2", "1,\f", "1, # two\n2"}) {
         const auto r = stats::try_parse_numbers(text, "m.txt");
         REQUIRE_FALSE(r.has_value());
         REQUIRE(r.error().message.rfind("missing value around ','", 0) == 0);

@@ -60,35 +60,41 @@ namespace detail {
     number_list list;
     std::size_t line = 1;
     std::size_t line_start = 0;
+    // A comma needs a number on each side on its line: "1,,2" or a trailing "3," is a missing
+    // value, not a separator to skip. `pending_comma` is the column of a comma still waiting
+    // for its number (0: none); `number_before` says a number came since the line's start or
+    // its last comma.
+    std::size_t pending_comma = 0;
+    bool number_before = false;
+    const auto missing_value = [&](std::size_t column) {
+        return parse_failure{std::string{source}, line, 0,
+                             "missing value around ',' (column " + std::to_string(column) + ")"};
+    };
     std::size_t i = 0;
     while (i < text.size()) {
         const char c = text[i];
-        if (c == '\n') {
+        if (c == '\n' || c == '#') {
+            if (pending_comma != 0) { return missing_value(pending_comma); }
+            if (c == '#') {
+                while (i < text.size() && text[i] != '\n') { ++i; }
+                continue;
+            }
             ++line;
             line_start = ++i;
+            number_before = false;
             continue;
         }
         if (c == ',') {
-            // A comma needs a number on each side on its line: "1,,2" or a trailing "3," is a
-            // missing value, not a separator to skip.
-            std::size_t before = i, after = i + 1;
-            while (before > line_start && (text[before - 1] == ' ' || text[before - 1] == '\t' || text[before - 1] == '\r')) { --before; }
-            while (after < text.size() && (text[after] == ' ' || text[after] == '\t' || text[after] == '\r')) { ++after; }
-            const bool number_before = before > line_start && text[before - 1] != ',';
-            const bool number_after = after < text.size() && text[after] != ',' && text[after] != '\n' && text[after] != '#';
-            if (!number_before || !number_after) {
-                return parse_failure{std::string{source}, line, 0,
-                                     "missing value around ',' (column " + std::to_string(i - line_start + 1) + ")"};
-            }
+            const std::size_t column = i - line_start + 1;
+            if (pending_comma != 0) { return missing_value(pending_comma); }
+            if (!number_before) { return missing_value(column); }
+            pending_comma = column;
+            number_before = false;
             ++i;
             continue;
         }
         if (detail::is_number_separator(c)) {
             ++i;
-            continue;
-        }
-        if (c == '#') {
-            while (i < text.size() && text[i] != '\n') { ++i; }
             continue;
         }
         const std::size_t start = i;
@@ -101,7 +107,10 @@ namespace detail {
         }
         list.values.push_back(value);
         list.lines.push_back(line);
+        pending_comma = 0;
+        number_before = true;
     }
+    if (pending_comma != 0) { return missing_value(pending_comma); }
     list.line_count = text.empty() ? 0 : (text.back() == '\n' ? line - 1 : line);
     return list;
 }
