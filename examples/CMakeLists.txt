@@ -3,11 +3,15 @@
 function(pathfinder_add_program name)
   cmake_parse_arguments(arg "" "" "SOURCES;LIBRARIES" ${ARGN})
   add_executable(${name} ${arg_SOURCES})
-  target_link_libraries(${name} PRIVATE pathfinder::pathfinder pathfinder_dev_flags ${arg_LIBRARIES})
+  target_link_libraries(${name} PRIVATE pathfinder::pathfinder pathfinder_dev_flags ${PATHFINDER_PROGRAM_LIBRARIES} ${arg_LIBRARIES})
   target_include_directories(${name} PRIVATE "${CMAKE_CURRENT_FUNCTION_LIST_DIR}/common")
 endfunction()
 
-pathfinder_add_subdirectories()
+if(PATHFINDER_PROGRAM_DEPENDENCIES_FOUND)
+  pathfinder_add_subdirectories()
+else()
+  message(STATUS "pathfinder: example programs skipped (they need fmt, CLI11, toml++ and nlohmann/json)")
+endif()
 
 # The main job the README's first command runs: the study. Without Eigen, Boost or fmt the study
 # is not built, and the job says so rather than quietly running something else.
@@ -15,6 +19,6 @@ if(TARGET pathfinder_study)
   add_custom_target(run_main_job COMMAND pathfinder_study WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} USES_TERMINAL)
 else()
   add_custom_target(run_main_job
-    COMMAND ${CMAKE_COMMAND} -E echo "run_main_job: pathfinder_study was not built (it needs Eigen, Boost and fmt; run scripts/install-deps.sh)"
+    COMMAND ${CMAKE_COMMAND} -E echo "run_main_job: pathfinder_study was not built (it needs Eigen, Boost, fmt, CLI11, toml++ and nlohmann/json; run scripts/install-deps.sh)"
     COMMAND ${CMAKE_COMMAND} -E false)
 endif()

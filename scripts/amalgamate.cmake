@@ -5,9 +5,8 @@
 #   cmake -P scripts/amalgamate.cmake                    (writes single_include/pathfinder/)
 #   cmake -DOUTPUT_DIR=some/dir -P scripts/amalgamate.cmake
 #
-# Outputs: pathfinder.hpp (the whole library: needs Eigen, Boost.Math and fmt where the rl,
-# stats and report headers use them) and pathfinder_search.hpp (grid + search: the standard
-# library only). Written with CMake so it runs wherever the project builds.
+# Outputs: pathfinder.hpp (the whole library: needs Eigen and Boost.Math where the rl and stats
+# headers use them) and pathfinder_search.hpp (grid + search: the standard library only). Written with CMake so it runs wherever the project builds.
 cmake_minimum_required(VERSION 3.17)
 get_filename_component(root "${CMAKE_CURRENT_LIST_DIR}/.." ABSOLUTE)
 if(NOT DEFINED OUTPUT_DIR)

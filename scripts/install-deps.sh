@@ -1,11 +1,13 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
 # Installs the Debian/Ubuntu packages pathfinder builds with, when they are missing:
-# a C++17 compiler, CMake, Eigen, Boost (Math, Graph), fmt, Catch2 and Google Benchmark.
+# a C++17 compiler, CMake, Eigen, Boost (Math, Graph), fmt, Catch2, Google Benchmark, and for the
+# programs CLI11, toml++ and nlohmann/json.
 # Does nothing when everything is there; uses sudo when not run as root.
 set -euo pipefail
 
-packages=(g++ make cmake libeigen3-dev libboost-dev libfmt-dev catch2 libbenchmark-dev)
+packages=(g++ make cmake libeigen3-dev libboost-dev libfmt-dev catch2 libbenchmark-dev libcli11-dev
+  libtomlplusplus-dev nlohmann-json3-dev)
 
 if ! command -v dpkg-query >/dev/null 2>&1; then
   echo "install-deps: not a Debian-based system; install these yourself: ${packages[*]}" >&2

@@ -2,8 +2,10 @@
 find_package(Catch2 2.13 REQUIRED CONFIG)
 include(Catch)
 
-# One compiled Catch2 main shared by every test program.
+# One compiled Catch2 main shared by every test program, compiled once and without optimisation:
+# it is most of Catch2's code, none of it is measured, and -O2 made it the slowest file to build.
 add_library(pathfinder_catch_main OBJECT support/catch_main.cpp)
+target_compile_options(pathfinder_catch_main PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-O0 -g0>)
 target_link_libraries(pathfinder_catch_main PUBLIC Catch2::Catch2)
 target_include_directories(pathfinder_catch_main PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/support")
 

@@ -12,25 +12,22 @@
 
 #include <fmt/core.h>
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include "cli.hpp"
 #include "pathfinder/grid.hpp"
-#include "pathfinder/io/atomic_file.hpp"
+#include "pathfinder/core/atomic_file.hpp"
 #include "pathfinder/search.hpp"
 
 namespace {
 
 using namespace pathfinder;
 
-constexpr const char *usage_text =
-    "usage: pathfinder_astar [--map FILE] [--scen FILE | --start X,Y --goal X,Y]\n"
-    "                        [--algorithm astar|dijkstra|jps|jps-plus] [--expand]\n"
-    "                        [--connectivity 4|8]\n"
-    "                        [--heuristic auto|manhattan|octile|euclidean|chebyshev|zero]\n"
-    "                        [--weight W] [--corner-cutting] [--csv FILE] [--render] [--json]\n"
-    "Without --map it solves the bundled demo map data/maps/demo.txt.\n"
-    "jps and jps-plus (8-connected, no corner cutting, uniform cost only) return jump points;\n"
-    "--expand turns them into cell-by-cell steps.\n";
+constexpr const char *description =
+    "Optimal grid search on ASCII or MovingAI maps, one query or a whole .scen. Without --map it solves the "
+    "bundled demo map data/maps/demo.txt. jps and jps-plus (8-connected, no corner cutting, uniform cost only) "
+    "return jump points; --expand turns them into cell-by-cell steps. Exit codes: 0 found (or every .scen "
+    "length matches), 1 no path (or a mismatch), 2 bad usage or bad input.";
 
 struct settings {
     std::string map_file;
@@ -48,55 +45,31 @@ struct settings {
     bool json{false};
 };
 
-settings parse(int argc, char **argv) {
-    cli::arguments args{argc, argv};
-    settings s;
-    while (args.more()) {
-        const std::string flag{args.take()};
-        if (flag == "--map") {
-            s.map_file = args.value(flag);
-        } else if (flag == "--scen") {
-            s.scen_file = args.value(flag);
-        } else if (flag == "--start") {
-            s.start = args.position(flag);
-        } else if (flag == "--goal") {
-            s.goal = args.position(flag);
-        } else if (flag == "--algorithm") {
-            s.algorithm = args.value(flag);
-            if (s.algorithm != "astar" && s.algorithm != "dijkstra" && s.algorithm != "jps" &&
-                s.algorithm != "jps-plus") {
-                throw cli::usage_error{"--algorithm: unknown algorithm '" + s.algorithm +
-                                       "' (astar, dijkstra, jps, jps-plus)"};
-            }
-        } else if (flag == "--expand") {
-            s.expand = true;
-        } else if (flag == "--connectivity") {
-            const auto value = args.count(flag);
-            if (value != 4 && value != 8) { throw cli::usage_error{"--connectivity: must be 4 or 8"}; }
-            s.connectivity_flag = static_cast<int>(value);
-        } else if (flag == "--heuristic") {
-            const auto name = args.value(flag);
-            const auto kind = parse_heuristic(name);
-            if (!kind) { throw cli::usage_error{"--heuristic: unknown heuristic '" + name + "'"}; }
-            s.heuristic = *kind;
-            s.heuristic_given = true;
-        } else if (flag == "--weight") {
-            s.weight = args.number(flag);
-            if (s.weight < 1.0) { throw cli::usage_error{"--weight: must be at least 1"}; }
-        } else if (flag == "--corner-cutting") {
-            s.corner_cutting = true;
-        } else if (flag == "--csv") {
-            s.csv_file = args.value(flag);
-        } else if (flag == "--render") {
-            s.render = true;
-        } else if (flag == "--json") {
-            s.json = true;
-        } else if (flag == "--help" || flag == "-h") {
-            std::fputs(usage_text, stdout);
-            std::exit(0);
-        } else {
-            throw cli::usage_error{"unknown flag '" + flag + "'"};
-        }
+void add_flags(CLI::App &app, settings &s, std::string &heuristic) {
+    app.add_option("--map", s.map_file, "an ASCII or MovingAI map file (default: data/maps/demo.txt)");
+    app.add_option("--scen", s.scen_file, "a MovingAI scenario file: solve every problem in it");
+    cli::add_point(app, "--start", s.start, "start cell (default: the map's S)");
+    cli::add_point(app, "--goal", s.goal, "goal cell (default: the map's G)");
+    app.add_option("--algorithm", s.algorithm, "the search")
+        ->check(cli::one_of({"astar", "dijkstra", "jps", "jps-plus"}, "algorithm"))->capture_default_str();
+    cli::once(app.add_flag("--expand", s.expand, "jps, jps-plus: cell-by-cell steps instead of jump points"));
+    app.add_option("--connectivity", s.connectivity_flag, "4 or 8 (default: 8 for MovingAI maps and JPS, else 4)")
+        ->check(CLI::Validator([](std::string &t) { return t == "4" || t == "8" ? std::string{} : std::string{"must be 4 or 8"}; }, "4|8"));
+    app.add_option("--heuristic", heuristic, "auto, manhattan, octile, euclidean, chebyshev or zero")
+        ->check(cli::one_of({"auto", "manhattan", "octile", "euclidean", "chebyshev", "zero"}, "heuristic"));
+    app.add_option("--weight", s.weight, "weighted A*: f = g + W h, W >= 1")
+        ->check(cli::number_in(1.0, false, 1e6, false))->capture_default_str();
+    cli::once(app.add_flag("--corner-cutting", s.corner_cutting, "allow diagonal moves past a blocked corner"));
+    app.add_option("--csv", s.csv_file, "write the path (or the .scen results) to FILE");
+    cli::once(app.add_flag("--render", s.render, "draw the path on the map"));
+    cli::once(app.add_flag("--json", s.json, "print one JSON object"));
+}
+
+/// Checks what CLI11 cannot: combinations of flags.
+void finish(settings &s, const std::string &heuristic) {
+    if (!heuristic.empty()) {
+        s.heuristic = *parse_heuristic(heuristic);
+        s.heuristic_given = true;
     }
     if (!s.scen_file.empty() && (s.start || s.goal)) {
         throw cli::usage_error{"--scen and --start/--goal are exclusive"};
@@ -111,7 +84,6 @@ settings parse(int argc, char **argv) {
     } else if (s.expand) {
         throw cli::usage_error{"--expand applies to --algorithm jps or jps-plus"};
     }
-    return s;
 }
 
 /// Answers queries on one grid with the chosen algorithm.
@@ -213,15 +185,21 @@ int solve_scenario(const loaded_map &loaded, const settings &s, search_options o
                            problem.goal.x, problem.goal.y, problem.optimal_length, length,
                            result.expanded, micros);
     }
-    if (!s.csv_file.empty()) { io::write_file_atomically(s.csv_file, csv); }
+    if (!s.csv_file.empty()) { write_file_atomically(s.csv_file, csv); }
     const double n = static_cast<double>(std::max<std::size_t>(1, scen.problems.size()));
     const double ns_per_expansion = total_expanded == 0 ? 0.0 : total_micros * 1000.0 / static_cast<double>(total_expanded);
     if (s.json) {
-        fmt::print("{{\"problems\": {}, \"mismatches\": {}, \"unsolved\": {}, \"compared\": {}, \"mean_micros\": {:.4f}, "
-                   "\"mean_expanded\": {:.2f}, \"ns_per_expansion\": {:.2f}{}}}\n",
-                   scen.problems.size(), mismatches, errors, compare ? "true" : "false", total_micros / n,
-                   static_cast<double>(total_expanded) / n, ns_per_expansion,
-                   s.algorithm == "jps-plus" ? fmt::format(", \"precompute_micros\": {:.1f}", precompute_micros) : "");
+        const auto rounded = [](double v, double scale) { return cli::json_number(std::round(v * scale) / scale); };
+        nlohmann::ordered_json j;
+        j["problems"] = scen.problems.size();
+        j["mismatches"] = mismatches;
+        j["unsolved"] = errors;
+        j["compared"] = compare;
+        j["mean_micros"] = rounded(total_micros / n, 1e4);
+        j["mean_expanded"] = rounded(static_cast<double>(total_expanded) / n, 1e2);
+        j["ns_per_expansion"] = rounded(ns_per_expansion, 1e2);
+        if (s.algorithm == "jps-plus") { j["precompute_micros"] = rounded(precompute_micros, 1e1); }
+        fmt::print("{}\n", cli::json_line(j));
     } else {
         fmt::print("problems          {}\n", scen.problems.size());
         fmt::print("mismatches        {}{}\n", mismatches, compare ? "" : " (not compared: the .scen optima are 8-connected, no corner cutting)");
@@ -275,16 +253,20 @@ int run(const settings &s) {
         for (std::size_t i = 0; i < result.path.size(); ++i) {
             csv += fmt::format("{},{},{}\n", i, result.path[i].x, result.path[i].y);
         }
-        io::write_file_atomically(s.csv_file, csv);
+        write_file_atomically(s.csv_file, csv);
     }
     if (s.json) {
-        std::string path_json;
-        for (const point p : result.path) { path_json += fmt::format("{}[{},{}]", path_json.empty() ? "" : ",", p.x, p.y); }
-        fmt::print("{{\"map\": \"{}\", \"found\": {}, \"length\": {:.9g}, \"steps\": {}, \"expanded\": {}, "
-                   "\"generated\": {}, \"micros\": {:.3f}, \"path\": [{}]}}\n",
-                   cli::json_escape(map_file), result.found() ? "true" : "false", result.found() ? result.cost : -1.0,
-                   steps, result.expanded, result.generated, micros,
-                   path_json);
+        nlohmann::ordered_json j;
+        j["map"] = map_file;
+        j["found"] = result.found();
+        j["length"] = cli::json_number(result.found() ? result.cost : -1.0);
+        j["steps"] = steps;
+        j["expanded"] = result.expanded;
+        j["generated"] = result.generated;
+        j["micros"] = cli::json_number(std::round(micros * 1000.0) / 1000.0);
+        j["path"] = nlohmann::ordered_json::array();
+        for (const point p : result.path) { j["path"].push_back({p.x, p.y}); }
+        fmt::print("{}\n", cli::json_line(j));
     } else {
         fmt::print("map        {} ({} x {}, {}-connected, {})\n", map_file, loaded.map.width(), loaded.map.height(),
                    conn, s.algorithm);
@@ -304,16 +286,23 @@ int run(const settings &s) {
 } // namespace
 
 int main(int argc, char **argv) {
-    try {
-        return run(parse(argc, argv));
-    } catch (const cli::usage_error &e) {
-        fmt::print(stderr, "pathfinder_astar: {}\n{}", e.what(), usage_text);
-        return cli::exit_usage;
-    } catch (const parse_error &e) {
-        fmt::print(stderr, "{}\n", e.what());
-        return cli::exit_usage;
-    } catch (const std::exception &e) {
-        fmt::print(stderr, "pathfinder_astar: {}\n", e.what());
-        return cli::exit_usage;
-    }
+    CLI::App app{description, "pathfinder_astar"};
+    cli::configure(app);
+    settings s;
+    std::string heuristic;
+    add_flags(app, s, heuristic);
+    return cli::run(app, argc, argv, [&]() {
+        finish(s, heuristic);
+        try {
+            return run(s);
+        } catch (const cli::usage_error &) {
+            throw;
+        } catch (const parse_error &) {
+            throw;
+        } catch (const std::bad_alloc &) {
+            throw;
+        } catch (const std::exception &e) {
+            throw cli::usage_error{e.what()}; // every other failure here is bad input: exit 2
+        }
+    });
 }

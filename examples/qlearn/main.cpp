@@ -2,6 +2,7 @@
 // pathfinder_qlearn: trains a tabular agent (or runs value iteration) on an ASCII or MovingAI
 // map, then follows its greedy policy from the start and compares the path with the BFS optimum.
 #include <algorithm>
+#include <cmath>
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
@@ -13,7 +14,10 @@
 #include <utility>
 #include <vector>
 
+#include <limits>
+
 #include <fmt/core.h>
+#include <nlohmann/json.hpp>
 
 #include "cli.hpp"
 #include "pathfinder/grid/map_file.hpp"
@@ -25,19 +29,11 @@ namespace {
 
 using namespace pathfinder;
 
-constexpr const char *usage_text =
-    "usage: pathfinder_qlearn --map FILE [--start X,Y --goal X,Y]\n"
-    "         [--algorithm q-learning|sarsa|expected-sarsa|double-q|value-iteration]\n"
-    "         [--alpha A] [--gamma G] [--epsilon0 E] [--schedule exponential|linear|constant]\n"
-    "         [--episodes N] [--max-steps N] [--seed N] [--slip P]\n"
-    "         [--goal-reward R] [--step-reward R] [--bump-reward R] [--hazard-reward R]\n"
-    "         [--hazard terminate|restart] [--terrain-weight W] [--q-init V]\n"
-    "         [--early-stop WINDOW,TOLERANCE|off] [--save-q FILE] [--load-q FILE] [--render] [--json]\n"
-    "Defaults: q-learning, alpha 0.1, gamma 0.99, epsilon0 1, exponential schedule (epsilon halves\n"
-    "at mid-training), 1000 episodes, 1000 max steps, seed 0, slip 0, rewards goal 1 step 0 bump 0\n"
-    "hazard -1, hazards terminate, q-init 0, no early stopping. --start/--goal override the map's\n"
-    "S and G. The linear schedule goes from epsilon0 to 0 over the episodes. --render draws the\n"
-    "greedy path (on stderr with --json, so stdout stays one JSON object).\n";
+constexpr const char *description =
+    "Trains a tabular agent (or runs value iteration) on an ASCII or MovingAI map, then follows its greedy "
+    "policy from the start and compares the path with the BFS optimum. --start/--goal override the map's S "
+    "and G. The exponential schedule halves epsilon at mid-training; the linear one goes from epsilon0 to 0 "
+    "over the episodes. --render draws the greedy path (on stderr with --json, so stdout stays one JSON object).";
 
 struct settings {
     std::string map_file;
@@ -58,127 +54,74 @@ struct settings {
     bool json{false};
 };
 
-/// A number in [low, high] (each end open or closed), or a usage error naming the flag.
-double checked(std::string_view flag, double value, double low, bool low_open, double high, bool high_open) {
-    const bool ok = (low_open ? value > low : value >= low) && (high_open ? value < high : value <= high);
-    if (!ok) {
-        throw cli::usage_error{fmt::format("{}: must be in {}{}, {}{}, got {}", flag, low_open ? '(' : '[',
-                                           low, high, high_open ? ')' : ']', value)};
-    }
-    return value;
-}
-
-/// A reward or initial value: finite and at most max_reward_magnitude in size.
-double reward(cli::arguments &a, std::string_view flag) {
-    return checked(flag, a.number(flag), -max_reward_magnitude, false, max_reward_magnitude, false);
-}
-
-early_stopping parse_early_stop(std::string_view flag, const std::string &text) {
+/// "WINDOW,TOLERANCE" or "off".
+early_stopping parse_early_stop(const std::string &text) {
     if (text == "off") { return early_stopping{}; }
     const auto comma = text.find(',');
-    if (comma == std::string::npos) {
-        throw cli::usage_error{std::string{flag} + ": expected WINDOW,TOLERANCE or off, got '" + text + "'"};
+    std::uint64_t window = 0;
+    double tolerance = -1.0;
+    if (comma == std::string::npos || !CLI::detail::lexical_cast(text.substr(0, comma), window) ||
+        !CLI::detail::lexical_cast(text.substr(comma + 1), tolerance)) {
+        throw cli::usage_error{"--early-stop: expected WINDOW,TOLERANCE or off, got '" + cli::clip(text) + "'"};
     }
-    const std::uint64_t window = cli::arguments::parse_count(flag, text.substr(0, comma));
-    if (window == 0 || window > 0xFFFFFFFFu) { throw cli::usage_error{std::string{flag} + ": WINDOW must be at least 1"}; }
-    const double tolerance = cli::arguments::parse_number(flag, text.substr(comma + 1));
-    if (tolerance < 0.0) { throw cli::usage_error{std::string{flag} + ": TOLERANCE must be at least 0"}; }
+    if (window == 0 || window > 0xFFFFFFFFu) { throw cli::usage_error{"--early-stop: WINDOW must be in [1, 4294967295]"}; }
+    if (!(tolerance >= 0.0) || !std::isfinite(tolerance)) { throw cli::usage_error{"--early-stop: TOLERANCE must be a finite number >= 0"}; }
     return early_stopping{static_cast<std::uint32_t>(window), tolerance, 0};
 }
 
-std::string one_of(std::string_view flag, std::string value, const std::vector<std::string> &choices) {
-    std::string list;
-    for (const auto &choice : choices) {
-        if (choice == value) { return value; }
-        list += (list.empty() ? "" : ", ") + choice;
-    }
-    throw cli::usage_error{fmt::format("{}: unknown value '{}' ({})", flag, value, list)};
+/// Declares every flag on `app`; each value is range-checked by CLI11, so an impossible one
+/// names its flag.
+void add_flags(CLI::App &app, settings &s, std::string &early_stop, std::string &hazard) {
+    const auto reward_range = cli::number_in(-max_reward_magnitude, false, max_reward_magnitude, false);
+    app.add_option("--map", s.map_file, "an ASCII or MovingAI map file")->required();
+    cli::add_point(app, "--start", s.start, "start cell (default: the map's S)");
+    cli::add_point(app, "--goal", s.goal, "goal cell (default: the map's G)");
+    app.add_option("--algorithm", s.algorithm, "the learner")
+        ->check(cli::one_of({"q-learning", "sarsa", "expected-sarsa", "double-q", "value-iteration"}))
+        ->capture_default_str();
+    app.add_option("--alpha", s.alpha, "step size in (0, 1]")->check(cli::number_in(0.0, true, 1.0, false))
+        ->capture_default_str();
+    app.add_option("--gamma", s.gamma, "discount in [0, 1]")->check(cli::number_in(0.0, false, 1.0, false))->capture_default_str();
+    app.add_option("--epsilon0", s.epsilon0, "initial exploration rate in [0, 1]")
+        ->check(cli::number_in(0.0, false, 1.0, false))->capture_default_str();
+    app.add_option("--schedule", s.schedule_name, "epsilon schedule")
+        ->check(cli::one_of({"exponential", "linear", "constant"}))->capture_default_str();
+    app.add_option("--episodes", s.episodes, "training episodes")->check(cli::count_in(1, std::numeric_limits<std::uint64_t>::max()))
+        ->capture_default_str();
+    app.add_option("--max-steps", s.max_steps, "step cap of an episode")
+        ->check(cli::count_in(1, 0xFFFFFFFFu))->capture_default_str();
+    app.add_option("--seed", s.seed, "random seed")->check(cli::count_in(0, std::numeric_limits<std::uint64_t>::max()))->capture_default_str();
+    app.add_option("--slip", s.environment.slip, "slip probability in [0, 1)")
+        ->check(cli::number_in(0.0, false, 1.0, true))->capture_default_str();
+    app.add_option("--goal-reward", s.environment.rewards.goal, "reward for entering the goal")
+        ->check(reward_range)->capture_default_str();
+    app.add_option("--step-reward", s.environment.rewards.step, "reward of an ordinary move")
+        ->check(reward_range)->capture_default_str();
+    app.add_option("--bump-reward", s.environment.rewards.bump, "reward of a move into a wall")
+        ->check(reward_range)->capture_default_str();
+    app.add_option("--hazard-reward", s.environment.rewards.hazard, "reward for entering a hazard")
+        ->check(reward_range)->capture_default_str();
+    app.add_option("--hazard", hazard, "what a hazard does")->check(cli::one_of({"terminate", "restart"}))
+        ->capture_default_str();
+    app.add_option("--terrain-weight", s.environment.rewards.terrain_weight, "terrain cost weight in [0, 1e6]")
+        ->check(cli::number_in(0.0, false, max_reward_magnitude, false))->capture_default_str();
+    app.add_option("--q-init", s.q_init, "initial Q-value")->check(reward_range)->capture_default_str();
+    app.add_option("--early-stop", early_stop, "reward-plateau early stopping: WINDOW,TOLERANCE or off")
+        ->capture_default_str();
+    app.add_option("--save-q", s.save_q, "write the Q-table to FILE");
+    app.add_option("--load-q", s.load_q, "start from the Q-table in FILE");
+    cli::once(app.add_flag("--render", s.render, "draw the greedy path"));
+    cli::once(app.add_flag("--json", s.json, "print one JSON object"));
 }
 
-/// One command-line flag: its name and what it does to the settings.
-struct flag_handler {
-    std::string_view name;
-    void (*apply)(cli::arguments &args, std::string_view flag, settings &s);
-};
-
-using cli::arguments;
-
-/// Every flag; each value is checked here, so that an impossible one names its flag.
-const flag_handler flag_handlers[] = {
-    {"--map", [](arguments &a, std::string_view f, settings &s) { s.map_file = a.value(f); }},
-    {"--start", [](arguments &a, std::string_view f, settings &s) { s.start = a.position(f); }},
-    {"--goal", [](arguments &a, std::string_view f, settings &s) { s.goal = a.position(f); }},
-    {"--algorithm",
-     [](arguments &a, std::string_view f, settings &s) {
-         s.algorithm = one_of(f, a.value(f), {"q-learning", "sarsa", "expected-sarsa", "double-q", "value-iteration"});
-     }},
-    {"--alpha", [](arguments &a, std::string_view f, settings &s) { s.alpha = checked(f, a.number(f), 0.0, true, 1.0, false); }},
-    {"--gamma", [](arguments &a, std::string_view f, settings &s) { s.gamma = checked(f, a.number(f), 0.0, false, 1.0, false); }},
-    {"--epsilon0",
-     [](arguments &a, std::string_view f, settings &s) { s.epsilon0 = checked(f, a.number(f), 0.0, false, 1.0, false); }},
-    {"--schedule",
-     [](arguments &a, std::string_view f, settings &s) {
-         s.schedule_name = one_of(f, a.value(f), {"exponential", "linear", "constant"});
-     }},
-    {"--episodes",
-     [](arguments &a, std::string_view f, settings &s) {
-         s.episodes = a.count(f);
-         if (s.episodes == 0) { throw cli::usage_error{"--episodes: must be at least 1"}; }
-     }},
-    {"--max-steps",
-     [](arguments &a, std::string_view f, settings &s) {
-         s.max_steps = a.count(f);
-         if (s.max_steps == 0 || s.max_steps > 0xFFFFFFFFu) {
-             throw cli::usage_error{"--max-steps: must be in [1, 4294967295]"};
-         }
-     }},
-    {"--seed", [](arguments &a, std::string_view f, settings &s) { s.seed = a.count(f); }},
-    {"--slip",
-     [](arguments &a, std::string_view f, settings &s) {
-         s.environment.slip = checked(f, a.number(f), 0.0, false, 1.0, true);
-     }},
-    {"--goal-reward", [](arguments &a, std::string_view f, settings &s) { s.environment.rewards.goal = reward(a, f); }},
-    {"--step-reward", [](arguments &a, std::string_view f, settings &s) { s.environment.rewards.step = reward(a, f); }},
-    {"--bump-reward", [](arguments &a, std::string_view f, settings &s) { s.environment.rewards.bump = reward(a, f); }},
-    {"--hazard-reward", [](arguments &a, std::string_view f, settings &s) { s.environment.rewards.hazard = reward(a, f); }},
-    {"--hazard",
-     [](arguments &a, std::string_view f, settings &s) {
-         const bool terminate = one_of(f, a.value(f), {"terminate", "restart"}) == "terminate";
-         s.environment.rewards.on_hazard = terminate ? hazard_mode::terminate : hazard_mode::restart;
-     }},
-    {"--terrain-weight",
-     [](arguments &a, std::string_view f, settings &s) { s.environment.rewards.terrain_weight = a.number(f); }},
-    {"--q-init", [](arguments &a, std::string_view f, settings &s) { s.q_init = reward(a, f); }},
-    {"--early-stop", [](arguments &a, std::string_view f, settings &s) { s.early_stop = parse_early_stop(f, a.value(f)); }},
-    {"--save-q", [](arguments &a, std::string_view f, settings &s) { s.save_q = a.value(f); }},
-    {"--load-q", [](arguments &a, std::string_view f, settings &s) { s.load_q = a.value(f); }},
-    {"--render", [](arguments &, std::string_view, settings &s) { s.render = true; }},
-    {"--json", [](arguments &, std::string_view, settings &s) { s.json = true; }},
-    {"--help",
-     [](arguments &, std::string_view, settings &) {
-         std::fputs(usage_text, stdout);
-         std::exit(0);
-     }},
-};
-
-settings parse(int argc, char **argv) {
-    arguments args{argc, argv};
-    settings s;
-    while (args.more()) {
-        const std::string_view flag = args.take();
-        const auto handler = std::find_if(std::begin(flag_handlers), std::end(flag_handlers),
-                                          [flag](const flag_handler &h) { return h.name == flag; });
-        if (handler == std::end(flag_handlers)) {
-            throw cli::usage_error{"unknown flag '" + std::string{flag} + "' (see --help)"};
-        }
-        handler->apply(args, flag, s);
-    }
-    if (s.map_file.empty()) { throw cli::usage_error{"--map: missing (an ASCII or MovingAI map file)"}; }
+/// Checks what CLI11 cannot: combinations of flags.
+void finish(settings &s, const std::string &early_stop, const std::string &hazard) {
     if (s.algorithm == "value-iteration" && !s.load_q.empty()) {
         throw cli::usage_error{"--load-q: not used by value-iteration"};
     }
+    s.early_stop = parse_early_stop(early_stop);
+    s.environment.rewards.on_hazard = hazard == "terminate" ? hazard_mode::terminate : hazard_mode::restart;
     s.environment.max_steps = static_cast<std::uint32_t>(s.max_steps);
-    return s;
 }
 
 /// The start or goal: the flag's value, else the map's; checked against the map.
@@ -302,13 +245,18 @@ int run(const settings &s) {
     const std::int32_t optimal = bfs_distances(loaded.map, start)[env.goal_state()];
     const greedy_result &g = out.greedy;
     if (s.json) {
-        std::string text = fmt::format(
-            "{{\"algorithm\": \"{}\", \"training_steps\": {}, \"episodes_trained\": {}, \"stopped_early\": {}, "
-            "\"train_ms\": {:.3f}, \"success\": {}, \"steps\": {}, \"return\": {}, \"optimal_steps\": {}",
-            s.algorithm, out.training_steps, out.episodes_trained, out.stopped_early, out.train_ms, g.success,
-            g.steps, g.episode_return, optimal == unreachable_steps ? std::string{"null"} : std::to_string(optimal));
-        if (out.v_start) { text += fmt::format(", \"v_start\": {}", *out.v_start); }
-        fmt::print("{}}}\n", text);
+        nlohmann::ordered_json j;
+        j["algorithm"] = s.algorithm;
+        j["training_steps"] = out.training_steps;
+        j["episodes_trained"] = out.episodes_trained;
+        j["stopped_early"] = out.stopped_early;
+        j["train_ms"] = cli::json_number(std::round(out.train_ms * 1000.0) / 1000.0);
+        j["success"] = g.success;
+        j["steps"] = g.steps;
+        j["return"] = cli::json_number(g.episode_return);
+        j["optimal_steps"] = optimal == unreachable_steps ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(optimal);
+        if (out.v_start) { j["v_start"] = cli::json_number(*out.v_start); }
+        fmt::print("{}\n", cli::json_line(j));
     } else {
         fmt::print("map              {} ({}, {} x {}), start ({}, {}), goal ({}, {})\n", s.map_file,
                    loaded.format == map_format::movingai ? "movingai" : "ascii", loaded.map.width(),
@@ -331,16 +279,13 @@ int run(const settings &s) {
 } // namespace
 
 int main(int argc, char **argv) {
-    try {
-        return run(parse(argc, argv));
-    } catch (const cli::usage_error &error) {
-        fmt::print(stderr, "pathfinder_qlearn: {}\n", error.what());
-        return cli::exit_usage;
-    } catch (const parse_error &error) {
-        fmt::print(stderr, "{}\n", error.what());
-        return cli::exit_usage;
-    } catch (const std::exception &error) {
-        fmt::print(stderr, "pathfinder_qlearn: {}\n", error.what());
-        return 1;
-    }
+    CLI::App app{description, "pathfinder_qlearn"};
+    cli::configure(app);
+    settings s;
+    std::string early_stop{"off"}, hazard{"terminate"};
+    add_flags(app, s, early_stop, hazard);
+    return cli::run(app, argc, argv, [&]() {
+        finish(s, early_stop, hazard);
+        return run(s);
+    });
 }

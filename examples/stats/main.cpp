@@ -12,6 +12,7 @@
 #include <vector>
 
 #include <fmt/core.h>
+#include <nlohmann/json.hpp>
 
 #include "cli.hpp"
 #include "pathfinder/stats.hpp"
@@ -21,13 +22,6 @@ namespace {
 namespace stats = pathfinder::stats;
 using pathfinder::cli::exit_usage;
 using pathfinder::cli::usage_error;
-
-constexpr std::string_view usage_text =
-    "usage: pathfinder_stats shapiro FILE\n"
-    "       pathfinder_stats paired FILE_A FILE_B [--alternative two-sided|less|greater] [--confidence 0.95]\n"
-    "       pathfinder_stats welch FILE_A FILE_B\n"
-    "Files hold numbers separated by whitespace, commas or newlines; '#' starts a comment.\n"
-    "paired uses the differences A - B. Output: one JSON object on stdout.\n";
 
 /// Bad input data: printed as "FILE:LINE: message".
 struct input_error {
@@ -86,7 +80,7 @@ void print_object(const std::vector<std::pair<std::string_view, std::string>> &f
     fmt::print("{}", out);
 }
 
-std::string quoted(std::string_view text) { return "\"" + pathfinder::cli::json_escape(text) + "\""; }
+std::string quoted(std::string_view text) { return nlohmann::json(std::string{text}).dump(); }
 
 int run_shapiro(const std::vector<std::string> &files) {
     if (files.size() != 1) { throw usage_error{"shapiro takes exactly one FILE"}; }
@@ -166,65 +160,46 @@ int run_welch(const std::vector<std::string> &files) {
     return 0;
 }
 
-int run(int argc, char **argv) {
-    pathfinder::cli::arguments args{argc, argv};
-    if (!args.more()) { throw usage_error{"missing subcommand"}; }
-    const std::string command{args.take()};
-    if (command == "--help" || command == "-h") {
-        fmt::print("{}", usage_text);
-        return 0;
-    }
-    if (command != "shapiro" && command != "paired" && command != "welch") {
-        throw usage_error{"unknown subcommand '" + command + "'"};
-    }
-    std::vector<std::string> files;
-    stats::compare_options options;
-    while (args.more()) {
-        std::string arg{args.take()};
-        std::optional<std::string> inline_value;
-        if (const auto eq = arg.find('='); arg.rfind("--", 0) == 0 && eq != std::string::npos) {
-            inline_value = arg.substr(eq + 1);
-            arg.resize(eq);
-        }
-        const auto value = [&]() { return inline_value ? *inline_value : args.value(arg); };
-        if (arg == "--alternative" && command == "paired") {
-            const std::string text = value();
-            const auto alt = stats::parse_alternative(text);
-            if (!alt) { throw usage_error{"--alternative: '" + text + "' is not two-sided, less or greater"}; }
-            options.alternative = *alt;
-        } else if (arg == "--confidence" && command == "paired") {
-            const double level = pathfinder::cli::arguments::parse_number(arg, value());
-            if (!(level > 0.0 && level < 1.0)) { throw usage_error{"--confidence: must lie strictly between 0 and 1"}; }
-            options.confidence = level;
-        } else if (arg.size() > 1 && arg[0] == '-') {
-            throw usage_error{"unknown option '" + arg + "' for " + command};
-        } else {
-            files.push_back(arg);
-        }
-    }
-    if (command == "shapiro") { return run_shapiro(files); }
-    if (command == "paired") { return run_paired(files, options); }
-    return run_welch(files);
-}
-
 } // namespace
 
 int main(int argc, char **argv) {
-    try {
-        return run(argc, argv);
-    } catch (const usage_error &e) {
-        std::fprintf(stderr, "pathfinder_stats: %s\n%.*s", e.what(), static_cast<int>(usage_text.size()),
-                     usage_text.data());
-        return exit_usage;
-    } catch (const input_error &e) {
-        if (e.where.empty()) {
-            std::fprintf(stderr, "%s\n", e.message.c_str());
-        } else {
-            std::fprintf(stderr, "%s: %s\n", e.where.c_str(), e.message.c_str());
+    CLI::App app{"Shapiro-Wilk, the study's paired comparison and Welch's t-test on numbers read from files "
+                 "(whitespace, commas or newlines between them; '#' starts a comment), printed as one JSON object. "
+                 "paired uses the differences A - B. Bad input: FILE:LINE: what is wrong, exit code 2.",
+                 "pathfinder_stats"};
+    pathfinder::cli::configure(app);
+    app.require_subcommand(1);
+    std::vector<std::string> one, two;
+    CLI::App *shapiro = app.add_subcommand("shapiro", "Shapiro-Wilk normality test of FILE");
+    shapiro->add_option("FILE", one, "numbers")->required()->expected(1);
+    CLI::App *paired = app.add_subcommand("paired", "paired comparison of FILE_A and FILE_B");
+    paired->add_option("FILES", two, "FILE_A FILE_B")->required()->expected(2);
+    std::string alternative{"two-sided"};
+    stats::compare_options options;
+    paired->add_option("--alternative", alternative, "two-sided, less or greater")
+        ->check(pathfinder::cli::one_of({"two-sided", "less", "greater"}))->capture_default_str();
+    paired->add_option("--confidence", options.confidence, "confidence level, strictly between 0 and 1")
+        ->check(pathfinder::cli::number_in(0.0, true, 1.0, true))->capture_default_str();
+    CLI::App *welch = app.add_subcommand("welch", "Welch's two-sample t-test of FILE_A and FILE_B");
+    welch->add_option("FILES", two, "FILE_A FILE_B")->required()->expected(2);
+    return pathfinder::cli::run(app, argc, argv, [&]() {
+        try {
+            if (shapiro->parsed()) { return run_shapiro(one); }
+            if (paired->parsed()) {
+                if (!(options.confidence > 0.0 && options.confidence < 1.0)) {
+                    throw usage_error{"--confidence: must lie strictly between 0 and 1"};
+                }
+                options.alternative = *stats::parse_alternative(alternative);
+                return run_paired(two, options);
+            }
+            return run_welch(two);
+        } catch (const input_error &e) {
+            if (e.where.empty()) {
+                std::fprintf(stderr, "%s\n", e.message.c_str());
+            } else {
+                std::fprintf(stderr, "%s: %s\n", e.where.c_str(), e.message.c_str());
+            }
+            return exit_usage;
         }
-        return exit_usage;
-    } catch (const std::exception &e) {
-        std::fprintf(stderr, "pathfinder_stats: %s\n", e.what());
-        return 1;
-    }
+    });
 }

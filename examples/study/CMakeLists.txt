@@ -1,8 +1,21 @@
 # SPDX-License-Identifier: MIT
-# pathfinder_study: the paper's whole experiment in one command (see docs/study.md).
-pathfinder_add_program(pathfinder_study SOURCES main.cpp)
-target_compile_definitions(pathfinder_study PRIVATE PATHFINDER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The study application: its library (src/, linked by the program and by tests/study) and the
+# two programs. Needs Eigen, Boost.Math, fmt, CLI11, toml++ and nlohmann/json.
+if(NOT TARGET Eigen3::Eigen OR NOT TARGET Boost::headers OR NOT PATHFINDER_PROGRAM_DEPENDENCIES_FOUND)
+  message(STATUS "pathfinder: the study is not built (it needs Eigen, Boost, fmt, CLI11, toml++ and nlohmann/json)")
+  return()
+endif()
 find_package(Threads REQUIRED)
-target_link_libraries(pathfinder_study PRIVATE Threads::Threads)
+
+file(GLOB study_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp")
+add_library(pathfinder_study_app STATIC ${study_sources})
+target_include_directories(pathfinder_study_app PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/src"
+  "${PROJECT_SOURCE_DIR}/examples/common")
+target_link_libraries(pathfinder_study_app PUBLIC pathfinder::pathfinder ${PATHFINDER_PROGRAM_LIBRARIES} Threads::Threads
+  PRIVATE pathfinder_dev_flags)
+
+# pathfinder_study: the paper's whole experiment in one command (see docs/study.md).
+pathfinder_add_program(pathfinder_study SOURCES main.cpp LIBRARIES pathfinder_study_app)
+target_compile_definitions(pathfinder_study PRIVATE PATHFINDER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # pathfinder_make_maps: regenerates data/maps/study_*.txt (the study's maps) with the seeds recorded in them.
 pathfinder_add_program(pathfinder_make_maps SOURCES make_maps.cpp)

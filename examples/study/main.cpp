@@ -1,17 +1,17 @@
 // SPDX-License-Identifier: MIT
-// pathfinder_study: runs the GameAI-Pathfinder study (A* against tabular Q-learning on three
-// maps, 1920 training runs) or any study described by a study file, in parallel and
-// reproducibly, and writes tables, statistics, figures and a report. See docs/study.md.
+// pathfinder_study: runs the GameAI-Pathfinder study or any study described by a study file, in
+// parallel and reproducibly, and writes tables, statistics, figures and a report (docs/study.md).
+// This file is the command line and the terminal; the study itself is the application library
+// in src/.
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <csignal>
 #include <cstdint>
 #include <cstdio>
-#include <exception>
 #include <filesystem>
 #include <optional>
 #include <string>
-#include <string_view>
 #include <thread>
 #include <vector>
 
@@ -32,30 +32,11 @@
 #endif
 
 #include "cli.hpp"
-#include "pathfinder/experiment.hpp"
+#include "commands.hpp"
 
 namespace {
 
-using namespace pathfinder;
 namespace ex = pathfinder::experiment;
-
-constexpr const char *usage_text =
-    "usage: pathfinder_study [STUDY_FILE] [--out DIR] [--threads N] [--seeds N] [--quick]\n"
-    "                        [--shard K/N] [--resume] [--no-timing]\n"
-    "       pathfinder_study merge --out DIR [--no-timing] SHARD_DIR...\n"
-    "Runs the study in STUDY_FILE (default: the paper's study on data/maps/study_*.txt) and writes\n"
-    "runs.csv, curves.csv, summary.csv, success_by_config.csv, table_summary.tex, stats.csv,\n"
-    "stats.md, report.md, manifest.json and figures/ into DIR (default results).\n"
-    "  --threads N   worker threads (default: all cores); results do not depend on it\n"
-    "  --seeds N     seeds per configuration (overrides the study's)\n"
-    "  --quick       a small grid for a smoke run (alpha 0.1, gamma 0.9/0.99, epsilon0 0.3,\n"
-    "                episodes 100/300, 5 seeds)\n"
-    "  --shard K/N   run only the K-th of N disjoint slices (run i is in slice i mod N + 1);\n"
-    "                combine the slices' directories with 'merge'\n"
-    "  --resume      keep the runs already in DIR/runs.csv and run only the others\n"
-    "  --no-timing   write 0 for the wall-clock columns (train_ms), so outputs compare byte for byte\n"
-    "Exit codes: 0 done, 1 failure, 2 bad usage or bad study file, 3 stopped by --max-runs,\n"
-    "128 + signal when interrupted (the finished runs are in runs.csv: rerun with --resume).\n";
 
 /// Set by SIGINT/SIGTERM: workers take no new run.
 std::atomic<bool> stop_requested{false};
@@ -65,72 +46,6 @@ std::atomic<int> stop_signal{0};
 extern "C" void on_signal(int signal) {
     stop_signal.store(signal);
     stop_requested.store(true);
-}
-
-struct options {
-    std::optional<std::string> study_file;
-    std::filesystem::path out{"results"};
-    unsigned threads{std::max(1u, std::thread::hardware_concurrency())};
-    std::optional<std::uint64_t> seeds;
-    bool quick{false};
-    ex::shard part{};
-    std::string shard_text{"1/1"};
-    bool resume{false};
-    bool timing{true};
-    std::uint64_t max_runs{UINT64_MAX};
-    bool merge{false};
-    std::vector<std::filesystem::path> shard_dirs;
-};
-
-options parse(int argc, char **argv) {
-    cli::arguments args{argc, argv};
-    options o;
-    bool first = true;
-    bool out_given = false;
-    while (args.more()) {
-        const std::string flag{args.take()};
-        if (first && flag == "merge") {
-            o.merge = true;
-        } else if (flag == "--help" || flag == "-h") {
-            std::fputs(usage_text, stdout);
-            std::exit(0);
-        } else if (flag == "--out") {
-            o.out = args.value(flag);
-            out_given = true;
-        } else if (flag == "--threads") {
-            const auto n = args.count(flag);
-            if (n == 0 || n > 4096) { throw cli::usage_error{"--threads: must be in [1, 4096]"}; }
-            o.threads = static_cast<unsigned>(n);
-        } else if (flag == "--seeds" && !o.merge) {
-            o.seeds = args.count(flag);
-            if (*o.seeds == 0 || *o.seeds > 1000000) { throw cli::usage_error{"--seeds: must be in [1, 1000000]"}; }
-        } else if (flag == "--quick" && !o.merge) {
-            o.quick = true;
-        } else if (flag == "--shard" && !o.merge) {
-            o.shard_text = args.value(flag);
-            const auto part = ex::parse_shard(o.shard_text);
-            if (!part) { throw cli::usage_error{"--shard: expected K/N with 1 <= K <= N, got '" + o.shard_text + "'"}; }
-            o.part = *part;
-        } else if (flag == "--resume" && !o.merge) {
-            o.resume = true;
-        } else if (flag == "--no-timing") {
-            o.timing = false;
-        } else if (flag == "--max-runs" && !o.merge) { // hidden: stop after N runs, as if interrupted (tests)
-            o.max_runs = args.count(flag);
-        } else if (!flag.empty() && flag[0] == '-') {
-            throw cli::usage_error{"unknown flag '" + flag + "' (see --help)"};
-        } else if (o.merge) {
-            o.shard_dirs.emplace_back(flag);
-        } else if (!o.study_file) {
-            o.study_file = flag;
-        } else {
-            throw cli::usage_error{"more than one study file ('" + *o.study_file + "', '" + flag + "')"};
-        }
-        first = false;
-    }
-    if (o.merge && !out_given) { throw cli::usage_error{"merge: --out DIR is required"}; }
-    if (o.merge && o.shard_dirs.empty()) { throw cli::usage_error{"merge: no shard directories given"}; }
-    return o;
 }
 
 /// HEAD of the git checkout in `dir`, when git and a checkout are there.
@@ -167,10 +82,6 @@ std::string command_line(int argc, char **argv) {
     return text;
 }
 
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
 /// "[#####.....] 120/1920 runs, 3 s left" on one terminal line.
 void draw_progress(std::size_t done, std::size_t total, double elapsed) {
     constexpr int width = 30;
@@ -184,146 +95,84 @@ void draw_progress(std::size_t done, std::size_t total, double elapsed) {
     std::fflush(stdout);
 }
 
-/// The commit of the source tree the program was built from, else of the working directory.
-std::optional<std::string> source_commit() {
-    if (auto commit = git_commit(data_root())) { return commit; }
-    return git_commit(".");
-}
-
-int run_study(const options &o, int argc, char **argv) {
-    const auto t0 = std::chrono::steady_clock::now();
-    ex::study_settings settings = o.study_file ? ex::load_study(*o.study_file) : ex::study_settings{};
-    if (settings.maps.empty()) { settings.maps = ex::default_maps(data_root()); }
-    if (o.quick) { ex::make_quick(settings); }
-    if (o.seeds) { settings.seeds = *o.seeds; }
-    ex::study_data d = ex::prepare_study(settings, o.timing);
-
-    std::size_t resumed = 0;
-    if (o.resume && std::filesystem::exists(o.out / "runs.csv")) {
-        // Resuming into another study's output would silently replace it: refuse.
-        const auto previous = o.out / "study.txt";
-        if (!std::filesystem::exists(previous) || io::read_file(previous) != ex::to_study_text(d.settings)) {
-            throw cli::usage_error{fmt::format("--resume: {} holds a different study (its study.txt differs from this "
-                                               "one's); use another --out or drop --resume",
-                                               o.out.string())};
-        }
-        resumed = ex::read_run_files(o.out, d).loaded;
-        for (const auto &r : d.runs) {
-            if (!o.part.contains(r.index) && d.results[r.index].done) {
-                d.results[r.index] = ex::run_result{};
-                --resumed;
-            }
-        }
-    }
-    std::vector<std::size_t> todo;
-    std::size_t in_slice = 0;
-    for (const auto &r : d.runs) {
-        if (!o.part.contains(r.index)) { continue; }
-        ++in_slice;
-        if (!d.results[r.index].done) { todo.push_back(r.index); }
-    }
-    const bool terminal = PATHFINDER_ISATTY(PATHFINDER_FILENO(stdout)) != 0;
-    fmt::print("pathfinder_study: {} runs{}{}, {} thread{}, output in {}\n", in_slice,
-               o.part.whole() ? std::string{} : " (shard " + o.shard_text + " of " + std::to_string(d.runs.size()) + ")",
-               resumed ? fmt::format(", {} already done", resumed) : std::string{}, o.threads, o.threads == 1 ? "" : "s",
-               o.out.string());
-    std::fflush(stdout);
-
-    std::signal(SIGINT, on_signal);
-    std::signal(SIGTERM, on_signal);
-    ex::run_options run;
-    run.threads = o.threads;
-    run.stop = &stop_requested;
-    run.max_runs = o.max_runs;
-    const auto started = std::chrono::steady_clock::now();
-    if (terminal) {
-        run.progress = [&](std::size_t done) { draw_progress(resumed + done, in_slice, seconds_since(started)); };
-    }
-    const std::size_t finished = ex::run_runs(d.settings, d.maps, d.runs, todo, d.results, run);
-    if (terminal) { fmt::print("\n"); }
-    std::signal(SIGINT, SIG_DFL);
-    std::signal(SIGTERM, SIG_DFL);
-
-    ex::run_info info;
-    info.command = command_line(argc, argv);
-    info.git_commit = source_commit();
-    info.threads = o.threads;
-    info.shard = o.shard_text;
-    info.complete = finished == todo.size();
-    info.wall_seconds = seconds_since(t0);
-    if (!info.complete) {
-        ex::write_partial_outputs(o.out, d, info);
-        const int signal = stop_signal.load();
-        fmt::print(stderr, "pathfinder_study: {}: {} of {} runs done, written to {}; rerun with --resume to finish\n",
-                   signal != 0 ? "interrupted" : "stopped by --max-runs", resumed + finished, in_slice,
-                   (o.out / "runs.csv").string());
-        return signal != 0 ? 128 + signal : 3;
-    }
-    if (o.part.whole()) {
-        ex::write_study_outputs(o.out, d, info);
-    } else {
-        ex::write_partial_outputs(o.out, d, info);
-    }
-    fmt::print("pathfinder_study: {} runs in {:.2f} s wall time ({} thread{}); {} in {}\n", in_slice, seconds_since(t0),
-               o.threads, o.threads == 1 ? "" : "s",
-               o.part.whole() ? "report.md and all results" : "shard " + o.shard_text + " (combine with 'pathfinder_study merge')",
-               o.out.string());
-    return 0;
-}
-
-int run_merge(const options &o, int argc, char **argv) {
-    const auto t0 = std::chrono::steady_clock::now();
-    for (const auto &dir : o.shard_dirs) {
-        if (!std::filesystem::exists(dir / "study.txt") || !std::filesystem::exists(dir / "runs.csv")) {
-            throw cli::usage_error{"merge: " + dir.string() + " is not a pathfinder_study output (no study.txt or runs.csv)"};
-        }
-    }
-    const std::filesystem::path first = o.shard_dirs.front() / "study.txt";
-    const std::string text = io::read_file(first);
-    for (const auto &dir : o.shard_dirs) {
-        if (io::read_file(dir / "study.txt") != text) {
-            throw cli::usage_error{fmt::format("merge: {} and {} describe different studies", first.string(),
-                                               (dir / "study.txt").string())};
-        }
-    }
-    ex::study_data d = ex::prepare_study(ex::load_study(first), o.timing);
-    for (const auto &dir : o.shard_dirs) { (void)ex::read_run_files(dir, d); }
-    std::size_t missing = 0;
-    std::string example;
-    for (const auto &r : d.runs) {
-        if (d.results[r.index].done) { continue; }
-        if (missing++ == 0) { example = ex::run_key(d.settings, r); }
-    }
-    if (missing != 0) {
-        throw cli::usage_error{fmt::format("merge: {} of {} runs are in none of the shard directories (the first: {})",
-                                           missing, d.runs.size(), example)};
-    }
-    ex::run_info info;
-    info.command = command_line(argc, argv);
-    info.git_commit = source_commit();
-    info.threads = o.threads;
-    info.shard = "merged from " + std::to_string(o.shard_dirs.size()) + " directories";
-    info.wall_seconds = seconds_since(t0);
-    ex::write_study_outputs(o.out, d, info);
-    fmt::print("pathfinder_study merge: {} runs from {} directories in {:.2f} s; report.md and all results in {}\n",
-               d.runs.size(), o.shard_dirs.size(), seconds_since(t0), o.out.string());
-    return 0;
+ex::shard parse_shard_flag(const std::string &text) {
+    const auto part = ex::parse_shard(text);
+    if (!part) { throw pathfinder::cli::usage_error{"--shard: expected K/N with 1 <= K <= N, got '" + pathfinder::cli::clip(text) + "'"}; }
+    return *part;
 }
 
 } // namespace
 
 int main(int argc, char **argv) {
-    try {
-        const options o = parse(argc, argv);
-        return o.merge ? run_merge(o, argc, argv) : run_study(o, argc, argv);
-    } catch (const cli::usage_error &error) {
-        fmt::print(stderr, "pathfinder_study: {}\n", error.what());
-        return cli::exit_usage;
-    } catch (const parse_error &error) {
-        fmt::print(stderr, "{}\n", error.what());
-        return cli::exit_usage;
-    } catch (const std::exception &error) {
-        fmt::print(stderr, "pathfinder_study: {}\n", error.what());
-        return 1;
-    }
+    namespace cli = pathfinder::cli;
+    CLI::App app{"Runs the GameAI-Pathfinder study (or the study in STUDY_FILE) and writes runs.csv, curves.csv, "
+                 "summary.csv, success_by_config.csv, table_summary.tex, stats.csv, stats.md, report.md, "
+                 "manifest.json and figures/ into --out. Exit codes: 0 done, 1 failure, 2 bad usage or bad study "
+                 "file, 3 stopped by --max-runs, 128 + signal when interrupted (rerun with --resume).",
+                 "pathfinder_study"};
+    cli::configure(app);
+    app.require_subcommand(0, 1);
+
+    ex::study_command study;
+    study.threads = std::max(1u, std::thread::hardware_concurrency());
+    std::string study_file, shard_text{"1/1"};
+    std::uint64_t seeds = 0;
+    app.add_option("STUDY_FILE", study_file, "study file (default: the paper's study on data/maps/study_*.txt)");
+    app.add_option("--out", study.out, "output directory")->capture_default_str();
+    app.add_option("--threads", study.threads, "worker threads (default: all cores); results do not depend on it")
+        ->check(cli::count_in(1, 4096));
+    app.add_option("--seeds", seeds, "seeds per configuration (overrides the study's)")->check(cli::count_in(1, 1000000));
+    cli::once(app.add_flag("--quick", study.quick,
+                           "a small grid for a smoke run (alpha 0.1, gamma 0.9/0.99, epsilon0 0.3, episodes 100/300, 5 seeds)"));
+    app.add_option("--shard", shard_text, "run only the K-th of N disjoint slices (run i is in slice i mod N + 1); combine with 'merge'")
+        ->type_name("K/N");
+    cli::once(app.add_flag("--resume", study.resume, "keep the runs already in DIR/runs.csv and run only the others"));
+    bool no_timing = false;
+    cli::once(app.add_flag("--no-timing", no_timing, "write 0 for the wall-clock columns, so outputs compare byte for byte"));
+    app.add_option("--max-runs", study.max_runs, "stop after N runs, as if interrupted (for tests)")->group("");
+
+    ex::merge_command merge;
+    CLI::App *merge_app = app.add_subcommand("merge", "combine the output directories of shards into one study output");
+    merge_app->add_option("--out", merge.out, "output directory")->required();
+    merge_app->add_option("SHARD_DIR", merge.shards, "shard output directories")->required();
+    bool merge_no_timing = false;
+    cli::once(merge_app->add_flag("--no-timing", merge_no_timing, "write 0 for the wall-clock columns"));
+
+    return cli::run(app, argc, argv, [&]() {
+        ex::command_context context;
+        context.command_line = command_line(argc, argv);
+        context.git_commit = git_commit(data_root());
+        if (!context.git_commit) { context.git_commit = git_commit("."); }
+        if (merge_app->parsed()) {
+            merge.timing = !merge_no_timing;
+            merge.threads = study.threads;
+            try {
+                return ex::run_merge_command(merge, context);
+            } catch (const ex::command_error &e) {
+                throw cli::usage_error{e.what()};
+            }
+        }
+        if (!study_file.empty()) { study.study_file = study_file; }
+        if (seeds != 0) { study.seeds = seeds; }
+        study.part = parse_shard_flag(shard_text);
+        study.timing = !no_timing;
+        study.data_root = data_root();
+        context.stop = &stop_requested;
+        context.stop_signal = &stop_signal;
+        const auto started = std::chrono::steady_clock::now();
+        const bool terminal = PATHFINDER_ISATTY(PATHFINDER_FILENO(stdout)) != 0;
+        if (terminal) {
+            context.progress = [started](std::size_t done, std::size_t total) {
+                draw_progress(done, total, std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
+            };
+        }
+        std::signal(SIGINT, on_signal);
+        std::signal(SIGTERM, on_signal);
+        try {
+            const int code = ex::run_study_command(study, context);
+            return code;
+        } catch (const ex::command_error &e) {
+            throw cli::usage_error{e.what()};
+        }
+    });
 }

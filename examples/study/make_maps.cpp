@@ -57,7 +57,7 @@ int main(int argc, char **argv) {
                             spec.start.y, spec.goal.x, spec.goal.y, walls, r.side * r.side,
                             100.0 * static_cast<double>(walls) / static_cast<double>(r.side * r.side))};
             const auto path = dir / fmt::format("study_{0}x{0}.txt", r.side);
-            io::write_file_atomically(path, to_ascii(map));
+            write_file_atomically(path, to_ascii(map));
             fmt::print("wrote {}\n", path.string());
         }
     } catch (const std::exception &error) {

@@ -1,3 +1,3 @@
 # SPDX-License-Identifier: MIT
-pathfinder_add_test(test_grid SOURCES grid.cpp ascii_map.cpp movingai.cpp generate.cpp components.cpp random.cpp
+pathfinder_add_test(test_grid SOURCES grid.cpp ascii_map.cpp movingai.cpp generate.cpp components.cpp
   LABELS grid)

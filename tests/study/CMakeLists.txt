@@ -1,15 +1,16 @@
 # SPDX-License-Identifier: MIT
-# Tests of the experiment module (needs Boost.Math and fmt) and of the pathfinder_study program.
-if(NOT TARGET Boost::headers OR NOT TARGET fmt::fmt)
-  message(STATUS "pathfinder: study tests skipped (Boost headers or fmt not found)")
+# Tests of the study application (its library, examples/study/src) and of the pathfinder_study
+# program.
+if(NOT TARGET pathfinder_study_app)
+  message(STATUS "pathfinder: study tests skipped (the study application is not built)")
   return()
 endif()
-find_package(Threads REQUIRED)
 
 pathfinder_add_test(test_study
-  SOURCES all_headers.cpp study_file.cpp runs.cpp runner.cpp
-  LIBRARIES Threads::Threads
+  SOURCES all_headers.cpp study_file.cpp runs.cpp runner.cpp svg.cpp xml_check.cpp
+  LIBRARIES pathfinder_study_app
   LABELS study)
+target_compile_definitions(test_study PRIVATE PATHFINDER_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/figures")
 
 # End-to-end tests of pathfinder_study in --quick mode (seconds each); examples/ is added
 # before tests/, so the program's target exists here when it is built.

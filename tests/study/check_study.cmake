@@ -49,7 +49,7 @@ if(CHECK STREQUAL "files")
   study("${WORK}/out" 0 --quick --threads 2)
   set(out "${WORK}/out")
   foreach(f runs.csv curves_by_run.csv curves.csv summary.csv success_by_config.csv table_summary.tex stats.csv
-            stats.md report.md manifest.json study.txt figures/success_vs_episodes.svg figures/success_vs_episodes.dat
+            stats.md report.md manifest.json study.toml figures/success_vs_episodes.svg figures/success_vs_episodes.dat
             figures/steps_box.svg figures/steps_box.dat figures/curve_return_300_study_20x20.svg
             figures/curve_steps_100_study_10x10.dat figures/q_heatmap_study_15x15.svg figures/paths_study_20x20.svg
             figures/paths_study_20x20.dat)

@@ -6,10 +6,10 @@
 #include <numeric>
 #include <string>
 
-#include "pathfinder/experiment/results_file.hpp"
-#include "pathfinder/experiment/runner.hpp"
-#include "pathfinder/experiment/study.hpp"
-#include "pathfinder/experiment/study_file.hpp"
+#include "results_file.hpp"
+#include "runner.hpp"
+#include "study.hpp"
+#include "study_file.hpp"
 
 #include "catch.hpp"
 
@@ -119,13 +119,13 @@ TEST_CASE("runner: the docs/study.md snippet runs a study and writes every outpu
     ex::run_runs(data.settings, data.maps, data.runs, todo, data.results, options);
     ex::write_study_outputs(dir, data, ex::run_info{});
     for (const char *file : {"runs.csv", "curves_by_run.csv", "curves.csv", "summary.csv", "success_by_config.csv",
-                             "table_summary.tex", "stats.csv", "stats.md", "report.md", "manifest.json", "study.txt",
+                             "table_summary.tex", "stats.csv", "stats.md", "report.md", "manifest.json", "study.toml",
                              "figures/steps_box.svg", "figures/steps_box.dat", "figures/paths_tiny.svg",
                              "figures/q_heatmap_study_10x10.svg", "figures/curve_return_150_tiny.svg"}) {
         INFO(file);
         CHECK(std::filesystem::exists(dir / file));
     }
     // The resolved settings read back to the same study.
-    CHECK(ex::to_study_text(ex::load_study(dir / "study.txt")) == ex::to_study_text(settings));
+    CHECK(ex::to_study_text(ex::load_study(dir / "study.toml")) == ex::to_study_text(settings));
     std::filesystem::remove_all(dir);
 }

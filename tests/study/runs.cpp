@@ -3,8 +3,8 @@
 #include <set>
 #include <string>
 
-#include "pathfinder/experiment/runs.hpp"
-#include "pathfinder/experiment/runner.hpp"
+#include "runs.hpp"
+#include "runner.hpp"
 
 #include "catch.hpp"
 

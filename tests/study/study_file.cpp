@@ -3,7 +3,7 @@
 // refused with FILE:LINE and its message.
 #include <string>
 
-#include "pathfinder/experiment/study_file.hpp"
+#include "study_file.hpp"
 
 #include "catch.hpp"
 
@@ -168,4 +168,111 @@ TEST_CASE("study file: load_study reads a file and resolves maps beside it", "[s
         CHECK(error.line() == 3);
         CHECK(error.message() == "alpha: 0 is outside (0, 1]");
     }
+}
+
+TEST_CASE("study file (TOML): every key", "[study][toml]") {
+    const std::string text = "# a comment\n"
+                             "name = \"my study\"   # trailing comment\n"
+                             "maps = [\"tiny.txt\"]\n"
+                             "\n"
+                             "algorithms = [\"sarsa\", \"expected-sarsa\", \"double-q\", \"q-learning\"]\n"
+                             "alpha = [0.5, 1]\n"
+                             "gamma = [0, 1.0]\n"
+                             "epsilon0 = [0, 1]\n"
+                             "episodes = [1, 7]\n"
+                             "seeds = 3\n"
+                             "root_seed = \"18446744073709551615\"\n"
+                             "max_steps = 50\n"
+                             "goal_reward = 2\n"
+                             "step_reward = -0.5\n"
+                             "bump_reward = -0.25\n"
+                             "hazard_reward = -3\n"
+                             "hazard = \"restart\"\n"
+                             "terrain_weight = 1.5\n"
+                             "q_init = 0.75\n"
+                             "slip = 0.2\n"
+                             "schedule = \"linear\"\n"
+                             "early_stop = { window = 10, tolerance = 0.5, min_episodes = 30 }\n"
+                             "curve_points = 5\n"
+                             "stats_alpha = 0.01\n"
+                             "start = [0, 0]\n"
+                             "goal = [5, 3]\n";
+    const study_settings s = parse_study(text, "good.toml", data_dir);
+    const study_settings legacy = parse_study(
+        "name = my study\nmaps = tiny.txt\nalgorithms = sarsa, expected-sarsa, double-q, q-learning\nalpha = 0.5, 1\n"
+        "gamma = 0, 1\nepsilon0 = 0, 1\nepisodes = 1, 7\nseeds = 3\nroot_seed = 18446744073709551615\nmax_steps = 50\n"
+        "goal_reward = 2\nstep_reward = -0.5\nbump_reward = -0.25\nhazard_reward = -3\nhazard = restart\n"
+        "terrain_weight = 1.5\nq_init = 0.75\nslip = 0.2\nschedule = linear\nearly_stop = 10,0.5\n"
+        "early_stop_min_episodes = 30\ncurve_points = 5\nstats_alpha = 0.01\nstart = 0,0\ngoal = 5,3\n",
+        "old.txt", data_dir);
+    // The same settings as the old format's file: compare through the (TOML) text of each.
+    CHECK(to_study_text(s) == to_study_text(legacy));
+    CHECK(s.name == "my study");
+    CHECK(s.root_seed == 18446744073709551615ull);
+    CHECK(s.early_stop.window == 10);
+    CHECK(s.early_stop.min_episodes == 30);
+    CHECK(s.goal == point{5, 3});
+    CHECK(s.alphas == std::vector<double>{0.5, 1.0});
+    SECTION("a single value counts as a list of one") {
+        CHECK(parse_study("alpha = 0.25\nname = \"x\"\n").alphas == std::vector<double>{0.25});
+    }
+    SECTION("to_study_text reads back to the same settings") {
+        const study_settings t = parse_study(to_study_text(s), "again.toml", "/");
+        CHECK(to_study_text(t) == to_study_text(s));
+        CHECK(t.maps == s.maps);
+    }
+}
+
+TEST_CASE("study file (TOML): map paths with commas, hashes and quotes round-trip", "[study][toml]") {
+    // Regression (#13, item 6): the old study.txt could not hold a path with ',' or '#'.
+    const auto dir = std::filesystem::temp_directory_path() / "pathfinder study, #1 \"quoted\"";
+    std::filesystem::create_directories(dir);
+    std::filesystem::copy_file(data_dir + "/tiny.txt", dir / "tiny.txt", std::filesystem::copy_options::overwrite_existing);
+    study_settings s;
+    s.maps = {(dir / "tiny.txt").generic_string()};
+    const std::string text = to_study_text(s);
+    const study_settings t = parse_study(text, "written.toml", "/");
+    CHECK(t.maps == s.maps);
+    CHECK(to_study_text(t) == text);
+    std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("study file (TOML): the default settings, maps left out, round-trip", "[study][toml]") {
+    // Regression (#13, item 10): to_study_text on default settings wrote "maps = ".
+    const study_settings s;
+    const study_settings t = parse_study(to_study_text(s));
+    CHECK(t.maps.empty());
+    CHECK(to_study_text(t) == to_study_text(s));
+}
+
+TEST_CASE("study file (TOML): a byte-order mark is skipped", "[study][toml]") {
+    // Regression (#13, item 9): "unknown key '\ufeffmaps'".
+    CHECK(parse_study("\xEF\xBB\xBFseeds = 5\nname = \"b\"\n").seeds == 5);
+    CHECK(parse_study("\xEF\xBB\xBFseeds = 5\n").seeds == 5);
+}
+
+TEST_CASE("study file (TOML): bad files name the file, the line and what is wrong", "[study][toml]") {
+    check_failure("seeds = 2\ncolour = \"blue\"\n", 2, "unknown key 'colour' (see docs/study.md for the keys)");
+    check_failure("name = \"x\"\n\nalpha = [0.1, 1.5]\n", 3, "alpha: 1.5 is outside (0, 1]");
+    check_failure("name = \"x\"\nalpha = [0]\n", 2, "alpha: 0 is outside (0, 1]");
+    check_failure("name = \"x\"\nalpha = [nan]\n", 2, "alpha: nan is not a finite number");
+    check_failure("name = \"x\"\nalpha = []\n", 2, "alpha: the list is empty");
+    check_failure("name = \"x\"\nalpha = [0.1, 0.10]\n", 2, "alpha: 0.1 is listed twice");
+    check_failure("name = \"x\"\nseeds = -3\n", 2, "seeds: -3 is not a non-negative integer");
+    check_failure("name = \"x\"\nseeds = 2.5\n", 2, "seeds: 2.5 is not a non-negative integer");
+    check_failure("name = \"x\"\nhazard = \"explode\"\n", 2, "hazard: unknown value 'explode' (expected one of terminate, restart)");
+    check_failure("name = \"x\"\nhazard = 3\n", 2, "hazard: expected a string in quotes, got 3");
+    check_failure("name = \"x\"\nstart = [1]\n", 2, "start: expected [X, Y], got [ 1 ]");
+    check_failure("name = \"x\"\nterrain_weight = 1e308\n", 2, "terrain_weight: 1e+308 is outside [0, 1e+06]");
+    check_failure("name = \"x\"\nmaps = [\"tiny.txt\", \"missing.txt\"]\n", 2,
+                  "maps: map file '" + data_dir + "/missing.txt' not found");
+    check_failure("name = \"x\"\nearly_stop = { window = 0 }\n", 2, "early_stop.window: 0 must be in [1, 4294967295]");
+    check_failure("name = \"x\"\nearly_stop = { patience = 3 }\n", 2,
+                  "unknown key 'early_stop.patience' (window, tolerance, min_episodes)");
+    // TOML's own errors keep their line and say what the format is.
+    const parse_error duplicate = failure_of("name = \"x\"\nseeds = 2\nseeds = 3\n");
+    CHECK(duplicate.line() == 3);
+    CHECK(std::string{duplicate.what()}.find("study files are TOML") != std::string::npos);
+    const parse_error unquoted = failure_of("name = my study\nalpha = [0.1]\n");
+    CHECK(unquoted.line() == 1);
 }

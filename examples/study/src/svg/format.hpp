@@ -13,7 +13,7 @@
 #include <utility>
 #include <vector>
 
-namespace pathfinder::io::svg {
+namespace pathfinder::experiment::svg {
 
 /// The Okabe-Ito colour-blind-safe palette, ordered for lines on white: blue, vermillion,
 /// bluish green, orange, reddish purple, sky blue, black, yellow.
@@ -248,6 +248,6 @@ inline void no_data(std::string &out, double x, double y) {
     return out;
 }
 
-} // namespace pathfinder::io::svg
+} // namespace pathfinder::experiment::svg
 
 #endif

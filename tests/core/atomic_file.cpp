@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "pathfinder/io/atomic_file.hpp"
+#include "pathfinder/core/atomic_file.hpp"
 
 #include <filesystem>
 #include <stdexcept>
@@ -30,23 +30,23 @@ std::size_t entries(const fs::path &dir) {
 TEST_CASE("write_file_atomically writes the contents and leaves no temporary file", "[io][atomic]") {
     const fs::path dir = scratch("writes");
     const fs::path file = dir / "out.csv";
-    pathfinder::io::write_file_atomically(file, "a,b\n1,2\n");
-    CHECK(pathfinder::io::read_file(file) == "a,b\n1,2\n");
+    pathfinder::write_file_atomically(file, "a,b\n1,2\n");
+    CHECK(pathfinder::read_file(file) == "a,b\n1,2\n");
     CHECK(entries(dir) == 1);
     std::string binary{"x\0y\r\n", 5};
-    pathfinder::io::write_file_atomically(dir / "bin", binary);
-    CHECK(pathfinder::io::read_file(dir / "bin") == binary);
+    pathfinder::write_file_atomically(dir / "bin", binary);
+    CHECK(pathfinder::read_file(dir / "bin") == binary);
     CHECK(entries(dir) == 2);
 }
 
 TEST_CASE("write_file_atomically replaces existing content", "[io][atomic]") {
     const fs::path dir = scratch("replaces");
     const fs::path file = dir / "out.txt";
-    pathfinder::io::write_file_atomically(file, "a much longer first version\n");
-    pathfinder::io::write_file_atomically(file, "short\n");
-    CHECK(pathfinder::io::read_file(file) == "short\n");
-    pathfinder::io::write_file_atomically(file, "");
-    CHECK(pathfinder::io::read_file(file).empty());
+    pathfinder::write_file_atomically(file, "a much longer first version\n");
+    pathfinder::write_file_atomically(file, "short\n");
+    CHECK(pathfinder::read_file(file) == "short\n");
+    pathfinder::write_file_atomically(file, "");
+    CHECK(pathfinder::read_file(file).empty());
     CHECK(entries(dir) == 1);
 }
 
@@ -54,7 +54,7 @@ TEST_CASE("write_file_atomically throws naming the file when the directory is mi
     const fs::path dir = scratch("missing");
     const fs::path file = dir / "no-such-dir" / "out.txt";
     try {
-        pathfinder::io::write_file_atomically(file, "x");
+        pathfinder::write_file_atomically(file, "x");
         FAIL("no exception");
     } catch (const std::runtime_error &e) {
         const std::string what = e.what();
@@ -62,5 +62,5 @@ TEST_CASE("write_file_atomically throws naming the file when the directory is mi
         CHECK(what.find("out.txt") != std::string::npos);
     }
     CHECK(entries(dir) == 0);
-    CHECK_THROWS_AS((void)pathfinder::io::read_file(file), std::runtime_error);
+    CHECK_THROWS_AS((void)pathfinder::read_file(file), std::runtime_error);
 }

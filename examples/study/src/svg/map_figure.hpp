@@ -12,12 +12,12 @@
 #include <string_view>
 #include <vector>
 
-#include "../../core/point.hpp"
-#include "../../grid/grid.hpp"
+#include "pathfinder/core/point.hpp"
+#include "pathfinder/grid/grid.hpp"
 #include "format.hpp"
 #include "heat_map.hpp"
 
-namespace pathfinder::io::svg {
+namespace pathfinder::experiment::svg {
 
 /// One path drawn over a map.
 struct path_layer {
@@ -217,6 +217,6 @@ inline constexpr rgb terrain_dark{166, 138, 91};
     return out;
 }
 
-} // namespace pathfinder::io::svg
+} // namespace pathfinder::experiment::svg
 
 #endif

@@ -9,10 +9,10 @@
 #include <string_view>
 #include <vector>
 
-#include "../core/point.hpp"
-#include "../rl/environment.hpp"
-#include "../rl/trainer.hpp"
-#include "../schedule/schedules.hpp"
+#include "pathfinder/core/point.hpp"
+#include "pathfinder/rl/environment.hpp"
+#include "pathfinder/rl/trainer.hpp"
+#include "pathfinder/schedule/schedules.hpp"
 #include "fwd.hpp"
 
 namespace pathfinder::experiment {

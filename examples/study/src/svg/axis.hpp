@@ -9,7 +9,7 @@
 
 #include "format.hpp"
 
-namespace pathfinder::io::svg {
+namespace pathfinder::experiment::svg {
 
 /// An axis: the range it spans and where its labelled ticks go.
 struct axis_scale {
@@ -242,6 +242,6 @@ inline void axes(std::string &out, const plot_area &area, std::string_view x_lab
 
 } // namespace detail
 
-} // namespace pathfinder::io::svg
+} // namespace pathfinder::experiment::svg
 
 #endif

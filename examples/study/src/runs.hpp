@@ -10,12 +10,12 @@
 #include <string_view>
 #include <vector>
 
-#include "../core/error.hpp"
-#include "../core/point.hpp"
-#include "../core/random.hpp"
-#include "../grid/grid.hpp"
-#include "../grid/map_file.hpp"
-#include "../search/distance_field.hpp"
+#include "pathfinder/core/error.hpp"
+#include "pathfinder/core/point.hpp"
+#include "pathfinder/core/random.hpp"
+#include "pathfinder/grid/grid.hpp"
+#include "pathfinder/grid/map_file.hpp"
+#include "pathfinder/search/distance_field.hpp"
 #include "fwd.hpp"
 #include "settings.hpp"
 #include "study_file.hpp"
@@ -45,28 +45,7 @@ struct run_spec {
 /// Every run of the study, in its one fixed order: map x algorithm x alpha x gamma x epsilon0 x
 /// episodes x seed, the seed varying fastest, each axis in the order the settings list it.
 /// run.index is the position in this list.
-[[nodiscard]] inline std::vector<run_spec> enumerate_runs(const study_settings &s) {
-    std::vector<run_spec> runs;
-    runs.reserve(s.maps.size() * s.algorithms.size() * s.alphas.size() * s.gammas.size() * s.epsilons.size() *
-                 s.episodes.size() * s.seeds);
-    for (std::size_t m = 0; m < s.maps.size(); ++m) {
-        for (const algorithm a : s.algorithms) {
-            for (const double alpha : s.alphas) {
-                for (const double gamma : s.gammas) {
-                    for (const double epsilon0 : s.epsilons) {
-                        for (const std::uint64_t episodes : s.episodes) {
-                            for (std::uint64_t i = 0; i < s.seeds; ++i) {
-                                runs.push_back(run_spec{runs.size(), m, a, alpha, gamma, epsilon0, episodes, i,
-                                                        run_seed(s.root_seed, i)});
-                            }
-                        }
-                    }
-                }
-            }
-        }
-    }
-    return runs;
-}
+[[nodiscard]] std::vector<run_spec> enumerate_runs(const study_settings &s);
 
 /// A slice of a study: the K-th (1-based) of N. Run i belongs to slice (i mod N) + 1, so the
 /// slices are disjoint, cover every run, and each gets a similar mix of maps and budgets.
@@ -83,23 +62,10 @@ struct shard {
 };
 
 /// Parses "K/N" (1 <= K <= N); nothing when malformed.
-[[nodiscard]] inline std::optional<shard> parse_shard(std::string_view text) {
-    const auto slash = text.find('/');
-    if (slash == std::string_view::npos) { return std::nullopt; }
-    const auto k = detail::to_count(std::string{text.substr(0, slash)});
-    const auto n = detail::to_count(std::string{text.substr(slash + 1)});
-    if (!k || !n || *n == 0 || *k == 0 || *k > *n) { return std::nullopt; }
-    return shard{*k, *n};
-}
+[[nodiscard]] std::optional<shard> parse_shard(std::string_view text);
 
 /// The runs of `runs` in slice `part`, in enumeration order.
-[[nodiscard]] inline std::vector<run_spec> select_shard(const std::vector<run_spec> &runs, shard part) {
-    std::vector<run_spec> out;
-    for (const auto &r : runs) {
-        if (part.contains(r.index)) { out.push_back(r); }
-    }
-    return out;
-}
+[[nodiscard]] std::vector<run_spec> select_shard(const std::vector<run_spec> &runs, shard part);
 
 /// A loaded study map with its start, goal and optimal step counts.
 struct study_map {
@@ -117,31 +83,11 @@ struct study_map {
 
 /// Loads the study's maps; a map that cannot be read or has no usable start and goal is a
 /// parse_error naming the map file.
-[[nodiscard]] inline std::vector<study_map> load_study_maps(const study_settings &s) {
-    std::vector<study_map> maps;
-    for (const auto &path : s.maps) {
-        loaded_map m = load_map(path);
-        const std::string problem = detail::study_parser::endpoint_problem(m, s);
-        if (!problem.empty()) { throw parse_error{parse_failure{path, 0, 0, problem}}; }
-        study_map out;
-        out.name = std::filesystem::path{path}.stem().string();
-        out.path = path;
-        out.start = s.start ? *s.start : *m.start;
-        out.goal = s.goal ? *s.goal : *m.goal;
-        out.cells = std::move(m.map);
-        out.distance_from_start = bfs_distances(out.cells, out.start);
-        maps.push_back(std::move(out));
-    }
-    return maps;
-}
+[[nodiscard]] std::vector<study_map> load_study_maps(const study_settings &s);
 
 /// The key that identifies a run in runs.csv (resume, merge): map, algorithm, alpha, gamma,
 /// epsilon0, episodes and seed, as written in the file.
-[[nodiscard]] inline std::string run_key(const study_settings &s, const run_spec &r) {
-    return std::filesystem::path{s.maps[r.map]}.stem().string() + ',' + std::string{to_string(r.learner)} + ',' +
-           detail::shortest(r.alpha) + ',' + detail::shortest(r.gamma) + ',' + detail::shortest(r.epsilon0) + ',' +
-           std::to_string(r.episodes) + ',' + std::to_string(r.seed);
-}
+[[nodiscard]] std::string run_key(const study_settings &s, const run_spec &r);
 
 } // namespace pathfinder::experiment
 

@@ -17,10 +17,10 @@
 #include <string_view>
 #include <vector>
 
-#include "../core/error.hpp"
-#include "../core/point.hpp"
-#include "../grid/map_file.hpp"
-#include "../search/distance_field.hpp"
+#include "pathfinder/core/error.hpp"
+#include "pathfinder/core/point.hpp"
+#include "pathfinder/grid/map_file.hpp"
+#include "pathfinder/search/distance_field.hpp"
 #include "fwd.hpp"
 #include "settings.hpp"
 
@@ -212,7 +212,7 @@ private:
         } else if (k == "hazard") {
             s.rewards.on_hazard = choice({"terminate", "restart"}) == "terminate" ? hazard_mode::terminate : hazard_mode::restart;
         } else if (k == "terrain_weight") {
-            s.rewards.terrain_weight = number(value_);
+            s.rewards.terrain_weight = in_range(value_, 0.0, false, max_reward_magnitude, false);
         } else if (k == "q_init") {
             s.q_init = in_range(value_, -max_reward_magnitude, false, max_reward_magnitude, false);
         } else if (k == "slip") {
@@ -296,27 +296,13 @@ private:
 /// Throws parse_error "FILE:LINE: message" for an unknown or repeated key, an impossible value
 /// (alpha outside (0, 1], gamma or epsilon0 outside [0, 1], slip outside [0, 1), zero episodes or
 /// seeds, NaN, ...), or a map that is missing, unreadable or has no reachable goal.
-[[nodiscard]] inline study_settings parse_study(std::string_view text, const std::string &file = "<string>",
-                                                const std::filesystem::path &base = ".") {
-    study_settings settings;
-    detail::study_parser parser{file, base};
-    parser.parse(text, settings);
-    return settings;
-}
+[[nodiscard]] study_settings parse_study(std::string_view text, const std::string &file = "<string>",
+                                                const std::filesystem::path &base = ".");
 
 /// Reads and parses a study file (see parse_study); relative map paths are taken from the
 /// file's directory and stored as absolute paths. A file that cannot be opened is a parse_error
 /// too.
-[[nodiscard]] inline study_settings load_study(const std::filesystem::path &path) {
-    auto in = pathfinder::detail::open_input(path);
-    if (!in) {
-        parse_failure failure = in.error();
-        failure.message = "cannot open the study file (" + failure.message + ")";
-        throw parse_error{failure};
-    }
-    const std::string text{std::istreambuf_iterator<char>{in.value()}, std::istreambuf_iterator<char>{}};
-    return parse_study(text, path.string(), std::filesystem::absolute(path).parent_path());
-}
+[[nodiscard]] study_settings load_study(const std::filesystem::path &path);
 
 namespace detail {
 
@@ -341,39 +327,7 @@ template<typename T, typename Show>
 
 /// The settings as a study file that parse_study reads back to the same settings (map paths as
 /// given, so absolute paths stay valid from any directory).
-[[nodiscard]] inline std::string to_study_text(const study_settings &s) {
-    using detail::shortest;
-    const auto num = [](double v) { return shortest(v); };
-    std::string t = "# pathfinder study file (resolved settings; see docs/study.md)\n";
-    t += "name = " + s.name + "\n";
-    t += "maps = " + detail::join(s.maps, [](const std::string &m) { return m; }) + "\n";
-    if (s.start) { t += "start = " + std::to_string(s.start->x) + "," + std::to_string(s.start->y) + "\n"; }
-    if (s.goal) { t += "goal = " + std::to_string(s.goal->x) + "," + std::to_string(s.goal->y) + "\n"; }
-    t += "algorithms = " + detail::join(s.algorithms, [](algorithm a) { return std::string{to_string(a)}; }) + "\n";
-    t += "alpha = " + detail::join(s.alphas, num) + "\n";
-    t += "gamma = " + detail::join(s.gammas, num) + "\n";
-    t += "epsilon0 = " + detail::join(s.epsilons, num) + "\n";
-    t += "episodes = " + detail::join(s.episodes, [](std::uint64_t e) { return std::to_string(e); }) + "\n";
-    t += "seeds = " + std::to_string(s.seeds) + "\n";
-    t += "root_seed = " + std::to_string(s.root_seed) + "\n";
-    t += "max_steps = " + std::to_string(s.max_steps) + "\n";
-    t += "goal_reward = " + shortest(s.rewards.goal) + "\n";
-    t += "step_reward = " + shortest(s.rewards.step) + "\n";
-    t += "bump_reward = " + shortest(s.rewards.bump) + "\n";
-    t += "hazard_reward = " + shortest(s.rewards.hazard) + "\n";
-    t += std::string{"hazard = "} + (s.rewards.on_hazard == hazard_mode::terminate ? "terminate" : "restart") + "\n";
-    t += "terrain_weight = " + shortest(s.rewards.terrain_weight) + "\n";
-    t += "q_init = " + shortest(s.q_init) + "\n";
-    t += "slip = " + shortest(s.slip) + "\n";
-    t += "schedule = " + std::string{to_string(s.decay)} + "\n";
-    t += s.early_stop.enabled()
-             ? "early_stop = " + std::to_string(s.early_stop.window) + "," + shortest(s.early_stop.tolerance) + "\n"
-             : std::string{"early_stop = off\n"};
-    t += "early_stop_min_episodes = " + std::to_string(s.early_stop.min_episodes) + "\n";
-    t += "curve_points = " + std::to_string(s.curve_points) + "\n";
-    t += "stats_alpha = " + shortest(s.stats_alpha) + "\n";
-    return t;
-}
+[[nodiscard]] std::string to_study_text(const study_settings &s);
 
 } // namespace pathfinder::experiment
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "pathfinder/io/svg.hpp"
+#include "svg.hpp"
 
 #include <clocale>
 #include <cmath>
@@ -10,10 +10,10 @@
 #include <vector>
 
 #include "catch.hpp"
-#include "pathfinder/io/atomic_file.hpp"
+#include "pathfinder/core/atomic_file.hpp"
 #include "xml_check.hpp"
 
-namespace svg = pathfinder::io::svg;
+namespace svg = pathfinder::experiment::svg;
 using pathfinder::test::count;
 using pathfinder::test::xml_error;
 
@@ -26,7 +26,7 @@ const double infinity = std::numeric_limits<double>::infinity();
 void save(const std::string &name, const std::string &contents) {
     const std::filesystem::path dir{PATHFINDER_TEST_OUTPUT_DIR};
     std::filesystem::create_directories(dir);
-    pathfinder::io::write_file_atomically(dir / name, contents);
+    pathfinder::write_file_atomically(dir / name, contents);
 }
 
 // True when the text "nan" or "inf" appears anywhere (any case).
@@ -342,7 +342,7 @@ TEST_CASE("a map figure draws walls, hazards, terrain, offset paths and a legend
 }
 
 TEST_CASE("crash course: a figure and the table behind it (docs/figures.md)", "[io][svg][docs]") {
-    namespace svg = pathfinder::io::svg;
+    namespace svg = pathfinder::experiment::svg;
 
     svg::line_chart chart;
     chart.title = "Learning curve, 10x10";
@@ -358,8 +358,8 @@ TEST_CASE("crash course: a figure and the table behind it (docs/figures.md)", "[
     const std::string table = svg::pgfplots_table({"episode", "mean", "low", "high"},
                                                   {{500, -40, -55, -25}, {1000, -12, -20, -4},
                                                    {2000, -3, -6, 0}, {5000, -1, -2, 0}});
-    // pathfinder::io::write_file_atomically("curve.svg", picture);
-    // pathfinder::io::write_file_atomically("curve.dat", table);
+    // pathfinder::write_file_atomically("curve.svg", picture);
+    // pathfinder::write_file_atomically("curve.dat", table);
 
     CHECK(xml_error(picture).empty());
     CHECK(picture.find(">1000</text>") != std::string::npos);   // log ticks 500, 1000, 2000, 5000

@@ -11,7 +11,7 @@
 
 #include "format.hpp"
 
-namespace pathfinder::io::svg {
+namespace pathfinder::experiment::svg {
 
 /// A heat map over grid cells (say max_a Q per cell) with optional arrows (the greedy action),
 /// in the viridis colour map with a colour-scale legend.
@@ -135,6 +135,6 @@ inline void arrow_direction(int a, double &dx, double &dy) noexcept {
     return out;
 }
 
-} // namespace pathfinder::io::svg
+} // namespace pathfinder::experiment::svg
 
 #endif

@@ -12,7 +12,7 @@
 #include "axis.hpp"
 #include "format.hpp"
 
-namespace pathfinder::io::svg {
+namespace pathfinder::experiment::svg {
 
 /// One line of a line chart, with an optional shaded band (say a 95 % interval).
 struct series {
@@ -237,6 +237,6 @@ std::vector<std::size_t> polyline_data(std::string &d, std::size_t n, Ok ok, X x
     return out;
 }
 
-} // namespace pathfinder::io::svg
+} // namespace pathfinder::experiment::svg
 
 #endif

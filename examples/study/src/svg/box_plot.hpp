@@ -11,7 +11,7 @@
 #include "axis.hpp"
 #include "format.hpp"
 
-namespace pathfinder::io::svg {
+namespace pathfinder::experiment::svg {
 
 /// One box of a box plot.
 struct box_group {
@@ -172,6 +172,6 @@ namespace detail {
     return out;
 }
 
-} // namespace pathfinder::io::svg
+} // namespace pathfinder::experiment::svg
 
 #endif

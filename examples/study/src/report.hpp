@@ -1,0 +1,88 @@
+// SPDX-License-Identifier: MIT
+#ifndef PATHFINDER_EXPERIMENT_REPORT_HPP
+#define PATHFINDER_EXPERIMENT_REPORT_HPP
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <iterator>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "pathfinder/config/version.hpp"
+#include <nlohmann/json.hpp>
+#include "aggregate.hpp"
+#include "fwd.hpp"
+#include "results_file.hpp"
+#include "tables.hpp"
+
+namespace pathfinder::experiment {
+
+/// A figure written beside the report: its file (relative to the output directory) and caption.
+struct figure_file {
+    std::string file;    ///< e.g. figures/steps_box.svg (its data: the same name with .dat).
+    std::string caption; ///< One line saying what it shows.
+};
+
+/// Facts about the invocation that the manifest and report record.
+struct run_info {
+    std::string command{};                 ///< The command line.
+    std::optional<std::string> git_commit{}; ///< HEAD of the checkout, when known.
+    unsigned threads{1};                   ///< Worker threads.
+    double wall_seconds{0.0};              ///< Wall time of the whole invocation so far.
+    std::string shard{"1/1"};              ///< K/N.
+    bool complete{true};                   ///< Every run of the study (or shard) has a result.
+};
+
+/// The paper's reported numbers (GameAI-Pathfinder), for the comparison in report.md.
+namespace paper {
+inline constexpr double longer_low_pct = 5.0;   ///< "Q-learning paths 5-10 % longer than A*".
+inline constexpr double longer_high_pct = 10.0; ///< Upper end of that claim.
+inline constexpr double shapiro_w = 0.964;      ///< Shapiro-Wilk W on the paired differences.
+inline constexpr double shapiro_p = 0.6369;     ///< Its p-value.
+inline constexpr double t = -2.0788;            ///< Paired t statistic.
+inline constexpr double t_p = 0.1732;           ///< Its two-sided p-value.
+inline constexpr double d = 1.20;               ///< Cohen's d (reported unsigned).
+} // namespace paper
+
+namespace detail {
+
+/// `text` as a JSON string literal; invalid UTF-8 becomes U+FFFD rather than invalid JSON.
+[[nodiscard]] inline std::string json(std::string_view text) {
+    return nlohmann::json(std::string{text}).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+}
+
+template<typename T, typename Show>
+[[nodiscard]] std::string json_list(const std::vector<T> &items, Show show) {
+    std::string out = "[";
+    for (std::size_t i = 0; i < items.size(); ++i) { out += (i ? ", " : "") + show(items[i]); }
+    return out + "]";
+}
+
+[[nodiscard]] inline const comparison *find_comparison(const std::vector<comparison> &rows, std::string_view scope,
+                                                       std::string_view learner, std::string_view map = "all") {
+    for (const auto &c : rows) {
+        if (c.scope == scope && c.learner == learner && c.map == map) { return &c; }
+    }
+    return nullptr;
+}
+
+} // namespace detail
+
+/// manifest.json: pathfinder version, git commit, the full resolved settings, the maps, the
+/// seeds, the thread count, the wall time and what the output holds.
+[[nodiscard]] std::string manifest_json(const study_data &d, const run_info &info);
+
+/// report.md: the settings, our Table I and II next to the paper's claims, the paired
+/// comparisons next to the paper's numbers, what agrees and what does not, every figure linked.
+[[nodiscard]] std::string report_md(const study_data &d, const std::vector<comparison> &rows,
+                                           const std::vector<figure_file> &figures, const run_info &info);
+
+} // namespace pathfinder::experiment
+
+#endif

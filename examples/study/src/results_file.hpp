@@ -1,0 +1,144 @@
+// SPDX-License-Identifier: MIT
+#ifndef PATHFINDER_EXPERIMENT_RESULTS_FILE_HPP
+#define PATHFINDER_EXPERIMENT_RESULTS_FILE_HPP
+
+#include <cstddef>
+#include <cstdint>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <unordered_map>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "pathfinder/core/error.hpp"
+#include "pathfinder/core/atomic_file.hpp"
+#include "fwd.hpp"
+#include "runner.hpp"
+#include "runs.hpp"
+#include "settings.hpp"
+
+namespace pathfinder::experiment {
+
+/// Everything a study output holds before the reports are made from it: the settings, the maps,
+/// A* per map, every run of the enumeration and the results of those that were run.
+struct study_data {
+    study_settings settings{};            ///< The resolved settings.
+    std::vector<study_map> maps{};        ///< Loaded maps, in settings order.
+    std::vector<astar_result> astar{};    ///< A* per map.
+    std::vector<run_spec> runs{};         ///< The full enumeration.
+    std::vector<run_result> results{};    ///< By run index; done == false for runs not run.
+    bool timing{true};                    ///< False: train_ms and A* times are written as 0.
+
+    /// Number of runs with a result.
+    [[nodiscard]] std::size_t done() const noexcept {
+        std::size_t n = 0;
+        for (const auto &r : results) { n += r.done ? 1 : 0; }
+        return n;
+    }
+};
+
+/// Header of runs.csv.
+inline constexpr std::string_view runs_csv_header =
+    "run,map,algorithm,alpha,gamma,epsilon0,episodes,seed_index,seed,success,steps,optimal_steps,deviation,"
+    "episodes_trained,stopped_early,training_steps,greedy_return,expansions,train_ms\n";
+
+/// Header of curves_by_run.csv.
+inline constexpr std::string_view curves_by_run_header =
+    "map,algorithm,alpha,gamma,epsilon0,episodes,seed,block,first_episode,block_episodes,successes,steps,returns\n";
+
+/// runs.csv: one row per map with algorithm = astar (steps, expansions, mean search time in
+/// train_ms), then one row per run that has a result, in run-index order. deviation is empty
+/// for a failed run (steps is then the step cap).
+[[nodiscard]] std::string runs_csv(const study_data &d);
+
+/// curves_by_run.csv: the learning-curve blocks of every run with a result (the raw material
+/// of curves.csv, kept so that --resume and merge can rebuild the curves without rerunning).
+[[nodiscard]] std::string curves_by_run_csv(const study_data &d);
+
+/// Writes runs.csv and curves_by_run.csv into `dir`, atomically.
+void write_run_files(const std::filesystem::path &dir, const study_data &d);
+
+namespace detail {
+
+/// The comma-separated fields of a CSV line (no quoting: the study writes none).
+[[nodiscard]] inline std::vector<std::string_view> csv_fields(std::string_view line) {
+    std::vector<std::string_view> fields;
+    std::size_t begin = 0;
+    for (;;) {
+        const auto comma = line.find(',', begin);
+        fields.push_back(line.substr(begin, comma == std::string_view::npos ? std::string_view::npos : comma - begin));
+        if (comma == std::string_view::npos) { return fields; }
+        begin = comma + 1;
+    }
+}
+
+/// Calls `row(line_number, fields)` for every data line of a CSV text after checking its header.
+template<typename Row>
+void for_each_csv_row(std::string_view text, std::string_view header, const std::string &file, Row row) {
+    std::size_t begin = 0;
+    std::size_t line_no = 0;
+    while (begin < text.size()) {
+        auto end = text.find('\n', begin);
+        if (end == std::string_view::npos) { end = text.size(); }
+        std::string_view line = text.substr(begin, end - begin);
+        if (!line.empty() && line.back() == '\r') { line.remove_suffix(1); }
+        ++line_no;
+        begin = end + 1;
+        if (line_no == 1) {
+            if (std::string{line} + "\n" != header) {
+                throw parse_error{parse_failure{file, 1, 0, "not a pathfinder_study file: unexpected header"}};
+            }
+            continue;
+        }
+        if (line.empty()) { continue; }
+        row(line_no, csv_fields(line));
+    }
+}
+
+[[nodiscard]] inline std::uint64_t csv_count(std::string_view field, const std::string &file, std::size_t line) {
+    const auto v = to_count(std::string{field});
+    if (!v) { throw parse_error{parse_failure{file, line, 0, "'" + std::string{field} + "' is not a count"}}; }
+    return *v;
+}
+
+[[nodiscard]] inline double csv_number(std::string_view field, const std::string &file, std::size_t line) {
+    const auto v = to_number(std::string{field});
+    if (!v) { throw parse_error{parse_failure{file, line, 0, "'" + std::string{field} + "' is not a number"}}; }
+    return *v;
+}
+
+/// The run key (map,algorithm,alpha,gamma,epsilon0,episodes,seed) from the fields at `columns`.
+[[nodiscard]] inline std::string join_key(const std::vector<std::string_view> &f, const std::size_t (&columns)[7]) {
+    std::string key;
+    for (std::size_t i = 0; i < 7; ++i) {
+        if (i > 0) { key += ','; }
+        key += f[columns[i]];
+    }
+    return key;
+}
+
+/// Where the key columns are in runs.csv (seed_index sits between episodes and seed).
+inline constexpr std::size_t runs_key_columns[7] = {1, 2, 3, 4, 5, 6, 8};
+/// Where the key columns are in curves_by_run.csv.
+inline constexpr std::size_t curves_key_columns[7] = {0, 1, 2, 3, 4, 5, 6};
+
+} // namespace detail
+
+/// What read_run_files found.
+struct read_summary {
+    std::size_t loaded{0};   ///< Runs of the enumeration read back.
+    std::size_t foreign{0};  ///< Rows whose key is not a run of this study (ignored).
+};
+
+/// Reads runs.csv and curves_by_run.csv from `dir` into d.results, matching rows to runs by
+/// their key columns (map, algorithm, alpha, gamma, epsilon0, episodes, seed). A run found
+/// twice with different numbers is an error (two shards that disagree); the same row twice is
+/// fine. Throws parse_error naming file and line for a malformed file.
+read_summary read_run_files(const std::filesystem::path &dir, study_data &d);
+
+} // namespace pathfinder::experiment
+
+#endif

@@ -1,0 +1,114 @@
+// SPDX-License-Identifier: MIT
+#ifndef PATHFINDER_EXPERIMENT_RUNNER_HPP
+#define PATHFINDER_EXPERIMENT_RUNNER_HPP
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <exception>
+#include <functional>
+#include <limits>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+#include "pathfinder/core/point.hpp"
+#include "pathfinder/rl/environment.hpp"
+#include "fwd.hpp"
+#include "runs.hpp"
+#include "settings.hpp"
+
+namespace pathfinder::experiment {
+
+/// Training statistics of a block of consecutive episodes of one run (a learning-curve point).
+struct curve_block {
+    std::uint64_t episodes{0};   ///< Episodes of the block actually trained.
+    std::uint64_t successes{0};  ///< Of which reached the goal.
+    std::uint64_t steps{0};      ///< Sum of their step counts.
+    double returns{0.0};         ///< Sum of their returns.
+};
+
+/// What one run found.
+struct run_result {
+    bool done{false};                  ///< False for a run not (yet) run.
+    bool success{false};               ///< The greedy policy reached the goal.
+    std::uint32_t steps{0};            ///< Greedy steps (the step cap when it did not).
+    std::int32_t optimal_steps{0};     ///< BFS optimum of the map.
+    std::uint64_t episodes_trained{0}; ///< Episodes run (fewer than the budget after early stopping).
+    bool stopped_early{false};         ///< Early stopping fired.
+    std::uint64_t training_steps{0};   ///< Environment steps over all training episodes.
+    double greedy_return{0.0};         ///< Undiscounted return of the greedy rollout.
+    double train_ms{0.0};              ///< Wall-clock training time (differs between runs of the program).
+    std::vector<curve_block> curve{};  ///< Per block of ceil(episodes / curve_points) episodes, the trained ones.
+
+    /// steps - optimal_steps (meaningful on success only).
+    [[nodiscard]] std::int64_t deviation() const noexcept {
+        return static_cast<std::int64_t>(steps) - static_cast<std::int64_t>(optimal_steps);
+    }
+};
+
+/// A* on one map (4-connected, unit costs: the learning environment's moves).
+struct astar_result {
+    bool found{false};              ///< A path exists.
+    std::uint32_t steps{0};         ///< Moves on the path.
+    std::uint64_t expansions{0};    ///< Nodes expanded.
+    double time_ms{0.0};            ///< Mean wall-clock time of one search.
+    std::vector<point> path{};      ///< Start to goal.
+};
+
+/// A trained agent's greedy picture, for figures: max_a Q per cell and the greedy arrows.
+struct policy_snapshot {
+    std::vector<double> max_q{};    ///< Per cell (y * width + x); NaN on blocked cells.
+    std::vector<int> arrows{};      ///< Greedy action per cell (0 up, 1 right, 2 down, 3 left), -1 none.
+    std::vector<point> path{};      ///< The greedy rollout from the start.
+    run_result result{};            ///< The run's numbers.
+};
+
+/// Episodes per curve block of a run of `episodes` episodes: ceil(episodes / points).
+[[nodiscard]] constexpr std::uint64_t curve_block_size(std::uint64_t episodes, std::uint32_t points) noexcept {
+    return points == 0 ? episodes : (episodes + points - 1) / points;
+}
+
+/// The environment configuration of the study.
+[[nodiscard]] environment_config study_environment(const study_settings &s) noexcept;
+
+
+
+/// Trains and evaluates one run: the learner of `r` with the run's alpha, gamma and q_init, the
+/// epsilon schedule from epsilon0, the study's early stopping and the run's seed (the trainer
+/// derives its generators from it), then one greedy rollout seeded by the same seed. Uses no
+/// generator but its own, so the result depends on the run alone. With `snapshot`, also fills
+/// in the trained policy's picture.
+[[nodiscard]] run_result execute_run(const study_settings &s, const run_spec &r, const environment &env,
+                                            std::int32_t optimal, policy_snapshot *snapshot = nullptr);
+
+/// A* (4-connected, unit costs, Manhattan heuristic) from the map's start to its goal; the time
+/// is the mean over `repeats` searches.
+[[nodiscard]] astar_result run_astar(const study_map &m, int repeats = 200);
+
+/// How run_runs works.
+struct run_options {
+    unsigned threads{1};                          ///< Worker threads (at least 1).
+    const std::atomic<bool> *stop{nullptr};       ///< When set, no new run is started.
+    std::uint64_t max_runs{std::numeric_limits<std::uint64_t>::max()}; ///< Start at most this many runs.
+    /// Called on the calling thread about every `progress_interval` with the number of runs
+    /// finished (and once at the end); may be empty.
+    std::function<void(std::size_t done)> progress{};
+    std::chrono::milliseconds progress_interval{200}; ///< See progress.
+};
+
+/// Runs `todo` (indices into `runs`) on a pool of threads and stores each result in
+/// results[run.index], so the results do not depend on the thread count or on the order in
+/// which runs finish. Workers take the next run from an atomic counter and stop taking runs when
+/// *options.stop becomes true or options.max_runs have been started; runs already started are
+/// finished. Returns the number of runs finished. An exception in a run is rethrown here.
+std::size_t run_runs(const study_settings &s, const std::vector<study_map> &maps, const std::vector<run_spec> &runs,
+                     const std::vector<std::size_t> &todo, std::vector<run_result> &results,
+                     const run_options &options = {});
+
+} // namespace pathfinder::experiment
+
+#endif

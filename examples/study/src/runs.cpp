@@ -1,0 +1,70 @@
+// SPDX-License-Identifier: MIT
+#include "runs.hpp"
+
+namespace pathfinder::experiment {
+
+std::vector<run_spec> enumerate_runs(const study_settings &s) {
+    std::vector<run_spec> runs;
+    runs.reserve(s.maps.size() * s.algorithms.size() * s.alphas.size() * s.gammas.size() * s.epsilons.size() *
+                 s.episodes.size() * s.seeds);
+    for (std::size_t m = 0; m < s.maps.size(); ++m) {
+        for (const algorithm a : s.algorithms) {
+            for (const double alpha : s.alphas) {
+                for (const double gamma : s.gammas) {
+                    for (const double epsilon0 : s.epsilons) {
+                        for (const std::uint64_t episodes : s.episodes) {
+                            for (std::uint64_t i = 0; i < s.seeds; ++i) {
+                                runs.push_back(run_spec{runs.size(), m, a, alpha, gamma, epsilon0, episodes, i,
+                                                        run_seed(s.root_seed, i)});
+                            }
+                        }
+                    }
+                }
+            }
+        }
+    }
+    return runs;
+}
+
+std::optional<shard> parse_shard(std::string_view text) {
+    const auto slash = text.find('/');
+    if (slash == std::string_view::npos) { return std::nullopt; }
+    const auto k = detail::to_count(std::string{text.substr(0, slash)});
+    const auto n = detail::to_count(std::string{text.substr(slash + 1)});
+    if (!k || !n || *n == 0 || *k == 0 || *k > *n) { return std::nullopt; }
+    return shard{*k, *n};
+}
+
+std::vector<run_spec> select_shard(const std::vector<run_spec> &runs, shard part) {
+    std::vector<run_spec> out;
+    for (const auto &r : runs) {
+        if (part.contains(r.index)) { out.push_back(r); }
+    }
+    return out;
+}
+
+std::vector<study_map> load_study_maps(const study_settings &s) {
+    std::vector<study_map> maps;
+    for (const auto &path : s.maps) {
+        loaded_map m = load_map(path);
+        const std::string problem = detail::study_parser::endpoint_problem(m, s);
+        if (!problem.empty()) { throw parse_error{parse_failure{path, 0, 0, problem}}; }
+        study_map out;
+        out.name = std::filesystem::path{path}.stem().string();
+        out.path = path;
+        out.start = s.start ? *s.start : *m.start;
+        out.goal = s.goal ? *s.goal : *m.goal;
+        out.cells = std::move(m.map);
+        out.distance_from_start = bfs_distances(out.cells, out.start);
+        maps.push_back(std::move(out));
+    }
+    return maps;
+}
+
+std::string run_key(const study_settings &s, const run_spec &r) {
+    return std::filesystem::path{s.maps[r.map]}.stem().string() + ',' + std::string{to_string(r.learner)} + ',' +
+           detail::shortest(r.alpha) + ',' + detail::shortest(r.gamma) + ',' + detail::shortest(r.epsilon0) + ',' +
+           std::to_string(r.episodes) + ',' + std::to_string(r.seed);
+}
+
+} // namespace pathfinder::experiment

@@ -1,0 +1,40 @@
+// SPDX-License-Identifier: MIT
+#include "study.hpp"
+
+namespace pathfinder::experiment {
+
+study_data prepare_study(const study_settings &settings, bool timing) {
+    study_data d;
+    d.settings = settings;
+    d.timing = timing;
+    d.maps = load_study_maps(settings);
+    for (const auto &m : d.maps) { d.astar.push_back(run_astar(m, timing ? 200 : 1)); } // untimed: one search
+    d.runs = enumerate_runs(settings);
+    d.results.assign(d.runs.size(), run_result{});
+    return d;
+}
+
+void write_partial_outputs(const std::filesystem::path &dir, const study_data &d, const run_info &info) {
+    std::filesystem::create_directories(dir);
+    write_run_files(dir, d);
+    write_file_atomically(dir / "study.toml", to_study_text(d.settings));
+    write_file_atomically(dir / "manifest.json", manifest_json(d, info));
+}
+
+void write_study_outputs(const std::filesystem::path &dir, const study_data &d, const run_info &info) {
+    std::filesystem::create_directories(dir);
+    write_run_files(dir, d);
+    write_file_atomically(dir / "study.toml", to_study_text(d.settings));
+    write_file_atomically(dir / "curves.csv", curves_csv(d));
+    write_file_atomically(dir / "summary.csv", summary_csv(d));
+    write_file_atomically(dir / "success_by_config.csv", success_by_config_csv(d));
+    write_file_atomically(dir / "table_summary.tex", table_summary_tex(d));
+    const std::vector<comparison> rows = comparisons(d);
+    write_file_atomically(dir / "stats.csv", stats_csv(rows));
+    write_file_atomically(dir / "stats.md", stats_md(d, rows));
+    const std::vector<figure_file> figures = write_figures(dir, d);
+    write_file_atomically(dir / "report.md", report_md(d, rows, figures, info));
+    write_file_atomically(dir / "manifest.json", manifest_json(d, info));
+}
+
+} // namespace pathfinder::experiment

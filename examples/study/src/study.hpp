@@ -1,0 +1,41 @@
+// SPDX-License-Identifier: MIT
+#ifndef PATHFINDER_EXPERIMENT_STUDY_HPP
+#define PATHFINDER_EXPERIMENT_STUDY_HPP
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "pathfinder/core/atomic_file.hpp"
+#include "aggregate.hpp"
+#include "figures.hpp"
+#include "fwd.hpp"
+#include "report.hpp"
+#include "results_file.hpp"
+#include "runner.hpp"
+#include "runs.hpp"
+#include "settings.hpp"
+#include "study_file.hpp"
+#include "tables.hpp"
+
+namespace pathfinder::experiment {
+
+/// A study ready to run: the maps loaded, A* run on each, every run enumerated, no results yet.
+/// Throws parse_error for a map that cannot be used.
+[[nodiscard]] study_data prepare_study(const study_settings &settings, bool timing = true);
+
+/// The files of a shard (or of an interrupted run): runs.csv, curves_by_run.csv, study.toml and
+/// manifest.json, enough for `merge` and `--resume`.
+void write_partial_outputs(const std::filesystem::path &dir, const study_data &d, const run_info &info);
+
+/// Every output of a study into `dir`, each file written atomically: runs.csv,
+/// curves_by_run.csv, study.toml, curves.csv, summary.csv, success_by_config.csv,
+/// table_summary.tex, stats.csv, stats.md, figures/*.svg with *.dat, report.md and, last,
+/// manifest.json. Apart from manifest.json (threads, wall time, command) and the timing columns
+/// of runs.csv, the files depend only on the results, so they are the same byte for byte
+/// whatever the thread count, sharding or resumption.
+void write_study_outputs(const std::filesystem::path &dir, const study_data &d, const run_info &info);
+
+} // namespace pathfinder::experiment
+
+#endif

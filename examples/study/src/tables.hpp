@@ -1,0 +1,106 @@
+// SPDX-License-Identifier: MIT
+#ifndef PATHFINDER_EXPERIMENT_TABLES_HPP
+#define PATHFINDER_EXPERIMENT_TABLES_HPP
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <iterator>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "aggregate.hpp"
+#include "fwd.hpp"
+#include "results_file.hpp"
+
+namespace pathfinder::experiment {
+
+namespace detail {
+
+/// A number for a CSV cell: empty for NaN, else up to `digits` significant digits.
+[[nodiscard]] inline std::string cell(double v, int digits = 6) {
+    if (std::isnan(v)) { return {}; }
+    return fmt::format("{:.{}g}", v, digits);
+}
+
+/// The configuration columns alpha,gamma,epsilon0,episodes of a run.
+[[nodiscard]] inline std::string config_cells(const run_spec &r) {
+    return shortest(r.alpha) + ',' + shortest(r.gamma) + ',' + shortest(r.epsilon0) + ',' + std::to_string(r.episodes);
+}
+
+/// One learning-curve point over the seeds of a configuration.
+struct curve_point {
+    std::uint64_t first{0}, last{0}; ///< Episode range (0-based, inclusive).
+    std::size_t seeds{0};            ///< Seeds that trained at least one episode of the block.
+    mean_interval returns{}, steps{};
+    double success{0.0};             ///< Mean over those seeds of their success fraction in the block.
+};
+
+} // namespace detail
+
+/// The learning curve of the configuration whose first run is `first`: one point per block of
+/// ceil(episodes / curve_points) episodes, over the seeds that trained in the block (early
+/// stopping ends some seeds sooner; `seeds` says how many remain).
+[[nodiscard]] std::vector<detail::curve_point> config_curve(const study_data &d, const run_spec &first);
+
+/// curves.csv: per map x algorithm x configuration x block of episodes, over the seeds: mean
+/// return with its 95 % t-interval, mean steps with its interval, mean success fraction.
+[[nodiscard]] std::string curves_csv(const study_data &d);
+
+/// One row of the paper's Table I.
+struct summary_row {
+    std::string map;    ///< Map name or "all".
+    std::string method; ///< astar or an algorithm.
+    group_summary g;    ///< Its runs.
+};
+
+/// The rows of Table I: per map (then all maps), A* then each learner.
+[[nodiscard]] std::vector<summary_row> summary_rows(const study_data &d);
+
+/// summary.csv (the paper's Table I): per map and method, success %, mean and sd of the steps
+/// of successful runs, mean deviation from A* in steps and percent.
+[[nodiscard]] std::string summary_csv(const study_data &d);
+
+/// success_by_config.csv (the paper's Table II): per map, algorithm and configuration.
+[[nodiscard]] std::string success_by_config_csv(const study_data &d);
+
+/// table_summary.tex: Table I as a booktabs table (needs \usepackage{booktabs}).
+[[nodiscard]] std::string table_summary_tex(const study_data &d);
+
+/// stats.csv: every paired comparison of A* against a learner (differences A* - learner).
+[[nodiscard]] std::string stats_csv(const std::vector<comparison> &rows);
+
+namespace detail {
+
+[[nodiscard]] inline std::string md(double v, int digits = 4) { return std::isnan(v) ? std::string{"-"} : fmt::format("{:.{}g}", v, digits); }
+
+/// A Markdown table row of a comparison: map | algorithm | [config |] n | means | % | W, p | test, p | d_z.
+[[nodiscard]] inline std::string md_comparison(const comparison &c, bool with_config) {
+    std::string row = "| " + c.map + " | " + c.learner + " | ";
+    if (with_config) {
+        row += fmt::format("{} / {} / {} / {} | ", shortest(c.config->alpha), shortest(c.config->gamma),
+                           shortest(c.config->epsilon0), c.config->episodes);
+    }
+    row += fmt::format("{} of {} | {} | {} | {} | ", c.n, c.runs, md(c.mean_astar), md(c.mean_learned), md(c.pct_longer(), 3));
+    if (c.test) {
+        const auto &t = *c.test;
+        row += fmt::format("{}, {} | {} p = {} | {} |\n", md(t.normality.w), md(t.normality.p),
+                           t.chosen == stats::paired_test::paired_t ? fmt::format("t = {},", md(t.t_test.t))
+                                                                    : fmt::format("V = {},", md(t.wilcoxon.v)),
+                           md(t.p), md(t.effects.d_z, 3));
+    } else {
+        row += "- | " + c.note + " | - |\n";
+    }
+    return row;
+}
+
+} // namespace detail
+
+/// stats.md: the comparisons as Markdown tables, the paper's global comparison first.
+[[nodiscard]] std::string stats_md(const study_data &d, const std::vector<comparison> &rows);
+
+} // namespace pathfinder::experiment
+
+#endif
