@@ -35,6 +35,7 @@ grid study_map() {
 
 environment study_environment(double slip) {
     environment_config config;
+    config.rewards = rewards_of(reward_preset::success); // what the reference loop hard-codes
     config.slip = slip;
     return environment{study_map(), {0, 0}, {19, 19}, config};
 }
@@ -44,6 +45,7 @@ train_config study_training() {
     config.episodes = episodes_per_run;
     config.seed = train_seed;
     config.record_episodes = false;
+    config.greedy_stop = greedy_stopping{0, 0}; // every episode, as the reference loop
     return config;
 }
 

@@ -8,6 +8,8 @@
 #include "grid/components.hpp"
 #include "grid/generate.hpp"
 #include "grid/grid.hpp"
+#include "grid/map_changes.hpp"
+#include "grid/map_set.hpp"
 #include "grid/map_file.hpp"
 #include "grid/movingai.hpp"
 

@@ -1,9 +1,15 @@
 // SPDX-License-Identifier: MIT
 #include "catch.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
 
 #include "pathfinder/grid/generate.hpp"
+#include "pathfinder/grid/map_set.hpp"
 #include "pathfinder/search/distance_field.hpp"
 
 using namespace pathfinder;
@@ -57,4 +63,156 @@ TEST_CASE("mazes are perfect: passable cells form a tree", "[generate]") {
         CHECK(edges == cells - 1); // connected with |E| = |V| - 1: a tree
         CHECK(maze_map(21, 15, seed) == maze);
     }
+}
+
+namespace {
+
+/// The whole text of a file under the source tree.
+std::string source_file(const std::string &relative) {
+    std::ifstream in{std::string{PATHFINDER_SOURCE_DIR} + "/" + relative, std::ios::binary};
+    std::ostringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
+} // namespace
+
+TEST_CASE("obstacle_map_file_text rewrites the shipped study maps byte for byte", "[generate][map_set]") {
+    for (const std::int32_t side : {10, 15, 20}) {
+        obstacle_map_spec spec;
+        spec.width = side;
+        spec.height = side;
+        spec.density = 0.2;
+        spec.goal = {side - 1, side - 1};
+        spec.seed = 42;
+        const std::string name = "data/maps/study_" + std::to_string(side) + "x" + std::to_string(side) + ".txt";
+        const std::string shipped = source_file(name);
+        REQUIRE_FALSE(shipped.empty());
+        CHECK(obstacle_map_file_text(spec) == shipped);
+    }
+}
+
+TEST_CASE("detour maps: optimum >= 1.2 x Manhattan, connected, at least the density (fixed seeds 0..199)",
+          "[generate][detour]") {
+    for (const std::int32_t side : {6, 10, 15, 20, 31}) {
+        for (std::uint64_t seed = 0; seed < 200; ++seed) {
+            detour_map_spec spec;
+            spec.width = side;
+            spec.height = side + (seed % 3 == 0 ? 3 : 0); // some non-square ones too
+            spec.density = 0.15 + 0.0005 * static_cast<double>(seed);
+            spec.seed = seed;
+            const generated_map m = detour_map(spec);
+            INFO("side " << side << " seed " << seed << ": " << m.error);
+            REQUIRE(m.ok);
+            const std::int32_t manhattan = spec.width - 1 + spec.height - 1;
+            const std::int32_t optimum = bfs_distances(m.map, {0, 0})[m.map.id(spec.width - 1, spec.height - 1)];
+            CHECK(m.start == point{0, 0});
+            CHECK(m.goal == point{spec.width - 1, spec.height - 1});
+            CHECK(optimum == m.optimum);
+            CHECK(m.manhattan == manhattan);
+            CHECK(static_cast<double>(optimum) >= 1.2 * manhattan);
+            const std::size_t walls = m.map.size() - m.map.passable_count();
+            CHECK(walls == m.walls);
+            const auto target = static_cast<std::size_t>(std::llround(spec.density * static_cast<double>(m.map.size() - 2)));
+            CHECK(walls >= target);
+            CHECK(detour_map(spec).map == m.map); // deterministic
+        }
+    }
+}
+
+TEST_CASE("detour maps fail with a message, not silently", "[generate][detour]") {
+    detour_map_spec spec;
+    spec.width = 5;
+    CHECK_FALSE(detour_map(spec).ok);
+    CHECK(detour_map(spec).error == "detour_map: sides must be at least 6, got 5 x 20");
+    spec.width = 20;
+    spec.min_ratio = 2.5;
+    CHECK(detour_map(spec).error == "detour_map: a ratio of 2.5 cannot be forced by two barriers on 20 x 20");
+    spec.min_ratio = 1.2;
+    spec.density = 0.7; // random walls everywhere: every draw disconnects
+    spec.max_attempts = 3;
+    const generated_map m = detour_map(spec);
+    CHECK_FALSE(m.ok);
+    CHECK(m.error == "detour_map: start and goal disconnected in all 3 draws (20 x 20, density 0.7, seed 0)");
+}
+
+TEST_CASE("map sets: densities drawn in [0.15, 0.25], connected, files that regenerate themselves (fixed set seeds)",
+          "[generate][map_set]") {
+    for (const map_family family : {map_family::random, map_family::detour}) {
+        for (const std::int32_t side : {10, 15, 20}) {
+            map_set_spec spec;
+            spec.family = family;
+            spec.side = side;
+            spec.count = 20;
+            spec.seed = 42;
+            double low = 1.0, high = 0.0;
+            for (std::uint32_t i = 0; i < spec.count; ++i) {
+                const set_map m = generate_set_map(spec, i);
+                INFO(map_family_name(family) << " " << side << " #" << i << ": " << m.result.error);
+                REQUIRE(m.result.ok);
+                low = std::min(low, m.density);
+                high = std::max(high, m.density);
+                CHECK(m.density >= 0.15);
+                CHECK(m.density <= 0.25);
+                const grid &map = m.result.map;
+                const std::int32_t optimum = bfs_distances(map, {0, 0})[map.id(side - 1, side - 1)];
+                CHECK(optimum == m.result.optimum);
+                CHECK(optimum >= 2 * (side - 1));
+                const auto target = static_cast<std::size_t>(std::llround(m.density * static_cast<double>(map.size() - 2)));
+                const std::size_t walls = map.size() - map.passable_count();
+                if (family == map_family::random) {
+                    CHECK(walls == target);
+                } else {
+                    CHECK(static_cast<double>(optimum) >= 1.2 * 2 * (side - 1));
+                    CHECK(walls >= target);
+                    if (side == 20) { CHECK(walls == target); } // the structure is below 15 % there
+                }
+                // The file: its header regenerates the map, and reading it back gives the map.
+                const std::string text = map_set_file_text(spec, m);
+                CHECK(text == map_set_file_text(spec, generate_set_map(spec, i)));
+                const ascii_map read = parse_ascii_map(text);
+                CHECK(read.map == map);
+                CHECK(read.start == point{0, 0});
+                CHECK(read.goal == point{side - 1, side - 1});
+                REQUIRE(read.comments.size() == 5);
+                char name[32] = {};
+                int w = 0, h = 0;
+                double density = 0.0;
+                unsigned long long seed = 0;
+                REQUIRE(std::sscanf(read.comments[2].c_str(), " generator %31s width %d height %d density %lf seed %llu",
+                                    name, &w, &h, &density, &seed) == 5);
+                CHECK(w == side);
+                CHECK(h == side);
+                CHECK(density == m.density);
+                if (family == map_family::random) {
+                    CHECK(std::string{name} == "random_obstacle_map");
+                    obstacle_map_spec again;
+                    again.width = w;
+                    again.height = h;
+                    again.density = density;
+                    again.goal = {w - 1, h - 1};
+                    again.seed = seed;
+                    CHECK(random_obstacle_map(again) == map);
+                } else {
+                    CHECK(std::string{name} == "detour_map");
+                    detour_map_spec again;
+                    again.width = w;
+                    again.height = h;
+                    again.density = density;
+                    again.seed = seed;
+                    CHECK(detour_map(again).map == map);
+                }
+                CHECK(read.comments[4] == " map set " + std::string{map_family_name(family)} + " " + std::to_string(side) +
+                                              "x" + std::to_string(side) + " index " + std::to_string(i) +
+                                              " of 20 seed 42; BFS optimum " + std::to_string(optimum) + ", Manhattan " +
+                                              std::to_string(2 * (side - 1)));
+            }
+            CHECK(high - low >= 0.03); // the densities really vary
+        }
+    }
+    map_set_spec spec;
+    spec.family = map_family::detour;
+    spec.side = 20;
+    CHECK(map_set_file_name(spec, 3) == "detour_20x20_03.txt");
+    CHECK(generate_set_map(spec, 0).result.map != generate_set_map(spec, 1).result.map);
 }

@@ -19,7 +19,7 @@ void crash_course() {
                                                   ".#.##.#.\n"
                                                   ".#......\n"
                                                   "...#.##G\n");
-    pf::environment_config config; // the study's rewards: goal +1, step 0, bump 0, hazard -1
+    pf::environment_config config; // the cost rewards: every move -1 (bumps too), goal 0
     config.slip = 0.0;             // deterministic; 0.1 would slip sideways 10% of the time
     config.max_steps = 1000;       // truncation cap
     const pf::environment env{map.map, *map.start, *map.goal, config};
@@ -28,6 +28,7 @@ void crash_course() {
     pf::train_config training;
     training.episodes = 3000; // epsilon = exp(-kappa t), halving at episode 1500 (the default)
     training.seed = 1;        // same seed, same table, bit for bit
+    training.greedy_stop = {50, 5}; // stop when 5 greedy checks, 50 episodes apart, agree (default)
     const pf::train_result result = pf::train(learner, env, training);
 
     const pf::greedy_result greedy = pf::evaluate_greedy(learner, env, /*seed*/ 1);
@@ -45,7 +46,8 @@ void crash_course() {
     // --- docs/rl.md snippet ends
     CHECK(greedy.success);
     CHECK(static_cast<int>(greedy.steps) == optimum);
-    CHECK(result.episodes.size() == 3000);
+    CHECK(result.episodes.size() == result.episodes_trained);
+    CHECK(result.episodes_trained <= 3000);
     std::filesystem::remove(file);
 }
 

@@ -20,9 +20,37 @@ TEST_CASE("state ids are y * width + x and actions move up, right, down, left", 
     CHECK(env.transition_of(s, action::up).outcome == step_outcome::moved);
 }
 
+TEST_CASE("a bump costs a step by default", "[rl][environment]") {
+    const environment env = test::make_environment("S#\n.G\n");
+    CHECK(env.config().rewards.step == -1.0);
+    CHECK(env.config().rewards.goal == 0.0);
+    CHECK(env.transition_of(env.start_state(), action::up).reward == -1.0);  // edge
+    CHECK(env.transition_of(env.start_state(), action::right).reward == -1.0); // wall
+    CHECK(env.transition_of(env.start_state(), action::down).reward == -1.0); // a move
+}
+
+TEST_CASE("reward presets", "[rl][environment]") {
+    const reward_config success = rewards_of(reward_preset::success);
+    CHECK((success.goal == 1.0 && success.step == 0.0 && success.bump() == 0.0 && success.hazard == -1.0));
+    const reward_config cost = rewards_of(reward_preset::cost);
+    CHECK((cost.goal == 0.0 && cost.step == -1.0 && cost.bump() == -1.0 && cost.hazard == -100.0));
+    const reward_config goal100 = rewards_of(reward_preset::cost_goal100);
+    CHECK((goal100.goal == 100.0 && goal100.step == -1.0 && goal100.bump() == -1.0));
+    for (const reward_preset p : {reward_preset::success, reward_preset::cost, reward_preset::cost_goal100}) {
+        reward_preset parsed{};
+        CHECK(parse_reward_preset(reward_preset_name(p), parsed));
+        CHECK(parsed == p);
+    }
+    reward_preset unused{};
+    CHECK_FALSE(parse_reward_preset("Cost", unused));
+    CHECK(reward_config{}.goal == cost.goal);
+    CHECK(reward_config{}.step == cost.step);
+}
+
 TEST_CASE("bumps into walls and the map edge leave the agent in place", "[rl][environment]") {
     environment_config config;
-    config.rewards.bump = -0.5;
+    config.rewards.step = -0.25;
+    config.rewards.bump_extra = -0.25; // a bump: -0.25 - 0.25
     const environment env = test::make_environment("S#\n.G\n", config);
     const auto s = env.start_state();
     for (const std::uint32_t a : {action::up, action::right, action::left}) {
@@ -107,7 +135,7 @@ TEST_CASE("terrain cost is a negative reward when asked", "[rl][environment]") {
         const environment env = test::make_environment("S5G\n", config);
         CHECK(env.transition_of(env.start_state(), action::right).reward == -5.0);
         CHECK(env.transition_of(env.state_of({1, 0}), action::left).reward == -1.0);
-        CHECK(env.transition_of(env.start_state(), action::up).reward == 0.0); // a bump enters nothing
+        CHECK(env.transition_of(env.start_state(), action::up).reward == -1.0); // a bump: a step, no terrain
     }
 }
 

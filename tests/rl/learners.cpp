@@ -50,8 +50,9 @@ TEST_CASE("SARSA: one update by hand", "[rl][learner]") {
 }
 
 TEST_CASE("Expected SARSA: one update by hand", "[rl][learner]") {
-    expected_sarsa learner{2, exact_params};
-    learner.set_epsilon(0.5);
+    epsilon_greedy policy{0.5};
+    expected_sarsa learner{2, policy, exact_params};
+    CHECK(&learner.policy() == &policy);
     learner.table()(0, 1) = 0.25;
     set_next_row(learner.table(), 1.0, 3.0, 2.0, 0.0);
     // E = 0.5 * mean(1, 3, 2, 0) + 0.5 * 3 = 0.75 + 1.5 = 2.25; target = -1 + 0.5 * 2.25 = 0.125
@@ -59,7 +60,7 @@ TEST_CASE("Expected SARSA: one update by hand", "[rl][learner]") {
     learner.update(0, 1, -1.0, 1, false);
     CHECK(learner.table()(0, 1) == 0.1875);
     // epsilon 0 is Q-learning: target = -1 + 1.5 = 0.5; Q = 0.1875 + 0.5 * (0.5 - 0.1875) = 0.34375
-    learner.set_epsilon(0.0);
+    policy.set_epsilon(0.0); // the learner reads the policy's epsilon at each update
     learner.update(0, 1, -1.0, 1, false);
     CHECK(learner.table()(0, 1) == 0.34375);
     // terminated: target = 0; Q = 0.34375 / 2
@@ -114,15 +115,16 @@ TEMPLATE_TEST_CASE("truncation bootstraps", "[rl][learner][trainer]", q_learning
     // One step in "S..G" with a cap of 1: whichever action is taken (the goal is 3 steps away),
     // the step is truncated, and the update bootstraps from the initial value 1:
     // target = 0 + 0.5 * 1 = 0.5, Q = 1 + 0.5 * (0.5 - 1) = 0.75 (0.5 without bootstrap).
-    environment_config config;
+    environment_config config = test::success_config();
     config.max_steps = 1;
     const environment env = test::make_environment("S..G\n", config);
-    TestType learner{env.states(), learner_params{0.5, 0.5, 1.0}};
+    epsilon_greedy behaviour;
+    auto learner = make_learner<TestType>(env.states(), learner_params{0.5, 0.5, 1.0}, behaviour);
     train_config training;
     training.episodes = 1;
     training.epsilon = constant_schedule{0.0};
     training.seed = 3;
-    const train_result result = train(learner, env, training);
+    const train_result result = train(learner, env, training, behaviour);
     REQUIRE(result.episodes.size() == 1);
     CHECK(result.episodes[0].truncated);
     CHECK(result.episodes[0].steps == 1);
@@ -144,12 +146,13 @@ TEMPLATE_TEST_CASE("termination does not bootstrap", "[rl][learner][trainer]", q
     // "SG" with every entry 2 (the goal row too): the first move into the goal gets
     // target = 1 (goal reward, no bootstrap), Q = 2 + 0.5 * (1 - 2) = 1.5; bootstrapping from
     // the goal row would give 2 + 0.5 * (1 + 0.5 * 2 - 2) = 2.
-    const environment env = test::make_environment("SG\n");
-    TestType learner{env.states(), learner_params{0.5, 0.5, 2.0}};
+    const environment env = test::make_environment("SG\n", test::success_config());
+    epsilon_greedy behaviour;
+    auto learner = make_learner<TestType>(env.states(), learner_params{0.5, 0.5, 2.0}, behaviour);
     train_config training;
     training.episodes = 1;
     training.epsilon = constant_schedule{0.0};
-    const train_result result = train(learner, env, training);
+    const train_result result = train(learner, env, training, behaviour);
     REQUIRE(result.episodes.size() == 1);
     CHECK(result.episodes[0].success);
     CHECK_FALSE(result.episodes[0].truncated);

@@ -24,6 +24,14 @@ inline constexpr std::string_view maze_map = "S...#...\n"
                                              ".#......\n"
                                              "...#.##G\n";
 
+/// An environment_config with the `success` rewards (goal +1, step 0), the model several tests'
+/// hand computations use.
+inline environment_config success_config() {
+    environment_config config;
+    config.rewards = rewards_of(reward_preset::success);
+    return config;
+}
+
 /// The environment of an ASCII map with its S and G.
 inline environment make_environment(std::string_view text, const environment_config &config = {}) {
     const ascii_map map = parse_ascii_map(text);

@@ -52,6 +52,7 @@ double q_learning_error(const environment_config &config, std::uint64_t episodes
     training.epsilon = constant_schedule{1.0};
     training.alpha = alpha;
     training.seed = seed;
+    training.greedy_stop = greedy_stopping{0, 0}; // all episodes
     (void)train(learner, env, training);
     return max_norm_error(learner.table(), vi, env);
 }
@@ -62,7 +63,7 @@ TEST_CASE("Q-learning converges to value iteration's Q* on a small deterministic
           "[rl][trainer][convergence]") {
     // Fixed seed 11. On a deterministic map every update contracts the error, so the bound can
     // be tight.
-    environment_config config;
+    environment_config config = test::success_config();
     config.max_steps = 200;
     CHECK(q_learning_error(config, 2000, std::nullopt, 11) < 1e-9);
 }
@@ -72,7 +73,7 @@ TEST_CASE("Q-learning converges to value iteration's Q* on a small slippery map 
     // Fixed seed 12, slip 0.2. With stochastic targets the error shrinks with alpha: alpha
     // decays linearly from 0.5 to 0.002 over 20000 episodes. Values lie in [0, 1]; the bound
     // 0.02 is about 2.5 times the error measured at this seed (0.0082).
-    environment_config config;
+    environment_config config = test::success_config();
     config.slip = 0.2;
     config.max_steps = 100;
     const double error = q_learning_error(config, 20000, linear_schedule{0.5, 0.002, 20000}, 12);
@@ -82,7 +83,8 @@ TEST_CASE("Q-learning converges to value iteration's Q* on a small slippery map 
 
 TEST_CASE("after enough episodes the greedy path length equals the BFS optimum (fixed seeds)",
           "[rl][trainer]") {
-    // Seeds 1..5, the study's defaults (rewards, q_init 0, exponential epsilon from 1).
+    // Seeds 1..5, the library's defaults (cost rewards, q_init 0, exponential epsilon from 1, the
+    // greedy stopping rule).
     const ascii_map map = parse_ascii_map(test::maze_map);
     const environment env{map.map, *map.start, *map.goal};
     const std::int32_t optimum = bfs_distances(map.map, *map.start)[env.goal_state()];
@@ -100,7 +102,7 @@ TEST_CASE("after enough episodes the greedy path length equals the BFS optimum (
         CHECK(greedy.path.size() == greedy.steps + 1);
         CHECK(greedy.path.front() == *map.start);
         CHECK(greedy.path.back() == *map.goal);
-        CHECK(greedy.episode_return == 1.0);
+        CHECK(greedy.episode_return == 1.0 - static_cast<double>(optimum)); // -1 a step, goal 0
     }
 }
 
@@ -110,11 +112,12 @@ TEMPLATE_TEST_CASE("same seed, same table, bit for bit", "[rl][trainer][determin
     config.slip = 0.1;
     const environment env = test::make_environment(test::maze_map, config);
     const auto run = [&env](std::uint64_t seed) {
-        TestType learner{env.states()};
+        epsilon_greedy behaviour;
+        auto learner = make_learner<TestType>(env.states(), learner_params{}, behaviour, derive_seed(seed, 2));
         train_config training;
         training.episodes = 200;
         training.seed = seed;
-        const train_result result = train(learner, env, training);
+        const train_result result = train(learner, env, training, behaviour);
         return std::make_pair(table_bytes(learner), result.training_steps);
     };
     const auto first = run(42);
@@ -125,11 +128,12 @@ TEMPLATE_TEST_CASE("same seed, same table, bit for bit", "[rl][trainer][determin
 }
 
 TEST_CASE("the trainer records every episode", "[rl][trainer]") {
-    const environment env = test::make_environment(test::small_map);
+    const environment env = test::make_environment(test::small_map, test::success_config());
     q_learning learner{env.states()};
     train_config training;
     training.episodes = 100;
     training.seed = 5;
+    training.greedy_stop = greedy_stopping{0, 0};
     const train_result result = train(learner, env, training);
     REQUIRE(result.episodes.size() == 100);
     CHECK(result.episodes_trained == 100);
@@ -175,7 +179,7 @@ TEST_CASE("early stopping: the documented plateau rule", "[rl][trainer]") {
 TEST_CASE("early stopping ends training on a plateau", "[rl][trainer]") {
     // Fixed seed 8: on the open corridor every episode succeeds, returns are all 1, so the rule
     // fires at the first chance, after 2 W = 20 episodes.
-    const environment env = test::make_environment("S..G\n");
+    const environment env = test::make_environment("S..G\n", test::success_config());
     q_learning learner{env.states()};
     train_config training;
     training.episodes = 1000;

@@ -8,7 +8,7 @@
 using namespace pathfinder;
 
 TEST_CASE("value iteration on a deterministic corridor: V*(d) = gamma^(d - 1)", "[rl][value_iteration]") {
-    const environment env = test::make_environment("S..G\n");
+    const environment env = test::make_environment("S..G\n", test::success_config());
     const value_iteration_result vi = value_iteration(env, {0.9, 1e-14, 10000});
     REQUIRE(vi.converged);
     CHECK(vi.v[env.state_of({2, 0})] == Approx(1.0).epsilon(1e-12));
@@ -24,7 +24,7 @@ TEST_CASE("value iteration on a deterministic corridor: V*(d) = gamma^(d - 1)", 
 TEST_CASE("value iteration on a slippery corridor matches the closed form", "[rl][value_iteration]") {
     // In a one-row corridor both perpendicular slips are bumps. Next to the goal:
     // V = (1 - p) * 1 + p * gamma * V, so V = (1 - p) / (1 - p gamma).
-    environment_config config;
+    environment_config config = test::success_config();
     config.slip = 0.2;
     const environment env = test::make_environment("S..G\n", config);
     const double p = 0.2;
@@ -38,7 +38,7 @@ TEST_CASE("value iteration on a slippery corridor matches the closed form", "[rl
 }
 
 TEST_CASE("value iteration follows the hazard mode", "[rl][value_iteration]") {
-    environment_config config;
+    environment_config config = test::success_config();
     config.rewards.hazard = -1.0;
     SECTION("terminate: the hazard is a terminal cell worth 0, entering it costs -1") {
         config.rewards.on_hazard = hazard_mode::terminate;
@@ -59,8 +59,7 @@ TEST_CASE("value iteration follows the hazard mode", "[rl][value_iteration]") {
 
 TEST_CASE("value iteration stops at max_iterations when it cannot converge", "[rl][value_iteration]") {
     environment_config config;
-    config.rewards.step = -1.0;
-    config.rewards.bump = -1.0;
+    config.rewards.step = -1.0; // and so a bump -1
     grid map{3, 1};
     map.set_blocked(1, 0);
     const environment env{map, {0, 0}, {2, 0}, config}; // the goal is unreachable

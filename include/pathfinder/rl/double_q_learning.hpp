@@ -23,7 +23,9 @@ public:
     /// The Q-table type.
     using table_type = typename base::table_type;
 
-    /// A learner over `states` states; `seed` seeds the coin (the trainer reseeds it).
+    /// A learner over `states` states; `seed` seeds the coin and the target's tie-breaking (the
+    /// trainer does not touch it: runs before this interface change reseeded it with
+    /// derive_seed(train seed, 2), so pass that to reproduce them).
     explicit basic_double_q_learning(std::size_t states, const learner_params &params = {},
                                      std::uint64_t seed = 0)
         : base{states, params}, table_b_{this->table_}, rng_{seed} {}
@@ -64,9 +66,6 @@ public:
         base::assign(table);
         table_b_ = table;
     }
-    /// Reseeds the coin and tie-breaking generator.
-    void reseed(std::uint64_t seed) noexcept { rng_.reseed(seed); }
-
 private:
     table_type table_b_;
     rng rng_;

@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <string_view>
 #include <vector>
 
 #include "../config/config.hpp"
@@ -28,30 +29,92 @@ inline constexpr double max_reward_magnitude = 1e6;
 /// replace each other, they do not add up); the terrain term is added to every move that enters
 /// a cell (all but bumps).
 ///
-/// The defaults are the study's: goal +1, step 0, bump 0, hazard -1, with a zero-initialised
-/// Q-table and gamma < 1. Why not the common "-1 per step": with a -1 step reward and a zero
-/// table, every action already tried has a negative value while untried ones still read 0, so the
-/// greedy policy keeps choosing untried actions (into walls, back where it came from), and after
-/// short training it wanders in loops until the step cap. With a positive goal reward, no step
-/// cost and zero initial values, every estimate stays in [0, 1] and only rises along paths that
-/// have reached the goal; untried actions (0) never beat an action known to lead to the goal, and
-/// on deterministic maps the greedy values strictly rise along the greedy path (Q(s, a) <= gamma
-/// max Q(s', .)), so the greedy path from any state with a positive value reaches the goal
-/// without revisiting a cell. Discounting alone makes shorter paths worth more (Q* = gamma^(d-1)
-/// at distance d), so the optimum is still the shortest path. The price: the undiscounted return
-/// of an episode is 1 on success and 0 otherwise (minus hazards), i.e. it measures success, not
-/// path length (use the episode's step count for that).
+/// A bump is a step that did not move: it is charged the step reward plus `bump_extra` (default
+/// 0 extra), so it can never be worth more than a step. The old model had a separate bump reward
+/// of 0, and with the cost model (step -1, goal 0) that made bumping into a wall forever (value
+/// 0) better than any path to the goal (value < 0): value iteration's optimal policy never
+/// arrived, and nothing warned (use check_goal_reachable in rl/value_iteration.hpp before
+/// training).
+///
+/// The default is the cost model (the `cost` preset): every move -1, bumps included, goal 0,
+/// with a Q-table initialised to 0. Every true value is then negative (-(1 - gamma^d) / (1 -
+/// gamma) at distance d), so the zero-initialised table is optimistic: an action already tried
+/// reads below 0, an untried one still reads 0, and the greedy choice is pulled toward the
+/// untried, which is systematic exploration that keeps going until the goal is found. That is
+/// what makes long detours learnable. Measured (tests/rl/rewards.cpp, a 20x20 serpentine
+/// corridor with a 114-step optimum, 5000 episodes of at most 1000 steps, Q-learning, alpha 0.1,
+/// gamma 0.99, the default epsilon schedule): the cost model finds the 114-step optimum in 3 of
+/// 3 seeds; the `success` preset (goal +1, step 0) reaches the goal in 0 of 3, because with
+/// every value 0 until the goal is first reached, nothing directs the search and a random walk
+/// of 1000 steps never covers the corridor.
+///
+/// The price of the cost model: after short training the greedy policy can still wander in
+/// rarely visited areas (their untried actions read 0, better than anything tried), and its
+/// episode return is minus the step count, so the return measures path length and success
+/// together. The `success` preset (goal +1, step 0, values in [0, 1]) has the opposite
+/// properties: on maps where random exploration reaches the goal, the greedy values strictly rise
+/// along the greedy path (Q(s, a) <= gamma max Q(s', .)), so a greedy path from a state with a
+/// positive value reaches the goal without revisiting a cell, and discounting alone makes
+/// shorter paths worth more (Q* = gamma^(d-1)); its return is 1 on success, 0 otherwise.
+/// `cost_goal100` adds a goal reward of +100 to the cost model.
 struct reward_config {
-    double goal{1.0};            ///< Entering the goal cell (ends the episode).
-    double step{0.0};            ///< An ordinary move into a free cell.
-    double bump{0.0};            ///< A move into a wall or off the map (the agent stays in place).
-    double hazard{-1.0};         ///< Entering a hazard cell; what follows is `on_hazard`.
+    double goal{0.0};        ///< Entering the goal cell (ends the episode).
+    double step{-1.0};       ///< An ordinary move into a free cell.
+    /// Added to `step` for a move into a wall or off the map (the agent stays in place): a bump
+    /// is charged step + bump_extra. 0: a bump costs exactly a step.
+    double bump_extra{0.0};
+    /// Entering a hazard cell; what follows is `on_hazard`. With the cost model and
+    /// gamma = 0.99, every path is worth more than -100, so a terminating hazard of -100 is never
+    /// a way out.
+    double hazard{-100.0};
     hazard_mode on_hazard{hazard_mode::terminate}; ///< End the episode or go back to the start.
     /// Terrain cost as a negative reward: entering a cell of cost c (1..255) adds
     /// -terrain_weight * (c - 1), so unit-cost cells add nothing and, with step = -1 and weight 1,
     /// a move costs exactly the cell's search cost. 0 switches terrain off.
     double terrain_weight{0.0};
+
+    /// The reward of a bump: step + bump_extra.
+    [[nodiscard]] constexpr double bump() const noexcept { return step + bump_extra; }
 };
+
+/// The named reward models.
+enum class reward_preset : std::uint8_t {
+    success,      ///< Goal +1, step 0, bump 0, hazard -1: the return measures success only.
+    cost,         ///< Every move -1 (bumps included), goal 0, hazard -100 (the default).
+    cost_goal100, ///< The cost model with goal +100.
+};
+
+/// The reward_config of a preset (hazards terminate, terrain off).
+[[nodiscard]] constexpr reward_config rewards_of(reward_preset preset) noexcept {
+    reward_config r{};
+    switch (preset) {
+    case reward_preset::success: r.goal = 1.0; r.step = 0.0; r.hazard = -1.0; break;
+    case reward_preset::cost: break;
+    case reward_preset::cost_goal100: r.goal = 100.0; break;
+    }
+    return r;
+}
+
+/// The preset's name as the programs spell it: "success", "cost", "cost_goal100".
+[[nodiscard]] constexpr const char *reward_preset_name(reward_preset preset) noexcept {
+    switch (preset) {
+    case reward_preset::success: return "success";
+    case reward_preset::cost: return "cost";
+    case reward_preset::cost_goal100: return "cost_goal100";
+    }
+    return "cost";
+}
+
+/// The preset of a name ("success", "cost", "cost_goal100"); false when the name is none of them.
+[[nodiscard]] constexpr bool parse_reward_preset(std::string_view name, reward_preset &preset) noexcept {
+    for (const reward_preset p : {reward_preset::success, reward_preset::cost, reward_preset::cost_goal100}) {
+        if (name == reward_preset_name(p)) {
+            preset = p;
+            return true;
+        }
+    }
+    return false;
+}
 
 /// Everything that defines the grid-world MDP besides the map.
 struct environment_config {
@@ -248,7 +311,7 @@ private:
                     const std::int32_t nx = x + dx[a];
                     const std::int32_t ny = y + dy[a];
                     if (kind_[s] == cell_kind::blocked || !map.passable(nx, ny)) {
-                        t = transition{r.bump, s, step_outcome::bumped, false};
+                        t = transition{r.bump(), s, step_outcome::bumped, false};
                         continue;
                     }
                     const state_type n = state_of(point{nx, ny});
@@ -279,6 +342,37 @@ private:
     state_type current_{0};
     std::uint32_t steps_{0};
 };
+
+/// Steps from every state to the goal by the shortest sequence of moves in the MDP without
+/// slip (moves into free cells and the goal; bumps and hazard cells excluded), by a breadth-
+/// first search backwards from the goal; -1 where the goal cannot be reached. Equals the BFS
+/// distance field of the map from the goal when the map has no hazards.
+template<typename Cell>
+[[nodiscard]] std::vector<std::int32_t> goal_distances(const basic_environment<Cell> &env) {
+    constexpr std::int32_t dx[4] = {0, 1, 0, -1};
+    constexpr std::int32_t dy[4] = {-1, 0, 1, 0};
+    std::vector<std::int32_t> distance(env.states(), -1);
+    std::vector<std::uint32_t> queue;
+    queue.reserve(env.states());
+    const std::uint32_t goal = env.goal_state();
+    distance[goal] = 0;
+    queue.push_back(goal);
+    for (std::size_t head = 0; head < queue.size(); ++head) {
+        const std::uint32_t n = queue[head];
+        const point c = env.position(n);
+        for (std::uint32_t a = 0; a < 4; ++a) { // the predecessor p moves by action a into n
+            const point p{c.x - dx[a], c.y - dy[a]};
+            if (p.x < 0 || p.y < 0 || p.x >= env.width() || p.y >= env.height()) { continue; }
+            const std::uint32_t ps = env.state_of(p);
+            if (distance[ps] >= 0 || !env.passable(ps) || env.terminal(ps)) { continue; }
+            const transition &t = env.transition_of(ps, a);
+            if (t.next != n || (t.outcome != step_outcome::moved && t.outcome != step_outcome::goal)) { continue; }
+            distance[ps] = distance[n] + 1;
+            queue.push_back(ps);
+        }
+    }
+    return distance;
+}
 
 } // namespace pathfinder
 

@@ -9,6 +9,10 @@ namespace pathfinder {
 enum class hazard_mode : std::uint8_t;
 enum class step_outcome : std::uint8_t;
 struct reward_config;
+enum class reward_preset : std::uint8_t;
+class epsilon_greedy;
+template<typename Scalar>
+class table_policy;
 struct environment_config;
 struct transition;
 struct step_result;
@@ -41,6 +45,11 @@ using expected_sarsa = basic_expected_sarsa<>;
 using double_q_learning = basic_double_q_learning<>;
 
 struct early_stopping;
+struct greedy_stopping;
+struct greedy_check;
+struct censored_count;
+enum class stop_reason : std::uint8_t;
+struct coverage_result;
 struct train_config;
 struct episode_record;
 struct train_result;
@@ -48,6 +57,11 @@ struct greedy_result;
 
 struct value_iteration_config;
 struct value_iteration_result;
+struct reward_check;
+struct execution_config;
+struct execution_stats;
+class open_loop_policy;
+struct adaptation_result;
 
 } // namespace pathfinder
 

@@ -15,15 +15,16 @@ namespace pathfinder {
 struct learner_params {
     double alpha{0.1};  ///< Step size in (0, 1]; the trainer may override it per episode.
     double gamma{0.99}; ///< Discount in [0, 1].
-    /// Initial value of every Q entry. 0 is the study's choice with its default rewards (see
-    /// reward_config for why); a value above every true value (e.g. 1 with the default rewards)
-    /// is optimistic and drives exploration.
+    /// Initial value of every Q entry. With the default (cost) rewards every true value is at
+    /// most 0, so 0 is optimistic: untried actions look better than tried ones and the agent
+    /// explores until it finds the goal (see reward_config). With the `success` preset every
+    /// true value is at least 0, so 0 is pessimistic there.
     double q_init{0.0};
 };
 
 namespace detail {
 
-/// What the four learners share: the table, alpha, gamma, epsilon and the greedy choice.
+/// What the four learners share: the table, alpha, gamma and the greedy choice.
 ///
 /// The learner interface, used by `train` without virtual calls (each learner is a concrete
 /// type, the trainer a template):
@@ -33,8 +34,11 @@ namespace detail {
 /// - `greedy(s, generator)`: the greedy action of the learner's value estimate, ties broken
 ///   uniformly at random.
 /// - `table()`: the Q-table (Double Q-learning: the mean of its two tables, by value).
-/// - `set_alpha`, `set_epsilon` (read by Expected SARSA only: its target is the expectation
-///   under the epsilon-greedy behaviour policy), `reseed` (used by Double Q-learning only).
+/// - `set_alpha`, `set_gamma`.
+/// - `needs_policy`: true for a learner built with a reference to the behaviour policy (an
+///   `epsilon_greedy`, Expected SARSA), whose `policy()` returns it; `train` then requires that
+///   same policy object. The learners hold no exploration rate and no generator of the trainer:
+///   epsilon lives in the policy, and Double Q-learning's own coin is seeded at construction.
 template<typename Scalar>
 class tabular_learner {
 public:
@@ -44,6 +48,8 @@ public:
     using table_type = basic_q_table<Scalar>;
     /// True for learners whose update needs the next action (SARSA).
     static constexpr bool needs_next_action = false;
+    /// True for learners built with a reference to the behaviour policy (Expected SARSA).
+    static constexpr bool needs_policy = false;
 
     /// A table of `states` rows, every entry params.q_init. The learners inherit it.
     explicit tabular_learner(std::size_t states, const learner_params &params = {})
@@ -72,18 +78,11 @@ public:
     [[nodiscard]] Scalar gamma() const noexcept { return gamma_; }
     /// Sets the discount.
     void set_gamma(double gamma) noexcept { gamma_ = static_cast<Scalar>(gamma); }
-    /// Exploration rate of the behaviour policy (read by Expected SARSA only).
-    [[nodiscard]] Scalar epsilon() const noexcept { return epsilon_; }
-    /// Sets the exploration rate of the behaviour policy.
-    void set_epsilon(double epsilon) noexcept { epsilon_ = static_cast<Scalar>(epsilon); }
-    /// Reseeds the learner's own generator; a no-op for learners without one.
-    void reseed(std::uint64_t /*seed*/) noexcept {}
 
 protected:
     table_type table_;   // NOLINT: shared with the derived learners
     Scalar alpha_;       // NOLINT
     Scalar gamma_;       // NOLINT
-    Scalar epsilon_{0};  // NOLINT
 };
 
 } // namespace detail
