@@ -162,3 +162,42 @@ TEMPLATE_TEST_CASE("termination does not bootstrap", "[rl][learner][trainer]", q
     CHECK(table(env.start_state(), action::right) == expected);
     for (std::uint32_t a = 0; a < 4; ++a) { CHECK(table(env.goal_state(), a) == 2.0); }
 }
+
+TEST_CASE("Expected SARSA reads the epsilon the trainer sets on its policy (fixed seed 6)", "[rl][learner][trainer]") {
+    // At epsilon 0 its target is Q-learning's (0 * mean + 1 * max == max exactly) and the two
+    // behave alike, so the tables agree bit for bit; at epsilon 0.5 the targets differ. If the
+    // trainer did not pass its epsilon to the learner's policy, the second pair would agree too.
+    const environment env = test::make_environment(test::maze_map);
+    for (const double epsilon : {0.0, 0.5}) {
+        train_config training;
+        training.episodes = 100;
+        training.seed = 6;
+        training.epsilon = constant_schedule{epsilon};
+        q_learning q{env.states()};
+        (void)train(q, env, training);
+        epsilon_greedy behaviour;
+        expected_sarsa e{env.states(), behaviour};
+        (void)train(e, env, training, behaviour);
+        CHECK(behaviour.epsilon() == epsilon);
+        INFO("epsilon " << epsilon);
+        CHECK((e.table() == q.table()) == (epsilon == 0.0));
+    }
+}
+
+TEST_CASE("make_learner builds every learner, Double Q-learning with the given seed", "[rl][learner]") {
+    const epsilon_greedy behaviour{0.25};
+    const auto e = make_learner<expected_sarsa>(4, learner_params{0.5, 0.9, 1.0}, behaviour);
+    CHECK(&e.policy() == &behaviour);
+    CHECK(e.table()(3, 3) == 1.0);
+    CHECK(make_learner<q_learning>(2, learner_params{}, behaviour).table().states() == 2);
+    // Same seed, same coin: equal tables after the same updates; another seed differs somewhere.
+    const auto coin_tables = [](std::uint64_t seed) {
+        auto d = make_learner<double_q_learning>(2, learner_params{0.5, 0.5, 0.0}, epsilon_greedy{}, seed);
+        for (int i = 0; i < 64; ++i) { d.update(0, 0, 1.0, 1, true); }
+        return d.table_a()(0, 0);
+    };
+    CHECK(coin_tables(9) == coin_tables(9));
+    bool differs = false;
+    for (std::uint64_t seed = 10; seed < 20 && !differs; ++seed) { differs = coin_tables(seed) != coin_tables(9); }
+    CHECK(differs);
+}

@@ -98,3 +98,38 @@ TEST_CASE("under slip 0.2, A* replanning beats open loop, and value iteration's 
     CHECK(optimal.successes >= replan.successes - 5);
     CHECK(optimal.mean_discounted >= replan.mean_discounted - 4 * replan.sd_discounted / 10.0);
 }
+
+TEST_CASE("a learned policy executed under slip: the library's greedy rule, bounded by V* (fixed seeds 11, 12)",
+          "[rl][robustness]") {
+    const generated_map m = detour_15();
+    SECTION("without slip, execute_policy(greedy_policy) walks evaluate_greedy's path") {
+        const environment env{m.map, m.start, m.goal};
+        q_learning learner{env.states()};
+        train_config training;
+        training.episodes = 2000;
+        training.seed = 11;
+        (void)train(learner, env, training);
+        const greedy_result greedy = evaluate_greedy(learner, env, 11);
+        const execution_stats stats = execute_policy(greedy_policy<q_learning>{learner, 11}, env, {3, 0, 0.99});
+        CHECK(stats.successes == (greedy.success ? 3u : 0u));
+        CHECK(stats.mean_return == greedy.episode_return);
+        if (greedy.success) { CHECK(stats.mean_steps_success == greedy.steps); }
+    }
+    SECTION("trained under slip 0.2, it cannot beat the slippery MDP's optimum") {
+        environment_config config;
+        config.slip = 0.2;
+        const environment env{m.map, m.start, m.goal, config};
+        q_learning learner{env.states()};
+        train_config training;
+        training.episodes = 3000;
+        training.seed = 12;
+        (void)train(learner, env, training);
+        const value_iteration_result vi = value_iteration(env, {0.99, 1e-12, 100000});
+        const execution_stats learned = execute_policy(greedy_policy<q_learning>{learner, 12}, env, {100, 3, 0.99});
+        INFO("learned: success " << learned.successes << ", discounted " << learned.mean_discounted << " sd "
+                                 << learned.sd_discounted << ", V* " << vi.v[env.start_state()]);
+        // The same one-sided 4-standard-error margin as above, plus the step cap's slack.
+        CHECK(learned.mean_discounted <=
+              vi.v[env.start_state()] + std::pow(0.99, 1000) / 0.01 + 4 * learned.sd_discounted / 10.0);
+    }
+}

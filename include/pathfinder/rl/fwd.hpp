@@ -13,6 +13,8 @@ enum class reward_preset : std::uint8_t;
 class epsilon_greedy;
 template<typename Scalar>
 class table_policy;
+template<typename Values>
+class greedy_policy;
 struct environment_config;
 struct transition;
 struct step_result;

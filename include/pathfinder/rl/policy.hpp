@@ -68,6 +68,25 @@ private:
     const basic_q_table<Scalar> *table_;
 };
 
+/// The greedy policy of a learner or a basic_q_table with the library's own tie rule
+/// (`values.greedy(s, generator)`, ties uniformly at random from rng(derive_seed(seed, 3)), the
+/// generator evaluate_greedy uses), callable as `policy(state)` for execute_policy. Each copy
+/// has its own generator state, so every run of execute_policy draws the same ties. `values`
+/// must outlive the policy.
+template<typename Values>
+class greedy_policy {
+public:
+    /// Reads `values`; `seed` as evaluate_greedy's.
+    explicit greedy_policy(const Values &values, std::uint64_t seed = 0) noexcept
+        : values_{&values}, generator_{derive_seed(seed, 3)} {}
+    /// The greedy action in s.
+    [[nodiscard]] std::uint32_t operator()(std::uint32_t s) noexcept { return values_->greedy(s, generator_); }
+
+private:
+    const Values *values_;
+    rng generator_;
+};
+
 } // namespace pathfinder
 
 #endif
