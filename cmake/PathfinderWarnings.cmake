@@ -19,6 +19,11 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
       target_compile_options(pathfinder_dev_flags INTERFACE -Wno-maybe-uninitialized)
     endif()
   endif()
+  if(NOT PATHFINDER_HOT_INLINE)
+    # Forced inlining doubles the compile time of every search instantiation; the test build
+    # measures no speed, so it compiles the hot path as plain inline functions (same results).
+    target_compile_definitions(pathfinder_dev_flags INTERFACE PATHFINDER_NO_HOT_INLINE)
+  endif()
 elseif(MSVC)
   target_compile_options(pathfinder_dev_flags INTERFACE /W4 /permissive-)
   if(PATHFINDER_WARNINGS_AS_ERRORS)

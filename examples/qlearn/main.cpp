@@ -33,7 +33,13 @@ constexpr const char *description =
     "Trains a tabular agent (or runs value iteration) on an ASCII or MovingAI map, then follows its greedy "
     "policy from the start and compares the path with the BFS optimum. --start/--goal override the map's S "
     "and G. The exponential schedule halves epsilon at mid-training; the linear one goes from epsilon0 to 0 "
-    "over the episodes. --render draws the greedy path (on stderr with --json, so stdout stays one JSON object).";
+    "over the episodes. --render draws the greedy path (on stderr with --json, so stdout stays one JSON object). "
+    "Rewards: a preset (default cost: every move -1, bumps included, goal 0), then any of --goal-reward, "
+    "--step-reward, --bump-penalty (a bump costs the step reward plus this extra penalty, default 0: a bump is "
+    "a step that did not move) and --hazard-reward override it. Before training, value iteration checks that "
+    "the optimal policy reaches the goal under these rewards and gamma; if not, the program says why and exits 2. "
+    "Training stops when the greedy path has reached the goal with the same length at --greedy-stop PATIENCE "
+    "consecutive checks, one every EVERY episodes (default 50,5).";
 
 struct settings {
     std::string map_file;
@@ -47,8 +53,11 @@ struct settings {
     std::uint64_t max_steps{1000};
     std::uint64_t seed{0};
     environment_config environment{};
+    std::string preset{"cost"};
+    std::optional<double> goal_reward, step_reward, bump_penalty, hazard_reward;
     double q_init{0.0};
     early_stopping early_stop{};
+    greedy_stopping greedy_stop{};
     std::string save_q, load_q;
     bool render{false};
     bool json{false};
@@ -69,9 +78,24 @@ early_stopping parse_early_stop(const std::string &text) {
     return early_stopping{static_cast<std::uint32_t>(window), tolerance, 0};
 }
 
+/// "EVERY,PATIENCE" or "off".
+greedy_stopping parse_greedy_stop(const std::string &text) {
+    if (text == "off") { return greedy_stopping{0, 0}; }
+    const auto comma = text.find(',');
+    std::uint64_t every = 0, patience = 0;
+    if (comma == std::string::npos || !cli::parse_count(text.substr(0, comma), every).empty() ||
+        !cli::parse_count(text.substr(comma + 1), patience).empty()) {
+        throw cli::usage_error{"--greedy-stop: expected EVERY,PATIENCE or off, got '" + cli::clip(text) + "'"};
+    }
+    if (every == 0 || every > 0xFFFFFFFFu || patience == 0 || patience > 0xFFFFFFFFu) {
+        throw cli::usage_error{"--greedy-stop: EVERY and PATIENCE must be in [1, 4294967295]"};
+    }
+    return greedy_stopping{static_cast<std::uint32_t>(every), static_cast<std::uint32_t>(patience)};
+}
+
 /// Declares every flag on `app`; each value is range-checked by CLI11, so an impossible one
 /// names its flag.
-void add_flags(CLI::App &app, settings &s, std::string &early_stop, std::string &hazard) {
+void add_flags(CLI::App &app, settings &s, std::string &early_stop, std::string &greedy_stop, std::string &hazard) {
     const auto reward_range = cli::number_in(-max_reward_magnitude, false, max_reward_magnitude, false);
     app.add_option("--map", s.map_file, "an ASCII or MovingAI map file")->required();
     cli::add_point(app, "--start", s.start, "start cell (default: the map's S)");
@@ -93,20 +117,25 @@ void add_flags(CLI::App &app, settings &s, std::string &early_stop, std::string 
     app.add_option("--seed", s.seed, "random seed")->check(cli::count_in(0, std::numeric_limits<std::uint64_t>::max()))->capture_default_str();
     app.add_option("--slip", s.environment.slip, "slip probability in [0, 1)")
         ->check(cli::number_in(0.0, false, 1.0, true))->capture_default_str();
-    app.add_option("--goal-reward", s.environment.rewards.goal, "reward for entering the goal")
-        ->check(reward_range)->capture_default_str();
-    app.add_option("--step-reward", s.environment.rewards.step, "reward of an ordinary move")
-        ->check(reward_range)->capture_default_str();
-    app.add_option("--bump-reward", s.environment.rewards.bump, "reward of a move into a wall")
-        ->check(reward_range)->capture_default_str();
-    app.add_option("--hazard-reward", s.environment.rewards.hazard, "reward for entering a hazard")
-        ->check(reward_range)->capture_default_str();
+    app.add_option("--rewards", s.preset, "reward preset: success (goal +1, step 0), cost (every move -1, goal 0) or "
+                                          "cost_goal100 (cost with goal +100)")
+        ->check(cli::one_of({"success", "cost", "cost_goal100"}))->capture_default_str();
+    app.add_option("--goal-reward", s.goal_reward, "reward for entering the goal (overrides the preset)")->check(reward_range);
+    app.add_option("--step-reward", s.step_reward, "reward of an ordinary move (overrides the preset)")->check(reward_range);
+    app.add_option("--bump-penalty", s.bump_penalty,
+                   "extra reward of a move into a wall on top of the step reward (a bump is a step that did not move; "
+                   "default 0)")
+        ->check(reward_range);
+    app.add_option("--hazard-reward", s.hazard_reward, "reward for entering a hazard (overrides the preset)")->check(reward_range);
     app.add_option("--hazard", hazard, "what a hazard does")->check(cli::one_of({"terminate", "restart"}))
         ->capture_default_str();
     app.add_option("--terrain-weight", s.environment.rewards.terrain_weight, "terrain cost weight in [0, 1e6]")
         ->check(cli::number_in(0.0, false, max_reward_magnitude, false))->capture_default_str();
     app.add_option("--q-init", s.q_init, "initial Q-value")->check(reward_range)->capture_default_str();
     app.add_option("--early-stop", early_stop, "reward-plateau early stopping: WINDOW,TOLERANCE or off")
+        ->capture_default_str();
+    app.add_option("--greedy-stop", greedy_stop, "greedy early stopping: a greedy check every EVERY episodes, stop after "
+                                                 "PATIENCE equal successful checks (EVERY,PATIENCE or off)")
         ->capture_default_str();
     app.add_option("--save-q", s.save_q, "write the Q-table to FILE");
     app.add_option("--load-q", s.load_q, "start from the Q-table in FILE");
@@ -115,11 +144,24 @@ void add_flags(CLI::App &app, settings &s, std::string &early_stop, std::string 
 }
 
 /// Checks what CLI11 cannot: combinations of flags.
-void finish(settings &s, const std::string &early_stop, const std::string &hazard) {
+void finish(settings &s, const std::string &early_stop, const std::string &greedy_stop, const std::string &hazard) {
     if (s.algorithm == "value-iteration" && !s.load_q.empty()) {
         throw cli::usage_error{"--load-q: not used by value-iteration"};
     }
     s.early_stop = parse_early_stop(early_stop);
+    s.greedy_stop = parse_greedy_stop(greedy_stop);
+    reward_preset preset{};
+    (void)parse_reward_preset(s.preset, preset);
+    const double terrain_weight = s.environment.rewards.terrain_weight;
+    s.environment.rewards = rewards_of(preset);
+    s.environment.rewards.terrain_weight = terrain_weight;
+    if (s.goal_reward) { s.environment.rewards.goal = *s.goal_reward; }
+    if (s.step_reward) { s.environment.rewards.step = *s.step_reward; }
+    if (s.bump_penalty) { s.environment.rewards.bump_extra = *s.bump_penalty; }
+    if (s.hazard_reward) { s.environment.rewards.hazard = *s.hazard_reward; }
+    if (std::abs(s.environment.rewards.bump()) > max_reward_magnitude) {
+        throw cli::usage_error{"--bump-penalty: the step reward plus the bump penalty must lie in [-1e+06, 1e+06]"};
+    }
     s.environment.rewards.on_hazard = hazard == "terminate" ? hazard_mode::terminate : hazard_mode::restart;
     s.environment.max_steps = static_cast<std::uint32_t>(s.max_steps);
 }
@@ -148,6 +190,8 @@ struct summary {
     greedy_result greedy{};
     std::optional<double> v_start{};
     q_table table{};
+    std::optional<censored_count> to_success{}; ///< Episodes to the first greedy success (learners only).
+    std::optional<censored_count> to_optimal{}; ///< Episodes to the first optimal greedy path.
 };
 
 schedule epsilon_schedule(const settings &s) {
@@ -161,22 +205,28 @@ double milliseconds_since(std::chrono::steady_clock::time_point t0) {
 }
 
 template<typename Learner>
-summary run_learner(const settings &s, const environment &env) {
-    Learner learner{env.states(), learner_params{s.alpha, s.gamma, s.q_init}};
+summary run_learner(const settings &s, const environment &env, std::int32_t optimal) {
+    epsilon_greedy behaviour;
+    Learner learner = make_learner<Learner>(env.states(), learner_params{s.alpha, s.gamma, s.q_init}, behaviour,
+                                            derive_seed(s.seed, 2));
     if (!s.load_q.empty()) { learner.assign(q_table::load(s.load_q, env.states())); }
     train_config config;
     config.episodes = s.episodes;
     config.epsilon = epsilon_schedule(s);
     config.seed = s.seed;
     config.early_stop = s.early_stop;
+    config.greedy_stop = s.greedy_stop;
+    config.optimal_steps = optimal;
     config.record_episodes = false;
     summary out;
     const auto t0 = std::chrono::steady_clock::now();
-    const train_result trained = train(learner, env, config);
+    const train_result trained = train(learner, env, config, behaviour);
     out.train_ms = milliseconds_since(t0);
     out.training_steps = trained.training_steps;
     out.episodes_trained = trained.episodes_trained;
     out.stopped_early = trained.stopped_early;
+    out.to_success = trained.to_success;
+    out.to_optimal = trained.to_optimal;
     out.greedy = evaluate_greedy(learner, env, s.seed);
     out.table = learner.table();
     return out;
@@ -224,25 +274,32 @@ int run(const settings &s) {
         throw cli::usage_error{fmt::format("--start: ({}, {}) is a hazard cell and hazards terminate", start.x, start.y)};
     }
     const environment env{loaded.map, start, goal, s.environment};
+    const std::int32_t optimal = bfs_distances(loaded.map, start)[env.goal_state()];
+    // Never train toward a goal the optimal policy does not reach (a bump worth more than a
+    // step, a goal worth less than staying): say why instead.
+    const reward_check check = check_goal_reachable(env, s.gamma);
+    if (!check.ok) {
+        throw cli::usage_error{"the rewards cannot be solved on " + s.map_file + " with gamma " + fmt::format("{}", s.gamma) +
+                               ": " + check.message};
+    }
 
     summary out;
     if (s.algorithm == "value-iteration") {
         out = run_value_iteration(s, env);
     } else if (s.algorithm == "sarsa") {
-        out = run_learner<sarsa>(s, env);
+        out = run_learner<sarsa>(s, env, optimal);
     } else if (s.algorithm == "expected-sarsa") {
-        out = run_learner<expected_sarsa>(s, env);
+        out = run_learner<expected_sarsa>(s, env, optimal);
     } else if (s.algorithm == "double-q") {
-        out = run_learner<double_q_learning>(s, env);
+        out = run_learner<double_q_learning>(s, env, optimal);
     } else {
-        out = run_learner<q_learning>(s, env);
+        out = run_learner<q_learning>(s, env, optimal);
     }
     if (!s.save_q.empty() && !out.table.save(s.save_q)) {
         fmt::print(stderr, "--save-q: cannot write '{}'\n", s.save_q);
         return 1;
     }
 
-    const std::int32_t optimal = bfs_distances(loaded.map, start)[env.goal_state()];
     const greedy_result &g = out.greedy;
     if (s.json) {
         nlohmann::ordered_json j;
@@ -256,6 +313,13 @@ int run(const settings &s) {
         j["return"] = cli::json_number(g.episode_return);
         j["optimal_steps"] = optimal == unreachable_steps ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(optimal);
         if (out.v_start) { j["v_start"] = cli::json_number(*out.v_start); }
+        const auto censored = [](const std::optional<censored_count> &c) {
+            return c && !c->censored ? nlohmann::ordered_json(c->episodes) : nlohmann::ordered_json(nullptr);
+        };
+        if (out.to_success) {
+            j["episodes_to_success"] = censored(out.to_success);
+            j["episodes_to_optimal"] = censored(out.to_optimal);
+        }
         fmt::print("{}\n", cli::json_line(j));
     } else {
         fmt::print("map              {} ({}, {} x {}), start ({}, {}), goal ({}, {})\n", s.map_file,
@@ -271,6 +335,13 @@ int run(const settings &s) {
         fmt::print("greedy return    {}\n", g.episode_return);
         fmt::print("optimal steps    {}\n", optimal == unreachable_steps ? std::string{"unreachable"} : std::to_string(optimal));
         if (out.v_start) { fmt::print("v* at start      {}\n", *out.v_start); }
+        const auto show = [](const censored_count &c) {
+            return c.censored ? fmt::format("not within {} episodes", c.episodes) : fmt::format("{} episodes", c.episodes);
+        };
+        if (out.to_success) {
+            fmt::print("to greedy success {}\n", show(*out.to_success));
+            fmt::print("to greedy optimal {}\n", show(*out.to_optimal));
+        }
     }
     if (s.render) { fmt::print(s.json ? stderr : stdout, "{}", render(loaded.map, env, g.path)); }
     return 0;
@@ -282,10 +353,10 @@ int main(int argc, char **argv) {
     CLI::App app{description, "pathfinder_qlearn"};
     cli::configure(app);
     settings s;
-    std::string early_stop{"off"}, hazard{"terminate"};
-    add_flags(app, s, early_stop, hazard);
+    std::string early_stop{"off"}, greedy_stop{"50,5"}, hazard{"terminate"};
+    add_flags(app, s, early_stop, greedy_stop, hazard);
     return cli::run(app, argc, argv, [&]() {
-        finish(s, early_stop, hazard);
+        finish(s, early_stop, greedy_stop, hazard);
         return run(s);
     });
 }

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "pathfinder/core/atomic_file.hpp"
 
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <stdexcept>
 #include <string>
@@ -63,4 +65,15 @@ TEST_CASE("write_file_atomically throws naming the file when the directory is mi
     }
     CHECK(entries(dir) == 0);
     CHECK_THROWS_AS((void)pathfinder::read_file(file), std::runtime_error);
+}
+
+TEST_CASE("write errors name the destination, not the temporary, and give the system's reason", "[io][atomic]") {
+    // Regression (#13, item 5): "curves_by_run.csv.tmp.4492.0~: cannot create the file".
+    const fs::path dir = scratch("reasons");
+    const fs::path blocker = dir / "a-file";
+    pathfinder::write_file_atomically(blocker, "not a directory\n");
+    const std::string under_file = pathfinder::try_write_file_atomically(blocker / "out.csv", "x");
+    CHECK(under_file == (blocker / "out.csv").string() + ": cannot create the file (its directory does not exist or is not a directory)");
+    CHECK(under_file.find(".tmp.") == std::string::npos);
+    CHECK(pathfinder::detail::system_reason(ENOSPC) == std::string{std::strerror(ENOSPC)});
 }

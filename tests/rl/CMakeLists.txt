@@ -13,16 +13,23 @@ function(pathfinder_qlearn_cli_tests)
   endif()
   set(qlearn $<TARGET_FILE:pathfinder_qlearn>)
   set(data "${PROJECT_SOURCE_DIR}/tests/rl/data")
-  # Fixed seed 1: the study's defaults find the 7-step optimum of small.txt.
+  # Fixed seed 1, the defaults (cost rewards, greedy early stopping): the 7-step optimum of
+  # small.txt, found before the budget; 6 moves at -1 and the goal move at 0 give the return -6.
   add_test(NAME "pathfinder_qlearn: json" COMMAND ${qlearn} --map ${data}/small.txt --episodes 500 --seed 1 --json)
   set_tests_properties("pathfinder_qlearn: json" PROPERTIES LABELS "rl;program"
-    PASS_REGULAR_EXPRESSION "^\\{\"algorithm\": \"q-learning\", \"training_steps\": [1-9][0-9]*, \"episodes_trained\": 500, \"stopped_early\": false, \"train_ms\": [0-9.]+, \"success\": true, \"steps\": 7, \"return\": 1, \"optimal_steps\": 7\\}\n$")
+    PASS_REGULAR_EXPRESSION "^\\{\"algorithm\": \"q-learning\", \"training_steps\": [1-9][0-9]*, \"episodes_trained\": [1-9][0-9]*, \"stopped_early\": true, \"train_ms\": [0-9.]+, \"success\": true, \"steps\": 7, \"return\": -6, \"optimal_steps\": 7, \"episodes_to_success\": [0-9]+, \"episodes_to_optimal\": [0-9]+\\}\n$")
+  # 5000 episodes on the 20x20 study map: training ends when the greedy path is stable, not at
+  # a success plateau and not at the budget (#10).
+  add_test(NAME "pathfinder_qlearn: greedy early stop on 20x20" COMMAND ${qlearn}
+    --map ${PROJECT_SOURCE_DIR}/data/maps/study_20x20.txt --episodes 5000 --json)
+  set_tests_properties("pathfinder_qlearn: greedy early stop on 20x20" PROPERTIES LABELS "rl;program"
+    PASS_REGULAR_EXPRESSION "\"episodes_trained\": [1-4]?[0-9]?[0-9]?[0-9], \"stopped_early\": true, .*\"success\": true, \"steps\": 38, .*\"optimal_steps\": 38")
   add_test(NAME "pathfinder_qlearn: value iteration" COMMAND ${qlearn} --map ${data}/small.txt
-    --algorithm value-iteration --slip 0.1 --json)
+    --algorithm value-iteration --rewards success --slip 0.1 --json)
   set_tests_properties("pathfinder_qlearn: value iteration" PROPERTIES LABELS "rl;program"
     PASS_REGULAR_EXPRESSION "\"success\": true, \"steps\": 7, \"return\": 1, \"optimal_steps\": 7, \"v_start\": 0\\.9[0-9]+\\}")
   add_test(NAME "pathfinder_qlearn: render and early stop" COMMAND ${qlearn} --map ${data}/corridor.txt
-    --algorithm sarsa --early-stop 10,0 --render)
+    --algorithm sarsa --rewards success --greedy-stop off --early-stop 10,0 --render)
   set_tests_properties("pathfinder_qlearn: render and early stop" PROPERTIES LABELS "rl;program"
     PASS_REGULAR_EXPRESSION "episodes trained 20 \\(stopped early\\).*optimal steps    3\n.*S\\*\\*G")
 
@@ -43,6 +50,11 @@ function(pathfinder_qlearn_cli_tests)
       "zero_episodes|--episodes 0|--episodes: must be at least 1"
       "max_steps|--max-steps 0|--max-steps: must be in"
       "early_stop|--early-stop 20|--early-stop: expected WINDOW,TOLERANCE or off"
+      "greedy_stop|--greedy-stop 50|--greedy-stop: expected EVERY,PATIENCE or off"
+      "unsolvable_bump|--bump-penalty 1|the rewards cannot be solved on .*small\\.txt with gamma 0\\.99: a bump \\(0\\) is worth more than a step \\(-1\\): staying forever beats arriving"
+      "terrain_weight|--terrain-weight 1e308|--terrain-weight: must be in \\[0, 1e\\+06\\], got 1e308"
+      "duplicate_flag|--seed 1 --seed 2|--seed: given more than once"
+      "preset|--rewards gold|--rewards: unknown value 'gold'"
       "algorithm|--algorithm td-lambda|--algorithm: unknown value 'td-lambda'"
       "unknown_flag|--frobnicate|unknown flag '--frobnicate'"
       "blocked_start|--start 3,0|--start: \\(3, 0\\) is blocked"

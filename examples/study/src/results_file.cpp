@@ -3,6 +3,19 @@
 
 namespace pathfinder::experiment {
 
+std::string run_row(const study_data &d, const run_spec &r) {
+    const run_result &x = d.results[r.index];
+    std::string out;
+    fmt::format_to(std::back_inserter(out), "{},{},{},{},{},{},{},{},{},{},{},", r.index, d.maps[r.map].name,
+                   to_string(r.learner), detail::shortest(r.alpha), detail::shortest(r.gamma),
+                   detail::shortest(r.epsilon0), r.episodes, r.seed_index, r.seed, x.success ? 1 : 0, x.steps);
+    fmt::format_to(std::back_inserter(out), "{},{},{},{},{},{},,{:.3f}\n", x.optimal_steps,
+                   x.success ? std::to_string(x.deviation()) : std::string{}, x.episodes_trained,
+                   x.stopped_early ? 1 : 0, x.training_steps, detail::shortest(x.greedy_return),
+                   d.timing ? x.train_ms : 0.0);
+    return out;
+}
+
 std::string runs_csv(const study_data &d) {
     std::string out{runs_csv_header};
     for (std::size_t m = 0; m < d.maps.size(); ++m) {
@@ -12,15 +25,20 @@ std::string runs_csv(const study_data &d) {
                        a.expansions, d.timing ? a.time_ms : 0.0);
     }
     for (const run_spec &r : d.runs) {
-        const run_result &x = d.results[r.index];
-        if (!x.done) { continue; }
-        fmt::format_to(std::back_inserter(out), "{},{},{},{},{},{},{},{},{},{},{},", r.index, d.maps[r.map].name,
-                       to_string(r.learner), detail::shortest(r.alpha), detail::shortest(r.gamma),
-                       detail::shortest(r.epsilon0), r.episodes, r.seed_index, r.seed, x.success ? 1 : 0, x.steps);
-        fmt::format_to(std::back_inserter(out), "{},{},{},{},{},{},,{:.3f}\n", x.optimal_steps,
-                       x.success ? std::to_string(x.deviation()) : std::string{}, x.episodes_trained,
-                       x.stopped_early ? 1 : 0, x.training_steps, detail::shortest(x.greedy_return),
-                       d.timing ? x.train_ms : 0.0);
+        if (d.results[r.index].done) { out += run_row(d, r); }
+    }
+    return out;
+}
+
+std::string curve_rows(const study_data &d, const run_spec &r) {
+    const run_result &x = d.results[r.index];
+    std::string out;
+    const std::string key = run_key(d.settings, r);
+    const std::uint64_t size = curve_block_size(r.episodes, d.settings.curve_points);
+    for (std::size_t b = 0; b < x.curve.size(); ++b) {
+        const curve_block &c = x.curve[b];
+        fmt::format_to(std::back_inserter(out), "{},{},{},{},{},{},{}\n", key, b, b * size, c.episodes, c.successes,
+                       c.steps, detail::shortest(c.returns));
     }
     return out;
 }
@@ -28,15 +46,7 @@ std::string runs_csv(const study_data &d) {
 std::string curves_by_run_csv(const study_data &d) {
     std::string out{curves_by_run_header};
     for (const run_spec &r : d.runs) {
-        const run_result &x = d.results[r.index];
-        if (!x.done) { continue; }
-        const std::string key = run_key(d.settings, r);
-        const std::uint64_t size = curve_block_size(r.episodes, d.settings.curve_points);
-        for (std::size_t b = 0; b < x.curve.size(); ++b) {
-            const curve_block &c = x.curve[b];
-            fmt::format_to(std::back_inserter(out), "{},{},{},{},{},{},{}\n", key, b, b * size, c.episodes, c.successes,
-                           c.steps, detail::shortest(c.returns));
-        }
+        if (d.results[r.index].done) { out += curve_rows(d, r); }
     }
     return out;
 }
@@ -47,13 +57,18 @@ void write_run_files(const std::filesystem::path &dir, const study_data &d) {
 }
 
 read_summary read_run_files(const std::filesystem::path &dir, study_data &d) {
+    return read_run_texts(read_file(dir / "runs.csv"), (dir / "runs.csv").string(), read_file(dir / "curves_by_run.csv"),
+                          (dir / "curves_by_run.csv").string(), d);
+}
+
+read_summary read_run_texts(const std::string &runs_text, const std::string &runs_file, const std::string &curves_text,
+                            const std::string &curves_file, study_data &d) {
     std::unordered_map<std::string, std::size_t> index;
     index.reserve(d.runs.size());
     for (const auto &r : d.runs) { index.emplace(run_key(d.settings, r), r.index); }
     read_summary summary;
-    const std::string runs_file = (dir / "runs.csv").string();
     std::vector<run_result> fresh(d.results.size());
-    detail::for_each_csv_row(read_file(dir / "runs.csv"), runs_csv_header, runs_file,
+    detail::for_each_csv_row(runs_text, runs_csv_header, runs_file,
                              [&](std::size_t line, const std::vector<std::string_view> &f) {
         if (f.size() != 19) { throw parse_error{parse_failure{runs_file, line, 0, "expected 19 columns"}}; }
         if (f[2] == "astar") { return; }
@@ -75,14 +90,16 @@ read_summary read_run_files(const std::filesystem::path &dir, study_data &d) {
         x.train_ms = detail::csv_number(f[18], runs_file, line);
         fresh[it->second] = std::move(x);
     });
-    const std::string curves_file = (dir / "curves_by_run.csv").string();
-    detail::for_each_csv_row(read_file(dir / "curves_by_run.csv"), curves_by_run_header, curves_file,
+    detail::for_each_csv_row(curves_text, curves_by_run_header, curves_file,
                              [&](std::size_t line, const std::vector<std::string_view> &f) {
         if (f.size() != 13) { throw parse_error{parse_failure{curves_file, line, 0, "expected 13 columns"}}; }
         const auto it = index.find(detail::join_key(f, detail::curves_key_columns));
         if (it == index.end() || !fresh[it->second].done) { return; }
         auto &curve = fresh[it->second].curve;
         const auto b = static_cast<std::size_t>(detail::csv_count(f[7], curves_file, line));
+        // Block 0 starts a run's record anew: a journal can hold the blocks of a run twice when
+        // a kill fell between its curve rows and its runs row (the run was then run again).
+        if (b == 0) { curve.clear(); }
         if (b != curve.size()) { throw parse_error{parse_failure{curves_file, line, 0, "curve blocks out of order"}}; }
         curve.push_back(curve_block{detail::csv_count(f[9], curves_file, line), detail::csv_count(f[10], curves_file, line),
                                     detail::csv_count(f[11], curves_file, line), detail::csv_number(f[12], curves_file, line)});

@@ -49,6 +49,12 @@ inline constexpr std::string_view runs_csv_header =
 inline constexpr std::string_view curves_by_run_header =
     "map,algorithm,alpha,gamma,epsilon0,episodes,seed,block,first_episode,block_episodes,successes,steps,returns\n";
 
+/// The runs.csv row of run `r` (which must have a result), newline included.
+[[nodiscard]] std::string run_row(const study_data &d, const run_spec &r);
+
+/// The curves_by_run.csv rows of run `r` (which must have a result).
+[[nodiscard]] std::string curve_rows(const study_data &d, const run_spec &r);
+
 /// runs.csv: one row per map with algorithm = astar (steps, expansions, mean search time in
 /// train_ms), then one row per run that has a result, in run-index order. deviation is empty
 /// for a failed run (steps is then the step cap).
@@ -138,6 +144,10 @@ struct read_summary {
 /// twice with different numbers is an error (two shards that disagree); the same row twice is
 /// fine. Throws parse_error naming file and line for a malformed file.
 read_summary read_run_files(const std::filesystem::path &dir, study_data &d);
+
+/// read_run_files on the texts of the two files, named `runs_file` and `curves_file` in errors.
+read_summary read_run_texts(const std::string &runs_text, const std::string &runs_file, const std::string &curves_text,
+                            const std::string &curves_file, study_data &d);
 
 } // namespace pathfinder::experiment
 

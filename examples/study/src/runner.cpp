@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "runner.hpp"
 
+#include <stdexcept>
+
 #include "pathfinder/rl/double_q_learning.hpp"
 #include "pathfinder/rl/expected_sarsa.hpp"
 #include "pathfinder/rl/q_learning.hpp"
@@ -126,6 +128,10 @@ std::size_t run_runs(const study_settings &s, const std::vector<study_map> &maps
             const run_spec &r = runs[todo[i]];
             try {
                 results[r.index] = execute_run(s, r, envs[r.map], maps[r.map].optimal_steps());
+                if (options.on_finished) {
+                    const std::string error = options.on_finished(r);
+                    if (!error.empty()) { throw std::runtime_error{error}; }
+                }
             } catch (...) {
                 const std::lock_guard<std::mutex> lock{failure_mutex};
                 if (!failure) { failure = std::current_exception(); }

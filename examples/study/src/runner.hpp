@@ -98,6 +98,10 @@ struct run_options {
     /// finished (and once at the end); may be empty.
     std::function<void(std::size_t done)> progress{};
     std::chrono::milliseconds progress_interval{200}; ///< See progress.
+    /// Called on the worker thread once a run's result is stored (the journal appends it
+    /// there). A non-empty return is an error (a full disk): no new run is started and
+    /// run_runs throws it as std::runtime_error once the runs in flight are done.
+    std::function<std::string(const run_spec &)> on_finished{};
 };
 
 /// Runs `todo` (indices into `runs`) on a pool of threads and stores each result in

@@ -3,9 +3,10 @@
 #define PATHFINDER_CORE_ATOMIC_FILE_HPP
 
 #include <atomic>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <iterator>
 #include <stdexcept>
 #include <string>
@@ -25,10 +26,21 @@
 
 namespace pathfinder {
 
+namespace detail {
+
+/// The system's words for errno `code` ("No space left on device").
+[[nodiscard]] inline std::string system_reason(int code) {
+    const char *text = std::strerror(code);
+    return text != nullptr ? std::string{text} : "error " + std::to_string(code);
+}
+
+} // namespace detail
+
 /// Writes `contents` to `path` atomically without throwing: into a temporary file beside it,
 /// flushed, then renamed over `path`. A reader, or a run killed half-way, sees the old file or
 /// the new one, never a half-written one. Returns an empty string on success, else a message
-/// naming the file.
+/// that names `path` (not the temporary) and gives the system's reason, e.g.
+/// "results/runs.csv: cannot write the file (No space left on device)".
 [[nodiscard]] inline std::string try_write_file_atomically(const std::filesystem::path &path,
                                                            std::string_view contents) {
     static std::atomic<unsigned> counter{0};
@@ -37,21 +49,34 @@ namespace pathfinder {
     temporary += ".tmp." + std::to_string(PATHFINDER_DETAIL_PROCESS_ID()) + "." +
                  std::to_string(counter.fetch_add(1)) + "~";
     std::error_code ignored;
-    {
-        std::ofstream out{temporary, std::ios::binary | std::ios::trunc};
-        if (!out) { return temporary.string() + ": cannot create the file"; }
-        out.write(contents.data(), static_cast<std::streamsize>(contents.size()));
-        out.close(); // a full disk can show only at close
-        if (!out) {
-            std::filesystem::remove(temporary, ignored);
-            return temporary.string() + ": write failed";
+    errno = 0;
+    std::FILE *out = std::fopen(temporary.string().c_str(), "wb");
+    if (out == nullptr) {
+        const int code = errno;
+        std::string reason = detail::system_reason(code);
+        std::error_code ec;
+        if (!std::filesystem::is_directory(path.parent_path().empty() ? std::filesystem::path{"."} : path.parent_path(), ec)) {
+            reason = "its directory does not exist or is not a directory";
         }
+        return path.string() + ": cannot create the file (" + reason + ")";
+    }
+    errno = 0;
+    const bool written = std::fwrite(contents.data(), 1, contents.size(), out) == contents.size();
+    int code = errno;
+    // A full disk can show only when the buffer is flushed, so fflush and fclose count too.
+    const bool flushed = written && std::fflush(out) == 0;
+    if (written && !flushed) { code = errno; }
+    const bool closed = std::fclose(out) == 0;
+    if (flushed && !closed) { code = errno; }
+    if (!written || !flushed || !closed) {
+        std::filesystem::remove(temporary, ignored);
+        return path.string() + ": cannot write the file (" + detail::system_reason(code != 0 ? code : EIO) + ")";
     }
     std::error_code ec;
     std::filesystem::rename(temporary, path, ec);
     if (ec) {
         std::filesystem::remove(temporary, ignored);
-        return path.string() + ": cannot replace the file: " + ec.message();
+        return path.string() + ": cannot replace the file (" + ec.message() + ")";
     }
     return {};
 }
