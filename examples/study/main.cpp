@@ -9,6 +9,7 @@
 #include <csignal>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -43,7 +44,10 @@ std::atomic<bool> stop_requested{false};
 /// The signal that set it.
 std::atomic<int> stop_signal{0};
 
+/// The first SIGINT or SIGTERM lets the runs in flight finish and writes what is done; a second
+/// one ends the program at once (every finished run is already in the journal).
 extern "C" void on_signal(int signal) {
+    if (stop_requested.load()) { std::_Exit(128 + signal); }
     stop_signal.store(signal);
     stop_requested.store(true);
 }
