@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: MIT
 #include "catch.hpp"
 
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include "pathfinder/core/random.hpp"
 #include "pathfinder/grid/ascii_map.hpp"
@@ -156,4 +158,59 @@ TEST_CASE("load_map detects the format and names missing files", "[ascii][map-fi
     REQUIRE(a);
     CHECK(a.value().format == map_format::ascii);
     CHECK(a.value().start == point{0, 0});
+}
+
+TEST_CASE("ascii round trip: a comment of a lone carriage return survives", "[ascii]") {
+    // The reader drops one '\r' per line (CRLF files); the writer then ends every line with
+    // "\r\n" so a comment that ends in '\r' keeps it.
+    const auto m = parse_ascii_map(";a\nS.\n.G\n");
+    for (const std::string comment : {"\r", "x\r", "\r\r", ""}) {
+        ascii_map edited = m;
+        edited.comments = {comment, "plain"};
+        const std::string text = to_ascii(edited);
+        const auto back = parse_ascii_map(text);
+        CHECK(back.comments == edited.comments);
+        CHECK(back == edited);
+        CHECK(to_ascii(back) == text);
+    }
+    CHECK(to_ascii(m) == ";a\nS.\n.G\n"); // no '\r' anywhere: plain line ends as before
+    ascii_map broken = m;
+    broken.comments = {"two\nlines"};
+    CHECK_THROWS_AS(to_ascii(broken), std::invalid_argument);
+}
+
+TEST_CASE("ascii maps skip a UTF-8 byte-order mark", "[ascii][bom]") {
+    // Before: "ragged row" (the mark counted as three cells of the first row).
+    const auto m = parse_ascii_map("\xEF\xBB\xBFS.\n.G\n", "bom.txt");
+    CHECK(m.map.width() == 2);
+    CHECK(m.start == point{0, 0});
+    const auto commented = parse_ascii_map("\xEF\xBB\xBF; note\nS.\n");
+    CHECK(commented.comments == std::vector<std::string>{" note"});
+    // Only at the very start: the same bytes later are an unknown character.
+    CHECK(failure_of("...\n\xEF\xBB\xBF\n").message.find("unknown map character '\\xEF'") == 0);
+    // The auto-detecting loader sees the format behind the mark.
+    std::istringstream movingai{"\xEF\xBB\xBFtype octile\nheight 1\nwidth 2\nmap\n.@\n"};
+    const auto loaded = try_read_map(movingai, "bom.map");
+    REQUIRE(loaded);
+    CHECK(loaded.value().format == map_format::movingai);
+}
+
+TEST_CASE("ascii maps: the cell budget is the caller's", "[ascii][budget]") {
+    const std::string text = "....\n....\n....\n"; // 12 cells
+    CHECK(try_parse_ascii_map(text, "m.txt", read_options{12}));
+    const auto refused = try_parse_ascii_map(text, "m.txt", read_options{11});
+    REQUIRE_FALSE(refused);
+    CHECK(refused.error().to_string() == "m.txt:3: map has more cells than the limit of 11 (read_options::max_cells)");
+    // The default budget: 4097 rows of 4096 cells is one row too many.
+    const std::string row(4096, '.');
+    std::string big;
+    for (int r = 0; r < 4097; ++r) { big += row + '\n'; }
+    const auto over = try_parse_ascii_map(big, "big.txt");
+    REQUIRE_FALSE(over);
+    CHECK(over.error().line == 4097);
+    CHECK(over.error().message == "map has more cells than the limit of 16777216 (read_options::max_cells)");
+    std::istringstream via_loader{big};
+    CHECK_FALSE(try_read_map(via_loader, "big.txt"));
+    std::istringstream raised{big};
+    CHECK(try_read_map(raised, "big.txt", {}, read_options{max_grid_cells}));
 }

@@ -2,6 +2,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <limits>
 #include <filesystem>
 #include <optional>
 #include <sstream>
@@ -112,9 +113,10 @@ TEST_CASE("the file format is the documented one", "[rl][q_table]") {
 
 namespace {
 
-parse_failure read_failure(const std::string &text, std::optional<std::size_t> expected = std::nullopt) {
+parse_failure read_failure(const std::string &text, std::optional<std::size_t> expected = std::nullopt,
+                           read_options limits = {}) {
     std::istringstream in{text};
-    const auto result = q_table::try_read(in, "table.txt", expected);
+    const auto result = q_table::try_read(in, "table.txt", expected, limits);
     REQUIRE_FALSE(result);
     return result.error();
 }
@@ -164,4 +166,96 @@ TEST_CASE("malformed table files are refused with file, line and column", "[rl][
     std::istringstream trailing_blank{head + "0 0 0 0\r\n0 0 0 0\n\n  \n"};
     CHECK(q_table::try_read(trailing_blank));
     CHECK(q_table::try_load(temp_file("does-not-exist")).error().message == "no such file");
+}
+
+namespace {
+
+parse_failure float_failure(const std::string &text) {
+    std::istringstream in{text};
+    const auto result = basic_q_table<float>::try_read(in, "table.txt");
+    REQUIRE_FALSE(result);
+    return result.error();
+}
+
+} // namespace
+
+TEST_CASE("the declared shape is checked against the budget and the file before allocating", "[rl][q_table][budget]") {
+    // The issue's reproducer: this header with no rows took 8.4 GB and 50 s before the loader
+    // said the table ended after 0 rows. The default budget refuses it from the header...
+    const std::string huge = "pathfinder-q-table 1\nstates 268435456 actions 4 scalar double\n";
+    const parse_failure budget = read_failure(huge);
+    CHECK(budget.line == 2);
+    CHECK(budget.column == 8);
+    CHECK(budget.message == "the header declares 268435456 states, more than the limit of 16777216 (read_options::max_cells)");
+    // ...and with the budget raised the missing rows are seen from the bytes left.
+    const parse_failure length = read_failure(huge, std::nullopt, read_options{max_grid_cells});
+    CHECK(length.message == "the header declares 268435456 states (at least 2147483647 bytes of rows) but only 0 bytes follow");
+    // A small budget is the caller's to set: 3 states read under 3, refused under 2.
+    const std::string three = "pathfinder-q-table 1\nstates 3 actions 4 scalar double\n0 0 0 0\n1 1 1 1\n2 2 2 2\n";
+    std::istringstream fits{three};
+    CHECK(q_table::try_read(fits, "t", std::nullopt, read_options{3}));
+    CHECK(read_failure(three, std::nullopt, read_options{2}).message ==
+          "the header declares 3 states, more than the limit of 2 (read_options::max_cells)");
+    // The length check starts at 64 KiB of table (2048 double states): 2048 states in
+    // 2048 * 8 - 1 bytes (the last row without its line break) read; one byte less is refused
+    // from the length, before allocating.
+    std::string rows;
+    for (int s = 0; s < 2048; ++s) { rows += s + 1 < 2048 ? "0 0 0 1\n" : "0 0 0 1"; }
+    const std::string head_2048 = "pathfinder-q-table 1\nstates 2048 actions 4 scalar double\n";
+    std::istringstream tight{head_2048 + rows};
+    const auto read = q_table::try_read(tight);
+    REQUIRE(read);
+    CHECK(read.value()(2047, 3) == 1.0);
+    CHECK(read_failure(head_2048 + rows.substr(1)).message ==
+          "the header declares 2048 states (at least 16383 bytes of rows) but only 16382 bytes follow");
+    // Below 64 KiB the precise message of the missing row is given instead.
+    CHECK(read_failure("pathfinder-q-table 1\nstates 2047 actions 4 scalar double\n0 0 0 0\n").message ==
+          "the table ends after 1 of 2047 rows");
+}
+
+TEST_CASE("float tables refuse values beyond the range of a float", "[rl][q_table]") {
+    const std::string head = "pathfinder-q-table 1\nstates 1 actions 4 scalar float\n";
+    // Before: 1e39 was stored as inf.
+    const parse_failure big = float_failure(head + "0 1e39 0 0\n");
+    CHECK(big.line == 3);
+    CHECK(big.column == 3);
+    CHECK(big.message == "'1e39' is beyond the range of a float table");
+    CHECK(float_failure(head + "0 0 0 -1e39\n").column == 7);
+    // The largest float itself, as the writer prints it, reads back exactly.
+    basic_q_table<float> table{1};
+    table(0, 2) = std::numeric_limits<float>::max();
+    table(0, 0) = -std::numeric_limits<float>::max();
+    std::stringstream text;
+    table.write(text);
+    const auto back = basic_q_table<float>::try_read(text);
+    REQUIRE(back);
+    CHECK(back.value() == table);
+    // A double table takes 1e39 (and 1e300).
+    std::istringstream wide{"pathfinder-q-table 1\nstates 1 actions 4 scalar double\n1e39 1e300 0 0\n"};
+    const auto doubles = q_table::try_read(wide);
+    REQUIRE(doubles);
+    CHECK(doubles.value()(0, 1) == 1e300);
+}
+
+TEST_CASE("the header's scalar must be the table's type", "[rl][q_table]") {
+    const parse_failure into_double =
+        read_failure("pathfinder-q-table 1\nstates 1 actions 4 scalar float\n0 0 0 0\n");
+    CHECK(into_double.line == 2);
+    CHECK(into_double.column == 27);
+    CHECK(into_double.message == "the file holds a float table where a double table was expected");
+    const parse_failure into_float = float_failure("pathfinder-q-table 1\nstates 1 actions 4 scalar double\n0 0 0 0\n");
+    CHECK(into_float.message == "the file holds a double table where a float table was expected");
+}
+
+TEST_CASE("table files skip a UTF-8 byte-order mark and quote at most 60 characters", "[rl][q_table]") {
+    std::istringstream bom{"\xEF\xBB\xBFpathfinder-q-table 1\nstates 1 actions 4 scalar double\n1 2 3 4\n"};
+    const auto read = q_table::try_read(bom);
+    REQUIRE(read); // before: "not a Q-table"
+    CHECK(read.value()(0, 0) == 1.0);
+    const std::string token(5000000, '7');
+    const std::string head = "pathfinder-q-table 1\nstates 1 actions 4 scalar double\n";
+    const parse_failure long_number = read_failure(head + "0 x" + token + " 0 0\n");
+    CHECK(long_number.message == "'x" + std::string(59, '7') + "...' (5000001 bytes) is not a finite number");
+    CHECK(read_failure("pathfinder-q-table 1\nstates 1 actions 4 scalar " + token + "\n").message.size() < 120);
+    CHECK(read_failure("pathfinder-q-table 1\nstates " + token + " actions 4 scalar double\n").message.size() < 120);
 }

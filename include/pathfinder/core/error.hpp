@@ -3,11 +3,15 @@
 #define PATHFINDER_CORE_ERROR_HPP
 
 #include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <istream>
+#include <optional>
 #include <stdexcept>
 #include <system_error>
 #include <string>
+#include <string_view>
 #include <utility>
 
 namespace pathfinder {
@@ -83,6 +87,76 @@ private:
     parse_failure failure_{};
     bool ok_;
 };
+
+/// Most characters of an offending token that an error message quotes (quote_token): a longer
+/// token is cut there and followed by "..." and its length, so a huge token never floods stderr.
+inline constexpr std::size_t max_quoted_chars = 60;
+
+/// `token` in single quotes for an error message, at most `max_chars` bytes of it: a longer
+/// token is cut (never inside a UTF-8 sequence) and followed by "...' (N bytes)". Every reader
+/// quotes through this one function.
+[[nodiscard]] inline std::string quote_token(std::string_view token, std::size_t max_chars = max_quoted_chars) {
+    if (token.size() <= max_chars) {
+        std::string text;
+        text.reserve(token.size() + 2);
+        text += '\'';
+        text += token;
+        text += '\'';
+        return text;
+    }
+    std::size_t cut = max_chars;
+    // Back up over UTF-8 continuation bytes (10xxxxxx) so the cut falls between characters.
+    while (cut > 0 && (static_cast<unsigned char>(token[cut]) & 0xC0u) == 0x80u) { --cut; }
+    std::string text;
+    text.reserve(cut + 32);
+    text += '\'';
+    text += token.substr(0, cut);
+    text += "...' (";
+    text += std::to_string(token.size());
+    text += " bytes)";
+    return text;
+}
+
+/// The UTF-8 byte-order mark some editors put at the start of a text file.
+inline constexpr std::string_view utf8_bom{"\xEF\xBB\xBF", 3};
+
+/// Removes a leading UTF-8 byte-order mark from `text`; true when there was one. Every text
+/// reader calls this on its first line (or whole text) so a file saved "with BOM" reads the
+/// same as one without.
+inline bool skip_bom(std::string_view &text) noexcept {
+    if (text.substr(0, utf8_bom.size()) != utf8_bom) { return false; }
+    text.remove_prefix(utf8_bom.size());
+    return true;
+}
+
+/// Removes a leading UTF-8 byte-order mark from `line`; true when there was one.
+inline bool skip_bom(std::string &line) {
+    if (line.compare(0, utf8_bom.size(), utf8_bom) != 0) { return false; }
+    line.erase(0, utf8_bom.size());
+    return true;
+}
+
+/// Bytes left in `in` from its current position to its end, or nothing when the stream cannot
+/// tell (a pipe, a stream that does not seek). The position is left where it was. Readers use it
+/// to refuse a header that declares more data than the file holds before allocating for it.
+[[nodiscard]] inline std::optional<std::uint64_t> remaining_bytes(std::istream &in) {
+    if (!in) { return std::nullopt; }
+    const std::istream::pos_type here = in.tellg();
+    if (here == std::istream::pos_type(-1)) {
+        in.clear(in.rdstate() & ~std::ios::failbit);
+        return std::nullopt;
+    }
+    in.seekg(0, std::ios::end);
+    const std::istream::pos_type end = in.tellg();
+    in.clear(in.rdstate() & ~std::ios::failbit);
+    in.seekg(here);
+    if (end == std::istream::pos_type(-1) || end < here || !in) {
+        in.clear(in.rdstate() & ~std::ios::failbit);
+        in.seekg(here);
+        return std::nullopt;
+    }
+    return static_cast<std::uint64_t>(end - here);
+}
 
 namespace detail {
 

@@ -42,8 +42,12 @@ struct ascii_map {
 };
 
 /// Reads an ASCII map without throwing; `file` names the source in error positions.
+///
+/// A map of more than `limits.max_cells` cells is refused while reading, before the grid is
+/// allocated; a leading UTF-8 byte-order mark is skipped.
 [[nodiscard]] inline parse_result<ascii_map> try_read_ascii_map(std::istream &in,
-                                                                std::string_view file = "<stream>") {
+                                                                std::string_view file = "<stream>",
+                                                                read_options limits = {}) {
     detail::line_reader reader{in, file};
     ascii_map result;
     std::vector<std::string> rows;
@@ -76,8 +80,9 @@ struct ascii_map {
                                    std::to_string(rows.front().size()));
         }
         if (static_cast<std::int64_t>(line.size()) * static_cast<std::int64_t>(rows.size() + 1) >
-            max_grid_cells) {
-            return reader.fail("map has more cells than the limit of " + std::to_string(max_grid_cells));
+            limits.cell_limit()) {
+            return reader.fail("map has more cells than the limit of " + std::to_string(limits.cell_limit()) +
+                               " (read_options::max_cells)");
         }
         rows.push_back(line);
     }
@@ -125,16 +130,18 @@ struct ascii_map {
 
 /// Reads an ASCII map from text held in memory.
 [[nodiscard]] inline parse_result<ascii_map> try_parse_ascii_map(std::string_view text,
-                                                                 std::string_view file = "<string>") {
+                                                                 std::string_view file = "<string>",
+                                                                 read_options limits = {}) {
     std::istringstream in{std::string{text}};
-    return try_read_ascii_map(in, file);
+    return try_read_ascii_map(in, file, limits);
 }
 
 /// Loads an ASCII map file without throwing.
-[[nodiscard]] inline parse_result<ascii_map> try_load_ascii_map(const std::filesystem::path &path) {
+[[nodiscard]] inline parse_result<ascii_map> try_load_ascii_map(const std::filesystem::path &path,
+                                                                read_options limits = {}) {
     auto in = detail::open_input(path);
     if (!in) { return in.error(); }
-    return try_read_ascii_map(in.value(), path.string());
+    return try_read_ascii_map(in.value(), path.string(), limits);
 }
 
 /// The symbol the writer uses for (x, y), or 0 when the cell has no ASCII form (a cost above 9,
@@ -152,34 +159,46 @@ struct ascii_map {
 
 #if PATHFINDER_HAS_EXCEPTIONS
 /// Reads an ASCII map; throws parse_error naming file, line and column.
-[[nodiscard]] inline ascii_map read_ascii_map(std::istream &in, std::string_view file = "<stream>") {
-    auto result = try_read_ascii_map(in, file);
+[[nodiscard]] inline ascii_map read_ascii_map(std::istream &in, std::string_view file = "<stream>",
+                                              read_options limits = {}) {
+    auto result = try_read_ascii_map(in, file, limits);
     if (!result) { throw parse_error{result.error()}; }
     return std::move(result).value();
 }
 /// Reads an ASCII map from text in memory; throws parse_error.
-[[nodiscard]] inline ascii_map parse_ascii_map(std::string_view text, std::string_view file = "<string>") {
-    auto result = try_parse_ascii_map(text, file);
+[[nodiscard]] inline ascii_map parse_ascii_map(std::string_view text, std::string_view file = "<string>",
+                                               read_options limits = {}) {
+    auto result = try_parse_ascii_map(text, file, limits);
     if (!result) { throw parse_error{result.error()}; }
     return std::move(result).value();
 }
 /// Loads an ASCII map file; throws parse_error.
-[[nodiscard]] inline ascii_map load_ascii_map(const std::filesystem::path &path) {
-    auto result = try_load_ascii_map(path);
+[[nodiscard]] inline ascii_map load_ascii_map(const std::filesystem::path &path, read_options limits = {}) {
+    auto result = try_load_ascii_map(path, limits);
     if (!result) { throw parse_error{result.error()}; }
     return std::move(result).value();
 }
 
 /// Writes `map` in the ASCII format (comments first). Throws std::invalid_argument when a cell
-/// has no ASCII form (cost above 9, a weighted hazard, start or goal on a blocked cell), rather
-/// than write something that reads back differently.
+/// has no ASCII form (cost above 9, a weighted hazard, start or goal on a blocked cell) or a
+/// comment holds a line break, rather than write something that reads back differently. When a
+/// comment ends in a carriage return, every line is ended with "\r\n" (the reader drops one '\r'
+/// per line), so that comment reads back intact.
 inline void write_ascii_map(std::ostream &out, const ascii_map &map) {
-    for (const auto &comment : map.comments) { out << ';' << comment << '\n'; }
+    bool crlf = false;
+    for (const auto &comment : map.comments) {
+        if (comment.find('\n') != std::string::npos) {
+            throw std::invalid_argument{"write_ascii_map: a comment holds a line break"};
+        }
+        if (!comment.empty() && comment.back() == '\r') { crlf = true; }
+    }
     for (const auto *p : {&map.start, &map.goal}) {
         if (*p && !map.map.passable(**p)) {
             throw std::invalid_argument{"write_ascii_map: start or goal on a blocked cell"};
         }
     }
+    const char *const end_of_line = crlf ? "\r\n" : "\n";
+    for (const auto &comment : map.comments) { out << ';' << comment << end_of_line; }
     std::string row;
     for (std::int32_t y = 0; y < map.map.height(); ++y) {
         row.clear();
@@ -191,7 +210,7 @@ inline void write_ascii_map(std::ostream &out, const ascii_map &map) {
             }
             row.push_back(symbol);
         }
-        out << row << '\n';
+        out << row << end_of_line;
     }
 }
 

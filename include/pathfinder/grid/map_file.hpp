@@ -32,20 +32,24 @@ struct loaded_map {
 };
 
 /// Reads a map of either format without throwing: a text whose first non-blank line starts with
-/// `type ` is MovingAI, anything else ASCII.
+/// `type ` is MovingAI, anything else ASCII (a leading UTF-8 byte-order mark is skipped either
+/// way). `limits` is passed to the reader.
 [[nodiscard]] inline parse_result<loaded_map> try_read_map(std::istream &in, std::string_view file,
-                                                           movingai_options options = {}) {
+                                                           movingai_options options = {},
+                                                           read_options limits = {}) {
     std::ostringstream buffer;
     buffer << in.rdbuf();
     const std::string text = buffer.str();
-    const auto first = text.find_first_not_of(" \t\r\n");
+    std::string_view body{text};
+    skip_bom(body);
+    const auto first = body.find_first_not_of(" \t\r\n");
     std::istringstream stream{text};
-    if (first != std::string::npos && text.compare(first, 5, "type ") == 0) {
-        auto result = try_read_movingai_map(stream, file, options);
+    if (first != std::string_view::npos && body.compare(first, 5, "type ") == 0) {
+        auto result = try_read_movingai_map(stream, file, options, limits);
         if (!result) { return result.error(); }
         return loaded_map{std::move(result).value(), std::nullopt, std::nullopt, map_format::movingai};
     }
-    auto result = try_read_ascii_map(stream, file);
+    auto result = try_read_ascii_map(stream, file, limits);
     if (!result) { return result.error(); }
     auto &ascii = result.value();
     return loaded_map{std::move(ascii.map), ascii.start, ascii.goal, map_format::ascii};
@@ -53,16 +57,18 @@ struct loaded_map {
 
 /// Loads a map file of either format without throwing.
 [[nodiscard]] inline parse_result<loaded_map> try_load_map(const std::filesystem::path &path,
-                                                           movingai_options options = {}) {
+                                                           movingai_options options = {},
+                                                           read_options limits = {}) {
     auto in = detail::open_input(path);
     if (!in) { return in.error(); }
-    return try_read_map(in.value(), path.string(), options);
+    return try_read_map(in.value(), path.string(), options, limits);
 }
 
 #if PATHFINDER_HAS_EXCEPTIONS
 /// Loads a map file of either format; throws parse_error naming file, line and column.
-[[nodiscard]] inline loaded_map load_map(const std::filesystem::path &path, movingai_options options = {}) {
-    auto result = try_load_map(path, options);
+[[nodiscard]] inline loaded_map load_map(const std::filesystem::path &path, movingai_options options = {},
+                                         read_options limits = {}) {
+    auto result = try_load_map(path, options, limits);
     if (!result) { throw parse_error{result.error()}; }
     return std::move(result).value();
 }

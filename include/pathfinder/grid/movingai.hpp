@@ -2,7 +2,10 @@
 #ifndef PATHFINDER_GRID_MOVINGAI_HPP
 #define PATHFINDER_GRID_MOVINGAI_HPP
 
+#include <cstddef>
 #include <cstdint>
+#include <list>
+#include <optional>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -30,10 +33,15 @@ struct movingai_options {
 ///
 /// Header: `type octile`, then `height H` and `width W` (either order), then `map`, then H rows
 /// of W characters. `.` and `G` are passable, `@ O T W` blocked, `S` as configured. Declared
-/// sizes above max_grid_side, or more than max_grid_cells cells, are refused before allocating.
+/// sizes above max_grid_side, or more than `limits.max_cells` cells, are refused before
+/// allocating; so is a header of at least length_check_bytes cells that declares more rows than
+/// the rest of the file can hold (when the stream can tell its length: files and strings can,
+/// pipes cannot). A leading UTF-8
+/// byte-order mark is skipped.
 [[nodiscard]] inline parse_result<grid> try_read_movingai_map(std::istream &in,
                                                               std::string_view file = "<stream>",
-                                                              movingai_options options = {}) {
+                                                              movingai_options options = {},
+                                                              read_options limits = {}) {
     detail::line_reader reader{in, file};
     std::string line;
     std::int64_t width = -1, height = -1;
@@ -51,8 +59,7 @@ struct movingai_options {
         }
         if (key == "type") {
             if (fields[1].text != "octile") {
-                return reader.fail("unsupported map type '" + std::string{fields[1].text} +
-                                       "' (only octile)",
+                return reader.fail("unsupported map type " + quote_token(fields[1].text) + " (only octile)",
                                    fields[1].column);
             }
             have_type = true;
@@ -62,20 +69,31 @@ struct movingai_options {
                 return reader.fail(std::string{key} + " must be a positive integer", fields[1].column);
             }
             if (*value > max_grid_side) {
-                return reader.fail(std::string{key} + " " + std::string{fields[1].text} +
+                return reader.fail(std::string{key} + " " + quote_token(fields[1].text) +
                                        " exceeds the limit of " + std::to_string(max_grid_side),
                                    fields[1].column);
             }
             (key == "height" ? height : width) = *value;
         } else {
-            return reader.fail("unknown header key '" + std::string{key} + "'", 1);
+            return reader.fail("unknown header key " + quote_token(key), 1);
         }
     }
     if (!have_type) { return reader.fail("header has no `type octile` line"); }
     if (width < 0 || height < 0) { return reader.fail("header lacks `height` or `width`"); }
-    if (width * height > max_grid_cells) {
+    if (width * height > limits.cell_limit()) {
         return reader.fail("declared size " + std::to_string(width) + " x " + std::to_string(height) +
-                           " exceeds the limit of " + std::to_string(max_grid_cells) + " cells");
+                           " exceeds the limit of " + std::to_string(limits.cell_limit()) +
+                           " cells (read_options::max_cells)");
+    }
+    // H rows of W characters need H * W bytes and H - 1 line breaks at the least.
+    const auto needed = static_cast<std::uint64_t>(height) * static_cast<std::uint64_t>(width) +
+                        static_cast<std::uint64_t>(height) - 1;
+    if (const auto left = needed >= length_check_bytes ? remaining_bytes(in) : std::nullopt) {
+        if (*left < needed) {
+            return reader.fail("the header declares " + std::to_string(height) + " rows of " +
+                               std::to_string(width) + " cells (at least " + std::to_string(needed) +
+                               " bytes) but only " + std::to_string(*left) + " bytes follow");
+        }
     }
     grid map{static_cast<std::int32_t>(width), static_cast<std::int32_t>(height)};
     std::int32_t y = 0;
@@ -119,10 +137,11 @@ struct movingai_options {
 
 /// Loads a MovingAI `.map` file without throwing.
 [[nodiscard]] inline parse_result<grid> try_load_movingai_map(const std::filesystem::path &path,
-                                                              movingai_options options = {}) {
+                                                              movingai_options options = {},
+                                                              read_options limits = {}) {
     auto in = detail::open_input(path);
     if (!in) { return in.error(); }
-    return try_read_movingai_map(in.value(), path.string(), options);
+    return try_read_movingai_map(in.value(), path.string(), options, limits);
 }
 
 /// One problem of a MovingAI `.scen` file.
@@ -143,32 +162,64 @@ struct scenario {
     std::vector<scenario_problem> problems; ///< In file order.
 };
 
-/// Reads a `.scen` (`version 1` or `version 1.0`; fields separated by tabs or spaces) without
-/// throwing. Columns: bucket, map, width, height, start x, start y, goal x, goal y, optimal length.
-[[nodiscard]] inline parse_result<scenario> try_read_scenario(std::istream &in,
-                                                              std::string_view file = "<stream>") {
-    detail::line_reader reader{in, file};
-    std::string line;
-    scenario result;
-    while (reader.next(line)) {
-        const auto fields = detail::split_fields(line);
-        if (fields.empty()) { continue; }
-        if (result.version.empty()) {
-            if (fields.size() != 2 || fields[0].text != "version" ||
-                (fields[1].text != "1" && fields[1].text != "1.0")) {
-                return reader.fail("the first line must be `version 1` or `version 1.0`", 1);
+/// Reads the problems of a `.scen` one at a time, so a file of any length is read in constant
+/// memory: `version 1` or `version 1.0` first, then one problem per line (fields separated by
+/// tabs or spaces). Columns: bucket, map, width, height, start x, start y, goal x, goal y,
+/// optimal length. A problem whose map would have more than `limits.max_cells` cells is refused.
+/// A leading UTF-8 byte-order mark is skipped. The stream and the file name must outlive it.
+///
+///     scenario_stream scen{in, "arena.map.scen"};
+///     scenario_problem problem;
+///     for (auto more = scen.next(problem); ; more = scen.next(problem)) {
+///         if (!more) { /* more.error() */ break; }
+///         if (!more.value()) { break; } // end of file
+///         /* use problem */
+///     }
+class scenario_stream {
+public:
+    /// Reads from `in`; `file` names the source in failures.
+    explicit scenario_stream(std::istream &in, std::string_view file = "<stream>", read_options limits = {})
+        : reader_{in, file}, limits_{limits} {}
+
+    /// The next problem into `problem`: true, false at the end of the file, or a failure (an
+    /// empty file without a version line is a failure). After a failure or the end, do not call
+    /// again.
+    [[nodiscard]] parse_result<bool> next(scenario_problem &problem) {
+        std::string &line = line_;
+        while (reader_.next(line)) {
+            const auto fields = detail::split_fields(line);
+            if (fields.empty()) { continue; }
+            if (version_.empty()) {
+                if (fields.size() != 2 || fields[0].text != "version" ||
+                    (fields[1].text != "1" && fields[1].text != "1.0")) {
+                    return reader_.fail("the first line must be `version 1` or `version 1.0`", 1);
+                }
+                version_ = std::string{fields[1].text};
+                continue;
             }
-            result.version = std::string{fields[1].text};
-            continue;
+            return parse_line(fields, problem);
         }
+        if (version_.empty()) { return parse_failure{std::string{reader_.file()}, 0, 0, "empty scenario file"}; }
+        return false;
+    }
+
+    /// "1" or "1.0" once the version line has been read, else empty.
+    [[nodiscard]] const std::string &version() const noexcept { return version_; }
+    /// 1-based line last read.
+    [[nodiscard]] std::size_t line() const noexcept { return reader_.line(); }
+    /// A failure at the line last read (for checks the caller makes on a problem).
+    [[nodiscard]] parse_failure fail(std::string message, std::size_t column = 0) const {
+        return reader_.fail(std::move(message), column);
+    }
+
+private:
+    parse_result<bool> parse_line(const std::vector<detail::token> &fields, scenario_problem &problem) const {
         if (fields.size() != 9) {
-            return reader.fail("expected 9 fields (bucket map width height start_x start_y goal_x "
-                               "goal_y optimal_length), found " +
-                                   std::to_string(fields.size()),
-                               1);
+            return reader_.fail("expected 9 fields (bucket map width height start_x start_y goal_x "
+                                "goal_y optimal_length), found " +
+                                    std::to_string(fields.size()),
+                                1);
         }
-        scenario_problem problem;
-        problem.map = std::string{fields[1].text};
         std::int64_t numbers[7] = {};
         const std::size_t integer_fields[7] = {0, 2, 3, 4, 5, 6, 7};
         static constexpr const char *names[7] = {"bucket", "width", "height", "start x",
@@ -177,49 +228,78 @@ struct scenario {
             const auto &field = fields[integer_fields[i]];
             const auto value = detail::parse_integer(field.text);
             if (!value || *value < 0 || *value > max_grid_side) {
-                return reader.fail(std::string{names[i]} + " '" + std::string{field.text} +
-                                       "' is not an integer in 0.." + std::to_string(max_grid_side),
-                                   field.column);
+                return reader_.fail(std::string{names[i]} + " " + quote_token(field.text) +
+                                        " is not an integer in 0.." + std::to_string(max_grid_side),
+                                    field.column);
             }
             numbers[i] = *value;
         }
         problem.bucket = static_cast<std::int32_t>(numbers[0]);
+        problem.map = std::string{fields[1].text};
         problem.map_width = static_cast<std::int32_t>(numbers[1]);
         problem.map_height = static_cast<std::int32_t>(numbers[2]);
         problem.start = point{static_cast<std::int32_t>(numbers[3]), static_cast<std::int32_t>(numbers[4])};
         problem.goal = point{static_cast<std::int32_t>(numbers[5]), static_cast<std::int32_t>(numbers[6])};
-        if (static_cast<std::int64_t>(problem.map_width) * problem.map_height > max_grid_cells) {
-            return reader.fail("scenario map size " + std::to_string(problem.map_width) + " x " +
-                                   std::to_string(problem.map_height) + " exceeds the limit of " +
-                                   std::to_string(max_grid_cells) + " cells",
-                               fields[2].column);
+        if (static_cast<std::int64_t>(problem.map_width) * problem.map_height > limits_.cell_limit()) {
+            return reader_.fail("scenario map size " + std::to_string(problem.map_width) + " x " +
+                                    std::to_string(problem.map_height) + " exceeds the limit of " +
+                                    std::to_string(limits_.cell_limit()) + " cells (read_options::max_cells)",
+                                fields[2].column);
         }
         if (problem.start.x >= problem.map_width || problem.start.y >= problem.map_height ||
             problem.goal.x >= problem.map_width || problem.goal.y >= problem.map_height) {
-            return reader.fail("start or goal lies outside the scenario's " +
-                                   std::to_string(problem.map_width) + " x " +
-                                   std::to_string(problem.map_height) + " map",
-                               fields[4].column);
+            return reader_.fail("start or goal lies outside the scenario's " +
+                                    std::to_string(problem.map_width) + " x " +
+                                    std::to_string(problem.map_height) + " map",
+                                fields[4].column);
         }
         const auto length = detail::parse_finite(fields[8].text);
         if (!length || *length < 0) {
-            return reader.fail("optimal length '" + std::string{fields[8].text} +
-                                   "' is not a finite non-negative number",
-                               fields[8].column);
+            return reader_.fail("optimal length " + quote_token(fields[8].text) +
+                                    " is not a finite non-negative number",
+                                fields[8].column);
         }
         problem.optimal_length = *length;
-        problem.line = reader.line();
+        problem.line = reader_.line();
+        return true;
+    }
+
+    detail::line_reader reader_;
+    read_options limits_;
+    std::string version_;
+    std::string line_;
+};
+
+/// Reads a whole `.scen` (see scenario_stream for the format) without throwing. A file of more
+/// than `limits.max_scenario_problems` problems is refused at the first problem past the limit
+/// (stream longer files with scenario_stream).
+[[nodiscard]] inline parse_result<scenario> try_read_scenario(std::istream &in,
+                                                              std::string_view file = "<stream>",
+                                                              read_options limits = {}) {
+    scenario_stream stream{in, file, limits};
+    scenario result;
+    scenario_problem problem;
+    for (;;) {
+        auto more = stream.next(problem);
+        if (!more) { return more.error(); }
+        if (!more.value()) { break; }
+        if (result.problems.size() >= limits.max_scenario_problems) {
+            return stream.fail("more than " + std::to_string(limits.max_scenario_problems) +
+                               " problems (read_options::max_scenario_problems; scenario_stream reads "
+                               "any number)");
+        }
         result.problems.push_back(std::move(problem));
     }
-    if (result.version.empty()) { return parse_failure{std::string{file}, 0, 0, "empty scenario file"}; }
+    result.version = stream.version();
     return result;
 }
 
 /// Loads a `.scen` file without throwing.
-[[nodiscard]] inline parse_result<scenario> try_load_scenario(const std::filesystem::path &path) {
+[[nodiscard]] inline parse_result<scenario> try_load_scenario(const std::filesystem::path &path,
+                                                              read_options limits = {}) {
     auto in = detail::open_input(path);
     if (!in) { return in.error(); }
-    return try_read_scenario(in.value(), path.string());
+    return try_read_scenario(in.value(), path.string(), limits);
 }
 
 /// Where the map of the scenario file `scen_path` is: `X.map` beside `X.map.scen` when it
@@ -255,36 +335,147 @@ template<typename Cell>
     return scaled;
 }
 
-/// `map` at the size `problem` expects: itself when the sizes agree, scaled otherwise.
+/// `map` at the size `problem` expects: itself when the sizes agree, scaled otherwise. Checks
+/// no budget: for sizes read from a file use basic_scaled_map_cache, which does.
 template<typename Cell>
 [[nodiscard]] basic_grid<Cell> fit_to_scenario(const basic_grid<Cell> &map, const scenario_problem &problem) {
     if (map.width() == problem.map_width && map.height() == problem.map_height) { return map; }
     return scale_nearest(map, problem.map_width, problem.map_height);
 }
 
+/// A map at one scenario size, as basic_scaled_map_cache::fit returns it.
+template<typename Cell = std::uint8_t>
+struct basic_fitted_map {
+    const basic_grid<Cell> *map{nullptr}; ///< The source itself or a cached scaled copy.
+    /// 0 for the source; otherwise a number no other copy of this cache has had, so a caller
+    /// that built something on a copy (a solver) knows to rebuild it when the id changes, even
+    /// if a new copy happens to reuse the address of an evicted one.
+    std::uint64_t id{0};
+};
+
+/// Scaled copies of one map for the sizes a `.scen` asks for, kept for reuse with a bound: at
+/// most `max_maps` copies, whose cells together stay within `limits.max_cells`. A size whose
+/// copy alone would exceed the budget is refused with a failure naming the scenario file, its
+/// line and the limit; room for a new copy is made by dropping the least recently used ones.
+/// The source map must outlive the cache; a pointer from fit() stays valid until a later fit()
+/// drops that copy (its id no longer returned).
+///
+///     scaled_map_cache maps{loaded.map};
+///     std::uint64_t built_for = ~0ull; std::unique_ptr<solver> solve;
+///     for (const auto &problem : scen.problems) {
+///         auto fitted = maps.fit(problem, scen_file);
+///         if (!fitted) { /* fitted.error() */ }
+///         if (fitted.value().id != built_for) { solve = make(*fitted.value().map); built_for = fitted.value().id; }
+///     }
+template<typename Cell = std::uint8_t>
+class basic_scaled_map_cache {
+public:
+    /// Default bound on the number of scaled copies kept.
+    static constexpr std::size_t default_max_maps = 4;
+
+    /// A cache of scaled copies of `source` (which must outlive it).
+    explicit basic_scaled_map_cache(const basic_grid<Cell> &source, read_options limits = {},
+                                    std::size_t max_maps = default_max_maps)
+        : source_{&source}, limits_{limits}, max_maps_{max_maps == 0 ? 1 : max_maps} {}
+
+    /// The map at `width` x `height`: the source when the sizes agree, else a scaled copy
+    /// (made now, or kept from before). `file` and `line` name the request in a failure.
+    [[nodiscard]] parse_result<basic_fitted_map<Cell>> fit(std::int32_t width, std::int32_t height,
+                                                           std::string_view file = "<scenario>",
+                                                           std::size_t line = 0) {
+        if (width == source_->width() && height == source_->height()) {
+            return basic_fitted_map<Cell>{source_, 0};
+        }
+        const std::int64_t cells = static_cast<std::int64_t>(width) * static_cast<std::int64_t>(height);
+        if (width <= 0 || height <= 0 || width > max_grid_side || height > max_grid_side ||
+            cells > limits_.cell_limit()) {
+            return parse_failure{std::string{file}, line, 0,
+                                 "the map scaled to " + std::to_string(width) + " x " + std::to_string(height) +
+                                     " would exceed the limit of " + std::to_string(limits_.cell_limit()) +
+                                     " cells (read_options::max_cells)"};
+        }
+        if (source_->width() <= 0 || source_->height() <= 0) {
+            return parse_failure{std::string{file}, line, 0, "an empty map cannot be scaled"};
+        }
+        ++clock_;
+        for (auto &held : entries_) {
+            if (held.map.width() == width && held.map.height() == height) {
+                held.used = clock_;
+                return basic_fitted_map<Cell>{&held.map, held.id};
+            }
+        }
+        // Drop the least recently used copies until the new one fits both bounds.
+        while (!entries_.empty() && (entries_.size() >= max_maps_ || cells_ + cells > limits_.cell_limit())) {
+            auto oldest = entries_.begin();
+            for (auto it = entries_.begin(); it != entries_.end(); ++it) {
+                if (it->used < oldest->used) { oldest = it; }
+            }
+            cells_ -= oldest->cells;
+            entries_.erase(oldest);
+        }
+        entries_.push_back(entry{scale_nearest(*source_, width, height), cells, ++next_id_, clock_});
+        cells_ += cells;
+        return basic_fitted_map<Cell>{&entries_.back().map, entries_.back().id};
+    }
+
+    /// The map at the size `problem` expects (see the other overload); a failure names `file`
+    /// and the problem's line.
+    [[nodiscard]] parse_result<basic_fitted_map<Cell>> fit(const scenario_problem &problem,
+                                                           std::string_view file = "<scenario>") {
+        return fit(problem.map_width, problem.map_height, file, problem.line);
+    }
+
+    /// Number of scaled copies held (the source is not counted).
+    [[nodiscard]] std::size_t size() const noexcept { return entries_.size(); }
+    /// Cells of all scaled copies held.
+    [[nodiscard]] std::int64_t cells() const noexcept { return cells_; }
+    /// The bound on the number of copies.
+    [[nodiscard]] std::size_t max_maps() const noexcept { return max_maps_; }
+
+private:
+    struct entry {
+        basic_grid<Cell> map;
+        std::int64_t cells;
+        std::uint64_t id;
+        std::uint64_t used;
+    };
+    const basic_grid<Cell> *source_;
+    read_options limits_;
+    std::size_t max_maps_;
+    std::list<entry> entries_; // a list: adding or dropping one copy never moves the others
+    std::int64_t cells_{0};
+    std::uint64_t next_id_{0};
+    std::uint64_t clock_{0};
+};
+
+/// The cache for the default one-byte grid.
+using scaled_map_cache = basic_scaled_map_cache<>;
+
 #if PATHFINDER_HAS_EXCEPTIONS
 /// Reads a MovingAI `.map`; throws parse_error.
 [[nodiscard]] inline grid read_movingai_map(std::istream &in, std::string_view file = "<stream>",
-                                            movingai_options options = {}) {
-    auto result = try_read_movingai_map(in, file, options);
+                                            movingai_options options = {}, read_options limits = {}) {
+    auto result = try_read_movingai_map(in, file, options, limits);
     if (!result) { throw parse_error{result.error()}; }
     return std::move(result).value();
 }
 /// Loads a MovingAI `.map` file; throws parse_error.
-[[nodiscard]] inline grid load_movingai_map(const std::filesystem::path &path, movingai_options options = {}) {
-    auto result = try_load_movingai_map(path, options);
+[[nodiscard]] inline grid load_movingai_map(const std::filesystem::path &path, movingai_options options = {},
+                                            read_options limits = {}) {
+    auto result = try_load_movingai_map(path, options, limits);
     if (!result) { throw parse_error{result.error()}; }
     return std::move(result).value();
 }
 /// Reads a `.scen`; throws parse_error.
-[[nodiscard]] inline scenario read_scenario(std::istream &in, std::string_view file = "<stream>") {
-    auto result = try_read_scenario(in, file);
+[[nodiscard]] inline scenario read_scenario(std::istream &in, std::string_view file = "<stream>",
+                                            read_options limits = {}) {
+    auto result = try_read_scenario(in, file, limits);
     if (!result) { throw parse_error{result.error()}; }
     return std::move(result).value();
 }
 /// Loads a `.scen` file; throws parse_error.
-[[nodiscard]] inline scenario load_scenario(const std::filesystem::path &path) {
-    auto result = try_load_scenario(path);
+[[nodiscard]] inline scenario load_scenario(const std::filesystem::path &path, read_options limits = {}) {
+    auto result = try_load_scenario(path, limits);
     if (!result) { throw parse_error{result.error()}; }
     return std::move(result).value();
 }

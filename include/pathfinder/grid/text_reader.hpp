@@ -14,11 +14,47 @@
 #include <vector>
 
 #include "../core/error.hpp"
+#include "grid.hpp"
+
+namespace pathfinder {
+
+/// The cell budget of the map readers and of scaled scenario maps when the caller sets none:
+/// 2^24 cells (4096 x 4096, 16 MiB of one-byte cells; every MovingAI benchmark map fits).
+/// A file that declares more is refused before anything is allocated; `read_options::max_cells`
+/// raises it up to max_grid_cells.
+inline constexpr std::int64_t default_max_cells = std::int64_t{1} << 24;
+
+/// The most problems try_read_scenario keeps when the caller sets none: 2^20 (a MovingAI
+/// benchmark `.scen` has a few thousand). Longer files can be streamed (for_each_scenario_problem).
+inline constexpr std::size_t default_max_scenario_problems = std::size_t{1} << 20;
+
+/// Readers compare a declared size with the bytes left in the input (remaining_bytes) only when
+/// what they would allocate for it reaches this many bytes (64 KiB): a small file that ends
+/// early gets the more precise message of the row where it ends instead.
+inline constexpr std::uint64_t length_check_bytes = std::uint64_t{1} << 16;
+
+/// Limits every text reader checks before it allocates, so a hostile or corrupt file is refused
+/// with a message naming the file and the limit instead of exhausting memory.
+struct read_options {
+    /// Most cells of a map (or of a scaled scenario map, or states of a Q-table); values above
+    /// max_grid_cells are treated as max_grid_cells.
+    std::int64_t max_cells{default_max_cells};
+    /// Most problems of a `.scen` read whole.
+    std::size_t max_scenario_problems{default_max_scenario_problems};
+
+    /// max_cells clamped to [0, max_grid_cells].
+    [[nodiscard]] constexpr std::int64_t cell_limit() const noexcept {
+        return max_cells < 0 ? 0 : (max_cells > max_grid_cells ? max_grid_cells : max_cells);
+    }
+};
+
+} // namespace pathfinder
 
 namespace pathfinder::detail {
 
-/// Reads a text stream line by line, counting lines and dropping a trailing '\r', so every
-/// reader reports positions the same way and accepts files written on Windows.
+/// Reads a text stream line by line, counting lines, dropping a trailing '\r' and a leading
+/// UTF-8 byte-order mark, so every reader reports positions the same way and accepts files
+/// written on Windows.
 class line_reader {
 public:
     line_reader(std::istream &in, std::string_view file) : in_{in}, file_{file} {}
@@ -27,6 +63,7 @@ public:
     bool next(std::string &line) {
         if (!std::getline(in_, line)) { return false; }
         ++line_;
+        if (line_ == 1) { skip_bom(line); }
         if (!line.empty() && line.back() == '\r') { line.pop_back(); }
         return true;
     }

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <istream>
+#include <limits>
 #include <optional>
 #include <ostream>
 #include <sstream>
@@ -99,10 +100,14 @@ template<typename Scalar>
 ///
 /// Line 1 names the format and its version. Line 2 is the shape header. Row s is on line s + 3.
 /// Numbers are written with 17 significant digits (as doubles, also for float tables), so a
-/// table written and read back is identical bit for bit; they must be finite. Blank lines after
-/// the last row are ignored; anything else (a wrong shape, a missing or extra row, a row of more
-/// or fewer than 4 numbers, a token that is not a finite number) is refused with a
-/// `parse_failure` naming file, line and column.
+/// table written and read back is identical bit for bit; they must be finite (and within the
+/// range of a float for a float table). Blank lines after the last row are ignored; anything
+/// else (a wrong shape, a `scalar` other than the table's type, a missing or extra row, a row of
+/// more or fewer than 4 numbers, a token that is not a finite number) is refused with a
+/// `parse_failure` naming file, line and column. The declared state count is checked against
+/// the budget `read_options::max_cells` and, for a table of at least length_check_bytes bytes
+/// when the stream can tell its length, against the bytes left in the file (a row takes at
+/// least 8) before the table is allocated.
 template<typename Scalar>
 class basic_q_table {
     static_assert(std::is_same_v<Scalar, float> || std::is_same_v<Scalar, double>,
@@ -185,10 +190,12 @@ public:
     }
 
     /// Reads a table without throwing; `file` names the source in failures. With
-    /// `expected_states`, a table of another number of states is refused.
+    /// `expected_states`, a table of another number of states is refused; a table of more than
+    /// `limits.max_cells` states is refused before anything is allocated. A leading UTF-8
+    /// byte-order mark is skipped.
     [[nodiscard]] static parse_result<basic_q_table>
     try_read(std::istream &in, std::string_view file = "<stream>",
-             std::optional<std::size_t> expected_states = std::nullopt) {
+             std::optional<std::size_t> expected_states = std::nullopt, read_options limits = {}) {
         detail::line_reader reader{in, file};
         std::string line;
         if (!reader.next(line) || line != "pathfinder-q-table 1") {
@@ -201,21 +208,40 @@ public:
             return reader.fail("the shape line must read 'states S actions 4 scalar double|float'", 1);
         }
         const auto rows = detail::parse_integer(header[1].text);
-        if (!rows || *rows < 0 || *rows > max_grid_cells) {
-            return reader.fail("bad state count '" + std::string{header[1].text} + "'", header[1].column);
+        if (!rows || *rows < 0) {
+            return reader.fail("bad state count " + quote_token(header[1].text), header[1].column);
         }
         if (header[3].text != "4") {
-            return reader.fail("a grid Q-table has 4 actions, not '" + std::string{header[3].text} + "'",
+            return reader.fail("a grid Q-table has 4 actions, not " + quote_token(header[3].text),
                                header[3].column);
         }
         if (header[5].text != "double" && header[5].text != "float") {
-            return reader.fail("scalar must be double or float, not '" + std::string{header[5].text} + "'",
+            return reader.fail("scalar must be double or float, not " + quote_token(header[5].text),
                                header[5].column);
+        }
+        if (header[5].text != detail::scalar_name<Scalar>()) {
+            return reader.fail("the file holds a " + std::string{header[5].text} + " table where a " +
+                                   detail::scalar_name<Scalar>() + " table was expected",
+                               header[5].column);
+        }
+        if (*rows > limits.cell_limit()) {
+            return reader.fail("the header declares " + std::to_string(*rows) + " states, more than the limit of " +
+                                   std::to_string(limits.cell_limit()) + " (read_options::max_cells)",
+                               header[1].column);
         }
         const auto count = static_cast<std::size_t>(*rows);
         if (expected_states && count != *expected_states) {
             return reader.fail("table has " + std::to_string(count) + " states where " +
                                    std::to_string(*expected_states) + " were expected (wrong map?)",
+                               header[1].column);
+        }
+        // Each row is at least "0 0 0 0" and a line break; the last may lack the break.
+        const std::uint64_t table_bytes = std::uint64_t{count} * actions * sizeof(Scalar);
+        if (const auto left = table_bytes >= length_check_bytes ? remaining_bytes(in) : std::nullopt;
+            left && *left < 8 * std::uint64_t{count} - 1) {
+            return reader.fail("the header declares " + std::to_string(count) + " states (at least " +
+                                   std::to_string(8 * std::uint64_t{count} - 1) + " bytes of rows) but only " +
+                                   std::to_string(*left) + " bytes follow",
                                header[1].column);
         }
         basic_q_table table{count};
@@ -232,8 +258,14 @@ public:
             for (std::size_t a = 0; a < actions; ++a) {
                 const auto value = detail::parse_finite(fields[a].text);
                 if (!value) {
-                    return reader.fail("'" + std::string{fields[a].text} + "' is not a finite number",
-                                       fields[a].column);
+                    return reader.fail(quote_token(fields[a].text) + " is not a finite number", fields[a].column);
+                }
+                if constexpr (std::is_same_v<Scalar, float>) {
+                    constexpr double largest = static_cast<double>(std::numeric_limits<float>::max());
+                    if (*value > largest || *value < -largest) {
+                        return reader.fail(quote_token(fields[a].text) + " is beyond the range of a float table",
+                                           fields[a].column);
+                    }
                 }
                 table(s, a) = static_cast<Scalar>(*value);
             }
@@ -248,18 +280,20 @@ public:
 
     /// Loads a table file without throwing (see try_read).
     [[nodiscard]] static parse_result<basic_q_table>
-    try_load(const std::filesystem::path &path, std::optional<std::size_t> expected_states = std::nullopt) {
+    try_load(const std::filesystem::path &path, std::optional<std::size_t> expected_states = std::nullopt,
+             read_options limits = {}) {
         auto in = detail::open_input(path);
         if (!in) { return in.error(); }
-        return try_read(in.value(), path.string(), expected_states);
+        return try_read(in.value(), path.string(), expected_states, limits);
     }
 
 #if PATHFINDER_HAS_EXCEPTIONS
     /// Loads a table file; throws parse_error (file, line, column, message) when it is malformed
     /// or, with `expected_states`, of the wrong shape.
     [[nodiscard]] static basic_q_table load(const std::filesystem::path &path,
-                                            std::optional<std::size_t> expected_states = std::nullopt) {
-        auto result = try_load(path, expected_states);
+                                            std::optional<std::size_t> expected_states = std::nullopt,
+                                            read_options limits = {}) {
+        auto result = try_load(path, expected_states, limits);
         if (!result) { throw parse_error{result.error()}; }
         return std::move(result).value();
     }
