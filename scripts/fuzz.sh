@@ -1,0 +1,67 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
+# Builds the libFuzzer targets of the text readers (the `fuzz` preset: clang++, libFuzzer, ASan
+# and UBSan; Debian packages clang and libfuzzer-14-dev) and runs each for SECONDS seconds
+# (default 60, or $FUZZ_SECONDS) from its seed corpus in tests/fuzz/corpus/<target>/. New
+# inputs go to build/fuzz/corpus/<target>/ (the source tree is never written), crashes to
+# build/fuzz/artifacts/. Prints the executions of each target; exits 1 when any target fails.
+#
+#   scripts/fuzz.sh [SECONDS] [TARGET...]     e.g. scripts/fuzz.sh 20 ascii_map q_table
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+seconds="${1:-${FUZZ_SECONDS:-60}}"
+[[ $# -gt 0 ]] && shift
+if ! [[ "$seconds" =~ ^[0-9]+$ ]] || [[ "$seconds" -lt 1 ]]; then
+  echo "fuzz.sh: SECONDS must be a positive integer, got '$seconds'" >&2
+  exit 2
+fi
+
+configure=(--preset fuzz)
+if command -v ccache >/dev/null 2>&1; then configure+=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache); fi
+cmake "${configure[@]}" >/dev/null
+cmake --build --preset fuzz
+
+build=build/fuzz
+bin_dir="$build/tests/fuzz"
+if [[ $# -gt 0 ]]; then
+  targets=("$@")
+else
+  # Every fuzz_<name> program the preset built (a target added to tests/fuzz/CMakeLists.txt
+  # is picked up without editing this script).
+  targets=()
+  for program in "$bin_dir"/fuzz_*; do
+    name="$(basename "$program")"
+    [[ -x "$program" && "$name" != fuzz_replay_* ]] && targets+=("${name#fuzz_}")
+  done
+fi
+[[ ${#targets[@]} -gt 0 ]] || { echo "fuzz.sh: no fuzz targets in $bin_dir" >&2; exit 1; }
+
+mkdir -p "$build/artifacts"
+export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}"
+export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
+status=0
+summary=()
+for target in "${targets[@]}"; do
+  program="$bin_dir/fuzz_$target"
+  seeds="tests/fuzz/corpus/$target"
+  work="$build/corpus/$target"
+  log="$build/fuzz_$target.log"
+  [[ -x "$program" ]] || { echo "fuzz.sh: no program $program" >&2; status=1; continue; }
+  [[ -d "$seeds" ]] || { echo "fuzz.sh: no seed corpus $seeds" >&2; status=1; continue; }
+  mkdir -p "$work"
+  echo "== fuzz_$target for ${seconds}s (log: $log)"
+  if "$program" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=4096 \
+      -print_final_stats=1 -artifact_prefix="$build/artifacts/$target-" "$work" "$seeds" >"$log" 2>&1; then
+    result=ok
+  else
+    result=FAILED
+    status=1
+    tail -n 40 "$log" >&2
+  fi
+  execs="$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -n 1)"
+  summary+=("$(printf '%-14s %-7s %12s executions in %ss' "$target" "$result" "${execs:-?}" "$seconds")")
+done
+echo
+printf '%s\n' "${summary[@]}"
+exit "$status"
