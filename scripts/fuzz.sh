@@ -4,7 +4,8 @@
 # and UBSan; Debian packages clang and libfuzzer-14-dev) and runs each for SECONDS seconds
 # (default 60, or $FUZZ_SECONDS) from its seed corpus in tests/fuzz/corpus/<target>/. New
 # inputs go to build/fuzz/corpus/<target>/ (the source tree is never written), crashes to
-# build/fuzz/artifacts/. Prints the executions of each target; exits 1 when any target fails.
+# build/fuzz/artifacts/; $FUZZ_JOBS sets the build jobs. Prints the executions of each target;
+# exits 1 when any target fails.
 #
 #   scripts/fuzz.sh [SECONDS] [TARGET...]     e.g. scripts/fuzz.sh 20 ascii_map q_table
 set -euo pipefail
@@ -20,7 +21,7 @@ fi
 configure=(--preset fuzz)
 if command -v ccache >/dev/null 2>&1; then configure+=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache); fi
 cmake "${configure[@]}" >/dev/null
-cmake --build --preset fuzz
+cmake --build --preset fuzz ${FUZZ_JOBS:+-j "$FUZZ_JOBS"}
 
 build=build/fuzz
 bin_dir="$build/tests/fuzz"
