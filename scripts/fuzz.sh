@@ -41,28 +41,37 @@ fi
 mkdir -p "$build/artifacts"
 export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
-status=0
-summary=()
-for target in "${targets[@]}"; do
-  program="$bin_dir/fuzz_$target"
-  seeds="tests/fuzz/corpus/$target"
-  work="$build/corpus/$target"
-  log="$build/fuzz_$target.log"
-  [[ -x "$program" ]] || { echo "fuzz.sh: no program $program" >&2; status=1; continue; }
-  [[ -d "$seeds" ]] || { echo "fuzz.sh: no seed corpus $seeds" >&2; status=1; continue; }
+# One target per core at a time ($FUZZ_PARALLEL, default 2): each runs its full SECONDS.
+parallel="${FUZZ_PARALLEL:-2}"
+run_one() { # target -> writes $build/fuzz_<target>.result
+  local target=$1
+  local program="$bin_dir/fuzz_$target" seeds="tests/fuzz/corpus/$target" work="$build/corpus/$target"
+  local log="$build/fuzz_$target.log" result=ok
+  if [[ ! -x "$program" ]]; then echo "fuzz.sh: no program $program" >&2; echo "$target FAILED ?" > "$build/fuzz_$target.result"; return; fi
+  if [[ ! -d "$seeds" ]]; then echo "fuzz.sh: no seed corpus $seeds" >&2; echo "$target FAILED ?" > "$build/fuzz_$target.result"; return; fi
   mkdir -p "$work"
   echo "== fuzz_$target for ${seconds}s (log: $log)"
-  if "$program" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=4096 \
+  if ! "$program" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=4096 \
       -print_final_stats=1 -artifact_prefix="$build/artifacts/$target-" "$work" "$seeds" >"$log" 2>&1; then
-    result=ok
-  else
     result=FAILED
-    status=1
     tail -n 40 "$log" >&2
   fi
+  local execs
   execs="$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -n 1)"
-  summary+=("$(printf '%-14s %-7s %12s executions in %ss' "$target" "$result" "${execs:-?}" "$seconds")")
+  echo "$target $result ${execs:-?}" > "$build/fuzz_$target.result"
+}
+running=0
+for target in "${targets[@]}"; do
+  run_one "$target" &
+  running=$((running + 1))
+  if [[ "$running" -ge "$parallel" ]]; then wait -n || true; running=$((running - 1)); fi
 done
+wait
+status=0
 echo
-printf '%s\n' "${summary[@]}"
+for target in "${targets[@]}"; do
+  read -r name result execs < "$build/fuzz_$target.result"
+  printf '%-14s %-7s %12s executions in %ss\n' "$name" "$result" "$execs" "$seconds"
+  [[ "$result" == ok ]] || status=1
+done
 exit "$status"

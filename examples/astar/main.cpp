@@ -43,6 +43,7 @@ struct settings {
     std::string csv_file;
     bool render{false};
     bool json{false};
+    read_options limits{}; ///< Memory budgets of the readers (--max-cells).
 };
 
 void add_flags(CLI::App &app, settings &s, std::string &heuristic) {
@@ -63,6 +64,9 @@ void add_flags(CLI::App &app, settings &s, std::string &heuristic) {
     app.add_option("--csv", s.csv_file, "write the path (or the .scen results) to FILE");
     cli::once(app.add_flag("--render", s.render, "draw the path on the map"));
     cli::once(app.add_flag("--json", s.json, "print one JSON object"));
+    app.add_option("--max-cells", s.limits.max_cells,
+                   "memory budget: most cells of a map or of a scaled .scen map (default 2^24 = 16777216; at most 2^28)")
+        ->check(cli::count_in(1, std::uint64_t{1} << 28))->capture_default_str();
 }
 
 /// Checks what CLI11 cannot: combinations of flags.
@@ -146,8 +150,13 @@ std::string render(const grid &map, const std::vector<point> &path, std::optiona
 }
 
 int solve_scenario(const loaded_map &loaded, const settings &s, search_options options) {
-    const scenario scen = load_scenario(s.scen_file);
-    std::map<std::pair<std::int32_t, std::int32_t>, std::pair<std::unique_ptr<grid>, std::unique_ptr<solver>>> by_size;
+    const scenario scen = load_scenario(s.scen_file, s.limits);
+    // Scaled copies for the sizes the .scen declares, bounded in number and cells (a .scen that
+    // declares a huge size is refused, naming its line and the budget, before allocating).
+    scaled_map_cache maps{loaded.map, s.limits};
+    std::uint64_t solver_for = ~std::uint64_t{0};
+    const grid *map = nullptr;
+    std::unique_ptr<solver> solve;
     std::string csv = "id,start_x,start_y,goal_x,goal_y,expected,length,expanded,micros\n";
     std::size_t mismatches = 0, errors = 0;
     double total_micros = 0, precompute_micros = 0;
@@ -155,22 +164,24 @@ int solve_scenario(const loaded_map &loaded, const settings &s, search_options o
     const bool compare = options.moves.connectivity == connectivity::eight && !s.corner_cutting;
     for (std::size_t i = 0; i < scen.problems.size(); ++i) {
         const auto &problem = scen.problems[i];
-        auto &entry = by_size[{problem.map_width, problem.map_height}];
-        if (!entry.first) {
-            entry.first = std::make_unique<grid>(fit_to_scenario(loaded.map, problem));
-            entry.second = std::make_unique<solver>(*entry.first, s, options);
-            precompute_micros += entry.second->precompute_micros();
+        auto fitted = maps.fit(problem, s.scen_file);
+        if (!fitted) { throw parse_error{fitted.error()}; }
+        if (fitted.value().id != solver_for || !solve) {
+            map = fitted.value().map;
+            solve = std::make_unique<solver>(*map, s, options);
+            solver_for = fitted.value().id;
+            precompute_micros += solve->precompute_micros();
         }
         // A problem whose start or goal is a wall is a broken input, not an unsolved query.
         for (const auto &[name, p] : {std::pair{"start", problem.start}, std::pair{"goal", problem.goal}}) {
-            if (!entry.first->passable(p)) {
+            if (!map->passable(p)) {
                 throw parse_error{parse_failure{s.scen_file, problem.line, 0,
                                                 fmt::format("{} ({}, {}) is blocked on {}", name, p.x, p.y,
                                                             s.map_file.empty() ? std::string{"the map"} : s.map_file)}};
             }
         }
         const auto t0 = std::chrono::steady_clock::now();
-        const search_result &result = (*entry.second)(problem.start, problem.goal);
+        const search_result &result = (*solve)(problem.start, problem.goal);
         const auto t1 = std::chrono::steady_clock::now();
         const double micros = std::chrono::duration<double, std::micro>(t1 - t0).count();
         total_micros += micros;
@@ -218,7 +229,7 @@ int solve_scenario(const loaded_map &loaded, const settings &s, search_options o
 
 int run(const settings &s) {
     const std::string map_file = s.map_file.empty() ? std::string{PATHFINDER_DEMO_MAP} : s.map_file;
-    const loaded_map loaded = load_map(map_file);
+    const loaded_map loaded = load_map(map_file, {}, s.limits);
     search_options options;
     const bool jump = s.algorithm == "jps" || s.algorithm == "jps-plus";
     const int conn = s.connectivity_flag.value_or(loaded.format == map_format::movingai || jump ? 8 : 4);

@@ -61,6 +61,7 @@ struct settings {
     std::string save_q, load_q;
     bool render{false};
     bool json{false};
+    read_options limits{}; ///< Memory budgets of the readers (--max-cells).
 };
 
 /// "WINDOW,TOLERANCE" or "off".
@@ -141,6 +142,9 @@ void add_flags(CLI::App &app, settings &s, std::string &early_stop, std::string 
     app.add_option("--load-q", s.load_q, "start from the Q-table in FILE");
     cli::once(app.add_flag("--render", s.render, "draw the greedy path"));
     cli::once(app.add_flag("--json", s.json, "print one JSON object"));
+    app.add_option("--max-cells", s.limits.max_cells,
+                   "memory budget: most cells of a map and states of a loaded Q-table (default 2^24; at most 2^28)")
+        ->check(cli::count_in(1, std::uint64_t{1} << 28))->capture_default_str();
 }
 
 /// Checks what CLI11 cannot: combinations of flags.
@@ -209,7 +213,7 @@ summary run_learner(const settings &s, const environment &env, std::int32_t opti
     epsilon_greedy behaviour;
     Learner learner = make_learner<Learner>(env.states(), learner_params{s.alpha, s.gamma, s.q_init}, behaviour,
                                             derive_seed(s.seed, 2));
-    if (!s.load_q.empty()) { learner.assign(q_table::load(s.load_q, env.states())); }
+    if (!s.load_q.empty()) { learner.assign(q_table::load(s.load_q, env.states(), s.limits)); }
     train_config config;
     config.episodes = s.episodes;
     config.epsilon = epsilon_schedule(s);
@@ -267,7 +271,7 @@ std::string render(const grid &map, const environment &env, const std::vector<po
 }
 
 int run(const settings &s) {
-    const loaded_map loaded = load_map(s.map_file);
+    const loaded_map loaded = load_map(s.map_file, {}, s.limits);
     const point start = endpoint(loaded, s, "--start", s.start, loaded.start, "start 'S'");
     const point goal = endpoint(loaded, s, "--goal", s.goal, loaded.goal, "goal 'G'");
     if (loaded.map.hazard(start) && s.environment.rewards.on_hazard == hazard_mode::terminate) {
@@ -316,7 +320,7 @@ int run(const settings &s) {
         const auto censored = [](const std::optional<censored_count> &c) {
             return c && !c->censored ? nlohmann::ordered_json(c->episodes) : nlohmann::ordered_json(nullptr);
         };
-        if (out.to_success) {
+        if (out.to_success && s.greedy_stop.checks()) {
             j["episodes_to_success"] = censored(out.to_success);
             j["episodes_to_optimal"] = censored(out.to_optimal);
         }
@@ -338,7 +342,7 @@ int run(const settings &s) {
         const auto show = [](const censored_count &c) {
             return c.censored ? fmt::format("not within {} episodes", c.episodes) : fmt::format("{} episodes", c.episodes);
         };
-        if (out.to_success) {
+        if (out.to_success && s.greedy_stop.checks()) {
             fmt::print("to greedy success {}\n", show(*out.to_success));
             fmt::print("to greedy optimal {}\n", show(*out.to_optimal));
         }
