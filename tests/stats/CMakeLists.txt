@@ -7,8 +7,22 @@ endif()
 
 pathfinder_add_test(test_stats
   SOURCES all_headers.cpp descriptive.cpp shapiro_wilk.cpp t_test.cpp effect_size.cpp wilcoxon.cpp
-          compare.cpp read_numbers.cpp
+          compare.cpp read_numbers.cpp overflow.cpp proportion.cpp multiple_testing.cpp equivalence.cpp
+          bootstrap.cpp docs_snippets.cpp
   LABELS stats)
+
+# Grid, search and stats compile, link and report errors as values without exceptions or RTTI
+# (a plain program: Catch2 needs exceptions). Boost.Math needs no configuration for this:
+# Boost.Config defines BOOST_NO_EXCEPTIONS under -fno-exceptions, and the stats module passes
+# its own errno_on_error policy to every Boost.Math call (docs/stats.md).
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  add_executable(stats_no_exceptions no_exceptions.cpp)
+  target_link_libraries(stats_no_exceptions PRIVATE pathfinder::pathfinder pathfinder_dev_flags)
+  target_compile_options(stats_no_exceptions PRIVATE -fno-exceptions -fno-rtti)
+  add_test(NAME stats_no_exceptions COMMAND stats_no_exceptions)
+  set_tests_properties(stats_no_exceptions PROPERTIES LABELS stats
+    PASS_REGULAR_EXPRESSION "grid, search and stats work without exceptions")
+endif()
 
 # The command-line tests run pathfinder_stats on the files under data/ (examples/ is added
 # before tests/, so the program's target exists here when it is built).

@@ -135,14 +135,56 @@ TEST_CASE("zeros are dropped before ranking", "[stats][wilcoxon]") {
     REQUIRE(r.n == 4);
     REQUIRE(r.zeros == 2);
     REQUIRE(r.v == 2.0 + 3.0 + 4.0);
-    REQUIRE(r.exact); // zeros dropped, n < 50, no ties
-    REQUIRE(r.p == Approx(2.0 * 2.0 / 16.0).epsilon(1e-15)); // P(V >= 9) = P(V <= 1) = 2/16
-    stats::wilcoxon_options like_r;
-    like_r.exact_with_zeros = false; // R: a zero forces the normal approximation
-    REQUIRE_FALSE(stats::wilcoxon_signed_rank(with_zeros, like_r).exact);
+    // R's default: a dropped zero forces the normal approximation, with the continuity
+    // correction. By hand: n = 4, E V = 4 * 5 / 4 = 5, var V = 4 * 5 * 9 / 24 = 7.5, no ties;
+    // z = (9 - 5 - 0.5) / sqrt(7.5) = 1.27802; two-sided p = erfc(z / sqrt 2) = 0.2012.
+    REQUIRE_FALSE(r.exact);
+    const double z = 3.5 / std::sqrt(7.5);
+    REQUIRE(r.z == Approx(z).epsilon(1e-14));
+    REQUIRE(r.p == Approx(std::erfc(z / std::sqrt(2.0))).epsilon(1e-12));
+    REQUIRE(std::fabs(r.p - 0.2012) < 5e-5);
+    // The exact variant: the exact null distribution of the 4 remaining differences,
+    // P(V >= 9) = P(V <= 1) = 2/16, two-sided 4/16.
+    stats::wilcoxon_options exact;
+    exact.exact_with_zeros = true;
+    const auto e = stats::wilcoxon_signed_rank(with_zeros, exact);
+    REQUIRE(e.exact);
+    REQUIRE(e.p == 2.0 * 2.0 / 16.0);
+    stats::wilcoxon_options forced;
+    forced.method = stats::wilcoxon_method::exact;
+    REQUIRE(stats::wilcoxon_signed_rank(with_zeros, forced).p == 2.0 * 2.0 / 16.0);
     stats::wilcoxon_options mu;
     mu.mu = 1.5;
     REQUIRE(stats::wilcoxon_signed_rank(with_zeros, mu).zeros == 1);
+}
+
+TEST_CASE("R's default with zeros on a paired sample, by hand", "[stats][wilcoxon]") {
+    // d = a - b = (0, 1, -2, 3, 4, 0, 5): two zeros dropped, |d| = 1..5 untied, ranks 1..5,
+    // V = 1 + 3 + 4 + 5 = 13. R: wilcox.test(a, b, paired = TRUE) uses the normal
+    // approximation (zeros): E V = 7.5, var V = 5 * 6 * 11 / 24 = 13.75,
+    // z = (13 - 7.5 - 0.5) / sqrt(13.75) = 1.348399, p = erfc(z / sqrt 2) = 0.17753.
+    const std::vector<double> a{3, 5, 1, 9, 8, 2, 10};
+    const std::vector<double> b{3, 4, 3, 6, 4, 2, 5};
+    const auto r = stats::paired_wilcoxon(a, b);
+    REQUIRE(r.n == 5);
+    REQUIRE(r.zeros == 2);
+    REQUIRE(r.v == 13.0);
+    REQUIRE_FALSE(r.exact);
+    REQUIRE(r.z == Approx(5.0 / std::sqrt(13.75)).epsilon(1e-14));
+    REQUIRE(r.p == Approx(std::erfc(5.0 / std::sqrt(13.75) / std::sqrt(2.0))).epsilon(1e-12));
+    REQUIRE(std::fabs(r.p - 0.17753) < 5e-6);
+    // One-sided greater: correction +1/2, p = Phi(-z) = 0.08876; without the correction
+    // z = 5.5 / sqrt(13.75).
+    stats::wilcoxon_options greater;
+    greater.alternative = stats::alternative::greater;
+    REQUIRE(stats::paired_wilcoxon(a, b, greater).p == Approx(0.5 * std::erfc(5.0 / std::sqrt(27.5))).epsilon(1e-12));
+    stats::wilcoxon_options raw;
+    raw.correct = false;
+    REQUIRE(stats::paired_wilcoxon(a, b, raw).z == Approx(5.5 / std::sqrt(13.75)).epsilon(1e-14));
+    // The exact variant on the 5 non-zero differences: P(V >= 13) = P(V <= 2) = 3/32.
+    stats::wilcoxon_options exact;
+    exact.exact_with_zeros = true;
+    REQUIRE(stats::paired_wilcoxon(a, b, exact).p == 2.0 * 3.0 / 32.0);
 }
 
 TEST_CASE("Wilcoxon rejects bad input clearly", "[stats][wilcoxon]") {

@@ -8,7 +8,10 @@
 #include <stdexcept>
 #include <system_error>
 #include <string>
+#include <type_traits>
 #include <utility>
+
+#include "../config/config.hpp"
 
 namespace pathfinder {
 
@@ -83,6 +86,23 @@ private:
     parse_failure failure_{};
     bool ok_;
 };
+
+#if PATHFINDER_HAS_EXCEPTIONS
+/// Throws the exception of a parse_failure, parse_error. Other modules overload
+/// `throw_failure` for their own failure type in their own namespace (e.g.
+/// `stats::throw_failure(const stats::stats_failure &)`); value_or_throw finds it by
+/// argument-dependent lookup.
+[[noreturn]] inline void throw_failure(const parse_failure &failure) { throw parse_error{failure}; }
+
+/// The value held by `result` (a parse_result or another module's result type), or throws the
+/// exception of its failure through `throw_failure`: the one body of every throwing wrapper of
+/// a non-throwing `try_` function. Only with exceptions enabled.
+template<typename Result>
+[[nodiscard]] auto value_or_throw(Result &&result) -> std::decay_t<decltype(std::forward<Result>(result).value())> {
+    if (!result) { throw_failure(result.error()); }
+    return std::forward<Result>(result).value();
+}
+#endif
 
 namespace detail {
 

@@ -5,26 +5,82 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
-#include <cstdio>
-#include <cstdlib>
+#include <limits>
 #include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
+#include <boost/math/policies/policy.hpp>
+
 #include "../config/config.hpp"
+#include "../core/error.hpp"
 
 namespace pathfinder::stats {
 
-/// The one exception type of the statistics module: data a test cannot be computed on
-/// (too few or too many values, constant data, NaN or infinity, samples of different length).
-/// Derives from std::invalid_argument, so callers may catch either.
+/// Why a statistic could not be computed: which function refused and what was wrong with its
+/// input (too few or too many values, constant data, NaN or infinity, samples of different
+/// length, values too large to compare). What the non-throwing `try_` functions return.
+struct stats_failure {
+    std::string function; ///< The refusing function, e.g. "shapiro_wilk".
+    std::string message;  ///< What is wrong, in words.
+
+    /// "function: message", the text of stats_error::what().
+    [[nodiscard]] std::string to_string() const { return function + ": " + message; }
+};
+
+/// Either a value or a stats_failure: what the non-throwing `try_` functions of the module
+/// return, shaped as pathfinder::parse_result (C++17 has no std::expected).
+template<typename Value>
+class stats_result {
+public:
+    /// A success.
+    stats_result(Value value) : value_{std::move(value)}, ok_{true} {} // NOLINT: implicit by design
+    /// A failure.
+    stats_result(stats_failure failure) : failure_{std::move(failure)}, ok_{false} {} // NOLINT
+
+    /// True when a value is held.
+    [[nodiscard]] bool has_value() const noexcept { return ok_; }
+    /// Same as has_value().
+    [[nodiscard]] explicit operator bool() const noexcept { return ok_; }
+    /// The value; precondition: has_value().
+    [[nodiscard]] Value &value() & noexcept { return value_; }
+    /// The value; precondition: has_value().
+    [[nodiscard]] const Value &value() const & noexcept { return value_; }
+    /// The value, moved out; precondition: has_value().
+    [[nodiscard]] Value &&value() && noexcept { return std::move(value_); }
+    /// The failure; precondition: !has_value().
+    [[nodiscard]] const stats_failure &error() const noexcept { return failure_; }
+
+private:
+    Value value_{};
+    stats_failure failure_{};
+    bool ok_;
+};
+
+/// The one exception type of the statistics module, thrown by the throwing wrappers (built
+/// only with exceptions) of the `try_` functions. Derives from std::invalid_argument, so
+/// callers may catch either.
 class stats_error : public std::invalid_argument {
 public:
-    /// An error whose what() is `message`.
-    explicit stats_error(const std::string &message) : std::invalid_argument{message} {}
+    /// An error whose what() is `failure.to_string()`.
+    explicit stats_error(stats_failure failure)
+        : std::invalid_argument{failure.to_string()}, failure_{std::move(failure)} {}
+
+    /// The failure record.
+    [[nodiscard]] const stats_failure &failure() const noexcept { return failure_; }
+
+private:
+    stats_failure failure_;
 };
+
+#if PATHFINDER_HAS_EXCEPTIONS
+/// Throws stats_error{failure}: the hook through which pathfinder::value_or_throw turns a
+/// stats_result into a value or an exception.
+[[noreturn]] inline void throw_failure(const stats_failure &failure) { throw stats_error{failure}; }
+#endif
 
 /// Alternative hypothesis of a test, as in R's `alternative` argument.
 enum class alternative {
@@ -53,85 +109,130 @@ enum class alternative {
 
 namespace detail {
 
-/// Throws stats_error("<what>: <message>").
-/// Without exceptions (-fno-exceptions) the message goes to stderr and the program aborts.
-[[noreturn]] inline void fail(std::string_view what, const std::string &message) {
-#if PATHFINDER_HAS_EXCEPTIONS
-    throw stats_error{std::string{what} + ": " + message};
-#else
-    std::fprintf(stderr, "%.*s: %s\n", static_cast<int>(what.size()), what.data(), message.c_str());
-    std::abort();
-#endif
+/// The Boost.Math error policy of the module: every error returns NaN or infinity and sets
+/// errno instead of throwing (Boost's own choice under BOOST_NO_EXCEPTIONS), so the module
+/// behaves the same with and without exceptions. The inputs are checked before Boost is called.
+using math_policy = boost::math::policies::policy<
+    boost::math::policies::domain_error<boost::math::policies::errno_on_error>,
+    boost::math::policies::pole_error<boost::math::policies::errno_on_error>,
+    boost::math::policies::overflow_error<boost::math::policies::errno_on_error>,
+    boost::math::policies::underflow_error<boost::math::policies::ignore_error>,
+    boost::math::policies::denorm_error<boost::math::policies::ignore_error>,
+    boost::math::policies::evaluation_error<boost::math::policies::errno_on_error>,
+    boost::math::policies::rounding_error<boost::math::policies::errno_on_error>,
+    boost::math::policies::indeterminate_result_error<boost::math::policies::ignore_error>>;
+
+/// A failure of `what` with `message`.
+[[nodiscard]] inline stats_failure failure(std::string_view what, std::string message) {
+    return stats_failure{std::string{what}, std::move(message)};
 }
 
-/// Throws unless every value is finite; names the first offending index.
-inline void require_finite(const std::vector<double> &x, std::string_view what, std::string_view name) {
+/// The message for data whose result is beyond the range of a double.
+inline constexpr std::string_view too_large = "values too large to compare";
+
+/// Empty when every value is finite, otherwise the failure naming the first offending index.
+[[nodiscard]] inline std::optional<stats_failure> check_finite(const std::vector<double> &x, std::string_view what,
+                                                               std::string_view name) {
     for (std::size_t i = 0; i < x.size(); ++i) {
         if (!std::isfinite(x[i])) {
-            fail(what, std::string{name} + "[" + std::to_string(i) + "] is " +
-                           (std::isnan(x[i]) ? "NaN" : "infinite") + "; only finite values are allowed");
+            return failure(what, std::string{name} + "[" + std::to_string(i) + "] is " +
+                                     (std::isnan(x[i]) ? "NaN" : "infinite") + "; only finite values are allowed");
         }
     }
+    return std::nullopt;
 }
 
-/// Throws unless `x` holds at least `minimum` values.
-inline void require_size(const std::vector<double> &x, std::size_t minimum, std::string_view what,
-                         std::string_view name) {
+/// Empty when `x` holds at least `minimum` values.
+[[nodiscard]] inline std::optional<stats_failure> check_size(const std::vector<double> &x, std::size_t minimum,
+                                                             std::string_view what, std::string_view name) {
     if (x.size() < minimum) {
-        fail(what, std::string{name} + " has " + std::to_string(x.size()) + " value" +
-                       (x.size() == 1 ? "" : "s") + ", at least " + std::to_string(minimum) + " are needed");
+        return failure(what, std::string{name} + " has " + std::to_string(x.size()) + " value" +
+                                 (x.size() == 1 ? "" : "s") + ", at least " + std::to_string(minimum) + " are needed");
     }
+    return std::nullopt;
 }
 
-/// Throws unless both samples have the same length.
-inline void require_same_size(const std::vector<double> &a, const std::vector<double> &b, std::string_view what) {
+/// Empty when both samples have the same length.
+[[nodiscard]] inline std::optional<stats_failure> check_same_size(const std::vector<double> &a,
+                                                                  const std::vector<double> &b, std::string_view what) {
     if (a.size() != b.size()) {
-        fail(what, "the paired samples differ in length (" + std::to_string(a.size()) + " and " +
-                       std::to_string(b.size()) + " values)");
+        return failure(what, "the paired samples differ in length (" + std::to_string(a.size()) + " and " +
+                                 std::to_string(b.size()) + " values)");
     }
+    return std::nullopt;
 }
 
-/// Throws unless 0 < level < 1.
-inline void require_probability(double level, std::string_view what, std::string_view name) {
+/// Empty when 0 < level < 1.
+[[nodiscard]] inline std::optional<stats_failure> check_probability(double level, std::string_view what,
+                                                                    std::string_view name) {
     if (!(level > 0.0 && level < 1.0)) {
-        fail(what, std::string{name} + " must lie strictly between 0 and 1, got " + std::to_string(level));
+        return failure(what, std::string{name} + " must lie strictly between 0 and 1, got " + std::to_string(level));
     }
+    return std::nullopt;
 }
 
-/// Mean and sum of squared deviations of a non-empty sample, both computed in two passes with
-/// the residual correction, so they stay accurate for data far from zero.
+/// The power of two 2^k with max |x_i| / 2^k in [1, 2) (1 when every value is zero):
+/// dividing by it is exact, and the squares of the scaled values neither overflow nor underflow.
+[[nodiscard]] inline double scale_of(const std::vector<double> &x) noexcept {
+    double largest = 0.0;
+    for (double v : x) { largest = std::max(largest, std::fabs(v)); }
+    if (!(largest > 0.0) || !std::isfinite(largest)) { return 1.0; }
+    int exponent = 0;
+    (void)std::frexp(largest, &exponent);
+    return std::ldexp(1.0, exponent - 1); // 2^exponent itself overflows for values above 2^1023
+}
+
+/// Mean and sum of squared deviations of a non-empty sample, computed on the values divided
+/// by a power of two `scale` (exact), in two passes with the residual correction: accurate far
+/// from zero, and free of overflow and underflow for every finite input.
 struct moments {
-    double mean{0};    ///< Arithmetic mean.
-    double squares{0}; ///< Sum of (x_i - mean)^2.
+    double mean{0};           ///< Arithmetic mean (always finite for finite data).
+    double scale{1};          ///< The power of two the data were divided by.
+    double scaled_squares{0}; ///< Sum of ((x_i - mean) / scale)^2.
+
+    /// Sum of (x_i - mean)^2; infinite when beyond the range of a double.
+    [[nodiscard]] double squares() const noexcept { return scaled_squares * scale * scale; }
+    /// Standard deviation with divisor `divisor` (n - 1 for the sample sd); infinite when
+    /// beyond the range of a double.
+    [[nodiscard]] double sd(double divisor) const noexcept { return std::sqrt(scaled_squares / divisor) * scale; }
 };
 
 /// Computes `moments`; precondition: `x` is non-empty and finite.
 [[nodiscard]] inline moments centred_moments(const std::vector<double> &x) noexcept {
     const double n = static_cast<double>(x.size());
+    const double scale = scale_of(x);
     double sum = 0.0;
-    for (double v : x) { sum += v; }
+    for (double v : x) { sum += v / scale; }
     double centre = sum / n;
     double residual = 0.0;
-    for (double v : x) { residual += v - centre; }
+    for (double v : x) { residual += v / scale - centre; }
     centre += residual / n;
     double squares = 0.0;
     residual = 0.0;
     for (double v : x) {
-        squares += (v - centre) * (v - centre);
-        residual += v - centre;
+        const double deviation = v / scale - centre;
+        squares += deviation * deviation;
+        residual += deviation;
     }
-    return {centre, std::max(squares - residual * residual / n, 0.0)};
+    return {centre * scale, scale, std::max(squares - residual * residual / n, 0.0)};
 }
 
-/// Element-wise a - b after the checks every paired procedure makes.
-[[nodiscard]] inline std::vector<double> paired_differences(const std::vector<double> &a, const std::vector<double> &b,
-                                                            std::string_view what) {
-    require_same_size(a, b, what);
-    require_finite(a, what, "a");
-    require_finite(b, what, "b");
+/// Element-wise a - b after the checks every paired procedure makes; a difference beyond the
+/// range of a double is "values too large to compare".
+[[nodiscard]] inline stats_result<std::vector<double>> paired_differences(const std::vector<double> &a,
+                                                                          const std::vector<double> &b,
+                                                                          std::string_view what) {
+    if (auto f = check_same_size(a, b, what)) { return std::move(*f); }
+    if (auto f = check_finite(a, what, "a")) { return std::move(*f); }
+    if (auto f = check_finite(b, what, "b")) { return std::move(*f); }
     std::vector<double> d(a.size());
-    for (std::size_t i = 0; i < a.size(); ++i) { d[i] = a[i] - b[i]; }
-    require_finite(d, what, "a - b");
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        d[i] = a[i] - b[i];
+        if (!std::isfinite(d[i])) {
+            return failure(what, std::string{too_large} + ": a[" + std::to_string(i) + "] - b[" + std::to_string(i) +
+                                     "] is beyond the range of a double");
+        }
+    }
     return d;
 }
 

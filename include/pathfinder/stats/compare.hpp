@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "common.hpp"
@@ -61,28 +62,40 @@ namespace detail {
 
 /// Paired comparison of a and b (differences a - b, 3 to 5000 pairs): Shapiro-Wilk on the
 /// differences; the paired t-test when normality is not rejected at `options.alpha` (p >= alpha),
-/// otherwise the Wilcoxon signed-rank test; Cohen's d_z always. Throws stats_error for samples
-/// of different length, non-finite values, n outside [3, 5000] or constant differences.
-[[nodiscard]] inline paired_comparison compare_paired(const std::vector<double> &a, const std::vector<double> &b,
-                                                      const compare_options &options = {}) {
+/// otherwise the Wilcoxon signed-rank test (R's defaults); Cohen's d_z always. Fails for samples
+/// of different length, non-finite values, n outside [3, 5000], constant differences or values
+/// too large to compare.
+[[nodiscard]] inline stats_result<paired_comparison> try_compare_paired(const std::vector<double> &a,
+                                                                        const std::vector<double> &b,
+                                                                        const compare_options &options = {}) {
     constexpr std::string_view what = "compare_paired";
-    detail::require_probability(options.alpha, what, "alpha");
-    const std::vector<double> d = detail::paired_differences(a, b, what);
+    if (auto f = detail::check_probability(options.alpha, what, "alpha")) { return std::move(*f); }
+    auto differences = detail::paired_differences(a, b, what);
+    if (!differences) { return differences.error(); }
+    const std::vector<double> &d = differences.value();
     if (!d.empty() && std::all_of(d.begin(), d.end(), [&d](double v) { return v == d.front(); })) {
-        detail::fail(what, "the differences a - b are all equal, so neither test is defined");
+        return detail::failure(what, "the differences a - b are all equal, so neither test is defined");
     }
     paired_comparison c;
     c.n = d.size();
     c.alpha = options.alpha;
-    c.normality = shapiro_wilk(d);
+    auto normality = try_shapiro_wilk(d);
+    if (!normality) { return normality.error(); }
+    c.normality = normality.value();
     t_test_options t_options;
     t_options.alternative = options.alternative;
     t_options.confidence = options.confidence;
-    c.t_test = one_sample_t_test(d, t_options);
+    auto t = try_one_sample_t_test(d, t_options);
+    if (!t) { return t.error(); }
+    c.t_test = t.value();
     wilcoxon_options w_options;
     w_options.alternative = options.alternative;
-    c.wilcoxon = wilcoxon_signed_rank(d, w_options);
-    c.effects = paired_effects(a, b);
+    auto w = try_wilcoxon_signed_rank(d, w_options);
+    if (!w) { return w.error(); }
+    c.wilcoxon = w.value();
+    auto effects = try_paired_effects(a, b);
+    if (!effects) { return effects.error(); }
+    c.effects = effects.value();
     const std::string shapiro = "Shapiro-Wilk on the " + std::to_string(c.n) + " differences gives W = " +
                                 detail::format_number(c.normality.w) + ", p = " + detail::format_number(c.normality.p);
     if (c.normality.p >= options.alpha) {
@@ -99,13 +112,26 @@ namespace detail {
     return c;
 }
 
-/// Same as compare_paired(a, b, options) with only alpha given.
-[[nodiscard]] inline paired_comparison compare_paired(const std::vector<double> &a, const std::vector<double> &b,
-                                                      double alpha) {
+/// Same as try_compare_paired(a, b, options) with only alpha given.
+[[nodiscard]] inline stats_result<paired_comparison> try_compare_paired(const std::vector<double> &a,
+                                                                        const std::vector<double> &b, double alpha) {
     compare_options options;
     options.alpha = alpha;
-    return compare_paired(a, b, options);
+    return try_compare_paired(a, b, options);
 }
+
+#if PATHFINDER_HAS_EXCEPTIONS
+/// Throwing form of try_compare_paired: throws stats_error.
+[[nodiscard]] inline paired_comparison compare_paired(const std::vector<double> &a, const std::vector<double> &b,
+                                                      const compare_options &options = {}) {
+    return value_or_throw(try_compare_paired(a, b, options));
+}
+/// Throwing form of try_compare_paired with only alpha given: throws stats_error.
+[[nodiscard]] inline paired_comparison compare_paired(const std::vector<double> &a, const std::vector<double> &b,
+                                                      double alpha) {
+    return value_or_throw(try_compare_paired(a, b, alpha));
+}
+#endif
 
 } // namespace pathfinder::stats
 

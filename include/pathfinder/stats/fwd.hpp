@@ -4,6 +4,9 @@
 
 namespace pathfinder::stats {
 
+struct stats_failure;
+template<typename Value>
+class stats_result;
 class stats_error;
 enum class alternative;
 struct summary;
@@ -20,6 +23,13 @@ enum class paired_test;
 struct compare_options;
 struct paired_comparison;
 struct number_list;
+enum class number_error;
+struct parsed_number;
+struct proportion_interval;
+struct tost_options;
+struct tost_result;
+struct cluster_bootstrap_options;
+struct bootstrap_interval;
 
 } // namespace pathfinder::stats
 

@@ -26,35 +26,73 @@ struct number_list {
     std::size_t line_count{0};       ///< Number of lines in the text (0 for an empty text).
 };
 
+/// Why a token is not a finite number (parse_finite).
+enum class number_error {
+    none,         ///< a finite number
+    not_a_number, ///< not a number in decimal or scientific notation
+    out_of_range, ///< a number beyond the range of a double (e.g. 1e999)
+    not_finite    ///< NaN or infinity
+};
+
+/// Outcome of parse_finite: the value, or why there is none.
+struct parsed_number {
+    double value{0};                         ///< The number (0 on failure).
+    number_error error{number_error::none};  ///< number_error::none on success.
+
+    /// True for a finite number.
+    [[nodiscard]] explicit operator bool() const noexcept { return error == number_error::none; }
+};
+
+/// Longest part of an offending token a message quotes; longer tokens end in "...".
+inline constexpr std::size_t quoted_token_max = 60;
+
+/// `token` in single quotes for a message, cut after quoted_token_max characters with "...".
+[[nodiscard]] inline std::string quote_token(std::string_view token) {
+    if (token.size() <= quoted_token_max) { return "'" + std::string{token} + "'"; }
+    return "'" + std::string{token.substr(0, quoted_token_max)} + "...'";
+}
+
+/// Parses one whole token as a finite double: decimal or scientific notation with an optional
+/// sign (a leading '+' is accepted, C locale always: from_chars). The one number parse of the
+/// statistics reader, for other readers to reuse.
+[[nodiscard]] inline parsed_number parse_finite(std::string_view token) noexcept {
+    std::string_view digits = token;
+    if (digits.size() > 1 && digits.front() == '+' && digits[1] != '-' && digits[1] != '+') { digits.remove_prefix(1); }
+    const char *first = digits.data();
+    const char *last = digits.data() + digits.size();
+    double value = 0.0;
+    const std::from_chars_result result = std::from_chars(first, last, value, std::chars_format::general);
+    if (result.ec == std::errc::result_out_of_range) { return {0.0, number_error::out_of_range}; }
+    if (result.ec != std::errc{} || result.ptr != last) { return {0.0, number_error::not_a_number}; }
+    if (!std::isfinite(value)) { return {0.0, number_error::not_finite}; }
+    return {value, number_error::none};
+}
+
+/// The message for a token parse_finite refused with `error`, quoting at most
+/// quoted_token_max characters of it: "'1.5x' is not a number"; empty for number_error::none.
+[[nodiscard]] inline std::string number_error_message(number_error error, std::string_view token) {
+    switch (error) {
+    case number_error::none: return {};
+    case number_error::out_of_range: return quote_token(token) + " is out of the range of a double";
+    case number_error::not_finite:
+        return quote_token(token) + " is not a finite number (NaN and infinity are not allowed)";
+    case number_error::not_a_number: break;
+    }
+    return quote_token(token) + " is not a number";
+}
+
 namespace detail {
 
 [[nodiscard]] constexpr bool is_number_separator(char c) noexcept {
     return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\v' || c == '\f' || c == ',';
 }
 
-/// Parses one whole token as a finite double; returns an empty message on success.
-[[nodiscard]] inline std::string parse_number_token(std::string_view token, double &value) {
-    std::string_view digits = token;
-    if (digits.size() > 1 && digits.front() == '+' && digits[1] != '-' && digits[1] != '+') { digits.remove_prefix(1); }
-    const char *first = digits.data();
-    const char *last = digits.data() + digits.size();
-    const std::from_chars_result result = std::from_chars(first, last, value, std::chars_format::general);
-    if (result.ec == std::errc::result_out_of_range) {
-        return "'" + std::string{token} + "' is out of the range of a double";
-    }
-    if (result.ec != std::errc{} || result.ptr != last) { return "'" + std::string{token} + "' is not a number"; }
-    if (!std::isfinite(value)) {
-        return "'" + std::string{token} + "' is not a finite number (NaN and infinity are not allowed)";
-    }
-    return {};
-}
-
 } // namespace detail
 
 /// Reads numbers separated by whitespace, commas or newlines from `text`; `#` starts a comment
-/// that runs to the end of the line. Accepts decimal and scientific notation with an optional
-/// sign; rejects NaN, infinity, out-of-range values and anything else with a failure naming
-/// `source`, the 1-based line and the offending token (its column in the message).
+/// that runs to the end of the line. Each number is read by parse_finite; NaN, infinity,
+/// out-of-range values and anything else are a failure naming `source`, the 1-based line and
+/// the offending token (at most quoted_token_max characters of it; its column in the message).
 [[nodiscard]] inline parse_result<number_list> try_parse_numbers(std::string_view text,
                                                                  std::string_view source = "<string>") {
     number_list list;
@@ -99,13 +137,14 @@ namespace detail {
         }
         const std::size_t start = i;
         while (i < text.size() && !detail::is_number_separator(text[i]) && text[i] != '#') { ++i; }
-        double value = 0.0;
-        std::string message = detail::parse_number_token(text.substr(start, i - start), value);
-        if (!message.empty()) {
-            message += " (column " + std::to_string(start - line_start + 1) + ")";
-            return parse_failure{std::string{source}, line, 0, std::move(message)};
+        const std::string_view token = text.substr(start, i - start);
+        const parsed_number number = parse_finite(token);
+        if (!number) {
+            return parse_failure{std::string{source}, line, 0,
+                                 number_error_message(number.error, token) + " (column " +
+                                     std::to_string(start - line_start + 1) + ")"};
         }
-        list.values.push_back(value);
+        list.values.push_back(number.value);
         list.lines.push_back(line);
         pending_comma = 0;
         number_before = true;
@@ -130,16 +169,12 @@ namespace detail {
 #if PATHFINDER_HAS_EXCEPTIONS
 /// Throwing form of try_parse_numbers: throws pathfinder::parse_error.
 [[nodiscard]] inline number_list parse_numbers(std::string_view text, std::string_view source = "<string>") {
-    parse_result<number_list> result = try_parse_numbers(text, source);
-    if (!result) { throw parse_error{result.error()}; }
-    return std::move(result).value();
+    return value_or_throw(try_parse_numbers(text, source));
 }
 
 /// Throwing form of try_read_numbers: throws pathfinder::parse_error.
 [[nodiscard]] inline number_list read_numbers(const std::string &path) {
-    parse_result<number_list> result = try_read_numbers(path);
-    if (!result) { throw parse_error{result.error()}; }
-    return std::move(result).value();
+    return value_or_throw(try_read_numbers(path));
 }
 #endif
 

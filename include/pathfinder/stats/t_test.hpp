@@ -5,7 +5,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <initializer_list>
 #include <limits>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -59,12 +61,10 @@ struct two_sample_t_result {
     bool pooled{false};        ///< True for Student's test (pooled variance), false for Welch's.
 };
 
-/// p-value of a t statistic with `df` degrees of freedom (df > 0, not necessarily an integer)
-/// under the exact Student t distribution. Two-sided: 2 P(T >= |t|); less: P(T <= t);
-/// greater: P(T >= t). Throws stats_error when t is NaN or df is not positive.
-[[nodiscard]] inline double t_p_value(double t, double df, alternative alt = alternative::two_sided) {
-    if (std::isnan(t)) { detail::fail("t_p_value", "t is NaN"); }
-    if (!(df > 0.0) || std::isinf(df)) { detail::fail("t_p_value", "df must be positive and finite, got " + std::to_string(df)); }
+namespace detail {
+
+/// The p-value of t_p_value; preconditions: t not NaN, df positive and finite.
+[[nodiscard]] inline double t_p(double t, double df, alternative alt) {
     if (std::isinf(t)) {
         const bool upper = t > 0.0;
         switch (alt) {
@@ -73,7 +73,7 @@ struct two_sample_t_result {
         case alternative::two_sided: return 0.0;
         }
     }
-    const boost::math::students_t_distribution<double> dist{df};
+    const boost::math::students_t_distribution<double, math_policy> dist{df};
     switch (alt) {
     case alternative::less: return boost::math::cdf(dist, t);
     case alternative::greater: return boost::math::cdf(boost::math::complement(dist, t));
@@ -82,12 +82,25 @@ struct two_sample_t_result {
     return std::min(1.0, 2.0 * boost::math::cdf(boost::math::complement(dist, std::fabs(t))));
 }
 
+} // namespace detail
+
+/// p-value of a t statistic with `df` degrees of freedom (df > 0, not necessarily an integer)
+/// under the exact Student t distribution. Two-sided: 2 P(T >= |t|); less: P(T <= t);
+/// greater: P(T >= t). Fails when t is NaN or df is not positive and finite.
+[[nodiscard]] inline stats_result<double> try_t_p_value(double t, double df, alternative alt = alternative::two_sided) {
+    if (std::isnan(t)) { return detail::failure("t_p_value", "t is NaN"); }
+    if (!(df > 0.0) || std::isinf(df)) {
+        return detail::failure("t_p_value", "df must be positive and finite, got " + std::to_string(df));
+    }
+    return detail::t_p(t, df, alt);
+}
+
 namespace detail {
 
 /// The interval estimate +- q * se at `confidence`, one-sided for `less` / `greater`.
 inline void t_interval(double estimate, double se, double df, const t_test_options &options, double &low,
                        double &high) {
-    const boost::math::students_t_distribution<double> dist{df};
+    const boost::math::students_t_distribution<double, math_policy> dist{df};
     const double inf = std::numeric_limits<double>::infinity();
     switch (options.alternative) {
     case alternative::less:
@@ -105,92 +118,142 @@ inline void t_interval(double estimate, double se, double df, const t_test_optio
     high = estimate + q;
 }
 
-inline void check_t_options(const t_test_options &options, std::string_view what) {
-    require_probability(options.confidence, what, "the confidence level");
-    if (!std::isfinite(options.mu)) { fail(what, "mu must be finite"); }
+[[nodiscard]] inline std::optional<stats_failure> check_t_options(const t_test_options &options, std::string_view what) {
+    if (auto f = check_probability(options.confidence, what, "the confidence level")) { return f; }
+    if (!std::isfinite(options.mu)) { return failure(what, "mu must be finite"); }
+    return std::nullopt;
 }
 
-/// Throws when a standard error is zero or negligible against the means, as R's t.test does.
-inline void require_variation(double se, double scale, std::string_view what) {
-    if (!(se > 10.0 * std::numeric_limits<double>::epsilon() * scale)) {
-        fail(what, std::string{"the data are essentially constant (standard error "} + (se > 0.0 ? "negligible" : "zero") +
-                       "), so t is undefined");
+/// Fails when a standard error (in units of `scale`, a power of two) is zero or negligible
+/// against the means (also in units of `scale`), as R's t.test does.
+[[nodiscard]] inline std::optional<stats_failure> check_variation(double scaled_se, double scaled_mean,
+                                                                  std::string_view what) {
+    if (!(scaled_se > 10.0 * std::numeric_limits<double>::epsilon() * scaled_mean)) {
+        return failure(what, std::string{"the data are essentially constant (standard error "} +
+                                 (scaled_se > 0.0 ? "negligible" : "zero") + "), so t is undefined");
     }
+    return std::nullopt;
+}
+
+/// "values too large to compare" unless every reported number is finite.
+[[nodiscard]] inline std::optional<stats_failure> check_representable(std::initializer_list<double> values,
+                                                                      std::string_view what) {
+    for (double v : values) {
+        if (!std::isfinite(v)) {
+            return failure(what, std::string{too_large} + ": a mean difference, sd or standard error is beyond the "
+                                                          "range of a double");
+        }
+    }
+    return std::nullopt;
 }
 
 } // namespace detail
 
 /// One-sample t-test of mean(x) = options.mu. Needs at least two finite, non-constant values.
-[[nodiscard]] inline paired_t_result one_sample_t_test(const std::vector<double> &x, const t_test_options &options = {}) {
+/// The statistic is computed on the values divided by a power of two, so data near +-1e308 are
+/// tested, not called constant; a standard error or bound beyond the range of a double is
+/// "values too large to compare".
+[[nodiscard]] inline stats_result<paired_t_result> try_one_sample_t_test(const std::vector<double> &x,
+                                                                         const t_test_options &options = {}) {
     constexpr std::string_view what = "t_test";
-    detail::check_t_options(options, what);
-    detail::require_size(x, 2, what, "the sample");
-    detail::require_finite(x, what, "the sample");
+    if (auto f = detail::check_t_options(options, what)) { return std::move(*f); }
+    if (auto f = detail::check_size(x, 2, what, "the sample")) { return std::move(*f); }
+    if (auto f = detail::check_finite(x, what, "the sample")) { return std::move(*f); }
     const detail::moments m = detail::centred_moments(x);
     paired_t_result r;
     r.n = x.size();
     const double n = static_cast<double>(r.n);
+    const double scaled_sd = std::sqrt(m.scaled_squares / (n - 1.0));
+    const double scaled_se = scaled_sd / std::sqrt(n);
+    if (auto f = detail::check_variation(scaled_se, std::fabs(m.mean / m.scale), what)) { return std::move(*f); }
     r.mean_diff = m.mean;
-    r.sd_diff = std::sqrt(m.squares / (n - 1.0));
-    r.standard_error = r.sd_diff / std::sqrt(n);
-    detail::require_variation(r.standard_error, std::fabs(m.mean), what);
+    r.sd_diff = scaled_sd * m.scale;
+    r.standard_error = scaled_se * m.scale;
     r.df = n - 1.0;
-    r.t = (r.mean_diff - options.mu) / r.standard_error;
-    r.p = t_p_value(r.t, r.df, options.alternative);
+    r.t = (r.mean_diff / m.scale - options.mu / m.scale) / scaled_se;
+    r.p = detail::t_p(r.t, r.df, options.alternative);
     r.confidence = options.confidence;
     r.alternative = options.alternative;
     detail::t_interval(r.mean_diff, r.standard_error, r.df, options, r.ci_low, r.ci_high);
+    if (auto f = detail::check_representable({r.sd_diff, r.standard_error, r.t,
+                                              options.alternative == alternative::greater ? 0.0 : r.ci_high,
+                                              options.alternative == alternative::less ? 0.0 : r.ci_low},
+                                             what)) {
+        return std::move(*f);
+    }
     return r;
 }
 
 /// Paired t-test on the differences a - b (same length, at least two pairs, not all
-/// differences equal). Throws stats_error otherwise.
-[[nodiscard]] inline paired_t_result paired_t_test(const std::vector<double> &a, const std::vector<double> &b,
-                                                   const t_test_options &options = {}) {
-    return one_sample_t_test(detail::paired_differences(a, b, "paired_t_test"), options);
+/// differences equal).
+[[nodiscard]] inline stats_result<paired_t_result> try_paired_t_test(const std::vector<double> &a,
+                                                                     const std::vector<double> &b,
+                                                                     const t_test_options &options = {}) {
+    auto d = detail::paired_differences(a, b, "paired_t_test");
+    if (!d) { return d.error(); }
+    return try_one_sample_t_test(d.value(), options);
 }
 
 namespace detail {
 
-[[nodiscard]] inline two_sample_t_result two_sample_t_test(const std::vector<double> &a, const std::vector<double> &b,
-                                                           const t_test_options &options, bool pooled) {
+[[nodiscard]] inline stats_result<two_sample_t_result> two_sample_t_test(const std::vector<double> &a,
+                                                                         const std::vector<double> &b,
+                                                                         const t_test_options &options, bool pooled) {
     const std::string_view what = pooled ? "student_t_test" : "welch_t_test";
-    check_t_options(options, what);
-    require_size(a, 2, what, "the first sample");
-    require_size(b, 2, what, "the second sample");
-    require_finite(a, what, "the first sample");
-    require_finite(b, what, "the second sample");
+    if (auto f = check_t_options(options, what)) { return std::move(*f); }
+    if (auto f = check_size(a, 2, what, "the first sample")) { return std::move(*f); }
+    if (auto f = check_size(b, 2, what, "the second sample")) { return std::move(*f); }
+    if (auto f = check_finite(a, what, "the first sample")) { return std::move(*f); }
+    if (auto f = check_finite(b, what, "the second sample")) { return std::move(*f); }
     const moments ma = centred_moments(a);
     const moments mb = centred_moments(b);
+    // Both samples in units of the larger of their two scales (a power of two), so that the
+    // variances neither overflow nor underflow.
+    const double scale = std::max(ma.scale, mb.scale);
+    const double ra = ma.scale / scale;
+    const double rb = mb.scale / scale;
     two_sample_t_result r;
     r.n_a = a.size();
     r.n_b = b.size();
     const double na = static_cast<double>(r.n_a);
     const double nb = static_cast<double>(r.n_b);
-    const double va = ma.squares / (na - 1.0);
-    const double vb = mb.squares / (nb - 1.0);
+    const double squares_a = ma.scaled_squares * ra * ra;
+    const double squares_b = mb.scaled_squares * rb * rb;
+    const double va = squares_a / (na - 1.0);
+    const double vb = squares_b / (nb - 1.0);
     r.mean_a = ma.mean;
     r.mean_b = mb.mean;
-    r.sd_a = std::sqrt(va);
-    r.sd_b = std::sqrt(vb);
+    r.sd_a = ma.sd(na - 1.0);
+    r.sd_b = mb.sd(nb - 1.0);
+    const double scaled_diff = ma.mean / scale - mb.mean / scale;
     r.mean_diff = ma.mean - mb.mean;
     r.pooled = pooled;
+    double scaled_se = 0.0;
     if (pooled) {
         r.df = na + nb - 2.0;
-        const double pooled_variance = (ma.squares + mb.squares) / r.df;
-        r.standard_error = std::sqrt(pooled_variance * (1.0 / na + 1.0 / nb));
+        const double pooled_variance = (squares_a + squares_b) / r.df;
+        scaled_se = std::sqrt(pooled_variance * (1.0 / na + 1.0 / nb));
     } else {
         const double sa = va / na;
         const double sb = vb / nb;
-        r.standard_error = std::sqrt(sa + sb);
+        scaled_se = std::sqrt(sa + sb);
         r.df = (sa + sb) * (sa + sb) / (sa * sa / (na - 1.0) + sb * sb / (nb - 1.0));
     }
-    require_variation(r.standard_error, std::max(std::fabs(ma.mean), std::fabs(mb.mean)), what);
-    r.t = (r.mean_diff - options.mu) / r.standard_error;
-    r.p = t_p_value(r.t, r.df, options.alternative);
+    if (auto f = check_variation(scaled_se, std::max(std::fabs(ma.mean / scale), std::fabs(mb.mean / scale)), what)) {
+        return std::move(*f);
+    }
+    r.standard_error = scaled_se * scale;
+    r.t = (scaled_diff - options.mu / scale) / scaled_se;
+    r.p = t_p(r.t, r.df, options.alternative);
     r.confidence = options.confidence;
     r.alternative = options.alternative;
     t_interval(r.mean_diff, r.standard_error, r.df, options, r.ci_low, r.ci_high);
+    if (auto f = check_representable({r.mean_diff, r.sd_a, r.sd_b, r.standard_error, r.t, r.df,
+                                      options.alternative == alternative::greater ? 0.0 : r.ci_high,
+                                      options.alternative == alternative::less ? 0.0 : r.ci_low},
+                                     what)) {
+        return std::move(*f);
+    }
     return r;
 }
 
@@ -198,18 +261,47 @@ namespace detail {
 
 /// Welch's t-test of mean(a) - mean(b) = options.mu for independent samples with possibly
 /// unequal variances; df by the Welch-Satterthwaite formula. Each sample needs two or more
-/// finite values and they may not both be constant.
-[[nodiscard]] inline two_sample_t_result welch_t_test(const std::vector<double> &a, const std::vector<double> &b,
-                                                      const t_test_options &options = {}) {
+/// finite values and they may not both be constant; a difference or standard error beyond the
+/// range of a double is "values too large to compare".
+[[nodiscard]] inline stats_result<two_sample_t_result> try_welch_t_test(const std::vector<double> &a,
+                                                                        const std::vector<double> &b,
+                                                                        const t_test_options &options = {}) {
     return detail::two_sample_t_test(a, b, options, false);
 }
 
 /// Student's two-sample t-test with pooled variance, df = n_a + n_b - 2; same requirements
-/// as welch_t_test.
-[[nodiscard]] inline two_sample_t_result student_t_test(const std::vector<double> &a, const std::vector<double> &b,
-                                                        const t_test_options &options = {}) {
+/// as try_welch_t_test.
+[[nodiscard]] inline stats_result<two_sample_t_result> try_student_t_test(const std::vector<double> &a,
+                                                                          const std::vector<double> &b,
+                                                                          const t_test_options &options = {}) {
     return detail::two_sample_t_test(a, b, options, true);
 }
+
+#if PATHFINDER_HAS_EXCEPTIONS
+/// Throwing form of try_t_p_value: throws stats_error.
+[[nodiscard]] inline double t_p_value(double t, double df, alternative alt = alternative::two_sided) {
+    return value_or_throw(try_t_p_value(t, df, alt));
+}
+/// Throwing form of try_one_sample_t_test: throws stats_error.
+[[nodiscard]] inline paired_t_result one_sample_t_test(const std::vector<double> &x, const t_test_options &options = {}) {
+    return value_or_throw(try_one_sample_t_test(x, options));
+}
+/// Throwing form of try_paired_t_test: throws stats_error.
+[[nodiscard]] inline paired_t_result paired_t_test(const std::vector<double> &a, const std::vector<double> &b,
+                                                   const t_test_options &options = {}) {
+    return value_or_throw(try_paired_t_test(a, b, options));
+}
+/// Throwing form of try_welch_t_test: throws stats_error.
+[[nodiscard]] inline two_sample_t_result welch_t_test(const std::vector<double> &a, const std::vector<double> &b,
+                                                      const t_test_options &options = {}) {
+    return value_or_throw(try_welch_t_test(a, b, options));
+}
+/// Throwing form of try_student_t_test: throws stats_error.
+[[nodiscard]] inline two_sample_t_result student_t_test(const std::vector<double> &a, const std::vector<double> &b,
+                                                        const t_test_options &options = {}) {
+    return value_or_throw(try_student_t_test(a, b, options));
+}
+#endif
 
 } // namespace pathfinder::stats
 

@@ -8,6 +8,7 @@
 #include <limits>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include <boost/math/distributions/normal.hpp>
@@ -18,7 +19,7 @@ namespace pathfinder::stats {
 
 /// How the Wilcoxon p-value is computed.
 enum class wilcoxon_method {
-    automatic, ///< exact when n < 50 and no ties, else the normal approximation
+    automatic, ///< exact when n < 50, no ties and no zeros (see exact_with_zeros), else normal
     exact,     ///< always exact (an error when there are ties)
     normal     ///< always the normal approximation
 };
@@ -29,10 +30,11 @@ struct wilcoxon_options {
     double mu{0.0};        ///< Location of the differences under the null hypothesis.
     bool correct{true};    ///< Continuity correction in the normal approximation.
     wilcoxon_method method{wilcoxon_method::automatic}; ///< Exact or normal p-value.
-    /// With `automatic`: whether dropped zeros still allow the exact p-value. True (the default)
-    /// applies the exact null distribution of the remaining n differences; R's wilcox.test instead
-    /// switches to the normal approximation whenever a zero was dropped: set false to match R.
-    bool exact_with_zeros{true};
+    /// With `automatic`: whether dropped zeros still allow the exact p-value. False (the default)
+    /// is R's wilcox.test: a dropped zero switches to the normal approximation with the
+    /// continuity correction (if `correct`). True applies the exact null distribution of the
+    /// remaining n non-zero differences instead.
+    bool exact_with_zeros{false};
 };
 
 /// Outcome of the Wilcoxon signed-rank test.
@@ -97,21 +99,25 @@ inline void signed_ranks(const std::vector<double> &d, std::vector<double> &rank
 /// Wilcoxon signed-rank test of the differences x - options.mu (one sample), with R's
 /// wilcox.test conventions: zero differences are dropped; V is the sum of the ranks of the
 /// positive differences (mid-ranks for ties); the exact p-value comes from the enumerated null
-/// distribution when n < 50 and there are no ties, otherwise from the normal approximation with
-/// the tie correction of the variance and, if `correct`, a continuity correction of 1/2.
-/// Throws stats_error for non-finite values, when every difference is zero, or when an exact
-/// p-value is forced with ties or n > wilcoxon_exact_max_n.
-[[nodiscard]] inline wilcoxon_result wilcoxon_signed_rank(const std::vector<double> &x,
-                                                          const wilcoxon_options &options = {}) {
+/// distribution when n < 50 and there are neither ties nor dropped zeros, otherwise from the
+/// normal approximation with the tie correction of the variance and, if `correct`, a
+/// continuity correction of 1/2. Fails for non-finite values, when every difference is zero,
+/// or when an exact p-value is forced with ties or n > wilcoxon_exact_max_n.
+[[nodiscard]] inline stats_result<wilcoxon_result> try_wilcoxon_signed_rank(const std::vector<double> &x,
+                                                                            const wilcoxon_options &options = {}) {
     constexpr std::string_view what = "wilcoxon_signed_rank";
-    detail::require_finite(x, what, "the sample");
-    if (!std::isfinite(options.mu)) { detail::fail(what, "mu must be finite"); }
+    if (auto f = detail::check_finite(x, what, "the sample")) { return std::move(*f); }
+    if (!std::isfinite(options.mu)) { return detail::failure(what, "mu must be finite"); }
     wilcoxon_result r;
     r.alternative = options.alternative;
     std::vector<double> d;
     d.reserve(x.size());
     for (double v : x) {
         const double diff = v - options.mu;
+        if (!std::isfinite(diff)) {
+            return detail::failure(what, std::string{detail::too_large} + ": a difference from mu is beyond the range "
+                                                                          "of a double");
+        }
         if (diff == 0.0) {
             ++r.zeros;
         } else {
@@ -120,8 +126,9 @@ inline void signed_ranks(const std::vector<double> &d, std::vector<double> &rank
     }
     r.n = d.size();
     if (r.n == 0) {
-        detail::fail(what, x.empty() ? std::string{"the sample is empty"}
-                                     : "all " + std::to_string(x.size()) + " differences are zero; nothing to rank");
+        return detail::failure(what, x.empty() ? std::string{"the sample is empty"}
+                                               : "all " + std::to_string(x.size()) +
+                                                     " differences are zero; nothing to rank");
     }
     std::vector<double> ranks;
     double tie_sum = 0.0;
@@ -135,9 +142,10 @@ inline void signed_ranks(const std::vector<double> &d, std::vector<double> &rank
         r.exact = r.n < 50 && !r.ties && (options.exact_with_zeros || r.zeros == 0);
         break;
     case wilcoxon_method::exact:
-        if (r.ties) { detail::fail(what, "the exact p-value cannot be computed with tied differences"); }
+        if (r.ties) { return detail::failure(what, "the exact p-value cannot be computed with tied differences"); }
         if (r.n > wilcoxon_exact_max_n) {
-            detail::fail(what, "the exact p-value is limited to " + std::to_string(wilcoxon_exact_max_n) + " differences");
+            return detail::failure(what, "the exact p-value is limited to " + std::to_string(wilcoxon_exact_max_n) +
+                                             " differences");
         }
         r.exact = true;
         break;
@@ -169,7 +177,7 @@ inline void signed_ranks(const std::vector<double> &d, std::vector<double> &rank
         }
     }
     r.z = (centred - correction) / sigma;
-    const boost::math::normal_distribution<double> normal{};
+    const boost::math::normal_distribution<double, detail::math_policy> normal{};
     const double below = boost::math::cdf(normal, r.z);
     const double above = boost::math::cdf(boost::math::complement(normal, r.z));
     switch (options.alternative) {
@@ -181,11 +189,27 @@ inline void signed_ranks(const std::vector<double> &d, std::vector<double> &rank
 }
 
 /// Paired Wilcoxon signed-rank test on the differences a - b (same length); see
-/// wilcoxon_signed_rank for the conventions.
+/// try_wilcoxon_signed_rank for the conventions.
+[[nodiscard]] inline stats_result<wilcoxon_result> try_paired_wilcoxon(const std::vector<double> &a,
+                                                                       const std::vector<double> &b,
+                                                                       const wilcoxon_options &options = {}) {
+    auto d = detail::paired_differences(a, b, "paired_wilcoxon");
+    if (!d) { return d.error(); }
+    return try_wilcoxon_signed_rank(d.value(), options);
+}
+
+#if PATHFINDER_HAS_EXCEPTIONS
+/// Throwing form of try_wilcoxon_signed_rank: throws stats_error.
+[[nodiscard]] inline wilcoxon_result wilcoxon_signed_rank(const std::vector<double> &x,
+                                                          const wilcoxon_options &options = {}) {
+    return value_or_throw(try_wilcoxon_signed_rank(x, options));
+}
+/// Throwing form of try_paired_wilcoxon: throws stats_error.
 [[nodiscard]] inline wilcoxon_result paired_wilcoxon(const std::vector<double> &a, const std::vector<double> &b,
                                                      const wilcoxon_options &options = {}) {
-    return wilcoxon_signed_rank(detail::paired_differences(a, b, "paired_wilcoxon"), options);
+    return value_or_throw(try_paired_wilcoxon(a, b, options));
 }
+#endif
 
 } // namespace pathfinder::stats
 
