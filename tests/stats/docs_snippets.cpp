@@ -6,8 +6,51 @@
 #include "catch.hpp"
 
 #include <cmath>
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
+
+#include "test_paths.hpp"
+
+namespace {
+
+std::string read_text(const std::filesystem::path &path) {
+    std::ifstream in{path, std::ios::binary};
+    std::ostringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
+} // namespace
+
+TEST_CASE("docs/stats.md holds every snippet of this file verbatim", "[stats][docs]") {
+    const auto root = pathfinder::test::source_dir();
+    const std::string source = read_text(root / "tests/stats/docs_snippets.cpp");
+    const std::string doc = read_text(root / "docs/stats.md");
+    REQUIRE_FALSE(doc.empty());
+    std::size_t blocks = 0;
+    std::size_t at = 0;
+    const std::string begin_marker = std::string{"// BEG"} + "IN "; // split: this line is no marker
+    const std::string end_marker = std::string{"// E"} + "ND ";
+    while ((at = source.find(begin_marker, at)) != std::string::npos) {
+        const std::size_t first = source.find('\n', at) + 1;
+        const std::size_t end = source.find(end_marker, first);
+        REQUIRE(end != std::string::npos);
+        const std::size_t last = source.rfind('\n', end) + 1;
+        // The block without the 4-space indentation of a test body.
+        std::istringstream lines{source.substr(first, last - first)};
+        std::string block;
+        for (std::string line; std::getline(lines, line);) {
+            block += (line.rfind("    ", 0) == 0 ? line.substr(4) : line) + "\n";
+        }
+        INFO(block);
+        REQUIRE(doc.find("```cpp\n" + block + "```") != std::string::npos);
+        ++blocks;
+        at = end;
+    }
+    REQUIRE(blocks == 3);
+}
 
 TEST_CASE("docs/stats.md: results as values", "[stats][docs]") {
     // BEGIN results

@@ -7,6 +7,7 @@
 
 #include "catch.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -46,6 +47,23 @@ TEST_CASE("values near 1e308 are tested, not called numerically constant", "[sta
     // Tiny values: their squares underflowed to zero before.
     const auto tiny = stats::shapiro_wilk({0.0, 1e-300, 2e-300, 4e-300});
     REQUIRE(tiny.w == Approx(stats::shapiro_wilk({0.0, 1.0, 2.0, 4.0}).w).epsilon(1e-12));
+}
+
+TEST_CASE("Shapiro-Wilk divides data whose range is below 1e-10 by the range, as R", "[stats][overflow]") {
+    // R's shapiro.test: rng <- x[n] - x[1]; if (rng < 1e-10) x <- x / rng. The result equals
+    // the test of x / rng done by hand (whose range, 1, is not rescaled) to the last bit.
+    std::vector<double> x;
+    for (double k : {0.0, 1.0, 3.0, 7.0, 16.0, 2.0}) { x.push_back(1.0 + k * std::ldexp(1.0, -40)); }
+    std::vector<double> sorted = x;
+    std::sort(sorted.begin(), sorted.end());
+    const double rng = sorted.back() - sorted.front();
+    REQUIRE(rng < 1e-10);
+    const auto r = stats::shapiro_wilk(x);
+    std::vector<double> by_hand;
+    for (double v : sorted) { by_hand.push_back(v / rng); }
+    REQUIRE(r.w == stats::shapiro_wilk(by_hand).w);
+    // And it is the W of the offsets themselves (location and scale invariance).
+    REQUIRE(r.w == Approx(stats::shapiro_wilk({0.0, 1.0, 3.0, 7.0, 16.0, 2.0}).w).epsilon(1e-9));
 }
 
 TEST_CASE("Welch near 1e308 gives the scale-free t, not 'standard error zero'", "[stats][overflow]") {
