@@ -18,7 +18,8 @@ pathfinder_add_test(test_stats
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   add_executable(stats_no_exceptions no_exceptions.cpp)
   target_link_libraries(stats_no_exceptions PRIVATE pathfinder::pathfinder pathfinder_dev_flags)
-  target_compile_options(stats_no_exceptions PRIVATE -fno-exceptions -fno-rtti)
+  # -O0: a compile and behaviour check, not a speed test (8 s of compilation instead of 31 s at -O2).
+  target_compile_options(stats_no_exceptions PRIVATE -fno-exceptions -fno-rtti -O0)
   add_test(NAME stats_no_exceptions COMMAND stats_no_exceptions)
   set_tests_properties(stats_no_exceptions PROPERTIES LABELS stats
     PASS_REGULAR_EXPRESSION "grid, search and stats work without exceptions")
