@@ -201,16 +201,21 @@ struct moments {
 [[nodiscard]] inline moments centred_moments(const std::vector<double> &x) noexcept {
     const double n = static_cast<double>(x.size());
     const double scale = scale_of(x);
+    // Multiplying by 1 / scale is the same exact scaling as dividing by scale, and faster; its
+    // reciprocal overflows only when every value is below 2^-1022.
+    const double inverse = 1.0 / scale;
+    const bool by_inverse = std::isfinite(inverse);
+    const auto scaled = [scale, inverse, by_inverse](double v) { return by_inverse ? v * inverse : v / scale; };
     double sum = 0.0;
-    for (double v : x) { sum += v / scale; }
+    for (double v : x) { sum += scaled(v); }
     double centre = sum / n;
     double residual = 0.0;
-    for (double v : x) { residual += v / scale - centre; }
+    for (double v : x) { residual += scaled(v) - centre; }
     centre += residual / n;
     double squares = 0.0;
     residual = 0.0;
     for (double v : x) {
-        const double deviation = v / scale - centre;
+        const double deviation = scaled(v) - centre;
         squares += deviation * deviation;
         residual += deviation;
     }
