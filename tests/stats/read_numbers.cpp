@@ -60,3 +60,27 @@ TEST_CASE("files are read, missing files reported", "[stats][read_numbers]") {
     REQUIRE_FALSE(missing.has_value());
     REQUIRE(missing.error().to_string() == "/no/such/file.txt: no such file");
 }
+
+TEST_CASE("parse_finite: one token, each kind of failure", "[stats][read_numbers]") {
+    REQUIRE(stats::parse_finite("+2.5e-3").value == 2.5e-3);
+    REQUIRE(stats::parse_finite("-0").value == 0.0);
+    REQUIRE(stats::parse_finite("1e999").error == stats::number_error::out_of_range);
+    REQUIRE(stats::parse_finite("1e999x").error == stats::number_error::not_a_number); // was "out of range"
+    REQUIRE(stats::parse_finite("-inf").error == stats::number_error::not_finite);
+    REQUIRE(stats::parse_finite("nan").error == stats::number_error::not_finite);
+    for (const char *token : {"", "+", "1.5x", "0x10", " 1", "1 ", "++1", "+-1"}) {
+        INFO("'" << token << "'");
+        REQUIRE(stats::parse_finite(token).error == stats::number_error::not_a_number);
+    }
+    REQUIRE(stats::number_error_message(stats::number_error::none, "1").empty());
+}
+
+TEST_CASE("messages quote at most 60 characters of a huge token", "[stats][read_numbers]") {
+    // Issue 13 item 7: a 10^6-byte token gave a message as long as the token.
+    const std::string token(1000000, '7');
+    const auto r = stats::try_parse_numbers("1\n" + token + "x\n", "big.txt");
+    REQUIRE_FALSE(r.has_value());
+    REQUIRE(r.error().to_string() == "big.txt:2: '" + std::string(60, '7') + "...' is not a number (column 1)");
+    REQUIRE(stats::number_error_message(stats::number_error::not_a_number, std::string(60, 'a')) ==
+            "'" + std::string(60, 'a') + "' is not a number"); // exactly 60: quoted whole
+}

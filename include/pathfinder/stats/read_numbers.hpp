@@ -62,8 +62,12 @@ inline constexpr std::size_t quoted_token_max = 60;
     const char *last = digits.data() + digits.size();
     double value = 0.0;
     const std::from_chars_result result = std::from_chars(first, last, value, std::chars_format::general);
+    // Trailing characters make a token "not a number" even when its numeric prefix is out of
+    // range ("1e999x"); from_chars reports the range first.
+    if (result.ptr != last || (result.ec != std::errc{} && result.ec != std::errc::result_out_of_range)) {
+        return {0.0, number_error::not_a_number};
+    }
     if (result.ec == std::errc::result_out_of_range) { return {0.0, number_error::out_of_range}; }
-    if (result.ec != std::errc{} || result.ptr != last) { return {0.0, number_error::not_a_number}; }
     if (!std::isfinite(value)) { return {0.0, number_error::not_finite}; }
     return {value, number_error::none};
 }
