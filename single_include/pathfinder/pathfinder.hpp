@@ -88,9 +88,10 @@
 #define PATHFINDER_CORE_ATOMIC_FILE_HPP
 
 #include <atomic>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <iterator>
 #include <stdexcept>
 #include <string>
@@ -104,12 +105,19 @@
 #define PATHFINDER_CORE_ERROR_HPP
 
 #include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <istream>
+#include <optional>
 #include <stdexcept>
 #include <system_error>
 #include <string>
+#include <string_view>
+#include <type_traits>
 #include <utility>
+
+// (../config/config.hpp: already included)
 
 namespace pathfinder {
 
@@ -185,6 +193,92 @@ private:
     bool ok_;
 };
 
+/// Most characters of an offending token that an error message quotes (quote_token): a longer
+/// token is cut there and followed by "..." and its length, so a huge token never floods stderr.
+inline constexpr std::size_t max_quoted_chars = 60;
+
+/// `token` in single quotes for an error message, at most `max_chars` bytes of it: a longer
+/// token is cut (never inside a UTF-8 sequence) and followed by "...' (N bytes)". Every reader
+/// quotes through this one function.
+[[nodiscard]] inline std::string quote_token(std::string_view token, std::size_t max_chars = max_quoted_chars) {
+    if (token.size() <= max_chars) {
+        std::string text;
+        text.reserve(token.size() + 2);
+        text += '\'';
+        text += token;
+        text += '\'';
+        return text;
+    }
+    std::size_t cut = max_chars;
+    // Back up over UTF-8 continuation bytes (10xxxxxx) so the cut falls between characters.
+    while (cut > 0 && (static_cast<unsigned char>(token[cut]) & 0xC0u) == 0x80u) { --cut; }
+    std::string text;
+    text.reserve(cut + 32);
+    text += '\'';
+    text += token.substr(0, cut);
+    text += "...' (";
+    text += std::to_string(token.size());
+    text += " bytes)";
+    return text;
+}
+
+/// The UTF-8 byte-order mark some editors put at the start of a text file.
+inline constexpr std::string_view utf8_bom{"\xEF\xBB\xBF", 3};
+
+/// Removes a leading UTF-8 byte-order mark from `text`; true when there was one. Every text
+/// reader calls this on its first line (or whole text) so a file saved "with BOM" reads the
+/// same as one without.
+inline bool skip_bom(std::string_view &text) noexcept {
+    if (text.substr(0, utf8_bom.size()) != utf8_bom) { return false; }
+    text.remove_prefix(utf8_bom.size());
+    return true;
+}
+
+/// Removes a leading UTF-8 byte-order mark from `line`; true when there was one.
+inline bool skip_bom(std::string &line) {
+    if (line.compare(0, utf8_bom.size(), utf8_bom) != 0) { return false; }
+    line.erase(0, utf8_bom.size());
+    return true;
+}
+
+/// Bytes left in `in` from its current position to its end, or nothing when the stream cannot
+/// tell (a pipe, a stream that does not seek). The position is left where it was. Readers use it
+/// to refuse a header that declares more data than the file holds before allocating for it.
+[[nodiscard]] inline std::optional<std::uint64_t> remaining_bytes(std::istream &in) {
+    if (!in) { return std::nullopt; }
+    const std::istream::pos_type here = in.tellg();
+    if (here == std::istream::pos_type(-1)) {
+        in.clear(in.rdstate() & ~std::ios::failbit);
+        return std::nullopt;
+    }
+    in.seekg(0, std::ios::end);
+    const std::istream::pos_type end = in.tellg();
+    in.clear(in.rdstate() & ~std::ios::failbit);
+    in.seekg(here);
+    if (end == std::istream::pos_type(-1) || end < here || !in) {
+        in.clear(in.rdstate() & ~std::ios::failbit);
+        in.seekg(here);
+        return std::nullopt;
+    }
+    return static_cast<std::uint64_t>(end - here);
+}
+#if PATHFINDER_HAS_EXCEPTIONS
+/// Throws the exception of a parse_failure, parse_error. Other modules overload
+/// `throw_failure` for their own failure type in their own namespace (e.g.
+/// `stats::throw_failure(const stats::stats_failure &)`); value_or_throw finds it by
+/// argument-dependent lookup.
+[[noreturn]] inline void throw_failure(const parse_failure &failure) { throw parse_error{failure}; }
+
+/// The value held by `result` (a parse_result or another module's result type), or throws the
+/// exception of its failure through `throw_failure`: the one body of every throwing wrapper of
+/// a non-throwing `try_` function. Only with exceptions enabled.
+template<typename Result>
+[[nodiscard]] auto value_or_throw(Result &&result) -> std::decay_t<decltype(std::forward<Result>(result).value())> {
+    if (!result) { throw_failure(result.error()); }
+    return std::forward<Result>(result).value();
+}
+#endif
+
 namespace detail {
 
 /// Why `path` could not be opened for reading, as a parse_failure: it does not exist, it is a
@@ -225,10 +319,21 @@ namespace detail {
 
 namespace pathfinder {
 
+namespace detail {
+
+/// The system's words for errno `code` ("No space left on device").
+[[nodiscard]] inline std::string system_reason(int code) {
+    const char *text = std::strerror(code);
+    return text != nullptr ? std::string{text} : "error " + std::to_string(code);
+}
+
+} // namespace detail
+
 /// Writes `contents` to `path` atomically without throwing: into a temporary file beside it,
 /// flushed, then renamed over `path`. A reader, or a run killed half-way, sees the old file or
 /// the new one, never a half-written one. Returns an empty string on success, else a message
-/// naming the file.
+/// that names `path` (not the temporary) and gives the system's reason, e.g.
+/// "results/runs.csv: cannot write the file (No space left on device)".
 [[nodiscard]] inline std::string try_write_file_atomically(const std::filesystem::path &path,
                                                            std::string_view contents) {
     static std::atomic<unsigned> counter{0};
@@ -237,21 +342,34 @@ namespace pathfinder {
     temporary += ".tmp." + std::to_string(PATHFINDER_DETAIL_PROCESS_ID()) + "." +
                  std::to_string(counter.fetch_add(1)) + "~";
     std::error_code ignored;
-    {
-        std::ofstream out{temporary, std::ios::binary | std::ios::trunc};
-        if (!out) { return temporary.string() + ": cannot create the file"; }
-        out.write(contents.data(), static_cast<std::streamsize>(contents.size()));
-        out.close(); // a full disk can show only at close
-        if (!out) {
-            std::filesystem::remove(temporary, ignored);
-            return temporary.string() + ": write failed";
+    errno = 0;
+    std::FILE *out = std::fopen(temporary.string().c_str(), "wb");
+    if (out == nullptr) {
+        const int code = errno;
+        std::string reason = detail::system_reason(code);
+        std::error_code ec;
+        if (!std::filesystem::is_directory(path.parent_path().empty() ? std::filesystem::path{"."} : path.parent_path(), ec)) {
+            reason = "its directory does not exist or is not a directory";
         }
+        return path.string() + ": cannot create the file (" + reason + ")";
+    }
+    errno = 0;
+    const bool written = std::fwrite(contents.data(), 1, contents.size(), out) == contents.size();
+    int code = errno;
+    // A full disk can show only when the buffer is flushed, so fflush and fclose count too.
+    const bool flushed = written && std::fflush(out) == 0;
+    if (written && !flushed) { code = errno; }
+    const bool closed = std::fclose(out) == 0;
+    if (flushed && !closed) { code = errno; }
+    if (!written || !flushed || !closed) {
+        std::filesystem::remove(temporary, ignored);
+        return path.string() + ": cannot write the file (" + detail::system_reason(code != 0 ? code : EIO) + ")";
     }
     std::error_code ec;
     std::filesystem::rename(temporary, path, ec);
     if (ec) {
         std::filesystem::remove(temporary, ignored);
-        return path.string() + ": cannot replace the file: " + ec.message();
+        return path.string() + ": cannot replace the file (" + ec.message() + ")";
     }
     return {};
 }
@@ -678,11 +796,47 @@ using grid = basic_grid<>;
 #include <vector>
 
 // (../core/error.hpp: already included)
+// (grid.hpp: already included)
+
+namespace pathfinder {
+
+/// The cell budget of the map readers and of scaled scenario maps when the caller sets none:
+/// 2^24 cells (4096 x 4096, 16 MiB of one-byte cells; every MovingAI benchmark map fits).
+/// A file that declares more is refused before anything is allocated; `read_options::max_cells`
+/// raises it up to max_grid_cells.
+inline constexpr std::int64_t default_max_cells = std::int64_t{1} << 24;
+
+/// The most problems try_read_scenario keeps when the caller sets none: 2^20 (a MovingAI
+/// benchmark `.scen` has a few thousand). Longer files can be streamed (for_each_scenario_problem).
+inline constexpr std::size_t default_max_scenario_problems = std::size_t{1} << 20;
+
+/// Readers compare a declared size with the bytes left in the input (remaining_bytes) only when
+/// what they would allocate for it reaches this many bytes (64 KiB): a small file that ends
+/// early gets the more precise message of the row where it ends instead.
+inline constexpr std::uint64_t length_check_bytes = std::uint64_t{1} << 16;
+
+/// Limits every text reader checks before it allocates, so a hostile or corrupt file is refused
+/// with a message naming the file and the limit instead of exhausting memory.
+struct read_options {
+    /// Most cells of a map (or of a scaled scenario map, or states of a Q-table); values above
+    /// max_grid_cells are treated as max_grid_cells.
+    std::int64_t max_cells{default_max_cells};
+    /// Most problems of a `.scen` read whole.
+    std::size_t max_scenario_problems{default_max_scenario_problems};
+
+    /// max_cells clamped to [0, max_grid_cells].
+    [[nodiscard]] constexpr std::int64_t cell_limit() const noexcept {
+        return max_cells < 0 ? 0 : (max_cells > max_grid_cells ? max_grid_cells : max_cells);
+    }
+};
+
+} // namespace pathfinder
 
 namespace pathfinder::detail {
 
-/// Reads a text stream line by line, counting lines and dropping a trailing '\r', so every
-/// reader reports positions the same way and accepts files written on Windows.
+/// Reads a text stream line by line, counting lines, dropping a trailing '\r' and a leading
+/// UTF-8 byte-order mark, so every reader reports positions the same way and accepts files
+/// written on Windows.
 class line_reader {
 public:
     line_reader(std::istream &in, std::string_view file) : in_{in}, file_{file} {}
@@ -691,6 +845,7 @@ public:
     bool next(std::string &line) {
         if (!std::getline(in_, line)) { return false; }
         ++line_;
+        if (line_ == 1) { skip_bom(line); }
         if (!line.empty() && line.back() == '\r') { line.pop_back(); }
         return true;
     }
@@ -791,8 +946,12 @@ struct ascii_map {
 };
 
 /// Reads an ASCII map without throwing; `file` names the source in error positions.
+///
+/// A map of more than `limits.max_cells` cells is refused while reading, before the grid is
+/// allocated; a leading UTF-8 byte-order mark is skipped.
 [[nodiscard]] inline parse_result<ascii_map> try_read_ascii_map(std::istream &in,
-                                                                std::string_view file = "<stream>") {
+                                                                std::string_view file = "<stream>",
+                                                                read_options limits = {}) {
     detail::line_reader reader{in, file};
     ascii_map result;
     std::vector<std::string> rows;
@@ -825,8 +984,9 @@ struct ascii_map {
                                    std::to_string(rows.front().size()));
         }
         if (static_cast<std::int64_t>(line.size()) * static_cast<std::int64_t>(rows.size() + 1) >
-            max_grid_cells) {
-            return reader.fail("map has more cells than the limit of " + std::to_string(max_grid_cells));
+            limits.cell_limit()) {
+            return reader.fail("map has more cells than the limit of " + std::to_string(limits.cell_limit()) +
+                               " (read_options::max_cells)");
         }
         rows.push_back(line);
     }
@@ -874,16 +1034,18 @@ struct ascii_map {
 
 /// Reads an ASCII map from text held in memory.
 [[nodiscard]] inline parse_result<ascii_map> try_parse_ascii_map(std::string_view text,
-                                                                 std::string_view file = "<string>") {
+                                                                 std::string_view file = "<string>",
+                                                                 read_options limits = {}) {
     std::istringstream in{std::string{text}};
-    return try_read_ascii_map(in, file);
+    return try_read_ascii_map(in, file, limits);
 }
 
 /// Loads an ASCII map file without throwing.
-[[nodiscard]] inline parse_result<ascii_map> try_load_ascii_map(const std::filesystem::path &path) {
+[[nodiscard]] inline parse_result<ascii_map> try_load_ascii_map(const std::filesystem::path &path,
+                                                                read_options limits = {}) {
     auto in = detail::open_input(path);
     if (!in) { return in.error(); }
-    return try_read_ascii_map(in.value(), path.string());
+    return try_read_ascii_map(in.value(), path.string(), limits);
 }
 
 /// The symbol the writer uses for (x, y), or 0 when the cell has no ASCII form (a cost above 9,
@@ -901,34 +1063,46 @@ struct ascii_map {
 
 #if PATHFINDER_HAS_EXCEPTIONS
 /// Reads an ASCII map; throws parse_error naming file, line and column.
-[[nodiscard]] inline ascii_map read_ascii_map(std::istream &in, std::string_view file = "<stream>") {
-    auto result = try_read_ascii_map(in, file);
+[[nodiscard]] inline ascii_map read_ascii_map(std::istream &in, std::string_view file = "<stream>",
+                                              read_options limits = {}) {
+    auto result = try_read_ascii_map(in, file, limits);
     if (!result) { throw parse_error{result.error()}; }
     return std::move(result).value();
 }
 /// Reads an ASCII map from text in memory; throws parse_error.
-[[nodiscard]] inline ascii_map parse_ascii_map(std::string_view text, std::string_view file = "<string>") {
-    auto result = try_parse_ascii_map(text, file);
+[[nodiscard]] inline ascii_map parse_ascii_map(std::string_view text, std::string_view file = "<string>",
+                                               read_options limits = {}) {
+    auto result = try_parse_ascii_map(text, file, limits);
     if (!result) { throw parse_error{result.error()}; }
     return std::move(result).value();
 }
 /// Loads an ASCII map file; throws parse_error.
-[[nodiscard]] inline ascii_map load_ascii_map(const std::filesystem::path &path) {
-    auto result = try_load_ascii_map(path);
+[[nodiscard]] inline ascii_map load_ascii_map(const std::filesystem::path &path, read_options limits = {}) {
+    auto result = try_load_ascii_map(path, limits);
     if (!result) { throw parse_error{result.error()}; }
     return std::move(result).value();
 }
 
 /// Writes `map` in the ASCII format (comments first). Throws std::invalid_argument when a cell
-/// has no ASCII form (cost above 9, a weighted hazard, start or goal on a blocked cell), rather
-/// than write something that reads back differently.
+/// has no ASCII form (cost above 9, a weighted hazard, start or goal on a blocked cell) or a
+/// comment holds a line break, rather than write something that reads back differently. When a
+/// comment ends in a carriage return, every line is ended with "\r\n" (the reader drops one '\r'
+/// per line), so that comment reads back intact.
 inline void write_ascii_map(std::ostream &out, const ascii_map &map) {
-    for (const auto &comment : map.comments) { out << ';' << comment << '\n'; }
+    bool crlf = false;
+    for (const auto &comment : map.comments) {
+        if (comment.find('\n') != std::string::npos) {
+            throw std::invalid_argument{"write_ascii_map: a comment holds a line break"};
+        }
+        if (!comment.empty() && comment.back() == '\r') { crlf = true; }
+    }
     for (const auto *p : {&map.start, &map.goal}) {
         if (*p && !map.map.passable(**p)) {
             throw std::invalid_argument{"write_ascii_map: start or goal on a blocked cell"};
         }
     }
+    const char *const end_of_line = crlf ? "\r\n" : "\n";
+    for (const auto &comment : map.comments) { out << ';' << comment << end_of_line; }
     std::string row;
     for (std::int32_t y = 0; y < map.map.height(); ++y) {
         row.clear();
@@ -940,7 +1114,7 @@ inline void write_ascii_map(std::ostream &out, const ascii_map &map) {
             }
             row.push_back(symbol);
         }
-        out << row << '\n';
+        out << row << end_of_line;
     }
 }
 
@@ -1046,8 +1220,12 @@ private:
 #ifndef PATHFINDER_GRID_GENERATE_HPP
 #define PATHFINDER_GRID_GENERATE_HPP
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -1153,11 +1331,474 @@ struct obstacle_map_spec {
     return map;
 }
 
+namespace detail {
+
+/// 4-connected breadth-first steps from `source` to every cell of `map`, -1 where unreachable
+/// (the grid module's own copy of search/distance_field.hpp's bfs_distances, which grid may not
+/// include).
+template<typename Cell>
+[[nodiscard]] std::vector<std::int32_t> grid_steps(const basic_grid<Cell> &map, point source) {
+    constexpr std::int32_t dx[4] = {0, 1, 0, -1};
+    constexpr std::int32_t dy[4] = {-1, 0, 1, 0};
+    std::vector<std::int32_t> steps(map.size(), -1);
+    if (!map.passable(source)) { return steps; }
+    std::vector<cell_id> queue;
+    queue.reserve(map.size());
+    steps[map.id(source)] = 0;
+    queue.push_back(map.id(source));
+    for (std::size_t head = 0; head < queue.size(); ++head) {
+        const point p = map.position(queue[head]);
+        const std::int32_t next = steps[queue[head]] + 1;
+        for (int d = 0; d < 4; ++d) {
+            const std::int32_t x = p.x + dx[d], y = p.y + dy[d];
+            if (!map.passable(x, y) || steps[map.id(x, y)] >= 0) { continue; }
+            steps[map.id(x, y)] = next;
+            queue.push_back(map.id(x, y));
+        }
+    }
+    return steps;
+}
+
+/// The shortest decimal that reads back as `x` ("0.2", "0.173"), like fmt's "{}".
+inline std::string shortest_decimal(double x) {
+    char buffer[40];
+    for (int precision = 1; precision <= 17; ++precision) {
+        std::snprintf(buffer, sizeof buffer, "%.*g", precision, x);
+        if (std::strtod(buffer, nullptr) == x) { break; }
+    }
+    return buffer;
+}
+
+} // namespace detail
+
+/// Parameters of detour_map.
+struct detour_map_spec {
+    std::int32_t width{20};   ///< Columns, at least 6.
+    std::int32_t height{20};  ///< Rows, at least 6.
+    /// Target fraction of walls among the cells other than start and goal; raised to the
+    /// structure's own share where that is larger (two barriers of side - 1 cells and their
+    /// stubs: 18 % of a 10 x 10 map).
+    double density{0.2};
+    double min_ratio{1.2};    ///< The BFS optimum is at least min_ratio times the Manhattan distance.
+    std::uint64_t seed{0};    ///< Same seed, same map, on every platform.
+    std::uint32_t max_attempts{64}; ///< Draws of the random walls before giving up.
+};
+
+/// A generated map, or why there is none.
+struct generated_map {
+    bool ok{false};            ///< A map was made.
+    std::string error{};       ///< Why not, when !ok.
+    grid map{};                ///< The cells.
+    point start{};             ///< (0, 0).
+    point goal{};              ///< (width - 1, height - 1).
+    std::size_t walls{0};      ///< Blocked cells.
+    std::int32_t optimum{-1};  ///< BFS steps from start to goal.
+    std::int32_t manhattan{0}; ///< |dx| + |dy| from start to goal.
+    std::uint32_t attempts{0}; ///< Draws made (1 when the first was kept).
+};
+
+/// A map that forces a detour, start (0, 0) and goal (width - 1, height - 1). Construction:
+/// two full-length barriers (rows, or columns when a coin says so) each with a one-cell gap, the
+/// first barrier's gap at column gA and the second's at gB with gA - gB >= D = ceil((min_ratio
+/// - 1) (w + h - 2) / 2) (across the barriers). Every path crosses the first barrier at gA and
+/// then the second at gB, so it runs at least gA + (gA - gB) + (w - 1 - gB) across and h - 1
+/// along: optimum >= Manhattan + 2 D >= min_ratio * Manhattan, by construction. Then a stub (a
+/// wall segment hanging from each barrier, shorter than its corridor: a pocket, a dead end) and
+/// random walls up to the density, never on a gap or the cells just before and after it; adding walls never shortens a path, so the bound survives,
+/// and the random walls are redrawn (rng(derive_seed(seed, k)) for attempt k) until start and
+/// goal are connected. Fails with a message when min_ratio cannot be forced on this shape or
+/// max_attempts draws all disconnect. Deterministic; the BFS optimum is checked and recorded.
+[[nodiscard]] inline generated_map detour_map(const detour_map_spec &spec) {
+    generated_map out;
+    const std::int32_t w = spec.width, h = spec.height;
+    if (w < 6 || h < 6) {
+        out.error = "detour_map: sides must be at least 6, got " + std::to_string(w) + " x " + std::to_string(h);
+        return out;
+    }
+    if (!(spec.density >= 0.0 && spec.density < 1.0) || !(spec.min_ratio >= 1.0)) {
+        out.error = "detour_map: density must be in [0, 1) and min_ratio at least 1";
+        return out;
+    }
+    out.start = point{0, 0};
+    out.goal = point{w - 1, h - 1};
+    out.manhattan = (w - 1) + (h - 1);
+    rng layout{derive_seed(spec.seed, 0xde70u)};
+    const bool columns = layout.bernoulli(0.5); // barriers as columns: "across" is then y
+    const std::int32_t across = columns ? h : w, along = columns ? w : h;
+    const double needed = (spec.min_ratio - 1.0) * static_cast<double>(out.manhattan) / 2.0;
+    const auto forced = static_cast<std::int32_t>(std::ceil(needed - 1e-9));
+    if (forced > across - 1) {
+        out.error = "detour_map: a ratio of " + detail::shortest_decimal(spec.min_ratio) +
+                    " cannot be forced by two barriers on " + std::to_string(w) + " x " + std::to_string(h);
+        return out;
+    }
+    const auto draw = [](rng &r, std::int32_t lo, std::int32_t hi) { // uniform in [lo, hi]
+        return lo + static_cast<std::int32_t>(r.uniform_below(static_cast<std::uint32_t>(hi - lo + 1)));
+    };
+    const std::int32_t gap_b = draw(layout, 0, across - 1 - forced);
+    const std::int32_t gap_a = draw(layout, gap_b + forced, across - 1);
+    const std::int32_t row_a = draw(layout, std::max(1, along / 4), along / 2 - 1);
+    const std::int32_t row_b = draw(layout, along / 2 + 1, std::max(along / 2 + 1, std::min(along - 2, (3 * along) / 4)));
+    grid base{w, h};
+    const auto block = [&](grid &m, std::int32_t a, std::int32_t b) { // a across, b along
+        if (columns) {
+            m.set_blocked(b, a);
+        } else {
+            m.set_blocked(a, b);
+        }
+    };
+    std::vector<char> keep(base.size(), 0); // gaps, their ends, start and goal: never random walls
+    const auto keep_cell = [&](std::int32_t a, std::int32_t b) {
+        keep[columns ? base.id(b, a) : base.id(a, b)] = 1;
+    };
+    for (std::int32_t a = 0; a < across; ++a) {
+        if (a != gap_a) { block(base, a, row_a); }
+        if (a != gap_b) { block(base, a, row_b); }
+    }
+    for (std::int32_t k = -1; k <= 1; ++k) { // the gaps and the cells on either side of them
+        keep_cell(gap_a, row_a + k);
+        keep_cell(gap_b, row_b + k);
+    }
+    keep[base.id(out.start)] = 1;
+    keep[base.id(out.goal)] = 1;
+    // One stub per barrier, into the corridor beyond it, shorter than that corridor, not in the
+    // gap's column: a pocket beside the way through.
+    const std::int32_t corridor_a = row_b - row_a - 1; // rows between the barriers
+    const std::int32_t corridor_b = along - 1 - row_b; // rows after the second barrier
+    const auto stub = [&](std::int32_t row, std::int32_t direction, std::int32_t corridor, std::int32_t gap) {
+        if (corridor < 2) { return; }
+        const std::int32_t length = draw(layout, 1, corridor - 1);
+        std::int32_t column = draw(layout, 0, across - 1);
+        if (column == gap) { column = (column + across / 2) % across; }
+        for (std::int32_t k = 1; k <= length; ++k) { block(base, column, row + direction * k); }
+    };
+    stub(row_a, +1, corridor_a, gap_a);
+    stub(row_b, +1, corridor_b, gap_b);
+    const std::size_t cells = base.size();
+    const std::size_t structure = cells - base.passable_count();
+    const auto target = static_cast<std::size_t>(std::llround(spec.density * static_cast<double>(cells - 2)));
+    const std::size_t extra = target > structure ? target - structure : 0;
+    std::vector<cell_id> candidates;
+    for (cell_id i = 0; i < cells; ++i) {
+        if (base.passable(i) && keep[i] == 0) { candidates.push_back(i); }
+    }
+    const std::size_t placed = std::min(extra, candidates.size());
+    for (std::uint32_t attempt = 0; attempt < spec.max_attempts; ++attempt) {
+        rng random{derive_seed(spec.seed, attempt)};
+        grid map = base;
+        std::vector<cell_id> order = candidates;
+        for (std::size_t i = 0; i < placed; ++i) { // partial Fisher-Yates, as random_obstacle_map
+            const auto j = i + random.uniform_below(static_cast<std::uint32_t>(order.size() - i));
+            std::swap(order[i], order[j]);
+            const point p = map.position(order[i]);
+            map.set_blocked(p.x, p.y);
+        }
+        const std::int32_t optimum = detail::grid_steps(map, out.start)[map.id(out.goal)];
+        if (optimum < 0) { continue; }
+        out.attempts = attempt + 1;
+        out.optimum = optimum;
+        out.walls = cells - map.passable_count();
+        out.map = std::move(map);
+        if (static_cast<double>(optimum) < spec.min_ratio * static_cast<double>(out.manhattan)) {
+            out.error = "detour_map: internal error, optimum " + std::to_string(optimum) + " below the forced bound";
+            return out;
+        }
+        out.ok = true;
+        return out;
+    }
+    out.attempts = spec.max_attempts;
+    out.error = "detour_map: start and goal disconnected in all " + std::to_string(spec.max_attempts) +
+                " draws (" + std::to_string(w) + " x " + std::to_string(h) + ", density " +
+                detail::shortest_decimal(spec.density) + ", seed " + std::to_string(spec.seed) + ")";
+    return out;
+}
+
+/// The two families of a map set.
+enum class map_family : std::uint8_t {
+    random, ///< random_obstacle_map: uniform walls, start and goal connected.
+    detour, ///< detour_map: barriers with gaps, pockets, optimum >= 1.2 x Manhattan.
+};
+
+/// The family's name in file names and headers: "random", "detour".
+[[nodiscard]] constexpr const char *map_family_name(map_family family) noexcept {
+    return family == map_family::detour ? "detour" : "random";
+}
+
+/// A set of square maps of one family and size: `count` instances, start (0, 0) and goal
+/// (side - 1, side - 1) in opposite corners, connected, each with its wall density drawn
+/// uniformly from {0.150, 0.151, ..., 0.250}.
+struct map_set_spec {
+    map_family family{map_family::random}; ///< Which generator.
+    std::int32_t side{10};                 ///< Width and height.
+    std::uint32_t count{10};               ///< Maps in the set.
+    std::uint64_t seed{0};                 ///< The set's seed.
+};
+
+/// One map of a set and how it was made: the per-map seed and drawn density that its file's
+/// header records.
+struct set_map {
+    generated_map result{};   ///< The map (result.ok) or the failure.
+    std::uint32_t index{0};   ///< 0-based position in the set.
+    std::uint64_t seed{0};    ///< The generator's seed.
+    double density{0.0};      ///< The drawn density the generator was given.
+};
+
+/// Map `index` of a set. Its seeds: m = derive_seed(derive_seed(derive_seed(set seed, family),
+/// side), index); the density is (150 + k) / 1000 with k = rng(m).uniform_below(101); the
+/// generator's seed is derive_seed(m, 1). Random family: random_obstacle_map (always connected);
+/// detour family: detour_map with min_ratio 1.2 (result.ok false, with a message, when it
+/// fails). Deterministic on every platform.
+[[nodiscard]] inline set_map generate_set_map(const map_set_spec &spec, std::uint32_t index) {
+    set_map out;
+    out.index = index;
+    const std::uint64_t m = derive_seed(
+        derive_seed(derive_seed(spec.seed, static_cast<std::uint64_t>(spec.family)), static_cast<std::uint64_t>(spec.side)),
+        index);
+    rng draw{m};
+    out.density = static_cast<double>(150 + draw.uniform_below(101)) / 1000.0;
+    out.seed = derive_seed(m, 1);
+    const std::int32_t n = spec.side;
+    if (spec.family == map_family::detour) {
+        detour_map_spec d;
+        d.width = n;
+        d.height = n;
+        d.density = out.density;
+        d.seed = out.seed;
+        out.result = detour_map(d);
+        return out;
+    }
+    if (n < 2) {
+        out.result.error = "map set: side must be at least 2, got " + std::to_string(n);
+        return out;
+    }
+    obstacle_map_spec r;
+    r.width = n;
+    r.height = n;
+    r.density = out.density;
+    r.start = point{0, 0};
+    r.goal = point{n - 1, n - 1};
+    r.seed = out.seed;
+    generated_map &g = out.result;
+    g.map = random_obstacle_map(r);
+    g.start = r.start;
+    g.goal = r.goal;
+    g.walls = g.map.size() - g.map.passable_count();
+    g.manhattan = 2 * (n - 1);
+    g.optimum = detail::grid_steps(g.map, g.start)[g.map.id(g.goal)];
+    g.attempts = 1;
+    g.ok = g.optimum >= 0;
+    if (!g.ok) { g.error = "map set: random_obstacle_map returned a disconnected map"; }
+    return out;
+}
+
 } // namespace pathfinder
 
 #endif
 // ---- end pathfinder/grid/generate.hpp ----
 // (grid/grid.hpp: already included)
+// ---- begin pathfinder/grid/map_changes.hpp ----
+// SPDX-License-Identifier: MIT
+#ifndef PATHFINDER_GRID_MAP_CHANGES_HPP
+#define PATHFINDER_GRID_MAP_CHANGES_HPP
+
+#include <cstdint>
+#include <vector>
+
+// (../core/point.hpp: already included)
+// (generate.hpp: already included)
+// (grid.hpp: already included)
+
+namespace pathfinder {
+
+/// A one-cell change of a map, as found by find_blocking_cell or find_shortcut_cell.
+struct map_change {
+    bool found{false};         ///< A cell with the required property exists.
+    point cell{};              ///< The cell to block (or to open).
+    std::int32_t old_optimum{-1}; ///< BFS steps from start to goal before the change.
+    std::int32_t new_optimum{-1}; ///< And after it.
+};
+
+namespace detail {
+
+/// The canonical shortest path from start to goal: from each cell the first neighbour (up,
+/// right, down, left) one step closer to the goal. Empty when the goal is unreachable.
+template<typename Cell>
+[[nodiscard]] std::vector<point> canonical_path(const basic_grid<Cell> &map, point start, point goal) {
+    constexpr std::int32_t dx[4] = {0, 1, 0, -1};
+    constexpr std::int32_t dy[4] = {-1, 0, 1, 0};
+    const std::vector<std::int32_t> to_goal = grid_steps(map, goal);
+    std::vector<point> path;
+    if (!map.passable(start) || to_goal[map.id(start)] < 0) { return path; }
+    point p = start;
+    path.push_back(p);
+    while (p != goal) {
+        for (int d = 0; d < 4; ++d) {
+            const point n{p.x + dx[d], p.y + dy[d]};
+            if (map.passable(n) && to_goal[map.id(n)] == to_goal[map.id(p)] - 1) {
+                p = n;
+                break;
+            }
+        }
+        path.push_back(p);
+    }
+    return path;
+}
+
+} // namespace detail
+
+/// A cell of the optimal corridor to block where a path remains (the adaptation protocol's
+/// "blocked corridor"): among the cells of the canonical shortest path (detail::canonical_path,
+/// start and goal excluded), the one whose blocking lengthens the BFS optimum most while start
+/// and goal stay connected, the earliest on the path among equals; when no cell lengthens it,
+/// the earliest whose blocking keeps a path (new_optimum == old_optimum). Not found when every
+/// such cell disconnects or there is no path. 4-connected; deterministic. O(L * cells).
+template<typename Cell>
+[[nodiscard]] map_change find_blocking_cell(const basic_grid<Cell> &map, point start, point goal) {
+    map_change best;
+    const std::vector<point> path = detail::canonical_path(map, start, goal);
+    if (path.size() < 3) { return best; }
+    const auto old_optimum = static_cast<std::int32_t>(path.size() - 1);
+    best.old_optimum = old_optimum;
+    basic_grid<Cell> changed = map;
+    for (std::size_t i = 1; i + 1 < path.size(); ++i) {
+        const point c = path[i];
+        const Cell saved = changed.at(c.x, c.y);
+        changed.set_blocked(c.x, c.y);
+        const std::int32_t steps = detail::grid_steps(changed, start)[changed.id(goal)];
+        changed.set_cost(c.x, c.y, saved);
+        if (steps >= 0 && (!best.found || steps > best.new_optimum)) {
+            best.found = true;
+            best.cell = c;
+            best.new_optimum = steps;
+        }
+    }
+    return best;
+}
+
+/// A wall cell whose removal shortens the optimum most (the adaptation protocol's "shortcut"):
+/// with BFS steps s(.) from the start and g(.) from the goal, opening wall w gives the optimum
+/// min(old, min over free neighbours a, b of w of s(a) + 2 + g(b)), which is exact (a shortest
+/// path uses w at most once). The wall of largest reduction, the lowest cell id (row-major)
+/// among equals; not found when no wall shortens it (or there is no path). O(cells).
+template<typename Cell>
+[[nodiscard]] map_change find_shortcut_cell(const basic_grid<Cell> &map, point start, point goal) {
+    constexpr std::int32_t dx[4] = {0, 1, 0, -1};
+    constexpr std::int32_t dy[4] = {-1, 0, 1, 0};
+    map_change best;
+    const std::vector<std::int32_t> from_start = detail::grid_steps(map, start);
+    const std::vector<std::int32_t> to_goal = detail::grid_steps(map, goal);
+    const std::int32_t old_optimum = from_start[map.id(goal)];
+    best.old_optimum = old_optimum;
+    if (old_optimum < 0) { return best; }
+    std::int32_t best_steps = old_optimum;
+    for (cell_id i = 0; i < map.size(); ++i) {
+        if (map.passable(i)) { continue; }
+        const point w = map.position(i);
+        std::int32_t near_start = -1, near_goal = -1;
+        for (int d = 0; d < 4; ++d) {
+            const point n{w.x + dx[d], w.y + dy[d]};
+            if (!map.passable(n)) { continue; }
+            const std::int32_t a = from_start[map.id(n)], b = to_goal[map.id(n)];
+            if (a >= 0 && (near_start < 0 || a < near_start)) { near_start = a; }
+            if (b >= 0 && (near_goal < 0 || b < near_goal)) { near_goal = b; }
+        }
+        if (near_start < 0 || near_goal < 0) { continue; }
+        const std::int32_t steps = near_start + 2 + near_goal;
+        if (steps < best_steps) {
+            best_steps = steps;
+            best.found = true;
+            best.cell = w;
+            best.new_optimum = steps;
+        }
+    }
+    return best;
+}
+
+} // namespace pathfinder
+
+#endif
+// ---- end pathfinder/grid/map_changes.hpp ----
+// ---- begin pathfinder/grid/map_set.hpp ----
+// SPDX-License-Identifier: MIT
+#ifndef PATHFINDER_GRID_MAP_SET_HPP
+#define PATHFINDER_GRID_MAP_SET_HPP
+
+// The text of generated map files. Separate from generate.hpp because it writes through
+// ascii_map.hpp's to_ascii, which throws on a blocked start or goal (never the case here); the
+// generators themselves stay exception-free.
+
+#include <cstdint>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+// (../core/point.hpp: already included)
+// (ascii_map.hpp: already included)
+// (generate.hpp: already included)
+// (grid.hpp: already included)
+
+namespace pathfinder {
+
+/// The four header lines of the study's map files (data/maps/study_*.txt), byte for byte:
+/// SPDX, title, "generator NAME width W height H density D seed S" and the start, goal and wall
+/// count; the ASCII reader keeps them as comments.
+[[nodiscard]] inline std::vector<std::string> map_file_header(const char *generator, const grid &map, point start,
+                                                              point goal, double density, std::uint64_t seed) {
+    const std::size_t walls = map.size() - map.passable_count();
+    char percent[32];
+    std::snprintf(percent, sizeof percent, "%.1f",
+                  100.0 * static_cast<double>(walls) / static_cast<double>(map.size()));
+    const std::string w = std::to_string(map.width()), h = std::to_string(map.height());
+    const std::string size = map.width() == map.height() ? w + "x" + w : w + "x" + h;
+    return {" SPDX-License-Identifier: MIT",
+            " pathfinder study map " + size + ", made by pathfinder_make_maps",
+            std::string{" generator "} + generator + " width " + w + " height " + h + " density " +
+                detail::shortest_decimal(density) + " seed " + std::to_string(seed),
+            " start (" + std::to_string(start.x) + ", " + std::to_string(start.y) + ") goal (" + std::to_string(goal.x) +
+                ", " + std::to_string(goal.y) + "); " + std::to_string(walls) + " walls of " +
+                std::to_string(map.size()) + " cells (" + percent + " %)"};
+}
+
+/// The exact text of a study map file for random_obstacle_map(spec): the four header lines of
+/// map_file_header, then the rows (`S` and `G` marked). The shipped data/maps/study_*.txt are
+/// this for density 0.2, seed 42, start (0, 0), goal (side - 1, side - 1).
+[[nodiscard]] inline std::string obstacle_map_file_text(const obstacle_map_spec &spec) {
+    ascii_map file{random_obstacle_map(spec), spec.start, spec.goal, {}};
+    file.comments = map_file_header("random_obstacle_map", file.map, spec.start, spec.goal, spec.density, spec.seed);
+    return to_ascii(file);
+}
+
+/// The exact text of map `index` of a set, for a program to write (and rewrite byte for byte):
+/// the four lines of map_file_header (generator random_obstacle_map or detour_map, with the
+/// map's own drawn density and seed, so either generator alone regenerates it), a fifth line
+/// "map set FAMILY SIDExSIDE index I of N seed S; BFS optimum O, Manhattan M", then the rows.
+/// Empty when the map could not be made (see set_map::result.error).
+[[nodiscard]] inline std::string map_set_file_text(const map_set_spec &spec, const set_map &m) {
+    if (!m.result.ok) { return {}; }
+    const generated_map &g = m.result;
+    ascii_map file{g.map, g.start, g.goal, {}};
+    const char *generator = spec.family == map_family::detour ? "detour_map" : "random_obstacle_map";
+    file.comments = map_file_header(generator, g.map, g.start, g.goal, m.density, m.seed);
+    const std::string n = std::to_string(spec.side);
+    file.comments.push_back(std::string{" map set "} + map_family_name(spec.family) + " " + n + "x" + n + " index " +
+                            std::to_string(m.index) + " of " + std::to_string(spec.count) + " seed " +
+                            std::to_string(spec.seed) + "; BFS optimum " + std::to_string(g.optimum) +
+                            ", Manhattan " + std::to_string(g.manhattan));
+    return to_ascii(file);
+}
+
+/// The file name of map `index` of a set: "FAMILY_SIDExSIDE_II.txt", e.g. "detour_20x20_03.txt".
+[[nodiscard]] inline std::string map_set_file_name(const map_set_spec &spec, std::uint32_t index) {
+    char buffer[64];
+    std::snprintf(buffer, sizeof buffer, "%s_%dx%d_%02u.txt", map_family_name(spec.family), spec.side, spec.side,
+                  index);
+    return buffer;
+}
+
+} // namespace pathfinder
+
+#endif
+// ---- end pathfinder/grid/map_set.hpp ----
 // ---- begin pathfinder/grid/map_file.hpp ----
 // SPDX-License-Identifier: MIT
 #ifndef PATHFINDER_GRID_MAP_FILE_HPP
@@ -1179,7 +1820,10 @@ struct obstacle_map_spec {
 #ifndef PATHFINDER_GRID_MOVINGAI_HPP
 #define PATHFINDER_GRID_MOVINGAI_HPP
 
+#include <cstddef>
 #include <cstdint>
+#include <list>
+#include <optional>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -1207,10 +1851,15 @@ struct movingai_options {
 ///
 /// Header: `type octile`, then `height H` and `width W` (either order), then `map`, then H rows
 /// of W characters. `.` and `G` are passable, `@ O T W` blocked, `S` as configured. Declared
-/// sizes above max_grid_side, or more than max_grid_cells cells, are refused before allocating.
+/// sizes above max_grid_side, or more than `limits.max_cells` cells, are refused before
+/// allocating; so is a header of at least length_check_bytes cells that declares more rows than
+/// the rest of the file can hold (when the stream can tell its length: files and strings can,
+/// pipes cannot). A leading UTF-8
+/// byte-order mark is skipped.
 [[nodiscard]] inline parse_result<grid> try_read_movingai_map(std::istream &in,
                                                               std::string_view file = "<stream>",
-                                                              movingai_options options = {}) {
+                                                              movingai_options options = {},
+                                                              read_options limits = {}) {
     detail::line_reader reader{in, file};
     std::string line;
     std::int64_t width = -1, height = -1;
@@ -1228,8 +1877,7 @@ struct movingai_options {
         }
         if (key == "type") {
             if (fields[1].text != "octile") {
-                return reader.fail("unsupported map type '" + std::string{fields[1].text} +
-                                       "' (only octile)",
+                return reader.fail("unsupported map type " + quote_token(fields[1].text) + " (only octile)",
                                    fields[1].column);
             }
             have_type = true;
@@ -1239,20 +1887,31 @@ struct movingai_options {
                 return reader.fail(std::string{key} + " must be a positive integer", fields[1].column);
             }
             if (*value > max_grid_side) {
-                return reader.fail(std::string{key} + " " + std::string{fields[1].text} +
+                return reader.fail(std::string{key} + " " + quote_token(fields[1].text) +
                                        " exceeds the limit of " + std::to_string(max_grid_side),
                                    fields[1].column);
             }
             (key == "height" ? height : width) = *value;
         } else {
-            return reader.fail("unknown header key '" + std::string{key} + "'", 1);
+            return reader.fail("unknown header key " + quote_token(key), 1);
         }
     }
     if (!have_type) { return reader.fail("header has no `type octile` line"); }
     if (width < 0 || height < 0) { return reader.fail("header lacks `height` or `width`"); }
-    if (width * height > max_grid_cells) {
+    if (width * height > limits.cell_limit()) {
         return reader.fail("declared size " + std::to_string(width) + " x " + std::to_string(height) +
-                           " exceeds the limit of " + std::to_string(max_grid_cells) + " cells");
+                           " exceeds the limit of " + std::to_string(limits.cell_limit()) +
+                           " cells (read_options::max_cells)");
+    }
+    // H rows of W characters need H * W bytes and H - 1 line breaks at the least.
+    const auto needed = static_cast<std::uint64_t>(height) * static_cast<std::uint64_t>(width) +
+                        static_cast<std::uint64_t>(height) - 1;
+    if (const auto left = needed >= length_check_bytes ? remaining_bytes(in) : std::nullopt) {
+        if (*left < needed) {
+            return reader.fail("the header declares " + std::to_string(height) + " rows of " +
+                               std::to_string(width) + " cells (at least " + std::to_string(needed) +
+                               " bytes) but only " + std::to_string(*left) + " bytes follow");
+        }
     }
     grid map{static_cast<std::int32_t>(width), static_cast<std::int32_t>(height)};
     std::int32_t y = 0;
@@ -1296,10 +1955,11 @@ struct movingai_options {
 
 /// Loads a MovingAI `.map` file without throwing.
 [[nodiscard]] inline parse_result<grid> try_load_movingai_map(const std::filesystem::path &path,
-                                                              movingai_options options = {}) {
+                                                              movingai_options options = {},
+                                                              read_options limits = {}) {
     auto in = detail::open_input(path);
     if (!in) { return in.error(); }
-    return try_read_movingai_map(in.value(), path.string(), options);
+    return try_read_movingai_map(in.value(), path.string(), options, limits);
 }
 
 /// One problem of a MovingAI `.scen` file.
@@ -1320,32 +1980,64 @@ struct scenario {
     std::vector<scenario_problem> problems; ///< In file order.
 };
 
-/// Reads a `.scen` (`version 1` or `version 1.0`; fields separated by tabs or spaces) without
-/// throwing. Columns: bucket, map, width, height, start x, start y, goal x, goal y, optimal length.
-[[nodiscard]] inline parse_result<scenario> try_read_scenario(std::istream &in,
-                                                              std::string_view file = "<stream>") {
-    detail::line_reader reader{in, file};
-    std::string line;
-    scenario result;
-    while (reader.next(line)) {
-        const auto fields = detail::split_fields(line);
-        if (fields.empty()) { continue; }
-        if (result.version.empty()) {
-            if (fields.size() != 2 || fields[0].text != "version" ||
-                (fields[1].text != "1" && fields[1].text != "1.0")) {
-                return reader.fail("the first line must be `version 1` or `version 1.0`", 1);
+/// Reads the problems of a `.scen` one at a time, so a file of any length is read in constant
+/// memory: `version 1` or `version 1.0` first, then one problem per line (fields separated by
+/// tabs or spaces). Columns: bucket, map, width, height, start x, start y, goal x, goal y,
+/// optimal length. A problem whose map would have more than `limits.max_cells` cells is refused.
+/// A leading UTF-8 byte-order mark is skipped. The stream and the file name must outlive it.
+///
+///     scenario_stream scen{in, "arena.map.scen"};
+///     scenario_problem problem;
+///     for (auto more = scen.next(problem); ; more = scen.next(problem)) {
+///         if (!more) { /* more.error() */ break; }
+///         if (!more.value()) { break; } // end of file
+///         /* use problem */
+///     }
+class scenario_stream {
+public:
+    /// Reads from `in`; `file` names the source in failures.
+    explicit scenario_stream(std::istream &in, std::string_view file = "<stream>", read_options limits = {})
+        : reader_{in, file}, limits_{limits} {}
+
+    /// The next problem into `problem`: true, false at the end of the file, or a failure (an
+    /// empty file without a version line is a failure). After a failure or the end, do not call
+    /// again.
+    [[nodiscard]] parse_result<bool> next(scenario_problem &problem) {
+        std::string &line = line_;
+        while (reader_.next(line)) {
+            const auto fields = detail::split_fields(line);
+            if (fields.empty()) { continue; }
+            if (version_.empty()) {
+                if (fields.size() != 2 || fields[0].text != "version" ||
+                    (fields[1].text != "1" && fields[1].text != "1.0")) {
+                    return reader_.fail("the first line must be `version 1` or `version 1.0`", 1);
+                }
+                version_ = std::string{fields[1].text};
+                continue;
             }
-            result.version = std::string{fields[1].text};
-            continue;
+            return parse_line(fields, problem);
         }
+        if (version_.empty()) { return parse_failure{std::string{reader_.file()}, 0, 0, "empty scenario file"}; }
+        return false;
+    }
+
+    /// "1" or "1.0" once the version line has been read, else empty.
+    [[nodiscard]] const std::string &version() const noexcept { return version_; }
+    /// 1-based line last read.
+    [[nodiscard]] std::size_t line() const noexcept { return reader_.line(); }
+    /// A failure at the line last read (for checks the caller makes on a problem).
+    [[nodiscard]] parse_failure fail(std::string message, std::size_t column = 0) const {
+        return reader_.fail(std::move(message), column);
+    }
+
+private:
+    parse_result<bool> parse_line(const std::vector<detail::token> &fields, scenario_problem &problem) const {
         if (fields.size() != 9) {
-            return reader.fail("expected 9 fields (bucket map width height start_x start_y goal_x "
-                               "goal_y optimal_length), found " +
-                                   std::to_string(fields.size()),
-                               1);
+            return reader_.fail("expected 9 fields (bucket map width height start_x start_y goal_x "
+                                "goal_y optimal_length), found " +
+                                    std::to_string(fields.size()),
+                                1);
         }
-        scenario_problem problem;
-        problem.map = std::string{fields[1].text};
         std::int64_t numbers[7] = {};
         const std::size_t integer_fields[7] = {0, 2, 3, 4, 5, 6, 7};
         static constexpr const char *names[7] = {"bucket", "width", "height", "start x",
@@ -1354,49 +2046,78 @@ struct scenario {
             const auto &field = fields[integer_fields[i]];
             const auto value = detail::parse_integer(field.text);
             if (!value || *value < 0 || *value > max_grid_side) {
-                return reader.fail(std::string{names[i]} + " '" + std::string{field.text} +
-                                       "' is not an integer in 0.." + std::to_string(max_grid_side),
-                                   field.column);
+                return reader_.fail(std::string{names[i]} + " " + quote_token(field.text) +
+                                        " is not an integer in 0.." + std::to_string(max_grid_side),
+                                    field.column);
             }
             numbers[i] = *value;
         }
         problem.bucket = static_cast<std::int32_t>(numbers[0]);
+        problem.map = std::string{fields[1].text};
         problem.map_width = static_cast<std::int32_t>(numbers[1]);
         problem.map_height = static_cast<std::int32_t>(numbers[2]);
         problem.start = point{static_cast<std::int32_t>(numbers[3]), static_cast<std::int32_t>(numbers[4])};
         problem.goal = point{static_cast<std::int32_t>(numbers[5]), static_cast<std::int32_t>(numbers[6])};
-        if (static_cast<std::int64_t>(problem.map_width) * problem.map_height > max_grid_cells) {
-            return reader.fail("scenario map size " + std::to_string(problem.map_width) + " x " +
-                                   std::to_string(problem.map_height) + " exceeds the limit of " +
-                                   std::to_string(max_grid_cells) + " cells",
-                               fields[2].column);
+        if (static_cast<std::int64_t>(problem.map_width) * problem.map_height > limits_.cell_limit()) {
+            return reader_.fail("scenario map size " + std::to_string(problem.map_width) + " x " +
+                                    std::to_string(problem.map_height) + " exceeds the limit of " +
+                                    std::to_string(limits_.cell_limit()) + " cells (read_options::max_cells)",
+                                fields[2].column);
         }
         if (problem.start.x >= problem.map_width || problem.start.y >= problem.map_height ||
             problem.goal.x >= problem.map_width || problem.goal.y >= problem.map_height) {
-            return reader.fail("start or goal lies outside the scenario's " +
-                                   std::to_string(problem.map_width) + " x " +
-                                   std::to_string(problem.map_height) + " map",
-                               fields[4].column);
+            return reader_.fail("start or goal lies outside the scenario's " +
+                                    std::to_string(problem.map_width) + " x " +
+                                    std::to_string(problem.map_height) + " map",
+                                fields[4].column);
         }
         const auto length = detail::parse_finite(fields[8].text);
         if (!length || *length < 0) {
-            return reader.fail("optimal length '" + std::string{fields[8].text} +
-                                   "' is not a finite non-negative number",
-                               fields[8].column);
+            return reader_.fail("optimal length " + quote_token(fields[8].text) +
+                                    " is not a finite non-negative number",
+                                fields[8].column);
         }
         problem.optimal_length = *length;
-        problem.line = reader.line();
+        problem.line = reader_.line();
+        return true;
+    }
+
+    detail::line_reader reader_;
+    read_options limits_;
+    std::string version_;
+    std::string line_;
+};
+
+/// Reads a whole `.scen` (see scenario_stream for the format) without throwing. A file of more
+/// than `limits.max_scenario_problems` problems is refused at the first problem past the limit
+/// (stream longer files with scenario_stream).
+[[nodiscard]] inline parse_result<scenario> try_read_scenario(std::istream &in,
+                                                              std::string_view file = "<stream>",
+                                                              read_options limits = {}) {
+    scenario_stream stream{in, file, limits};
+    scenario result;
+    scenario_problem problem;
+    for (;;) {
+        auto more = stream.next(problem);
+        if (!more) { return more.error(); }
+        if (!more.value()) { break; }
+        if (result.problems.size() >= limits.max_scenario_problems) {
+            return stream.fail("more than " + std::to_string(limits.max_scenario_problems) +
+                               " problems (read_options::max_scenario_problems; scenario_stream reads "
+                               "any number)");
+        }
         result.problems.push_back(std::move(problem));
     }
-    if (result.version.empty()) { return parse_failure{std::string{file}, 0, 0, "empty scenario file"}; }
+    result.version = stream.version();
     return result;
 }
 
 /// Loads a `.scen` file without throwing.
-[[nodiscard]] inline parse_result<scenario> try_load_scenario(const std::filesystem::path &path) {
+[[nodiscard]] inline parse_result<scenario> try_load_scenario(const std::filesystem::path &path,
+                                                              read_options limits = {}) {
     auto in = detail::open_input(path);
     if (!in) { return in.error(); }
-    return try_read_scenario(in.value(), path.string());
+    return try_read_scenario(in.value(), path.string(), limits);
 }
 
 /// Where the map of the scenario file `scen_path` is: `X.map` beside `X.map.scen` when it
@@ -1432,36 +2153,147 @@ template<typename Cell>
     return scaled;
 }
 
-/// `map` at the size `problem` expects: itself when the sizes agree, scaled otherwise.
+/// `map` at the size `problem` expects: itself when the sizes agree, scaled otherwise. Checks
+/// no budget: for sizes read from a file use basic_scaled_map_cache, which does.
 template<typename Cell>
 [[nodiscard]] basic_grid<Cell> fit_to_scenario(const basic_grid<Cell> &map, const scenario_problem &problem) {
     if (map.width() == problem.map_width && map.height() == problem.map_height) { return map; }
     return scale_nearest(map, problem.map_width, problem.map_height);
 }
 
+/// A map at one scenario size, as basic_scaled_map_cache::fit returns it.
+template<typename Cell = std::uint8_t>
+struct basic_fitted_map {
+    const basic_grid<Cell> *map{nullptr}; ///< The source itself or a cached scaled copy.
+    /// 0 for the source; otherwise a number no other copy of this cache has had, so a caller
+    /// that built something on a copy (a solver) knows to rebuild it when the id changes, even
+    /// if a new copy happens to reuse the address of an evicted one.
+    std::uint64_t id{0};
+};
+
+/// Scaled copies of one map for the sizes a `.scen` asks for, kept for reuse with a bound: at
+/// most `max_maps` copies, whose cells together stay within `limits.max_cells`. A size whose
+/// copy alone would exceed the budget is refused with a failure naming the scenario file, its
+/// line and the limit; room for a new copy is made by dropping the least recently used ones.
+/// The source map must outlive the cache; a pointer from fit() stays valid until a later fit()
+/// drops that copy (its id no longer returned).
+///
+///     scaled_map_cache maps{loaded.map};
+///     std::uint64_t built_for = ~0ull; std::unique_ptr<solver> solve;
+///     for (const auto &problem : scen.problems) {
+///         auto fitted = maps.fit(problem, scen_file);
+///         if (!fitted) { /* fitted.error() */ }
+///         if (fitted.value().id != built_for) { solve = make(*fitted.value().map); built_for = fitted.value().id; }
+///     }
+template<typename Cell = std::uint8_t>
+class basic_scaled_map_cache {
+public:
+    /// Default bound on the number of scaled copies kept.
+    static constexpr std::size_t default_max_maps = 4;
+
+    /// A cache of scaled copies of `source` (which must outlive it).
+    explicit basic_scaled_map_cache(const basic_grid<Cell> &source, read_options limits = {},
+                                    std::size_t max_maps = default_max_maps)
+        : source_{&source}, limits_{limits}, max_maps_{max_maps == 0 ? 1 : max_maps} {}
+
+    /// The map at `width` x `height`: the source when the sizes agree, else a scaled copy
+    /// (made now, or kept from before). `file` and `line` name the request in a failure.
+    [[nodiscard]] parse_result<basic_fitted_map<Cell>> fit(std::int32_t width, std::int32_t height,
+                                                           std::string_view file = "<scenario>",
+                                                           std::size_t line = 0) {
+        if (width == source_->width() && height == source_->height()) {
+            return basic_fitted_map<Cell>{source_, 0};
+        }
+        const std::int64_t cells = static_cast<std::int64_t>(width) * static_cast<std::int64_t>(height);
+        if (width <= 0 || height <= 0 || width > max_grid_side || height > max_grid_side ||
+            cells > limits_.cell_limit()) {
+            return parse_failure{std::string{file}, line, 0,
+                                 "the map scaled to " + std::to_string(width) + " x " + std::to_string(height) +
+                                     " would exceed the limit of " + std::to_string(limits_.cell_limit()) +
+                                     " cells (read_options::max_cells)"};
+        }
+        if (source_->width() <= 0 || source_->height() <= 0) {
+            return parse_failure{std::string{file}, line, 0, "an empty map cannot be scaled"};
+        }
+        ++clock_;
+        for (auto &held : entries_) {
+            if (held.map.width() == width && held.map.height() == height) {
+                held.used = clock_;
+                return basic_fitted_map<Cell>{&held.map, held.id};
+            }
+        }
+        // Drop the least recently used copies until the new one fits both bounds.
+        while (!entries_.empty() && (entries_.size() >= max_maps_ || cells_ + cells > limits_.cell_limit())) {
+            auto oldest = entries_.begin();
+            for (auto it = entries_.begin(); it != entries_.end(); ++it) {
+                if (it->used < oldest->used) { oldest = it; }
+            }
+            cells_ -= oldest->cells;
+            entries_.erase(oldest);
+        }
+        entries_.push_back(entry{scale_nearest(*source_, width, height), cells, ++next_id_, clock_});
+        cells_ += cells;
+        return basic_fitted_map<Cell>{&entries_.back().map, entries_.back().id};
+    }
+
+    /// The map at the size `problem` expects (see the other overload); a failure names `file`
+    /// and the problem's line.
+    [[nodiscard]] parse_result<basic_fitted_map<Cell>> fit(const scenario_problem &problem,
+                                                           std::string_view file = "<scenario>") {
+        return fit(problem.map_width, problem.map_height, file, problem.line);
+    }
+
+    /// Number of scaled copies held (the source is not counted).
+    [[nodiscard]] std::size_t size() const noexcept { return entries_.size(); }
+    /// Cells of all scaled copies held.
+    [[nodiscard]] std::int64_t cells() const noexcept { return cells_; }
+    /// The bound on the number of copies.
+    [[nodiscard]] std::size_t max_maps() const noexcept { return max_maps_; }
+
+private:
+    struct entry {
+        basic_grid<Cell> map;
+        std::int64_t cells;
+        std::uint64_t id;
+        std::uint64_t used;
+    };
+    const basic_grid<Cell> *source_;
+    read_options limits_;
+    std::size_t max_maps_;
+    std::list<entry> entries_; // a list: adding or dropping one copy never moves the others
+    std::int64_t cells_{0};
+    std::uint64_t next_id_{0};
+    std::uint64_t clock_{0};
+};
+
+/// The cache for the default one-byte grid.
+using scaled_map_cache = basic_scaled_map_cache<>;
+
 #if PATHFINDER_HAS_EXCEPTIONS
 /// Reads a MovingAI `.map`; throws parse_error.
 [[nodiscard]] inline grid read_movingai_map(std::istream &in, std::string_view file = "<stream>",
-                                            movingai_options options = {}) {
-    auto result = try_read_movingai_map(in, file, options);
+                                            movingai_options options = {}, read_options limits = {}) {
+    auto result = try_read_movingai_map(in, file, options, limits);
     if (!result) { throw parse_error{result.error()}; }
     return std::move(result).value();
 }
 /// Loads a MovingAI `.map` file; throws parse_error.
-[[nodiscard]] inline grid load_movingai_map(const std::filesystem::path &path, movingai_options options = {}) {
-    auto result = try_load_movingai_map(path, options);
+[[nodiscard]] inline grid load_movingai_map(const std::filesystem::path &path, movingai_options options = {},
+                                            read_options limits = {}) {
+    auto result = try_load_movingai_map(path, options, limits);
     if (!result) { throw parse_error{result.error()}; }
     return std::move(result).value();
 }
 /// Reads a `.scen`; throws parse_error.
-[[nodiscard]] inline scenario read_scenario(std::istream &in, std::string_view file = "<stream>") {
-    auto result = try_read_scenario(in, file);
+[[nodiscard]] inline scenario read_scenario(std::istream &in, std::string_view file = "<stream>",
+                                            read_options limits = {}) {
+    auto result = try_read_scenario(in, file, limits);
     if (!result) { throw parse_error{result.error()}; }
     return std::move(result).value();
 }
 /// Loads a `.scen` file; throws parse_error.
-[[nodiscard]] inline scenario load_scenario(const std::filesystem::path &path) {
-    auto result = try_load_scenario(path);
+[[nodiscard]] inline scenario load_scenario(const std::filesystem::path &path, read_options limits = {}) {
+    auto result = try_load_scenario(path, limits);
     if (!result) { throw parse_error{result.error()}; }
     return std::move(result).value();
 }
@@ -1500,20 +2332,24 @@ struct loaded_map {
 };
 
 /// Reads a map of either format without throwing: a text whose first non-blank line starts with
-/// `type ` is MovingAI, anything else ASCII.
+/// `type ` is MovingAI, anything else ASCII (a leading UTF-8 byte-order mark is skipped either
+/// way). `limits` is passed to the reader.
 [[nodiscard]] inline parse_result<loaded_map> try_read_map(std::istream &in, std::string_view file,
-                                                           movingai_options options = {}) {
+                                                           movingai_options options = {},
+                                                           read_options limits = {}) {
     std::ostringstream buffer;
     buffer << in.rdbuf();
     const std::string text = buffer.str();
-    const auto first = text.find_first_not_of(" \t\r\n");
+    std::string_view body{text};
+    skip_bom(body);
+    const auto first = body.find_first_not_of(" \t\r\n");
     std::istringstream stream{text};
-    if (first != std::string::npos && text.compare(first, 5, "type ") == 0) {
-        auto result = try_read_movingai_map(stream, file, options);
+    if (first != std::string_view::npos && body.compare(first, 5, "type ") == 0) {
+        auto result = try_read_movingai_map(stream, file, options, limits);
         if (!result) { return result.error(); }
         return loaded_map{std::move(result).value(), std::nullopt, std::nullopt, map_format::movingai};
     }
-    auto result = try_read_ascii_map(stream, file);
+    auto result = try_read_ascii_map(stream, file, limits);
     if (!result) { return result.error(); }
     auto &ascii = result.value();
     return loaded_map{std::move(ascii.map), ascii.start, ascii.goal, map_format::ascii};
@@ -1521,16 +2357,18 @@ struct loaded_map {
 
 /// Loads a map file of either format without throwing.
 [[nodiscard]] inline parse_result<loaded_map> try_load_map(const std::filesystem::path &path,
-                                                           movingai_options options = {}) {
+                                                           movingai_options options = {},
+                                                           read_options limits = {}) {
     auto in = detail::open_input(path);
     if (!in) { return in.error(); }
-    return try_read_map(in.value(), path.string(), options);
+    return try_read_map(in.value(), path.string(), options, limits);
 }
 
 #if PATHFINDER_HAS_EXCEPTIONS
 /// Loads a map file of either format; throws parse_error naming file, line and column.
-[[nodiscard]] inline loaded_map load_map(const std::filesystem::path &path, movingai_options options = {}) {
-    auto result = try_load_map(path, options);
+[[nodiscard]] inline loaded_map load_map(const std::filesystem::path &path, movingai_options options = {},
+                                         read_options limits = {}) {
+    auto result = try_load_map(path, options, limits);
     if (!result) { throw parse_error{result.error()}; }
     return std::move(result).value();
 }
@@ -1550,7 +2388,9 @@ struct loaded_map {
 #define PATHFINDER_RL_HPP
 
 /// The rl module: the grid-world environment, the Q-table, the four tabular learners, the
-/// trainer and value iteration (needs Eigen).
+/// trainer, value iteration and the reward check, policy execution under slip and the
+/// adaptation protocol (needs Eigen). rl/planner_policies.hpp (A* baselines, includes search/) is
+/// not included here.
 // ---- begin pathfinder/rl/fwd.hpp ----
 // SPDX-License-Identifier: MIT
 #ifndef PATHFINDER_RL_FWD_HPP
@@ -1563,6 +2403,12 @@ namespace pathfinder {
 enum class hazard_mode : std::uint8_t;
 enum class step_outcome : std::uint8_t;
 struct reward_config;
+enum class reward_preset : std::uint8_t;
+class epsilon_greedy;
+template<typename Scalar>
+class table_policy;
+template<typename Values>
+class greedy_policy;
 struct environment_config;
 struct transition;
 struct step_result;
@@ -1595,6 +2441,11 @@ using expected_sarsa = basic_expected_sarsa<>;
 using double_q_learning = basic_double_q_learning<>;
 
 struct early_stopping;
+struct greedy_stopping;
+struct greedy_check;
+struct censored_count;
+enum class stop_reason : std::uint8_t;
+struct coverage_result;
 struct train_config;
 struct episode_record;
 struct train_result;
@@ -1602,6 +2453,11 @@ struct greedy_result;
 
 struct value_iteration_config;
 struct value_iteration_result;
+struct reward_check;
+struct execution_config;
+struct execution_stats;
+class open_loop_policy;
+struct adaptation_result;
 
 } // namespace pathfinder
 
@@ -1614,6 +2470,7 @@ struct value_iteration_result;
 
 #include <cstddef>
 #include <cstdint>
+#include <string_view>
 #include <vector>
 
 // (../config/config.hpp: already included)
@@ -1638,30 +2495,92 @@ inline constexpr double max_reward_magnitude = 1e6;
 /// replace each other, they do not add up); the terrain term is added to every move that enters
 /// a cell (all but bumps).
 ///
-/// The defaults are the study's: goal +1, step 0, bump 0, hazard -1, with a zero-initialised
-/// Q-table and gamma < 1. Why not the common "-1 per step": with a -1 step reward and a zero
-/// table, every action already tried has a negative value while untried ones still read 0, so the
-/// greedy policy keeps choosing untried actions (into walls, back where it came from), and after
-/// short training it wanders in loops until the step cap. With a positive goal reward, no step
-/// cost and zero initial values, every estimate stays in [0, 1] and only rises along paths that
-/// have reached the goal; untried actions (0) never beat an action known to lead to the goal, and
-/// on deterministic maps the greedy values strictly rise along the greedy path (Q(s, a) <= gamma
-/// max Q(s', .)), so the greedy path from any state with a positive value reaches the goal
-/// without revisiting a cell. Discounting alone makes shorter paths worth more (Q* = gamma^(d-1)
-/// at distance d), so the optimum is still the shortest path. The price: the undiscounted return
-/// of an episode is 1 on success and 0 otherwise (minus hazards), i.e. it measures success, not
-/// path length (use the episode's step count for that).
+/// A bump is a step that did not move: it is charged the step reward plus `bump_extra` (default
+/// 0 extra), so it can never be worth more than a step. The old model had a separate bump reward
+/// of 0, and with the cost model (step -1, goal 0) that made bumping into a wall forever (value
+/// 0) better than any path to the goal (value < 0): value iteration's optimal policy never
+/// arrived, and nothing warned (use check_goal_reachable in rl/value_iteration.hpp before
+/// training).
+///
+/// The default is the cost model (the `cost` preset): every move -1, bumps included, goal 0,
+/// with a Q-table initialised to 0. Every true value is then negative (-(1 - gamma^d) / (1 -
+/// gamma) at distance d), so the zero-initialised table is optimistic: an action already tried
+/// reads below 0, an untried one still reads 0, and the greedy choice is pulled toward the
+/// untried, which is systematic exploration that keeps going until the goal is found. That is
+/// what makes long detours learnable. Measured (tests/rl/rewards.cpp, a 20x20 serpentine
+/// corridor with a 114-step optimum, 5000 episodes of at most 1000 steps, Q-learning, alpha 0.1,
+/// gamma 0.99, the default epsilon schedule): the cost model finds the 114-step optimum in 3 of
+/// 3 seeds; the `success` preset (goal +1, step 0) reaches the goal in 0 of 3, because with
+/// every value 0 until the goal is first reached, nothing directs the search and a random walk
+/// of 1000 steps never covers the corridor.
+///
+/// The price of the cost model: after short training the greedy policy can still wander in
+/// rarely visited areas (their untried actions read 0, better than anything tried), and its
+/// episode return is minus the step count, so the return measures path length and success
+/// together. The `success` preset (goal +1, step 0, values in [0, 1]) has the opposite
+/// properties: on maps where random exploration reaches the goal, the greedy values strictly rise
+/// along the greedy path (Q(s, a) <= gamma max Q(s', .)), so a greedy path from a state with a
+/// positive value reaches the goal without revisiting a cell, and discounting alone makes
+/// shorter paths worth more (Q* = gamma^(d-1)); its return is 1 on success, 0 otherwise.
+/// `cost_goal100` adds a goal reward of +100 to the cost model.
 struct reward_config {
-    double goal{1.0};            ///< Entering the goal cell (ends the episode).
-    double step{0.0};            ///< An ordinary move into a free cell.
-    double bump{0.0};            ///< A move into a wall or off the map (the agent stays in place).
-    double hazard{-1.0};         ///< Entering a hazard cell; what follows is `on_hazard`.
+    double goal{0.0};        ///< Entering the goal cell (ends the episode).
+    double step{-1.0};       ///< An ordinary move into a free cell.
+    /// Added to `step` for a move into a wall or off the map (the agent stays in place): a bump
+    /// is charged step + bump_extra. 0: a bump costs exactly a step.
+    double bump_extra{0.0};
+    /// Entering a hazard cell; what follows is `on_hazard`. With the cost model and
+    /// gamma = 0.99, every path is worth more than -100, so a terminating hazard of -100 is never
+    /// a way out.
+    double hazard{-100.0};
     hazard_mode on_hazard{hazard_mode::terminate}; ///< End the episode or go back to the start.
     /// Terrain cost as a negative reward: entering a cell of cost c (1..255) adds
     /// -terrain_weight * (c - 1), so unit-cost cells add nothing and, with step = -1 and weight 1,
     /// a move costs exactly the cell's search cost. 0 switches terrain off.
     double terrain_weight{0.0};
+
+    /// The reward of a bump: step + bump_extra.
+    [[nodiscard]] constexpr double bump() const noexcept { return step + bump_extra; }
 };
+
+/// The named reward models.
+enum class reward_preset : std::uint8_t {
+    success,      ///< Goal +1, step 0, bump 0, hazard -1: the return measures success only.
+    cost,         ///< Every move -1 (bumps included), goal 0, hazard -100 (the default).
+    cost_goal100, ///< The cost model with goal +100.
+};
+
+/// The reward_config of a preset (hazards terminate, terrain off).
+[[nodiscard]] constexpr reward_config rewards_of(reward_preset preset) noexcept {
+    reward_config r{};
+    switch (preset) {
+    case reward_preset::success: r.goal = 1.0; r.step = 0.0; r.hazard = -1.0; break;
+    case reward_preset::cost: break;
+    case reward_preset::cost_goal100: r.goal = 100.0; break;
+    }
+    return r;
+}
+
+/// The preset's name as the programs spell it: "success", "cost", "cost_goal100".
+[[nodiscard]] constexpr const char *reward_preset_name(reward_preset preset) noexcept {
+    switch (preset) {
+    case reward_preset::success: return "success";
+    case reward_preset::cost: return "cost";
+    case reward_preset::cost_goal100: return "cost_goal100";
+    }
+    return "cost";
+}
+
+/// The preset of a name ("success", "cost", "cost_goal100"); false when the name is none of them.
+[[nodiscard]] constexpr bool parse_reward_preset(std::string_view name, reward_preset &preset) noexcept {
+    for (const reward_preset p : {reward_preset::success, reward_preset::cost, reward_preset::cost_goal100}) {
+        if (name == reward_preset_name(p)) {
+            preset = p;
+            return true;
+        }
+    }
+    return false;
+}
 
 /// Everything that defines the grid-world MDP besides the map.
 struct environment_config {
@@ -1858,7 +2777,7 @@ private:
                     const std::int32_t nx = x + dx[a];
                     const std::int32_t ny = y + dy[a];
                     if (kind_[s] == cell_kind::blocked || !map.passable(nx, ny)) {
-                        t = transition{r.bump, s, step_outcome::bumped, false};
+                        t = transition{r.bump(), s, step_outcome::bumped, false};
                         continue;
                     }
                     const state_type n = state_of(point{nx, ny});
@@ -1890,6 +2809,37 @@ private:
     std::uint32_t steps_{0};
 };
 
+/// Steps from every state to the goal by the shortest sequence of moves in the MDP without
+/// slip (moves into free cells and the goal; bumps and hazard cells excluded), by a breadth-
+/// first search backwards from the goal; -1 where the goal cannot be reached. Equals the BFS
+/// distance field of the map from the goal when the map has no hazards.
+template<typename Cell>
+[[nodiscard]] std::vector<std::int32_t> goal_distances(const basic_environment<Cell> &env) {
+    constexpr std::int32_t dx[4] = {0, 1, 0, -1};
+    constexpr std::int32_t dy[4] = {-1, 0, 1, 0};
+    std::vector<std::int32_t> distance(env.states(), -1);
+    std::vector<std::uint32_t> queue;
+    queue.reserve(env.states());
+    const std::uint32_t goal = env.goal_state();
+    distance[goal] = 0;
+    queue.push_back(goal);
+    for (std::size_t head = 0; head < queue.size(); ++head) {
+        const std::uint32_t n = queue[head];
+        const point c = env.position(n);
+        for (std::uint32_t a = 0; a < 4; ++a) { // the predecessor p moves by action a into n
+            const point p{c.x - dx[a], c.y - dy[a]};
+            if (p.x < 0 || p.y < 0 || p.x >= env.width() || p.y >= env.height()) { continue; }
+            const std::uint32_t ps = env.state_of(p);
+            if (distance[ps] >= 0 || !env.passable(ps) || env.terminal(ps)) { continue; }
+            const transition &t = env.transition_of(ps, a);
+            if (t.next != n || (t.outcome != step_outcome::moved && t.outcome != step_outcome::goal)) { continue; }
+            distance[ps] = distance[n] + 1;
+            queue.push_back(ps);
+        }
+    }
+    return distance;
+}
+
 } // namespace pathfinder
 
 #endif
@@ -1905,6 +2855,7 @@ private:
 #include <filesystem>
 #include <fstream>
 #include <istream>
+#include <limits>
 #include <optional>
 #include <ostream>
 #include <sstream>
@@ -1996,10 +2947,14 @@ template<typename Scalar>
 ///
 /// Line 1 names the format and its version. Line 2 is the shape header. Row s is on line s + 3.
 /// Numbers are written with 17 significant digits (as doubles, also for float tables), so a
-/// table written and read back is identical bit for bit; they must be finite. Blank lines after
-/// the last row are ignored; anything else (a wrong shape, a missing or extra row, a row of more
-/// or fewer than 4 numbers, a token that is not a finite number) is refused with a
-/// `parse_failure` naming file, line and column.
+/// table written and read back is identical bit for bit; they must be finite (and within the
+/// range of a float for a float table). Blank lines after the last row are ignored; anything
+/// else (a wrong shape, a `scalar` other than the table's type, a missing or extra row, a row of
+/// more or fewer than 4 numbers, a token that is not a finite number) is refused with a
+/// `parse_failure` naming file, line and column. The declared state count is checked against
+/// the budget `read_options::max_cells` and, for a table of at least length_check_bytes bytes
+/// when the stream can tell its length, against the bytes left in the file (a row takes at
+/// least 8) before the table is allocated.
 template<typename Scalar>
 class basic_q_table {
     static_assert(std::is_same_v<Scalar, float> || std::is_same_v<Scalar, double>,
@@ -2082,10 +3037,12 @@ public:
     }
 
     /// Reads a table without throwing; `file` names the source in failures. With
-    /// `expected_states`, a table of another number of states is refused.
+    /// `expected_states`, a table of another number of states is refused; a table of more than
+    /// `limits.max_cells` states is refused before anything is allocated. A leading UTF-8
+    /// byte-order mark is skipped.
     [[nodiscard]] static parse_result<basic_q_table>
     try_read(std::istream &in, std::string_view file = "<stream>",
-             std::optional<std::size_t> expected_states = std::nullopt) {
+             std::optional<std::size_t> expected_states = std::nullopt, read_options limits = {}) {
         detail::line_reader reader{in, file};
         std::string line;
         if (!reader.next(line) || line != "pathfinder-q-table 1") {
@@ -2098,21 +3055,40 @@ public:
             return reader.fail("the shape line must read 'states S actions 4 scalar double|float'", 1);
         }
         const auto rows = detail::parse_integer(header[1].text);
-        if (!rows || *rows < 0 || *rows > max_grid_cells) {
-            return reader.fail("bad state count '" + std::string{header[1].text} + "'", header[1].column);
+        if (!rows || *rows < 0) {
+            return reader.fail("bad state count " + quote_token(header[1].text), header[1].column);
         }
         if (header[3].text != "4") {
-            return reader.fail("a grid Q-table has 4 actions, not '" + std::string{header[3].text} + "'",
+            return reader.fail("a grid Q-table has 4 actions, not " + quote_token(header[3].text),
                                header[3].column);
         }
         if (header[5].text != "double" && header[5].text != "float") {
-            return reader.fail("scalar must be double or float, not '" + std::string{header[5].text} + "'",
+            return reader.fail("scalar must be double or float, not " + quote_token(header[5].text),
                                header[5].column);
+        }
+        if (header[5].text != detail::scalar_name<Scalar>()) {
+            return reader.fail("the file holds a " + std::string{header[5].text} + " table where a " +
+                                   detail::scalar_name<Scalar>() + " table was expected",
+                               header[5].column);
+        }
+        if (*rows > limits.cell_limit()) {
+            return reader.fail("the header declares " + std::to_string(*rows) + " states, more than the limit of " +
+                                   std::to_string(limits.cell_limit()) + " (read_options::max_cells)",
+                               header[1].column);
         }
         const auto count = static_cast<std::size_t>(*rows);
         if (expected_states && count != *expected_states) {
             return reader.fail("table has " + std::to_string(count) + " states where " +
                                    std::to_string(*expected_states) + " were expected (wrong map?)",
+                               header[1].column);
+        }
+        // Each row is at least "0 0 0 0" and a line break; the last may lack the break.
+        const std::uint64_t table_bytes = std::uint64_t{count} * actions * sizeof(Scalar);
+        if (const auto left = table_bytes >= length_check_bytes ? remaining_bytes(in) : std::nullopt;
+            left && *left < 8 * std::uint64_t{count} - 1) {
+            return reader.fail("the header declares " + std::to_string(count) + " states (at least " +
+                                   std::to_string(8 * std::uint64_t{count} - 1) + " bytes of rows) but only " +
+                                   std::to_string(*left) + " bytes follow",
                                header[1].column);
         }
         basic_q_table table{count};
@@ -2129,8 +3105,14 @@ public:
             for (std::size_t a = 0; a < actions; ++a) {
                 const auto value = detail::parse_finite(fields[a].text);
                 if (!value) {
-                    return reader.fail("'" + std::string{fields[a].text} + "' is not a finite number",
-                                       fields[a].column);
+                    return reader.fail(quote_token(fields[a].text) + " is not a finite number", fields[a].column);
+                }
+                if constexpr (std::is_same_v<Scalar, float>) {
+                    constexpr double largest = static_cast<double>(std::numeric_limits<float>::max());
+                    if (*value > largest || *value < -largest) {
+                        return reader.fail(quote_token(fields[a].text) + " is beyond the range of a float table",
+                                           fields[a].column);
+                    }
                 }
                 table(s, a) = static_cast<Scalar>(*value);
             }
@@ -2145,18 +3127,20 @@ public:
 
     /// Loads a table file without throwing (see try_read).
     [[nodiscard]] static parse_result<basic_q_table>
-    try_load(const std::filesystem::path &path, std::optional<std::size_t> expected_states = std::nullopt) {
+    try_load(const std::filesystem::path &path, std::optional<std::size_t> expected_states = std::nullopt,
+             read_options limits = {}) {
         auto in = detail::open_input(path);
         if (!in) { return in.error(); }
-        return try_read(in.value(), path.string(), expected_states);
+        return try_read(in.value(), path.string(), expected_states, limits);
     }
 
 #if PATHFINDER_HAS_EXCEPTIONS
     /// Loads a table file; throws parse_error (file, line, column, message) when it is malformed
     /// or, with `expected_states`, of the wrong shape.
     [[nodiscard]] static basic_q_table load(const std::filesystem::path &path,
-                                            std::optional<std::size_t> expected_states = std::nullopt) {
-        auto result = try_load(path, expected_states);
+                                            std::optional<std::size_t> expected_states = std::nullopt,
+                                            read_options limits = {}) {
+        auto result = try_load(path, expected_states, limits);
         if (!result) { throw parse_error{result.error()}; }
         return std::move(result).value();
     }
@@ -2170,6 +3154,100 @@ private:
 
 #endif
 // ---- end pathfinder/rl/q_table.hpp ----
+// ---- begin pathfinder/rl/policy.hpp ----
+// SPDX-License-Identifier: MIT
+#ifndef PATHFINDER_RL_POLICY_HPP
+#define PATHFINDER_RL_POLICY_HPP
+
+#include <cstdint>
+
+// (../core/random.hpp: already included)
+// (fwd.hpp: already included)
+// (q_table.hpp: already included)
+
+namespace pathfinder {
+
+/// The epsilon-greedy behaviour policy over a learner's (or a table's) value estimate: with
+/// probability epsilon a uniformly random action, otherwise the greedy one (ties at random).
+///
+/// The policy, not the learner, holds epsilon (as in AI-Toolbox): the trainer sets it once per
+/// episode from its schedule and chooses every training action through it, and a learner whose
+/// target depends on the behaviour policy (Expected SARSA) is built with a reference to the same
+/// object and reads its epsilon at each update. Learners that do not need it never see it.
+class epsilon_greedy {
+public:
+    /// A policy with exploration rate `epsilon` in [0, 1].
+    constexpr explicit epsilon_greedy(double epsilon = 0.0) noexcept : epsilon_{epsilon} {}
+
+    /// Exploration rate.
+    [[nodiscard]] constexpr double epsilon() const noexcept { return epsilon_; }
+    /// Sets the exploration rate (the trainer does so once per episode).
+    constexpr void set_epsilon(double epsilon) noexcept { epsilon_ = epsilon; }
+
+    /// The action in state `s`: one Bernoulli(epsilon) draw from `generator`, then either a
+    /// uniform action or `values.greedy(s, generator)` (a learner or a basic_q_table).
+    template<typename Values>
+    [[nodiscard]] std::uint32_t choose(const Values &values, std::uint32_t s, rng &generator) const noexcept {
+        return generator.bernoulli(epsilon_) ? generator.uniform_below(4) : values.greedy(s, generator);
+    }
+
+    /// The expectation of a row of four action values under this policy,
+    /// epsilon * mean + (1 - epsilon) * max (tied maxima share the greedy mass, and since they
+    /// are equal the formula holds with ties).
+    template<typename Scalar>
+    [[nodiscard]] Scalar expected_value(const Scalar *row) const noexcept {
+        const auto e = static_cast<Scalar>(epsilon_);
+        const Scalar mean = (row[0] + row[1] + row[2] + row[3]) / Scalar{4};
+        return e * mean + (Scalar{1} - e) * detail::max4(row);
+    }
+
+private:
+    double epsilon_;
+};
+
+/// A deterministic policy read from a Q-table: in state s the first action (in the order up,
+/// right, down, left) of largest value. Used to execute value iteration's optimum as a policy
+/// (see rl/robustness.hpp); callable as `policy(state)`.
+template<typename Scalar = double>
+class table_policy {
+public:
+    /// Reads `table`, which must outlive the policy.
+    explicit table_policy(const basic_q_table<Scalar> &table) noexcept : table_{&table} {}
+    /// The first greedy action in s.
+    [[nodiscard]] std::uint32_t operator()(std::uint32_t s) const noexcept {
+        const Scalar *row = table_->row(s);
+        std::uint32_t best = 0;
+        for (std::uint32_t a = 1; a < 4; ++a) { best = row[a] > row[best] ? a : best; }
+        return best;
+    }
+
+private:
+    const basic_q_table<Scalar> *table_;
+};
+
+/// The greedy policy of a learner or a basic_q_table with the library's own tie rule
+/// (`values.greedy(s, generator)`, ties uniformly at random from rng(derive_seed(seed, 3)), the
+/// generator evaluate_greedy uses), callable as `policy(state)` for execute_policy. Each copy
+/// has its own generator state, so every run of execute_policy draws the same ties. `values`
+/// must outlive the policy.
+template<typename Values>
+class greedy_policy {
+public:
+    /// Reads `values`; `seed` as evaluate_greedy's.
+    explicit greedy_policy(const Values &values, std::uint64_t seed = 0) noexcept
+        : values_{&values}, generator_{derive_seed(seed, 3)} {}
+    /// The greedy action in s.
+    [[nodiscard]] std::uint32_t operator()(std::uint32_t s) noexcept { return values_->greedy(s, generator_); }
+
+private:
+    const Values *values_;
+    rng generator_;
+};
+
+} // namespace pathfinder
+
+#endif
+// ---- end pathfinder/rl/policy.hpp ----
 // ---- begin pathfinder/rl/learner.hpp ----
 // SPDX-License-Identifier: MIT
 #ifndef PATHFINDER_RL_LEARNER_HPP
@@ -2188,15 +3266,16 @@ namespace pathfinder {
 struct learner_params {
     double alpha{0.1};  ///< Step size in (0, 1]; the trainer may override it per episode.
     double gamma{0.99}; ///< Discount in [0, 1].
-    /// Initial value of every Q entry. 0 is the study's choice with its default rewards (see
-    /// reward_config for why); a value above every true value (e.g. 1 with the default rewards)
-    /// is optimistic and drives exploration.
+    /// Initial value of every Q entry. With the default (cost) rewards every true value is at
+    /// most 0, so 0 is optimistic: untried actions look better than tried ones and the agent
+    /// explores until it finds the goal (see reward_config). With the `success` preset every
+    /// true value is at least 0, so 0 is pessimistic there.
     double q_init{0.0};
 };
 
 namespace detail {
 
-/// What the four learners share: the table, alpha, gamma, epsilon and the greedy choice.
+/// What the four learners share: the table, alpha, gamma and the greedy choice.
 ///
 /// The learner interface, used by `train` without virtual calls (each learner is a concrete
 /// type, the trainer a template):
@@ -2206,8 +3285,11 @@ namespace detail {
 /// - `greedy(s, generator)`: the greedy action of the learner's value estimate, ties broken
 ///   uniformly at random.
 /// - `table()`: the Q-table (Double Q-learning: the mean of its two tables, by value).
-/// - `set_alpha`, `set_epsilon` (read by Expected SARSA only: its target is the expectation
-///   under the epsilon-greedy behaviour policy), `reseed` (used by Double Q-learning only).
+/// - `set_alpha`, `set_gamma`.
+/// - `needs_policy`: true for a learner built with a reference to the behaviour policy (an
+///   `epsilon_greedy`, Expected SARSA), whose `policy()` returns it; `train` then requires that
+///   same policy object. The learners hold no exploration rate and no generator of the trainer:
+///   epsilon lives in the policy, and Double Q-learning's own coin is seeded at construction.
 template<typename Scalar>
 class tabular_learner {
 public:
@@ -2217,6 +3299,8 @@ public:
     using table_type = basic_q_table<Scalar>;
     /// True for learners whose update needs the next action (SARSA).
     static constexpr bool needs_next_action = false;
+    /// True for learners built with a reference to the behaviour policy (Expected SARSA).
+    static constexpr bool needs_policy = false;
 
     /// A table of `states` rows, every entry params.q_init. The learners inherit it.
     explicit tabular_learner(std::size_t states, const learner_params &params = {})
@@ -2245,18 +3329,11 @@ public:
     [[nodiscard]] Scalar gamma() const noexcept { return gamma_; }
     /// Sets the discount.
     void set_gamma(double gamma) noexcept { gamma_ = static_cast<Scalar>(gamma); }
-    /// Exploration rate of the behaviour policy (read by Expected SARSA only).
-    [[nodiscard]] Scalar epsilon() const noexcept { return epsilon_; }
-    /// Sets the exploration rate of the behaviour policy.
-    void set_epsilon(double epsilon) noexcept { epsilon_ = static_cast<Scalar>(epsilon); }
-    /// Reseeds the learner's own generator; a no-op for learners without one.
-    void reseed(std::uint64_t /*seed*/) noexcept {}
 
 protected:
     table_type table_;   // NOLINT: shared with the derived learners
     Scalar alpha_;       // NOLINT
     Scalar gamma_;       // NOLINT
-    Scalar epsilon_{0};  // NOLINT
 };
 
 } // namespace detail
@@ -2350,34 +3427,40 @@ public:
 
 // (fwd.hpp: already included)
 // (learner.hpp: already included)
+// (policy.hpp: already included)
 
 namespace pathfinder {
 
-/// Expected SARSA: the target is the expectation of Q(s1, .) under the epsilon-greedy behaviour
-/// policy, r + gamma * (epsilon * mean_a Q(s1, a) + (1 - epsilon) * max_a Q(s1, a)) (tied maxima
-/// share the greedy mass, and since they are equal the formula holds with ties). Epsilon is the
-/// one set by `set_epsilon` (the trainer sets it every episode).
+/// Expected SARSA: the target is the expectation of Q(s1, .) under the behaviour policy,
+/// r + gamma * (epsilon * mean_a Q(s1, a) + (1 - epsilon) * max_a Q(s1, a)) (see
+/// epsilon_greedy::expected_value). The learner is built with a reference to the epsilon_greedy
+/// policy that behaves (as in AI-Toolbox), reads its epsilon at each update and keeps none of
+/// its own; pass the same policy to `train`, which sets its epsilon every episode.
 template<typename Scalar>
 class basic_expected_sarsa : public detail::tabular_learner<Scalar> {
     using base = detail::tabular_learner<Scalar>;
 
 public:
-    /// A learner over `states` states: (states, learner_params = {}).
-    using base::base;
+    /// The learner reads the behaviour policy it was built with.
+    static constexpr bool needs_policy = true;
+
+    /// A learner over `states` states whose targets follow `policy` (which must outlive it).
+    basic_expected_sarsa(std::size_t states, const epsilon_greedy &policy, const learner_params &params = {})
+        : base{states, params}, policy_{&policy} {}
+
+    /// The behaviour policy the targets follow.
+    [[nodiscard]] const epsilon_greedy &policy() const noexcept { return *policy_; }
 
     /// One update from (s, a, r, s1); `terminated`: s1 is terminal.
     void update(std::uint32_t s, std::uint32_t a, Scalar r, std::uint32_t s1, bool terminated) noexcept {
         Scalar target = r;
-        if (!terminated) {
-            const Scalar *next = this->table_.row(s1);
-            const Scalar mean = (next[0] + next[1] + next[2] + next[3]) / Scalar{4};
-            const Scalar expected =
-                this->epsilon_ * mean + (Scalar{1} - this->epsilon_) * detail::max4(next);
-            target += this->gamma_ * expected;
-        }
+        if (!terminated) { target += this->gamma_ * policy_->expected_value(this->table_.row(s1)); }
         Scalar &q = this->table_(s, a);
         q += this->alpha_ * (target - q);
     }
+
+private:
+    const epsilon_greedy *policy_;
 };
 
 } // namespace pathfinder
@@ -2410,7 +3493,9 @@ public:
     /// The Q-table type.
     using table_type = typename base::table_type;
 
-    /// A learner over `states` states; `seed` seeds the coin (the trainer reseeds it).
+    /// A learner over `states` states; `seed` seeds the coin and the target's tie-breaking (the
+    /// trainer does not touch it: runs before this interface change reseeded it with
+    /// derive_seed(train seed, 2), so pass that to reproduce them).
     explicit basic_double_q_learning(std::size_t states, const learner_params &params = {},
                                      std::uint64_t seed = 0)
         : base{states, params}, table_b_{this->table_}, rng_{seed} {}
@@ -2451,9 +3536,6 @@ public:
         base::assign(table);
         table_b_ = table;
     }
-    /// Reseeds the coin and tie-breaking generator.
-    void reseed(std::uint64_t seed) noexcept { rng_.reseed(seed); }
-
 private:
     table_type table_b_;
     rng rng_;
@@ -2473,6 +3555,7 @@ private:
 #include <cstddef>
 #include <cstdint>
 #include <optional>
+#include <type_traits>
 #include <vector>
 
 // (../config/config.hpp: already included)
@@ -2650,6 +3733,8 @@ private:
 // ---- end pathfinder/schedule/schedules.hpp ----
 // (environment.hpp: already included)
 // (fwd.hpp: already included)
+// (learner.hpp: already included)
+// (policy.hpp: already included)
 
 namespace pathfinder {
 
@@ -2664,12 +3749,22 @@ namespace pathfinder {
 /// that is, when the mean return of the last W episodes differs from that of the W episodes
 /// before them by at most `tolerance`. A window of 0 switches early stopping off. The sums are
 /// recomputed in episode order each time (O(W) per episode, no running-sum drift), so the
-/// decision is exactly reproducible. With the default rewards the return is 1 on success and 0
-/// otherwise, so the rule fires when the success rate stops changing; a run whose first 2 W
-/// episodes all fail also "plateaus" (at 0): use `min_episodes` or a larger window to prevent it.
+/// decision is exactly reproducible.
+///
+/// What the rule measures depends on the rewards, because it watches the return of the
+/// exploring episodes, not the greedy policy:
+/// - `success` (goal +1, step 0): the return is 1 on success and 0 otherwise, so the rule fires
+///   when the training success rate stops changing by more than `tolerance` (0.01: one
+///   percentage point), typically long before the greedy path is short; a run whose first 2 W
+///   episodes all fail also "plateaus" (at 0): use `min_episodes` or a larger window.
+/// - `cost` (every move -1, goal 0): the return is minus the episode's steps, so the rule fires
+///   when the mean episode length changes by at most `tolerance` steps (0.01: practically only
+///   when the episodes repeat the same length, i.e. once exploration has died out).
+/// - `cost_goal100`: the return is 100 * success - steps, a mix of both.
+/// The greedy rule (greedy_stopping) is the study's criterion; this one stays for comparison.
 struct early_stopping {
     std::uint32_t window{0};        ///< W, episodes per moving-average window; 0: off.
-    double tolerance{0.0};          ///< Largest change of the moving average that counts as flat.
+    double tolerance{0.01};         ///< Largest change of the moving average that counts as flat.
     std::uint64_t min_episodes{0};  ///< Never stop before this many episodes.
 
     /// True when the rule is switched on.
@@ -2690,6 +3785,23 @@ struct early_stopping {
     }
 };
 
+/// Early stopping on the greedy policy: after every `every` episodes (K) the trainer runs one
+/// greedy rollout without learning (evaluate_greedy with the fixed seed derive_seed(train seed,
+/// 5), the same at every check, so an unchanged table gives an unchanged rollout even under
+/// slip) and records it; training stops when the last `patience` (P) checks all reached the goal
+/// with the same number of steps. every = 0: no checks; patience = 0: checks recorded, no stop.
+/// The checks draw from their own generators, so the training episodes (and the table) up to
+/// the stop are the same bits as with the rule off.
+struct greedy_stopping {
+    std::uint32_t every{50};   ///< K, episodes between two checks; 0: no checks.
+    std::uint32_t patience{5}; ///< P, consecutive equal successful checks that stop training; 0: never.
+
+    /// True when checks run.
+    [[nodiscard]] constexpr bool checks() const noexcept { return every > 0; }
+    /// True when the checks can stop training.
+    [[nodiscard]] constexpr bool stops() const noexcept { return every > 0 && patience > 0; }
+};
+
 /// How `train` runs.
 struct train_config {
     std::uint64_t episodes{1000}; ///< Episodes to train (fewer if early stopping fires).
@@ -2699,11 +3811,16 @@ struct train_config {
     /// Step size per episode. Empty: the learner keeps the alpha it was built with.
     std::optional<schedule> alpha{};
     /// Root seed: the agent's generator (exploration and greedy ties) is rng(derive_seed(seed,
-    /// 0)), the environment's (slip) rng(derive_seed(seed, 1)), and the learner is reseeded with
-    /// derive_seed(seed, 2). Same seed, same table, bit for bit.
+    /// 0)), the environment's (slip) rng(derive_seed(seed, 1)); the greedy checks use
+    /// derive_seed(seed, 5). The learner is not reseeded (Double Q-learning's coin is seeded at
+    /// construction). Same seed, same table, bit for bit.
     std::uint64_t seed{0};
-    early_stopping early_stop{}; ///< Off by default.
-    bool record_episodes{true};  ///< Keep one episode_record per episode.
+    early_stopping early_stop{};   ///< The reward-plateau rule; off by default.
+    greedy_stopping greedy_stop{}; ///< The greedy rule; on by default (K = 50, P = 5).
+    /// The shortest path's length in steps (e.g. the BFS optimum), used to record when the
+    /// greedy path first became optimal; negative: unknown, not recorded.
+    std::int32_t optimal_steps{-1};
+    bool record_episodes{true};    ///< Keep one episode_record per episode.
 };
 
 /// What one training episode did.
@@ -2715,12 +3832,40 @@ struct episode_record {
     bool truncated{false};      ///< Stopped by the step cap.
 };
 
+/// One periodic greedy check (see greedy_stopping).
+struct greedy_check {
+    std::uint64_t episode{0}; ///< Episodes trained when the check ran (K, 2 K, ...).
+    bool success{false};      ///< The greedy rollout reached the goal.
+    std::uint32_t steps{0};   ///< Its steps (the step cap when it failed).
+};
+
+/// An episode count that may be censored: the event did not happen within the episodes trained.
+struct censored_count {
+    std::uint64_t episodes{0}; ///< Episodes trained when the event was first seen, else all trained.
+    bool censored{true};       ///< True when the event never happened (episodes is then the total).
+};
+
+/// Why training ended.
+enum class stop_reason : std::uint8_t {
+    budget,        ///< All config.episodes ran.
+    plateau,       ///< The reward-plateau rule (early_stopping) fired.
+    greedy_stable, ///< The greedy rule (greedy_stopping) fired.
+};
+
 /// What `train` did.
 struct train_result {
     std::vector<episode_record> episodes{}; ///< One per episode (when recorded).
     std::uint64_t training_steps{0};        ///< Environment steps over all episodes.
     std::uint64_t episodes_trained{0};      ///< Episodes run.
-    bool stopped_early{false};              ///< Early stopping fired.
+    bool stopped_early{false};              ///< Either stopping rule fired.
+    stop_reason reason{stop_reason::budget}; ///< Which one, if any.
+    std::vector<greedy_check> checks{};     ///< The periodic greedy checks, in order.
+    /// Episodes to the first greedy check that reached the goal, censored at episodes_trained.
+    /// Resolution: K episodes (the checks' period).
+    censored_count to_success{};
+    /// Episodes to the first greedy check whose path had config.optimal_steps steps, censored at
+    /// episodes_trained (always censored when optimal_steps is unknown). Resolution: K episodes.
+    censored_count to_optimal{};
 };
 
 /// One greedy rollout (epsilon = 0) under the environment's step cap.
@@ -2748,13 +3893,13 @@ struct episode_summary {
 /// allocation, no virtual call, epsilon fixed for the episode. `Slippery` false skips the slip
 /// draw altogether (the caller checks that the slip is 0).
 template<bool Slippery, typename Learner, typename Cell>
-episode_summary run_episode(Learner &learner, const basic_environment<Cell> &env, double epsilon,
+episode_summary run_episode(Learner &learner, const basic_environment<Cell> &env, const epsilon_greedy &policy,
                             rng &agent, rng &world) noexcept {
     using scalar = typename Learner::scalar_type;
     std::uint32_t s = env.start_state();
     if (env.terminal(s)) { return {0.0, 0, s == env.goal_state(), false}; }
-    const auto choose = [&learner, &agent, epsilon](std::uint32_t state) noexcept {
-        return agent.bernoulli(epsilon) ? agent.uniform_below(4) : learner.greedy(state, agent);
+    const auto choose = [&learner, &agent, &policy](std::uint32_t state) noexcept {
+        return policy.choose(learner, state, agent);
     };
     const std::uint32_t cap = env.max_steps();
     double episode_return = 0.0;
@@ -2782,61 +3927,17 @@ episode_summary run_episode(Learner &learner, const basic_environment<Cell> &env
 
 } // namespace detail
 
-/// Trains `learner` on `env` for config.episodes episodes (or until early stopping fires). An
-/// episode starts on the start cell and ends by termination (goal, terminating hazard: the last
-/// update does not bootstrap) or truncation at env.max_steps() (the last update bootstraps).
-/// Epsilon (and alpha, if scheduled) are read from their schedules once per episode, at the
-/// episode's 0-based index. Learner: q_learning, sarsa, expected_sarsa, double_q_learning (any
-/// Scalar), or any type with their interface (see detail::tabular_learner).
-/// Precondition: the learner's table has env.states() rows.
-template<typename Learner, typename Cell>
-train_result train(Learner &learner, const basic_environment<Cell> &env, const train_config &config = {}) {
-    const schedule epsilon = config.epsilon
-                                 ? *config.epsilon
-                                 : schedule{exponential_schedule::halving_at_midpoint(1.0, config.episodes)};
-    rng agent{derive_seed(config.seed, 0)};
-    rng world{derive_seed(config.seed, 1)};
-    learner.reseed(derive_seed(config.seed, 2));
-    train_result result;
-    if (config.record_episodes) {
-        result.episodes.reserve(static_cast<std::size_t>(std::min<std::uint64_t>(config.episodes, 1u << 20)));
-    }
-    std::vector<double> returns;
-    for (std::uint64_t episode = 0; episode < config.episodes; ++episode) {
-        const double eps = epsilon(episode);
-        learner.set_epsilon(eps);
-        if (config.alpha) { learner.set_alpha((*config.alpha)(episode)); }
-        const detail::episode_summary summary =
-            env.slip() > 0.0 ? detail::run_episode<true>(learner, env, eps, agent, world)
-                             : detail::run_episode<false>(learner, env, eps, agent, world);
-        result.training_steps += summary.steps;
-        ++result.episodes_trained;
-        if (config.record_episodes) {
-            result.episodes.push_back(episode_record{summary.episode_return, summary.steps, eps,
-                                                     summary.success, summary.truncated});
-        }
-        if (config.early_stop.enabled()) {
-            returns.push_back(summary.episode_return);
-            if (config.early_stop.should_stop(returns)) {
-                result.stopped_early = true;
-                break;
-            }
-        }
-    }
-    return result;
-}
+namespace detail {
 
-/// One greedy rollout from the start under env.max_steps(): `policy.greedy(s, generator)` picks
-/// each action (a learner or a basic_q_table; ties broken at random by rng(derive_seed(seed,
-/// 3))), the environment slips as configured with rng(derive_seed(seed, 4)).
+/// A greedy rollout from state `s` under env.max_steps() (see evaluate_greedy); `path` (when
+/// not null) receives the cells visited, `s` first.
 template<typename Policy, typename Cell>
-[[nodiscard]] greedy_result evaluate_greedy(const Policy &policy, const basic_environment<Cell> &env,
-                                            std::uint64_t seed = 0) {
+greedy_result greedy_rollout(const Policy &policy, const basic_environment<Cell> &env, std::uint32_t s,
+                             std::uint64_t seed, bool keep_path) {
     rng agent{derive_seed(seed, 3)};
     rng world{derive_seed(seed, 4)};
     greedy_result result;
-    std::uint32_t s = env.start_state();
-    result.path.push_back(env.position(s));
+    if (keep_path) { result.path.push_back(env.position(s)); }
     if (env.terminal(s)) {
         result.success = s == env.goal_state();
         result.terminated = true;
@@ -2847,7 +3948,7 @@ template<typename Policy, typename Cell>
         ++result.steps;
         result.episode_return += t.reward;
         s = t.next;
-        result.path.push_back(env.position(s));
+        if (keep_path) { result.path.push_back(env.position(s)); }
         if (t.terminal) {
             result.terminated = true;
             result.success = t.outcome == step_outcome::goal;
@@ -2855,6 +3956,149 @@ template<typename Policy, typename Cell>
         }
     }
     result.truncated = true;
+    return result;
+}
+
+} // namespace detail
+
+/// Trains `learner` on `env` for config.episodes episodes (or until a stopping rule fires),
+/// choosing every training action through `behaviour` (its epsilon is set from the schedule
+/// once per episode, at the episode's 0-based index). An episode starts on the start cell and
+/// ends by termination (goal, terminating hazard: the last update does not bootstrap) or
+/// truncation at env.max_steps() (the last update bootstraps). Alpha, if scheduled, is set the
+/// same way. After every config.greedy_stop.every episodes a greedy check runs (see
+/// greedy_stopping); the reward-plateau rule, when on, is checked after every episode.
+/// Learner: q_learning, sarsa, expected_sarsa, double_q_learning (any Scalar), or any type with
+/// their interface (see detail::tabular_learner). Preconditions: the learner's table has
+/// env.states() rows; a learner with needs_policy was built with this same `behaviour`.
+template<typename Learner, typename Cell>
+train_result train(Learner &learner, const basic_environment<Cell> &env, const train_config &config,
+                   epsilon_greedy &behaviour) {
+    if constexpr (Learner::needs_policy) {
+        PATHFINDER_ASSERT(&learner.policy() == &behaviour, "the learner reads another behaviour policy");
+    }
+    const schedule epsilon = config.epsilon
+                                 ? *config.epsilon
+                                 : schedule{exponential_schedule::halving_at_midpoint(1.0, config.episodes)};
+    rng agent{derive_seed(config.seed, 0)};
+    rng world{derive_seed(config.seed, 1)};
+    const std::uint64_t check_seed = derive_seed(config.seed, 5);
+    const greedy_stopping &greedy_rule = config.greedy_stop;
+    train_result result;
+    if (config.record_episodes) {
+        result.episodes.reserve(static_cast<std::size_t>(std::min<std::uint64_t>(config.episodes, 1u << 20)));
+    }
+    std::vector<double> returns;
+    std::uint32_t stable = 0;
+    for (std::uint64_t episode = 0; episode < config.episodes; ++episode) {
+        const double eps = epsilon(episode);
+        behaviour.set_epsilon(eps);
+        if (config.alpha) { learner.set_alpha((*config.alpha)(episode)); }
+        const detail::episode_summary summary =
+            env.slip() > 0.0 ? detail::run_episode<true>(learner, env, behaviour, agent, world)
+                             : detail::run_episode<false>(learner, env, behaviour, agent, world);
+        result.training_steps += summary.steps;
+        ++result.episodes_trained;
+        if (config.record_episodes) {
+            result.episodes.push_back(episode_record{summary.episode_return, summary.steps, eps,
+                                                     summary.success, summary.truncated});
+        }
+        if (greedy_rule.checks() && result.episodes_trained % greedy_rule.every == 0) {
+            const greedy_result g = detail::greedy_rollout(learner, env, env.start_state(), check_seed, false);
+            const greedy_check check{result.episodes_trained, g.success, g.steps};
+            if (check.success && result.to_success.censored) {
+                result.to_success = censored_count{check.episode, false};
+            }
+            if (check.success && config.optimal_steps >= 0 && result.to_optimal.censored &&
+                check.steps == static_cast<std::uint32_t>(config.optimal_steps)) {
+                result.to_optimal = censored_count{check.episode, false};
+            }
+            const bool same = check.success && !result.checks.empty() && result.checks.back().success &&
+                              result.checks.back().steps == check.steps;
+            stable = !check.success ? 0u : same ? stable + 1u : 1u;
+            result.checks.push_back(check);
+            if (greedy_rule.stops() && stable >= greedy_rule.patience) {
+                result.stopped_early = true;
+                result.reason = stop_reason::greedy_stable;
+                break;
+            }
+        }
+        if (config.early_stop.enabled()) {
+            returns.push_back(summary.episode_return);
+            if (config.early_stop.should_stop(returns)) {
+                result.stopped_early = true;
+                result.reason = stop_reason::plateau;
+                break;
+            }
+        }
+    }
+    if (result.to_success.censored) { result.to_success.episodes = result.episodes_trained; }
+    if (result.to_optimal.censored) { result.to_optimal.episodes = result.episodes_trained; }
+    return result;
+}
+
+/// `train` with its own epsilon-greedy behaviour policy, for learners that do not read the
+/// behaviour policy (all but Expected SARSA, which must be given the policy it was built with).
+template<typename Learner, typename Cell>
+train_result train(Learner &learner, const basic_environment<Cell> &env, const train_config &config = {}) {
+    static_assert(!Learner::needs_policy,
+                  "this learner reads the behaviour policy: pass the epsilon_greedy it was built with");
+    epsilon_greedy behaviour;
+    return train(learner, env, config, behaviour);
+}
+
+/// Builds a learner over `states` states: Expected SARSA gets `behaviour`, Double Q-learning
+/// gets `seed` for its coin, the others ignore both. Lets generic code build any learner.
+template<typename Learner>
+[[nodiscard]] Learner make_learner(std::size_t states, const learner_params &params, const epsilon_greedy &behaviour,
+                                   std::uint64_t seed = 0) {
+    if constexpr (Learner::needs_policy) {
+        return Learner{states, behaviour, params};
+    } else if constexpr (std::is_constructible_v<Learner, std::size_t, const learner_params &, std::uint64_t>) {
+        return Learner{states, params, seed};
+    } else {
+        return Learner{states, params};
+    }
+}
+
+/// One greedy rollout from the start under env.max_steps(): `policy.greedy(s, generator)` picks
+/// each action (a learner or a basic_q_table; ties broken at random by rng(derive_seed(seed,
+/// 3))), the environment slips as configured with rng(derive_seed(seed, 4)).
+template<typename Policy, typename Cell>
+[[nodiscard]] greedy_result evaluate_greedy(const Policy &policy, const basic_environment<Cell> &env,
+                                            std::uint64_t seed = 0) {
+    return detail::greedy_rollout(policy, env, env.start_state(), seed, true);
+}
+
+/// How far the greedy policy reaches: see greedy_coverage.
+struct coverage_result {
+    std::size_t cells{0};     ///< Free non-terminal cells from which the goal can be reached.
+    std::size_t reached{0};   ///< Those from which the greedy rollout reached the goal.
+    double fraction{0.0};     ///< reached / cells (0 when cells is 0).
+    double mean_excess{0.0};  ///< Mean over the reached cells of steps / shortest - 1.
+};
+
+/// Coverage of a greedy policy: from every free non-terminal cell from which the goal can be
+/// reached (goal_distances >= 0), one greedy rollout as evaluate_greedy does from the start
+/// (same seed for every cell); the fraction of cells whose rollout reached the goal and, over
+/// those, the mean relative excess of its steps over the shortest path. It measures how good
+/// the values are away from the start (the "noisy values in rarely visited areas").
+template<typename Policy, typename Cell>
+[[nodiscard]] coverage_result greedy_coverage(const Policy &policy, const basic_environment<Cell> &env,
+                                              std::uint64_t seed = 0) {
+    const std::vector<std::int32_t> distance = goal_distances(env);
+    coverage_result result;
+    double excess = 0.0;
+    for (std::uint32_t s = 0; s < env.states(); ++s) {
+        if (!env.passable(s) || env.terminal(s) || distance[s] <= 0) { continue; }
+        ++result.cells;
+        const greedy_result g = detail::greedy_rollout(policy, env, s, seed, false);
+        if (!g.success) { continue; }
+        ++result.reached;
+        excess += static_cast<double>(g.steps) / static_cast<double>(distance[s]) - 1.0;
+    }
+    if (result.cells > 0) { result.fraction = static_cast<double>(result.reached) / static_cast<double>(result.cells); }
+    if (result.reached > 0) { result.mean_excess = excess / static_cast<double>(result.reached); }
     return result;
 }
 
@@ -2871,6 +4115,9 @@ template<typename Policy, typename Cell>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
+#include <limits>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -2950,10 +4197,308 @@ template<typename Cell>
     return result;
 }
 
+/// The verdict of check_goal_reachable.
+struct reward_check {
+    bool ok{false};            ///< The optimal policies from the start reach the goal.
+    std::string message{};     ///< Empty when ok; otherwise why not, in one sentence.
+    double v_start{0.0};       ///< V*(start) under the configured rewards and gamma.
+    /// Value of bumping in place forever from the start: bump / (1 - gamma) (gamma 1: +-infinity
+    /// or 0 by the bump's sign).
+    double stay_value{0.0};
+    /// Value of the shortest path to the goal without slip and terrain, d steps: step * (1 +
+    /// gamma + ... + gamma^(d-2)) + gamma^(d-1) * goal; -infinity when the goal cannot be reached.
+    double arrive_value{0.0};
+    std::int32_t shortest_steps{-1}; ///< d, the shortest path's steps (goal_distances); -1: none.
+};
+
+namespace detail {
+
+/// A number for a message: up to 6 significant digits.
+inline std::string short_number(double x) {
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.6g", x);
+    return buffer;
+}
+
+} // namespace detail
+
+/// Checks, before training, that the configured rewards and `gamma` make reaching the goal
+/// optimal: value iteration on the environment's MDP (with its slip and hazards), then the
+/// optimal actions of every state (those within 1e-9 (1 + |V*|) of the maximum). Not ok when
+/// (a) no optimal policy reaches the goal from the start with positive probability, or (b) some
+/// optimal policy never reaches it (staying is exactly as good as arriving, e.g. goal 0 and step
+/// 0, or step 0 and gamma 1): a learner has then nothing that pulls it to the goal. The message
+/// names the cause: a bump worth more than a step, staying worth at least arriving (with the
+/// values), a terminating hazard worth more than arriving, an unreachable goal, or else the
+/// values themselves. Terrain is not in arrive_value. Deterministic.
+template<typename Cell>
+[[nodiscard]] reward_check check_goal_reachable(const basic_environment<Cell> &env, double gamma) {
+    reward_check check;
+    const reward_config &r = env.config().rewards;
+    const std::uint32_t start = env.start_state();
+    const std::vector<std::int32_t> distance = goal_distances(env);
+    check.shortest_steps = distance[start];
+    const double bump = r.bump();
+    check.stay_value = gamma < 1.0 ? bump / (1.0 - gamma)
+                       : bump > 0.0 ? std::numeric_limits<double>::infinity()
+                       : bump < 0.0 ? -std::numeric_limits<double>::infinity()
+                                    : 0.0;
+    if (check.shortest_steps < 0) {
+        check.arrive_value = -std::numeric_limits<double>::infinity();
+    } else if (check.shortest_steps > 0) {
+        const double d1 = static_cast<double>(check.shortest_steps - 1);
+        const double discount = std::pow(gamma, d1);
+        const double steps_value = gamma < 1.0 ? r.step * (1.0 - discount) / (1.0 - gamma) : r.step * d1;
+        check.arrive_value = steps_value + discount * r.goal;
+    }
+    if (env.terminal(start)) {
+        check.ok = start == env.goal_state();
+        if (!check.ok) { check.message = "the start is a terminating hazard"; }
+        return check;
+    }
+    const value_iteration_result vi = value_iteration(env, value_iteration_config{gamma, 1e-10, 100000});
+    check.v_start = vi.v[start];
+    const std::size_t states = env.states();
+    const double p = env.slip();
+    const auto optimal = [&](std::uint32_t s, std::uint32_t a) {
+        return vi.q(s, a) >= vi.v[s] - 1e-9 * (1.0 + std::abs(vi.v[s]));
+    };
+    const auto active = [&](std::uint32_t s) { return env.passable(s) && !env.terminal(s); };
+    const auto outcomes = [p](std::uint32_t a, std::uint32_t (&out)[3]) {
+        out[0] = a;
+        out[1] = (a + 1) & 3u;
+        out[2] = (a + 3) & 3u;
+        return p > 0.0 ? 3u : 1u;
+    };
+    // (a) Reach: states from which some optimal policy reaches the goal with positive probability.
+    std::vector<char> reach(states, 0);
+    reach[env.goal_state()] = 1;
+    // (b) Avoid: states from which some optimal policy never reaches it (terminating hazards
+    // absorb without reaching).
+    std::vector<char> avoid(states, 0);
+    for (std::uint32_t s = 0; s < states; ++s) { avoid[s] = env.passable(s) && s != env.goal_state() ? 1 : 0; }
+    for (bool changed = true; changed;) {
+        changed = false;
+        for (std::uint32_t s = 0; s < states; ++s) {
+            if (!active(s)) { continue; }
+            bool can_reach = false;
+            bool can_avoid = false;
+            for (std::uint32_t a = 0; a < 4; ++a) {
+                if (!optimal(s, a)) { continue; }
+                std::uint32_t out[3];
+                const std::uint32_t n = outcomes(a, out);
+                bool all_avoid = true;
+                for (std::uint32_t k = 0; k < n; ++k) {
+                    const std::uint32_t next = env.transition_of(s, out[k]).next;
+                    can_reach = can_reach || reach[next] != 0;
+                    all_avoid = all_avoid && avoid[next] != 0;
+                }
+                can_avoid = can_avoid || all_avoid;
+            }
+            if (can_reach && reach[s] == 0) {
+                reach[s] = 1;
+                changed = true;
+            }
+            if (!can_avoid && avoid[s] != 0) {
+                avoid[s] = 0;
+                changed = true;
+            }
+        }
+    }
+    const bool never = reach[start] == 0;
+    const bool sometimes_never = avoid[start] != 0;
+    check.ok = !never && !sometimes_never;
+    if (check.ok) { return check; }
+    using detail::short_number;
+    const std::string g = short_number(gamma);
+    if (check.shortest_steps < 0) {
+        check.message = "the goal cannot be reached from the start";
+    } else if (r.bump_extra > 0.0) {
+        check.message = "a bump (" + short_number(bump) + ") is worth more than a step (" + short_number(r.step) +
+                        "): staying forever beats arriving";
+    } else if (check.stay_value >= check.arrive_value) {
+        check.message = "goal reward " + short_number(r.goal) + " with gamma " + g + " after " +
+                        std::to_string(check.shortest_steps) + " steps of " + short_number(r.step) +
+                        " is worth " + short_number(check.arrive_value) + ", " +
+                        (check.stay_value > check.arrive_value ? "less than" : "no more than") +
+                        " bumping in place forever (" + short_number(check.stay_value) +
+                        "): staying forever beats arriving";
+    } else if (r.on_hazard == hazard_mode::terminate && r.hazard >= check.arrive_value) {
+        check.message = "a terminating hazard (" + short_number(r.hazard) + ") is worth more than arriving (" +
+                        short_number(check.arrive_value) + " with gamma " + g + ")";
+    } else {
+        check.message = std::string{"the optimal policy from the start "} +
+                        (never ? "never reaches the goal" : "need not reach the goal (ties with staying)") +
+                        " (V*(start) = " + short_number(check.v_start) + " with gamma " + g + ")";
+    }
+    if (!never) { check.message += " (optimal policies tie between arriving and never arriving)"; }
+    return check;
+}
+
 } // namespace pathfinder
 
 #endif
 // ---- end pathfinder/rl/value_iteration.hpp ----
+// ---- begin pathfinder/rl/robustness.hpp ----
+// SPDX-License-Identifier: MIT
+#ifndef PATHFINDER_RL_ROBUSTNESS_HPP
+#define PATHFINDER_RL_ROBUSTNESS_HPP
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+
+// (../core/random.hpp: already included)
+// (environment.hpp: already included)
+// (fwd.hpp: already included)
+
+namespace pathfinder {
+
+/// What a policy returns to give up (e.g. an open-loop plan that has run out of actions): the
+/// agent then stays where it is until the step cap, charged a bump for every remaining step.
+inline constexpr std::uint32_t no_action = 0xFFFFFFFFu;
+
+/// How execute_policy runs.
+struct execution_config {
+    std::uint32_t runs{100}; ///< R, independent executions.
+    std::uint64_t seed{0};   ///< Run r slips with rng(derive_seed(seed, r)).
+    double gamma{0.99};      ///< Discount of the discounted return (compare with value iteration's V*).
+};
+
+/// Summary of R executions of a policy from the start.
+struct execution_stats {
+    std::uint32_t runs{0};            ///< R.
+    std::uint32_t successes{0};       ///< Runs that reached the goal within the step cap.
+    double success_rate{0.0};         ///< successes / runs.
+    double mean_steps_success{0.0};   ///< Mean steps of the successful runs (0 when none).
+    double mean_return{0.0};          ///< Mean undiscounted return.
+    double mean_discounted{0.0};      ///< Mean discounted return, sum of gamma^t r_t.
+    double sd_discounted{0.0};        ///< Its sample standard deviation (n - 1; 0 when R < 2).
+};
+
+/// Executes a policy `runs` times from the start under the environment's slip and step cap.
+/// Policy: any copyable object with `std::uint32_t operator()(std::uint32_t state)` returning
+/// an action 0..3 or no_action; each run starts from a fresh copy of `policy` (so a plan's
+/// position resets). The slip draws of run r come from rng(derive_seed(config.seed, r)) in step
+/// order, the same stream for every policy (common random numbers: policies that take the same
+/// actions see the same slips). A run ends at the goal or a terminating hazard, at the step cap,
+/// or (failure) when the policy returns no_action, after which the remaining steps to the cap
+/// are charged as bumps. Deterministic.
+template<typename Policy, typename Cell>
+[[nodiscard]] execution_stats execute_policy(const Policy &policy, const basic_environment<Cell> &env,
+                                             const execution_config &config = {}) {
+    execution_stats stats;
+    stats.runs = config.runs;
+    const double bump = env.config().rewards.bump();
+    double steps_success = 0.0, sum_return = 0.0, sum_discounted = 0.0, sum_squares = 0.0;
+    for (std::uint32_t run = 0; run < config.runs; ++run) {
+        Policy actor = policy;
+        rng world{derive_seed(config.seed, run)};
+        std::uint32_t s = env.start_state();
+        std::uint32_t steps = 0;
+        double total = 0.0, discounted = 0.0, discount = 1.0;
+        bool success = s == env.goal_state();
+        bool stop = env.terminal(s);
+        while (!stop && steps < env.max_steps()) {
+            const std::uint32_t a = actor(s);
+            if (a == no_action) {
+                for (; steps < env.max_steps(); ++steps) {
+                    total += bump;
+                    discounted += discount * bump;
+                    discount *= config.gamma;
+                }
+                break;
+            }
+            const transition &t = env.transition_of(s, env.slipped(a & 3u, world));
+            ++steps;
+            total += t.reward;
+            discounted += discount * t.reward;
+            discount *= config.gamma;
+            s = t.next;
+            if (t.terminal) {
+                success = t.outcome == step_outcome::goal;
+                stop = true;
+            }
+        }
+        if (success) {
+            ++stats.successes;
+            steps_success += steps;
+        }
+        sum_return += total;
+        sum_discounted += discounted;
+        sum_squares += discounted * discounted;
+    }
+    if (config.runs == 0) { return stats; }
+    const double n = config.runs;
+    stats.success_rate = stats.successes / n;
+    stats.mean_steps_success = stats.successes > 0 ? steps_success / stats.successes : 0.0;
+    stats.mean_return = sum_return / n;
+    stats.mean_discounted = sum_discounted / n;
+    if (config.runs > 1) {
+        const double variance = (sum_squares - n * stats.mean_discounted * stats.mean_discounted) / (n - 1.0);
+        stats.sd_discounted = variance > 0.0 ? std::sqrt(variance) : 0.0;
+    }
+    return stats;
+}
+
+} // namespace pathfinder
+
+#endif
+// ---- end pathfinder/rl/robustness.hpp ----
+// ---- begin pathfinder/rl/adaptation.hpp ----
+// SPDX-License-Identifier: MIT
+#ifndef PATHFINDER_RL_ADAPTATION_HPP
+#define PATHFINDER_RL_ADAPTATION_HPP
+
+#include <cstdint>
+
+// (environment.hpp: already included)
+// (fwd.hpp: already included)
+// (policy.hpp: already included)
+// (trainer.hpp: already included)
+
+namespace pathfinder {
+
+/// What a trained learner did on a changed map (see adapt).
+struct adaptation_result {
+    greedy_result before{};    ///< Its greedy rollout on the changed map, before any fine-tuning.
+    train_result fine_tune{};  ///< The fine-tuning run; its to_success and to_optimal are the
+                               ///< episodes until the greedy policy succeeds and is optimal again.
+};
+
+/// The adaptation protocol: after training on one map, the map changes (a corridor cell is
+/// blocked, see find_blocking_cell, or a shortcut opens, see find_shortcut_cell, in
+/// grid/map_changes.hpp). The learner, as it is, is first evaluated greedily on `changed`
+/// (evaluate_greedy with config.seed), then fine-tuned: `train` continues on `changed` with the
+/// same learner (its table, alpha and, for Expected SARSA, its policy), with `config` (its
+/// epsilon schedule restarts at episode 0: choose one for fine-tuning, e.g. constant 0.1) and
+/// config.optimal_steps set to `new_optimum`, so fine_tune.to_success and fine_tune.to_optimal
+/// count the episodes (at the greedy checks' resolution, censored at the episodes trained).
+/// Precondition: `changed` has the same width and height as the training environment.
+template<typename Learner, typename Cell>
+adaptation_result adapt(Learner &learner, const basic_environment<Cell> &changed, train_config config,
+                        std::int32_t new_optimum, epsilon_greedy &behaviour) {
+    adaptation_result result;
+    result.before = evaluate_greedy(learner, changed, config.seed);
+    config.optimal_steps = new_optimum;
+    result.fine_tune = train(learner, changed, config, behaviour);
+    return result;
+}
+
+/// `adapt` with its own behaviour policy, for learners that do not read one.
+template<typename Learner, typename Cell>
+adaptation_result adapt(Learner &learner, const basic_environment<Cell> &changed, const train_config &config,
+                        std::int32_t new_optimum) {
+    static_assert(!Learner::needs_policy,
+                  "this learner reads the behaviour policy: pass the epsilon_greedy it was built with");
+    epsilon_greedy behaviour;
+    return adapt(learner, changed, config, new_optimum, behaviour);
+}
+
+} // namespace pathfinder
+
+#endif
+// ---- end pathfinder/rl/adaptation.hpp ----
 
 #endif
 // ---- end pathfinder/rl.hpp ----
@@ -5063,10 +6608,29 @@ template<typename Cell>
 // ---- begin pathfinder/stats.hpp ----
 // SPDX-License-Identifier: MIT
 // The statistics module: descriptive statistics, Shapiro-Wilk, t-tests, effect sizes, the
-// Wilcoxon signed-rank test and the study's paired comparison. Needs Boost.Math (headers only).
+// Wilcoxon signed-rank test, the study's paired comparison, Wilson intervals, Holm's
+// adjustment, the TOST equivalence test and the cluster bootstrap. Needs Boost.Math (headers
+// only). Every function has a non-throwing `try_` form; the throwing forms need exceptions.
 #ifndef PATHFINDER_STATS_HPP
 #define PATHFINDER_STATS_HPP
 
+// ---- begin pathfinder/stats/bootstrap.hpp ----
+// SPDX-License-Identifier: MIT
+#ifndef PATHFINDER_STATS_BOOTSTRAP_HPP
+#define PATHFINDER_STATS_BOOTSTRAP_HPP
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+// (../core/random.hpp: already included)
 // ---- begin pathfinder/stats/common.hpp ----
 // SPDX-License-Identifier: MIT
 #ifndef PATHFINDER_STATS_COMMON_HPP
@@ -5075,26 +6639,82 @@ template<typename Cell>
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
-#include <cstdio>
-#include <cstdlib>
+#include <limits>
 #include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
+#include <boost/math/policies/policy.hpp>
+
 // (../config/config.hpp: already included)
+// (../core/error.hpp: already included)
 
 namespace pathfinder::stats {
 
-/// The one exception type of the statistics module: data a test cannot be computed on
-/// (too few or too many values, constant data, NaN or infinity, samples of different length).
-/// Derives from std::invalid_argument, so callers may catch either.
+/// Why a statistic could not be computed: which function refused and what was wrong with its
+/// input (too few or too many values, constant data, NaN or infinity, samples of different
+/// length, values too large to compare). What the non-throwing `try_` functions return.
+struct stats_failure {
+    std::string function; ///< The refusing function, e.g. "shapiro_wilk".
+    std::string message;  ///< What is wrong, in words.
+
+    /// "function: message", the text of stats_error::what().
+    [[nodiscard]] std::string to_string() const { return function + ": " + message; }
+};
+
+/// Either a value or a stats_failure: what the non-throwing `try_` functions of the module
+/// return, shaped as pathfinder::parse_result (C++17 has no std::expected).
+template<typename Value>
+class stats_result {
+public:
+    /// A success.
+    stats_result(Value value) : value_{std::move(value)}, ok_{true} {} // NOLINT: implicit by design
+    /// A failure.
+    stats_result(stats_failure failure) : failure_{std::move(failure)}, ok_{false} {} // NOLINT
+
+    /// True when a value is held.
+    [[nodiscard]] bool has_value() const noexcept { return ok_; }
+    /// Same as has_value().
+    [[nodiscard]] explicit operator bool() const noexcept { return ok_; }
+    /// The value; precondition: has_value().
+    [[nodiscard]] Value &value() & noexcept { return value_; }
+    /// The value; precondition: has_value().
+    [[nodiscard]] const Value &value() const & noexcept { return value_; }
+    /// The value, moved out; precondition: has_value().
+    [[nodiscard]] Value &&value() && noexcept { return std::move(value_); }
+    /// The failure; precondition: !has_value().
+    [[nodiscard]] const stats_failure &error() const noexcept { return failure_; }
+
+private:
+    Value value_{};
+    stats_failure failure_{};
+    bool ok_;
+};
+
+/// The one exception type of the statistics module, thrown by the throwing wrappers (built
+/// only with exceptions) of the `try_` functions. Derives from std::invalid_argument, so
+/// callers may catch either.
 class stats_error : public std::invalid_argument {
 public:
-    /// An error whose what() is `message`.
-    explicit stats_error(const std::string &message) : std::invalid_argument{message} {}
+    /// An error whose what() is `failure.to_string()`.
+    explicit stats_error(stats_failure failure)
+        : std::invalid_argument{failure.to_string()}, failure_{std::move(failure)} {}
+
+    /// The failure record.
+    [[nodiscard]] const stats_failure &failure() const noexcept { return failure_; }
+
+private:
+    stats_failure failure_;
 };
+
+#if PATHFINDER_HAS_EXCEPTIONS
+/// Throws stats_error{failure}: the hook through which pathfinder::value_or_throw turns a
+/// stats_result into a value or an exception.
+[[noreturn]] inline void throw_failure(const stats_failure &failure) { throw stats_error{failure}; }
+#endif
 
 /// Alternative hypothesis of a test, as in R's `alternative` argument.
 enum class alternative {
@@ -5123,85 +6743,135 @@ enum class alternative {
 
 namespace detail {
 
-/// Throws stats_error("<what>: <message>").
-/// Without exceptions (-fno-exceptions) the message goes to stderr and the program aborts.
-[[noreturn]] inline void fail(std::string_view what, const std::string &message) {
-#if PATHFINDER_HAS_EXCEPTIONS
-    throw stats_error{std::string{what} + ": " + message};
-#else
-    std::fprintf(stderr, "%.*s: %s\n", static_cast<int>(what.size()), what.data(), message.c_str());
-    std::abort();
-#endif
+/// The Boost.Math error policy of the module: every error returns NaN or infinity and sets
+/// errno instead of throwing (Boost's own choice under BOOST_NO_EXCEPTIONS), so the module
+/// behaves the same with and without exceptions. The inputs are checked before Boost is called.
+using math_policy = boost::math::policies::policy<
+    boost::math::policies::domain_error<boost::math::policies::errno_on_error>,
+    boost::math::policies::pole_error<boost::math::policies::errno_on_error>,
+    boost::math::policies::overflow_error<boost::math::policies::errno_on_error>,
+    boost::math::policies::underflow_error<boost::math::policies::ignore_error>,
+    boost::math::policies::denorm_error<boost::math::policies::ignore_error>,
+    boost::math::policies::evaluation_error<boost::math::policies::errno_on_error>,
+    boost::math::policies::rounding_error<boost::math::policies::errno_on_error>,
+    boost::math::policies::indeterminate_result_error<boost::math::policies::ignore_error>>;
+
+/// A failure of `what` with `message`.
+[[nodiscard]] inline stats_failure failure(std::string_view what, std::string message) {
+    return stats_failure{std::string{what}, std::move(message)};
 }
 
-/// Throws unless every value is finite; names the first offending index.
-inline void require_finite(const std::vector<double> &x, std::string_view what, std::string_view name) {
+/// The message for data whose result is beyond the range of a double.
+inline constexpr std::string_view too_large = "values too large to compare";
+
+/// Empty when every value is finite, otherwise the failure naming the first offending index.
+[[nodiscard]] inline std::optional<stats_failure> check_finite(const std::vector<double> &x, std::string_view what,
+                                                               std::string_view name) {
     for (std::size_t i = 0; i < x.size(); ++i) {
         if (!std::isfinite(x[i])) {
-            fail(what, std::string{name} + "[" + std::to_string(i) + "] is " +
-                           (std::isnan(x[i]) ? "NaN" : "infinite") + "; only finite values are allowed");
+            return failure(what, std::string{name} + "[" + std::to_string(i) + "] is " +
+                                     (std::isnan(x[i]) ? "NaN" : "infinite") + "; only finite values are allowed");
         }
     }
+    return std::nullopt;
 }
 
-/// Throws unless `x` holds at least `minimum` values.
-inline void require_size(const std::vector<double> &x, std::size_t minimum, std::string_view what,
-                         std::string_view name) {
+/// Empty when `x` holds at least `minimum` values.
+[[nodiscard]] inline std::optional<stats_failure> check_size(const std::vector<double> &x, std::size_t minimum,
+                                                             std::string_view what, std::string_view name) {
     if (x.size() < minimum) {
-        fail(what, std::string{name} + " has " + std::to_string(x.size()) + " value" +
-                       (x.size() == 1 ? "" : "s") + ", at least " + std::to_string(minimum) + " are needed");
+        return failure(what, std::string{name} + " has " + std::to_string(x.size()) + " value" +
+                                 (x.size() == 1 ? "" : "s") + ", at least " + std::to_string(minimum) + " are needed");
     }
+    return std::nullopt;
 }
 
-/// Throws unless both samples have the same length.
-inline void require_same_size(const std::vector<double> &a, const std::vector<double> &b, std::string_view what) {
+/// Empty when both samples have the same length.
+[[nodiscard]] inline std::optional<stats_failure> check_same_size(const std::vector<double> &a,
+                                                                  const std::vector<double> &b, std::string_view what) {
     if (a.size() != b.size()) {
-        fail(what, "the paired samples differ in length (" + std::to_string(a.size()) + " and " +
-                       std::to_string(b.size()) + " values)");
+        return failure(what, "the paired samples differ in length (" + std::to_string(a.size()) + " and " +
+                                 std::to_string(b.size()) + " values)");
     }
+    return std::nullopt;
 }
 
-/// Throws unless 0 < level < 1.
-inline void require_probability(double level, std::string_view what, std::string_view name) {
+/// Empty when 0 < level < 1.
+[[nodiscard]] inline std::optional<stats_failure> check_probability(double level, std::string_view what,
+                                                                    std::string_view name) {
     if (!(level > 0.0 && level < 1.0)) {
-        fail(what, std::string{name} + " must lie strictly between 0 and 1, got " + std::to_string(level));
+        return failure(what, std::string{name} + " must lie strictly between 0 and 1, got " + std::to_string(level));
     }
+    return std::nullopt;
 }
 
-/// Mean and sum of squared deviations of a non-empty sample, both computed in two passes with
-/// the residual correction, so they stay accurate for data far from zero.
+/// The power of two 2^k with max |x_i| / 2^k in [1, 2) (1 when every value is zero):
+/// dividing by it is exact, and the squares of the scaled values neither overflow nor underflow.
+[[nodiscard]] inline double scale_of(const std::vector<double> &x) noexcept {
+    double largest = 0.0;
+    for (double v : x) { largest = std::max(largest, std::fabs(v)); }
+    if (!(largest > 0.0) || !std::isfinite(largest)) { return 1.0; }
+    int exponent = 0;
+    (void)std::frexp(largest, &exponent);
+    return std::ldexp(1.0, exponent - 1); // 2^exponent itself overflows for values above 2^1023
+}
+
+/// Mean and sum of squared deviations of a non-empty sample, computed on the values divided
+/// by a power of two `scale` (exact), in two passes with the residual correction: accurate far
+/// from zero, and free of overflow and underflow for every finite input.
 struct moments {
-    double mean{0};    ///< Arithmetic mean.
-    double squares{0}; ///< Sum of (x_i - mean)^2.
+    double mean{0};           ///< Arithmetic mean (always finite for finite data).
+    double scale{1};          ///< The power of two the data were divided by.
+    double scaled_squares{0}; ///< Sum of ((x_i - mean) / scale)^2.
+
+    /// Sum of (x_i - mean)^2; infinite when beyond the range of a double.
+    [[nodiscard]] double squares() const noexcept { return scaled_squares * scale * scale; }
+    /// Standard deviation with divisor `divisor` (n - 1 for the sample sd); infinite when
+    /// beyond the range of a double.
+    [[nodiscard]] double sd(double divisor) const noexcept { return std::sqrt(scaled_squares / divisor) * scale; }
 };
 
 /// Computes `moments`; precondition: `x` is non-empty and finite.
 [[nodiscard]] inline moments centred_moments(const std::vector<double> &x) noexcept {
     const double n = static_cast<double>(x.size());
+    const double scale = scale_of(x);
+    // Multiplying by 1 / scale is the same exact scaling as dividing by scale, and faster; its
+    // reciprocal overflows only when every value is below 2^-1022.
+    const double inverse = 1.0 / scale;
+    const bool by_inverse = std::isfinite(inverse);
+    const auto scaled = [scale, inverse, by_inverse](double v) { return by_inverse ? v * inverse : v / scale; };
     double sum = 0.0;
-    for (double v : x) { sum += v; }
+    for (double v : x) { sum += scaled(v); }
     double centre = sum / n;
     double residual = 0.0;
-    for (double v : x) { residual += v - centre; }
+    for (double v : x) { residual += scaled(v) - centre; }
     centre += residual / n;
     double squares = 0.0;
     residual = 0.0;
     for (double v : x) {
-        squares += (v - centre) * (v - centre);
-        residual += v - centre;
+        const double deviation = scaled(v) - centre;
+        squares += deviation * deviation;
+        residual += deviation;
     }
-    return {centre, std::max(squares - residual * residual / n, 0.0)};
+    return {centre * scale, scale, std::max(squares - residual * residual / n, 0.0)};
 }
 
-/// Element-wise a - b after the checks every paired procedure makes.
-[[nodiscard]] inline std::vector<double> paired_differences(const std::vector<double> &a, const std::vector<double> &b,
-                                                            std::string_view what) {
-    require_same_size(a, b, what);
-    require_finite(a, what, "a");
-    require_finite(b, what, "b");
+/// Element-wise a - b after the checks every paired procedure makes; a difference beyond the
+/// range of a double is "values too large to compare".
+[[nodiscard]] inline stats_result<std::vector<double>> paired_differences(const std::vector<double> &a,
+                                                                          const std::vector<double> &b,
+                                                                          std::string_view what) {
+    if (auto f = check_same_size(a, b, what)) { return std::move(*f); }
+    if (auto f = check_finite(a, what, "a")) { return std::move(*f); }
+    if (auto f = check_finite(b, what, "b")) { return std::move(*f); }
     std::vector<double> d(a.size());
-    for (std::size_t i = 0; i < a.size(); ++i) { d[i] = a[i] - b[i]; }
-    require_finite(d, what, "a - b");
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        d[i] = a[i] - b[i];
+        if (!std::isfinite(d[i])) {
+            return failure(what, std::string{too_large} + ": a[" + std::to_string(i) + "] - b[" + std::to_string(i) +
+                                     "] is beyond the range of a double");
+        }
+    }
     return d;
 }
 
@@ -5211,6 +6881,291 @@ struct moments {
 
 #endif
 // ---- end pathfinder/stats/common.hpp ----
+// ---- begin pathfinder/stats/descriptive.hpp ----
+// SPDX-License-Identifier: MIT
+#ifndef PATHFINDER_STATS_DESCRIPTIVE_HPP
+#define PATHFINDER_STATS_DESCRIPTIVE_HPP
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+// (common.hpp: already included)
+
+namespace pathfinder::stats {
+
+/// Arithmetic mean, computed in two passes (the second adds the mean residual back) on the
+/// values scaled by a power of two, so that it is accurate for data far from zero and finite
+/// for every finite input. Fails on empty or non-finite input.
+[[nodiscard]] inline stats_result<double> try_mean(const std::vector<double> &x) {
+    if (auto f = detail::check_size(x, 1, "mean", "the sample")) { return std::move(*f); }
+    if (auto f = detail::check_finite(x, "mean", "the sample")) { return std::move(*f); }
+    return detail::centred_moments(x).mean;
+}
+
+/// Sample variance with divisor n - 1 (two-pass, corrected). Needs at least two values; a
+/// variance beyond the range of a double is "values too large to compare".
+[[nodiscard]] inline stats_result<double> try_variance(const std::vector<double> &x) {
+    constexpr std::string_view what = "variance";
+    if (auto f = detail::check_size(x, 2, what, "the sample")) { return std::move(*f); }
+    if (auto f = detail::check_finite(x, what, "the sample")) { return std::move(*f); }
+    const double v = detail::centred_moments(x).squares() / (static_cast<double>(x.size()) - 1.0);
+    if (!std::isfinite(v)) { return detail::failure(what, std::string{detail::too_large} + ": the variance overflows"); }
+    return v;
+}
+
+/// Sample standard deviation (divisor n - 1). Needs at least two values; an sd beyond the
+/// range of a double is "values too large to compare".
+[[nodiscard]] inline stats_result<double> try_standard_deviation(const std::vector<double> &x) {
+    constexpr std::string_view what = "standard_deviation";
+    if (auto f = detail::check_size(x, 2, what, "the sample")) { return std::move(*f); }
+    if (auto f = detail::check_finite(x, what, "the sample")) { return std::move(*f); }
+    const double sd = detail::centred_moments(x).sd(static_cast<double>(x.size()) - 1.0);
+    if (!std::isfinite(sd)) { return detail::failure(what, std::string{detail::too_large} + ": the sd overflows"); }
+    return sd;
+}
+
+/// Quantile at probability `prob` of an ascending sample by linear interpolation between order
+/// statistics (Hyndman and Fan's type 7, R's default): h = (n - 1) prob, the value
+/// x_(floor h) + (h - floor h) (x_(floor h + 1) - x_(floor h)). NaN when `sorted` is empty or
+/// `prob` is outside [0, 1]. The one type-7 quantile of pathfinder, for callers that sort once.
+[[nodiscard]] inline double quantile_sorted(const std::vector<double> &sorted, double prob) noexcept {
+    if (sorted.empty() || !(prob >= 0.0 && prob <= 1.0)) { return std::numeric_limits<double>::quiet_NaN(); }
+    const double h = (static_cast<double>(sorted.size()) - 1.0) * prob;
+    const auto low = static_cast<std::size_t>(std::floor(h));
+    const std::size_t high = std::min(low + 1, sorted.size() - 1);
+    const double fraction = h - static_cast<double>(low);
+    const double gap = sorted[high] - sorted[low];
+    if (!std::isfinite(gap)) { return (1.0 - fraction) * sorted[low] + fraction * sorted[high]; } // near +-DBL_MAX
+    return sorted[low] + fraction * gap;
+}
+
+/// Type-7 quantile (see quantile_sorted) of `x` in any order, at `prob` in [0, 1]. Fails on
+/// empty or non-finite input or a bad `prob`.
+[[nodiscard]] inline stats_result<double> try_quantile(std::vector<double> x, double prob) {
+    constexpr std::string_view what = "quantile";
+    if (auto f = detail::check_size(x, 1, what, "the sample")) { return std::move(*f); }
+    if (auto f = detail::check_finite(x, what, "the sample")) { return std::move(*f); }
+    if (!(prob >= 0.0 && prob <= 1.0)) {
+        return detail::failure(what, "the probability must lie in [0, 1], got " + std::to_string(prob));
+    }
+    std::sort(x.begin(), x.end());
+    return quantile_sorted(x, prob);
+}
+
+/// Median (the type-7 quantile at 1/2: the mean of the two middle values when n is even).
+[[nodiscard]] inline stats_result<double> try_median(std::vector<double> x) { return try_quantile(std::move(x), 0.5); }
+
+/// Smallest value (named so that a `min` macro cannot break it). Fails on empty or non-finite input.
+[[nodiscard]] inline stats_result<double> try_minimum(const std::vector<double> &x) {
+    if (auto f = detail::check_size(x, 1, "minimum", "the sample")) { return std::move(*f); }
+    if (auto f = detail::check_finite(x, "minimum", "the sample")) { return std::move(*f); }
+    return *std::min_element(x.begin(), x.end());
+}
+
+/// Largest value. Fails on empty or non-finite input.
+[[nodiscard]] inline stats_result<double> try_maximum(const std::vector<double> &x) {
+    if (auto f = detail::check_size(x, 1, "maximum", "the sample")) { return std::move(*f); }
+    if (auto f = detail::check_finite(x, "maximum", "the sample")) { return std::move(*f); }
+    return *std::max_element(x.begin(), x.end());
+}
+
+/// The usual one-line description of a sample.
+struct summary {
+    std::size_t n{0}; ///< Number of values.
+    double mean{0};   ///< Arithmetic mean.
+    double sd{0};     ///< Standard deviation, divisor n - 1 (NaN when n == 1).
+    double min{0};    ///< Smallest value.
+    double q1{0};     ///< First quartile (type 7).
+    double median{0}; ///< Median.
+    double q3{0};     ///< Third quartile (type 7).
+    double max{0};    ///< Largest value.
+};
+
+/// All of `summary` in one call. Fails on empty or non-finite input, or an sd beyond the range
+/// of a double.
+[[nodiscard]] inline stats_result<summary> try_describe(const std::vector<double> &x) {
+    auto m = try_mean(x);
+    if (!m) { return m.error(); }
+    summary s;
+    s.n = x.size();
+    s.mean = m.value();
+    s.sd = std::numeric_limits<double>::quiet_NaN();
+    if (x.size() >= 2) {
+        auto sd = try_standard_deviation(x);
+        if (!sd) { return sd.error(); }
+        s.sd = sd.value();
+    }
+    std::vector<double> sorted = x;
+    std::sort(sorted.begin(), sorted.end());
+    s.min = sorted.front();
+    s.max = sorted.back();
+    s.q1 = quantile_sorted(sorted, 0.25);
+    s.median = quantile_sorted(sorted, 0.5);
+    s.q3 = quantile_sorted(sorted, 0.75);
+    return s;
+}
+
+#if PATHFINDER_HAS_EXCEPTIONS
+/// Throwing form of try_mean: throws stats_error.
+[[nodiscard]] inline double mean(const std::vector<double> &x) { return value_or_throw(try_mean(x)); }
+/// Throwing form of try_variance: throws stats_error.
+[[nodiscard]] inline double variance(const std::vector<double> &x) { return value_or_throw(try_variance(x)); }
+/// Throwing form of try_standard_deviation: throws stats_error.
+[[nodiscard]] inline double standard_deviation(const std::vector<double> &x) {
+    return value_or_throw(try_standard_deviation(x));
+}
+/// Throwing form of try_quantile: throws stats_error.
+[[nodiscard]] inline double quantile(std::vector<double> x, double prob) {
+    return value_or_throw(try_quantile(std::move(x), prob));
+}
+/// Throwing form of try_median: throws stats_error.
+[[nodiscard]] inline double median(std::vector<double> x) { return value_or_throw(try_median(std::move(x))); }
+/// Throwing form of try_minimum: throws stats_error.
+[[nodiscard]] inline double minimum(const std::vector<double> &x) { return value_or_throw(try_minimum(x)); }
+/// Throwing form of try_maximum: throws stats_error.
+[[nodiscard]] inline double maximum(const std::vector<double> &x) { return value_or_throw(try_maximum(x)); }
+/// Throwing form of try_describe: throws stats_error.
+[[nodiscard]] inline summary describe(const std::vector<double> &x) { return value_or_throw(try_describe(x)); }
+#endif
+
+} // namespace pathfinder::stats
+
+#endif
+// ---- end pathfinder/stats/descriptive.hpp ----
+
+namespace pathfinder::stats {
+
+/// Options of the cluster bootstrap.
+struct cluster_bootstrap_options {
+    std::size_t replicates{2000}; ///< Number of bootstrap replicates (at least 2).
+    double confidence{0.95};      ///< Level of the percentile interval, in (0, 1).
+    std::uint64_t seed{0};        ///< Seed of the pathfinder::rng that draws the resamples.
+};
+
+/// A percentile bootstrap interval for a mean.
+struct bootstrap_interval {
+    double estimate{0};       ///< The mean of all units of the data.
+    double low{0};            ///< Lower percentile bound.
+    double high{0};           ///< Upper percentile bound.
+    double confidence{0.95};  ///< Level of [low, high].
+    std::size_t replicates{0}; ///< Number of replicates drawn.
+    std::size_t clusters{0};  ///< Number of clusters.
+    std::size_t units{0};     ///< Number of units over all clusters.
+};
+
+namespace detail {
+
+[[nodiscard]] inline std::optional<stats_failure> check_clusters(const std::vector<std::vector<double>> &clusters,
+                                                                 std::string_view what) {
+    constexpr std::size_t largest = std::numeric_limits<std::uint32_t>::max();
+    if (clusters.empty()) { return failure(what, "there are no clusters"); }
+    if (clusters.size() > largest) { return failure(what, "more than 2^32 - 1 clusters"); }
+    for (std::size_t c = 0; c < clusters.size(); ++c) {
+        if (clusters[c].empty()) { return failure(what, "cluster " + std::to_string(c) + " is empty"); }
+        if (clusters[c].size() > largest) {
+            return failure(what, "cluster " + std::to_string(c) + " has more than 2^32 - 1 units");
+        }
+        if (auto f = check_finite(clusters[c], what, "cluster " + std::to_string(c) + " unit")) { return f; }
+    }
+    return std::nullopt;
+}
+
+/// The power of two every unit is divided by while summing, so no sum overflows.
+[[nodiscard]] inline double clusters_scale(const std::vector<std::vector<double>> &clusters) noexcept {
+    double scale = 1.0;
+    for (const auto &cluster : clusters) { scale = std::max(scale, scale_of(cluster)); }
+    return scale;
+}
+
+} // namespace detail
+
+/// `replicates` two-level bootstrap replicates of the mean of clustered data (e.g. clusters =
+/// maps, units = seeds): each replicate draws as many clusters as there are, uniformly with
+/// replacement, then within each drawn cluster as many units as it has, uniformly with
+/// replacement (Davison and Hinkley 1997, section 3.8, resampling at both stages), and is the
+/// mean of all units drawn. The draws come from `random` in a fixed order (for each replicate,
+/// for each cluster slot: the cluster, then its units), so the same seed gives the same numbers.
+/// Fails for no clusters, an empty cluster, a non-finite unit or fewer than 1 replicate.
+[[nodiscard]] inline stats_result<std::vector<double>> try_cluster_bootstrap_replicates(
+    const std::vector<std::vector<double>> &clusters, std::size_t replicates, rng &random) {
+    constexpr std::string_view what = "cluster_bootstrap";
+    if (auto f = detail::check_clusters(clusters, what)) { return std::move(*f); }
+    if (replicates == 0) { return detail::failure(what, "at least one replicate is needed"); }
+    const double scale = detail::clusters_scale(clusters);
+    const auto k = static_cast<std::uint32_t>(clusters.size());
+    std::vector<double> out(replicates);
+    for (std::size_t r = 0; r < replicates; ++r) {
+        double sum = 0.0;
+        std::size_t count = 0;
+        for (std::uint32_t slot = 0; slot < k; ++slot) {
+            const std::vector<double> &cluster = clusters[random.uniform_below(k)];
+            const auto size = static_cast<std::uint32_t>(cluster.size());
+            for (std::uint32_t u = 0; u < size; ++u) { sum += cluster[random.uniform_below(size)] / scale; }
+            count += size;
+        }
+        out[r] = sum / static_cast<double>(count) * scale;
+    }
+    return out;
+}
+
+/// Percentile interval of the two-level cluster bootstrap of the mean (see
+/// try_cluster_bootstrap_replicates): `options.replicates` replicates drawn by a
+/// pathfinder::rng seeded with `options.seed`, bounds the type-7 quantiles (quantile_sorted) of
+/// the replicates at (1 - confidence) / 2 and (1 + confidence) / 2. The estimate is the mean of
+/// all units (with equal cluster sizes, the mean of the cluster means). Deterministic. Fails as
+/// try_cluster_bootstrap_replicates does, and for fewer than 2 replicates or a confidence outside (0, 1).
+[[nodiscard]] inline stats_result<bootstrap_interval> try_cluster_bootstrap_mean(
+    const std::vector<std::vector<double>> &clusters, const cluster_bootstrap_options &options = {}) {
+    constexpr std::string_view what = "cluster_bootstrap";
+    if (auto f = detail::check_probability(options.confidence, what, "the confidence level")) { return std::move(*f); }
+    if (options.replicates < 2) { return detail::failure(what, "at least 2 replicates are needed"); }
+    rng random{options.seed};
+    auto replicates = try_cluster_bootstrap_replicates(clusters, options.replicates, random);
+    if (!replicates) { return replicates.error(); }
+    std::vector<double> &sorted = replicates.value();
+    std::sort(sorted.begin(), sorted.end());
+    const double scale = detail::clusters_scale(clusters);
+    double sum = 0.0;
+    std::size_t units = 0;
+    for (const auto &cluster : clusters) {
+        for (double v : cluster) { sum += v / scale; }
+        units += cluster.size();
+    }
+    bootstrap_interval r;
+    r.estimate = sum / static_cast<double>(units) * scale;
+    r.low = quantile_sorted(sorted, (1.0 - options.confidence) / 2.0);
+    r.high = quantile_sorted(sorted, (1.0 + options.confidence) / 2.0);
+    r.confidence = options.confidence;
+    r.replicates = options.replicates;
+    r.clusters = clusters.size();
+    r.units = units;
+    return r;
+}
+
+#if PATHFINDER_HAS_EXCEPTIONS
+/// Throwing form of try_cluster_bootstrap_replicates: throws stats_error.
+[[nodiscard]] inline std::vector<double> cluster_bootstrap_replicates(const std::vector<std::vector<double>> &clusters,
+                                                                      std::size_t replicates, rng &random) {
+    return value_or_throw(try_cluster_bootstrap_replicates(clusters, replicates, random));
+}
+/// Throwing form of try_cluster_bootstrap_mean: throws stats_error.
+[[nodiscard]] inline bootstrap_interval cluster_bootstrap_mean(const std::vector<std::vector<double>> &clusters,
+                                                               const cluster_bootstrap_options &options = {}) {
+    return value_or_throw(try_cluster_bootstrap_mean(clusters, options));
+}
+#endif
+
+} // namespace pathfinder::stats
+
+#endif
+// ---- end pathfinder/stats/bootstrap.hpp ----
+// (stats/common.hpp: already included)
 // ---- begin pathfinder/stats/compare.hpp ----
 // SPDX-License-Identifier: MIT
 #ifndef PATHFINDER_STATS_COMPARE_HPP
@@ -5221,6 +7176,7 @@ struct moments {
 #include <cstdio>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 // (common.hpp: already included)
@@ -5233,6 +7189,7 @@ struct moments {
 #include <cstddef>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include <boost/math/special_functions/gamma.hpp>
@@ -5244,53 +7201,60 @@ namespace pathfinder::stats {
 /// Hedges' exact small-sample correction J(df) = Gamma(df/2) / (sqrt(df/2) Gamma((df-1)/2)),
 /// i.e. exp(lgamma(df/2) - log(sqrt(df/2)) - lgamma((df-1)/2)), evaluated as a gamma ratio so
 /// that it keeps full precision for large df (where it tends to 1 - 3/(4 df - 1)).
-/// Throws stats_error unless df > 1 and finite.
-[[nodiscard]] inline double hedges_j(double df) {
+/// Fails unless df > 1 and finite.
+[[nodiscard]] inline stats_result<double> try_hedges_j(double df) {
     if (!(df > 1.0) || std::isinf(df)) {
-        detail::fail("hedges_j", "df must be finite and greater than 1, got " + std::to_string(df));
+        return detail::failure("hedges_j", "df must be finite and greater than 1, got " + std::to_string(df));
     }
-    return boost::math::tgamma_ratio(0.5 * df, 0.5 * df - 0.5) / std::sqrt(0.5 * df);
+    return boost::math::tgamma_ratio(0.5 * df, 0.5 * df - 0.5, detail::math_policy{}) / std::sqrt(0.5 * df);
 }
 
 /// Cohen's d_z for paired data: mean(a - b) / sd(a - b) (sign kept; equals t / sqrt(n) of the
-/// paired t-test). Needs two or more pairs whose differences are not all equal.
-[[nodiscard]] inline double cohen_dz(const std::vector<double> &a, const std::vector<double> &b) {
+/// paired t-test). Needs two or more pairs whose differences are not all equal. Scale-free:
+/// computed on the differences divided by a power of two.
+[[nodiscard]] inline stats_result<double> try_cohen_dz(const std::vector<double> &a, const std::vector<double> &b) {
     constexpr std::string_view what = "cohen_dz";
-    const std::vector<double> d = detail::paired_differences(a, b, what);
-    detail::require_size(d, 2, what, "the differences");
-    const detail::moments m = detail::centred_moments(d);
-    if (!(m.squares > 0.0)) { detail::fail(what, "the differences are constant, so their sd is zero"); }
-    return m.mean / std::sqrt(m.squares / (static_cast<double>(d.size()) - 1.0));
+    auto d = detail::paired_differences(a, b, what);
+    if (!d) { return d.error(); }
+    if (auto f = detail::check_size(d.value(), 2, what, "the differences")) { return std::move(*f); }
+    const detail::moments m = detail::centred_moments(d.value());
+    if (!(m.scaled_squares > 0.0)) { return detail::failure(what, "the differences are constant, so their sd is zero"); }
+    return (m.mean / m.scale) / std::sqrt(m.scaled_squares / (static_cast<double>(d.value().size()) - 1.0));
 }
 
 /// Cohen's d_av for paired data (Cumming 2012; Lakens 2013): mean(a - b) / ((sd(a) + sd(b)) / 2).
-/// Needs two or more pairs and a non-zero average sd.
-[[nodiscard]] inline double cohen_dav(const std::vector<double> &a, const std::vector<double> &b) {
+/// Needs two or more pairs and a non-zero average sd; an sd beyond the range of a double is
+/// "values too large to compare".
+[[nodiscard]] inline stats_result<double> try_cohen_dav(const std::vector<double> &a, const std::vector<double> &b) {
     constexpr std::string_view what = "cohen_dav";
-    const std::vector<double> d = detail::paired_differences(a, b, what);
-    detail::require_size(d, 2, what, "the samples");
-    const double n1 = static_cast<double>(d.size()) - 1.0;
-    const double average_sd = 0.5 * (std::sqrt(detail::centred_moments(a).squares / n1) +
-                                      std::sqrt(detail::centred_moments(b).squares / n1));
-    if (!(average_sd > 0.0)) { detail::fail(what, "both samples are constant, so the average sd is zero"); }
-    return detail::centred_moments(d).mean / average_sd;
+    auto d = detail::paired_differences(a, b, what);
+    if (!d) { return d.error(); }
+    if (auto f = detail::check_size(d.value(), 2, what, "the samples")) { return std::move(*f); }
+    const double n1 = static_cast<double>(d.value().size()) - 1.0;
+    const double average_sd = 0.5 * (detail::centred_moments(a).sd(n1) + detail::centred_moments(b).sd(n1));
+    if (!std::isfinite(average_sd)) { return detail::failure(what, std::string{detail::too_large} + ": the sd overflows"); }
+    if (!(average_sd > 0.0)) { return detail::failure(what, "both samples are constant, so the average sd is zero"); }
+    return detail::centred_moments(d.value()).mean / average_sd;
 }
 
 /// Cohen's d_s for independent samples: (mean(a) - mean(b)) / s_pooled with
 /// s_pooled^2 = ((n_a - 1) var(a) + (n_b - 1) var(b)) / (n_a + n_b - 2).
 /// Each sample needs two or more finite values, and they may not both be constant.
-[[nodiscard]] inline double cohen_ds(const std::vector<double> &a, const std::vector<double> &b) {
+[[nodiscard]] inline stats_result<double> try_cohen_ds(const std::vector<double> &a, const std::vector<double> &b) {
     constexpr std::string_view what = "cohen_ds";
-    detail::require_size(a, 2, what, "the first sample");
-    detail::require_size(b, 2, what, "the second sample");
-    detail::require_finite(a, what, "the first sample");
-    detail::require_finite(b, what, "the second sample");
+    if (auto f = detail::check_size(a, 2, what, "the first sample")) { return std::move(*f); }
+    if (auto f = detail::check_size(b, 2, what, "the second sample")) { return std::move(*f); }
+    if (auto f = detail::check_finite(a, what, "the first sample")) { return std::move(*f); }
+    if (auto f = detail::check_finite(b, what, "the second sample")) { return std::move(*f); }
     const detail::moments ma = detail::centred_moments(a);
     const detail::moments mb = detail::centred_moments(b);
+    const double scale = std::max(ma.scale, mb.scale); // both samples in units of this power of two
+    const double ra = ma.scale / scale;
+    const double rb = mb.scale / scale;
     const double df = static_cast<double>(a.size() + b.size()) - 2.0;
-    const double pooled_sd = std::sqrt((ma.squares + mb.squares) / df);
-    if (!(pooled_sd > 0.0)) { detail::fail(what, "both samples are constant, so the pooled sd is zero"); }
-    return (ma.mean - mb.mean) / pooled_sd;
+    const double pooled_sd = std::sqrt((ma.scaled_squares * ra * ra + mb.scaled_squares * rb * rb) / df);
+    if (!(pooled_sd > 0.0)) { return detail::failure(what, "both samples are constant, so the pooled sd is zero"); }
+    return (ma.mean / scale - mb.mean / scale) / pooled_sd;
 }
 
 /// Effect sizes of a paired comparison, differences a - b.
@@ -5314,29 +7278,62 @@ struct independent_effect_sizes {
 
 /// All paired effect sizes at once. Needs three or more pairs (J needs df = n - 1 > 1) whose
 /// differences are not constant.
-[[nodiscard]] inline paired_effect_sizes paired_effects(const std::vector<double> &a, const std::vector<double> &b) {
+[[nodiscard]] inline stats_result<paired_effect_sizes> try_paired_effects(const std::vector<double> &a,
+                                                                          const std::vector<double> &b) {
     paired_effect_sizes e;
-    e.d_z = cohen_dz(a, b);
-    e.d_av = cohen_dav(a, b);
+    auto d_z = try_cohen_dz(a, b);
+    if (!d_z) { return d_z.error(); }
+    auto d_av = try_cohen_dav(a, b);
+    if (!d_av) { return d_av.error(); }
+    e.d_z = d_z.value();
+    e.d_av = d_av.value();
     e.n = a.size();
-    if (e.n < 3) { detail::fail("paired_effects", "Hedges' correction needs at least 3 pairs"); }
-    e.j = hedges_j(static_cast<double>(e.n) - 1.0);
+    if (e.n < 3) { return detail::failure("paired_effects", "Hedges' correction needs at least 3 pairs"); }
+    e.j = try_hedges_j(static_cast<double>(e.n) - 1.0).value();
     e.g_z = e.j * e.d_z;
     e.g_av = e.j * e.d_av;
     return e;
 }
 
 /// All independent-samples effect sizes at once (n_a + n_b >= 4).
-[[nodiscard]] inline independent_effect_sizes independent_effects(const std::vector<double> &a,
-                                                                  const std::vector<double> &b) {
+[[nodiscard]] inline stats_result<independent_effect_sizes> try_independent_effects(const std::vector<double> &a,
+                                                                                    const std::vector<double> &b) {
     independent_effect_sizes e;
-    e.d_s = cohen_ds(a, b);
+    auto d_s = try_cohen_ds(a, b);
+    if (!d_s) { return d_s.error(); }
+    e.d_s = d_s.value();
     e.n_a = a.size();
     e.n_b = b.size();
-    e.j = hedges_j(static_cast<double>(e.n_a + e.n_b) - 2.0);
+    e.j = try_hedges_j(static_cast<double>(e.n_a + e.n_b) - 2.0).value();
     e.g_s = e.j * e.d_s;
     return e;
 }
+
+#if PATHFINDER_HAS_EXCEPTIONS
+/// Throwing form of try_hedges_j: throws stats_error.
+[[nodiscard]] inline double hedges_j(double df) { return value_or_throw(try_hedges_j(df)); }
+/// Throwing form of try_cohen_dz: throws stats_error.
+[[nodiscard]] inline double cohen_dz(const std::vector<double> &a, const std::vector<double> &b) {
+    return value_or_throw(try_cohen_dz(a, b));
+}
+/// Throwing form of try_cohen_dav: throws stats_error.
+[[nodiscard]] inline double cohen_dav(const std::vector<double> &a, const std::vector<double> &b) {
+    return value_or_throw(try_cohen_dav(a, b));
+}
+/// Throwing form of try_cohen_ds: throws stats_error.
+[[nodiscard]] inline double cohen_ds(const std::vector<double> &a, const std::vector<double> &b) {
+    return value_or_throw(try_cohen_ds(a, b));
+}
+/// Throwing form of try_paired_effects: throws stats_error.
+[[nodiscard]] inline paired_effect_sizes paired_effects(const std::vector<double> &a, const std::vector<double> &b) {
+    return value_or_throw(try_paired_effects(a, b));
+}
+/// Throwing form of try_independent_effects: throws stats_error.
+[[nodiscard]] inline independent_effect_sizes independent_effects(const std::vector<double> &a,
+                                                                  const std::vector<double> &b) {
+    return value_or_throw(try_independent_effects(a, b));
+}
+#endif
 
 } // namespace pathfinder::stats
 
@@ -5350,7 +7347,10 @@ struct independent_effect_sizes {
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <optional>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 #include <boost/math/constants/constants.hpp>
@@ -5394,21 +7394,16 @@ inline constexpr double sw_small_log_sd[] = {1.3822, -0.77857, 0.062767, -0.0020
 inline constexpr double sw_large_mean[] = {-1.5861, -0.31082, -0.083751, 0.0038915};
 inline constexpr double sw_large_log_sd[] = {-0.4803, -0.082676, 0.0030302};
 
-inline void require_shapiro_wilk_n(std::size_t n) {
+[[nodiscard]] inline std::optional<stats_failure> check_shapiro_wilk_n(std::size_t n) {
     if (n < shapiro_wilk_min_n || n > shapiro_wilk_max_n) {
-        fail("shapiro_wilk", "the sample has " + std::to_string(n) +
-                                 " values, but the test needs between 3 and 5000");
+        return failure("shapiro_wilk", "the sample has " + std::to_string(n) +
+                                           " values, but the test needs between 3 and 5000");
     }
+    return std::nullopt;
 }
 
-} // namespace detail
-
-/// The AS R94 coefficients a_1..a_n (antisymmetric: a_i = -a_{n+1-i}, sum of squares 1) for a
-/// sample of size n in [3, 5000]. For n = 3 they are exact (+-sqrt(1/2)); otherwise the normal
-/// scores m_i = Phi^-1((i - 3/8) / (n + 1/4)) are normalised and the two outermost (one for
-/// n <= 5) replaced by Royston's polynomial corrections. Throws stats_error for other n.
-[[nodiscard]] inline std::vector<double> shapiro_wilk_coefficients(std::size_t n) {
-    detail::require_shapiro_wilk_n(n);
+/// The coefficients of shapiro_wilk_coefficients; precondition: 3 <= n <= 5000.
+[[nodiscard]] inline std::vector<double> sw_coefficients(std::size_t n) {
     std::vector<double> a(n, 0.0);
     const std::size_t half = n / 2;
     if (n == 3) {
@@ -5418,7 +7413,7 @@ inline void require_shapiro_wilk_n(std::size_t n) {
     }
     // m[i] is the upper normal score m_{n-i}, i = 0..half-1, computed from the lower tail so
     // that the lower scores are exactly its negatives.
-    const boost::math::normal_distribution<double> normal{};
+    const boost::math::normal_distribution<double, math_policy> normal{};
     const double dn = static_cast<double>(n);
     std::vector<double> m(half);
     double sum_squares = 0.0;
@@ -5429,11 +7424,11 @@ inline void require_shapiro_wilk_n(std::size_t n) {
     sum_squares *= 2.0;
     const double root = std::sqrt(sum_squares);
     const double u = 1.0 / std::sqrt(dn);
-    const double an = m[0] / root + detail::polynomial(detail::sw_an_poly, u);
+    const double an = m[0] / root + polynomial(sw_an_poly, u);
     double phi = 0.0;
     std::size_t first_plain = 1;
     if (n > 5) {
-        const double an1 = m[1] / root + detail::polynomial(detail::sw_an1_poly, u);
+        const double an1 = m[1] / root + polynomial(sw_an1_poly, u);
         phi = (sum_squares - 2.0 * m[0] * m[0] - 2.0 * m[1] * m[1]) / (1.0 - 2.0 * an * an - 2.0 * an1 * an1);
         a[n - 2] = an1;
         first_plain = 2;
@@ -5447,13 +7442,8 @@ inline void require_shapiro_wilk_n(std::size_t n) {
     return a;
 }
 
-/// p-value of a Shapiro-Wilk statistic `w` for sample size n in [3, 5000], by AS R94: exact for
-/// n = 3, 6/pi (asin(sqrt(W)) - asin(sqrt(3/4))); for 4 <= n <= 11 a normal approximation to
-/// -log(gamma(n) - log(1 - W)); for n >= 12 a normal approximation to log(1 - W).
-/// Throws stats_error for other n or a `w` outside (0, 1].
-[[nodiscard]] inline double shapiro_wilk_p_value(double w, std::size_t n) {
-    detail::require_shapiro_wilk_n(n);
-    if (!(w > 0.0 && w <= 1.0)) { detail::fail("shapiro_wilk_p_value", "W must lie in (0, 1], got " + std::to_string(w)); }
+/// The p-value of shapiro_wilk_p_value; preconditions: 3 <= n <= 5000, 0 < w <= 1.
+[[nodiscard]] inline double sw_p_value(double w, std::size_t n) {
     if (w >= 1.0) { return 1.0; }
     if (n == 3) {
         const double pi = boost::math::constants::pi<double>();
@@ -5465,38 +7455,90 @@ inline void require_shapiro_wilk_n(std::size_t n) {
     double mu = 0.0;
     double sigma = 0.0;
     if (n <= 11) {
-        const double gamma = detail::polynomial(detail::sw_small_gamma, dn);
+        const double gamma = polynomial(sw_small_gamma, dn);
         if (y >= gamma) { return 0.0; } // beyond the approximation's support: W is tiny
         y = -std::log(gamma - y);
-        mu = detail::polynomial(detail::sw_small_mean, dn);
-        sigma = std::exp(detail::polynomial(detail::sw_small_log_sd, dn));
+        mu = polynomial(sw_small_mean, dn);
+        sigma = std::exp(polynomial(sw_small_log_sd, dn));
     } else {
         const double ln = std::log(dn);
-        mu = detail::polynomial(detail::sw_large_mean, ln);
-        sigma = std::exp(detail::polynomial(detail::sw_large_log_sd, ln));
+        mu = polynomial(sw_large_mean, ln);
+        sigma = std::exp(polynomial(sw_large_log_sd, ln));
     }
-    const boost::math::normal_distribution<double> normal{};
+    const boost::math::normal_distribution<double, math_policy> normal{};
     return boost::math::cdf(boost::math::complement(normal, (y - mu) / sigma));
 }
 
+/// Range below which shapiro_wilk divides the data by their range, as R's shapiro.test does.
+inline constexpr double sw_rescale_below = 1e-10;
+
+} // namespace detail
+
+/// The AS R94 coefficients a_1..a_n (antisymmetric: a_i = -a_{n+1-i}, sum of squares 1) for a
+/// sample of size n in [3, 5000]. For n = 3 they are exact (+-sqrt(1/2)); otherwise the normal
+/// scores m_i = Phi^-1((i - 3/8) / (n + 1/4)) are normalised and the two outermost (one for
+/// n <= 5) replaced by Royston's polynomial corrections. Fails for other n.
+[[nodiscard]] inline stats_result<std::vector<double>> try_shapiro_wilk_coefficients(std::size_t n) {
+    if (auto f = detail::check_shapiro_wilk_n(n)) { return std::move(*f); }
+    return detail::sw_coefficients(n);
+}
+
+/// p-value of a Shapiro-Wilk statistic `w` for sample size n in [3, 5000], by AS R94: exact for
+/// n = 3, 6/pi (asin(sqrt(W)) - asin(sqrt(3/4))); for 4 <= n <= 11 a normal approximation to
+/// -log(gamma(n) - log(1 - W)); for n >= 12 a normal approximation to log(1 - W).
+/// Fails for other n or a `w` outside (0, 1].
+[[nodiscard]] inline stats_result<double> try_shapiro_wilk_p_value(double w, std::size_t n) {
+    if (auto f = detail::check_shapiro_wilk_n(n)) { return std::move(*f); }
+    if (!(w > 0.0 && w <= 1.0)) {
+        return detail::failure("shapiro_wilk_p_value", "W must lie in (0, 1], got " + std::to_string(w));
+    }
+    return detail::sw_p_value(w, n);
+}
+
 /// Shapiro-Wilk test of normality (Royston's AS R94) for 3 to 5000 finite values in any order.
-/// Throws stats_error when n is out of range, a value is not finite, or the data are constant.
-[[nodiscard]] inline shapiro_wilk_result shapiro_wilk(std::vector<double> x) {
-    detail::require_shapiro_wilk_n(x.size());
-    detail::require_finite(x, "shapiro_wilk", "the sample");
+/// As R's shapiro.test, data whose range is below 1e-10 are first divided by their range. W is
+/// computed on the values divided by a power of two, so every finite sample (values near
+/// +-1e308 or near 1e-300 included) gives a W in (0, 1]. Fails when n is out of range, a value
+/// is not finite, or the data are constant.
+[[nodiscard]] inline stats_result<shapiro_wilk_result> try_shapiro_wilk(std::vector<double> x) {
+    constexpr std::string_view what = "shapiro_wilk";
+    if (auto f = detail::check_shapiro_wilk_n(x.size())) { return std::move(*f); }
+    if (auto f = detail::check_finite(x, what, "the sample")) { return std::move(*f); }
     std::sort(x.begin(), x.end());
     const std::size_t n = x.size();
-    if (x.front() == x.back()) { detail::fail("shapiro_wilk", "all values are equal; W is undefined for constant data"); }
-    const std::vector<double> a = shapiro_wilk_coefficients(n);
+    if (x.front() == x.back()) { return detail::failure(what, "all values are equal; W is undefined for constant data"); }
+    const double range = x.back() - x.front();
+    if (range < detail::sw_rescale_below) {
+        for (double &v : x) { v /= range; }
+    }
+    const std::vector<double> a = detail::sw_coefficients(n);
+    // Everything below in units of the power of two `scale`: exact, and no square overflows.
+    const detail::moments m = detail::centred_moments(x);
+    const double scale = m.scale;
     // Numerator: sum a_i x_(i) paired from both ends, so no shift of the data can change it.
     double b = 0.0;
-    for (std::size_t i = 0; i < n / 2; ++i) { b += a[n - 1 - i] * (x[n - 1 - i] - x[i]); }
+    for (std::size_t i = 0; i < n / 2; ++i) { b += a[n - 1 - i] * (x[n - 1 - i] / scale - x[i] / scale); }
     // Denominator: sum of squared deviations.
-    const double squares = detail::centred_moments(x).squares;
-    if (!(squares > 0.0)) { detail::fail("shapiro_wilk", "the data are numerically constant"); }
-    const double w = std::min(b * b / squares, 1.0);
-    return {n, w, shapiro_wilk_p_value(w, n)};
+    if (!(m.scaled_squares > 0.0)) { return detail::failure(what, "the data are numerically constant"); }
+    const double w = std::min(b * b / m.scaled_squares, 1.0);
+    if (!(w > 0.0)) { return detail::failure(what, "the data are numerically constant"); }
+    return shapiro_wilk_result{n, w, detail::sw_p_value(w, n)};
 }
+
+#if PATHFINDER_HAS_EXCEPTIONS
+/// Throwing form of try_shapiro_wilk_coefficients: throws stats_error.
+[[nodiscard]] inline std::vector<double> shapiro_wilk_coefficients(std::size_t n) {
+    return value_or_throw(try_shapiro_wilk_coefficients(n));
+}
+/// Throwing form of try_shapiro_wilk_p_value: throws stats_error.
+[[nodiscard]] inline double shapiro_wilk_p_value(double w, std::size_t n) {
+    return value_or_throw(try_shapiro_wilk_p_value(w, n));
+}
+/// Throwing form of try_shapiro_wilk: throws stats_error.
+[[nodiscard]] inline shapiro_wilk_result shapiro_wilk(std::vector<double> x) {
+    return value_or_throw(try_shapiro_wilk(std::move(x)));
+}
+#endif
 
 } // namespace pathfinder::stats
 
@@ -5510,7 +7552,9 @@ inline void require_shapiro_wilk_n(std::size_t n) {
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <initializer_list>
 #include <limits>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -5564,12 +7608,10 @@ struct two_sample_t_result {
     bool pooled{false};        ///< True for Student's test (pooled variance), false for Welch's.
 };
 
-/// p-value of a t statistic with `df` degrees of freedom (df > 0, not necessarily an integer)
-/// under the exact Student t distribution. Two-sided: 2 P(T >= |t|); less: P(T <= t);
-/// greater: P(T >= t). Throws stats_error when t is NaN or df is not positive.
-[[nodiscard]] inline double t_p_value(double t, double df, alternative alt = alternative::two_sided) {
-    if (std::isnan(t)) { detail::fail("t_p_value", "t is NaN"); }
-    if (!(df > 0.0) || std::isinf(df)) { detail::fail("t_p_value", "df must be positive and finite, got " + std::to_string(df)); }
+namespace detail {
+
+/// The p-value of t_p_value; preconditions: t not NaN, df positive and finite.
+[[nodiscard]] inline double t_p(double t, double df, alternative alt) {
     if (std::isinf(t)) {
         const bool upper = t > 0.0;
         switch (alt) {
@@ -5578,7 +7620,7 @@ struct two_sample_t_result {
         case alternative::two_sided: return 0.0;
         }
     }
-    const boost::math::students_t_distribution<double> dist{df};
+    const boost::math::students_t_distribution<double, math_policy> dist{df};
     switch (alt) {
     case alternative::less: return boost::math::cdf(dist, t);
     case alternative::greater: return boost::math::cdf(boost::math::complement(dist, t));
@@ -5587,12 +7629,25 @@ struct two_sample_t_result {
     return std::min(1.0, 2.0 * boost::math::cdf(boost::math::complement(dist, std::fabs(t))));
 }
 
+} // namespace detail
+
+/// p-value of a t statistic with `df` degrees of freedom (df > 0, not necessarily an integer)
+/// under the exact Student t distribution. Two-sided: 2 P(T >= |t|); less: P(T <= t);
+/// greater: P(T >= t). Fails when t is NaN or df is not positive and finite.
+[[nodiscard]] inline stats_result<double> try_t_p_value(double t, double df, alternative alt = alternative::two_sided) {
+    if (std::isnan(t)) { return detail::failure("t_p_value", "t is NaN"); }
+    if (!(df > 0.0) || std::isinf(df)) {
+        return detail::failure("t_p_value", "df must be positive and finite, got " + std::to_string(df));
+    }
+    return detail::t_p(t, df, alt);
+}
+
 namespace detail {
 
 /// The interval estimate +- q * se at `confidence`, one-sided for `less` / `greater`.
 inline void t_interval(double estimate, double se, double df, const t_test_options &options, double &low,
                        double &high) {
-    const boost::math::students_t_distribution<double> dist{df};
+    const boost::math::students_t_distribution<double, math_policy> dist{df};
     const double inf = std::numeric_limits<double>::infinity();
     switch (options.alternative) {
     case alternative::less:
@@ -5610,92 +7665,142 @@ inline void t_interval(double estimate, double se, double df, const t_test_optio
     high = estimate + q;
 }
 
-inline void check_t_options(const t_test_options &options, std::string_view what) {
-    require_probability(options.confidence, what, "the confidence level");
-    if (!std::isfinite(options.mu)) { fail(what, "mu must be finite"); }
+[[nodiscard]] inline std::optional<stats_failure> check_t_options(const t_test_options &options, std::string_view what) {
+    if (auto f = check_probability(options.confidence, what, "the confidence level")) { return f; }
+    if (!std::isfinite(options.mu)) { return failure(what, "mu must be finite"); }
+    return std::nullopt;
 }
 
-/// Throws when a standard error is zero or negligible against the means, as R's t.test does.
-inline void require_variation(double se, double scale, std::string_view what) {
-    if (!(se > 10.0 * std::numeric_limits<double>::epsilon() * scale)) {
-        fail(what, std::string{"the data are essentially constant (standard error "} + (se > 0.0 ? "negligible" : "zero") +
-                       "), so t is undefined");
+/// Fails when a standard error (in units of `scale`, a power of two) is zero or negligible
+/// against the means (also in units of `scale`), as R's t.test does.
+[[nodiscard]] inline std::optional<stats_failure> check_variation(double scaled_se, double scaled_mean,
+                                                                  std::string_view what) {
+    if (!(scaled_se > 10.0 * std::numeric_limits<double>::epsilon() * scaled_mean)) {
+        return failure(what, std::string{"the data are essentially constant (standard error "} +
+                                 (scaled_se > 0.0 ? "negligible" : "zero") + "), so t is undefined");
     }
+    return std::nullopt;
+}
+
+/// "values too large to compare" unless every reported number is finite.
+[[nodiscard]] inline std::optional<stats_failure> check_representable(std::initializer_list<double> values,
+                                                                      std::string_view what) {
+    for (double v : values) {
+        if (!std::isfinite(v)) {
+            return failure(what, std::string{too_large} + ": a mean difference, sd or standard error is beyond the "
+                                                          "range of a double");
+        }
+    }
+    return std::nullopt;
 }
 
 } // namespace detail
 
 /// One-sample t-test of mean(x) = options.mu. Needs at least two finite, non-constant values.
-[[nodiscard]] inline paired_t_result one_sample_t_test(const std::vector<double> &x, const t_test_options &options = {}) {
+/// The statistic is computed on the values divided by a power of two, so data near +-1e308 are
+/// tested, not called constant; a standard error or bound beyond the range of a double is
+/// "values too large to compare".
+[[nodiscard]] inline stats_result<paired_t_result> try_one_sample_t_test(const std::vector<double> &x,
+                                                                         const t_test_options &options = {}) {
     constexpr std::string_view what = "t_test";
-    detail::check_t_options(options, what);
-    detail::require_size(x, 2, what, "the sample");
-    detail::require_finite(x, what, "the sample");
+    if (auto f = detail::check_t_options(options, what)) { return std::move(*f); }
+    if (auto f = detail::check_size(x, 2, what, "the sample")) { return std::move(*f); }
+    if (auto f = detail::check_finite(x, what, "the sample")) { return std::move(*f); }
     const detail::moments m = detail::centred_moments(x);
     paired_t_result r;
     r.n = x.size();
     const double n = static_cast<double>(r.n);
+    const double scaled_sd = std::sqrt(m.scaled_squares / (n - 1.0));
+    const double scaled_se = scaled_sd / std::sqrt(n);
+    if (auto f = detail::check_variation(scaled_se, std::fabs(m.mean / m.scale), what)) { return std::move(*f); }
     r.mean_diff = m.mean;
-    r.sd_diff = std::sqrt(m.squares / (n - 1.0));
-    r.standard_error = r.sd_diff / std::sqrt(n);
-    detail::require_variation(r.standard_error, std::fabs(m.mean), what);
+    r.sd_diff = scaled_sd * m.scale;
+    r.standard_error = scaled_se * m.scale;
     r.df = n - 1.0;
-    r.t = (r.mean_diff - options.mu) / r.standard_error;
-    r.p = t_p_value(r.t, r.df, options.alternative);
+    r.t = (r.mean_diff / m.scale - options.mu / m.scale) / scaled_se;
+    r.p = detail::t_p(r.t, r.df, options.alternative);
     r.confidence = options.confidence;
     r.alternative = options.alternative;
     detail::t_interval(r.mean_diff, r.standard_error, r.df, options, r.ci_low, r.ci_high);
+    if (auto f = detail::check_representable({r.sd_diff, r.standard_error, r.t,
+                                              options.alternative == alternative::greater ? 0.0 : r.ci_high,
+                                              options.alternative == alternative::less ? 0.0 : r.ci_low},
+                                             what)) {
+        return std::move(*f);
+    }
     return r;
 }
 
 /// Paired t-test on the differences a - b (same length, at least two pairs, not all
-/// differences equal). Throws stats_error otherwise.
-[[nodiscard]] inline paired_t_result paired_t_test(const std::vector<double> &a, const std::vector<double> &b,
-                                                   const t_test_options &options = {}) {
-    return one_sample_t_test(detail::paired_differences(a, b, "paired_t_test"), options);
+/// differences equal).
+[[nodiscard]] inline stats_result<paired_t_result> try_paired_t_test(const std::vector<double> &a,
+                                                                     const std::vector<double> &b,
+                                                                     const t_test_options &options = {}) {
+    auto d = detail::paired_differences(a, b, "paired_t_test");
+    if (!d) { return d.error(); }
+    return try_one_sample_t_test(d.value(), options);
 }
 
 namespace detail {
 
-[[nodiscard]] inline two_sample_t_result two_sample_t_test(const std::vector<double> &a, const std::vector<double> &b,
-                                                           const t_test_options &options, bool pooled) {
+[[nodiscard]] inline stats_result<two_sample_t_result> two_sample_t_test(const std::vector<double> &a,
+                                                                         const std::vector<double> &b,
+                                                                         const t_test_options &options, bool pooled) {
     const std::string_view what = pooled ? "student_t_test" : "welch_t_test";
-    check_t_options(options, what);
-    require_size(a, 2, what, "the first sample");
-    require_size(b, 2, what, "the second sample");
-    require_finite(a, what, "the first sample");
-    require_finite(b, what, "the second sample");
+    if (auto f = check_t_options(options, what)) { return std::move(*f); }
+    if (auto f = check_size(a, 2, what, "the first sample")) { return std::move(*f); }
+    if (auto f = check_size(b, 2, what, "the second sample")) { return std::move(*f); }
+    if (auto f = check_finite(a, what, "the first sample")) { return std::move(*f); }
+    if (auto f = check_finite(b, what, "the second sample")) { return std::move(*f); }
     const moments ma = centred_moments(a);
     const moments mb = centred_moments(b);
+    // Both samples in units of the larger of their two scales (a power of two), so that the
+    // variances neither overflow nor underflow.
+    const double scale = std::max(ma.scale, mb.scale);
+    const double ra = ma.scale / scale;
+    const double rb = mb.scale / scale;
     two_sample_t_result r;
     r.n_a = a.size();
     r.n_b = b.size();
     const double na = static_cast<double>(r.n_a);
     const double nb = static_cast<double>(r.n_b);
-    const double va = ma.squares / (na - 1.0);
-    const double vb = mb.squares / (nb - 1.0);
+    const double squares_a = ma.scaled_squares * ra * ra;
+    const double squares_b = mb.scaled_squares * rb * rb;
+    const double va = squares_a / (na - 1.0);
+    const double vb = squares_b / (nb - 1.0);
     r.mean_a = ma.mean;
     r.mean_b = mb.mean;
-    r.sd_a = std::sqrt(va);
-    r.sd_b = std::sqrt(vb);
+    r.sd_a = ma.sd(na - 1.0);
+    r.sd_b = mb.sd(nb - 1.0);
+    const double scaled_diff = ma.mean / scale - mb.mean / scale;
     r.mean_diff = ma.mean - mb.mean;
     r.pooled = pooled;
+    double scaled_se = 0.0;
     if (pooled) {
         r.df = na + nb - 2.0;
-        const double pooled_variance = (ma.squares + mb.squares) / r.df;
-        r.standard_error = std::sqrt(pooled_variance * (1.0 / na + 1.0 / nb));
+        const double pooled_variance = (squares_a + squares_b) / r.df;
+        scaled_se = std::sqrt(pooled_variance * (1.0 / na + 1.0 / nb));
     } else {
         const double sa = va / na;
         const double sb = vb / nb;
-        r.standard_error = std::sqrt(sa + sb);
+        scaled_se = std::sqrt(sa + sb);
         r.df = (sa + sb) * (sa + sb) / (sa * sa / (na - 1.0) + sb * sb / (nb - 1.0));
     }
-    require_variation(r.standard_error, std::max(std::fabs(ma.mean), std::fabs(mb.mean)), what);
-    r.t = (r.mean_diff - options.mu) / r.standard_error;
-    r.p = t_p_value(r.t, r.df, options.alternative);
+    if (auto f = check_variation(scaled_se, std::max(std::fabs(ma.mean / scale), std::fabs(mb.mean / scale)), what)) {
+        return std::move(*f);
+    }
+    r.standard_error = scaled_se * scale;
+    r.t = (scaled_diff - options.mu / scale) / scaled_se;
+    r.p = t_p(r.t, r.df, options.alternative);
     r.confidence = options.confidence;
     r.alternative = options.alternative;
     t_interval(r.mean_diff, r.standard_error, r.df, options, r.ci_low, r.ci_high);
+    if (auto f = check_representable({r.mean_diff, r.sd_a, r.sd_b, r.standard_error, r.t, r.df,
+                                      options.alternative == alternative::greater ? 0.0 : r.ci_high,
+                                      options.alternative == alternative::less ? 0.0 : r.ci_low},
+                                     what)) {
+        return std::move(*f);
+    }
     return r;
 }
 
@@ -5703,18 +7808,47 @@ namespace detail {
 
 /// Welch's t-test of mean(a) - mean(b) = options.mu for independent samples with possibly
 /// unequal variances; df by the Welch-Satterthwaite formula. Each sample needs two or more
-/// finite values and they may not both be constant.
-[[nodiscard]] inline two_sample_t_result welch_t_test(const std::vector<double> &a, const std::vector<double> &b,
-                                                      const t_test_options &options = {}) {
+/// finite values and they may not both be constant; a difference or standard error beyond the
+/// range of a double is "values too large to compare".
+[[nodiscard]] inline stats_result<two_sample_t_result> try_welch_t_test(const std::vector<double> &a,
+                                                                        const std::vector<double> &b,
+                                                                        const t_test_options &options = {}) {
     return detail::two_sample_t_test(a, b, options, false);
 }
 
 /// Student's two-sample t-test with pooled variance, df = n_a + n_b - 2; same requirements
-/// as welch_t_test.
-[[nodiscard]] inline two_sample_t_result student_t_test(const std::vector<double> &a, const std::vector<double> &b,
-                                                        const t_test_options &options = {}) {
+/// as try_welch_t_test.
+[[nodiscard]] inline stats_result<two_sample_t_result> try_student_t_test(const std::vector<double> &a,
+                                                                          const std::vector<double> &b,
+                                                                          const t_test_options &options = {}) {
     return detail::two_sample_t_test(a, b, options, true);
 }
+
+#if PATHFINDER_HAS_EXCEPTIONS
+/// Throwing form of try_t_p_value: throws stats_error.
+[[nodiscard]] inline double t_p_value(double t, double df, alternative alt = alternative::two_sided) {
+    return value_or_throw(try_t_p_value(t, df, alt));
+}
+/// Throwing form of try_one_sample_t_test: throws stats_error.
+[[nodiscard]] inline paired_t_result one_sample_t_test(const std::vector<double> &x, const t_test_options &options = {}) {
+    return value_or_throw(try_one_sample_t_test(x, options));
+}
+/// Throwing form of try_paired_t_test: throws stats_error.
+[[nodiscard]] inline paired_t_result paired_t_test(const std::vector<double> &a, const std::vector<double> &b,
+                                                   const t_test_options &options = {}) {
+    return value_or_throw(try_paired_t_test(a, b, options));
+}
+/// Throwing form of try_welch_t_test: throws stats_error.
+[[nodiscard]] inline two_sample_t_result welch_t_test(const std::vector<double> &a, const std::vector<double> &b,
+                                                      const t_test_options &options = {}) {
+    return value_or_throw(try_welch_t_test(a, b, options));
+}
+/// Throwing form of try_student_t_test: throws stats_error.
+[[nodiscard]] inline two_sample_t_result student_t_test(const std::vector<double> &a, const std::vector<double> &b,
+                                                        const t_test_options &options = {}) {
+    return value_or_throw(try_student_t_test(a, b, options));
+}
+#endif
 
 } // namespace pathfinder::stats
 
@@ -5731,6 +7865,7 @@ namespace detail {
 #include <limits>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include <boost/math/distributions/normal.hpp>
@@ -5741,7 +7876,7 @@ namespace pathfinder::stats {
 
 /// How the Wilcoxon p-value is computed.
 enum class wilcoxon_method {
-    automatic, ///< exact when n < 50 and no ties, else the normal approximation
+    automatic, ///< exact when n < 50, no ties and no zeros (see exact_with_zeros), else normal
     exact,     ///< always exact (an error when there are ties)
     normal     ///< always the normal approximation
 };
@@ -5752,10 +7887,11 @@ struct wilcoxon_options {
     double mu{0.0};        ///< Location of the differences under the null hypothesis.
     bool correct{true};    ///< Continuity correction in the normal approximation.
     wilcoxon_method method{wilcoxon_method::automatic}; ///< Exact or normal p-value.
-    /// With `automatic`: whether dropped zeros still allow the exact p-value. True (the default)
-    /// applies the exact null distribution of the remaining n differences; R's wilcox.test instead
-    /// switches to the normal approximation whenever a zero was dropped: set false to match R.
-    bool exact_with_zeros{true};
+    /// With `automatic`: whether dropped zeros still allow the exact p-value. False (the default)
+    /// is R's wilcox.test: a dropped zero switches to the normal approximation with the
+    /// continuity correction (if `correct`). True applies the exact null distribution of the
+    /// remaining n non-zero differences instead.
+    bool exact_with_zeros{false};
 };
 
 /// Outcome of the Wilcoxon signed-rank test.
@@ -5820,21 +7956,25 @@ inline void signed_ranks(const std::vector<double> &d, std::vector<double> &rank
 /// Wilcoxon signed-rank test of the differences x - options.mu (one sample), with R's
 /// wilcox.test conventions: zero differences are dropped; V is the sum of the ranks of the
 /// positive differences (mid-ranks for ties); the exact p-value comes from the enumerated null
-/// distribution when n < 50 and there are no ties, otherwise from the normal approximation with
-/// the tie correction of the variance and, if `correct`, a continuity correction of 1/2.
-/// Throws stats_error for non-finite values, when every difference is zero, or when an exact
-/// p-value is forced with ties or n > wilcoxon_exact_max_n.
-[[nodiscard]] inline wilcoxon_result wilcoxon_signed_rank(const std::vector<double> &x,
-                                                          const wilcoxon_options &options = {}) {
+/// distribution when n < 50 and there are neither ties nor dropped zeros, otherwise from the
+/// normal approximation with the tie correction of the variance and, if `correct`, a
+/// continuity correction of 1/2. Fails for non-finite values, when every difference is zero,
+/// or when an exact p-value is forced with ties or n > wilcoxon_exact_max_n.
+[[nodiscard]] inline stats_result<wilcoxon_result> try_wilcoxon_signed_rank(const std::vector<double> &x,
+                                                                            const wilcoxon_options &options = {}) {
     constexpr std::string_view what = "wilcoxon_signed_rank";
-    detail::require_finite(x, what, "the sample");
-    if (!std::isfinite(options.mu)) { detail::fail(what, "mu must be finite"); }
+    if (auto f = detail::check_finite(x, what, "the sample")) { return std::move(*f); }
+    if (!std::isfinite(options.mu)) { return detail::failure(what, "mu must be finite"); }
     wilcoxon_result r;
     r.alternative = options.alternative;
     std::vector<double> d;
     d.reserve(x.size());
     for (double v : x) {
         const double diff = v - options.mu;
+        if (!std::isfinite(diff)) {
+            return detail::failure(what, std::string{detail::too_large} + ": a difference from mu is beyond the range "
+                                                                          "of a double");
+        }
         if (diff == 0.0) {
             ++r.zeros;
         } else {
@@ -5843,8 +7983,9 @@ inline void signed_ranks(const std::vector<double> &d, std::vector<double> &rank
     }
     r.n = d.size();
     if (r.n == 0) {
-        detail::fail(what, x.empty() ? std::string{"the sample is empty"}
-                                     : "all " + std::to_string(x.size()) + " differences are zero; nothing to rank");
+        return detail::failure(what, x.empty() ? std::string{"the sample is empty"}
+                                               : "all " + std::to_string(x.size()) +
+                                                     " differences are zero; nothing to rank");
     }
     std::vector<double> ranks;
     double tie_sum = 0.0;
@@ -5858,9 +7999,10 @@ inline void signed_ranks(const std::vector<double> &d, std::vector<double> &rank
         r.exact = r.n < 50 && !r.ties && (options.exact_with_zeros || r.zeros == 0);
         break;
     case wilcoxon_method::exact:
-        if (r.ties) { detail::fail(what, "the exact p-value cannot be computed with tied differences"); }
+        if (r.ties) { return detail::failure(what, "the exact p-value cannot be computed with tied differences"); }
         if (r.n > wilcoxon_exact_max_n) {
-            detail::fail(what, "the exact p-value is limited to " + std::to_string(wilcoxon_exact_max_n) + " differences");
+            return detail::failure(what, "the exact p-value is limited to " + std::to_string(wilcoxon_exact_max_n) +
+                                             " differences");
         }
         r.exact = true;
         break;
@@ -5892,7 +8034,7 @@ inline void signed_ranks(const std::vector<double> &d, std::vector<double> &rank
         }
     }
     r.z = (centred - correction) / sigma;
-    const boost::math::normal_distribution<double> normal{};
+    const boost::math::normal_distribution<double, detail::math_policy> normal{};
     const double below = boost::math::cdf(normal, r.z);
     const double above = boost::math::cdf(boost::math::complement(normal, r.z));
     switch (options.alternative) {
@@ -5904,11 +8046,27 @@ inline void signed_ranks(const std::vector<double> &d, std::vector<double> &rank
 }
 
 /// Paired Wilcoxon signed-rank test on the differences a - b (same length); see
-/// wilcoxon_signed_rank for the conventions.
+/// try_wilcoxon_signed_rank for the conventions.
+[[nodiscard]] inline stats_result<wilcoxon_result> try_paired_wilcoxon(const std::vector<double> &a,
+                                                                       const std::vector<double> &b,
+                                                                       const wilcoxon_options &options = {}) {
+    auto d = detail::paired_differences(a, b, "paired_wilcoxon");
+    if (!d) { return d.error(); }
+    return try_wilcoxon_signed_rank(d.value(), options);
+}
+
+#if PATHFINDER_HAS_EXCEPTIONS
+/// Throwing form of try_wilcoxon_signed_rank: throws stats_error.
+[[nodiscard]] inline wilcoxon_result wilcoxon_signed_rank(const std::vector<double> &x,
+                                                          const wilcoxon_options &options = {}) {
+    return value_or_throw(try_wilcoxon_signed_rank(x, options));
+}
+/// Throwing form of try_paired_wilcoxon: throws stats_error.
 [[nodiscard]] inline wilcoxon_result paired_wilcoxon(const std::vector<double> &a, const std::vector<double> &b,
                                                      const wilcoxon_options &options = {}) {
-    return wilcoxon_signed_rank(detail::paired_differences(a, b, "paired_wilcoxon"), options);
+    return value_or_throw(try_paired_wilcoxon(a, b, options));
 }
+#endif
 
 } // namespace pathfinder::stats
 
@@ -5961,28 +8119,40 @@ namespace detail {
 
 /// Paired comparison of a and b (differences a - b, 3 to 5000 pairs): Shapiro-Wilk on the
 /// differences; the paired t-test when normality is not rejected at `options.alpha` (p >= alpha),
-/// otherwise the Wilcoxon signed-rank test; Cohen's d_z always. Throws stats_error for samples
-/// of different length, non-finite values, n outside [3, 5000] or constant differences.
-[[nodiscard]] inline paired_comparison compare_paired(const std::vector<double> &a, const std::vector<double> &b,
-                                                      const compare_options &options = {}) {
+/// otherwise the Wilcoxon signed-rank test (R's defaults); Cohen's d_z always. Fails for samples
+/// of different length, non-finite values, n outside [3, 5000], constant differences or values
+/// too large to compare.
+[[nodiscard]] inline stats_result<paired_comparison> try_compare_paired(const std::vector<double> &a,
+                                                                        const std::vector<double> &b,
+                                                                        const compare_options &options = {}) {
     constexpr std::string_view what = "compare_paired";
-    detail::require_probability(options.alpha, what, "alpha");
-    const std::vector<double> d = detail::paired_differences(a, b, what);
+    if (auto f = detail::check_probability(options.alpha, what, "alpha")) { return std::move(*f); }
+    auto differences = detail::paired_differences(a, b, what);
+    if (!differences) { return differences.error(); }
+    const std::vector<double> &d = differences.value();
     if (!d.empty() && std::all_of(d.begin(), d.end(), [&d](double v) { return v == d.front(); })) {
-        detail::fail(what, "the differences a - b are all equal, so neither test is defined");
+        return detail::failure(what, "the differences a - b are all equal, so neither test is defined");
     }
     paired_comparison c;
     c.n = d.size();
     c.alpha = options.alpha;
-    c.normality = shapiro_wilk(d);
+    auto normality = try_shapiro_wilk(d);
+    if (!normality) { return normality.error(); }
+    c.normality = normality.value();
     t_test_options t_options;
     t_options.alternative = options.alternative;
     t_options.confidence = options.confidence;
-    c.t_test = one_sample_t_test(d, t_options);
+    auto t = try_one_sample_t_test(d, t_options);
+    if (!t) { return t.error(); }
+    c.t_test = t.value();
     wilcoxon_options w_options;
     w_options.alternative = options.alternative;
-    c.wilcoxon = wilcoxon_signed_rank(d, w_options);
-    c.effects = paired_effects(a, b);
+    auto w = try_wilcoxon_signed_rank(d, w_options);
+    if (!w) { return w.error(); }
+    c.wilcoxon = w.value();
+    auto effects = try_paired_effects(a, b);
+    if (!effects) { return effects.error(); }
+    c.effects = effects.value();
     const std::string shapiro = "Shapiro-Wilk on the " + std::to_string(c.n) + " differences gives W = " +
                                 detail::format_number(c.normality.w) + ", p = " + detail::format_number(c.normality.p);
     if (c.normality.p >= options.alpha) {
@@ -5999,116 +8169,164 @@ namespace detail {
     return c;
 }
 
-/// Same as compare_paired(a, b, options) with only alpha given.
-[[nodiscard]] inline paired_comparison compare_paired(const std::vector<double> &a, const std::vector<double> &b,
-                                                      double alpha) {
+/// Same as try_compare_paired(a, b, options) with only alpha given.
+[[nodiscard]] inline stats_result<paired_comparison> try_compare_paired(const std::vector<double> &a,
+                                                                        const std::vector<double> &b, double alpha) {
     compare_options options;
     options.alpha = alpha;
-    return compare_paired(a, b, options);
+    return try_compare_paired(a, b, options);
 }
+
+#if PATHFINDER_HAS_EXCEPTIONS
+/// Throwing form of try_compare_paired: throws stats_error.
+[[nodiscard]] inline paired_comparison compare_paired(const std::vector<double> &a, const std::vector<double> &b,
+                                                      const compare_options &options = {}) {
+    return value_or_throw(try_compare_paired(a, b, options));
+}
+/// Throwing form of try_compare_paired with only alpha given: throws stats_error.
+[[nodiscard]] inline paired_comparison compare_paired(const std::vector<double> &a, const std::vector<double> &b,
+                                                      double alpha) {
+    return value_or_throw(try_compare_paired(a, b, alpha));
+}
+#endif
 
 } // namespace pathfinder::stats
 
 #endif
 // ---- end pathfinder/stats/compare.hpp ----
-// ---- begin pathfinder/stats/descriptive.hpp ----
+// (stats/descriptive.hpp: already included)
+// (stats/effect_size.hpp: already included)
+// ---- begin pathfinder/stats/equivalence.hpp ----
 // SPDX-License-Identifier: MIT
-#ifndef PATHFINDER_STATS_DESCRIPTIVE_HPP
-#define PATHFINDER_STATS_DESCRIPTIVE_HPP
+#ifndef PATHFINDER_STATS_EQUIVALENCE_HPP
+#define PATHFINDER_STATS_EQUIVALENCE_HPP
 
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 // (common.hpp: already included)
+// (t_test.hpp: already included)
 
 namespace pathfinder::stats {
 
-/// Arithmetic mean, computed in two passes (the second adds the mean residual back) so that it
-/// is accurate for data far from zero. Throws stats_error on empty or non-finite input.
-[[nodiscard]] inline double mean(const std::vector<double> &x) {
-    detail::require_size(x, 1, "mean", "the sample");
-    detail::require_finite(x, "mean", "the sample");
-    return detail::centred_moments(x).mean;
-}
-
-/// Sample variance with divisor n - 1 (two-pass, corrected). Needs at least two values.
-[[nodiscard]] inline double variance(const std::vector<double> &x) {
-    detail::require_size(x, 2, "variance", "the sample");
-    detail::require_finite(x, "variance", "the sample");
-    return detail::centred_moments(x).squares / (static_cast<double>(x.size()) - 1.0);
-}
-
-/// Sample standard deviation, sqrt(variance(x)), divisor n - 1. Needs at least two values.
-[[nodiscard]] inline double standard_deviation(const std::vector<double> &x) { return std::sqrt(variance(x)); }
-
-/// Quantile at probability `prob` in [0, 1] by linear interpolation between order statistics
-/// (Hyndman and Fan's type 7, R's default). Throws stats_error on empty input or bad `prob`.
-[[nodiscard]] inline double quantile(std::vector<double> x, double prob) {
-    detail::require_size(x, 1, "quantile", "the sample");
-    detail::require_finite(x, "quantile", "the sample");
-    if (!(prob >= 0.0 && prob <= 1.0)) {
-        detail::fail("quantile", "the probability must lie in [0, 1], got " + std::to_string(prob));
-    }
-    std::sort(x.begin(), x.end());
-    const double h = (static_cast<double>(x.size()) - 1.0) * prob;
-    const auto low = static_cast<std::size_t>(std::floor(h));
-    const std::size_t high = std::min(low + 1, x.size() - 1);
-    return x[low] + (h - static_cast<double>(low)) * (x[high] - x[low]);
-}
-
-/// Median (the type-7 quantile at 1/2: the mean of the two middle values when n is even).
-[[nodiscard]] inline double median(std::vector<double> x) { return quantile(std::move(x), 0.5); }
-
-/// Smallest value (named so that a `min` macro cannot break it). Throws stats_error on empty or non-finite input.
-[[nodiscard]] inline double minimum(const std::vector<double> &x) {
-    detail::require_size(x, 1, "minimum", "the sample");
-    detail::require_finite(x, "minimum", "the sample");
-    return *std::min_element(x.begin(), x.end());
-}
-
-/// Largest value. Throws stats_error on empty or non-finite input.
-[[nodiscard]] inline double maximum(const std::vector<double> &x) {
-    detail::require_size(x, 1, "maximum", "the sample");
-    detail::require_finite(x, "maximum", "the sample");
-    return *std::max_element(x.begin(), x.end());
-}
-
-/// The usual one-line description of a sample.
-struct summary {
-    std::size_t n{0}; ///< Number of values.
-    double mean{0};   ///< Arithmetic mean.
-    double sd{0};     ///< Standard deviation, divisor n - 1 (NaN when n == 1).
-    double min{0};    ///< Smallest value.
-    double q1{0};     ///< First quartile (type 7).
-    double median{0}; ///< Median.
-    double q3{0};     ///< Third quartile (type 7).
-    double max{0};    ///< Largest value.
+/// The equivalence bounds and level of a TOST. The mean (difference) is called equivalent to
+/// zero when both one-sided tests reject at `alpha`, i.e. when it lies in (lower, upper).
+/// For a relative margin, e.g. +-5 % of a reference r, pass lower = -0.05 r, upper = 0.05 r.
+struct tost_options {
+    double lower{0.0};  ///< Lower equivalence bound (finite, below `upper`).
+    double upper{0.0};  ///< Upper equivalence bound.
+    double alpha{0.05}; ///< Level of each one-sided test, in (0, 1/2).
 };
 
-/// All of `summary` in one call. Throws stats_error on empty or non-finite input.
-[[nodiscard]] inline summary describe(const std::vector<double> &x) {
-    summary s;
-    s.n = x.size();
-    s.mean = mean(x);
-    s.sd = x.size() >= 2 ? standard_deviation(x) : std::nan("");
-    std::vector<double> sorted = x;
-    std::sort(sorted.begin(), sorted.end());
-    s.min = sorted.front();
-    s.max = sorted.back();
-    s.q1 = quantile(sorted, 0.25);
-    s.median = quantile(sorted, 0.5);
-    s.q3 = quantile(sorted, 0.75);
-    return s;
+/// Outcome of a TOST equivalence test (Schuirmann 1987).
+struct tost_result {
+    std::size_t n{0};         ///< Number of values (pairs).
+    double mean_diff{0};      ///< Mean of the values (differences).
+    double standard_error{0}; ///< sd / sqrt(n).
+    double df{0};             ///< n - 1.
+    double lower{0};          ///< Lower equivalence bound.
+    double upper{0};          ///< Upper equivalence bound.
+    double t_lower{0};        ///< (mean - lower) / se: H0 mean <= lower against mean > lower.
+    double p_lower{0};        ///< P(T >= t_lower).
+    double t_upper{0};        ///< (mean - upper) / se: H0 mean >= upper against mean < upper.
+    double p_upper{0};        ///< P(T <= t_upper).
+    double p{0};              ///< max(p_lower, p_upper), the TOST p-value.
+    double ci_low{0};         ///< Lower bound of the 1 - 2 alpha t interval of the mean.
+    double ci_high{0};        ///< Upper bound of that interval.
+    double alpha{0.05};       ///< Level used.
+    bool equivalent{false};   ///< p < alpha: both one-sided nulls rejected (the interval lies inside the bounds).
+};
+
+/// TOST on one sample (e.g. differences): two one-sided t-tests of the mean against the bounds
+/// `options.lower` and `options.upper`. Same data requirements as try_one_sample_t_test; fails
+/// also for bounds that are not finite with lower < upper, or alpha outside (0, 1/2).
+[[nodiscard]] inline stats_result<tost_result> try_tost_one_sample(const std::vector<double> &x,
+                                                                   const tost_options &options) {
+    constexpr std::string_view what = "tost";
+    if (!(std::isfinite(options.lower) && std::isfinite(options.upper) && options.lower < options.upper)) {
+        return detail::failure(what, "the equivalence bounds must be finite with lower < upper, got " +
+                                         std::to_string(options.lower) + " and " + std::to_string(options.upper));
+    }
+    if (!(options.alpha > 0.0 && options.alpha < 0.5)) {
+        return detail::failure(what, "alpha must lie strictly between 0 and 1/2, got " + std::to_string(options.alpha));
+    }
+    t_test_options low_options;
+    low_options.alternative = alternative::greater;
+    low_options.mu = options.lower;
+    low_options.confidence = 1.0 - options.alpha;
+    auto low = try_one_sample_t_test(x, low_options);
+    if (!low) { return stats_failure{std::string{what}, low.error().message}; }
+    t_test_options high_options;
+    high_options.alternative = alternative::less;
+    high_options.mu = options.upper;
+    high_options.confidence = 1.0 - options.alpha;
+    auto high = try_one_sample_t_test(x, high_options);
+    if (!high) { return stats_failure{std::string{what}, high.error().message}; }
+    tost_result r;
+    r.n = low.value().n;
+    r.mean_diff = low.value().mean_diff;
+    r.standard_error = low.value().standard_error;
+    r.df = low.value().df;
+    r.lower = options.lower;
+    r.upper = options.upper;
+    r.t_lower = low.value().t;
+    r.p_lower = low.value().p;
+    r.t_upper = high.value().t;
+    r.p_upper = high.value().p;
+    r.p = std::max(r.p_lower, r.p_upper);
+    r.ci_low = low.value().ci_low;   // one-sided 1 - alpha bounds = the two-sided 1 - 2 alpha interval
+    r.ci_high = high.value().ci_high;
+    r.alpha = options.alpha;
+    r.equivalent = r.p < options.alpha;
+    return r;
 }
+
+/// Paired TOST on the differences a - b (same length, at least two pairs, not all equal).
+[[nodiscard]] inline stats_result<tost_result> try_tost_paired(const std::vector<double> &a,
+                                                               const std::vector<double> &b,
+                                                               const tost_options &options) {
+    auto d = detail::paired_differences(a, b, "tost");
+    if (!d) { return d.error(); }
+    return try_tost_one_sample(d.value(), options);
+}
+
+/// Paired TOST against the symmetric bounds -margin and +margin (margin > 0) at `alpha`.
+[[nodiscard]] inline stats_result<tost_result> try_tost_paired(const std::vector<double> &a,
+                                                               const std::vector<double> &b, double margin,
+                                                               double alpha = 0.05) {
+    tost_options options;
+    options.lower = -margin;
+    options.upper = margin;
+    options.alpha = alpha;
+    return try_tost_paired(a, b, options);
+}
+
+#if PATHFINDER_HAS_EXCEPTIONS
+/// Throwing form of try_tost_one_sample: throws stats_error.
+[[nodiscard]] inline tost_result tost_one_sample(const std::vector<double> &x, const tost_options &options) {
+    return value_or_throw(try_tost_one_sample(x, options));
+}
+/// Throwing form of try_tost_paired: throws stats_error.
+[[nodiscard]] inline tost_result tost_paired(const std::vector<double> &a, const std::vector<double> &b,
+                                             const tost_options &options) {
+    return value_or_throw(try_tost_paired(a, b, options));
+}
+/// Throwing form of try_tost_paired with symmetric bounds: throws stats_error.
+[[nodiscard]] inline tost_result tost_paired(const std::vector<double> &a, const std::vector<double> &b,
+                                             double margin, double alpha = 0.05) {
+    return value_or_throw(try_tost_paired(a, b, margin, alpha));
+}
+#endif
 
 } // namespace pathfinder::stats
 
 #endif
-// ---- end pathfinder/stats/descriptive.hpp ----
-// (stats/effect_size.hpp: already included)
+// ---- end pathfinder/stats/equivalence.hpp ----
 // ---- begin pathfinder/stats/fwd.hpp ----
 // SPDX-License-Identifier: MIT
 #ifndef PATHFINDER_STATS_FWD_HPP
@@ -6116,6 +8334,9 @@ struct summary {
 
 namespace pathfinder::stats {
 
+struct stats_failure;
+template<typename Value>
+class stats_result;
 class stats_error;
 enum class alternative;
 struct summary;
@@ -6132,11 +8353,146 @@ enum class paired_test;
 struct compare_options;
 struct paired_comparison;
 struct number_list;
+enum class number_error;
+struct parsed_number;
+struct proportion_interval;
+struct tost_options;
+struct tost_result;
+struct cluster_bootstrap_options;
+struct bootstrap_interval;
 
 } // namespace pathfinder::stats
 
 #endif
 // ---- end pathfinder/stats/fwd.hpp ----
+// ---- begin pathfinder/stats/multiple_testing.hpp ----
+// SPDX-License-Identifier: MIT
+#ifndef PATHFINDER_STATS_MULTIPLE_TESTING_HPP
+#define PATHFINDER_STATS_MULTIPLE_TESTING_HPP
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+// (common.hpp: already included)
+
+namespace pathfinder::stats {
+
+/// Holm's step-down adjustment (Holm 1979) of m p-values, in their original order, as R's
+/// p.adjust(p, "holm"): with p_(1) <= ... <= p_(m) sorted ascending (ties keep their order),
+/// the adjusted p_(i) is min(1, max over j <= i of (m - j + 1) p_(j)). Rejecting every
+/// hypothesis whose adjusted p-value is <= alpha controls the family-wise error rate at alpha
+/// under any dependence. An empty input gives an empty result. Fails for a p-value that is
+/// NaN or outside [0, 1].
+[[nodiscard]] inline stats_result<std::vector<double>> try_holm_adjust(const std::vector<double> &p) {
+    constexpr std::string_view what = "holm_adjust";
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        if (!(p[i] >= 0.0 && p[i] <= 1.0)) {
+            return detail::failure(what, "p[" + std::to_string(i) + "] = " + std::to_string(p[i]) +
+                                             " is not a probability in [0, 1]");
+        }
+    }
+    const std::size_t m = p.size();
+    std::vector<std::size_t> order(m);
+    for (std::size_t i = 0; i < m; ++i) { order[i] = i; }
+    std::stable_sort(order.begin(), order.end(), [&p](std::size_t l, std::size_t r) { return p[l] < p[r]; });
+    std::vector<double> adjusted(m);
+    double running = 0.0;
+    for (std::size_t i = 0; i < m; ++i) {
+        running = std::max(running, static_cast<double>(m - i) * p[order[i]]);
+        adjusted[order[i]] = std::min(1.0, running);
+    }
+    return adjusted;
+}
+
+#if PATHFINDER_HAS_EXCEPTIONS
+/// Throwing form of try_holm_adjust: throws stats_error.
+[[nodiscard]] inline std::vector<double> holm_adjust(const std::vector<double> &p) {
+    return value_or_throw(try_holm_adjust(p));
+}
+#endif
+
+} // namespace pathfinder::stats
+
+#endif
+// ---- end pathfinder/stats/multiple_testing.hpp ----
+// ---- begin pathfinder/stats/proportion.hpp ----
+// SPDX-License-Identifier: MIT
+#ifndef PATHFINDER_STATS_PROPORTION_HPP
+#define PATHFINDER_STATS_PROPORTION_HPP
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <string>
+#include <string_view>
+#include <utility>
+
+#include <boost/math/distributions/normal.hpp>
+
+// (common.hpp: already included)
+
+namespace pathfinder::stats {
+
+/// A confidence interval for a proportion (a success rate).
+struct proportion_interval {
+    std::size_t successes{0}; ///< Number of successes k.
+    std::size_t trials{0};    ///< Number of trials n.
+    double estimate{0};       ///< k / n.
+    double low{0};            ///< Lower bound, in [0, estimate].
+    double high{0};           ///< Upper bound, in [estimate, 1].
+    double confidence{0.95};  ///< Confidence level of [low, high].
+};
+
+/// Wilson's score interval (Wilson 1927; Newcombe 1998, method 3) for k successes in n trials:
+/// with z the standard normal quantile at (1 + confidence) / 2 and p = k / n,
+/// (p + z^2/(2n) +- z sqrt(p (1 - p)/n + z^2/(4 n^2))) / (1 + z^2/n). Unlike the Wald
+/// interval it stays inside [0, 1] and is not degenerate at k = 0 or k = n (the bounds there
+/// are exactly 0 and 1). It is R's prop.test(k, n, correct = FALSE) interval. Fails when
+/// n = 0, k > n or the confidence is not strictly between 0 and 1.
+[[nodiscard]] inline stats_result<proportion_interval> try_wilson_interval(std::size_t successes, std::size_t trials,
+                                                                           double confidence = 0.95) {
+    constexpr std::string_view what = "wilson_interval";
+    if (auto f = detail::check_probability(confidence, what, "the confidence level")) { return std::move(*f); }
+    if (trials == 0) { return detail::failure(what, "no trials, so the success rate is undefined"); }
+    if (successes > trials) {
+        return detail::failure(what, std::to_string(successes) + " successes in " + std::to_string(trials) +
+                                         " trials: there cannot be more successes than trials");
+    }
+    const boost::math::normal_distribution<double, detail::math_policy> normal{};
+    const double z = boost::math::quantile(boost::math::complement(normal, (1.0 - confidence) / 2.0));
+    const double n = static_cast<double>(trials);
+    const double p = static_cast<double>(successes) / n;
+    const double z2 = z * z;
+    const double denominator = 1.0 + z2 / n;
+    const double centre = (p + z2 / (2.0 * n)) / denominator;
+    const double half = z * std::sqrt(p * (1.0 - p) / n + z2 / (4.0 * n * n)) / denominator;
+    proportion_interval r;
+    r.successes = successes;
+    r.trials = trials;
+    r.estimate = p;
+    r.confidence = confidence;
+    r.low = successes == 0 ? 0.0 : std::clamp(centre - half, 0.0, p);
+    r.high = successes == trials ? 1.0 : std::clamp(centre + half, p, 1.0);
+    return r;
+}
+
+#if PATHFINDER_HAS_EXCEPTIONS
+/// Throwing form of try_wilson_interval: throws stats_error.
+[[nodiscard]] inline proportion_interval wilson_interval(std::size_t successes, std::size_t trials,
+                                                         double confidence = 0.95) {
+    return value_or_throw(try_wilson_interval(successes, trials, confidence));
+}
+#endif
+
+} // namespace pathfinder::stats
+
+#endif
+// ---- end pathfinder/stats/proportion.hpp ----
 // ---- begin pathfinder/stats/read_numbers.hpp ----
 // SPDX-License-Identifier: MIT
 #ifndef PATHFINDER_STATS_READ_NUMBERS_HPP
@@ -6166,35 +8522,77 @@ struct number_list {
     std::size_t line_count{0};       ///< Number of lines in the text (0 for an empty text).
 };
 
+/// Why a token is not a finite number (parse_finite).
+enum class number_error {
+    none,         ///< a finite number
+    not_a_number, ///< not a number in decimal or scientific notation
+    out_of_range, ///< a number beyond the range of a double (e.g. 1e999)
+    not_finite    ///< NaN or infinity
+};
+
+/// Outcome of parse_finite: the value, or why there is none.
+struct parsed_number {
+    double value{0};                         ///< The number (0 on failure).
+    number_error error{number_error::none};  ///< number_error::none on success.
+
+    /// True for a finite number.
+    [[nodiscard]] explicit operator bool() const noexcept { return error == number_error::none; }
+};
+
+/// Longest part of an offending token a message quotes; longer tokens end in "...".
+inline constexpr std::size_t quoted_token_max = 60;
+
+/// `token` in single quotes for a message, cut after quoted_token_max characters with "...".
+[[nodiscard]] inline std::string quote_token(std::string_view token) {
+    if (token.size() <= quoted_token_max) { return "'" + std::string{token} + "'"; }
+    return "'" + std::string{token.substr(0, quoted_token_max)} + "...'";
+}
+
+/// Parses one whole token as a finite double: decimal or scientific notation with an optional
+/// sign (a leading '+' is accepted, C locale always: from_chars). The one number parse of the
+/// statistics reader, for other readers to reuse.
+[[nodiscard]] inline parsed_number parse_finite(std::string_view token) noexcept {
+    std::string_view digits = token;
+    if (digits.size() > 1 && digits.front() == '+' && digits[1] != '-' && digits[1] != '+') { digits.remove_prefix(1); }
+    const char *first = digits.data();
+    const char *last = digits.data() + digits.size();
+    double value = 0.0;
+    const std::from_chars_result result = std::from_chars(first, last, value, std::chars_format::general);
+    // Trailing characters make a token "not a number" even when its numeric prefix is out of
+    // range ("1e999x"); from_chars reports the range first.
+    if (result.ptr != last || (result.ec != std::errc{} && result.ec != std::errc::result_out_of_range)) {
+        return {0.0, number_error::not_a_number};
+    }
+    if (result.ec == std::errc::result_out_of_range) { return {0.0, number_error::out_of_range}; }
+    if (!std::isfinite(value)) { return {0.0, number_error::not_finite}; }
+    return {value, number_error::none};
+}
+
+/// The message for a token parse_finite refused with `error`, quoting at most
+/// quoted_token_max characters of it: "'1.5x' is not a number"; empty for number_error::none.
+[[nodiscard]] inline std::string number_error_message(number_error error, std::string_view token) {
+    switch (error) {
+    case number_error::none: return {};
+    case number_error::out_of_range: return quote_token(token) + " is out of the range of a double";
+    case number_error::not_finite:
+        return quote_token(token) + " is not a finite number (NaN and infinity are not allowed)";
+    case number_error::not_a_number: break;
+    }
+    return quote_token(token) + " is not a number";
+}
+
 namespace detail {
 
 [[nodiscard]] constexpr bool is_number_separator(char c) noexcept {
     return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\v' || c == '\f' || c == ',';
 }
 
-/// Parses one whole token as a finite double; returns an empty message on success.
-[[nodiscard]] inline std::string parse_number_token(std::string_view token, double &value) {
-    std::string_view digits = token;
-    if (digits.size() > 1 && digits.front() == '+' && digits[1] != '-' && digits[1] != '+') { digits.remove_prefix(1); }
-    const char *first = digits.data();
-    const char *last = digits.data() + digits.size();
-    const std::from_chars_result result = std::from_chars(first, last, value, std::chars_format::general);
-    if (result.ec == std::errc::result_out_of_range) {
-        return "'" + std::string{token} + "' is out of the range of a double";
-    }
-    if (result.ec != std::errc{} || result.ptr != last) { return "'" + std::string{token} + "' is not a number"; }
-    if (!std::isfinite(value)) {
-        return "'" + std::string{token} + "' is not a finite number (NaN and infinity are not allowed)";
-    }
-    return {};
-}
-
 } // namespace detail
 
 /// Reads numbers separated by whitespace, commas or newlines from `text`; `#` starts a comment
-/// that runs to the end of the line. Accepts decimal and scientific notation with an optional
-/// sign; rejects NaN, infinity, out-of-range values and anything else with a failure naming
-/// `source`, the 1-based line and the offending token (its column in the message).
+/// that runs to the end of the line. Each number is read by parse_finite; NaN, infinity,
+/// out-of-range values and anything else are a failure naming `source`, the 1-based line and
+/// the offending token (at most quoted_token_max characters of it; its column in the message).
 [[nodiscard]] inline parse_result<number_list> try_parse_numbers(std::string_view text,
                                                                  std::string_view source = "<string>") {
     number_list list;
@@ -6239,13 +8637,14 @@ namespace detail {
         }
         const std::size_t start = i;
         while (i < text.size() && !detail::is_number_separator(text[i]) && text[i] != '#') { ++i; }
-        double value = 0.0;
-        std::string message = detail::parse_number_token(text.substr(start, i - start), value);
-        if (!message.empty()) {
-            message += " (column " + std::to_string(start - line_start + 1) + ")";
-            return parse_failure{std::string{source}, line, 0, std::move(message)};
+        const std::string_view token = text.substr(start, i - start);
+        const parsed_number number = parse_finite(token);
+        if (!number) {
+            return parse_failure{std::string{source}, line, 0,
+                                 number_error_message(number.error, token) + " (column " +
+                                     std::to_string(start - line_start + 1) + ")"};
         }
-        list.values.push_back(value);
+        list.values.push_back(number.value);
         list.lines.push_back(line);
         pending_comma = 0;
         number_before = true;
@@ -6270,16 +8669,12 @@ namespace detail {
 #if PATHFINDER_HAS_EXCEPTIONS
 /// Throwing form of try_parse_numbers: throws pathfinder::parse_error.
 [[nodiscard]] inline number_list parse_numbers(std::string_view text, std::string_view source = "<string>") {
-    parse_result<number_list> result = try_parse_numbers(text, source);
-    if (!result) { throw parse_error{result.error()}; }
-    return std::move(result).value();
+    return value_or_throw(try_parse_numbers(text, source));
 }
 
 /// Throwing form of try_read_numbers: throws pathfinder::parse_error.
 [[nodiscard]] inline number_list read_numbers(const std::string &path) {
-    parse_result<number_list> result = try_read_numbers(path);
-    if (!result) { throw parse_error{result.error()}; }
-    return std::move(result).value();
+    return value_or_throw(try_read_numbers(path));
 }
 #endif
 

@@ -104,12 +104,19 @@
 #define PATHFINDER_CORE_ERROR_HPP
 
 #include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <istream>
+#include <optional>
 #include <stdexcept>
 #include <system_error>
 #include <string>
+#include <string_view>
+#include <type_traits>
 #include <utility>
+
+// (../config/config.hpp: already included)
 
 namespace pathfinder {
 
@@ -184,6 +191,92 @@ private:
     parse_failure failure_{};
     bool ok_;
 };
+
+/// Most characters of an offending token that an error message quotes (quote_token): a longer
+/// token is cut there and followed by "..." and its length, so a huge token never floods stderr.
+inline constexpr std::size_t max_quoted_chars = 60;
+
+/// `token` in single quotes for an error message, at most `max_chars` bytes of it: a longer
+/// token is cut (never inside a UTF-8 sequence) and followed by "...' (N bytes)". Every reader
+/// quotes through this one function.
+[[nodiscard]] inline std::string quote_token(std::string_view token, std::size_t max_chars = max_quoted_chars) {
+    if (token.size() <= max_chars) {
+        std::string text;
+        text.reserve(token.size() + 2);
+        text += '\'';
+        text += token;
+        text += '\'';
+        return text;
+    }
+    std::size_t cut = max_chars;
+    // Back up over UTF-8 continuation bytes (10xxxxxx) so the cut falls between characters.
+    while (cut > 0 && (static_cast<unsigned char>(token[cut]) & 0xC0u) == 0x80u) { --cut; }
+    std::string text;
+    text.reserve(cut + 32);
+    text += '\'';
+    text += token.substr(0, cut);
+    text += "...' (";
+    text += std::to_string(token.size());
+    text += " bytes)";
+    return text;
+}
+
+/// The UTF-8 byte-order mark some editors put at the start of a text file.
+inline constexpr std::string_view utf8_bom{"\xEF\xBB\xBF", 3};
+
+/// Removes a leading UTF-8 byte-order mark from `text`; true when there was one. Every text
+/// reader calls this on its first line (or whole text) so a file saved "with BOM" reads the
+/// same as one without.
+inline bool skip_bom(std::string_view &text) noexcept {
+    if (text.substr(0, utf8_bom.size()) != utf8_bom) { return false; }
+    text.remove_prefix(utf8_bom.size());
+    return true;
+}
+
+/// Removes a leading UTF-8 byte-order mark from `line`; true when there was one.
+inline bool skip_bom(std::string &line) {
+    if (line.compare(0, utf8_bom.size(), utf8_bom) != 0) { return false; }
+    line.erase(0, utf8_bom.size());
+    return true;
+}
+
+/// Bytes left in `in` from its current position to its end, or nothing when the stream cannot
+/// tell (a pipe, a stream that does not seek). The position is left where it was. Readers use it
+/// to refuse a header that declares more data than the file holds before allocating for it.
+[[nodiscard]] inline std::optional<std::uint64_t> remaining_bytes(std::istream &in) {
+    if (!in) { return std::nullopt; }
+    const std::istream::pos_type here = in.tellg();
+    if (here == std::istream::pos_type(-1)) {
+        in.clear(in.rdstate() & ~std::ios::failbit);
+        return std::nullopt;
+    }
+    in.seekg(0, std::ios::end);
+    const std::istream::pos_type end = in.tellg();
+    in.clear(in.rdstate() & ~std::ios::failbit);
+    in.seekg(here);
+    if (end == std::istream::pos_type(-1) || end < here || !in) {
+        in.clear(in.rdstate() & ~std::ios::failbit);
+        in.seekg(here);
+        return std::nullopt;
+    }
+    return static_cast<std::uint64_t>(end - here);
+}
+#if PATHFINDER_HAS_EXCEPTIONS
+/// Throws the exception of a parse_failure, parse_error. Other modules overload
+/// `throw_failure` for their own failure type in their own namespace (e.g.
+/// `stats::throw_failure(const stats::stats_failure &)`); value_or_throw finds it by
+/// argument-dependent lookup.
+[[noreturn]] inline void throw_failure(const parse_failure &failure) { throw parse_error{failure}; }
+
+/// The value held by `result` (a parse_result or another module's result type), or throws the
+/// exception of its failure through `throw_failure`: the one body of every throwing wrapper of
+/// a non-throwing `try_` function. Only with exceptions enabled.
+template<typename Result>
+[[nodiscard]] auto value_or_throw(Result &&result) -> std::decay_t<decltype(std::forward<Result>(result).value())> {
+    if (!result) { throw_failure(result.error()); }
+    return std::forward<Result>(result).value();
+}
+#endif
 
 namespace detail {
 
@@ -470,11 +563,47 @@ using grid = basic_grid<>;
 #include <vector>
 
 // (../core/error.hpp: already included)
+// (grid.hpp: already included)
+
+namespace pathfinder {
+
+/// The cell budget of the map readers and of scaled scenario maps when the caller sets none:
+/// 2^24 cells (4096 x 4096, 16 MiB of one-byte cells; every MovingAI benchmark map fits).
+/// A file that declares more is refused before anything is allocated; `read_options::max_cells`
+/// raises it up to max_grid_cells.
+inline constexpr std::int64_t default_max_cells = std::int64_t{1} << 24;
+
+/// The most problems try_read_scenario keeps when the caller sets none: 2^20 (a MovingAI
+/// benchmark `.scen` has a few thousand). Longer files can be streamed (for_each_scenario_problem).
+inline constexpr std::size_t default_max_scenario_problems = std::size_t{1} << 20;
+
+/// Readers compare a declared size with the bytes left in the input (remaining_bytes) only when
+/// what they would allocate for it reaches this many bytes (64 KiB): a small file that ends
+/// early gets the more precise message of the row where it ends instead.
+inline constexpr std::uint64_t length_check_bytes = std::uint64_t{1} << 16;
+
+/// Limits every text reader checks before it allocates, so a hostile or corrupt file is refused
+/// with a message naming the file and the limit instead of exhausting memory.
+struct read_options {
+    /// Most cells of a map (or of a scaled scenario map, or states of a Q-table); values above
+    /// max_grid_cells are treated as max_grid_cells.
+    std::int64_t max_cells{default_max_cells};
+    /// Most problems of a `.scen` read whole.
+    std::size_t max_scenario_problems{default_max_scenario_problems};
+
+    /// max_cells clamped to [0, max_grid_cells].
+    [[nodiscard]] constexpr std::int64_t cell_limit() const noexcept {
+        return max_cells < 0 ? 0 : (max_cells > max_grid_cells ? max_grid_cells : max_cells);
+    }
+};
+
+} // namespace pathfinder
 
 namespace pathfinder::detail {
 
-/// Reads a text stream line by line, counting lines and dropping a trailing '\r', so every
-/// reader reports positions the same way and accepts files written on Windows.
+/// Reads a text stream line by line, counting lines, dropping a trailing '\r' and a leading
+/// UTF-8 byte-order mark, so every reader reports positions the same way and accepts files
+/// written on Windows.
 class line_reader {
 public:
     line_reader(std::istream &in, std::string_view file) : in_{in}, file_{file} {}
@@ -483,6 +612,7 @@ public:
     bool next(std::string &line) {
         if (!std::getline(in_, line)) { return false; }
         ++line_;
+        if (line_ == 1) { skip_bom(line); }
         if (!line.empty() && line.back() == '\r') { line.pop_back(); }
         return true;
     }
@@ -583,8 +713,12 @@ struct ascii_map {
 };
 
 /// Reads an ASCII map without throwing; `file` names the source in error positions.
+///
+/// A map of more than `limits.max_cells` cells is refused while reading, before the grid is
+/// allocated; a leading UTF-8 byte-order mark is skipped.
 [[nodiscard]] inline parse_result<ascii_map> try_read_ascii_map(std::istream &in,
-                                                                std::string_view file = "<stream>") {
+                                                                std::string_view file = "<stream>",
+                                                                read_options limits = {}) {
     detail::line_reader reader{in, file};
     ascii_map result;
     std::vector<std::string> rows;
@@ -617,8 +751,9 @@ struct ascii_map {
                                    std::to_string(rows.front().size()));
         }
         if (static_cast<std::int64_t>(line.size()) * static_cast<std::int64_t>(rows.size() + 1) >
-            max_grid_cells) {
-            return reader.fail("map has more cells than the limit of " + std::to_string(max_grid_cells));
+            limits.cell_limit()) {
+            return reader.fail("map has more cells than the limit of " + std::to_string(limits.cell_limit()) +
+                               " (read_options::max_cells)");
         }
         rows.push_back(line);
     }
@@ -666,16 +801,18 @@ struct ascii_map {
 
 /// Reads an ASCII map from text held in memory.
 [[nodiscard]] inline parse_result<ascii_map> try_parse_ascii_map(std::string_view text,
-                                                                 std::string_view file = "<string>") {
+                                                                 std::string_view file = "<string>",
+                                                                 read_options limits = {}) {
     std::istringstream in{std::string{text}};
-    return try_read_ascii_map(in, file);
+    return try_read_ascii_map(in, file, limits);
 }
 
 /// Loads an ASCII map file without throwing.
-[[nodiscard]] inline parse_result<ascii_map> try_load_ascii_map(const std::filesystem::path &path) {
+[[nodiscard]] inline parse_result<ascii_map> try_load_ascii_map(const std::filesystem::path &path,
+                                                                read_options limits = {}) {
     auto in = detail::open_input(path);
     if (!in) { return in.error(); }
-    return try_read_ascii_map(in.value(), path.string());
+    return try_read_ascii_map(in.value(), path.string(), limits);
 }
 
 /// The symbol the writer uses for (x, y), or 0 when the cell has no ASCII form (a cost above 9,
@@ -693,34 +830,46 @@ struct ascii_map {
 
 #if PATHFINDER_HAS_EXCEPTIONS
 /// Reads an ASCII map; throws parse_error naming file, line and column.
-[[nodiscard]] inline ascii_map read_ascii_map(std::istream &in, std::string_view file = "<stream>") {
-    auto result = try_read_ascii_map(in, file);
+[[nodiscard]] inline ascii_map read_ascii_map(std::istream &in, std::string_view file = "<stream>",
+                                              read_options limits = {}) {
+    auto result = try_read_ascii_map(in, file, limits);
     if (!result) { throw parse_error{result.error()}; }
     return std::move(result).value();
 }
 /// Reads an ASCII map from text in memory; throws parse_error.
-[[nodiscard]] inline ascii_map parse_ascii_map(std::string_view text, std::string_view file = "<string>") {
-    auto result = try_parse_ascii_map(text, file);
+[[nodiscard]] inline ascii_map parse_ascii_map(std::string_view text, std::string_view file = "<string>",
+                                               read_options limits = {}) {
+    auto result = try_parse_ascii_map(text, file, limits);
     if (!result) { throw parse_error{result.error()}; }
     return std::move(result).value();
 }
 /// Loads an ASCII map file; throws parse_error.
-[[nodiscard]] inline ascii_map load_ascii_map(const std::filesystem::path &path) {
-    auto result = try_load_ascii_map(path);
+[[nodiscard]] inline ascii_map load_ascii_map(const std::filesystem::path &path, read_options limits = {}) {
+    auto result = try_load_ascii_map(path, limits);
     if (!result) { throw parse_error{result.error()}; }
     return std::move(result).value();
 }
 
 /// Writes `map` in the ASCII format (comments first). Throws std::invalid_argument when a cell
-/// has no ASCII form (cost above 9, a weighted hazard, start or goal on a blocked cell), rather
-/// than write something that reads back differently.
+/// has no ASCII form (cost above 9, a weighted hazard, start or goal on a blocked cell) or a
+/// comment holds a line break, rather than write something that reads back differently. When a
+/// comment ends in a carriage return, every line is ended with "\r\n" (the reader drops one '\r'
+/// per line), so that comment reads back intact.
 inline void write_ascii_map(std::ostream &out, const ascii_map &map) {
-    for (const auto &comment : map.comments) { out << ';' << comment << '\n'; }
+    bool crlf = false;
+    for (const auto &comment : map.comments) {
+        if (comment.find('\n') != std::string::npos) {
+            throw std::invalid_argument{"write_ascii_map: a comment holds a line break"};
+        }
+        if (!comment.empty() && comment.back() == '\r') { crlf = true; }
+    }
     for (const auto *p : {&map.start, &map.goal}) {
         if (*p && !map.map.passable(**p)) {
             throw std::invalid_argument{"write_ascii_map: start or goal on a blocked cell"};
         }
     }
+    const char *const end_of_line = crlf ? "\r\n" : "\n";
+    for (const auto &comment : map.comments) { out << ';' << comment << end_of_line; }
     std::string row;
     for (std::int32_t y = 0; y < map.map.height(); ++y) {
         row.clear();
@@ -732,7 +881,7 @@ inline void write_ascii_map(std::ostream &out, const ascii_map &map) {
             }
             row.push_back(symbol);
         }
-        out << row << '\n';
+        out << row << end_of_line;
     }
 }
 
@@ -838,8 +987,12 @@ private:
 #ifndef PATHFINDER_GRID_GENERATE_HPP
 #define PATHFINDER_GRID_GENERATE_HPP
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -1057,11 +1210,474 @@ struct obstacle_map_spec {
     return map;
 }
 
+namespace detail {
+
+/// 4-connected breadth-first steps from `source` to every cell of `map`, -1 where unreachable
+/// (the grid module's own copy of search/distance_field.hpp's bfs_distances, which grid may not
+/// include).
+template<typename Cell>
+[[nodiscard]] std::vector<std::int32_t> grid_steps(const basic_grid<Cell> &map, point source) {
+    constexpr std::int32_t dx[4] = {0, 1, 0, -1};
+    constexpr std::int32_t dy[4] = {-1, 0, 1, 0};
+    std::vector<std::int32_t> steps(map.size(), -1);
+    if (!map.passable(source)) { return steps; }
+    std::vector<cell_id> queue;
+    queue.reserve(map.size());
+    steps[map.id(source)] = 0;
+    queue.push_back(map.id(source));
+    for (std::size_t head = 0; head < queue.size(); ++head) {
+        const point p = map.position(queue[head]);
+        const std::int32_t next = steps[queue[head]] + 1;
+        for (int d = 0; d < 4; ++d) {
+            const std::int32_t x = p.x + dx[d], y = p.y + dy[d];
+            if (!map.passable(x, y) || steps[map.id(x, y)] >= 0) { continue; }
+            steps[map.id(x, y)] = next;
+            queue.push_back(map.id(x, y));
+        }
+    }
+    return steps;
+}
+
+/// The shortest decimal that reads back as `x` ("0.2", "0.173"), like fmt's "{}".
+inline std::string shortest_decimal(double x) {
+    char buffer[40];
+    for (int precision = 1; precision <= 17; ++precision) {
+        std::snprintf(buffer, sizeof buffer, "%.*g", precision, x);
+        if (std::strtod(buffer, nullptr) == x) { break; }
+    }
+    return buffer;
+}
+
+} // namespace detail
+
+/// Parameters of detour_map.
+struct detour_map_spec {
+    std::int32_t width{20};   ///< Columns, at least 6.
+    std::int32_t height{20};  ///< Rows, at least 6.
+    /// Target fraction of walls among the cells other than start and goal; raised to the
+    /// structure's own share where that is larger (two barriers of side - 1 cells and their
+    /// stubs: 18 % of a 10 x 10 map).
+    double density{0.2};
+    double min_ratio{1.2};    ///< The BFS optimum is at least min_ratio times the Manhattan distance.
+    std::uint64_t seed{0};    ///< Same seed, same map, on every platform.
+    std::uint32_t max_attempts{64}; ///< Draws of the random walls before giving up.
+};
+
+/// A generated map, or why there is none.
+struct generated_map {
+    bool ok{false};            ///< A map was made.
+    std::string error{};       ///< Why not, when !ok.
+    grid map{};                ///< The cells.
+    point start{};             ///< (0, 0).
+    point goal{};              ///< (width - 1, height - 1).
+    std::size_t walls{0};      ///< Blocked cells.
+    std::int32_t optimum{-1};  ///< BFS steps from start to goal.
+    std::int32_t manhattan{0}; ///< |dx| + |dy| from start to goal.
+    std::uint32_t attempts{0}; ///< Draws made (1 when the first was kept).
+};
+
+/// A map that forces a detour, start (0, 0) and goal (width - 1, height - 1). Construction:
+/// two full-length barriers (rows, or columns when a coin says so) each with a one-cell gap, the
+/// first barrier's gap at column gA and the second's at gB with gA - gB >= D = ceil((min_ratio
+/// - 1) (w + h - 2) / 2) (across the barriers). Every path crosses the first barrier at gA and
+/// then the second at gB, so it runs at least gA + (gA - gB) + (w - 1 - gB) across and h - 1
+/// along: optimum >= Manhattan + 2 D >= min_ratio * Manhattan, by construction. Then a stub (a
+/// wall segment hanging from each barrier, shorter than its corridor: a pocket, a dead end) and
+/// random walls up to the density, never on a gap or the cells just before and after it; adding walls never shortens a path, so the bound survives,
+/// and the random walls are redrawn (rng(derive_seed(seed, k)) for attempt k) until start and
+/// goal are connected. Fails with a message when min_ratio cannot be forced on this shape or
+/// max_attempts draws all disconnect. Deterministic; the BFS optimum is checked and recorded.
+[[nodiscard]] inline generated_map detour_map(const detour_map_spec &spec) {
+    generated_map out;
+    const std::int32_t w = spec.width, h = spec.height;
+    if (w < 6 || h < 6) {
+        out.error = "detour_map: sides must be at least 6, got " + std::to_string(w) + " x " + std::to_string(h);
+        return out;
+    }
+    if (!(spec.density >= 0.0 && spec.density < 1.0) || !(spec.min_ratio >= 1.0)) {
+        out.error = "detour_map: density must be in [0, 1) and min_ratio at least 1";
+        return out;
+    }
+    out.start = point{0, 0};
+    out.goal = point{w - 1, h - 1};
+    out.manhattan = (w - 1) + (h - 1);
+    rng layout{derive_seed(spec.seed, 0xde70u)};
+    const bool columns = layout.bernoulli(0.5); // barriers as columns: "across" is then y
+    const std::int32_t across = columns ? h : w, along = columns ? w : h;
+    const double needed = (spec.min_ratio - 1.0) * static_cast<double>(out.manhattan) / 2.0;
+    const auto forced = static_cast<std::int32_t>(std::ceil(needed - 1e-9));
+    if (forced > across - 1) {
+        out.error = "detour_map: a ratio of " + detail::shortest_decimal(spec.min_ratio) +
+                    " cannot be forced by two barriers on " + std::to_string(w) + " x " + std::to_string(h);
+        return out;
+    }
+    const auto draw = [](rng &r, std::int32_t lo, std::int32_t hi) { // uniform in [lo, hi]
+        return lo + static_cast<std::int32_t>(r.uniform_below(static_cast<std::uint32_t>(hi - lo + 1)));
+    };
+    const std::int32_t gap_b = draw(layout, 0, across - 1 - forced);
+    const std::int32_t gap_a = draw(layout, gap_b + forced, across - 1);
+    const std::int32_t row_a = draw(layout, std::max(1, along / 4), along / 2 - 1);
+    const std::int32_t row_b = draw(layout, along / 2 + 1, std::max(along / 2 + 1, std::min(along - 2, (3 * along) / 4)));
+    grid base{w, h};
+    const auto block = [&](grid &m, std::int32_t a, std::int32_t b) { // a across, b along
+        if (columns) {
+            m.set_blocked(b, a);
+        } else {
+            m.set_blocked(a, b);
+        }
+    };
+    std::vector<char> keep(base.size(), 0); // gaps, their ends, start and goal: never random walls
+    const auto keep_cell = [&](std::int32_t a, std::int32_t b) {
+        keep[columns ? base.id(b, a) : base.id(a, b)] = 1;
+    };
+    for (std::int32_t a = 0; a < across; ++a) {
+        if (a != gap_a) { block(base, a, row_a); }
+        if (a != gap_b) { block(base, a, row_b); }
+    }
+    for (std::int32_t k = -1; k <= 1; ++k) { // the gaps and the cells on either side of them
+        keep_cell(gap_a, row_a + k);
+        keep_cell(gap_b, row_b + k);
+    }
+    keep[base.id(out.start)] = 1;
+    keep[base.id(out.goal)] = 1;
+    // One stub per barrier, into the corridor beyond it, shorter than that corridor, not in the
+    // gap's column: a pocket beside the way through.
+    const std::int32_t corridor_a = row_b - row_a - 1; // rows between the barriers
+    const std::int32_t corridor_b = along - 1 - row_b; // rows after the second barrier
+    const auto stub = [&](std::int32_t row, std::int32_t direction, std::int32_t corridor, std::int32_t gap) {
+        if (corridor < 2) { return; }
+        const std::int32_t length = draw(layout, 1, corridor - 1);
+        std::int32_t column = draw(layout, 0, across - 1);
+        if (column == gap) { column = (column + across / 2) % across; }
+        for (std::int32_t k = 1; k <= length; ++k) { block(base, column, row + direction * k); }
+    };
+    stub(row_a, +1, corridor_a, gap_a);
+    stub(row_b, +1, corridor_b, gap_b);
+    const std::size_t cells = base.size();
+    const std::size_t structure = cells - base.passable_count();
+    const auto target = static_cast<std::size_t>(std::llround(spec.density * static_cast<double>(cells - 2)));
+    const std::size_t extra = target > structure ? target - structure : 0;
+    std::vector<cell_id> candidates;
+    for (cell_id i = 0; i < cells; ++i) {
+        if (base.passable(i) && keep[i] == 0) { candidates.push_back(i); }
+    }
+    const std::size_t placed = std::min(extra, candidates.size());
+    for (std::uint32_t attempt = 0; attempt < spec.max_attempts; ++attempt) {
+        rng random{derive_seed(spec.seed, attempt)};
+        grid map = base;
+        std::vector<cell_id> order = candidates;
+        for (std::size_t i = 0; i < placed; ++i) { // partial Fisher-Yates, as random_obstacle_map
+            const auto j = i + random.uniform_below(static_cast<std::uint32_t>(order.size() - i));
+            std::swap(order[i], order[j]);
+            const point p = map.position(order[i]);
+            map.set_blocked(p.x, p.y);
+        }
+        const std::int32_t optimum = detail::grid_steps(map, out.start)[map.id(out.goal)];
+        if (optimum < 0) { continue; }
+        out.attempts = attempt + 1;
+        out.optimum = optimum;
+        out.walls = cells - map.passable_count();
+        out.map = std::move(map);
+        if (static_cast<double>(optimum) < spec.min_ratio * static_cast<double>(out.manhattan)) {
+            out.error = "detour_map: internal error, optimum " + std::to_string(optimum) + " below the forced bound";
+            return out;
+        }
+        out.ok = true;
+        return out;
+    }
+    out.attempts = spec.max_attempts;
+    out.error = "detour_map: start and goal disconnected in all " + std::to_string(spec.max_attempts) +
+                " draws (" + std::to_string(w) + " x " + std::to_string(h) + ", density " +
+                detail::shortest_decimal(spec.density) + ", seed " + std::to_string(spec.seed) + ")";
+    return out;
+}
+
+/// The two families of a map set.
+enum class map_family : std::uint8_t {
+    random, ///< random_obstacle_map: uniform walls, start and goal connected.
+    detour, ///< detour_map: barriers with gaps, pockets, optimum >= 1.2 x Manhattan.
+};
+
+/// The family's name in file names and headers: "random", "detour".
+[[nodiscard]] constexpr const char *map_family_name(map_family family) noexcept {
+    return family == map_family::detour ? "detour" : "random";
+}
+
+/// A set of square maps of one family and size: `count` instances, start (0, 0) and goal
+/// (side - 1, side - 1) in opposite corners, connected, each with its wall density drawn
+/// uniformly from {0.150, 0.151, ..., 0.250}.
+struct map_set_spec {
+    map_family family{map_family::random}; ///< Which generator.
+    std::int32_t side{10};                 ///< Width and height.
+    std::uint32_t count{10};               ///< Maps in the set.
+    std::uint64_t seed{0};                 ///< The set's seed.
+};
+
+/// One map of a set and how it was made: the per-map seed and drawn density that its file's
+/// header records.
+struct set_map {
+    generated_map result{};   ///< The map (result.ok) or the failure.
+    std::uint32_t index{0};   ///< 0-based position in the set.
+    std::uint64_t seed{0};    ///< The generator's seed.
+    double density{0.0};      ///< The drawn density the generator was given.
+};
+
+/// Map `index` of a set. Its seeds: m = derive_seed(derive_seed(derive_seed(set seed, family),
+/// side), index); the density is (150 + k) / 1000 with k = rng(m).uniform_below(101); the
+/// generator's seed is derive_seed(m, 1). Random family: random_obstacle_map (always connected);
+/// detour family: detour_map with min_ratio 1.2 (result.ok false, with a message, when it
+/// fails). Deterministic on every platform.
+[[nodiscard]] inline set_map generate_set_map(const map_set_spec &spec, std::uint32_t index) {
+    set_map out;
+    out.index = index;
+    const std::uint64_t m = derive_seed(
+        derive_seed(derive_seed(spec.seed, static_cast<std::uint64_t>(spec.family)), static_cast<std::uint64_t>(spec.side)),
+        index);
+    rng draw{m};
+    out.density = static_cast<double>(150 + draw.uniform_below(101)) / 1000.0;
+    out.seed = derive_seed(m, 1);
+    const std::int32_t n = spec.side;
+    if (spec.family == map_family::detour) {
+        detour_map_spec d;
+        d.width = n;
+        d.height = n;
+        d.density = out.density;
+        d.seed = out.seed;
+        out.result = detour_map(d);
+        return out;
+    }
+    if (n < 2) {
+        out.result.error = "map set: side must be at least 2, got " + std::to_string(n);
+        return out;
+    }
+    obstacle_map_spec r;
+    r.width = n;
+    r.height = n;
+    r.density = out.density;
+    r.start = point{0, 0};
+    r.goal = point{n - 1, n - 1};
+    r.seed = out.seed;
+    generated_map &g = out.result;
+    g.map = random_obstacle_map(r);
+    g.start = r.start;
+    g.goal = r.goal;
+    g.walls = g.map.size() - g.map.passable_count();
+    g.manhattan = 2 * (n - 1);
+    g.optimum = detail::grid_steps(g.map, g.start)[g.map.id(g.goal)];
+    g.attempts = 1;
+    g.ok = g.optimum >= 0;
+    if (!g.ok) { g.error = "map set: random_obstacle_map returned a disconnected map"; }
+    return out;
+}
+
 } // namespace pathfinder
 
 #endif
 // ---- end pathfinder/grid/generate.hpp ----
 // (grid/grid.hpp: already included)
+// ---- begin pathfinder/grid/map_changes.hpp ----
+// SPDX-License-Identifier: MIT
+#ifndef PATHFINDER_GRID_MAP_CHANGES_HPP
+#define PATHFINDER_GRID_MAP_CHANGES_HPP
+
+#include <cstdint>
+#include <vector>
+
+// (../core/point.hpp: already included)
+// (generate.hpp: already included)
+// (grid.hpp: already included)
+
+namespace pathfinder {
+
+/// A one-cell change of a map, as found by find_blocking_cell or find_shortcut_cell.
+struct map_change {
+    bool found{false};         ///< A cell with the required property exists.
+    point cell{};              ///< The cell to block (or to open).
+    std::int32_t old_optimum{-1}; ///< BFS steps from start to goal before the change.
+    std::int32_t new_optimum{-1}; ///< And after it.
+};
+
+namespace detail {
+
+/// The canonical shortest path from start to goal: from each cell the first neighbour (up,
+/// right, down, left) one step closer to the goal. Empty when the goal is unreachable.
+template<typename Cell>
+[[nodiscard]] std::vector<point> canonical_path(const basic_grid<Cell> &map, point start, point goal) {
+    constexpr std::int32_t dx[4] = {0, 1, 0, -1};
+    constexpr std::int32_t dy[4] = {-1, 0, 1, 0};
+    const std::vector<std::int32_t> to_goal = grid_steps(map, goal);
+    std::vector<point> path;
+    if (!map.passable(start) || to_goal[map.id(start)] < 0) { return path; }
+    point p = start;
+    path.push_back(p);
+    while (p != goal) {
+        for (int d = 0; d < 4; ++d) {
+            const point n{p.x + dx[d], p.y + dy[d]};
+            if (map.passable(n) && to_goal[map.id(n)] == to_goal[map.id(p)] - 1) {
+                p = n;
+                break;
+            }
+        }
+        path.push_back(p);
+    }
+    return path;
+}
+
+} // namespace detail
+
+/// A cell of the optimal corridor to block where a path remains (the adaptation protocol's
+/// "blocked corridor"): among the cells of the canonical shortest path (detail::canonical_path,
+/// start and goal excluded), the one whose blocking lengthens the BFS optimum most while start
+/// and goal stay connected, the earliest on the path among equals; when no cell lengthens it,
+/// the earliest whose blocking keeps a path (new_optimum == old_optimum). Not found when every
+/// such cell disconnects or there is no path. 4-connected; deterministic. O(L * cells).
+template<typename Cell>
+[[nodiscard]] map_change find_blocking_cell(const basic_grid<Cell> &map, point start, point goal) {
+    map_change best;
+    const std::vector<point> path = detail::canonical_path(map, start, goal);
+    if (path.size() < 3) { return best; }
+    const auto old_optimum = static_cast<std::int32_t>(path.size() - 1);
+    best.old_optimum = old_optimum;
+    basic_grid<Cell> changed = map;
+    for (std::size_t i = 1; i + 1 < path.size(); ++i) {
+        const point c = path[i];
+        const Cell saved = changed.at(c.x, c.y);
+        changed.set_blocked(c.x, c.y);
+        const std::int32_t steps = detail::grid_steps(changed, start)[changed.id(goal)];
+        changed.set_cost(c.x, c.y, saved);
+        if (steps >= 0 && (!best.found || steps > best.new_optimum)) {
+            best.found = true;
+            best.cell = c;
+            best.new_optimum = steps;
+        }
+    }
+    return best;
+}
+
+/// A wall cell whose removal shortens the optimum most (the adaptation protocol's "shortcut"):
+/// with BFS steps s(.) from the start and g(.) from the goal, opening wall w gives the optimum
+/// min(old, min over free neighbours a, b of w of s(a) + 2 + g(b)), which is exact (a shortest
+/// path uses w at most once). The wall of largest reduction, the lowest cell id (row-major)
+/// among equals; not found when no wall shortens it (or there is no path). O(cells).
+template<typename Cell>
+[[nodiscard]] map_change find_shortcut_cell(const basic_grid<Cell> &map, point start, point goal) {
+    constexpr std::int32_t dx[4] = {0, 1, 0, -1};
+    constexpr std::int32_t dy[4] = {-1, 0, 1, 0};
+    map_change best;
+    const std::vector<std::int32_t> from_start = detail::grid_steps(map, start);
+    const std::vector<std::int32_t> to_goal = detail::grid_steps(map, goal);
+    const std::int32_t old_optimum = from_start[map.id(goal)];
+    best.old_optimum = old_optimum;
+    if (old_optimum < 0) { return best; }
+    std::int32_t best_steps = old_optimum;
+    for (cell_id i = 0; i < map.size(); ++i) {
+        if (map.passable(i)) { continue; }
+        const point w = map.position(i);
+        std::int32_t near_start = -1, near_goal = -1;
+        for (int d = 0; d < 4; ++d) {
+            const point n{w.x + dx[d], w.y + dy[d]};
+            if (!map.passable(n)) { continue; }
+            const std::int32_t a = from_start[map.id(n)], b = to_goal[map.id(n)];
+            if (a >= 0 && (near_start < 0 || a < near_start)) { near_start = a; }
+            if (b >= 0 && (near_goal < 0 || b < near_goal)) { near_goal = b; }
+        }
+        if (near_start < 0 || near_goal < 0) { continue; }
+        const std::int32_t steps = near_start + 2 + near_goal;
+        if (steps < best_steps) {
+            best_steps = steps;
+            best.found = true;
+            best.cell = w;
+            best.new_optimum = steps;
+        }
+    }
+    return best;
+}
+
+} // namespace pathfinder
+
+#endif
+// ---- end pathfinder/grid/map_changes.hpp ----
+// ---- begin pathfinder/grid/map_set.hpp ----
+// SPDX-License-Identifier: MIT
+#ifndef PATHFINDER_GRID_MAP_SET_HPP
+#define PATHFINDER_GRID_MAP_SET_HPP
+
+// The text of generated map files. Separate from generate.hpp because it writes through
+// ascii_map.hpp's to_ascii, which throws on a blocked start or goal (never the case here); the
+// generators themselves stay exception-free.
+
+#include <cstdint>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+// (../core/point.hpp: already included)
+// (ascii_map.hpp: already included)
+// (generate.hpp: already included)
+// (grid.hpp: already included)
+
+namespace pathfinder {
+
+/// The four header lines of the study's map files (data/maps/study_*.txt), byte for byte:
+/// SPDX, title, "generator NAME width W height H density D seed S" and the start, goal and wall
+/// count; the ASCII reader keeps them as comments.
+[[nodiscard]] inline std::vector<std::string> map_file_header(const char *generator, const grid &map, point start,
+                                                              point goal, double density, std::uint64_t seed) {
+    const std::size_t walls = map.size() - map.passable_count();
+    char percent[32];
+    std::snprintf(percent, sizeof percent, "%.1f",
+                  100.0 * static_cast<double>(walls) / static_cast<double>(map.size()));
+    const std::string w = std::to_string(map.width()), h = std::to_string(map.height());
+    const std::string size = map.width() == map.height() ? w + "x" + w : w + "x" + h;
+    return {" SPDX-License-Identifier: MIT",
+            " pathfinder study map " + size + ", made by pathfinder_make_maps",
+            std::string{" generator "} + generator + " width " + w + " height " + h + " density " +
+                detail::shortest_decimal(density) + " seed " + std::to_string(seed),
+            " start (" + std::to_string(start.x) + ", " + std::to_string(start.y) + ") goal (" + std::to_string(goal.x) +
+                ", " + std::to_string(goal.y) + "); " + std::to_string(walls) + " walls of " +
+                std::to_string(map.size()) + " cells (" + percent + " %)"};
+}
+
+/// The exact text of a study map file for random_obstacle_map(spec): the four header lines of
+/// map_file_header, then the rows (`S` and `G` marked). The shipped data/maps/study_*.txt are
+/// this for density 0.2, seed 42, start (0, 0), goal (side - 1, side - 1).
+[[nodiscard]] inline std::string obstacle_map_file_text(const obstacle_map_spec &spec) {
+    ascii_map file{random_obstacle_map(spec), spec.start, spec.goal, {}};
+    file.comments = map_file_header("random_obstacle_map", file.map, spec.start, spec.goal, spec.density, spec.seed);
+    return to_ascii(file);
+}
+
+/// The exact text of map `index` of a set, for a program to write (and rewrite byte for byte):
+/// the four lines of map_file_header (generator random_obstacle_map or detour_map, with the
+/// map's own drawn density and seed, so either generator alone regenerates it), a fifth line
+/// "map set FAMILY SIDExSIDE index I of N seed S; BFS optimum O, Manhattan M", then the rows.
+/// Empty when the map could not be made (see set_map::result.error).
+[[nodiscard]] inline std::string map_set_file_text(const map_set_spec &spec, const set_map &m) {
+    if (!m.result.ok) { return {}; }
+    const generated_map &g = m.result;
+    ascii_map file{g.map, g.start, g.goal, {}};
+    const char *generator = spec.family == map_family::detour ? "detour_map" : "random_obstacle_map";
+    file.comments = map_file_header(generator, g.map, g.start, g.goal, m.density, m.seed);
+    const std::string n = std::to_string(spec.side);
+    file.comments.push_back(std::string{" map set "} + map_family_name(spec.family) + " " + n + "x" + n + " index " +
+                            std::to_string(m.index) + " of " + std::to_string(spec.count) + " seed " +
+                            std::to_string(spec.seed) + "; BFS optimum " + std::to_string(g.optimum) +
+                            ", Manhattan " + std::to_string(g.manhattan));
+    return to_ascii(file);
+}
+
+/// The file name of map `index` of a set: "FAMILY_SIDExSIDE_II.txt", e.g. "detour_20x20_03.txt".
+[[nodiscard]] inline std::string map_set_file_name(const map_set_spec &spec, std::uint32_t index) {
+    char buffer[64];
+    std::snprintf(buffer, sizeof buffer, "%s_%dx%d_%02u.txt", map_family_name(spec.family), spec.side, spec.side,
+                  index);
+    return buffer;
+}
+
+} // namespace pathfinder
+
+#endif
+// ---- end pathfinder/grid/map_set.hpp ----
 // ---- begin pathfinder/grid/map_file.hpp ----
 // SPDX-License-Identifier: MIT
 #ifndef PATHFINDER_GRID_MAP_FILE_HPP
@@ -1083,7 +1699,10 @@ struct obstacle_map_spec {
 #ifndef PATHFINDER_GRID_MOVINGAI_HPP
 #define PATHFINDER_GRID_MOVINGAI_HPP
 
+#include <cstddef>
 #include <cstdint>
+#include <list>
+#include <optional>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -1111,10 +1730,15 @@ struct movingai_options {
 ///
 /// Header: `type octile`, then `height H` and `width W` (either order), then `map`, then H rows
 /// of W characters. `.` and `G` are passable, `@ O T W` blocked, `S` as configured. Declared
-/// sizes above max_grid_side, or more than max_grid_cells cells, are refused before allocating.
+/// sizes above max_grid_side, or more than `limits.max_cells` cells, are refused before
+/// allocating; so is a header of at least length_check_bytes cells that declares more rows than
+/// the rest of the file can hold (when the stream can tell its length: files and strings can,
+/// pipes cannot). A leading UTF-8
+/// byte-order mark is skipped.
 [[nodiscard]] inline parse_result<grid> try_read_movingai_map(std::istream &in,
                                                               std::string_view file = "<stream>",
-                                                              movingai_options options = {}) {
+                                                              movingai_options options = {},
+                                                              read_options limits = {}) {
     detail::line_reader reader{in, file};
     std::string line;
     std::int64_t width = -1, height = -1;
@@ -1132,8 +1756,7 @@ struct movingai_options {
         }
         if (key == "type") {
             if (fields[1].text != "octile") {
-                return reader.fail("unsupported map type '" + std::string{fields[1].text} +
-                                       "' (only octile)",
+                return reader.fail("unsupported map type " + quote_token(fields[1].text) + " (only octile)",
                                    fields[1].column);
             }
             have_type = true;
@@ -1143,20 +1766,31 @@ struct movingai_options {
                 return reader.fail(std::string{key} + " must be a positive integer", fields[1].column);
             }
             if (*value > max_grid_side) {
-                return reader.fail(std::string{key} + " " + std::string{fields[1].text} +
+                return reader.fail(std::string{key} + " " + quote_token(fields[1].text) +
                                        " exceeds the limit of " + std::to_string(max_grid_side),
                                    fields[1].column);
             }
             (key == "height" ? height : width) = *value;
         } else {
-            return reader.fail("unknown header key '" + std::string{key} + "'", 1);
+            return reader.fail("unknown header key " + quote_token(key), 1);
         }
     }
     if (!have_type) { return reader.fail("header has no `type octile` line"); }
     if (width < 0 || height < 0) { return reader.fail("header lacks `height` or `width`"); }
-    if (width * height > max_grid_cells) {
+    if (width * height > limits.cell_limit()) {
         return reader.fail("declared size " + std::to_string(width) + " x " + std::to_string(height) +
-                           " exceeds the limit of " + std::to_string(max_grid_cells) + " cells");
+                           " exceeds the limit of " + std::to_string(limits.cell_limit()) +
+                           " cells (read_options::max_cells)");
+    }
+    // H rows of W characters need H * W bytes and H - 1 line breaks at the least.
+    const auto needed = static_cast<std::uint64_t>(height) * static_cast<std::uint64_t>(width) +
+                        static_cast<std::uint64_t>(height) - 1;
+    if (const auto left = needed >= length_check_bytes ? remaining_bytes(in) : std::nullopt) {
+        if (*left < needed) {
+            return reader.fail("the header declares " + std::to_string(height) + " rows of " +
+                               std::to_string(width) + " cells (at least " + std::to_string(needed) +
+                               " bytes) but only " + std::to_string(*left) + " bytes follow");
+        }
     }
     grid map{static_cast<std::int32_t>(width), static_cast<std::int32_t>(height)};
     std::int32_t y = 0;
@@ -1200,10 +1834,11 @@ struct movingai_options {
 
 /// Loads a MovingAI `.map` file without throwing.
 [[nodiscard]] inline parse_result<grid> try_load_movingai_map(const std::filesystem::path &path,
-                                                              movingai_options options = {}) {
+                                                              movingai_options options = {},
+                                                              read_options limits = {}) {
     auto in = detail::open_input(path);
     if (!in) { return in.error(); }
-    return try_read_movingai_map(in.value(), path.string(), options);
+    return try_read_movingai_map(in.value(), path.string(), options, limits);
 }
 
 /// One problem of a MovingAI `.scen` file.
@@ -1224,32 +1859,64 @@ struct scenario {
     std::vector<scenario_problem> problems; ///< In file order.
 };
 
-/// Reads a `.scen` (`version 1` or `version 1.0`; fields separated by tabs or spaces) without
-/// throwing. Columns: bucket, map, width, height, start x, start y, goal x, goal y, optimal length.
-[[nodiscard]] inline parse_result<scenario> try_read_scenario(std::istream &in,
-                                                              std::string_view file = "<stream>") {
-    detail::line_reader reader{in, file};
-    std::string line;
-    scenario result;
-    while (reader.next(line)) {
-        const auto fields = detail::split_fields(line);
-        if (fields.empty()) { continue; }
-        if (result.version.empty()) {
-            if (fields.size() != 2 || fields[0].text != "version" ||
-                (fields[1].text != "1" && fields[1].text != "1.0")) {
-                return reader.fail("the first line must be `version 1` or `version 1.0`", 1);
+/// Reads the problems of a `.scen` one at a time, so a file of any length is read in constant
+/// memory: `version 1` or `version 1.0` first, then one problem per line (fields separated by
+/// tabs or spaces). Columns: bucket, map, width, height, start x, start y, goal x, goal y,
+/// optimal length. A problem whose map would have more than `limits.max_cells` cells is refused.
+/// A leading UTF-8 byte-order mark is skipped. The stream and the file name must outlive it.
+///
+///     scenario_stream scen{in, "arena.map.scen"};
+///     scenario_problem problem;
+///     for (auto more = scen.next(problem); ; more = scen.next(problem)) {
+///         if (!more) { /* more.error() */ break; }
+///         if (!more.value()) { break; } // end of file
+///         /* use problem */
+///     }
+class scenario_stream {
+public:
+    /// Reads from `in`; `file` names the source in failures.
+    explicit scenario_stream(std::istream &in, std::string_view file = "<stream>", read_options limits = {})
+        : reader_{in, file}, limits_{limits} {}
+
+    /// The next problem into `problem`: true, false at the end of the file, or a failure (an
+    /// empty file without a version line is a failure). After a failure or the end, do not call
+    /// again.
+    [[nodiscard]] parse_result<bool> next(scenario_problem &problem) {
+        std::string &line = line_;
+        while (reader_.next(line)) {
+            const auto fields = detail::split_fields(line);
+            if (fields.empty()) { continue; }
+            if (version_.empty()) {
+                if (fields.size() != 2 || fields[0].text != "version" ||
+                    (fields[1].text != "1" && fields[1].text != "1.0")) {
+                    return reader_.fail("the first line must be `version 1` or `version 1.0`", 1);
+                }
+                version_ = std::string{fields[1].text};
+                continue;
             }
-            result.version = std::string{fields[1].text};
-            continue;
+            return parse_line(fields, problem);
         }
+        if (version_.empty()) { return parse_failure{std::string{reader_.file()}, 0, 0, "empty scenario file"}; }
+        return false;
+    }
+
+    /// "1" or "1.0" once the version line has been read, else empty.
+    [[nodiscard]] const std::string &version() const noexcept { return version_; }
+    /// 1-based line last read.
+    [[nodiscard]] std::size_t line() const noexcept { return reader_.line(); }
+    /// A failure at the line last read (for checks the caller makes on a problem).
+    [[nodiscard]] parse_failure fail(std::string message, std::size_t column = 0) const {
+        return reader_.fail(std::move(message), column);
+    }
+
+private:
+    parse_result<bool> parse_line(const std::vector<detail::token> &fields, scenario_problem &problem) const {
         if (fields.size() != 9) {
-            return reader.fail("expected 9 fields (bucket map width height start_x start_y goal_x "
-                               "goal_y optimal_length), found " +
-                                   std::to_string(fields.size()),
-                               1);
+            return reader_.fail("expected 9 fields (bucket map width height start_x start_y goal_x "
+                                "goal_y optimal_length), found " +
+                                    std::to_string(fields.size()),
+                                1);
         }
-        scenario_problem problem;
-        problem.map = std::string{fields[1].text};
         std::int64_t numbers[7] = {};
         const std::size_t integer_fields[7] = {0, 2, 3, 4, 5, 6, 7};
         static constexpr const char *names[7] = {"bucket", "width", "height", "start x",
@@ -1258,49 +1925,78 @@ struct scenario {
             const auto &field = fields[integer_fields[i]];
             const auto value = detail::parse_integer(field.text);
             if (!value || *value < 0 || *value > max_grid_side) {
-                return reader.fail(std::string{names[i]} + " '" + std::string{field.text} +
-                                       "' is not an integer in 0.." + std::to_string(max_grid_side),
-                                   field.column);
+                return reader_.fail(std::string{names[i]} + " " + quote_token(field.text) +
+                                        " is not an integer in 0.." + std::to_string(max_grid_side),
+                                    field.column);
             }
             numbers[i] = *value;
         }
         problem.bucket = static_cast<std::int32_t>(numbers[0]);
+        problem.map = std::string{fields[1].text};
         problem.map_width = static_cast<std::int32_t>(numbers[1]);
         problem.map_height = static_cast<std::int32_t>(numbers[2]);
         problem.start = point{static_cast<std::int32_t>(numbers[3]), static_cast<std::int32_t>(numbers[4])};
         problem.goal = point{static_cast<std::int32_t>(numbers[5]), static_cast<std::int32_t>(numbers[6])};
-        if (static_cast<std::int64_t>(problem.map_width) * problem.map_height > max_grid_cells) {
-            return reader.fail("scenario map size " + std::to_string(problem.map_width) + " x " +
-                                   std::to_string(problem.map_height) + " exceeds the limit of " +
-                                   std::to_string(max_grid_cells) + " cells",
-                               fields[2].column);
+        if (static_cast<std::int64_t>(problem.map_width) * problem.map_height > limits_.cell_limit()) {
+            return reader_.fail("scenario map size " + std::to_string(problem.map_width) + " x " +
+                                    std::to_string(problem.map_height) + " exceeds the limit of " +
+                                    std::to_string(limits_.cell_limit()) + " cells (read_options::max_cells)",
+                                fields[2].column);
         }
         if (problem.start.x >= problem.map_width || problem.start.y >= problem.map_height ||
             problem.goal.x >= problem.map_width || problem.goal.y >= problem.map_height) {
-            return reader.fail("start or goal lies outside the scenario's " +
-                                   std::to_string(problem.map_width) + " x " +
-                                   std::to_string(problem.map_height) + " map",
-                               fields[4].column);
+            return reader_.fail("start or goal lies outside the scenario's " +
+                                    std::to_string(problem.map_width) + " x " +
+                                    std::to_string(problem.map_height) + " map",
+                                fields[4].column);
         }
         const auto length = detail::parse_finite(fields[8].text);
         if (!length || *length < 0) {
-            return reader.fail("optimal length '" + std::string{fields[8].text} +
-                                   "' is not a finite non-negative number",
-                               fields[8].column);
+            return reader_.fail("optimal length " + quote_token(fields[8].text) +
+                                    " is not a finite non-negative number",
+                                fields[8].column);
         }
         problem.optimal_length = *length;
-        problem.line = reader.line();
+        problem.line = reader_.line();
+        return true;
+    }
+
+    detail::line_reader reader_;
+    read_options limits_;
+    std::string version_;
+    std::string line_;
+};
+
+/// Reads a whole `.scen` (see scenario_stream for the format) without throwing. A file of more
+/// than `limits.max_scenario_problems` problems is refused at the first problem past the limit
+/// (stream longer files with scenario_stream).
+[[nodiscard]] inline parse_result<scenario> try_read_scenario(std::istream &in,
+                                                              std::string_view file = "<stream>",
+                                                              read_options limits = {}) {
+    scenario_stream stream{in, file, limits};
+    scenario result;
+    scenario_problem problem;
+    for (;;) {
+        auto more = stream.next(problem);
+        if (!more) { return more.error(); }
+        if (!more.value()) { break; }
+        if (result.problems.size() >= limits.max_scenario_problems) {
+            return stream.fail("more than " + std::to_string(limits.max_scenario_problems) +
+                               " problems (read_options::max_scenario_problems; scenario_stream reads "
+                               "any number)");
+        }
         result.problems.push_back(std::move(problem));
     }
-    if (result.version.empty()) { return parse_failure{std::string{file}, 0, 0, "empty scenario file"}; }
+    result.version = stream.version();
     return result;
 }
 
 /// Loads a `.scen` file without throwing.
-[[nodiscard]] inline parse_result<scenario> try_load_scenario(const std::filesystem::path &path) {
+[[nodiscard]] inline parse_result<scenario> try_load_scenario(const std::filesystem::path &path,
+                                                              read_options limits = {}) {
     auto in = detail::open_input(path);
     if (!in) { return in.error(); }
-    return try_read_scenario(in.value(), path.string());
+    return try_read_scenario(in.value(), path.string(), limits);
 }
 
 /// Where the map of the scenario file `scen_path` is: `X.map` beside `X.map.scen` when it
@@ -1336,36 +2032,147 @@ template<typename Cell>
     return scaled;
 }
 
-/// `map` at the size `problem` expects: itself when the sizes agree, scaled otherwise.
+/// `map` at the size `problem` expects: itself when the sizes agree, scaled otherwise. Checks
+/// no budget: for sizes read from a file use basic_scaled_map_cache, which does.
 template<typename Cell>
 [[nodiscard]] basic_grid<Cell> fit_to_scenario(const basic_grid<Cell> &map, const scenario_problem &problem) {
     if (map.width() == problem.map_width && map.height() == problem.map_height) { return map; }
     return scale_nearest(map, problem.map_width, problem.map_height);
 }
 
+/// A map at one scenario size, as basic_scaled_map_cache::fit returns it.
+template<typename Cell = std::uint8_t>
+struct basic_fitted_map {
+    const basic_grid<Cell> *map{nullptr}; ///< The source itself or a cached scaled copy.
+    /// 0 for the source; otherwise a number no other copy of this cache has had, so a caller
+    /// that built something on a copy (a solver) knows to rebuild it when the id changes, even
+    /// if a new copy happens to reuse the address of an evicted one.
+    std::uint64_t id{0};
+};
+
+/// Scaled copies of one map for the sizes a `.scen` asks for, kept for reuse with a bound: at
+/// most `max_maps` copies, whose cells together stay within `limits.max_cells`. A size whose
+/// copy alone would exceed the budget is refused with a failure naming the scenario file, its
+/// line and the limit; room for a new copy is made by dropping the least recently used ones.
+/// The source map must outlive the cache; a pointer from fit() stays valid until a later fit()
+/// drops that copy (its id no longer returned).
+///
+///     scaled_map_cache maps{loaded.map};
+///     std::uint64_t built_for = ~0ull; std::unique_ptr<solver> solve;
+///     for (const auto &problem : scen.problems) {
+///         auto fitted = maps.fit(problem, scen_file);
+///         if (!fitted) { /* fitted.error() */ }
+///         if (fitted.value().id != built_for) { solve = make(*fitted.value().map); built_for = fitted.value().id; }
+///     }
+template<typename Cell = std::uint8_t>
+class basic_scaled_map_cache {
+public:
+    /// Default bound on the number of scaled copies kept.
+    static constexpr std::size_t default_max_maps = 4;
+
+    /// A cache of scaled copies of `source` (which must outlive it).
+    explicit basic_scaled_map_cache(const basic_grid<Cell> &source, read_options limits = {},
+                                    std::size_t max_maps = default_max_maps)
+        : source_{&source}, limits_{limits}, max_maps_{max_maps == 0 ? 1 : max_maps} {}
+
+    /// The map at `width` x `height`: the source when the sizes agree, else a scaled copy
+    /// (made now, or kept from before). `file` and `line` name the request in a failure.
+    [[nodiscard]] parse_result<basic_fitted_map<Cell>> fit(std::int32_t width, std::int32_t height,
+                                                           std::string_view file = "<scenario>",
+                                                           std::size_t line = 0) {
+        if (width == source_->width() && height == source_->height()) {
+            return basic_fitted_map<Cell>{source_, 0};
+        }
+        const std::int64_t cells = static_cast<std::int64_t>(width) * static_cast<std::int64_t>(height);
+        if (width <= 0 || height <= 0 || width > max_grid_side || height > max_grid_side ||
+            cells > limits_.cell_limit()) {
+            return parse_failure{std::string{file}, line, 0,
+                                 "the map scaled to " + std::to_string(width) + " x " + std::to_string(height) +
+                                     " would exceed the limit of " + std::to_string(limits_.cell_limit()) +
+                                     " cells (read_options::max_cells)"};
+        }
+        if (source_->width() <= 0 || source_->height() <= 0) {
+            return parse_failure{std::string{file}, line, 0, "an empty map cannot be scaled"};
+        }
+        ++clock_;
+        for (auto &held : entries_) {
+            if (held.map.width() == width && held.map.height() == height) {
+                held.used = clock_;
+                return basic_fitted_map<Cell>{&held.map, held.id};
+            }
+        }
+        // Drop the least recently used copies until the new one fits both bounds.
+        while (!entries_.empty() && (entries_.size() >= max_maps_ || cells_ + cells > limits_.cell_limit())) {
+            auto oldest = entries_.begin();
+            for (auto it = entries_.begin(); it != entries_.end(); ++it) {
+                if (it->used < oldest->used) { oldest = it; }
+            }
+            cells_ -= oldest->cells;
+            entries_.erase(oldest);
+        }
+        entries_.push_back(entry{scale_nearest(*source_, width, height), cells, ++next_id_, clock_});
+        cells_ += cells;
+        return basic_fitted_map<Cell>{&entries_.back().map, entries_.back().id};
+    }
+
+    /// The map at the size `problem` expects (see the other overload); a failure names `file`
+    /// and the problem's line.
+    [[nodiscard]] parse_result<basic_fitted_map<Cell>> fit(const scenario_problem &problem,
+                                                           std::string_view file = "<scenario>") {
+        return fit(problem.map_width, problem.map_height, file, problem.line);
+    }
+
+    /// Number of scaled copies held (the source is not counted).
+    [[nodiscard]] std::size_t size() const noexcept { return entries_.size(); }
+    /// Cells of all scaled copies held.
+    [[nodiscard]] std::int64_t cells() const noexcept { return cells_; }
+    /// The bound on the number of copies.
+    [[nodiscard]] std::size_t max_maps() const noexcept { return max_maps_; }
+
+private:
+    struct entry {
+        basic_grid<Cell> map;
+        std::int64_t cells;
+        std::uint64_t id;
+        std::uint64_t used;
+    };
+    const basic_grid<Cell> *source_;
+    read_options limits_;
+    std::size_t max_maps_;
+    std::list<entry> entries_; // a list: adding or dropping one copy never moves the others
+    std::int64_t cells_{0};
+    std::uint64_t next_id_{0};
+    std::uint64_t clock_{0};
+};
+
+/// The cache for the default one-byte grid.
+using scaled_map_cache = basic_scaled_map_cache<>;
+
 #if PATHFINDER_HAS_EXCEPTIONS
 /// Reads a MovingAI `.map`; throws parse_error.
 [[nodiscard]] inline grid read_movingai_map(std::istream &in, std::string_view file = "<stream>",
-                                            movingai_options options = {}) {
-    auto result = try_read_movingai_map(in, file, options);
+                                            movingai_options options = {}, read_options limits = {}) {
+    auto result = try_read_movingai_map(in, file, options, limits);
     if (!result) { throw parse_error{result.error()}; }
     return std::move(result).value();
 }
 /// Loads a MovingAI `.map` file; throws parse_error.
-[[nodiscard]] inline grid load_movingai_map(const std::filesystem::path &path, movingai_options options = {}) {
-    auto result = try_load_movingai_map(path, options);
+[[nodiscard]] inline grid load_movingai_map(const std::filesystem::path &path, movingai_options options = {},
+                                            read_options limits = {}) {
+    auto result = try_load_movingai_map(path, options, limits);
     if (!result) { throw parse_error{result.error()}; }
     return std::move(result).value();
 }
 /// Reads a `.scen`; throws parse_error.
-[[nodiscard]] inline scenario read_scenario(std::istream &in, std::string_view file = "<stream>") {
-    auto result = try_read_scenario(in, file);
+[[nodiscard]] inline scenario read_scenario(std::istream &in, std::string_view file = "<stream>",
+                                            read_options limits = {}) {
+    auto result = try_read_scenario(in, file, limits);
     if (!result) { throw parse_error{result.error()}; }
     return std::move(result).value();
 }
 /// Loads a `.scen` file; throws parse_error.
-[[nodiscard]] inline scenario load_scenario(const std::filesystem::path &path) {
-    auto result = try_load_scenario(path);
+[[nodiscard]] inline scenario load_scenario(const std::filesystem::path &path, read_options limits = {}) {
+    auto result = try_load_scenario(path, limits);
     if (!result) { throw parse_error{result.error()}; }
     return std::move(result).value();
 }
@@ -1404,20 +2211,24 @@ struct loaded_map {
 };
 
 /// Reads a map of either format without throwing: a text whose first non-blank line starts with
-/// `type ` is MovingAI, anything else ASCII.
+/// `type ` is MovingAI, anything else ASCII (a leading UTF-8 byte-order mark is skipped either
+/// way). `limits` is passed to the reader.
 [[nodiscard]] inline parse_result<loaded_map> try_read_map(std::istream &in, std::string_view file,
-                                                           movingai_options options = {}) {
+                                                           movingai_options options = {},
+                                                           read_options limits = {}) {
     std::ostringstream buffer;
     buffer << in.rdbuf();
     const std::string text = buffer.str();
-    const auto first = text.find_first_not_of(" \t\r\n");
+    std::string_view body{text};
+    skip_bom(body);
+    const auto first = body.find_first_not_of(" \t\r\n");
     std::istringstream stream{text};
-    if (first != std::string::npos && text.compare(first, 5, "type ") == 0) {
-        auto result = try_read_movingai_map(stream, file, options);
+    if (first != std::string_view::npos && body.compare(first, 5, "type ") == 0) {
+        auto result = try_read_movingai_map(stream, file, options, limits);
         if (!result) { return result.error(); }
         return loaded_map{std::move(result).value(), std::nullopt, std::nullopt, map_format::movingai};
     }
-    auto result = try_read_ascii_map(stream, file);
+    auto result = try_read_ascii_map(stream, file, limits);
     if (!result) { return result.error(); }
     auto &ascii = result.value();
     return loaded_map{std::move(ascii.map), ascii.start, ascii.goal, map_format::ascii};
@@ -1425,16 +2236,18 @@ struct loaded_map {
 
 /// Loads a map file of either format without throwing.
 [[nodiscard]] inline parse_result<loaded_map> try_load_map(const std::filesystem::path &path,
-                                                           movingai_options options = {}) {
+                                                           movingai_options options = {},
+                                                           read_options limits = {}) {
     auto in = detail::open_input(path);
     if (!in) { return in.error(); }
-    return try_read_map(in.value(), path.string(), options);
+    return try_read_map(in.value(), path.string(), options, limits);
 }
 
 #if PATHFINDER_HAS_EXCEPTIONS
 /// Loads a map file of either format; throws parse_error naming file, line and column.
-[[nodiscard]] inline loaded_map load_map(const std::filesystem::path &path, movingai_options options = {}) {
-    auto result = try_load_map(path, options);
+[[nodiscard]] inline loaded_map load_map(const std::filesystem::path &path, movingai_options options = {},
+                                         read_options limits = {}) {
+    auto result = try_load_map(path, options, limits);
     if (!result) { throw parse_error{result.error()}; }
     return std::move(result).value();
 }
