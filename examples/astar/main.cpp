@@ -131,24 +131,6 @@ private:
     std::unique_ptr<jps_plus> jps_plus_;
 };
 
-std::string render(const grid &map, const std::vector<point> &path, std::optional<point> start,
-                   std::optional<point> goal) {
-    std::vector<std::string> rows(static_cast<std::size_t>(map.height()));
-    for (std::int32_t y = 0; y < map.height(); ++y) {
-        for (std::int32_t x = 0; x < map.width(); ++x) {
-            const auto cost = map.cost(x, y);
-            char c = cost == 0 ? '#' : (map.hazard(x, y) ? 'X' : (cost == 1 ? '.' : static_cast<char>(cost <= 9 ? '0' + cost : '+')));
-            rows[static_cast<std::size_t>(y)].push_back(c);
-        }
-    }
-    for (const point p : path) { rows[static_cast<std::size_t>(p.y)][static_cast<std::size_t>(p.x)] = '*'; }
-    if (start) { rows[static_cast<std::size_t>(start->y)][static_cast<std::size_t>(start->x)] = 'S'; }
-    if (goal) { rows[static_cast<std::size_t>(goal->y)][static_cast<std::size_t>(goal->x)] = 'G'; }
-    std::string text;
-    for (const auto &row : rows) { text += row + '\n'; }
-    return text;
-}
-
 int solve_scenario(const loaded_map &loaded, const settings &s, search_options options) {
     const scenario scen = load_scenario(s.scen_file, s.limits);
     // Scaled copies for the sizes the .scen declares, bounded in number and cells (a .scen that
@@ -290,7 +272,7 @@ int run(const settings &s) {
         }
         fmt::print("expanded   {}  generated {}  time {:.1f} us\n", result.expanded, result.generated, micros);
     }
-    if (s.render) { fmt::print("{}", render(loaded.map, cells, start, goal)); }
+    if (s.render) { fmt::print("{}", render_ascii(loaded.map, cells, start, goal)); }
     return result.found() ? 0 : 1;
 }
 

@@ -247,29 +247,6 @@ summary run_value_iteration(const settings &s, const environment &env) {
     return out;
 }
 
-char cell_symbol(const grid &map, point p) {
-    const auto cost = map.cost(p);
-    if (cost == 0) { return '#'; }
-    if (map.hazard(p)) { return 'X'; }
-    return cost == 1 ? '.' : (cost <= 9 ? static_cast<char>('0' + cost) : '+');
-}
-
-std::string render(const grid &map, const environment &env, const std::vector<point> &path) {
-    std::vector<std::string> rows;
-    for (std::int32_t y = 0; y < map.height(); ++y) {
-        std::string row;
-        for (std::int32_t x = 0; x < map.width(); ++x) { row += cell_symbol(map, point{x, y}); }
-        rows.push_back(std::move(row));
-    }
-    const auto mark = [&rows](point p, char c) { rows[static_cast<std::size_t>(p.y)][static_cast<std::size_t>(p.x)] = c; };
-    for (const point p : path) { mark(p, '*'); }
-    mark(env.start(), 'S');
-    mark(env.goal(), 'G');
-    std::string text;
-    for (const auto &row : rows) { text += row + '\n'; }
-    return text;
-}
-
 int run(const settings &s) {
     const loaded_map loaded = load_map(s.map_file, {}, s.limits);
     const point start = endpoint(loaded, s, "--start", s.start, loaded.start, "start 'S'");
@@ -347,7 +324,7 @@ int run(const settings &s) {
             fmt::print("to greedy optimal {}\n", show(*out.to_optimal));
         }
     }
-    if (s.render) { fmt::print(s.json ? stderr : stdout, "{}", render(loaded.map, env, g.path)); }
+    if (s.render) { fmt::print(s.json ? stderr : stdout, "{}", render_ascii(loaded.map, g.path, env.start(), env.goal())); }
     return 0;
 }
 

@@ -157,6 +157,36 @@ struct ascii_map {
     return cost <= 9 ? static_cast<char>('0' + cost) : '\0';
 }
 
+/// `map` drawn for a terminal, with `path` marked '*' and the start and goal as 'S' and 'G': the
+/// ASCII format's symbols, '+' for costs above 9 and 'X' for every hazard (so it always has a
+/// form, unlike write_ascii_map; it is for looking at, not for reading back). Points off the map
+/// are ignored.
+[[nodiscard]] inline std::string render_ascii(const grid &map, const std::vector<point> &path = {},
+                                              std::optional<point> start = std::nullopt,
+                                              std::optional<point> goal = std::nullopt) {
+    std::string text;
+    text.reserve(static_cast<std::size_t>(map.width() + 1) * static_cast<std::size_t>(map.height()));
+    for (std::int32_t y = 0; y < map.height(); ++y) {
+        for (std::int32_t x = 0; x < map.width(); ++x) {
+            const auto cost = map.cost(x, y);
+            text.push_back(cost == grid::blocked ? '#'
+                           : map.hazard(x, y)   ? 'X'
+                           : cost == 1          ? '.'
+                           : cost <= 9          ? static_cast<char>('0' + cost)
+                                                : '+');
+        }
+        text.push_back('\n');
+    }
+    const auto mark = [&](point p, char symbol) {
+        if (!map.contains(p)) { return; }
+        text[static_cast<std::size_t>(p.y) * static_cast<std::size_t>(map.width() + 1) + static_cast<std::size_t>(p.x)] = symbol;
+    };
+    for (const point p : path) { mark(p, '*'); }
+    if (start) { mark(*start, 'S'); }
+    if (goal) { mark(*goal, 'G'); }
+    return text;
+}
+
 #if PATHFINDER_HAS_EXCEPTIONS
 /// Reads an ASCII map; throws parse_error naming file, line and column.
 [[nodiscard]] inline ascii_map read_ascii_map(std::istream &in, std::string_view file = "<stream>",
