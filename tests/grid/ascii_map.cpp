@@ -219,7 +219,7 @@ TEST_CASE("render_ascii draws costs, hazards, the path, start and goal", "[ascii
     // Hand-drawn: costs 1..9 keep their digit, a hazard is X, the path '*' under S and G.
     const auto m = parse_ascii_map("S..#\n.3X.\n...G\n");
     const std::vector<pathfinder::point> path{{0, 0}, {1, 0}, {2, 0}, {2, 1}, {3, 1}, {3, 2}};
-    CHECK(pathfinder::render_ascii(m.map, path, m.start, m.goal) == "S**#\n.3*.\n...G\n");
+    CHECK(pathfinder::render_ascii(m.map, path, m.start, m.goal) == "S**#\n.3**\n...G\n");
     CHECK(pathfinder::render_ascii(m.map) == "...#\n.3X.\n....\n");
     // A point off the map is ignored, not written out of bounds.
     CHECK(pathfinder::render_ascii(m.map, {{9, 9}, {-1, 0}}) == "...#\n.3X.\n....\n");
