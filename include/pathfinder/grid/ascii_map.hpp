@@ -191,22 +191,16 @@ struct ascii_map {
 /// Reads an ASCII map; throws parse_error naming file, line and column.
 [[nodiscard]] inline ascii_map read_ascii_map(std::istream &in, std::string_view file = "<stream>",
                                               read_options limits = {}) {
-    auto result = try_read_ascii_map(in, file, limits);
-    if (!result) { throw parse_error{result.error()}; }
-    return std::move(result).value();
+    return value_or_throw(try_read_ascii_map(in, file, limits));
 }
 /// Reads an ASCII map from text in memory; throws parse_error.
 [[nodiscard]] inline ascii_map parse_ascii_map(std::string_view text, std::string_view file = "<string>",
                                                read_options limits = {}) {
-    auto result = try_parse_ascii_map(text, file, limits);
-    if (!result) { throw parse_error{result.error()}; }
-    return std::move(result).value();
+    return value_or_throw(try_parse_ascii_map(text, file, limits));
 }
 /// Loads an ASCII map file; throws parse_error.
 [[nodiscard]] inline ascii_map load_ascii_map(const std::filesystem::path &path, read_options limits = {}) {
-    auto result = try_load_ascii_map(path, limits);
-    if (!result) { throw parse_error{result.error()}; }
-    return std::move(result).value();
+    return value_or_throw(try_load_ascii_map(path, limits));
 }
 
 /// Writes `map` in the ASCII format (comments first). Throws std::invalid_argument when a cell

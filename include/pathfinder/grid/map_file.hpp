@@ -68,9 +68,7 @@ struct loaded_map {
 /// Loads a map file of either format; throws parse_error naming file, line and column.
 [[nodiscard]] inline loaded_map load_map(const std::filesystem::path &path, movingai_options options = {},
                                          read_options limits = {}) {
-    auto result = try_load_map(path, options, limits);
-    if (!result) { throw parse_error{result.error()}; }
-    return std::move(result).value();
+    return value_or_throw(try_load_map(path, options, limits));
 }
 #endif
 

@@ -455,29 +455,21 @@ using scaled_map_cache = basic_scaled_map_cache<>;
 /// Reads a MovingAI `.map`; throws parse_error.
 [[nodiscard]] inline grid read_movingai_map(std::istream &in, std::string_view file = "<stream>",
                                             movingai_options options = {}, read_options limits = {}) {
-    auto result = try_read_movingai_map(in, file, options, limits);
-    if (!result) { throw parse_error{result.error()}; }
-    return std::move(result).value();
+    return value_or_throw(try_read_movingai_map(in, file, options, limits));
 }
 /// Loads a MovingAI `.map` file; throws parse_error.
 [[nodiscard]] inline grid load_movingai_map(const std::filesystem::path &path, movingai_options options = {},
                                             read_options limits = {}) {
-    auto result = try_load_movingai_map(path, options, limits);
-    if (!result) { throw parse_error{result.error()}; }
-    return std::move(result).value();
+    return value_or_throw(try_load_movingai_map(path, options, limits));
 }
 /// Reads a `.scen`; throws parse_error.
 [[nodiscard]] inline scenario read_scenario(std::istream &in, std::string_view file = "<stream>",
                                             read_options limits = {}) {
-    auto result = try_read_scenario(in, file, limits);
-    if (!result) { throw parse_error{result.error()}; }
-    return std::move(result).value();
+    return value_or_throw(try_read_scenario(in, file, limits));
 }
 /// Loads a `.scen` file; throws parse_error.
 [[nodiscard]] inline scenario load_scenario(const std::filesystem::path &path, read_options limits = {}) {
-    auto result = try_load_scenario(path, limits);
-    if (!result) { throw parse_error{result.error()}; }
-    return std::move(result).value();
+    return value_or_throw(try_load_scenario(path, limits));
 }
 #endif
 

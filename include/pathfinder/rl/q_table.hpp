@@ -293,9 +293,7 @@ public:
     [[nodiscard]] static basic_q_table load(const std::filesystem::path &path,
                                             std::optional<std::size_t> expected_states = std::nullopt,
                                             read_options limits = {}) {
-        auto result = try_load(path, expected_states, limits);
-        if (!result) { throw parse_error{result.error()}; }
-        return std::move(result).value();
+        return value_or_throw(try_load(path, expected_states, limits));
     }
 #endif
 
