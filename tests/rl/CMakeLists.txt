@@ -60,3 +60,6 @@ function(pathfinder_qlearn_cli_tests)
 endfunction()
 
 pathfinder_qlearn_cli_tests()
+
+# The DQN tests (Eigen only) live in their own folder.
+add_subdirectory(dqn)

@@ -1,0 +1,342 @@
+// SPDX-License-Identifier: MIT
+#ifndef PATHFINDER_RL_DQN_HPP
+#define PATHFINDER_RL_DQN_HPP
+
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "../config/config.hpp"
+#include "../core/random.hpp"
+#include "../schedule/schedules.hpp"
+#include "environment.hpp"
+#include "mlp.hpp"
+#include "multi_map_environment.hpp"
+#include "replay_buffer.hpp"
+
+namespace pathfinder {
+
+/// Hyperparameters of a dqn_agent.
+struct dqn_config {
+    std::vector<std::size_t> hidden{default_hidden_sizes}; ///< Hidden layer sizes (ReLU).
+    double gamma{0.99};                     ///< Discount.
+    adam_config optimiser{5e-4};            ///< Adam; learning rate 5e-4.
+    float huber_delta{1.0f};                ///< Huber loss threshold.
+    float max_gradient_norm{10.0f};         ///< Global gradient-norm clip; <= 0: off.
+    std::size_t batch_size{64};             ///< Minibatch size.
+    std::size_t replay_capacity{50000};     ///< Ring buffer capacity (transitions).
+    std::uint64_t learning_starts{1000};    ///< Environment steps before the first update.
+    std::uint32_t train_period{1};          ///< Environment steps per gradient update.
+    /// Hard target update: the target network copies the online one every `target_period`
+    /// gradient updates (used when tau is 0).
+    std::uint32_t target_period{1000};
+    /// Polyak averaging: when > 0, after every update target = tau online + (1 - tau) target.
+    double tau{0.0};
+    bool double_q{true};                    ///< Double-DQN targets (van Hasselt et al. 2016).
+    /// Exploration rate as a function of the environment step (epsilon-greedy).
+    schedule epsilon{linear_schedule{1.0, 0.05, 50000}};
+    /// Root seed: the network is initialised from derive_seed(seed, 0), exploration draws from
+    /// rng(derive_seed(seed, 1)), minibatches from rng(derive_seed(seed, 2)).
+    std::uint64_t seed{0};
+};
+
+/// Bytes a DQN agent holds, by part.
+struct dqn_memory {
+    std::size_t weights{0};   ///< Online and target parameters.
+    std::size_t optimiser{0}; ///< Adam's moment estimates.
+    std::size_t replay{0};    ///< Replay buffer storage.
+    std::size_t workspace{0}; ///< Gradients and the pass buffers.
+
+    /// All parts together.
+    [[nodiscard]] constexpr std::size_t total() const noexcept { return weights + optimiser + replay + workspace; }
+};
+
+/// Deep Q-network (Mnih et al. 2015) on fixed-width float observations with 4 actions: an
+/// online and a target basic_mlp, Adam on the Huber loss of the chosen action's Q-value,
+/// gradient-norm clipping, experience replay, a hard (every C updates) or Polyak target update
+/// and Double-DQN targets y = r + gamma Q_target(s', argmax_a Q_online(s', a)) (plain DQN:
+/// max_a Q_target(s', a)); transitions that terminated have y = r, truncated ones bootstrap.
+/// Single-threaded and deterministic: same seed, same build, the same weights bit for bit.
+class dqn_agent {
+public:
+    /// Number of actions.
+    static constexpr std::uint32_t actions = action::count;
+
+    /// An agent for observations `observation_width` floats wide.
+    dqn_agent(std::size_t observation_width, dqn_config config = {})
+        : config_{std::move(config)}, online_{observation_width, config_.hidden, actions, derive_seed(config_.seed, 0)},
+          target_{online_}, optimiser_{online_, config_.optimiser},
+          replay_{config_.replay_capacity, observation_width}, explore_{derive_seed(config_.seed, 1)},
+          sampler_{derive_seed(config_.seed, 2)} {
+        PATHFINDER_ASSERT(config_.batch_size >= 1, "the batch size must be at least 1");
+        PATHFINDER_ASSERT(config_.train_period >= 1, "train_period must be at least 1");
+        const auto b = static_cast<Eigen::Index>(config_.batch_size);
+        const auto w = static_cast<Eigen::Index>(observation_width);
+        batch_.resize(w, b);
+        next_batch_.resize(w, b);
+        grad_.setZero(actions, b);
+        slots_.resize(config_.batch_size);
+        next_actions_.resize(config_.batch_size);
+        targets_.resize(1, b);
+        chosen_.resize(1, b);
+        output_.resize(actions);
+    }
+
+    /// The hyperparameters.
+    [[nodiscard]] const dqn_config &config() const noexcept { return config_; }
+    /// Floats per observation.
+    [[nodiscard]] std::size_t observation_width() const noexcept { return online_.inputs(); }
+    /// The online network.
+    [[nodiscard]] const mlp &network() const noexcept { return online_; }
+    /// The target network.
+    [[nodiscard]] const mlp &target_network() const noexcept { return target_; }
+    /// The replay buffer.
+    [[nodiscard]] const replay_buffer &replay() const noexcept { return replay_; }
+    /// Environment steps seen (transitions remembered).
+    [[nodiscard]] std::uint64_t environment_steps() const noexcept { return env_steps_; }
+    /// Gradient updates made.
+    [[nodiscard]] std::uint64_t updates() const noexcept { return updates_; }
+    /// Exploration rate at the current environment step.
+    [[nodiscard]] double epsilon() const noexcept { return config_.epsilon(env_steps_); }
+    /// Bytes held, by part.
+    [[nodiscard]] dqn_memory memory() const noexcept {
+        return dqn_memory{online_.parameter_bytes() + target_.parameter_bytes(), optimiser_.bytes(), replay_.bytes(),
+                          online_.workspace_bytes() + target_.workspace_bytes()};
+    }
+
+    /// Q-values of one observation into `q` (4 floats), from the online network.
+    void q_values(const float *observation, float *q) const { online_.predict(observation, q, scratch_); }
+    /// The greedy action: the first action of largest Q (deterministic).
+    [[nodiscard]] std::uint32_t greedy(const float *observation) const {
+        q_values(observation, output_.data());
+        std::uint32_t best = 0;
+        for (std::uint32_t a = 1; a < actions; ++a) {
+            if (output_[a] > output_[best]) { best = a; }
+        }
+        return best;
+    }
+    /// Epsilon-greedy at the current environment step's epsilon, drawn from the agent's
+    /// exploration generator.
+    [[nodiscard]] std::uint32_t act(const float *observation) {
+        if (explore_.bernoulli(epsilon())) { return explore_.uniform_below(actions); }
+        return greedy(observation);
+    }
+
+    /// Stores a transition and, every train_period steps after learning_starts, makes one
+    /// gradient update. `terminated`: the episode ended in a terminal state (no bootstrap); a
+    /// truncated step passes false. Returns the update's loss, or -1 when none was made.
+    float observe(const float *observation, std::uint32_t action, float reward, const float *next_observation,
+                  bool terminated) {
+        replay_.push(observation, action, reward, next_observation, terminated);
+        ++env_steps_;
+        if (env_steps_ >= config_.learning_starts && env_steps_ % config_.train_period == 0) { return learn(); }
+        return -1.0f;
+    }
+
+    /// One gradient update on a minibatch drawn uniformly from the replay buffer; returns the
+    /// Huber loss before the update. Precondition: the buffer is not empty. Allocates nothing
+    /// after the first call.
+    float learn() {
+        const std::size_t n = config_.batch_size;
+        replay_.sample(n, sampler_, slots_.data());
+        const auto w = static_cast<Eigen::Index>(observation_width());
+        for (std::size_t b = 0; b < n; ++b) {
+            const auto col = static_cast<Eigen::Index>(b);
+            batch_.col(col) = Eigen::Map<const Eigen::VectorXf>{replay_.observation(slots_[b]), w};
+            next_batch_.col(col) = Eigen::Map<const Eigen::VectorXf>{replay_.next_observation(slots_[b]), w};
+        }
+        // Bootstrap values: the action from the online net (Double DQN) or the target's own max.
+        if (config_.double_q) {
+            const mlp::matrix &q_next_online = online_.forward(next_batch_);
+            for (std::size_t b = 0; b < n; ++b) {
+                Eigen::Index best = 0;
+                q_next_online.col(static_cast<Eigen::Index>(b)).maxCoeff(&best);
+                next_actions_[b] = best;
+            }
+        }
+        const mlp::matrix &q_next = target_.forward(next_batch_);
+        const auto gamma = static_cast<float>(config_.gamma);
+        for (std::size_t b = 0; b < n; ++b) {
+            const auto col = static_cast<Eigen::Index>(b);
+            float bootstrap = 0.0f;
+            if (!replay_.terminated(slots_[b])) {
+                bootstrap = config_.double_q ? q_next(next_actions_[b], col) : q_next.col(col).maxCoeff();
+            }
+            targets_(0, col) = replay_.reward(slots_[b]) + gamma * bootstrap;
+        }
+        const mlp::matrix &q = online_.forward(batch_);
+        for (std::size_t b = 0; b < n; ++b) {
+            const auto col = static_cast<Eigen::Index>(b);
+            chosen_(0, col) = q(static_cast<Eigen::Index>(replay_.action(slots_[b])), col);
+        }
+        const float loss = huber_loss(chosen_, targets_, config_.huber_delta, chosen_grad_);
+        grad_.setZero();
+        for (std::size_t b = 0; b < n; ++b) {
+            const auto col = static_cast<Eigen::Index>(b);
+            grad_(static_cast<Eigen::Index>(replay_.action(slots_[b])), col) = chosen_grad_(0, col);
+        }
+        online_.backward(grad_);
+        online_.clip_gradients(config_.max_gradient_norm);
+        optimiser_.step(online_);
+        ++updates_;
+        if (config_.tau > 0.0) {
+            target_.blend_parameters(online_, static_cast<float>(config_.tau));
+        } else if (updates_ % config_.target_period == 0) {
+            target_.copy_parameters(online_);
+        }
+        return loss;
+    }
+
+    /// Saves the online network (mlp text format).
+    void save(const std::filesystem::path &path) const { online_.save(path); }
+    /// Replaces both networks by `net`. Precondition: same sizes as network().
+    void set_network(const mlp &net) {
+        PATHFINDER_ASSERT(net.sizes() == online_.sizes(), "network of the wrong shape");
+        online_.copy_parameters(net);
+        target_.copy_parameters(net);
+    }
+    /// Loads the online (and target) network from `path`; throws parse_error naming the file,
+    /// the line and the reason, e.g. a network of another shape.
+    void load(const std::filesystem::path &path) { set_network(mlp::load(path, online_.sizes())); }
+
+private:
+    dqn_config config_;
+    mlp online_;
+    mlp target_;
+    adam optimiser_;
+    replay_buffer replay_;
+    rng explore_;
+    rng sampler_;
+    std::uint64_t env_steps_{0};
+    std::uint64_t updates_{0};
+    mlp::matrix batch_{}, next_batch_{}, grad_{}, targets_{}, chosen_{}, chosen_grad_{};
+    std::vector<std::size_t> slots_{};
+    std::vector<Eigen::Index> next_actions_{};
+    mutable std::vector<mlp::vector> scratch_{};
+    mutable std::vector<float> output_{};
+};
+
+/// What one training episode did.
+struct dqn_episode {
+    std::uint64_t end_step{0};   ///< The agent's environment step count when it ended.
+    std::uint32_t steps{0};      ///< Steps taken.
+    double episode_return{0.0};  ///< Undiscounted sum of the rewards.
+    bool success{false};         ///< Reached the goal.
+    bool truncated{false};       ///< Stopped by the step cap.
+};
+
+/// Drives a dqn_agent on a multi-map environment: epsilon-greedy steps, each transition
+/// remembered (and learnt from, per the agent's schedule), episodes reset with maps and pairs
+/// drawn from rng(seed). An episode runs on across calls to run(), so training can be paused
+/// for evaluations; set_environment (a curriculum stage change) starts a fresh episode.
+template<typename Cell = std::uint8_t>
+class basic_dqn_trainer {
+public:
+    /// The environment type.
+    using environment_type = basic_multi_map_environment<Cell>;
+
+    /// A trainer of `agent` on `env` (both must outlive it).
+    basic_dqn_trainer(dqn_agent &agent, environment_type &env, std::uint64_t seed)
+        : agent_{&agent}, env_{&env}, world_{seed}, observation_(agent.observation_width()),
+          next_observation_(agent.observation_width()) {
+        PATHFINDER_ASSERT(env.observation_width() == agent.observation_width(), "observation widths differ");
+    }
+
+    /// Switches to another environment (same observation width); the next step starts a new
+    /// episode there.
+    void set_environment(environment_type &env) noexcept {
+        PATHFINDER_ASSERT(env.observation_width() == agent_->observation_width(), "observation widths differ");
+        env_ = &env;
+        in_episode_ = false;
+    }
+
+    /// Runs `steps` environment steps.
+    void run(std::uint64_t steps) {
+        for (std::uint64_t i = 0; i < steps; ++i) {
+            if (!in_episode_) {
+                env_->reset(world_);
+                env_->observe(observation_.data());
+                in_episode_ = true;
+                current_ = dqn_episode{};
+            }
+            const std::uint32_t a = agent_->act(observation_.data());
+            const step_result r = env_->step(a);
+            env_->observe(next_observation_.data());
+            agent_->observe(observation_.data(), a, static_cast<float>(r.reward), next_observation_.data(), r.terminated);
+            ++current_.steps;
+            current_.episode_return += r.reward;
+            if (r.done()) {
+                current_.end_step = agent_->environment_steps();
+                current_.success = r.outcome == step_outcome::goal;
+                current_.truncated = r.truncated;
+                episodes_.push_back(current_);
+                in_episode_ = false;
+            } else {
+                observation_.swap(next_observation_);
+            }
+        }
+    }
+
+    /// The episodes completed so far, in order.
+    [[nodiscard]] const std::vector<dqn_episode> &episodes() const noexcept { return episodes_; }
+
+private:
+    dqn_agent *agent_;
+    environment_type *env_;
+    rng world_;
+    std::vector<float> observation_;
+    std::vector<float> next_observation_;
+    bool in_episode_{false};
+    dqn_episode current_{};
+    std::vector<dqn_episode> episodes_{};
+};
+
+/// The trainer over one-byte grids.
+using dqn_trainer = basic_dqn_trainer<>;
+
+/// One greedy evaluation episode.
+struct dqn_rollout {
+    bool success{false};           ///< Reached the goal within the step cap.
+    std::uint32_t steps{0};        ///< Steps taken.
+    std::int32_t optimal_steps{0}; ///< The task's BFS optimum.
+};
+
+/// Greedy rollouts (epsilon 0, first-max ties) of `agent` on the fixed tasks, under env's step
+/// cap; one result per task. Deterministic: the agent and the environment draw nothing.
+template<typename Cell>
+[[nodiscard]] std::vector<dqn_rollout> evaluate_dqn(const dqn_agent &agent, basic_multi_map_environment<Cell> &env,
+                                                    const std::vector<episode_task> &tasks) {
+    std::vector<dqn_rollout> results;
+    results.reserve(tasks.size());
+    std::vector<float> observation(agent.observation_width());
+    for (const episode_task &task : tasks) {
+        env.reset(task);
+        dqn_rollout rollout{false, 0, task.optimal_steps};
+        for (;;) {
+            env.observe(observation.data());
+            const step_result r = env.step(agent.greedy(observation.data()));
+            ++rollout.steps;
+            if (r.done()) {
+                rollout.success = r.outcome == step_outcome::goal;
+                break;
+            }
+        }
+        results.push_back(rollout);
+    }
+    return results;
+}
+
+/// Fraction of successful rollouts (0 for none).
+[[nodiscard]] inline double success_rate(const std::vector<dqn_rollout> &rollouts) noexcept {
+    if (rollouts.empty()) { return 0.0; }
+    std::size_t ok = 0;
+    for (const auto &r : rollouts) { ok += r.success ? 1 : 0; }
+    return static_cast<double>(ok) / static_cast<double>(rollouts.size());
+}
+
+} // namespace pathfinder
+
+#endif

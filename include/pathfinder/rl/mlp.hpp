@@ -1,0 +1,558 @@
+// SPDX-License-Identifier: MIT
+#ifndef PATHFINDER_RL_MLP_HPP
+#define PATHFINDER_RL_MLP_HPP
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <iterator>
+#include <limits>
+#include <string>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "../config/config.hpp"
+#include "../core/atomic_file.hpp"
+#include "../core/error.hpp"
+#include "../core/random.hpp"
+
+namespace pathfinder {
+
+namespace detail {
+
+/// Splits text into lines of whitespace-separated words, counting lines (for error positions).
+class mlp_lines {
+public:
+    explicit mlp_lines(const std::string &text) : text_{text} {}
+    /// Words of the next line (empty at the end of the text).
+    std::vector<std::string> next() {
+        std::vector<std::string> words;
+        if (pos_ >= text_.size()) {
+            ++line_;
+            return words;
+        }
+        std::size_t end = text_.find('\n', pos_);
+        if (end == std::string::npos) { end = text_.size(); }
+        ++line_;
+        std::size_t i = pos_;
+        while (i < end) {
+            while (i < end && (text_[i] == ' ' || text_[i] == '\t' || text_[i] == '\r')) { ++i; }
+            const std::size_t start = i;
+            while (i < end && text_[i] != ' ' && text_[i] != '\t' && text_[i] != '\r') { ++i; }
+            if (i > start) { words.emplace_back(text_, start, i - start); }
+        }
+        pos_ = end + 1;
+        return words;
+    }
+    /// 1-based number of the line last returned.
+    [[nodiscard]] std::size_t number() const noexcept { return line_; }
+
+private:
+    const std::string &text_;
+    std::size_t pos_{0};
+    std::size_t line_{0};
+};
+
+} // namespace detail
+
+/// Default hidden layer sizes of the Q-network: two layers of 128 ReLU units.
+inline const std::vector<std::size_t> default_hidden_sizes{128, 128};
+
+/// A fully connected network: inputs -> hidden ReLU layers -> linear outputs, with minibatch
+/// forward and backward passes as Eigen matrix products.
+///
+/// A batch is a matrix with one column per sample (inputs x B, column-major), so a sample's
+/// features are contiguous. Layer l computes z_l = W_l a_l + b_l (W_l is out x in), a_{l+1} =
+/// max(z_l, 0) for hidden layers, and the last z is the output. The buffers of the passes live
+/// in the network and keep their size between calls, so repeated passes with the same batch
+/// size allocate nothing. Initialisation is PyTorch's nn.Linear default: W and b uniform in
+/// [-1/sqrt(in), 1/sqrt(in)], drawn from pathfinder::rng (same seed, same weights).
+///
+/// File format (text, `save`/`load`): line 1 `pathfinder-mlp 1 float` (or `double`); line 2
+/// `sizes n0 n1 ... nL` (inputs, hidden sizes, outputs); then for each layer l = 1..L a line
+/// `layer l`, out lines of W_l's rows (in values each) and one line of b_l (out values). Values
+/// are written with max_digits10 significant digits, so a load gives back the same bits.
+template<typename Scalar = float>
+class basic_mlp {
+    static_assert(std::is_floating_point_v<Scalar>, "Scalar must be float or double");
+
+public:
+    /// float or double.
+    using scalar_type = Scalar;
+    /// Column-major dynamic matrix of Scalar.
+    using matrix = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
+    /// Column vector of Scalar.
+    using vector = Eigen::Matrix<Scalar, Eigen::Dynamic, 1>;
+
+    /// An empty network (no layers).
+    basic_mlp() = default;
+
+    /// A network of layer sizes `sizes` = {inputs, hidden..., outputs} initialised from `seed`.
+    /// Precondition: at least two sizes, all positive.
+    basic_mlp(std::vector<std::size_t> sizes, std::uint64_t seed) : sizes_{std::move(sizes)} {
+        PATHFINDER_ASSERT(sizes_.size() >= 2, "a network needs inputs and outputs");
+        allocate();
+        rng random{seed};
+        for (std::size_t l = 0; l < layers(); ++l) {
+            const double bound = 1.0 / std::sqrt(static_cast<double>(sizes_[l]));
+            auto draw = [&] { return static_cast<Scalar>((2.0 * random.uniform01() - 1.0) * bound); };
+            for (Eigen::Index r = 0; r < weights_[l].rows(); ++r) {
+                for (Eigen::Index c = 0; c < weights_[l].cols(); ++c) { weights_[l](r, c) = draw(); }
+            }
+            for (Eigen::Index r = 0; r < biases_[l].size(); ++r) { biases_[l](r) = draw(); }
+        }
+    }
+
+    /// A network with `inputs` inputs, the given hidden sizes and `outputs` outputs.
+    basic_mlp(std::size_t inputs, const std::vector<std::size_t> &hidden, std::size_t outputs,
+              std::uint64_t seed)
+        : basic_mlp{concat(inputs, hidden, outputs), seed} {}
+
+    /// Layer sizes {inputs, hidden..., outputs}.
+    [[nodiscard]] const std::vector<std::size_t> &sizes() const noexcept { return sizes_; }
+    /// Number of weight layers (sizes().size() - 1; 0 for an empty network).
+    [[nodiscard]] std::size_t layers() const noexcept { return sizes_.empty() ? 0 : sizes_.size() - 1; }
+    /// Input width.
+    [[nodiscard]] std::size_t inputs() const noexcept { return sizes_.empty() ? 0 : sizes_.front(); }
+    /// Output width.
+    [[nodiscard]] std::size_t outputs() const noexcept { return sizes_.empty() ? 0 : sizes_.back(); }
+    /// Number of trainable parameters.
+    [[nodiscard]] std::size_t parameters() const noexcept {
+        std::size_t n = 0;
+        for (std::size_t l = 0; l < layers(); ++l) { n += sizes_[l + 1] * (sizes_[l] + 1); }
+        return n;
+    }
+    /// Bytes of the parameters (the weights and biases alone).
+    [[nodiscard]] std::size_t parameter_bytes() const noexcept { return parameters() * sizeof(Scalar); }
+    /// Bytes of the gradients and the pass buffers at the current batch size.
+    [[nodiscard]] std::size_t workspace_bytes() const noexcept {
+        std::size_t n = parameters();
+        for (const auto &m : z_) { n += static_cast<std::size_t>(m.size()); }
+        for (const auto &m : a_) { n += static_cast<std::size_t>(m.size()); }
+        for (const auto &m : delta_) { n += static_cast<std::size_t>(m.size()); }
+        return n * sizeof(Scalar);
+    }
+
+    /// W_l, out x in (0-based l).
+    [[nodiscard]] matrix &weight(std::size_t l) noexcept { return weights_[l]; }
+    /// W_l, out x in (0-based l).
+    [[nodiscard]] const matrix &weight(std::size_t l) const noexcept { return weights_[l]; }
+    /// b_l (0-based l).
+    [[nodiscard]] vector &bias(std::size_t l) noexcept { return biases_[l]; }
+    /// b_l (0-based l).
+    [[nodiscard]] const vector &bias(std::size_t l) const noexcept { return biases_[l]; }
+    /// dLoss/dW_l from the last backward pass.
+    [[nodiscard]] matrix &weight_gradient(std::size_t l) noexcept { return weight_grads_[l]; }
+    /// dLoss/dW_l from the last backward pass.
+    [[nodiscard]] const matrix &weight_gradient(std::size_t l) const noexcept { return weight_grads_[l]; }
+    /// dLoss/db_l from the last backward pass.
+    [[nodiscard]] vector &bias_gradient(std::size_t l) noexcept { return bias_grads_[l]; }
+    /// dLoss/db_l from the last backward pass.
+    [[nodiscard]] const vector &bias_gradient(std::size_t l) const noexcept { return bias_grads_[l]; }
+
+    /// Forward pass of a batch `x` (inputs x B); keeps what backward needs and returns the
+    /// outputs (outputs x B), valid until the next pass.
+    template<typename Derived>
+    const matrix &forward(const Eigen::MatrixBase<Derived> &x) {
+        PATHFINDER_ASSERT(static_cast<std::size_t>(x.rows()) == inputs(), "batch has the wrong width");
+        const Eigen::Index batch = x.cols();
+        a_[0].resize(x.rows(), batch);
+        a_[0] = x;
+        for (std::size_t l = 0; l < layers(); ++l) {
+            z_[l].resize(weights_[l].rows(), batch);
+            z_[l].noalias() = weights_[l] * a_[l];
+            z_[l].colwise() += biases_[l];
+            if (l + 1 < layers()) {
+                a_[l + 1].resize(z_[l].rows(), batch);
+                a_[l + 1] = z_[l].cwiseMax(Scalar{0});
+            }
+        }
+        return z_[layers() - 1];
+    }
+
+    /// Forward pass of one sample `x` (inputs values) into `out` (outputs values) without
+    /// touching the batch buffers of forward/backward; `scratch` is resized as needed.
+    void predict(const Scalar *x, Scalar *out, std::vector<vector> &scratch) const {
+        scratch.resize(2);
+        Eigen::Map<const vector> in{x, static_cast<Eigen::Index>(inputs())};
+        const vector *current = nullptr;
+        for (std::size_t l = 0; l < layers(); ++l) {
+            vector &next = scratch[l % 2];
+            next.resize(weights_[l].rows());
+            if (l == 0) {
+                next.noalias() = weights_[l] * in;
+            } else {
+                next.noalias() = weights_[l] * *current;
+            }
+            next += biases_[l];
+            if (l + 1 < layers()) { next = next.cwiseMax(Scalar{0}); }
+            current = &next;
+        }
+        Eigen::Map<vector>{out, static_cast<Eigen::Index>(outputs())} = *current;
+    }
+
+    /// Backward pass after `forward`: `grad_output` is dLoss/d(outputs) (outputs x B, same B);
+    /// overwrites the parameter gradients.
+    template<typename Derived>
+    void backward(const Eigen::MatrixBase<Derived> &grad_output) {
+        const std::size_t last = layers() - 1;
+        PATHFINDER_ASSERT(grad_output.rows() == z_[last].rows() && grad_output.cols() == z_[last].cols(),
+                          "output gradient has the wrong shape");
+        delta_[last].resize(grad_output.rows(), grad_output.cols());
+        delta_[last] = grad_output;
+        for (std::size_t l = last + 1; l-- > 0;) {
+            weight_grads_[l].noalias() = delta_[l] * a_[l].transpose();
+            bias_grads_[l].noalias() = delta_[l].rowwise().sum();
+            if (l == 0) { break; }
+            delta_[l - 1].resize(weights_[l].cols(), delta_[l].cols());
+            delta_[l - 1].noalias() = weights_[l].transpose() * delta_[l];
+            delta_[l - 1].array() *= (z_[l - 1].array() > Scalar{0}).template cast<Scalar>();
+        }
+    }
+
+    /// Euclidean norm of all parameter gradients together.
+    [[nodiscard]] Scalar gradient_norm() const noexcept {
+        Scalar sum{0};
+        for (std::size_t l = 0; l < layers(); ++l) {
+            sum += weight_grads_[l].squaredNorm() + bias_grads_[l].squaredNorm();
+        }
+        return std::sqrt(sum);
+    }
+
+    /// Gradient-norm clipping (as torch.nn.utils.clip_grad_norm_): when the global norm exceeds
+    /// `max_norm`, every gradient is scaled by max_norm / (norm + 1e-6). Returns the norm before
+    /// clipping. max_norm <= 0 switches clipping off.
+    Scalar clip_gradients(Scalar max_norm) noexcept {
+        const Scalar norm = gradient_norm();
+        if (max_norm > Scalar{0} && norm > max_norm) {
+            const Scalar scale = max_norm / (norm + Scalar{1e-6});
+            for (std::size_t l = 0; l < layers(); ++l) {
+                weight_grads_[l] *= scale;
+                bias_grads_[l] *= scale;
+            }
+        }
+        return norm;
+    }
+
+    /// Copies the parameters of `other` (same sizes) into this network.
+    void copy_parameters(const basic_mlp &other) noexcept {
+        PATHFINDER_ASSERT(other.sizes_ == sizes_, "networks of different shapes");
+        for (std::size_t l = 0; l < layers(); ++l) {
+            weights_[l] = other.weights_[l];
+            biases_[l] = other.biases_[l];
+        }
+    }
+    /// Polyak averaging: p = tau * other + (1 - tau) * p for every parameter.
+    void blend_parameters(const basic_mlp &other, Scalar tau) noexcept {
+        PATHFINDER_ASSERT(other.sizes_ == sizes_, "networks of different shapes");
+        for (std::size_t l = 0; l < layers(); ++l) {
+            weights_[l] = tau * other.weights_[l] + (Scalar{1} - tau) * weights_[l];
+            biases_[l] = tau * other.biases_[l] + (Scalar{1} - tau) * biases_[l];
+        }
+    }
+
+    /// True when both networks have the same sizes and bit-identical parameters.
+    [[nodiscard]] bool same_parameters(const basic_mlp &other) const noexcept {
+        if (other.sizes_ != sizes_) { return false; }
+        for (std::size_t l = 0; l < layers(); ++l) {
+            if (!(weights_[l].array() == other.weights_[l].array()).all() ||
+                !(biases_[l].array() == other.biases_[l].array()).all()) {
+                return false;
+            }
+        }
+        return true;
+    }
+
+    /// The network in the text format described above.
+    [[nodiscard]] std::string to_text() const {
+        std::string text = std::string{"pathfinder-mlp 1 "} + scalar_name() + "\nsizes";
+        for (std::size_t n : sizes_) { text += ' ' + std::to_string(n); }
+        text += '\n';
+        char buffer[64];
+        auto put = [&](Scalar v, bool first) {
+            if (!first) { text += ' '; }
+            std::snprintf(buffer, sizeof buffer, "%.*g", std::numeric_limits<Scalar>::max_digits10,
+                          static_cast<double>(v));
+            text += buffer;
+        };
+        for (std::size_t l = 0; l < layers(); ++l) {
+            text += "layer " + std::to_string(l + 1) + '\n';
+            for (Eigen::Index r = 0; r < weights_[l].rows(); ++r) {
+                for (Eigen::Index c = 0; c < weights_[l].cols(); ++c) { put(weights_[l](r, c), c == 0); }
+                text += '\n';
+            }
+            for (Eigen::Index r = 0; r < biases_[l].size(); ++r) { put(biases_[l](r), r == 0); }
+            text += '\n';
+        }
+        return text;
+    }
+
+    /// Writes the network to `path` atomically; throws std::runtime_error naming the file.
+    void save(const std::filesystem::path &path) const { write_file_atomically(path, to_text()); }
+
+    /// Parses the text format; `file` names the source in errors. When `expected_sizes` is not
+    /// empty, a network of other sizes is refused ("network has sizes 4-8-2 where 4-16-2 were
+    /// expected" on line 2).
+    [[nodiscard]] static parse_result<basic_mlp> parse(const std::string &text, const std::string &file,
+                                                       const std::vector<std::size_t> &expected_sizes = {}) {
+        detail::mlp_lines lines{text};
+        auto fail = [&](std::size_t line, std::string message) {
+            return parse_result<basic_mlp>{parse_failure{file, line, 0, std::move(message)}};
+        };
+        std::vector<std::string> words = lines.next();
+        if (words.empty() || words[0] != "pathfinder-mlp") {
+            return fail(lines.number(), "not a pathfinder network file (expected 'pathfinder-mlp 1 float')");
+        }
+        if (words.size() != 3 || words[1] != "1") {
+            return fail(lines.number(), "unsupported header (expected 'pathfinder-mlp 1 float' or 'pathfinder-mlp 1 double')");
+        }
+        if (words[2] != scalar_name()) {
+            return fail(lines.number(), "the file holds " + words[2] + " weights where " + scalar_name() + " were expected");
+        }
+        words = lines.next();
+        if (words.empty() || words[0] != "sizes" || words.size() < 3) {
+            return fail(lines.number(), "expected 'sizes INPUTS [HIDDEN...] OUTPUTS'");
+        }
+        std::vector<std::size_t> sizes;
+        for (std::size_t i = 1; i < words.size(); ++i) {
+            char *end = nullptr;
+            const unsigned long long v = std::strtoull(words[i].c_str(), &end, 10);
+            if (words[i].empty() || words[i][0] == '-' || *end != '\0' || v == 0 || v > (1u << 20)) {
+                return fail(lines.number(), "layer size '" + words[i] + "' is not an integer in [1, 1048576]");
+            }
+            sizes.push_back(static_cast<std::size_t>(v));
+        }
+        if (!expected_sizes.empty() && sizes != expected_sizes) {
+            return fail(lines.number(), "network has sizes " + shape_text(sizes) + " where " +
+                                            shape_text(expected_sizes) + " were expected");
+        }
+        basic_mlp net;
+        net.sizes_ = sizes;
+        net.allocate();
+        auto read_row = [&](Scalar *out, std::size_t count) -> std::string {
+            const std::vector<std::string> values = lines.next();
+            if (values.size() != count) {
+                return "expected " + std::to_string(count) + " values, got " + std::to_string(values.size());
+            }
+            for (std::size_t i = 0; i < count; ++i) {
+                char *end = nullptr;
+                const char *s = values[i].c_str();
+                const Scalar v = std::is_same_v<Scalar, float> ? static_cast<Scalar>(std::strtof(s, &end))
+                                                                : static_cast<Scalar>(std::strtod(s, &end));
+                if (*end != '\0' || !std::isfinite(v)) { return "'" + values[i] + "' is not a finite number"; }
+                out[i] = v;
+            }
+            return {};
+        };
+        for (std::size_t l = 0; l < net.layers(); ++l) {
+            words = lines.next();
+            if (words.size() != 2 || words[0] != "layer" || words[1] != std::to_string(l + 1)) {
+                return fail(lines.number(), "expected 'layer " + std::to_string(l + 1) + "'");
+            }
+            std::vector<Scalar> row(sizes[l]);
+            for (std::size_t r = 0; r < sizes[l + 1]; ++r) {
+                if (std::string why = read_row(row.data(), sizes[l]); !why.empty()) {
+                    return fail(lines.number(), "layer " + std::to_string(l + 1) + " weight row " +
+                                                    std::to_string(r + 1) + ": " + why);
+                }
+                for (std::size_t c = 0; c < sizes[l]; ++c) {
+                    net.weights_[l](static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)) = row[c];
+                }
+            }
+            if (std::string why = read_row(net.biases_[l].data(), sizes[l + 1]); !why.empty()) {
+                return fail(lines.number(), "layer " + std::to_string(l + 1) + " biases: " + why);
+            }
+        }
+        if (!lines.next().empty()) { return fail(lines.number(), "unexpected text after the last layer"); }
+        return parse_result<basic_mlp>{std::move(net)};
+    }
+
+    /// Reads a network file without throwing (see parse).
+    [[nodiscard]] static parse_result<basic_mlp> try_load(const std::filesystem::path &path,
+                                                          const std::vector<std::size_t> &expected_sizes = {}) {
+        auto in = detail::open_input(path);
+        if (!in) { return parse_result<basic_mlp>{in.error()}; }
+        std::string text{std::istreambuf_iterator<char>{in.value()}, std::istreambuf_iterator<char>{}};
+        return parse(text, path.string(), expected_sizes);
+    }
+
+    /// Reads a network file; throws parse_error naming the file, the line and the reason.
+    [[nodiscard]] static basic_mlp load(const std::filesystem::path &path,
+                                        const std::vector<std::size_t> &expected_sizes = {}) {
+        auto result = try_load(path, expected_sizes);
+        if (!result) { throw parse_error{result.error()}; }
+        return std::move(result).value();
+    }
+
+    /// "n0-n1-...-nL".
+    [[nodiscard]] static std::string shape_text(const std::vector<std::size_t> &sizes) {
+        std::string text;
+        for (std::size_t i = 0; i < sizes.size(); ++i) {
+            if (i != 0) { text += '-'; }
+            text += std::to_string(sizes[i]);
+        }
+        return text;
+    }
+
+private:
+    [[nodiscard]] static const char *scalar_name() noexcept {
+        return std::is_same_v<Scalar, float> ? "float" : "double";
+    }
+    [[nodiscard]] static std::vector<std::size_t> concat(std::size_t inputs, const std::vector<std::size_t> &hidden,
+                                                         std::size_t outputs) {
+        std::vector<std::size_t> sizes{inputs};
+        sizes.insert(sizes.end(), hidden.begin(), hidden.end());
+        sizes.push_back(outputs);
+        return sizes;
+    }
+    void allocate() {
+        const std::size_t n = layers();
+        weights_.resize(n);
+        biases_.resize(n);
+        weight_grads_.resize(n);
+        bias_grads_.resize(n);
+        z_.resize(n);
+        a_.resize(n);
+        delta_.resize(n);
+        for (std::size_t l = 0; l < n; ++l) {
+            PATHFINDER_ASSERT(sizes_[l] > 0 && sizes_[l + 1] > 0, "layer sizes must be positive");
+            const auto out = static_cast<Eigen::Index>(sizes_[l + 1]);
+            const auto in = static_cast<Eigen::Index>(sizes_[l]);
+            weights_[l] = matrix::Zero(out, in);
+            biases_[l] = vector::Zero(out);
+            weight_grads_[l] = matrix::Zero(out, in);
+            bias_grads_[l] = vector::Zero(out);
+        }
+    }
+
+    std::vector<std::size_t> sizes_{};
+    std::vector<matrix> weights_{};
+    std::vector<vector> biases_{};
+    std::vector<matrix> weight_grads_{};
+    std::vector<vector> bias_grads_{};
+    std::vector<matrix> z_{};     // pre-activations per layer
+    std::vector<matrix> a_{};     // inputs of each layer (a_[0] = x)
+    std::vector<matrix> delta_{}; // dLoss/dz per layer
+};
+
+
+/// Huber loss (torch.nn.SmoothL1Loss with beta = delta, times delta; i.e. HuberLoss) averaged
+/// over all entries: L = mean(h(p - t)) with h(e) = e^2 / 2 for |e| <= delta and
+/// delta (|e| - delta / 2) otherwise. Writes dL/dp into `gradient` (resized to p's shape) and
+/// returns L. Precondition: prediction and target have the same shape.
+template<typename DerivedP, typename DerivedT, typename Matrix>
+typename DerivedP::Scalar huber_loss(const Eigen::MatrixBase<DerivedP> &prediction,
+                                     const Eigen::MatrixBase<DerivedT> &target,
+                                     typename DerivedP::Scalar delta, Matrix &gradient) {
+    using Scalar = typename DerivedP::Scalar;
+    PATHFINDER_ASSERT(prediction.rows() == target.rows() && prediction.cols() == target.cols(),
+                      "prediction and target differ in shape");
+    gradient.resize(prediction.rows(), prediction.cols());
+    const auto n = static_cast<Scalar>(prediction.size());
+    Scalar loss{0};
+    for (Eigen::Index c = 0; c < prediction.cols(); ++c) {
+        for (Eigen::Index r = 0; r < prediction.rows(); ++r) {
+            const Scalar e = prediction(r, c) - target(r, c);
+            const Scalar a = std::abs(e);
+            if (a <= delta) {
+                loss += Scalar{0.5} * e * e;
+                gradient(r, c) = e / n;
+            } else {
+                loss += delta * (a - Scalar{0.5} * delta);
+                gradient(r, c) = (e > 0 ? delta : -delta) / n;
+            }
+        }
+    }
+    return loss / n;
+}
+
+/// Hyperparameters of Adam (Kingma and Ba 2015), PyTorch's defaults.
+struct adam_config {
+    double learning_rate{1e-3}; ///< Step size alpha.
+    double beta1{0.9};          ///< Decay of the first-moment estimate.
+    double beta2{0.999};        ///< Decay of the second-moment estimate.
+    double epsilon{1e-8};       ///< Added to sqrt(v-hat) in the denominator.
+};
+
+/// Adam over the parameters of a basic_mlp, in PyTorch's arithmetic: with t the step count,
+/// m = b1 m + (1 - b1) g, v = b2 v + (1 - b2) g^2, and
+/// p -= (lr / (1 - b1^t)) * m / (sqrt(v) / sqrt(1 - b2^t) + eps).
+template<typename Scalar = float>
+class basic_adam {
+public:
+    /// The network type it optimises.
+    using network_type = basic_mlp<Scalar>;
+
+    /// An optimiser without state.
+    basic_adam() = default;
+    /// Zero moments shaped like `net`'s parameters.
+    explicit basic_adam(const network_type &net, adam_config config = {}) : config_{config} {
+        for (std::size_t l = 0; l < net.layers(); ++l) {
+            m_w_.push_back(network_type::matrix::Zero(net.weight(l).rows(), net.weight(l).cols()));
+            v_w_.push_back(m_w_.back());
+            m_b_.push_back(network_type::vector::Zero(net.bias(l).size()));
+            v_b_.push_back(m_b_.back());
+        }
+    }
+
+    /// The hyperparameters.
+    [[nodiscard]] const adam_config &config() const noexcept { return config_; }
+    /// Changes the learning rate (e.g. from a schedule).
+    void set_learning_rate(double lr) noexcept { config_.learning_rate = lr; }
+    /// Steps taken.
+    [[nodiscard]] std::uint64_t steps() const noexcept { return t_; }
+    /// Bytes of the moment estimates.
+    [[nodiscard]] std::size_t bytes() const noexcept {
+        std::size_t n = 0;
+        for (std::size_t l = 0; l < m_w_.size(); ++l) {
+            n += static_cast<std::size_t>(m_w_[l].size() + m_b_[l].size()) * 2;
+        }
+        return n * sizeof(Scalar);
+    }
+
+    /// One update of `net`'s parameters from its current gradients. Allocates nothing.
+    void step(network_type &net) noexcept {
+        ++t_;
+        const double bias1 = 1.0 - std::pow(config_.beta1, static_cast<double>(t_));
+        const double bias2 = 1.0 - std::pow(config_.beta2, static_cast<double>(t_));
+        const auto step_size = static_cast<Scalar>(config_.learning_rate / bias1);
+        const auto inv_sqrt_bias2 = static_cast<Scalar>(1.0 / std::sqrt(bias2));
+        const auto b1 = static_cast<Scalar>(config_.beta1), b2 = static_cast<Scalar>(config_.beta2);
+        const auto eps = static_cast<Scalar>(config_.epsilon);
+        for (std::size_t l = 0; l < net.layers(); ++l) {
+            update(net.weight(l).array(), net.weight_gradient(l).array(), m_w_[l].array(), v_w_[l].array(),
+                   b1, b2, step_size, inv_sqrt_bias2, eps);
+            update(net.bias(l).array(), net.bias_gradient(l).array(), m_b_[l].array(), v_b_[l].array(), b1,
+                   b2, step_size, inv_sqrt_bias2, eps);
+        }
+    }
+
+private:
+    template<typename P, typename G, typename M, typename V>
+    static void update(P &&p, const G &g, M &&m, V &&v, Scalar b1, Scalar b2, Scalar step_size,
+                       Scalar inv_sqrt_bias2, Scalar eps) noexcept {
+        m = b1 * m + (Scalar{1} - b1) * g;
+        v = b2 * v + (Scalar{1} - b2) * g.square();
+        p -= step_size * m / (v.sqrt() * inv_sqrt_bias2 + eps);
+    }
+
+    adam_config config_{};
+    std::vector<typename network_type::matrix> m_w_{}, v_w_{};
+    std::vector<typename network_type::vector> m_b_{}, v_b_{};
+    std::uint64_t t_{0};
+};
+
+/// The float network the DQN uses.
+using mlp = basic_mlp<float>;
+/// Adam for the float network.
+using adam = basic_adam<float>;
+
+} // namespace pathfinder
+
+#endif

@@ -1,0 +1,202 @@
+// SPDX-License-Identifier: MIT
+#ifndef PATHFINDER_RL_MULTI_MAP_ENVIRONMENT_HPP
+#define PATHFINDER_RL_MULTI_MAP_ENVIRONMENT_HPP
+
+#include <cstddef>
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+#include "../config/config.hpp"
+#include "../core/point.hpp"
+#include "../core/random.hpp"
+#include "../grid/grid.hpp"
+#include "../search/distance_field.hpp"
+#include "environment.hpp"
+#include "observation.hpp"
+
+namespace pathfinder {
+
+/// One episode's task: a map of the set, a start and a goal, and the fewest steps between them.
+struct episode_task {
+    std::size_t map{0};            ///< Index into the environment's map set.
+    point start{};                 ///< Start cell.
+    point goal{};                  ///< Goal cell.
+    std::int32_t optimal_steps{0}; ///< BFS distance from start to goal (the optimal episode length).
+};
+
+/// Settings of a multi_map_environment.
+struct multi_map_config {
+    /// Rewards: hazards always terminate here. The defaults are for the DQN: goal +1, step
+    /// -0.01, bump -0.05 (a wasted move), hazard -1.
+    reward_config rewards{1.0, -0.01, -0.05, -1.0, hazard_mode::terminate, 0.0};
+    std::uint32_t max_steps{200};     ///< Step cap: an episode that reaches it is truncated.
+    std::int32_t min_distance{1};     ///< Fewest steps between a drawn start and goal.
+    std::int32_t window{default_observation_window}; ///< Side k of the observation window.
+};
+
+namespace detail {
+
+/// Draws a start and a goal on `map`: the start uniform over the passable cells, the goal
+/// uniform over the cells at BFS distance >= min_distance from it. Up to 64 starts are tried;
+/// then the farthest reachable pair seen is used. Returns false when the map has fewer than
+/// two connected passable cells.
+template<typename Cell>
+bool draw_pair(const basic_grid<Cell> &map, std::int32_t min_distance, rng &generator, episode_task &task) {
+    std::vector<cell_id> free;
+    for (cell_id i = 0; i < map.size(); ++i) {
+        if (map.passable(i)) { free.push_back(i); }
+    }
+    if (free.size() < 2) { return false; }
+    std::vector<cell_id> candidates;
+    episode_task best{task.map, {}, {}, 0};
+    for (int attempt = 0; attempt < 64; ++attempt) {
+        const point start = map.position(free[generator.uniform_below(static_cast<std::uint32_t>(free.size()))]);
+        const std::vector<std::int32_t> steps = bfs_distances(map, start);
+        candidates.clear();
+        for (cell_id i = 0; i < map.size(); ++i) {
+            if (steps[i] >= min_distance && steps[i] > 0) { candidates.push_back(i); }
+            if (steps[i] > best.optimal_steps) { best = episode_task{task.map, start, map.position(i), steps[i]}; }
+        }
+        if (!candidates.empty()) {
+            const cell_id goal = candidates[generator.uniform_below(static_cast<std::uint32_t>(candidates.size()))];
+            task = episode_task{task.map, start, map.position(goal), steps[goal]};
+            return true;
+        }
+    }
+    if (best.optimal_steps == 0) { return false; }
+    task = best;
+    return true;
+}
+
+} // namespace detail
+
+/// `count` episode tasks on `maps`, each on a map drawn uniformly, with a start and goal pair
+/// at least `min_distance` apart and connected (see multi_map_environment::reset), all drawn
+/// from rng(seed): the fixed evaluation episodes of a study. Maps where no pair exists are
+/// skipped. Precondition: some map has two connected passable cells.
+template<typename Cell>
+[[nodiscard]] std::vector<episode_task> draw_tasks(const std::vector<basic_grid<Cell>> &maps, std::size_t count,
+                                                   std::int32_t min_distance, std::uint64_t seed) {
+    rng generator{seed};
+    std::vector<episode_task> tasks;
+    std::size_t failures = 0;
+    while (tasks.size() < count && failures < 64 * count + 64) {
+        episode_task task;
+        task.map = generator.uniform_below(static_cast<std::uint32_t>(maps.size()));
+        if (detail::draw_pair(maps[task.map], min_distance, generator, task)) {
+            tasks.push_back(task);
+        } else {
+            ++failures;
+        }
+    }
+    return tasks;
+}
+
+/// A grid world over a set of maps, for agents that learn from observations rather than cell
+/// ids: each `reset` draws a map uniformly from the set and a connected start and goal pair at
+/// least config.min_distance steps apart (BFS), so one agent trains across maps. Actions are the
+/// tabular environment's (0 up, 1 right, 2 down, 3 left), moves deterministic; a move into a
+/// wall or off the map bumps (the agent stays), entering the goal or a hazard terminates,
+/// reaching max_steps otherwise truncates (step_result::terminated vs truncated, as in
+/// basic_environment). Observations are build_observation's layout.
+template<typename Cell = std::uint8_t>
+class basic_multi_map_environment {
+public:
+    /// The map type.
+    using grid_type = basic_grid<Cell>;
+
+    /// An environment over `maps` (copied). Preconditions: at least one map with two connected
+    /// passable cells; config.max_steps >= 1; config.window odd.
+    basic_multi_map_environment(std::vector<grid_type> maps, multi_map_config config = {})
+        : maps_{std::move(maps)}, config_{config} {
+        PATHFINDER_ASSERT(!maps_.empty(), "the map set is empty");
+        PATHFINDER_ASSERT(config_.max_steps >= 1, "max_steps must be at least 1");
+        PATHFINDER_ASSERT(config_.window >= 1 && config_.window % 2 == 1, "the window must be odd");
+    }
+
+    /// The map set.
+    [[nodiscard]] const std::vector<grid_type> &maps() const noexcept { return maps_; }
+    /// The settings.
+    [[nodiscard]] const multi_map_config &config() const noexcept { return config_; }
+    /// Floats per observation.
+    [[nodiscard]] std::size_t observation_width() const noexcept { return observation_size(config_.window); }
+    /// The current episode's task.
+    [[nodiscard]] const episode_task &task() const noexcept { return task_; }
+    /// The current map.
+    [[nodiscard]] const grid_type &map() const noexcept { return maps_[task_.map]; }
+    /// The agent's cell.
+    [[nodiscard]] point position() const noexcept { return agent_; }
+    /// Steps since the last reset.
+    [[nodiscard]] std::uint32_t steps() const noexcept { return steps_; }
+
+    /// Starts an episode on a map drawn from `generator` with a start and goal drawn as in
+    /// draw_tasks. Maps without a valid pair are redrawn.
+    void reset(rng &generator) {
+        for (;;) {
+            task_.map = generator.uniform_below(static_cast<std::uint32_t>(maps_.size()));
+            if (detail::draw_pair(maps_[task_.map], config_.min_distance, generator, task_)) { break; }
+        }
+        agent_ = task_.start;
+        steps_ = 0;
+    }
+    /// Starts the episode `task` (a fixed evaluation episode). Precondition: its cells passable.
+    void reset(const episode_task &task) noexcept {
+        PATHFINDER_ASSERT(task.map < maps_.size(), "task map out of range");
+        task_ = task;
+        agent_ = task.start;
+        steps_ = 0;
+    }
+
+    /// Writes the current observation into `out` (observation_width() floats). Allocates nothing.
+    void observe(float *out) const noexcept { build_observation(map(), agent_, task_.goal, config_.window, out); }
+
+    /// Takes `a` (0 up, 1 right, 2 down, 3 left). Allocates nothing.
+    step_result step(std::uint32_t a) noexcept {
+        PATHFINDER_ASSERT(a < action::count, "action out of range");
+        constexpr std::int32_t dx[4] = {0, 1, 0, -1};
+        constexpr std::int32_t dy[4] = {-1, 0, 1, 0};
+        const grid_type &m = map();
+        const reward_config &r = config_.rewards;
+        const point next{agent_.x + dx[a], agent_.y + dy[a]};
+        step_result result;
+        result.action = a;
+        ++steps_;
+        if (!m.contains(next) || !m.passable(next)) {
+            result.reward = r.bump;
+            result.outcome = step_outcome::bumped;
+        } else {
+            agent_ = next;
+            const double terrain = -r.terrain_weight * (static_cast<double>(m.cost(next)) - 1.0);
+            if (next == task_.goal) {
+                result.reward = r.goal + terrain;
+                result.outcome = step_outcome::goal;
+                result.terminated = true;
+            } else if (m.hazard(next)) {
+                result.reward = r.hazard + terrain;
+                result.outcome = step_outcome::hazard;
+                result.terminated = true;
+            } else {
+                result.reward = r.step + terrain;
+                result.outcome = step_outcome::moved;
+            }
+        }
+        result.state = static_cast<std::uint32_t>(m.id(agent_));
+        result.truncated = !result.terminated && steps_ >= config_.max_steps;
+        return result;
+    }
+
+private:
+    std::vector<grid_type> maps_;
+    multi_map_config config_;
+    episode_task task_{};
+    point agent_{};
+    std::uint32_t steps_{0};
+};
+
+/// The multi-map environment over one-byte grids.
+using multi_map_environment = basic_multi_map_environment<>;
+
+} // namespace pathfinder
+
+#endif

@@ -1,0 +1,220 @@
+// SPDX-License-Identifier: MIT
+// Replay buffer, multi-map environment, DQN targets, determinism, weight files, curriculum.
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "pathfinder/grid/ascii_map.hpp"
+#include "pathfinder/rl/curriculum.hpp"
+#include "pathfinder/rl/dqn.hpp"
+#include "pathfinder/search/distance_field.hpp"
+
+namespace {
+
+/// Three tiny fixed maps (5 x 5).
+std::vector<pathfinder::grid> tiny_maps() {
+    return {pathfinder::parse_ascii_map(".....\n.#.#.\n.....\n.#.#.\n.....\n").map,
+            pathfinder::parse_ascii_map("..#..\n..#..\n.....\n.##..\n.....\n").map,
+            pathfinder::parse_ascii_map(".....\n.###.\n...#.\n.#...\n.....\n").map};
+}
+
+/// A small, fast agent: 5 x 5 window (79 inputs), 2 x 32 hidden units.
+pathfinder::dqn_config small_config(std::uint64_t seed) {
+    pathfinder::dqn_config config;
+    config.hidden = {32, 32};
+    config.batch_size = 32;
+    config.replay_capacity = 5000;
+    config.learning_starts = 200;
+    config.target_period = 200;
+    config.optimiser.learning_rate = 1e-3;
+    config.gamma = 0.95;
+    config.epsilon = pathfinder::linear_schedule{1.0, 0.05, 4000};
+    config.seed = seed;
+    return config;
+}
+
+pathfinder::multi_map_config small_env() {
+    pathfinder::multi_map_config env;
+    env.window = 5;
+    env.max_steps = 40;
+    env.min_distance = 2;
+    return env;
+}
+
+} // namespace
+
+TEST_CASE("replay buffer: a ring that overwrites the oldest transition") {
+    pathfinder::replay_buffer buffer{3, 2};
+    for (int i = 0; i < 5; ++i) {
+        const float o[2] = {static_cast<float>(i), 0.0f};
+        const float n[2] = {static_cast<float>(i + 1), 1.0f};
+        buffer.push(o, static_cast<std::uint32_t>(i % 4), 0.5f * static_cast<float>(i), n, i == 3);
+    }
+    CHECK(buffer.size() == 3);
+    CHECK(buffer.pushed() == 5);
+    // Oldest held is transition 2, then 3, then 4.
+    for (std::size_t i = 0; i < 3; ++i) {
+        const std::size_t s = buffer.slot(i);
+        CHECK(buffer.observation(s)[0] == static_cast<float>(i + 2));
+        CHECK(buffer.next_observation(s)[0] == static_cast<float>(i + 3));
+        CHECK(buffer.action(s) == (i + 2) % 4);
+        CHECK(buffer.reward(s) == 0.5f * static_cast<float>(i + 2));
+        CHECK(buffer.terminated(s) == (i + 2 == 3));
+    }
+    pathfinder::rng generator{1};
+    std::size_t slots[100];
+    buffer.sample(100, generator, slots);
+    for (std::size_t s : slots) { CHECK(s < 3); }
+    CHECK(buffer.bytes() == 3 * 2 * 4 * 2 + 3 + 3 * 4 + 3);
+}
+
+TEST_CASE("multi-map environment: drawn pairs are connected, far enough apart, with BFS optimum") {
+    const auto maps = tiny_maps();
+    const auto tasks = pathfinder::draw_tasks(maps, 200, 4, 7); // fixed seed 7
+    REQUIRE(tasks.size() == 200);
+    std::vector<int> per_map(3, 0);
+    for (const auto &t : tasks) {
+        ++per_map[t.map];
+        const auto steps = pathfinder::bfs_distances(maps[t.map], t.start);
+        CHECK(steps[maps[t.map].id(t.goal)] == t.optimal_steps);
+        CHECK(t.optimal_steps >= 4);
+    }
+    for (int n : per_map) { CHECK(n > 40); }
+    CHECK(pathfinder::draw_tasks(maps, 200, 4, 7).front().start == tasks.front().start);
+}
+
+TEST_CASE("multi-map environment: bump, goal termination and step-cap truncation") {
+    pathfinder::multi_map_config config;
+    config.max_steps = 3;
+    pathfinder::multi_map_environment env{{pathfinder::parse_ascii_map("...\n.#.\n...\n").map}, config};
+    env.reset(pathfinder::episode_task{0, {0, 0}, {2, 0}, 2});
+    auto r = env.step(pathfinder::action::up); // off the map
+    CHECK(r.outcome == pathfinder::step_outcome::bumped);
+    CHECK(r.reward == config.rewards.bump);
+    CHECK(env.position() == pathfinder::point{0, 0});
+    r = env.step(pathfinder::action::right);
+    CHECK(r.outcome == pathfinder::step_outcome::moved);
+    CHECK(!r.done());
+    r = env.step(pathfinder::action::right); // goal on the third step: terminated, not truncated
+    CHECK(r.outcome == pathfinder::step_outcome::goal);
+    CHECK(r.terminated);
+    CHECK(!r.truncated);
+    env.reset(pathfinder::episode_task{0, {0, 0}, {2, 2}, 4});
+    (void)env.step(pathfinder::action::up);
+    (void)env.step(pathfinder::action::down);
+    r = env.step(pathfinder::action::right); // from (0, 1) into the wall (1, 1), on the third step
+    CHECK(r.outcome == pathfinder::step_outcome::bumped);
+    CHECK(r.truncated);
+    CHECK(!r.terminated);
+}
+
+TEST_CASE("dqn: terminated transitions do not bootstrap, truncated ones do") {
+    // One transition repeated: the fixed point of the update is the closed-form Q.
+    for (const bool terminated : {true, false}) {
+        pathfinder::dqn_config config = small_config(3);
+        config.learning_starts = 1u << 30; // no automatic updates
+        config.target_period = 1;
+        config.gamma = 0.5;
+        config.max_gradient_norm = 0.0f;
+        pathfinder::dqn_agent agent{4, config};
+        const float o[4] = {0.3f, -0.2f, 0.5f, 1.0f};
+        // Next observation = this one, reward 1: terminated Q = 1; bootstrapped Q = 1 / (1 - 0.5) = 2.
+        (void)agent.observe(o, 2, 1.0f, o, terminated);
+        for (int i = 0; i < 3000; ++i) { (void)agent.learn(); }
+        float q[4];
+        agent.q_values(o, q);
+        INFO("terminated " << terminated);
+        CHECK(q[2] == Approx(terminated ? 1.0 : 2.0).epsilon(0.02));
+    }
+}
+
+TEST_CASE("dqn: solves a tiny fixed map set to 100 % greedy success (fixed seed 1)") {
+    // Greedy validation every 2000 steps on 60 fixed tasks (seed 99); training must reach 100 %
+    // success, with paths within half a step of the optimum on average, by 30000 steps.
+    const auto maps = tiny_maps();
+    pathfinder::multi_map_environment env{maps, small_env()};
+    pathfinder::dqn_agent agent{env.observation_width(), small_config(1)};
+    pathfinder::dqn_trainer trainer{agent, env, 2};
+    const auto tasks = pathfinder::draw_tasks(maps, 60, 2, 99);
+    double success = 0.0, excess = 0.0;
+    while (agent.environment_steps() < 30000) {
+        trainer.run(2000);
+        const auto rollouts = pathfinder::evaluate_dqn(agent, env, tasks);
+        success = pathfinder::success_rate(rollouts);
+        excess = 0.0;
+        for (const auto &r : rollouts) { excess += r.steps - r.optimal_steps; }
+        excess /= static_cast<double>(rollouts.size());
+        if (success == 1.0 && excess < 0.5) { break; }
+    }
+    INFO("steps " << agent.environment_steps() << ", success " << success << ", mean excess " << excess);
+    CHECK(success == 1.0);
+    CHECK(excess < 0.5);
+}
+
+TEST_CASE("dqn: same seed, same weights bit for bit; another seed differs") {
+    const auto maps = tiny_maps();
+    auto train = [&](std::uint64_t seed) {
+        pathfinder::multi_map_environment env{maps, small_env()};
+        pathfinder::dqn_agent agent{env.observation_width(), small_config(seed)};
+        pathfinder::dqn_trainer trainer{agent, env, seed};
+        trainer.run(1500);
+        return agent.network();
+    };
+    const pathfinder::mlp a = train(4), b = train(4), c = train(5);
+    CHECK(a.same_parameters(b));
+    CHECK(!a.same_parameters(c));
+}
+
+TEST_CASE("dqn: saved weights load back into an agent; a wrong-shape file is refused") {
+    const auto dir = std::filesystem::temp_directory_path();
+    const auto path = dir / "pathfinder_test_dqn_weights.txt";
+    pathfinder::dqn_agent agent{79, small_config(8)};
+    agent.save(path);
+    pathfinder::dqn_agent other{79, small_config(9)};
+    REQUIRE(!other.network().same_parameters(agent.network()));
+    other.load(path);
+    CHECK(other.network().same_parameters(agent.network()));
+    CHECK(other.target_network().same_parameters(agent.network()));
+    pathfinder::dqn_config wide = small_config(9);
+    wide.hidden = {64};
+    pathfinder::dqn_agent mismatched{79, wide};
+    try {
+        mismatched.load(path);
+        FAIL("a wrong shape was accepted");
+    } catch (const pathfinder::parse_error &e) {
+        CHECK(std::string{e.what()} == path.string() + ":2: network has sizes 79-32-32-4 where 79-64-4 were expected");
+    }
+    std::filesystem::remove(path);
+}
+
+TEST_CASE("curriculum: promotion on validation success, equal step budget without it") {
+    const auto maps = tiny_maps();
+    pathfinder::curriculum_stage easy{"easy", 5, 0.0, 0.0, {maps[0]}, {maps[0]}, {}};
+    easy.validation = pathfinder::draw_tasks(easy.validation_maps, 20, 2, 1);
+    pathfinder::curriculum_stage hard{"hard", 5, 0.2, 0.2, {maps[1], maps[2]}, {maps[1], maps[2]}, {}};
+    hard.validation = pathfinder::draw_tasks(hard.validation_maps, 20, 2, 2);
+    pathfinder::curriculum_config config;
+    config.total_steps = 6000;
+    config.evaluation_period = 1000;
+    config.promotion_threshold = 0.0; // promote at the first validation
+    config.environment = small_env();
+    pathfinder::dqn_agent agent{79, small_config(1)};
+    const auto with = pathfinder::train_curriculum(agent, {easy, hard}, config);
+    CHECK(agent.environment_steps() == 6000);
+    REQUIRE(with.promotions == std::vector<std::uint64_t>{1000});
+    CHECK(with.final_stage == 1);
+    REQUIRE(with.curve.size() == 6);
+    CHECK(with.curve[0].promoted);
+    CHECK(with.curve[1].stage == 1);
+    config.promotion_threshold = 1.01; // never promotes
+    pathfinder::dqn_agent stuck{79, small_config(1)};
+    const auto never = pathfinder::train_curriculum(stuck, {easy, hard}, config);
+    CHECK(never.promotions.empty());
+    CHECK(never.final_stage == 0);
+    pathfinder::dqn_agent flat{79, small_config(1)};
+    const auto without = pathfinder::train_curriculum(flat, {hard}, config);
+    CHECK(flat.environment_steps() == 6000);
+    CHECK(without.curve.size() == 6);
+}

@@ -1,0 +1,209 @@
+// SPDX-License-Identifier: MIT
+// The MLP: backward pass against finite differences, Adam against hand arithmetic, a
+// regression fit, and the weight file (round trip, wrong shape refused).
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <string>
+
+#include "pathfinder/core/random.hpp"
+#include "pathfinder/rl/mlp.hpp"
+
+namespace {
+
+using dmlp = pathfinder::basic_mlp<double>;
+
+/// A fixed batch: inputs x B uniform in [-1, 1] from rng(seed).
+dmlp::matrix random_batch(Eigen::Index rows, Eigen::Index cols, std::uint64_t seed) {
+    pathfinder::rng random{seed};
+    dmlp::matrix m(rows, cols);
+    for (Eigen::Index c = 0; c < cols; ++c) {
+        for (Eigen::Index r = 0; r < rows; ++r) { m(r, c) = 2.0 * random.uniform01() - 1.0; }
+    }
+    return m;
+}
+
+double loss_of(dmlp &net, const dmlp::matrix &x, const dmlp::matrix &target, double delta) {
+    dmlp::matrix grad;
+    return pathfinder::huber_loss(net.forward(x), target, delta, grad);
+}
+
+/// max over entries of |analytic - numeric| / max(|analytic|, |numeric|, 1e-6).
+template<typename Param, typename Grad>
+double worst_relative_error(dmlp &net, Param &param, const Grad &analytic, const dmlp::matrix &x,
+                            const dmlp::matrix &target, double delta) {
+    const double h = 1e-6;
+    double worst = 0.0;
+    for (Eigen::Index i = 0; i < param.size(); ++i) {
+        const double saved = param.data()[i];
+        param.data()[i] = saved + h;
+        const double up = loss_of(net, x, target, delta);
+        param.data()[i] = saved - h;
+        const double down = loss_of(net, x, target, delta);
+        param.data()[i] = saved;
+        const double numeric = (up - down) / (2.0 * h);
+        const double a = analytic.data()[i];
+        worst = std::max(worst, std::abs(a - numeric) / std::max({std::abs(a), std::abs(numeric), 1e-6}));
+    }
+    return worst;
+}
+
+} // namespace
+
+TEST_CASE("mlp: backward pass matches central finite differences for every layer") {
+    // Fixed seeds 11, 12, 13. Three weight layers (two ReLU hidden layers, a linear output);
+    // targets spread so that some errors fall on each side of the Huber threshold.
+    dmlp net{{5, 7, 6, 3}, 11};
+    const dmlp::matrix x = random_batch(5, 4, 12);
+    const dmlp::matrix target = 3.0 * random_batch(3, 4, 13);
+    const double delta = 1.0;
+    dmlp::matrix grad_out;
+    const dmlp::matrix out = net.forward(x);
+    (void)pathfinder::huber_loss(out, target, delta, grad_out);
+    const double above = ((out - target).array().abs() > delta).cast<double>().sum();
+    REQUIRE(above > 0);
+    REQUIRE(above < 12);
+    net.backward(grad_out);
+    // Copies: the finite-difference passes overwrite nothing but the forward buffers.
+    for (std::size_t l = 0; l < net.layers(); ++l) {
+        const dmlp::matrix gw = net.weight_gradient(l);
+        const dmlp::vector gb = net.bias_gradient(l);
+        INFO("layer " << l + 1);
+        CHECK(worst_relative_error(net, net.weight(l), gw, x, target, delta) < 1e-5);
+        CHECK(worst_relative_error(net, net.bias(l), gb, x, target, delta) < 1e-5);
+    }
+}
+
+TEST_CASE("mlp: Huber loss value and gradient against its definition and finite differences") {
+    dmlp::matrix p(1, 4), t(1, 4), g;
+    p << 0.5, -2.0, 3.0, 0.1;
+    t << 0.0, 0.0, 0.5, 0.1;
+    // Errors 0.5, -2, 2.5, 0 with delta 1: 0.125, 1.5, 2.0, 0 -> mean 3.625 / 4.
+    CHECK(pathfinder::huber_loss(p, t, 1.0, g) == Approx(3.625 / 4.0).epsilon(1e-14));
+    CHECK(g(0, 0) == Approx(0.5 / 4.0));
+    CHECK(g(0, 1) == Approx(-1.0 / 4.0));
+    CHECK(g(0, 2) == Approx(1.0 / 4.0));
+    CHECK(g(0, 3) == 0.0);
+    const double h = 1e-6;
+    for (Eigen::Index i = 0; i < 4; ++i) {
+        dmlp::matrix up = p, down = p, unused;
+        up(0, i) += h;
+        down(0, i) -= h;
+        const double numeric =
+            (pathfinder::huber_loss(up, t, 1.0, unused) - pathfinder::huber_loss(down, t, 1.0, unused)) / (2 * h);
+        CHECK(g(0, i) == Approx(numeric).epsilon(1e-6).margin(1e-9));
+    }
+}
+
+TEST_CASE("mlp: gradient-norm clipping scales to the bound") {
+    dmlp net{{1, 2}, 3};
+    net.weight_gradient(0) << 3.0, 0.0;
+    net.bias_gradient(0) << 0.0, 4.0;
+    CHECK(net.gradient_norm() == Approx(5.0));
+    CHECK(net.clip_gradients(10.0) == Approx(5.0)); // below the bound: unchanged
+    CHECK(net.weight_gradient(0)(0, 0) == 3.0);
+    CHECK(net.clip_gradients(1.0) == Approx(5.0));
+    CHECK(net.weight_gradient(0)(0, 0) == Approx(3.0 / (5.0 + 1e-6)));
+    CHECK(net.gradient_norm() == Approx(1.0).epsilon(1e-6));
+}
+
+TEST_CASE("mlp: two Adam steps against hand arithmetic") {
+    dmlp net{{1, 1}, 0};
+    net.weight(0)(0, 0) = 0.5;
+    pathfinder::basic_adam<double> opt{net, pathfinder::adam_config{0.1, 0.9, 0.999, 1e-8}};
+    // Step 1, g = 0.2: m = 0.1 * 0.2 = 0.02, v = 0.001 * 0.04 = 4e-5; m-hat = 0.2, v-hat = 0.04;
+    // w = 0.5 - 0.1 * 0.2 / (0.2 + 1e-8) = 0.400000005 (to 9 digits).
+    net.weight_gradient(0)(0, 0) = 0.2;
+    net.bias_gradient(0)(0) = 0.0;
+    opt.step(net);
+    CHECK(net.weight(0)(0, 0) == Approx(0.40000000499999977).epsilon(1e-13));
+    // Step 2, g = 0.4: m = 0.9 * 0.02 + 0.1 * 0.4 = 0.058, v = 0.999 * 4e-5 + 0.001 * 0.16 =
+    // 1.9996e-4; step size 0.1 / (1 - 0.81) = 0.526316; denominator sqrt(1.9996e-4) /
+    // sqrt(1 - 0.998001) + 1e-8 = 0.316275; w = 0.400000005 - 0.526316 * 0.058 / 0.316275 =
+    // 0.303481805.
+    net.weight_gradient(0)(0, 0) = 0.4;
+    opt.step(net);
+    CHECK(net.weight(0)(0, 0) == Approx(0.3034818054695385).epsilon(1e-12));
+    // A zero gradient leaves the bias where it was at step 1 (m = v = 0).
+    CHECK(opt.steps() == 2);
+}
+
+TEST_CASE("mlp: fits a small fixed regression target") {
+    // 64 fixed points (seed 5) of f(x, y) = sin(2x) + y^2 / 2 on [-1, 1]^2; float network
+    // 2-32-32-1, full-batch Adam (lr 1e-2), 1500 steps, Huber with a large delta (= MSE / 2).
+    using fmlp = pathfinder::mlp;
+    pathfinder::rng random{5};
+    fmlp::matrix x(2, 64), y(1, 64), grad;
+    for (Eigen::Index c = 0; c < 64; ++c) {
+        x(0, c) = static_cast<float>(2.0 * random.uniform01() - 1.0);
+        x(1, c) = static_cast<float>(2.0 * random.uniform01() - 1.0);
+        y(0, c) = std::sin(2.0f * x(0, c)) + 0.5f * x(1, c) * x(1, c);
+    }
+    const float variance = (y.array() - y.mean()).square().mean();
+    fmlp net{2, {32, 32}, 1, 6};
+    pathfinder::adam opt{net, pathfinder::adam_config{1e-2}};
+    float loss = 0;
+    for (int step = 0; step < 1500; ++step) {
+        loss = pathfinder::huber_loss(net.forward(x), y, 100.0f, grad);
+        net.backward(grad);
+        opt.step(net);
+    }
+    const float mse = 2.0f * loss;
+    INFO("variance " << variance << ", mse " << mse);
+    CHECK(mse < 0.01f * variance);
+}
+
+TEST_CASE("mlp: a saved network loads back identical") {
+    const auto path = std::filesystem::temp_directory_path() / "pathfinder_test_mlp_roundtrip.txt";
+    const pathfinder::mlp net{7, {9, 5}, 4, 21};
+    net.save(path);
+    const pathfinder::mlp back = pathfinder::mlp::load(path, {7, 9, 5, 4});
+    CHECK(back.same_parameters(net));
+    CHECK(back.to_text() == net.to_text());
+    const pathfinder::basic_mlp<double> wide{{3, 4, 2}, 22};
+    const auto round = pathfinder::basic_mlp<double>::parse(wide.to_text(), "<string>");
+    REQUIRE(round);
+    CHECK(round.value().same_parameters(wide));
+    std::filesystem::remove(path);
+}
+
+TEST_CASE("mlp: a wrong-shape or malformed file is refused with file, line and reason") {
+    const auto path = std::filesystem::temp_directory_path() / "pathfinder_test_mlp_shape.txt";
+    const pathfinder::mlp net{5, {8}, 4, 1};
+    net.save(path);
+    try {
+        (void)pathfinder::mlp::load(path, {5, 16, 4});
+        FAIL("a wrong shape was accepted");
+    } catch (const pathfinder::parse_error &e) {
+        CHECK(e.file() == path.string());
+        CHECK(e.line() == 2);
+        CHECK(e.message() == "network has sizes 5-8-4 where 5-16-4 were expected");
+        CHECK(std::string{e.what()} == path.string() + ":2: network has sizes 5-8-4 where 5-16-4 were expected");
+    }
+    std::string text = net.to_text();
+    auto parse = [](const std::string &t) { return pathfinder::mlp::parse(t, "w.txt"); };
+    CHECK(parse("hello\n").error().to_string() ==
+          "w.txt:1: not a pathfinder network file (expected 'pathfinder-mlp 1 float')");
+    CHECK(pathfinder::basic_mlp<double>::parse(text, "w.txt").error().to_string() ==
+          "w.txt:1: the file holds float weights where double were expected");
+    // Drop the last value of the first weight row (line 4).
+    std::string cut = text;
+    const std::size_t line4 = cut.find('\n', cut.find("layer 1")) + 1;
+    const std::size_t end4 = cut.find('\n', line4);
+    cut.erase(cut.rfind(' ', end4), end4 - cut.rfind(' ', end4));
+    CHECK(parse(cut).error().to_string() == "w.txt:4: layer 1 weight row 1: expected 5 values, got 4");
+    std::string bad = text;
+    bad.replace(line4, bad.find(' ', line4) - line4, "nan");
+    CHECK(parse(bad).error().to_string() == "w.txt:4: layer 1 weight row 1: 'nan' is not a finite number");
+    // Without the last line (layer 2's biases).
+    const std::string short_text = text.substr(0, text.rfind('\n', text.size() - 2) + 1);
+    const auto lines = static_cast<std::size_t>(std::count(short_text.begin(), short_text.end(), '\n'));
+    CHECK(parse(short_text).error().to_string() ==
+          "w.txt:" + std::to_string(lines + 1) + ": layer 2 biases: expected 4 values, got 0");
+    CHECK(parse(text + "extra\n").error().message == "unexpected text after the last layer");
+    const auto missing = pathfinder::mlp::try_load(path.string() + ".missing");
+    CHECK(missing.error().message == "no such file");
+    std::filesystem::remove(path);
+}
