@@ -3,7 +3,8 @@
 #define PATHFINDER_RL_HPP
 
 /// The rl module: the grid-world environment, the Q-table, the four tabular learners, the
-/// trainer and value iteration (needs Eigen).
+/// trainer, value iteration and the deep Q-network (observation, MLP, replay, DQN, multi-map
+/// environment, curriculum); value iteration and the DQN need Eigen.
 #include "rl/fwd.hpp"
 #include "rl/environment.hpp"
 #include "rl/q_table.hpp"
@@ -14,5 +15,11 @@
 #include "rl/double_q_learning.hpp"
 #include "rl/trainer.hpp"
 #include "rl/value_iteration.hpp"
+#include "rl/observation.hpp"
+#include "rl/mlp.hpp"
+#include "rl/replay_buffer.hpp"
+#include "rl/multi_map_environment.hpp"
+#include "rl/dqn.hpp"
+#include "rl/curriculum.hpp"
 
 #endif

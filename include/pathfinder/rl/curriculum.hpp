@@ -13,6 +13,7 @@
 #include "../core/random.hpp"
 #include "../grid/grid.hpp"
 #include "dqn.hpp"
+#include "fwd.hpp"
 #include "multi_map_environment.hpp"
 
 namespace pathfinder {

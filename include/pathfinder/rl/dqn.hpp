@@ -13,6 +13,7 @@
 #include "../core/random.hpp"
 #include "../schedule/schedules.hpp"
 #include "environment.hpp"
+#include "fwd.hpp"
 #include "mlp.hpp"
 #include "multi_map_environment.hpp"
 #include "replay_buffer.hpp"
@@ -232,7 +233,7 @@ struct dqn_episode {
 /// remembered (and learnt from, per the agent's schedule), episodes reset with maps and pairs
 /// drawn from rng(seed). An episode runs on across calls to run(), so training can be paused
 /// for evaluations; set_environment (a curriculum stage change) starts a fresh episode.
-template<typename Cell = std::uint8_t>
+template<typename Cell>
 class basic_dqn_trainer {
 public:
     /// The environment type.

@@ -49,6 +49,39 @@ struct greedy_result;
 struct value_iteration_config;
 struct value_iteration_result;
 
+struct episode_task;
+struct multi_map_config;
+template<typename Cell = std::uint8_t>
+class basic_multi_map_environment;
+/// The multi-map environment over one-byte grids.
+using multi_map_environment = basic_multi_map_environment<>;
+
+template<typename Scalar = float>
+class basic_mlp;
+template<typename Scalar = float>
+class basic_adam;
+/// The float network the DQN uses.
+using mlp = basic_mlp<float>;
+/// Adam for the float network.
+using adam = basic_adam<float>;
+struct adam_config;
+
+class replay_buffer;
+struct dqn_config;
+struct dqn_memory;
+class dqn_agent;
+struct dqn_episode;
+struct dqn_rollout;
+template<typename Cell = std::uint8_t>
+class basic_dqn_trainer;
+/// The DQN trainer over one-byte grids.
+using dqn_trainer = basic_dqn_trainer<>;
+
+struct curriculum_stage;
+struct curriculum_config;
+struct curriculum_evaluation;
+struct curriculum_result;
+
 } // namespace pathfinder
 
 #endif

@@ -21,6 +21,7 @@
 #include "../core/atomic_file.hpp"
 #include "../core/error.hpp"
 #include "../core/random.hpp"
+#include "fwd.hpp"
 
 namespace pathfinder {
 
@@ -78,7 +79,7 @@ inline const std::vector<std::size_t> default_hidden_sizes{128, 128};
 /// `sizes n0 n1 ... nL` (inputs, hidden sizes, outputs); then for each layer l = 1..L a line
 /// `layer l`, out lines of W_l's rows (in values each) and one line of b_l (out values). Values
 /// are written with max_digits10 significant digits, so a load gives back the same bits.
-template<typename Scalar = float>
+template<typename Scalar>
 class basic_mlp {
     static_assert(std::is_floating_point_v<Scalar>, "Scalar must be float or double");
 
@@ -483,7 +484,7 @@ struct adam_config {
 /// Adam over the parameters of a basic_mlp, in PyTorch's arithmetic: with t the step count,
 /// m = b1 m + (1 - b1) g, v = b2 v + (1 - b2) g^2, and
 /// p -= (lr / (1 - b1^t)) * m / (sqrt(v) / sqrt(1 - b2^t) + eps).
-template<typename Scalar = float>
+template<typename Scalar>
 class basic_adam {
 public:
     /// The network type it optimises.

@@ -13,6 +13,7 @@
 #include "../grid/grid.hpp"
 #include "../search/distance_field.hpp"
 #include "environment.hpp"
+#include "fwd.hpp"
 #include "observation.hpp"
 
 namespace pathfinder {
@@ -100,7 +101,7 @@ template<typename Cell>
 /// wall or off the map bumps (the agent stays), entering the goal or a hazard terminates,
 /// reaching max_steps otherwise truncates (step_result::terminated vs truncated, as in
 /// basic_environment). Observations are build_observation's layout.
-template<typename Cell = std::uint8_t>
+template<typename Cell>
 class basic_multi_map_environment {
 public:
     /// The map type.

@@ -9,6 +9,7 @@
 
 #include "../config/config.hpp"
 #include "../core/random.hpp"
+#include "fwd.hpp"
 
 namespace pathfinder {
 

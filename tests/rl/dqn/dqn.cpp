@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "pathfinder/grid/ascii_map.hpp"
+#include "pathfinder/rl.hpp" // the umbrella first: the forward declarations agree with the definitions
 #include "pathfinder/rl/curriculum.hpp"
 #include "pathfinder/rl/dqn.hpp"
 #include "pathfinder/search/distance_field.hpp"
