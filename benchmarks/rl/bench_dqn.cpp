@@ -14,6 +14,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <string>
 #include <vector>
 
@@ -25,16 +26,34 @@ namespace {
 using namespace pathfinder;
 using steady = std::chrono::steady_clock;
 
+/// CPU seconds of this process (on a shared machine the wall clock counts other processes' time).
+double cpu_seconds() {
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+/// Operations per second of `step`, run for `seconds` of wall time: per wall second and per
+/// CPU second.
+struct rate {
+    double wall{0.0};
+    double cpu{0.0};
+};
+
 template<typename Step>
-double per_second(Step &&step, double seconds) {
+rate per_second(Step &&step, double seconds) {
     for (int i = 0; i < 20; ++i) { step(); }
     std::uint64_t count = 0;
     const auto start = steady::now();
+    const double cpu_start = cpu_seconds();
     for (;;) {
         for (int i = 0; i < 50; ++i) { step(); }
         count += 50;
         const double elapsed = std::chrono::duration<double>(steady::now() - start).count();
-        if (elapsed >= seconds) { return static_cast<double>(count) / elapsed; }
+        if (elapsed >= seconds) {
+            const auto n = static_cast<double>(count);
+            return rate{n / elapsed, n / (cpu_seconds() - cpu_start)};
+        }
     }
 }
 
@@ -87,7 +106,7 @@ int main(int argc, char **argv) {
         y(0, c) = static_cast<float>(random.uniform01());
         actions[static_cast<std::size_t>(c)] = random.uniform_below(4);
     }
-    const double supervised = per_second(
+    const rate supervised = per_second(
         [&] {
             const mlp::matrix &q = net.forward(x);
             for (Eigen::Index c = 0; c < 64; ++c) { chosen(0, c) = q(actions[static_cast<std::size_t>(c)], c); }
@@ -109,7 +128,7 @@ int main(int argc, char **argv) {
     rng world{5}, policy{6};
     env.reset(world);
     env.observe(obs.data());
-    const double env_steps = per_second(
+    const rate env_steps = per_second(
         [&] {
             const std::uint32_t a = policy.uniform_below(4);
             const step_result r = env.step(a);
@@ -123,7 +142,7 @@ int main(int argc, char **argv) {
         },
         seconds);
     // Same loop again, now also storing each transition (what training does besides updates).
-    const double env_steps_stored = per_second(
+    const rate env_steps_stored = per_second(
         [&] {
             const std::uint32_t a = policy.uniform_below(4);
             const step_result r = env.step(a);
@@ -137,14 +156,16 @@ int main(int argc, char **argv) {
             }
         },
         seconds);
-    const double dqn_updates = per_second([&] { (void)agent.learn(); }, seconds);
+    const rate dqn_updates = per_second([&] { (void)agent.learn(); }, seconds);
     const dqn_memory memory = agent.memory();
 
     std::printf("bench_dqn: network %s, batch 64, one thread\n", mlp::shape_text(agent.network().sizes()).c_str());
-    std::printf("supervised updates/s (forward, Huber, backward, clip, Adam)  %10.0f\n", supervised);
-    std::printf("DQN updates/s (replay sample, Double-DQN targets, update)   %10.0f\n", dqn_updates);
-    std::printf("environment steps/s incl. 9x9 observation                   %10.0f\n", env_steps);
-    std::printf("environment steps/s incl. observation and replay push       %10.0f\n", env_steps_stored);
+    std::printf("%-62s %12s %12s\n", "figure", "per wall s", "per CPU s");
+    auto row = [](const char *name, rate r) { std::printf("%-62s %12.0f %12.0f\n", name, r.wall, r.cpu); };
+    row("supervised updates/s (forward, Huber, backward, clip, Adam)", supervised);
+    row("DQN updates/s (replay sample, Double-DQN targets, update)", dqn_updates);
+    row("environment steps/s incl. 9x9 observation", env_steps);
+    row("environment steps/s incl. observation and replay push", env_steps_stored);
     std::printf("memory bytes: weights (online + target) %zu, Adam %zu, replay (%zu transitions) %zu, workspace %zu\n",
                 memory.weights, memory.optimiser, agent.replay().capacity(), memory.replay, memory.workspace);
     if (!peer) { return 0; }
@@ -163,14 +184,18 @@ int main(int argc, char **argv) {
     }
     const double torch_supervised = json_number(output, "supervised_updates_per_second");
     const double torch_dqn = json_number(output, "dqn_updates_per_second");
-    if (torch_supervised <= 0.0 || torch_dqn <= 0.0) {
+    const double torch_supervised_cpu = json_number(output, "supervised_updates_per_cpu_second");
+    const double torch_dqn_cpu = json_number(output, "dqn_updates_per_cpu_second");
+    if (torch_supervised <= 0.0 || torch_dqn <= 0.0 || torch_supervised_cpu <= 0.0 || torch_dqn_cpu <= 0.0) {
         std::printf("PyTorch peer: unexpected output: %s\n", output.c_str());
         return 0;
     }
     std::printf("PyTorch peer: %s", output.c_str());
-    std::printf("supervised updates/s: pathfinder %.0f, PyTorch %.0f, ratio %.2fx\n", supervised, torch_supervised,
-                supervised / torch_supervised);
-    std::printf("DQN updates/s:        pathfinder %.0f, PyTorch %.0f, ratio %.2fx\n", dqn_updates, torch_dqn,
-                dqn_updates / torch_dqn);
+    std::printf("supervised updates/s: pathfinder %.0f, PyTorch %.0f, ratio %.2fx (per CPU s: %.0f vs %.0f, %.2fx)\n",
+                supervised.wall, torch_supervised, supervised.wall / torch_supervised, supervised.cpu,
+                torch_supervised_cpu, supervised.cpu / torch_supervised_cpu);
+    std::printf("DQN updates/s:        pathfinder %.0f, PyTorch %.0f, ratio %.2fx (per CPU s: %.0f vs %.0f, %.2fx)\n",
+                dqn_updates.wall, torch_dqn, dqn_updates.wall / torch_dqn, dqn_updates.cpu, torch_dqn_cpu,
+                dqn_updates.cpu / torch_dqn_cpu);
     return 0;
 }

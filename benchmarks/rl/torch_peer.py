@@ -11,8 +11,9 @@ one thread. Two figures, as bench_dqn measures them:
   r + gamma (1 - terminated) Q_target, then the supervised step, and a hard target update every
   1000 updates.
 
-Prints one JSON line: {"torch": version, "supervised_updates_per_second": ..,
-"dqn_updates_per_second": ..}.
+Prints one JSON line: {"torch": version, "threads": 1, "supervised_updates_per_second": ..,
+"supervised_updates_per_cpu_second": .., "dqn_updates_per_second": ..,
+"dqn_updates_per_cpu_second": ..} (per CPU second: this process's CPU time, for shared machines).
 """
 import argparse
 import json
@@ -37,17 +38,19 @@ def network(inputs, hidden, outputs):
 
 
 def timed(step, seconds):
+    """(per wall second, per CPU second of this process), run for `seconds` of wall time."""
     for _ in range(20):  # warm-up
         step()
     count = 0
     start = time.perf_counter()
+    cpu_start = time.process_time()
     while True:
         for _ in range(50):
             step()
         count += 50
         elapsed = time.perf_counter() - start
         if elapsed >= seconds:
-            return count / elapsed
+            return count / elapsed, count / (time.process_time() - cpu_start)
 
 
 def main():
@@ -102,11 +105,15 @@ def main():
         if updates[0] % 1000 == 0:
             target.load_state_dict(online.state_dict())
 
+    sup_wall, sup_cpu = timed(supervised, args.seconds)
+    dqn_wall, dqn_cpu = timed(dqn, args.seconds)
     result = {
         "torch": torch.__version__,
         "threads": torch.get_num_threads(),
-        "supervised_updates_per_second": timed(supervised, args.seconds),
-        "dqn_updates_per_second": timed(dqn, args.seconds),
+        "supervised_updates_per_second": sup_wall,
+        "supervised_updates_per_cpu_second": sup_cpu,
+        "dqn_updates_per_second": dqn_wall,
+        "dqn_updates_per_cpu_second": dqn_cpu,
     }
     print(json.dumps(result))
 

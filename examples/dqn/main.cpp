@@ -119,6 +119,8 @@ struct map_options {
     double goal_reward{pf::multi_map_config{}.rewards.goal};
     double step_reward{pf::multi_map_config{}.rewards.step};
     double bump_reward{pf::multi_map_config{}.rewards.bump};
+    double shaping{0.1};
+    double gamma{0.99}; // set from the agent's --gamma, for the shaping term
 
     void add(CLI::App &app) {
         app.add_option("--size", size, "map side N (N x N maps)")->capture_default_str();
@@ -129,6 +131,8 @@ struct map_options {
         app.add_option("--goal-reward", goal_reward, "reward for entering the goal")->capture_default_str();
         app.add_option("--step-reward", step_reward, "reward of an ordinary move")->capture_default_str();
         app.add_option("--bump-reward", bump_reward, "reward of a move into a wall or off the map")->capture_default_str();
+        app.add_option("--shaping", shaping, "potential-based shaping weight on the Manhattan distance to the goal (0: off)")
+            ->capture_default_str();
     }
     void check() {
         if (size < 3 || size > 1024) { throw usage_error{"--size: must be in [3, 1024], got " + std::to_string(size)}; }
@@ -136,6 +140,7 @@ struct map_options {
         if (min_distance < 0) { throw usage_error{"--min-distance: must be >= 0"}; }
         if (min_distance == 0) { min_distance = size / 2; }
         if (max_steps == 0) { max_steps = 10u * static_cast<std::uint32_t>(size); }
+        if (!(shaping >= 0.0 && shaping <= 100.0)) { throw usage_error{"--shaping: must be in [0, 100]"}; }
         for (const double r : {goal_reward, step_reward, bump_reward}) {
             if (!std::isfinite(r) || std::abs(r) > pf::max_reward_magnitude) {
                 throw usage_error{"--goal-reward/--step-reward/--bump-reward: must be finite, at most 1e6 in magnitude"};
@@ -153,6 +158,8 @@ struct map_options {
         config.rewards.goal = goal_reward;
         config.rewards.step = step_reward;
         config.rewards.bump = bump_reward;
+        config.shaping = shaping;
+        config.shaping_gamma = gamma;
         return config;
     }
 };
@@ -211,6 +218,7 @@ struct train_options {
         app.add_flag("--progress", progress, "progress on stderr when it is a terminal");
     }
     void check() {
+        maps.gamma = gamma;
         maps.check();
         if (train_maps < 1) { throw usage_error{"--train-maps: must be at least 1"}; }
         if (validation_maps < 1 || validation_episodes < 1) { throw usage_error{"--validation-maps/--validation-episodes: must be at least 1"}; }
@@ -361,7 +369,7 @@ json training_json(const train_options &o, const training_run &run, bool curricu
                      {"epsilon_steps", o.epsilon_steps}, {"epsilon_floor", o.epsilon_floor},
                      {"double_dqn", !o.plain_dqn}, {"min_distance", o.maps.min_distance},
                      {"max_steps", o.maps.max_steps}, {"goal_reward", o.maps.goal_reward},
-                     {"step_reward", o.maps.step_reward}, {"bump_reward", o.maps.bump_reward}};
+                     {"step_reward", o.maps.step_reward}, {"bump_reward", o.maps.bump_reward}, {"shaping", o.maps.shaping}};
     return j;
 }
 

@@ -3,6 +3,7 @@
 #define PATHFINDER_RL_MULTI_MAP_ENVIRONMENT_HPP
 
 #include <cstddef>
+#include <cstdlib>
 #include <cstdint>
 #include <utility>
 #include <vector>
@@ -34,6 +35,12 @@ struct multi_map_config {
     std::uint32_t max_steps{200};     ///< Step cap: an episode that reaches it is truncated.
     std::int32_t min_distance{1};     ///< Fewest steps between a drawn start and goal.
     std::int32_t window{default_observation_window}; ///< Side k of the observation window.
+    /// Potential-based shaping (Ng, Harada and Russell 1999) with the potential
+    /// phi(s) = -shaping * |s - goal|_1: every move adds shaping_gamma * phi(s') - phi(s) to its
+    /// reward (about +shaping towards the goal, -shaping away from it). With shaping_gamma equal
+    /// to the agent's discount the optimal policies are unchanged. 0 switches it off.
+    double shaping{0.0};
+    double shaping_gamma{0.99}; ///< The discount the shaping term uses (set it to the agent's).
 };
 
 namespace detail {
@@ -160,6 +167,7 @@ public:
         const grid_type &m = map();
         const reward_config &r = config_.rewards;
         const point next{agent_.x + dx[a], agent_.y + dy[a]};
+        const point before = agent_;
         step_result result;
         result.action = a;
         ++steps_;
@@ -181,6 +189,12 @@ public:
                 result.reward = r.step + terrain;
                 result.outcome = step_outcome::moved;
             }
+        }
+        if (config_.shaping != 0.0) {
+            auto distance = [&](point p) {
+                return static_cast<double>(std::abs(p.x - task_.goal.x) + std::abs(p.y - task_.goal.y));
+            };
+            result.reward += config_.shaping * (distance(before) - config_.shaping_gamma * distance(agent_));
         }
         result.state = static_cast<std::uint32_t>(m.id(agent_));
         result.truncated = !result.terminated && steps_ >= config_.max_steps;

@@ -7,3 +7,35 @@ endif()
 pathfinder_add_test(test_dqn
   SOURCES observation.cpp mlp.cpp dqn.cpp
   LABELS rl dqn)
+
+# Smoke tests of pathfinder_dqn (examples/ is added before tests/).
+if(TARGET pathfinder_dqn)
+  set(dqn $<TARGET_FILE:pathfinder_dqn>)
+  set(out "${CMAKE_CURRENT_BINARY_DIR}/dqn_smoke")
+  add_test(NAME "pathfinder_dqn: train" COMMAND ${dqn} train --size 8 --density 0.1,0.2 --train-maps 5
+    --map-seed 1 --seed 1 --steps 2000 --eval-period 1000 --window 3 --hidden 16 --minutes 5 --out ${out})
+  set_tests_properties("pathfinder_dqn: train" PROPERTIES LABELS "rl;dqn;program" FIXTURES_SETUP dqn_weights
+    PASS_REGULAR_EXPRESSION "trained 2000 environment steps, 1001 updates")
+  add_test(NAME "pathfinder_dqn: eval json" COMMAND ${dqn} eval --weights ${out}/weights.txt --size 8
+    --density 0.1,0.2 --test-maps 5 --map-seed 9 --json)
+  set_tests_properties("pathfinder_dqn: eval json" PROPERTIES LABELS "rl;dqn;program" FIXTURES_REQUIRED dqn_weights
+    PASS_REGULAR_EXPRESSION "^\\{\"success_rate\":[0-9.e-]+,\"mean_excess\":[0-9.e-]+,\"episodes\":20,\"astar_success_rate\":1\\.0,")
+  set(run_expect "${PROJECT_SOURCE_DIR}/cmake/PathfinderRunExpect.cmake")
+  file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/not_a_q_network.txt" "pathfinder-mlp 1 float\nsizes 2 1\nlayer 1\n0.5 0.25\n0\n")
+  foreach(case IN ITEMS
+      "unknown_flag|eval --weights x --frobnicate|pathfinder_dqn: The following argument was not expected: --frobnicate"
+      "density|train --out ${out}2 --density 0.3,0.1|--density: need 0 <= LO <= HI < 0.9, got '0.3,0.1'"
+      "size|train --out ${out}2 --size 1|--size: must be in \\[3, 1024\\], got 1"
+      "missing_weights|eval --weights ${out}/nope.txt|nope\\.txt: no such file"
+      "not_a_q_network|eval --weights ${CMAKE_CURRENT_BINARY_DIR}/not_a_q_network.txt|not_a_q_network\\.txt: a network of sizes 2-1 is not a grid Q-network"
+      "same_map_seed|experiment --map-seed 4 --test-map-seed 4|--test-map-seed: must differ from --map-seed")
+    string(REGEX MATCH "^([^|]*)[|]([^|]*)[|](.*)$" _ "${case}")
+    set(name "${CMAKE_MATCH_1}")
+    set(expected "${CMAKE_MATCH_3}")
+    separate_arguments(args UNIX_COMMAND "${CMAKE_MATCH_2}")
+    add_test(NAME "pathfinder_dqn: ${name} exits 2"
+      COMMAND ${CMAKE_COMMAND} -DPROGRAM=${dqn} "-DARGS=${args}" -DEXPECT_CODE=2 "-DEXPECT_STDERR=${expected}"
+        -P ${run_expect})
+    set_tests_properties("pathfinder_dqn: ${name} exits 2" PROPERTIES LABELS "rl;dqn;program")
+  endforeach()
+endif()

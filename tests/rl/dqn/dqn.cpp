@@ -111,6 +111,22 @@ TEST_CASE("multi-map environment: bump, goal termination and step-cap truncation
     CHECK(!r.terminated);
 }
 
+TEST_CASE("multi-map environment: potential-based shaping adds gamma phi(s') - phi(s)") {
+    pathfinder::multi_map_config config;
+    config.shaping = 0.5;
+    config.shaping_gamma = 0.9;
+    pathfinder::multi_map_environment env{{pathfinder::parse_ascii_map("...\n...\n").map}, config};
+    env.reset(pathfinder::episode_task{0, {0, 0}, {2, 0}, 2});
+    // phi = -0.5 |s - g|_1. Bump up at distance 2: 0.5 (2 - 0.9 * 2) = 0.1 on top of the bump.
+    CHECK(env.step(pathfinder::action::up).reward == Approx(config.rewards.bump + 0.1));
+    // Right, 2 -> 1: 0.5 (2 - 0.9) = 0.55; down, 1 -> 2: 0.5 (1 - 1.8) = -0.4.
+    CHECK(env.step(pathfinder::action::right).reward == Approx(config.rewards.step + 0.55));
+    CHECK(env.step(pathfinder::action::down).reward == Approx(config.rewards.step - 0.4));
+    (void)env.step(pathfinder::action::up);
+    // Into the goal, 1 -> 0: 0.5.
+    CHECK(env.step(pathfinder::action::right).reward == Approx(config.rewards.goal + 0.5));
+}
+
 TEST_CASE("dqn: terminated transitions do not bootstrap, truncated ones do") {
     // One transition repeated: the fixed point of the update is the closed-form Q.
     for (const bool terminated : {true, false}) {
