@@ -170,7 +170,7 @@ TEST_CASE("dqn: solves a tiny fixed map set to 100 % greedy success (fixed seed 
     CHECK(excess < 0.5);
 }
 
-TEST_CASE("dqn: same seed, same weights bit for bit; another seed differs") {
+TEST_CASE("dqn: same seed, same weights bit for bit, another seed differs") {
     const auto maps = tiny_maps();
     auto train = [&](std::uint64_t seed) {
         pathfinder::multi_map_environment env{maps, small_env()};
@@ -184,7 +184,7 @@ TEST_CASE("dqn: same seed, same weights bit for bit; another seed differs") {
     CHECK(!a.same_parameters(c));
 }
 
-TEST_CASE("dqn: saved weights load back into an agent; a wrong-shape file is refused") {
+TEST_CASE("dqn: saved weights load back into an agent, a wrong-shape file is refused") {
     const auto dir = std::filesystem::temp_directory_path();
     const auto path = dir / "pathfinder_test_dqn_weights.txt";
     pathfinder::dqn_agent agent{79, small_config(8)};

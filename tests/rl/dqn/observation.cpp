@@ -78,7 +78,7 @@ TEST_CASE("observation: goal inside the window, bottom-right corner off the map"
     CHECK(obs[78] == -1.0f);
 }
 
-TEST_CASE("observation: on the goal the direction is zero; window 1 sees only the agent's cell") {
+TEST_CASE("observation: on the goal the direction is zero, window 1 sees only the agent cell") {
     const auto map = pathfinder::parse_ascii_map(hand_map);
     std::vector<float> obs(pathfinder::observation_size(1), -7.0f);
     pathfinder::build_observation(map.map, *map.goal, *map.goal, 1, obs.data());
