@@ -42,12 +42,16 @@ struct rate {
 
 template<typename Step>
 rate per_second(Step &&step, double seconds) {
-    for (int i = 0; i < 20; ++i) { step(); }
+    for (int i = 0; i < 20; ++i) {
+        step();
+    }
     std::uint64_t count = 0;
     const auto start = steady::now();
     const double cpu_start = cpu_seconds();
     for (;;) {
-        for (int i = 0; i < 50; ++i) { step(); }
+        for (int i = 0; i < 50; ++i) {
+            step();
+        }
         count += 50;
         const double elapsed = std::chrono::duration<double>(steady::now() - start).count();
         if (elapsed >= seconds) {
@@ -61,8 +65,8 @@ std::vector<grid> maps(std::size_t count) {
     std::vector<grid> set;
     for (std::size_t i = 0; i < count; ++i) {
         rng random{derive_seed(42, i)};
-        set.push_back(random_obstacle_map(
-            obstacle_map_spec{20, 20, 0.15 + 0.1 * random.uniform01(), {0, 0}, {19, 19}, derive_seed(43, i)}));
+        set.push_back(random_obstacle_map(obstacle_map_spec{
+            20, 20, 0.15 + 0.1 * random.uniform01(), {0, 0}, {19, 19}, derive_seed(43, i)}));
     }
     return set;
 }
@@ -85,7 +89,10 @@ int main(int argc, char **argv) {
         } else if (std::strcmp(argv[i], "--no-peer") == 0) {
             peer = false;
         } else {
-            std::fprintf(stderr, "bench_dqn: unknown argument '%s' (usage: bench_dqn [--seconds S] [--no-peer])\n", argv[i]);
+            std::fprintf(
+                stderr,
+                "bench_dqn: unknown argument '%s' (usage: bench_dqn [--seconds S] [--no-peer])\n",
+                argv[i]);
             return 2;
         }
     }
@@ -98,21 +105,28 @@ int main(int argc, char **argv) {
     // Supervised step on a fixed batch.
     mlp net{width, default_hidden_sizes, 4, 1};
     adam opt{net, adam_config{5e-4}};
-    mlp::matrix x(static_cast<Eigen::Index>(width), 64), y(1, 64), chosen(1, 64), grad(4, 64), chosen_grad;
+    mlp::matrix x(static_cast<Eigen::Index>(width), 64), y(1, 64), chosen(1, 64), grad(4, 64),
+        chosen_grad;
     rng random{3};
     std::vector<Eigen::Index> actions(64);
     for (Eigen::Index c = 0; c < 64; ++c) {
-        for (Eigen::Index r = 0; r < x.rows(); ++r) { x(r, c) = static_cast<float>(random.uniform01()); }
+        for (Eigen::Index r = 0; r < x.rows(); ++r) {
+            x(r, c) = static_cast<float>(random.uniform01());
+        }
         y(0, c) = static_cast<float>(random.uniform01());
         actions[static_cast<std::size_t>(c)] = random.uniform_below(4);
     }
     const rate supervised = per_second(
         [&] {
             const mlp::matrix &q = net.forward(x);
-            for (Eigen::Index c = 0; c < 64; ++c) { chosen(0, c) = q(actions[static_cast<std::size_t>(c)], c); }
+            for (Eigen::Index c = 0; c < 64; ++c) {
+                chosen(0, c) = q(actions[static_cast<std::size_t>(c)], c);
+            }
             (void)huber_loss(chosen, y, 1.0f, chosen_grad);
             grad.setZero();
-            for (Eigen::Index c = 0; c < 64; ++c) { grad(actions[static_cast<std::size_t>(c)], c) = chosen_grad(0, c); }
+            for (Eigen::Index c = 0; c < 64; ++c) {
+                grad(actions[static_cast<std::size_t>(c)], c) = chosen_grad(0, c);
+            }
             net.backward(grad);
             (void)net.clip_gradients(10.0f);
             opt.step(net);
@@ -147,7 +161,8 @@ int main(int argc, char **argv) {
             const std::uint32_t a = policy.uniform_below(4);
             const step_result r = env.step(a);
             env.observe(next.data());
-            (void)agent.observe(obs.data(), a, static_cast<float>(r.reward), next.data(), r.terminated);
+            (void)agent.observe(obs.data(), a, static_cast<float>(r.reward), next.data(),
+                                r.terminated);
             if (r.done()) {
                 env.reset(world);
                 env.observe(obs.data());
@@ -159,26 +174,36 @@ int main(int argc, char **argv) {
     const rate dqn_updates = per_second([&] { (void)agent.learn(); }, seconds);
     const dqn_memory memory = agent.memory();
 
-    std::printf("bench_dqn: network %s, batch 64, one thread\n", mlp::shape_text(agent.network().sizes()).c_str());
+    std::printf("bench_dqn: network %s, batch 64, one thread\n",
+                mlp::shape_text(agent.network().sizes()).c_str());
     std::printf("%-62s %12s %12s\n", "figure", "per wall s", "per CPU s");
-    auto row = [](const char *name, rate r) { std::printf("%-62s %12.0f %12.0f\n", name, r.wall, r.cpu); };
+    auto row = [](const char *name, rate r) {
+        std::printf("%-62s %12.0f %12.0f\n", name, r.wall, r.cpu);
+    };
     row("supervised updates/s (forward, Huber, backward, clip, Adam)", supervised);
     row("DQN updates/s (replay sample, Double-DQN targets, update)", dqn_updates);
     row("environment steps/s incl. 9x9 observation", env_steps);
     row("environment steps/s incl. observation and replay push", env_steps_stored);
-    std::printf("memory bytes: weights (online + target) %zu, Adam %zu, replay (%zu transitions) %zu, workspace %zu\n",
-                memory.weights, memory.optimiser, agent.replay().capacity(), memory.replay, memory.workspace);
+    std::printf("memory bytes: weights (online + target) %zu, Adam %zu, replay (%zu transitions) "
+                "%zu, workspace %zu\n",
+                memory.weights, memory.optimiser, agent.replay().capacity(), memory.replay,
+                memory.workspace);
     if (!peer) { return 0; }
     const std::string script = std::string{PATHFINDER_SOURCE_DIR} + "/benchmarks/rl/torch_peer.py";
-    const std::string command = "python3 '" + script + "' --seconds " + std::to_string(seconds) + " 2>&1";
+    const std::string command =
+        "python3 '" + script + "' --seconds " + std::to_string(seconds) + " 2>&1";
     std::FILE *pipe = popen(command.c_str(), "r");
     std::string output;
     if (pipe != nullptr) {
         char buffer[512];
-        while (std::fgets(buffer, sizeof buffer, pipe) != nullptr) { output += buffer; }
+        while (std::fgets(buffer, sizeof buffer, pipe) != nullptr) {
+            output += buffer;
+        }
         const int status = pclose(pipe);
         if (status != 0) {
-            std::printf("PyTorch peer: not run (%s)\n", output.empty() ? "python3 failed" : output.substr(0, output.find('\n')).c_str());
+            std::printf("PyTorch peer: not run (%s)\n",
+                        output.empty() ? "python3 failed"
+                                       : output.substr(0, output.find('\n')).c_str());
             return 0;
         }
     }
@@ -186,16 +211,19 @@ int main(int argc, char **argv) {
     const double torch_dqn = json_number(output, "dqn_updates_per_second");
     const double torch_supervised_cpu = json_number(output, "supervised_updates_per_cpu_second");
     const double torch_dqn_cpu = json_number(output, "dqn_updates_per_cpu_second");
-    if (torch_supervised <= 0.0 || torch_dqn <= 0.0 || torch_supervised_cpu <= 0.0 || torch_dqn_cpu <= 0.0) {
+    if (torch_supervised <= 0.0 || torch_dqn <= 0.0 || torch_supervised_cpu <= 0.0 ||
+        torch_dqn_cpu <= 0.0) {
         std::printf("PyTorch peer: unexpected output: %s\n", output.c_str());
         return 0;
     }
     std::printf("PyTorch peer: %s", output.c_str());
-    std::printf("supervised updates/s: pathfinder %.0f, PyTorch %.0f, ratio %.2fx (per CPU s: %.0f vs %.0f, %.2fx)\n",
-                supervised.wall, torch_supervised, supervised.wall / torch_supervised, supervised.cpu,
-                torch_supervised_cpu, supervised.cpu / torch_supervised_cpu);
-    std::printf("DQN updates/s:        pathfinder %.0f, PyTorch %.0f, ratio %.2fx (per CPU s: %.0f vs %.0f, %.2fx)\n",
-                dqn_updates.wall, torch_dqn, dqn_updates.wall / torch_dqn, dqn_updates.cpu, torch_dqn_cpu,
-                dqn_updates.cpu / torch_dqn_cpu);
+    std::printf("supervised updates/s: pathfinder %.0f, PyTorch %.0f, ratio %.2fx (per CPU s: %.0f "
+                "vs %.0f, %.2fx)\n",
+                supervised.wall, torch_supervised, supervised.wall / torch_supervised,
+                supervised.cpu, torch_supervised_cpu, supervised.cpu / torch_supervised_cpu);
+    std::printf("DQN updates/s:        pathfinder %.0f, PyTorch %.0f, ratio %.2fx (per CPU s: %.0f "
+                "vs %.0f, %.2fx)\n",
+                dqn_updates.wall, torch_dqn, dqn_updates.wall / torch_dqn, dqn_updates.cpu,
+                torch_dqn_cpu, dqn_updates.cpu / torch_dqn_cpu);
     return 0;
 }

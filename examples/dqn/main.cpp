@@ -37,7 +37,7 @@ using steady = std::chrono::steady_clock;
 
 /// Bad usage or input: main prints the message and exits with 2.
 class usage_error : public std::runtime_error {
-public:
+  public:
     using std::runtime_error::runtime_error;
 };
 
@@ -51,15 +51,16 @@ double seconds_since(steady::time_point start) {
 /// `count` size x size maps, map i with a wall density drawn uniformly in [lo, hi] from
 /// rng(derive_seed(seed, i)) and made by random_obstacle_map with seed derive_seed(seed, i)
 /// (its corners (0, 0) and (size - 1, size - 1) connected).
-std::vector<pf::grid> make_map_set(std::int32_t size, double lo, double hi, std::size_t count, std::uint64_t seed) {
+std::vector<pf::grid> make_map_set(std::int32_t size, double lo, double hi, std::size_t count,
+                                   std::uint64_t seed) {
     std::vector<pf::grid> maps;
     maps.reserve(count);
     for (std::size_t i = 0; i < count; ++i) {
         const std::uint64_t map_seed = pf::derive_seed(seed, i);
         pf::rng random{map_seed};
         const double density = lo + (hi - lo) * random.uniform01();
-        maps.push_back(pf::random_obstacle_map(pf::obstacle_map_spec{size, size, density, {0, 0}, {size - 1, size - 1},
-                                                                     pf::derive_seed(map_seed, 1)}));
+        maps.push_back(pf::random_obstacle_map(pf::obstacle_map_spec{
+            size, size, density, {0, 0}, {size - 1, size - 1}, pf::derive_seed(map_seed, 1)}));
     }
     return maps;
 }
@@ -74,7 +75,9 @@ struct density_range {
 
 density_range parse_density(const std::string &text) {
     const auto comma = text.find(',');
-    if (comma == std::string::npos) { throw usage_error{"--density: expected LO,HI, got '" + text + "'"}; }
+    if (comma == std::string::npos) {
+        throw usage_error{"--density: expected LO,HI, got '" + text + "'"};
+    }
     auto number = [&](const std::string &part) {
         char *end = nullptr;
         const double v = std::strtod(part.c_str(), &end);
@@ -95,11 +98,13 @@ std::vector<std::size_t> parse_hidden(const std::string &text) {
     std::size_t start = 0;
     while (start <= text.size()) {
         const auto comma = text.find(',', start);
-        const std::string part = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+        const std::string part =
+            text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
         char *end = nullptr;
         const unsigned long v = std::strtoul(part.c_str(), &end, 10);
         if (part.empty() || part[0] == '-' || *end != '\0' || v == 0 || v > 4096) {
-            throw usage_error{"--hidden: expected sizes in [1, 4096] separated by commas, got '" + text + "'"};
+            throw usage_error{"--hidden: expected sizes in [1, 4096] separated by commas, got '" +
+                              text + "'"};
         }
         sizes.push_back(v);
         if (comma == std::string::npos) { break; }
@@ -124,26 +129,40 @@ struct map_options {
 
     void add(CLI::App &app) {
         app.add_option("--size", size, "map side N (N x N maps)")->capture_default_str();
-        app.add_option("--density", density, "wall density range LO,HI, each map's drawn uniformly")->capture_default_str();
+        app.add_option("--density", density, "wall density range LO,HI, each map's drawn uniformly")
+            ->capture_default_str();
         app.add_option("--map-seed", map_seed, "seed of the map set")->capture_default_str();
-        app.add_option("--min-distance", min_distance, "fewest steps between start and goal (0: N / 2)")->capture_default_str();
-        app.add_option("--max-steps", max_steps, "episode step cap (0: 10 N)")->capture_default_str();
-        app.add_option("--goal-reward", goal_reward, "reward for entering the goal")->capture_default_str();
-        app.add_option("--step-reward", step_reward, "reward of an ordinary move")->capture_default_str();
-        app.add_option("--bump-reward", bump_reward, "reward of a move into a wall or off the map")->capture_default_str();
-        app.add_option("--shaping", shaping, "potential-based shaping weight on the Manhattan distance to the goal (0: off)")
+        app.add_option("--min-distance", min_distance,
+                       "fewest steps between start and goal (0: N / 2)")
+            ->capture_default_str();
+        app.add_option("--max-steps", max_steps, "episode step cap (0: 10 N)")
+            ->capture_default_str();
+        app.add_option("--goal-reward", goal_reward, "reward for entering the goal")
+            ->capture_default_str();
+        app.add_option("--step-reward", step_reward, "reward of an ordinary move")
+            ->capture_default_str();
+        app.add_option("--bump-reward", bump_reward, "reward of a move into a wall or off the map")
+            ->capture_default_str();
+        app.add_option(
+               "--shaping", shaping,
+               "potential-based shaping weight on the Manhattan distance to the goal (0: off)")
             ->capture_default_str();
     }
     void check() {
-        if (size < 3 || size > 1024) { throw usage_error{"--size: must be in [3, 1024], got " + std::to_string(size)}; }
+        if (size < 3 || size > 1024) {
+            throw usage_error{"--size: must be in [3, 1024], got " + std::to_string(size)};
+        }
         (void)parse_density(density);
         if (min_distance < 0) { throw usage_error{"--min-distance: must be >= 0"}; }
         if (min_distance == 0) { min_distance = size / 2; }
         if (max_steps == 0) { max_steps = 10u * static_cast<std::uint32_t>(size); }
-        if (!(shaping >= 0.0 && shaping <= 100.0)) { throw usage_error{"--shaping: must be in [0, 100]"}; }
+        if (!(shaping >= 0.0 && shaping <= 100.0)) {
+            throw usage_error{"--shaping: must be in [0, 100]"};
+        }
         for (const double r : {goal_reward, step_reward, bump_reward}) {
             if (!std::isfinite(r) || std::abs(r) > pf::max_reward_magnitude) {
-                throw usage_error{"--goal-reward/--step-reward/--bump-reward: must be finite, at most 1e6 in magnitude"};
+                throw usage_error{"--goal-reward/--step-reward/--bump-reward: must be finite, at "
+                                  "most 1e6 in magnitude"};
             }
         }
         if (window < 1 || window % 2 == 0 || window > 63) {
@@ -165,7 +184,7 @@ struct map_options {
 };
 
 struct train_options {
-    map_options maps{};
+    map_options maps;
     std::size_t train_maps{200};
     std::size_t validation_maps{20};
     std::size_t validation_episodes{100};
@@ -192,27 +211,49 @@ struct train_options {
 
     void add(CLI::App &app, bool with_out) {
         maps.add(app);
-        app.add_option("--train-maps", train_maps, "maps in the training set")->capture_default_str();
-        app.add_option("--validation-maps", validation_maps, "maps for the learning curve and promotion")->capture_default_str();
-        app.add_option("--validation-episodes", validation_episodes, "greedy episodes per validation")->capture_default_str();
-        app.add_option("--seed", seed, "agent seed (network, exploration, minibatches, episode draws)")->capture_default_str();
+        app.add_option("--train-maps", train_maps, "maps in the training set")
+            ->capture_default_str();
+        app.add_option("--validation-maps", validation_maps,
+                       "maps for the learning curve and promotion")
+            ->capture_default_str();
+        app.add_option("--validation-episodes", validation_episodes,
+                       "greedy episodes per validation")
+            ->capture_default_str();
+        app.add_option("--seed", seed,
+                       "agent seed (network, exploration, minibatches, episode draws)")
+            ->capture_default_str();
         app.add_option("--minutes", minutes, "wall-clock training budget")->capture_default_str();
-        app.add_option("--steps", steps, "environment-step budget (training stops at the first budget reached)")->capture_default_str();
-        app.add_option("--eval-period", eval_period, "environment steps between validations")->capture_default_str();
-        if (with_out) { app.add_option("--out", out, "output directory (weights.txt, curve.csv, train.json)")->required(); }
+        app.add_option("--steps", steps,
+                       "environment-step budget (training stops at the first budget reached)")
+            ->capture_default_str();
+        app.add_option("--eval-period", eval_period, "environment steps between validations")
+            ->capture_default_str();
+        if (with_out) {
+            app.add_option("--out", out, "output directory (weights.txt, curve.csv, train.json)")
+                ->required();
+        }
         app.add_flag("--curriculum", curriculum, "train through smaller, sparser stages first");
-        app.add_option("--threshold", threshold, "validation success that promotes a curriculum stage")->capture_default_str();
-        app.add_option("--window", maps.window, "observation window side k (odd)")->capture_default_str();
+        app.add_option("--threshold", threshold,
+                       "validation success that promotes a curriculum stage")
+            ->capture_default_str();
+        app.add_option("--window", maps.window, "observation window side k (odd)")
+            ->capture_default_str();
         app.add_option("--hidden", hidden, "hidden layer sizes")->capture_default_str();
         app.add_option("--lr", learning_rate, "Adam learning rate")->capture_default_str();
         app.add_option("--gamma", gamma, "discount")->capture_default_str();
         app.add_option("--batch", batch, "minibatch size")->capture_default_str();
         app.add_option("--replay", replay, "replay buffer capacity")->capture_default_str();
-        app.add_option("--learning-starts", learning_starts, "steps before the first update")->capture_default_str();
-        app.add_option("--train-period", train_period, "environment steps per gradient update")->capture_default_str();
-        app.add_option("--target-period", target_period, "updates between hard target updates")->capture_default_str();
-        app.add_option("--tau", tau, "Polyak rate (> 0 replaces hard updates)")->capture_default_str();
-        app.add_option("--epsilon-steps", epsilon_steps, "steps of linear epsilon decay from 1 (0: steps / 3)")->capture_default_str();
+        app.add_option("--learning-starts", learning_starts, "steps before the first update")
+            ->capture_default_str();
+        app.add_option("--train-period", train_period, "environment steps per gradient update")
+            ->capture_default_str();
+        app.add_option("--target-period", target_period, "updates between hard target updates")
+            ->capture_default_str();
+        app.add_option("--tau", tau, "Polyak rate (> 0 replaces hard updates)")
+            ->capture_default_str();
+        app.add_option("--epsilon-steps", epsilon_steps,
+                       "steps of linear epsilon decay from 1 (0: steps / 3)")
+            ->capture_default_str();
         app.add_option("--epsilon-floor", epsilon_floor, "final epsilon")->capture_default_str();
         app.add_flag("--plain-dqn", plain_dqn, "max target instead of Double DQN");
         app.add_flag("--progress", progress, "progress on stderr when it is a terminal");
@@ -221,19 +262,31 @@ struct train_options {
         maps.gamma = gamma;
         maps.check();
         if (train_maps < 1) { throw usage_error{"--train-maps: must be at least 1"}; }
-        if (validation_maps < 1 || validation_episodes < 1) { throw usage_error{"--validation-maps/--validation-episodes: must be at least 1"}; }
-        if (!(minutes > 0.0) || !std::isfinite(minutes)) { throw usage_error{"--minutes: must be positive"}; }
+        if (validation_maps < 1 || validation_episodes < 1) {
+            throw usage_error{"--validation-maps/--validation-episodes: must be at least 1"};
+        }
+        if (!(minutes > 0.0) || !std::isfinite(minutes)) {
+            throw usage_error{"--minutes: must be positive"};
+        }
         if (steps < 1) { throw usage_error{"--steps: must be at least 1"}; }
         if (eval_period < 1) { throw usage_error{"--eval-period: must be at least 1"}; }
-        if (!(threshold >= 0.0 && threshold <= 1.0)) { throw usage_error{"--threshold: must be in [0, 1]"}; }
+        if (!(threshold >= 0.0 && threshold <= 1.0)) {
+            throw usage_error{"--threshold: must be in [0, 1]"};
+        }
         (void)parse_hidden(hidden);
-        if (!(learning_rate > 0.0 && learning_rate < 1.0)) { throw usage_error{"--lr: must be in (0, 1)"}; }
+        if (!(learning_rate > 0.0 && learning_rate < 1.0)) {
+            throw usage_error{"--lr: must be in (0, 1)"};
+        }
         if (!(gamma >= 0.0 && gamma <= 1.0)) { throw usage_error{"--gamma: must be in [0, 1]"}; }
         if (batch < 1 || batch > 65536) { throw usage_error{"--batch: must be in [1, 65536]"}; }
         if (replay < batch) { throw usage_error{"--replay: must be at least the batch size"}; }
-        if (train_period < 1 || target_period < 1) { throw usage_error{"--train-period/--target-period: must be at least 1"}; }
+        if (train_period < 1 || target_period < 1) {
+            throw usage_error{"--train-period/--target-period: must be at least 1"};
+        }
         if (!(tau >= 0.0 && tau <= 1.0)) { throw usage_error{"--tau: must be in [0, 1]"}; }
-        if (!(epsilon_floor >= 0.0 && epsilon_floor <= 1.0)) { throw usage_error{"--epsilon-floor: must be in [0, 1]"}; }
+        if (!(epsilon_floor >= 0.0 && epsilon_floor <= 1.0)) {
+            throw usage_error{"--epsilon-floor: must be in [0, 1]"};
+        }
         if (epsilon_steps == 0) { epsilon_steps = std::max<std::uint64_t>(1, steps / 3); }
     }
     [[nodiscard]] pf::dqn_config agent_config() const {
@@ -258,12 +311,14 @@ struct train_options {
 // Training.
 
 /// One stage's maps and validation episodes.
-pf::curriculum_stage make_stage(const std::string &name, std::int32_t size, double lo, double hi, std::size_t train_maps,
-                                std::size_t validation_maps, std::size_t validation_episodes, std::int32_t min_distance,
+pf::curriculum_stage make_stage(const std::string &name, std::int32_t size, double lo, double hi,
+                                std::size_t train_maps, std::size_t validation_maps,
+                                std::size_t validation_episodes, std::int32_t min_distance,
                                 std::uint64_t map_seed) {
     pf::curriculum_stage stage{name, size, lo, hi, {}, {}, {}};
     stage.train_maps = make_map_set(size, lo, hi, train_maps, map_seed);
-    stage.validation_maps = make_map_set(size, lo, hi, validation_maps, pf::derive_seed(map_seed, 0x5A11D));
+    stage.validation_maps =
+        make_map_set(size, lo, hi, validation_maps, pf::derive_seed(map_seed, 0x5A11D));
     stage.validation = pf::draw_tasks(stage.validation_maps, validation_episodes, min_distance,
                                       pf::derive_seed(map_seed, 0x7A5C));
     return stage;
@@ -277,14 +332,18 @@ std::vector<pf::curriculum_stage> make_stages(const train_options &o, bool curri
     std::vector<pf::curriculum_stage> stages;
     if (curriculum) {
         const std::int32_t s1 = std::max(5, n / 2), s2 = std::max(5, (3 * n) / 4);
-        stages.push_back(make_stage("1", s1, d.lo / 3, d.hi / 3, o.train_maps, o.validation_maps, o.validation_episodes,
-                                    std::max(1, std::min(o.maps.min_distance, s1 / 2)), pf::derive_seed(o.maps.map_seed, 101)));
-        stages.push_back(make_stage("2", s2, 2 * d.lo / 3, 2 * d.hi / 3, o.train_maps, o.validation_maps,
-                                    o.validation_episodes, std::max(1, std::min(o.maps.min_distance, s2 / 2)),
+        stages.push_back(make_stage("1", s1, d.lo / 3, d.hi / 3, o.train_maps, o.validation_maps,
+                                    o.validation_episodes,
+                                    std::max(1, std::min(o.maps.min_distance, s1 / 2)),
+                                    pf::derive_seed(o.maps.map_seed, 101)));
+        stages.push_back(make_stage("2", s2, 2 * d.lo / 3, 2 * d.hi / 3, o.train_maps,
+                                    o.validation_maps, o.validation_episodes,
+                                    std::max(1, std::min(o.maps.min_distance, s2 / 2)),
                                     pf::derive_seed(o.maps.map_seed, 102)));
     }
-    stages.push_back(make_stage(curriculum ? "3" : "target", n, d.lo, d.hi, o.train_maps, o.validation_maps,
-                                o.validation_episodes, o.maps.min_distance, o.maps.map_seed));
+    stages.push_back(make_stage(curriculum ? "3" : "target", n, d.lo, d.hi, o.train_maps,
+                                o.validation_maps, o.validation_episodes, o.maps.min_distance,
+                                o.maps.map_seed));
     return stages;
 }
 
@@ -316,23 +375,27 @@ training_run train(const train_options &o, bool curriculum) {
     const bool show = o.progress && isatty(STDERR_FILENO) != 0;
     const auto start = steady::now();
     const double budget = o.minutes * 60.0;
-    run.result = pf::train_curriculum(*run.agent, run.stages, config, [&](const pf::curriculum_evaluation &e) {
-        const double t = seconds_since(start);
-        run.curve.push_back(curve_row{e, t});
-        if (show) {
-            std::fprintf(stderr, "\r%s step %llu/%llu  stage %zu  validation %.3f  training %.3f  %.0f s   ",
-                         curriculum ? "curriculum" : "train", static_cast<unsigned long long>(e.step),
-                         static_cast<unsigned long long>(o.steps), e.stage + 1, e.success, e.training_success, t);
-            std::fflush(stderr);
-        }
-        // Stop when the next chunk would not fit in the budget (the chunks take similar time).
-        const double per_chunk = t / static_cast<double>(run.curve.size());
-        if (t + per_chunk > budget) {
-            run.out_of_time = e.step < o.steps;
-            return false;
-        }
-        return true;
-    });
+    run.result = pf::train_curriculum(
+        *run.agent, run.stages, config, [&](const pf::curriculum_evaluation &e) {
+            const double t = seconds_since(start);
+            run.curve.push_back(curve_row{e, t});
+            if (show) {
+                std::fprintf(
+                    stderr,
+                    "\r%s step %llu/%llu  stage %zu  validation %.3f  training %.3f  %.0f s   ",
+                    curriculum ? "curriculum" : "train", static_cast<unsigned long long>(e.step),
+                    static_cast<unsigned long long>(o.steps), e.stage + 1, e.success,
+                    e.training_success, t);
+                std::fflush(stderr);
+            }
+            // Stop when the next chunk would not fit in the budget (the chunks take similar time).
+            const double per_chunk = t / static_cast<double>(run.curve.size());
+            if (t + per_chunk > budget) {
+                run.out_of_time = e.step < o.steps;
+                return false;
+            }
+            return true;
+        });
     if (show) { std::fprintf(stderr, "\n"); }
     run.seconds = seconds_since(start);
     return run;
@@ -341,8 +404,9 @@ training_run train(const train_options &o, bool curriculum) {
 std::string curve_csv(const training_run &run) {
     std::string text = "step,stage,validation_success,training_success,promoted,seconds\n";
     for (const auto &row : run.curve) {
-        text += fmt::format("{},{},{:.4f},{:.4f},{},{:.2f}\n", row.evaluation.step, row.evaluation.stage + 1,
-                            row.evaluation.success, row.evaluation.training_success, row.evaluation.promoted ? 1 : 0,
+        text += fmt::format("{},{},{:.4f},{:.4f},{},{:.2f}\n", row.evaluation.step,
+                            row.evaluation.stage + 1, row.evaluation.success,
+                            row.evaluation.training_success, row.evaluation.promoted ? 1 : 0,
                             row.seconds);
     }
     return text;
@@ -360,16 +424,34 @@ json training_json(const train_options &o, const training_run &run, bool curricu
     j["promotions"] = run.result.promotions;
     j["final_validation_success"] = run.curve.empty() ? 0.0 : run.curve.back().evaluation.success;
     const auto memory = run.agent->memory();
-    j["memory_bytes"] = {{"weights", memory.weights}, {"optimiser", memory.optimiser}, {"replay", memory.replay},
+    j["memory_bytes"] = {{"weights", memory.weights},
+                         {"optimiser", memory.optimiser},
+                         {"replay", memory.replay},
                          {"workspace", memory.workspace}};
-    j["settings"] = {{"size", o.maps.size}, {"density", o.maps.density}, {"train_maps", o.train_maps},
-                     {"map_seed", o.maps.map_seed}, {"seed", o.seed}, {"steps", o.steps}, {"minutes", o.minutes},
-                     {"window", o.maps.window}, {"hidden", o.hidden}, {"lr", o.learning_rate}, {"gamma", o.gamma},
-                     {"batch", o.batch}, {"replay", o.replay}, {"target_period", o.target_period}, {"tau", o.tau},
-                     {"epsilon_steps", o.epsilon_steps}, {"epsilon_floor", o.epsilon_floor},
-                     {"double_dqn", !o.plain_dqn}, {"min_distance", o.maps.min_distance},
-                     {"max_steps", o.maps.max_steps}, {"goal_reward", o.maps.goal_reward},
-                     {"step_reward", o.maps.step_reward}, {"bump_reward", o.maps.bump_reward}, {"shaping", o.maps.shaping}};
+    j["settings"] = {{"size", o.maps.size},
+                     {"density", o.maps.density},
+                     {"train_maps", o.train_maps},
+                     {"map_seed", o.maps.map_seed},
+                     {"seed", o.seed},
+                     {"steps", o.steps},
+                     {"minutes", o.minutes},
+                     {"window", o.maps.window},
+                     {"hidden", o.hidden},
+                     {"lr", o.learning_rate},
+                     {"gamma", o.gamma},
+                     {"batch", o.batch},
+                     {"replay", o.replay},
+                     {"target_period", o.target_period},
+                     {"tau", o.tau},
+                     {"epsilon_steps", o.epsilon_steps},
+                     {"epsilon_floor", o.epsilon_floor},
+                     {"double_dqn", !o.plain_dqn},
+                     {"min_distance", o.maps.min_distance},
+                     {"max_steps", o.maps.max_steps},
+                     {"goal_reward", o.maps.goal_reward},
+                     {"step_reward", o.maps.step_reward},
+                     {"bump_reward", o.maps.bump_reward},
+                     {"shaping", o.maps.shaping}};
     return j;
 }
 
@@ -387,7 +469,8 @@ struct eval_row {
 
 /// Greedy rollouts of `agent` on `tasks` and A* on each.
 std::vector<eval_row> evaluate(const pf::dqn_agent &agent, const std::vector<pf::grid> &maps,
-                               const std::vector<pf::episode_task> &tasks, const pf::multi_map_config &env_config) {
+                               const std::vector<pf::episode_task> &tasks,
+                               const pf::multi_map_config &env_config) {
     pf::multi_map_environment env{maps, env_config};
     const auto rollouts = pf::evaluate_dqn(agent, env, tasks);
     std::vector<eval_row> rows;
@@ -396,8 +479,12 @@ std::vector<eval_row> evaluate(const pf::dqn_agent &agent, const std::vector<pf:
     for (std::size_t i = 0; i < tasks.size(); ++i) {
         pf::astar searcher{maps[tasks[i].map], options};
         const pf::search_result &found = searcher.find_path(tasks[i].start, tasks[i].goal);
-        eval_row row{tasks[i].map, tasks[i].start, tasks[i].goal, found.found(),
-                     found.found() ? static_cast<std::int32_t>(found.path.size()) - 1 : 0, rollouts[i].success,
+        eval_row row{tasks[i].map,
+                     tasks[i].start,
+                     tasks[i].goal,
+                     found.found(),
+                     found.found() ? static_cast<std::int32_t>(found.path.size()) - 1 : 0,
+                     rollouts[i].success,
                      rollouts[i].steps};
         if (row.astar_found && row.optimal != tasks[i].optimal_steps) {
             throw std::logic_error{"A* and BFS disagree on an optimum"};
@@ -419,14 +506,19 @@ interval t_interval(const std::vector<double> &x) {
     r.n = x.size();
     if (x.empty()) { return r; }
     double sum = 0;
-    for (double v : x) { sum += v; }
+    for (double v : x) {
+        sum += v;
+    }
     r.mean = sum / static_cast<double>(x.size());
     if (x.size() < 2) { return r; }
     double ss = 0;
-    for (double v : x) { ss += (v - r.mean) * (v - r.mean); }
+    for (double v : x) {
+        ss += (v - r.mean) * (v - r.mean);
+    }
     const double sd = std::sqrt(ss / static_cast<double>(x.size() - 1));
     const boost::math::students_t dist{static_cast<double>(x.size() - 1)};
-    r.half = boost::math::quantile(boost::math::complement(dist, 0.025)) * sd / std::sqrt(static_cast<double>(x.size()));
+    r.half = boost::math::quantile(boost::math::complement(dist, 0.025)) * sd /
+             std::sqrt(static_cast<double>(x.size()));
     return r;
 }
 
@@ -446,7 +538,8 @@ eval_summary summarise(const std::vector<eval_row> &rows, std::size_t map_count)
     s.episodes = rows.size();
     std::size_t ok = 0, found = 0;
     double excess = 0, excess_steps = 0, steps = 0;
-    std::vector<double> map_ok(map_count, 0), map_n(map_count, 0), map_excess(map_count, 0), map_succ(map_count, 0);
+    std::vector<double> map_ok(map_count, 0), map_n(map_count, 0), map_excess(map_count, 0),
+        map_succ(map_count, 0);
     for (const auto &r : rows) {
         found += r.astar_found ? 1 : 0;
         map_n[r.map] += 1;
@@ -497,10 +590,11 @@ json summary_json(const eval_summary &s, double wall_ms) {
 }
 
 std::string rows_csv(const std::vector<eval_row> &rows) {
-    std::string text = "map,start_x,start_y,goal_x,goal_y,astar_found,optimal_steps,dqn_success,dqn_steps\n";
+    std::string text =
+        "map,start_x,start_y,goal_x,goal_y,astar_found,optimal_steps,dqn_success,dqn_steps\n";
     for (const auto &r : rows) {
-        text += fmt::format("{},{},{},{},{},{},{},{},{}\n", r.map, r.start.x, r.start.y, r.goal.x, r.goal.y,
-                            r.astar_found ? 1 : 0, r.optimal, r.success ? 1 : 0, r.steps);
+        text += fmt::format("{},{},{},{},{},{},{},{},{}\n", r.map, r.start.x, r.start.y, r.goal.x,
+                            r.goal.y, r.astar_found ? 1 : 0, r.optimal, r.success ? 1 : 0, r.steps);
     }
     return text;
 }
@@ -516,8 +610,9 @@ std::unique_ptr<pf::dqn_agent> load_agent(const std::string &path, std::int32_t 
         if (pf::observation_size(k) == net.inputs()) { window = k; }
     }
     if (window == 0 || net.outputs() != pf::action::count) {
-        throw usage_error{path + ": a network of sizes " + pf::mlp::shape_text(net.sizes()) +
-                          " is not a grid Q-network (needs 3 k^2 + 4 inputs for an odd k, and 4 outputs)"};
+        throw usage_error{
+            path + ": a network of sizes " + pf::mlp::shape_text(net.sizes()) +
+            " is not a grid Q-network (needs 3 k^2 + 4 inputs for an odd k, and 4 outputs)"};
     }
     pf::dqn_config config;
     config.hidden.assign(net.sizes().begin() + 1, net.sizes().end() - 1);
@@ -530,47 +625,45 @@ std::unique_ptr<pf::dqn_agent> load_agent(const std::string &path, std::int32_t 
 void write_text(const std::filesystem::path &path, const std::string &text) {
     try {
         pf::write_file_atomically(path, text);
-    } catch (const std::exception &e) {
-        throw usage_error{e.what()};
-    }
+    } catch (const std::exception &e) { throw usage_error{e.what()}; }
 }
 
 void make_directory(const std::string &dir) {
     std::error_code ec;
     std::filesystem::create_directories(dir, ec);
     if (ec || !std::filesystem::is_directory(dir)) {
-        throw usage_error{"--out: cannot create the directory '" + dir + "'" + (ec ? ": " + ec.message() : "")};
+        throw usage_error{"--out: cannot create the directory '" + dir + "'" +
+                          (ec ? ": " + ec.message() : "")};
     }
 }
 
 // ---------------------------------------------------------------------------------------------
 // Subcommands.
 
-int run_train(train_options o) {
+int run_train(train_options &o) {
     o.check();
     make_directory(o.out);
     const training_run run = train(o, o.curriculum);
     const std::filesystem::path dir{o.out};
     try {
         run.agent->save(dir / "weights.txt");
-    } catch (const std::exception &e) {
-        throw usage_error{e.what()};
-    }
+    } catch (const std::exception &e) { throw usage_error{e.what()}; }
     write_text(dir / "curve.csv", curve_csv(run));
     const json j = training_json(o, run, o.curriculum);
     write_text(dir / "train.json", j.dump(2) + "\n");
-    fmt::print("trained {} environment steps, {} updates, {} episodes in {:.1f} s{}\n", run.agent->environment_steps(),
-               run.agent->updates(), run.result.episodes.size(), run.seconds,
-               run.out_of_time ? " (stopped by --minutes)" : "");
-    fmt::print("final validation success {:.3f} (stage {} of {})\n", j["final_validation_success"].get<double>(),
-               run.result.final_stage + 1, run.stages.size());
+    fmt::print("trained {} environment steps, {} updates, {} episodes in {:.1f} s{}\n",
+               run.agent->environment_steps(), run.agent->updates(), run.result.episodes.size(),
+               run.seconds, run.out_of_time ? " (stopped by --minutes)" : "");
+    fmt::print("final validation success {:.3f} (stage {} of {})\n",
+               j["final_validation_success"].get<double>(), run.result.final_stage + 1,
+               run.stages.size());
     fmt::print("wrote {}, {}, {}\n", (dir / "weights.txt").string(), (dir / "curve.csv").string(),
                (dir / "train.json").string());
     return 0;
 }
 
 struct eval_options {
-    map_options maps{};
+    map_options maps;
     std::string weights{};
     std::size_t test_maps{50};
     std::size_t episodes{0}; // 0: 4 per map
@@ -578,27 +671,28 @@ struct eval_options {
     bool json_out{false};
 };
 
-int run_eval(eval_options o) {
+int run_eval(eval_options &o) {
     const auto agent = load_agent(o.weights, o.maps.window);
     o.maps.check();
     if (o.test_maps < 1) { throw usage_error{"--test-maps: must be at least 1"}; }
     const density_range d = parse_density(o.maps.density);
     const std::size_t episodes = o.episodes == 0 ? 4 * o.test_maps : o.episodes;
     const auto maps = make_map_set(o.maps.size, d.lo, d.hi, o.test_maps, o.maps.map_seed);
-    const auto tasks = pf::draw_tasks(maps, episodes, o.maps.min_distance, pf::derive_seed(o.maps.map_seed, 0xE7A1));
+    const auto tasks = pf::draw_tasks(maps, episodes, o.maps.min_distance,
+                                      pf::derive_seed(o.maps.map_seed, 0xE7A1));
     const auto start = steady::now();
     const auto rows = evaluate(*agent, maps, tasks, o.maps.environment());
     const double ms = 1000.0 * seconds_since(start);
     const eval_summary s = summarise(rows, maps.size());
     if (!o.csv.empty()) { write_text(o.csv, rows_csv(rows)); }
     if (!o.json_out) {
-        fmt::print("unseen maps {} ({}x{}, density {}), episodes {}\n", maps.size(), o.maps.size, o.maps.size,
-                   o.maps.density, s.episodes);
+        fmt::print("unseen maps {} ({}x{}, density {}), episodes {}\n", maps.size(), o.maps.size,
+                   o.maps.size, o.maps.density, s.episodes);
         fmt::print("A* success          {:.3f}\n", s.astar_success_rate);
-        fmt::print("DQN greedy success  {:.3f}  (95% CI over maps {:.3f} +- {:.3f})\n", s.success_rate,
-                   s.success_over_maps.mean, s.success_over_maps.half);
-        fmt::print("mean excess over A* {:.2f} % ({:.2f} steps) on successful episodes\n", 100 * s.mean_excess,
-                   s.mean_excess_steps);
+        fmt::print("DQN greedy success  {:.3f}  (95% CI over maps {:.3f} +- {:.3f})\n",
+                   s.success_rate, s.success_over_maps.mean, s.success_over_maps.half);
+        fmt::print("mean excess over A* {:.2f} % ({:.2f} steps) on successful episodes\n",
+                   100 * s.mean_excess, s.mean_excess_steps);
         fmt::print("wall time           {:.1f} ms\n", ms);
     }
     fmt::print("{}\n", summary_json(s, ms).dump());
@@ -606,7 +700,7 @@ int run_eval(eval_options o) {
 }
 
 struct experiment_options {
-    train_options train{};
+    train_options train;
     std::size_t test_maps{50};
     std::uint64_t test_map_seed{1000};
     std::size_t episodes{0};
@@ -618,8 +712,9 @@ struct experiment_options {
 /// Episodes tabular Q-learning (zero-initialised, step -1, bump -1, goal 0, alpha 0.5, gamma
 /// 0.99, epsilon 0.1) needs on one task before its greedy rollout first reaches the goal;
 /// cap + 1 when it never does within `cap` episodes.
-std::uint64_t tabular_episodes_to_success(const pf::grid &map, const pf::episode_task &task, std::uint32_t max_steps,
-                                          std::uint64_t cap, std::uint64_t seed) {
+std::uint64_t tabular_episodes_to_success(const pf::grid &map, const pf::episode_task &task,
+                                          std::uint32_t max_steps, std::uint64_t cap,
+                                          std::uint64_t seed) {
     pf::environment_config config;
     config.rewards = pf::reward_config{0.0, -1.0, -1.0, -1.0, pf::hazard_mode::terminate, 0.0};
     config.max_steps = max_steps;
@@ -637,38 +732,46 @@ std::uint64_t tabular_episodes_to_success(const pf::grid &map, const pf::episode
     return cap + 1;
 }
 
-int run_experiment(experiment_options o) {
+int run_experiment(experiment_options &o) {
     o.train.check();
     if (o.test_maps < 1) { throw usage_error{"--test-maps: must be at least 1"}; }
     if (o.test_map_seed == o.train.maps.map_seed) {
-        throw usage_error{"--test-map-seed: must differ from --map-seed (the test maps must be unseen)"};
+        throw usage_error{
+            "--test-map-seed: must differ from --map-seed (the test maps must be unseen)"};
     }
     if (!o.out.empty()) { make_directory(o.out); }
     const density_range d = parse_density(o.train.maps.density);
     const auto maps = make_map_set(o.train.maps.size, d.lo, d.hi, o.test_maps, o.test_map_seed);
-    const auto train_maps = make_map_set(o.train.maps.size, d.lo, d.hi, o.train.train_maps, o.train.maps.map_seed);
+    const auto train_maps =
+        make_map_set(o.train.maps.size, d.lo, d.hi, o.train.train_maps, o.train.maps.map_seed);
     std::size_t overlap = 0;
     for (const auto &m : maps) {
-        for (const auto &t : train_maps) { overlap += m == t ? 1 : 0; }
+        for (const auto &t : train_maps) {
+            overlap += m == t ? 1 : 0;
+        }
     }
     const std::size_t episodes = o.episodes == 0 ? 4 * o.test_maps : o.episodes;
-    const auto tasks = pf::draw_tasks(maps, episodes, o.train.maps.min_distance, pf::derive_seed(o.test_map_seed, 0xE7A1));
+    const auto tasks = pf::draw_tasks(maps, episodes, o.train.maps.min_distance,
+                                      pf::derive_seed(o.test_map_seed, 0xE7A1));
     const pf::multi_map_config env = o.train.maps.environment();
 
     json report;
     report["test_maps"] = maps.size();
     report["episodes"] = tasks.size();
     report["test_maps_also_in_training"] = overlap;
-    std::string text = fmt::format("# Generalisation on {} unseen {}x{} maps (density {}), {} episodes\n\n", maps.size(),
-                                   o.train.maps.size, o.train.maps.size, o.train.maps.density, tasks.size());
-    text += "| method | training on the test maps | greedy success | 95% CI over maps | mean excess over A* | 95% CI over maps |\n";
+    std::string text = fmt::format(
+        "# Generalisation on {} unseen {}x{} maps (density {}), {} episodes\n\n", maps.size(),
+        o.train.maps.size, o.train.maps.size, o.train.maps.density, tasks.size());
+    text += "| method | training on the test maps | greedy success | 95% CI over maps | mean "
+            "excess over A* | 95% CI over maps |\n";
     text += "|---|---|---|---|---|---|\n";
     auto line = [&](const std::string &name, const std::string &training, const eval_summary &s) {
-        text += fmt::format("| {} | {} | {:.3f} | [{:.3f}, {:.3f}] | {:.2f} % | [{:.2f}, {:.2f}] % |\n", name, training,
-                            s.success_rate, s.success_over_maps.mean - s.success_over_maps.half,
-                            s.success_over_maps.mean + s.success_over_maps.half, 100 * s.mean_excess,
-                            100 * (s.excess_over_maps.mean - s.excess_over_maps.half),
-                            100 * (s.excess_over_maps.mean + s.excess_over_maps.half));
+        text += fmt::format(
+            "| {} | {} | {:.3f} | [{:.3f}, {:.3f}] | {:.2f} % | [{:.2f}, {:.2f}] % |\n", name,
+            training, s.success_rate, s.success_over_maps.mean - s.success_over_maps.half,
+            s.success_over_maps.mean + s.success_over_maps.half, 100 * s.mean_excess,
+            100 * (s.excess_over_maps.mean - s.excess_over_maps.half),
+            100 * (s.excess_over_maps.mean + s.excess_over_maps.half));
     };
     eval_summary astar;
     for (const bool curriculum : {false, true}) {
@@ -701,8 +804,9 @@ int run_experiment(experiment_options o) {
     std::vector<std::vector<double>> per_map(maps.size());
     std::size_t never = 0;
     for (std::size_t i = 0; i < n_tab; ++i) {
-        const std::uint64_t e = tabular_episodes_to_success(maps[tasks[i].map], tasks[i], env.max_steps, o.tabular_cap,
-                                                            pf::derive_seed(o.train.seed, 1000 + i));
+        const std::uint64_t e =
+            tabular_episodes_to_success(maps[tasks[i].map], tasks[i], env.max_steps, o.tabular_cap,
+                                        pf::derive_seed(o.train.seed, 1000 + i));
         never += e > o.tabular_cap ? 1 : 0;
         tab_episodes.push_back(static_cast<double>(e));
         per_map[tasks[i].map].push_back(static_cast<double>(e));
@@ -711,22 +815,31 @@ int run_experiment(experiment_options o) {
     for (const auto &v : per_map) {
         if (v.empty()) { continue; }
         double sum = 0;
-        for (double x : v) { sum += x; }
+        for (double x : v) {
+            sum += x;
+        }
         map_means.push_back(sum / static_cast<double>(v.size()));
     }
     const interval tab = t_interval(map_means);
     double tab_mean = 0;
-    for (double x : tab_episodes) { tab_mean += x; }
+    for (double x : tab_episodes) {
+        tab_mean += x;
+    }
     tab_mean /= std::max<double>(1, static_cast<double>(tab_episodes.size()));
-    text += fmt::format("\nEpisodes to the first greedy success on a new map (the first {} episodes): DQN 0 (no "
-                        "training on the map); tabular Q-learning {:.1f} (95% CI over maps [{:.1f}, {:.1f}]), {} of {} "
-                        "not within {} episodes (counted as {}).\n",
-                        n_tab, tab_mean, tab.mean - tab.half, tab.mean + tab.half, never, n_tab, o.tabular_cap,
-                        o.tabular_cap + 1);
-    text += "Tabular settings: zero-initialised Q, step -1, bump -1, goal 0, alpha 0.5, gamma 0.99, epsilon 0.1.\n";
-    report["tabular"] = {{"tasks", n_tab}, {"mean_episodes_to_first_greedy_success", tab_mean},
+    text += fmt::format(
+        "\nEpisodes to the first greedy success on a new map (the first {} episodes): DQN 0 (no "
+        "training on the map); tabular Q-learning {:.1f} (95% CI over maps [{:.1f}, {:.1f}]), {} "
+        "of {} "
+        "not within {} episodes (counted as {}).\n",
+        n_tab, tab_mean, tab.mean - tab.half, tab.mean + tab.half, never, n_tab, o.tabular_cap,
+        o.tabular_cap + 1);
+    text += "Tabular settings: zero-initialised Q, step -1, bump -1, goal 0, alpha 0.5, gamma "
+            "0.99, epsilon 0.1.\n";
+    report["tabular"] = {{"tasks", n_tab},
+                         {"mean_episodes_to_first_greedy_success", tab_mean},
                          {"ci95_over_maps", {tab.mean - tab.half, tab.mean + tab.half}},
-                         {"not_within_cap", never}, {"cap", o.tabular_cap}};
+                         {"not_within_cap", never},
+                         {"cap", o.tabular_cap}};
     report["astar_success_rate"] = astar.success_rate;
     fmt::print("{}", text);
     if (!o.out.empty()) {
@@ -740,28 +853,41 @@ int run_experiment(experiment_options o) {
 } // namespace
 
 int main(int argc, char **argv) {
-    CLI::App app{"pathfinder_dqn: a deep Q-network for grid navigation that generalises to unseen maps"};
+    CLI::App app{
+        "pathfinder_dqn: a deep Q-network for grid navigation that generalises to unseen maps"};
     app.require_subcommand(1);
     train_options train_o;
-    CLI::App *train_cmd = app.add_subcommand("train", "train on generated maps; writes weights and a learning curve");
+    CLI::App *train_cmd =
+        app.add_subcommand("train", "train on generated maps; writes weights and a learning curve");
     train_o.add(*train_cmd, true);
     eval_options eval_o;
     CLI::App *eval_cmd = app.add_subcommand("eval", "greedy evaluation on unseen maps against A*");
     eval_o.maps.add(*eval_cmd);
     eval_cmd->add_option("--weights", eval_o.weights, "weight file written by train")->required();
-    eval_cmd->add_option("--test-maps", eval_o.test_maps, "unseen maps to evaluate on")->capture_default_str();
-    eval_cmd->add_option("--episodes", eval_o.episodes, "episodes (0: 4 per map)")->capture_default_str();
+    eval_cmd->add_option("--test-maps", eval_o.test_maps, "unseen maps to evaluate on")
+        ->capture_default_str();
+    eval_cmd->add_option("--episodes", eval_o.episodes, "episodes (0: 4 per map)")
+        ->capture_default_str();
     eval_cmd->add_option("--csv", eval_o.csv, "per-episode CSV file");
     eval_cmd->add_flag("--json", eval_o.json_out, "print only the JSON summary line");
     experiment_options exp_o;
-    CLI::App *exp_cmd = app.add_subcommand("experiment", "A* vs DQN (with and without curriculum) vs tabular Q-learning on unseen maps");
+    CLI::App *exp_cmd = app.add_subcommand(
+        "experiment",
+        "A* vs DQN (with and without curriculum) vs tabular Q-learning on unseen maps");
     exp_o.train.add(*exp_cmd, false);
     exp_cmd->add_option("--test-maps", exp_o.test_maps, "unseen maps")->capture_default_str();
-    exp_cmd->add_option("--test-map-seed", exp_o.test_map_seed, "seed of the unseen maps")->capture_default_str();
-    exp_cmd->add_option("--episodes", exp_o.episodes, "test episodes (0: 4 per map)")->capture_default_str();
-    exp_cmd->add_option("--tabular-tasks", exp_o.tabular_tasks, "test episodes the tabular agent is trained on")->capture_default_str();
-    exp_cmd->add_option("--tabular-cap", exp_o.tabular_cap, "most tabular episodes per task")->capture_default_str();
-    exp_cmd->add_option("--out", exp_o.out, "directory for report.md, report.json, curves and episodes");
+    exp_cmd->add_option("--test-map-seed", exp_o.test_map_seed, "seed of the unseen maps")
+        ->capture_default_str();
+    exp_cmd->add_option("--episodes", exp_o.episodes, "test episodes (0: 4 per map)")
+        ->capture_default_str();
+    exp_cmd
+        ->add_option("--tabular-tasks", exp_o.tabular_tasks,
+                     "test episodes the tabular agent is trained on")
+        ->capture_default_str();
+    exp_cmd->add_option("--tabular-cap", exp_o.tabular_cap, "most tabular episodes per task")
+        ->capture_default_str();
+    exp_cmd->add_option("--out", exp_o.out,
+                        "directory for report.md, report.json, curves and episodes");
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp &e) {

@@ -22,13 +22,15 @@ namespace pathfinder {
 /// promotion. `size` and the density range describe how the maps were made (for reports); the
 /// maps themselves come from the caller, so any map generator can be used.
 struct curriculum_stage {
-    std::string name{};                  ///< Label in reports.
-    std::int32_t size{0};                ///< Map side (reporting only).
-    double density_low{0.0};             ///< Lowest wall density (reporting only).
-    double density_high{0.0};            ///< Highest wall density (reporting only).
-    std::vector<grid> train_maps{};      ///< Maps training episodes are drawn from.
-    std::vector<grid> validation_maps{}; ///< Maps of the validation episodes (disjoint from train_maps).
-    std::vector<episode_task> validation{}; ///< Fixed greedy validation episodes on validation_maps.
+    std::string name{};             ///< Label in reports.
+    std::int32_t size{0};           ///< Map side (reporting only).
+    double density_low{0.0};        ///< Lowest wall density (reporting only).
+    double density_high{0.0};       ///< Highest wall density (reporting only).
+    std::vector<grid> train_maps{}; ///< Maps training episodes are drawn from.
+    std::vector<grid>
+        validation_maps{}; ///< Maps of the validation episodes (disjoint from train_maps).
+    std::vector<episode_task>
+        validation{}; ///< Fixed greedy validation episodes on validation_maps.
 };
 
 /// How train_curriculum runs.
@@ -36,17 +38,18 @@ struct curriculum_config {
     std::uint64_t total_steps{100000};      ///< Environment steps over all stages.
     std::uint64_t evaluation_period{10000}; ///< Steps between two validations.
     double promotion_threshold{0.9};        ///< Greedy validation success that promotes, in [0, 1].
-    multi_map_config environment{};         ///< Rewards, step cap, window and min distance of every stage.
-    std::uint64_t seed{0};                  ///< Seed of the episode draws (the trainer's world generator).
+    multi_map_config environment{}; ///< Rewards, step cap, window and min distance of every stage.
+    std::uint64_t seed{0};          ///< Seed of the episode draws (the trainer's world generator).
 };
 
 /// One validation during training: the learning curve.
 struct curriculum_evaluation {
-    std::uint64_t step{0};          ///< Environment steps so far.
-    std::size_t stage{0};           ///< Stage being trained.
-    double success{0.0};            ///< Greedy success on the stage's validation episodes.
-    double training_success{0.0};   ///< Success of the training episodes since the previous validation.
-    bool promoted{false};           ///< This validation promoted to the next stage.
+    std::uint64_t step{0}; ///< Environment steps so far.
+    std::size_t stage{0};  ///< Stage being trained.
+    double success{0.0};   ///< Greedy success on the stage's validation episodes.
+    double training_success{
+        0.0};             ///< Success of the training episodes since the previous validation.
+    bool promoted{false}; ///< This validation promoted to the next stage.
 };
 
 /// What train_curriculum did.
@@ -64,15 +67,17 @@ struct curriculum_result {
 /// same call with the last stage alone and the same total_steps. `progress`, when set, is
 /// called after each validation; returning false stops training there (a wall-clock budget).
 /// Precondition: at least one stage with training maps.
-inline curriculum_result train_curriculum(dqn_agent &agent, const std::vector<curriculum_stage> &stages,
-                                          const curriculum_config &config,
-                                          const std::function<bool(const curriculum_evaluation &)> &progress = {}) {
+inline curriculum_result
+train_curriculum(dqn_agent &agent, const std::vector<curriculum_stage> &stages,
+                 const curriculum_config &config,
+                 const std::function<bool(const curriculum_evaluation &)> &progress = {}) {
     PATHFINDER_ASSERT(!stages.empty(), "a curriculum needs a stage");
     PATHFINDER_ASSERT(config.evaluation_period >= 1, "the evaluation period must be at least 1");
     std::vector<multi_map_environment> train_envs, validation_envs;
     for (const auto &stage : stages) {
         train_envs.emplace_back(stage.train_maps, config.environment);
-        validation_envs.emplace_back(stage.validation_maps.empty() ? stage.train_maps : stage.validation_maps,
+        validation_envs.emplace_back(stage.validation_maps.empty() ? stage.train_maps
+                                                                   : stage.validation_maps,
                                      config.environment);
     }
     curriculum_result result;
@@ -86,14 +91,18 @@ inline curriculum_result train_curriculum(dqn_agent &agent, const std::vector<cu
         done += chunk;
         const auto &episodes = trainer.episodes();
         std::size_t ok = 0;
-        for (std::size_t i = episodes_seen; i < episodes.size(); ++i) { ok += episodes[i].success ? 1 : 0; }
+        for (std::size_t i = episodes_seen; i < episodes.size(); ++i) {
+            ok += episodes[i].success ? 1 : 0;
+        }
         const std::size_t fresh = episodes.size() - episodes_seen;
         episodes_seen = episodes.size();
         curriculum_evaluation evaluation;
         evaluation.step = done;
         evaluation.stage = stage;
-        evaluation.training_success = fresh == 0 ? 0.0 : static_cast<double>(ok) / static_cast<double>(fresh);
-        evaluation.success = success_rate(evaluate_dqn(agent, validation_envs[stage], stages[stage].validation));
+        evaluation.training_success =
+            fresh == 0 ? 0.0 : static_cast<double>(ok) / static_cast<double>(fresh);
+        evaluation.success =
+            success_rate(evaluate_dqn(agent, validation_envs[stage], stages[stage].validation));
         if (stage + 1 < stages.size() && evaluation.success >= config.promotion_threshold) {
             evaluation.promoted = true;
             ++stage;

@@ -23,20 +23,20 @@ namespace pathfinder {
 /// Hyperparameters of a dqn_agent.
 struct dqn_config {
     std::vector<std::size_t> hidden{default_hidden_sizes}; ///< Hidden layer sizes (ReLU).
-    double gamma{0.99};                     ///< Discount.
-    adam_config optimiser{5e-4};            ///< Adam; learning rate 5e-4.
-    float huber_delta{1.0f};                ///< Huber loss threshold.
-    float max_gradient_norm{10.0f};         ///< Global gradient-norm clip; <= 0: off.
-    std::size_t batch_size{64};             ///< Minibatch size.
-    std::size_t replay_capacity{50000};     ///< Ring buffer capacity (transitions).
-    std::uint64_t learning_starts{1000};    ///< Environment steps before the first update.
-    std::uint32_t train_period{1};          ///< Environment steps per gradient update.
+    double gamma{0.99};                                    ///< Discount.
+    adam_config optimiser{5e-4};                           ///< Adam; learning rate 5e-4.
+    float huber_delta{1.0f};                               ///< Huber loss threshold.
+    float max_gradient_norm{10.0f};      ///< Global gradient-norm clip; <= 0: off.
+    std::size_t batch_size{64};          ///< Minibatch size.
+    std::size_t replay_capacity{50000};  ///< Ring buffer capacity (transitions).
+    std::uint64_t learning_starts{1000}; ///< Environment steps before the first update.
+    std::uint32_t train_period{1};       ///< Environment steps per gradient update.
     /// Hard target update: the target network copies the online one every `target_period`
     /// gradient updates (used when tau is 0).
     std::uint32_t target_period{1000};
     /// Polyak averaging: when > 0, after every update target = tau online + (1 - tau) target.
     double tau{0.0};
-    bool double_q{true};                    ///< Double-DQN targets (van Hasselt et al. 2016).
+    bool double_q{true}; ///< Double-DQN targets (van Hasselt et al. 2016).
     /// Exploration rate as a function of the environment step (epsilon-greedy).
     schedule epsilon{linear_schedule{1.0, 0.05, 50000}};
     /// Root seed: the network is initialised from derive_seed(seed, 0), exploration draws from
@@ -52,7 +52,9 @@ struct dqn_memory {
     std::size_t workspace{0}; ///< Gradients and the pass buffers.
 
     /// All parts together.
-    [[nodiscard]] constexpr std::size_t total() const noexcept { return weights + optimiser + replay + workspace; }
+    [[nodiscard]] constexpr std::size_t total() const noexcept {
+        return weights + optimiser + replay + workspace;
+    }
 };
 
 /// Deep Q-network (Mnih et al. 2015) on fixed-width float observations with 4 actions: an
@@ -62,16 +64,17 @@ struct dqn_memory {
 /// max_a Q_target(s', a)); transitions that terminated have y = r, truncated ones bootstrap.
 /// Single-threaded and deterministic: same seed, same build, the same weights bit for bit.
 class dqn_agent {
-public:
+  public:
     /// Number of actions.
     static constexpr std::uint32_t actions = action::count;
 
     /// An agent for observations `observation_width` floats wide.
     dqn_agent(std::size_t observation_width, dqn_config config = {})
-        : config_{std::move(config)}, online_{observation_width, config_.hidden, actions, derive_seed(config_.seed, 0)},
-          target_{online_}, optimiser_{online_, config_.optimiser},
-          replay_{config_.replay_capacity, observation_width}, explore_{derive_seed(config_.seed, 1)},
-          sampler_{derive_seed(config_.seed, 2)} {
+        : config_{std::move(config)}, online_{observation_width, config_.hidden, actions,
+                                              derive_seed(config_.seed, 0)},
+          target_{online_}, optimiser_{online_, config_.optimiser}, replay_{config_.replay_capacity,
+                                                                            observation_width},
+          explore_{derive_seed(config_.seed, 1)}, sampler_{derive_seed(config_.seed, 2)} {
         PATHFINDER_ASSERT(config_.batch_size >= 1, "the batch size must be at least 1");
         PATHFINDER_ASSERT(config_.train_period >= 1, "train_period must be at least 1");
         const auto b = static_cast<Eigen::Index>(config_.batch_size);
@@ -104,12 +107,14 @@ public:
     [[nodiscard]] double epsilon() const noexcept { return config_.epsilon(env_steps_); }
     /// Bytes held, by part.
     [[nodiscard]] dqn_memory memory() const noexcept {
-        return dqn_memory{online_.parameter_bytes() + target_.parameter_bytes(), optimiser_.bytes(), replay_.bytes(),
-                          online_.workspace_bytes() + target_.workspace_bytes()};
+        return dqn_memory{online_.parameter_bytes() + target_.parameter_bytes(), optimiser_.bytes(),
+                          replay_.bytes(), online_.workspace_bytes() + target_.workspace_bytes()};
     }
 
     /// Q-values of one observation into `q` (4 floats), from the online network.
-    void q_values(const float *observation, float *q) const { online_.predict(observation, q, scratch_); }
+    void q_values(const float *observation, float *q) const {
+        online_.predict(observation, q, scratch_);
+    }
     /// The greedy action: the first action of largest Q (deterministic).
     [[nodiscard]] std::uint32_t greedy(const float *observation) const {
         q_values(observation, output_.data());
@@ -129,11 +134,13 @@ public:
     /// Stores a transition and, every train_period steps after learning_starts, makes one
     /// gradient update. `terminated`: the episode ended in a terminal state (no bootstrap); a
     /// truncated step passes false. Returns the update's loss, or -1 when none was made.
-    float observe(const float *observation, std::uint32_t action, float reward, const float *next_observation,
-                  bool terminated) {
+    float observe(const float *observation, std::uint32_t action, float reward,
+                  const float *next_observation, bool terminated) {
         replay_.push(observation, action, reward, next_observation, terminated);
         ++env_steps_;
-        if (env_steps_ >= config_.learning_starts && env_steps_ % config_.train_period == 0) { return learn(); }
+        if (env_steps_ >= config_.learning_starts && env_steps_ % config_.train_period == 0) {
+            return learn();
+        }
         return -1.0f;
     }
 
@@ -147,7 +154,8 @@ public:
         for (std::size_t b = 0; b < n; ++b) {
             const auto col = static_cast<Eigen::Index>(b);
             batch_.col(col) = Eigen::Map<const Eigen::VectorXf>{replay_.observation(slots_[b]), w};
-            next_batch_.col(col) = Eigen::Map<const Eigen::VectorXf>{replay_.next_observation(slots_[b]), w};
+            next_batch_.col(col) =
+                Eigen::Map<const Eigen::VectorXf>{replay_.next_observation(slots_[b]), w};
         }
         // Bootstrap values: the action from the online net (Double DQN) or the target's own max.
         if (config_.double_q) {
@@ -164,7 +172,8 @@ public:
             const auto col = static_cast<Eigen::Index>(b);
             float bootstrap = 0.0f;
             if (!replay_.terminated(slots_[b])) {
-                bootstrap = config_.double_q ? q_next(next_actions_[b], col) : q_next.col(col).maxCoeff();
+                bootstrap =
+                    config_.double_q ? q_next(next_actions_[b], col) : q_next.col(col).maxCoeff();
             }
             targets_(0, col) = replay_.reward(slots_[b]) + gamma * bootstrap;
         }
@@ -203,7 +212,7 @@ public:
     /// the line and the reason, e.g. a network of another shape.
     void load(const std::filesystem::path &path) { set_network(mlp::load(path, online_.sizes())); }
 
-private:
+  private:
     dqn_config config_;
     mlp online_;
     mlp target_;
@@ -222,11 +231,11 @@ private:
 
 /// What one training episode did.
 struct dqn_episode {
-    std::uint64_t end_step{0};   ///< The agent's environment step count when it ended.
-    std::uint32_t steps{0};      ///< Steps taken.
-    double episode_return{0.0};  ///< Undiscounted sum of the rewards.
-    bool success{false};         ///< Reached the goal.
-    bool truncated{false};       ///< Stopped by the step cap.
+    std::uint64_t end_step{0};  ///< The agent's environment step count when it ended.
+    std::uint32_t steps{0};     ///< Steps taken.
+    double episode_return{0.0}; ///< Undiscounted sum of the rewards.
+    bool success{false};        ///< Reached the goal.
+    bool truncated{false};      ///< Stopped by the step cap.
 };
 
 /// Drives a dqn_agent on a multi-map environment: epsilon-greedy steps, each transition
@@ -235,7 +244,7 @@ struct dqn_episode {
 /// for evaluations; set_environment (a curriculum stage change) starts a fresh episode.
 template<typename Cell>
 class basic_dqn_trainer {
-public:
+  public:
     /// The environment type.
     using environment_type = basic_multi_map_environment<Cell>;
 
@@ -243,13 +252,15 @@ public:
     basic_dqn_trainer(dqn_agent &agent, environment_type &env, std::uint64_t seed)
         : agent_{&agent}, env_{&env}, world_{seed}, observation_(agent.observation_width()),
           next_observation_(agent.observation_width()) {
-        PATHFINDER_ASSERT(env.observation_width() == agent.observation_width(), "observation widths differ");
+        PATHFINDER_ASSERT(env.observation_width() == agent.observation_width(),
+                          "observation widths differ");
     }
 
     /// Switches to another environment (same observation width); the next step starts a new
     /// episode there.
     void set_environment(environment_type &env) noexcept {
-        PATHFINDER_ASSERT(env.observation_width() == agent_->observation_width(), "observation widths differ");
+        PATHFINDER_ASSERT(env.observation_width() == agent_->observation_width(),
+                          "observation widths differ");
         env_ = &env;
         in_episode_ = false;
     }
@@ -266,7 +277,8 @@ public:
             const std::uint32_t a = agent_->act(observation_.data());
             const step_result r = env_->step(a);
             env_->observe(next_observation_.data());
-            agent_->observe(observation_.data(), a, static_cast<float>(r.reward), next_observation_.data(), r.terminated);
+            agent_->observe(observation_.data(), a, static_cast<float>(r.reward),
+                            next_observation_.data(), r.terminated);
             ++current_.steps;
             current_.episode_return += r.reward;
             if (r.done()) {
@@ -284,7 +296,7 @@ public:
     /// The episodes completed so far, in order.
     [[nodiscard]] const std::vector<dqn_episode> &episodes() const noexcept { return episodes_; }
 
-private:
+  private:
     dqn_agent *agent_;
     environment_type *env_;
     rng world_;
@@ -308,7 +320,8 @@ struct dqn_rollout {
 /// Greedy rollouts (epsilon 0, first-max ties) of `agent` on the fixed tasks, under env's step
 /// cap; one result per task. Deterministic: the agent and the environment draw nothing.
 template<typename Cell>
-[[nodiscard]] std::vector<dqn_rollout> evaluate_dqn(const dqn_agent &agent, basic_multi_map_environment<Cell> &env,
+[[nodiscard]] std::vector<dqn_rollout> evaluate_dqn(const dqn_agent &agent,
+                                                    basic_multi_map_environment<Cell> &env,
                                                     const std::vector<episode_task> &tasks) {
     std::vector<dqn_rollout> results;
     results.reserve(tasks.size());
@@ -334,7 +347,9 @@ template<typename Cell>
 [[nodiscard]] inline double success_rate(const std::vector<dqn_rollout> &rollouts) noexcept {
     if (rollouts.empty()) { return 0.0; }
     std::size_t ok = 0;
-    for (const auto &r : rollouts) { ok += r.success ? 1 : 0; }
+    for (const auto &r : rollouts) {
+        ok += r.success ? 1 : 0;
+    }
     return static_cast<double>(ok) / static_cast<double>(rollouts.size());
 }
 

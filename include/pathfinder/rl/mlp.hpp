@@ -29,7 +29,7 @@ namespace detail {
 
 /// Splits text into lines of whitespace-separated words, counting lines (for error positions).
 class mlp_lines {
-public:
+  public:
     explicit mlp_lines(const std::string &text) : text_{text} {}
     /// Words of the next line (empty at the end of the text).
     std::vector<std::string> next() {
@@ -43,9 +43,13 @@ public:
         ++line_;
         std::size_t i = pos_;
         while (i < end) {
-            while (i < end && (text_[i] == ' ' || text_[i] == '\t' || text_[i] == '\r')) { ++i; }
+            while (i < end && (text_[i] == ' ' || text_[i] == '\t' || text_[i] == '\r')) {
+                ++i;
+            }
             const std::size_t start = i;
-            while (i < end && text_[i] != ' ' && text_[i] != '\t' && text_[i] != '\r') { ++i; }
+            while (i < end && text_[i] != ' ' && text_[i] != '\t' && text_[i] != '\r') {
+                ++i;
+            }
             if (i > start) { words.emplace_back(text_, start, i - start); }
         }
         pos_ = end + 1;
@@ -54,7 +58,7 @@ public:
     /// 1-based number of the line last returned.
     [[nodiscard]] std::size_t number() const noexcept { return line_; }
 
-private:
+  private:
     const std::string &text_;
     std::size_t pos_{0};
     std::size_t line_{0};
@@ -83,7 +87,7 @@ template<typename Scalar>
 class basic_mlp {
     static_assert(std::is_floating_point_v<Scalar>, "Scalar must be float or double");
 
-public:
+  public:
     /// float or double.
     using scalar_type = Scalar;
     /// Column-major dynamic matrix of Scalar.
@@ -102,11 +106,17 @@ public:
         rng random{seed};
         for (std::size_t l = 0; l < layers(); ++l) {
             const double bound = 1.0 / std::sqrt(static_cast<double>(sizes_[l]));
-            auto draw = [&] { return static_cast<Scalar>((2.0 * random.uniform01() - 1.0) * bound); };
+            auto draw = [&] {
+                return static_cast<Scalar>((2.0 * random.uniform01() - 1.0) * bound);
+            };
             for (Eigen::Index r = 0; r < weights_[l].rows(); ++r) {
-                for (Eigen::Index c = 0; c < weights_[l].cols(); ++c) { weights_[l](r, c) = draw(); }
+                for (Eigen::Index c = 0; c < weights_[l].cols(); ++c) {
+                    weights_[l](r, c) = draw();
+                }
             }
-            for (Eigen::Index r = 0; r < biases_[l].size(); ++r) { biases_[l](r) = draw(); }
+            for (Eigen::Index r = 0; r < biases_[l].size(); ++r) {
+                biases_[l](r) = draw();
+            }
         }
     }
 
@@ -118,25 +128,41 @@ public:
     /// Layer sizes {inputs, hidden..., outputs}.
     [[nodiscard]] const std::vector<std::size_t> &sizes() const noexcept { return sizes_; }
     /// Number of weight layers (sizes().size() - 1; 0 for an empty network).
-    [[nodiscard]] std::size_t layers() const noexcept { return sizes_.empty() ? 0 : sizes_.size() - 1; }
+    [[nodiscard]] std::size_t layers() const noexcept {
+        return sizes_.empty() ? 0 : sizes_.size() - 1;
+    }
     /// Input width.
-    [[nodiscard]] std::size_t inputs() const noexcept { return sizes_.empty() ? 0 : sizes_.front(); }
+    [[nodiscard]] std::size_t inputs() const noexcept {
+        return sizes_.empty() ? 0 : sizes_.front();
+    }
     /// Output width.
-    [[nodiscard]] std::size_t outputs() const noexcept { return sizes_.empty() ? 0 : sizes_.back(); }
+    [[nodiscard]] std::size_t outputs() const noexcept {
+        return sizes_.empty() ? 0 : sizes_.back();
+    }
     /// Number of trainable parameters.
     [[nodiscard]] std::size_t parameters() const noexcept {
         std::size_t n = 0;
-        for (std::size_t l = 0; l < layers(); ++l) { n += sizes_[l + 1] * (sizes_[l] + 1); }
+        for (std::size_t l = 0; l < layers(); ++l) {
+            n += sizes_[l + 1] * (sizes_[l] + 1);
+        }
         return n;
     }
     /// Bytes of the parameters (the weights and biases alone).
-    [[nodiscard]] std::size_t parameter_bytes() const noexcept { return parameters() * sizeof(Scalar); }
+    [[nodiscard]] std::size_t parameter_bytes() const noexcept {
+        return parameters() * sizeof(Scalar);
+    }
     /// Bytes of the gradients and the pass buffers at the current batch size.
     [[nodiscard]] std::size_t workspace_bytes() const noexcept {
         std::size_t n = parameters();
-        for (const auto &m : z_) { n += static_cast<std::size_t>(m.size()); }
-        for (const auto &m : a_) { n += static_cast<std::size_t>(m.size()); }
-        for (const auto &m : delta_) { n += static_cast<std::size_t>(m.size()); }
+        for (const auto &m : z_) {
+            n += static_cast<std::size_t>(m.size());
+        }
+        for (const auto &m : a_) {
+            n += static_cast<std::size_t>(m.size());
+        }
+        for (const auto &m : delta_) {
+            n += static_cast<std::size_t>(m.size());
+        }
         return n * sizeof(Scalar);
     }
 
@@ -151,17 +177,22 @@ public:
     /// dLoss/dW_l from the last backward pass.
     [[nodiscard]] matrix &weight_gradient(std::size_t l) noexcept { return weight_grads_[l]; }
     /// dLoss/dW_l from the last backward pass.
-    [[nodiscard]] const matrix &weight_gradient(std::size_t l) const noexcept { return weight_grads_[l]; }
+    [[nodiscard]] const matrix &weight_gradient(std::size_t l) const noexcept {
+        return weight_grads_[l];
+    }
     /// dLoss/db_l from the last backward pass.
     [[nodiscard]] vector &bias_gradient(std::size_t l) noexcept { return bias_grads_[l]; }
     /// dLoss/db_l from the last backward pass.
-    [[nodiscard]] const vector &bias_gradient(std::size_t l) const noexcept { return bias_grads_[l]; }
+    [[nodiscard]] const vector &bias_gradient(std::size_t l) const noexcept {
+        return bias_grads_[l];
+    }
 
     /// Forward pass of a batch `x` (inputs x B); keeps what backward needs and returns the
     /// outputs (outputs x B), valid until the next pass.
     template<typename Derived>
     const matrix &forward(const Eigen::MatrixBase<Derived> &x) {
-        PATHFINDER_ASSERT(static_cast<std::size_t>(x.rows()) == inputs(), "batch has the wrong width");
+        PATHFINDER_ASSERT(static_cast<std::size_t>(x.rows()) == inputs(),
+                          "batch has the wrong width");
         const Eigen::Index batch = x.cols();
         a_[0].resize(x.rows(), batch);
         a_[0] = x;
@@ -203,7 +234,8 @@ public:
     template<typename Derived>
     void backward(const Eigen::MatrixBase<Derived> &grad_output) {
         const std::size_t last = layers() - 1;
-        PATHFINDER_ASSERT(grad_output.rows() == z_[last].rows() && grad_output.cols() == z_[last].cols(),
+        PATHFINDER_ASSERT(grad_output.rows() == z_[last].rows() &&
+                              grad_output.cols() == z_[last].cols(),
                           "output gradient has the wrong shape");
         delta_[last].resize(grad_output.rows(), grad_output.cols());
         delta_[last] = grad_output;
@@ -273,7 +305,9 @@ public:
     /// The network in the text format described above.
     [[nodiscard]] std::string to_text() const {
         std::string text = std::string{"pathfinder-mlp 1 "} + scalar_name() + "\nsizes";
-        for (std::size_t n : sizes_) { text += ' ' + std::to_string(n); }
+        for (std::size_t n : sizes_) {
+            text += ' ' + std::to_string(n);
+        }
         text += '\n';
         char buffer[64];
         auto put = [&](Scalar v, bool first) {
@@ -285,10 +319,14 @@ public:
         for (std::size_t l = 0; l < layers(); ++l) {
             text += "layer " + std::to_string(l + 1) + '\n';
             for (Eigen::Index r = 0; r < weights_[l].rows(); ++r) {
-                for (Eigen::Index c = 0; c < weights_[l].cols(); ++c) { put(weights_[l](r, c), c == 0); }
+                for (Eigen::Index c = 0; c < weights_[l].cols(); ++c) {
+                    put(weights_[l](r, c), c == 0);
+                }
                 text += '\n';
             }
-            for (Eigen::Index r = 0; r < biases_[l].size(); ++r) { put(biases_[l](r), r == 0); }
+            for (Eigen::Index r = 0; r < biases_[l].size(); ++r) {
+                put(biases_[l](r), r == 0);
+            }
             text += '\n';
         }
         return text;
@@ -300,21 +338,25 @@ public:
     /// Parses the text format; `file` names the source in errors. When `expected_sizes` is not
     /// empty, a network of other sizes is refused ("network has sizes 4-8-2 where 4-16-2 were
     /// expected" on line 2).
-    [[nodiscard]] static parse_result<basic_mlp> parse(const std::string &text, const std::string &file,
-                                                       const std::vector<std::size_t> &expected_sizes = {}) {
+    [[nodiscard]] static parse_result<basic_mlp>
+    parse(const std::string &text, const std::string &file,
+          const std::vector<std::size_t> &expected_sizes = {}) {
         detail::mlp_lines lines{text};
         auto fail = [&](std::size_t line, std::string message) {
             return parse_result<basic_mlp>{parse_failure{file, line, 0, std::move(message)}};
         };
         std::vector<std::string> words = lines.next();
         if (words.empty() || words[0] != "pathfinder-mlp") {
-            return fail(lines.number(), "not a pathfinder network file (expected 'pathfinder-mlp 1 float')");
+            return fail(lines.number(),
+                        "not a pathfinder network file (expected 'pathfinder-mlp 1 float')");
         }
         if (words.size() != 3 || words[1] != "1") {
-            return fail(lines.number(), "unsupported header (expected 'pathfinder-mlp 1 float' or 'pathfinder-mlp 1 double')");
+            return fail(lines.number(), "unsupported header (expected 'pathfinder-mlp 1 float' or "
+                                        "'pathfinder-mlp 1 double')");
         }
         if (words[2] != scalar_name()) {
-            return fail(lines.number(), "the file holds " + words[2] + " weights where " + scalar_name() + " were expected");
+            return fail(lines.number(), "the file holds " + words[2] + " weights where " +
+                                            scalar_name() + " were expected");
         }
         words = lines.next();
         if (words.empty() || words[0] != "sizes" || words.size() < 3) {
@@ -324,8 +366,10 @@ public:
         for (std::size_t i = 1; i < words.size(); ++i) {
             char *end = nullptr;
             const unsigned long long v = std::strtoull(words[i].c_str(), &end, 10);
-            if (words[i].empty() || words[i][0] == '-' || *end != '\0' || v == 0 || v > (1u << 20)) {
-                return fail(lines.number(), "layer size '" + words[i] + "' is not an integer in [1, 1048576]");
+            if (words[i].empty() || words[i][0] == '-' || *end != '\0' || v == 0 ||
+                v > (1u << 20)) {
+                return fail(lines.number(),
+                            "layer size '" + words[i] + "' is not an integer in [1, 1048576]");
             }
             sizes.push_back(static_cast<std::size_t>(v));
         }
@@ -339,14 +383,18 @@ public:
         auto read_row = [&](Scalar *out, std::size_t count) -> std::string {
             const std::vector<std::string> values = lines.next();
             if (values.size() != count) {
-                return "expected " + std::to_string(count) + " values, got " + std::to_string(values.size());
+                return "expected " + std::to_string(count) + " values, got " +
+                       std::to_string(values.size());
             }
             for (std::size_t i = 0; i < count; ++i) {
                 char *end = nullptr;
                 const char *s = values[i].c_str();
-                const Scalar v = std::is_same_v<Scalar, float> ? static_cast<Scalar>(std::strtof(s, &end))
-                                                                : static_cast<Scalar>(std::strtod(s, &end));
-                if (*end != '\0' || !std::isfinite(v)) { return "'" + values[i] + "' is not a finite number"; }
+                const Scalar v = std::is_same_v<Scalar, float>
+                                     ? static_cast<Scalar>(std::strtof(s, &end))
+                                     : static_cast<Scalar>(std::strtod(s, &end));
+                if (*end != '\0' || !std::isfinite(v)) {
+                    return "'" + values[i] + "' is not a finite number";
+                }
                 out[i] = v;
             }
             return {};
@@ -363,23 +411,28 @@ public:
                                                     std::to_string(r + 1) + ": " + why);
                 }
                 for (std::size_t c = 0; c < sizes[l]; ++c) {
-                    net.weights_[l](static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)) = row[c];
+                    net.weights_[l](static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)) =
+                        row[c];
                 }
             }
             if (std::string why = read_row(net.biases_[l].data(), sizes[l + 1]); !why.empty()) {
                 return fail(lines.number(), "layer " + std::to_string(l + 1) + " biases: " + why);
             }
         }
-        if (!lines.next().empty()) { return fail(lines.number(), "unexpected text after the last layer"); }
+        if (!lines.next().empty()) {
+            return fail(lines.number(), "unexpected text after the last layer");
+        }
         return parse_result<basic_mlp>{std::move(net)};
     }
 
     /// Reads a network file without throwing (see parse).
-    [[nodiscard]] static parse_result<basic_mlp> try_load(const std::filesystem::path &path,
-                                                          const std::vector<std::size_t> &expected_sizes = {}) {
+    [[nodiscard]] static parse_result<basic_mlp>
+    try_load(const std::filesystem::path &path,
+             const std::vector<std::size_t> &expected_sizes = {}) {
         auto in = detail::open_input(path);
         if (!in) { return parse_result<basic_mlp>{in.error()}; }
-        std::string text{std::istreambuf_iterator<char>{in.value()}, std::istreambuf_iterator<char>{}};
+        std::string text{std::istreambuf_iterator<char>{in.value()},
+                         std::istreambuf_iterator<char>{}};
         return parse(text, path.string(), expected_sizes);
     }
 
@@ -401,12 +454,12 @@ public:
         return text;
     }
 
-private:
+  private:
     [[nodiscard]] static const char *scalar_name() noexcept {
         return std::is_same_v<Scalar, float> ? "float" : "double";
     }
-    [[nodiscard]] static std::vector<std::size_t> concat(std::size_t inputs, const std::vector<std::size_t> &hidden,
-                                                         std::size_t outputs) {
+    [[nodiscard]] static std::vector<std::size_t>
+    concat(std::size_t inputs, const std::vector<std::size_t> &hidden, std::size_t outputs) {
         std::vector<std::size_t> sizes{inputs};
         sizes.insert(sizes.end(), hidden.begin(), hidden.end());
         sizes.push_back(outputs);
@@ -441,7 +494,6 @@ private:
     std::vector<matrix> a_{};     // inputs of each layer (a_[0] = x)
     std::vector<matrix> delta_{}; // dLoss/dz per layer
 };
-
 
 /// Huber loss (torch.nn.SmoothL1Loss with beta = delta, times delta; i.e. HuberLoss) averaged
 /// over all entries: L = mean(h(p - t)) with h(e) = e^2 / 2 for |e| <= delta and
@@ -486,7 +538,7 @@ struct adam_config {
 /// p -= (lr / (1 - b1^t)) * m / (sqrt(v) / sqrt(1 - b2^t) + eps).
 template<typename Scalar>
 class basic_adam {
-public:
+  public:
     /// The network type it optimises.
     using network_type = basic_mlp<Scalar>;
 
@@ -527,14 +579,14 @@ public:
         const auto b1 = static_cast<Scalar>(config_.beta1), b2 = static_cast<Scalar>(config_.beta2);
         const auto eps = static_cast<Scalar>(config_.epsilon);
         for (std::size_t l = 0; l < net.layers(); ++l) {
-            update(net.weight(l).array(), net.weight_gradient(l).array(), m_w_[l].array(), v_w_[l].array(),
-                   b1, b2, step_size, inv_sqrt_bias2, eps);
-            update(net.bias(l).array(), net.bias_gradient(l).array(), m_b_[l].array(), v_b_[l].array(), b1,
-                   b2, step_size, inv_sqrt_bias2, eps);
+            update(net.weight(l).array(), net.weight_gradient(l).array(), m_w_[l].array(),
+                   v_w_[l].array(), b1, b2, step_size, inv_sqrt_bias2, eps);
+            update(net.bias(l).array(), net.bias_gradient(l).array(), m_b_[l].array(),
+                   v_b_[l].array(), b1, b2, step_size, inv_sqrt_bias2, eps);
         }
     }
 
-private:
+  private:
     template<typename P, typename G, typename M, typename V>
     static void update(P &&p, const G &g, M &&m, V &&v, Scalar b1, Scalar b2, Scalar step_size,
                        Scalar inv_sqrt_bias2, Scalar eps) noexcept {

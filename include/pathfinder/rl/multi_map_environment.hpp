@@ -3,8 +3,8 @@
 #define PATHFINDER_RL_MULTI_MAP_ENVIRONMENT_HPP
 
 #include <cstddef>
-#include <cstdlib>
 #include <cstdint>
+#include <cstdlib>
 #include <utility>
 #include <vector>
 
@@ -21,10 +21,11 @@ namespace pathfinder {
 
 /// One episode's task: a map of the set, a start and a goal, and the fewest steps between them.
 struct episode_task {
-    std::size_t map{0};            ///< Index into the environment's map set.
-    point start{};                 ///< Start cell.
-    point goal{};                  ///< Goal cell.
-    std::int32_t optimal_steps{0}; ///< BFS distance from start to goal (the optimal episode length).
+    std::size_t map{0}; ///< Index into the environment's map set.
+    point start{};      ///< Start cell.
+    point goal{};       ///< Goal cell.
+    std::int32_t optimal_steps{
+        0}; ///< BFS distance from start to goal (the optimal episode length).
 };
 
 /// Settings of a multi_map_environment.
@@ -32,8 +33,8 @@ struct multi_map_config {
     /// Rewards: hazards always terminate here. The defaults are for the DQN: goal +1, step
     /// -0.01, bump -0.05 (a wasted move), hazard -1.
     reward_config rewards{1.0, -0.01, -0.05, -1.0, hazard_mode::terminate, 0.0};
-    std::uint32_t max_steps{200};     ///< Step cap: an episode that reaches it is truncated.
-    std::int32_t min_distance{1};     ///< Fewest steps between a drawn start and goal.
+    std::uint32_t max_steps{200}; ///< Step cap: an episode that reaches it is truncated.
+    std::int32_t min_distance{1}; ///< Fewest steps between a drawn start and goal.
     std::int32_t window{default_observation_window}; ///< Side k of the observation window.
     /// Potential-based shaping (Ng, Harada and Russell 1999) with the potential
     /// phi(s) = -shaping * |s - goal|_1: every move adds shaping_gamma * phi(s') - phi(s) to its
@@ -50,7 +51,8 @@ namespace detail {
 /// then the farthest reachable pair seen is used. Returns false when the map has fewer than
 /// two connected passable cells.
 template<typename Cell>
-bool draw_pair(const basic_grid<Cell> &map, std::int32_t min_distance, rng &generator, episode_task &task) {
+bool draw_pair(const basic_grid<Cell> &map, std::int32_t min_distance, rng &generator,
+               episode_task &task) {
     std::vector<cell_id> free;
     for (cell_id i = 0; i < map.size(); ++i) {
         if (map.passable(i)) { free.push_back(i); }
@@ -59,15 +61,19 @@ bool draw_pair(const basic_grid<Cell> &map, std::int32_t min_distance, rng &gene
     std::vector<cell_id> candidates;
     episode_task best{task.map, {}, {}, 0};
     for (int attempt = 0; attempt < 64; ++attempt) {
-        const point start = map.position(free[generator.uniform_below(static_cast<std::uint32_t>(free.size()))]);
+        const point start =
+            map.position(free[generator.uniform_below(static_cast<std::uint32_t>(free.size()))]);
         const std::vector<std::int32_t> steps = bfs_distances(map, start);
         candidates.clear();
         for (cell_id i = 0; i < map.size(); ++i) {
             if (steps[i] >= min_distance && steps[i] > 0) { candidates.push_back(i); }
-            if (steps[i] > best.optimal_steps) { best = episode_task{task.map, start, map.position(i), steps[i]}; }
+            if (steps[i] > best.optimal_steps) {
+                best = episode_task{task.map, start, map.position(i), steps[i]};
+            }
         }
         if (!candidates.empty()) {
-            const cell_id goal = candidates[generator.uniform_below(static_cast<std::uint32_t>(candidates.size()))];
+            const cell_id goal =
+                candidates[generator.uniform_below(static_cast<std::uint32_t>(candidates.size()))];
             task = episode_task{task.map, start, map.position(goal), steps[goal]};
             return true;
         }
@@ -84,8 +90,9 @@ bool draw_pair(const basic_grid<Cell> &map, std::int32_t min_distance, rng &gene
 /// from rng(seed): the fixed evaluation episodes of a study. Maps where no pair exists are
 /// skipped. Precondition: some map has two connected passable cells.
 template<typename Cell>
-[[nodiscard]] std::vector<episode_task> draw_tasks(const std::vector<basic_grid<Cell>> &maps, std::size_t count,
-                                                   std::int32_t min_distance, std::uint64_t seed) {
+[[nodiscard]] std::vector<episode_task> draw_tasks(const std::vector<basic_grid<Cell>> &maps,
+                                                   std::size_t count, std::int32_t min_distance,
+                                                   std::uint64_t seed) {
     rng generator{seed};
     std::vector<episode_task> tasks;
     std::size_t failures = 0;
@@ -110,7 +117,7 @@ template<typename Cell>
 /// basic_environment). Observations are build_observation's layout.
 template<typename Cell>
 class basic_multi_map_environment {
-public:
+  public:
     /// The map type.
     using grid_type = basic_grid<Cell>;
 
@@ -128,7 +135,9 @@ public:
     /// The settings.
     [[nodiscard]] const multi_map_config &config() const noexcept { return config_; }
     /// Floats per observation.
-    [[nodiscard]] std::size_t observation_width() const noexcept { return observation_size(config_.window); }
+    [[nodiscard]] std::size_t observation_width() const noexcept {
+        return observation_size(config_.window);
+    }
     /// The current episode's task.
     [[nodiscard]] const episode_task &task() const noexcept { return task_; }
     /// The current map.
@@ -143,7 +152,9 @@ public:
     void reset(rng &generator) {
         for (;;) {
             task_.map = generator.uniform_below(static_cast<std::uint32_t>(maps_.size()));
-            if (detail::draw_pair(maps_[task_.map], config_.min_distance, generator, task_)) { break; }
+            if (detail::draw_pair(maps_[task_.map], config_.min_distance, generator, task_)) {
+                break;
+            }
         }
         agent_ = task_.start;
         steps_ = 0;
@@ -157,7 +168,9 @@ public:
     }
 
     /// Writes the current observation into `out` (observation_width() floats). Allocates nothing.
-    void observe(float *out) const noexcept { build_observation(map(), agent_, task_.goal, config_.window, out); }
+    void observe(float *out) const noexcept {
+        build_observation(map(), agent_, task_.goal, config_.window, out);
+    }
 
     /// Takes `a` (0 up, 1 right, 2 down, 3 left). Allocates nothing.
     step_result step(std::uint32_t a) noexcept {
@@ -192,16 +205,18 @@ public:
         }
         if (config_.shaping != 0.0) {
             auto distance = [&](point p) {
-                return static_cast<double>(std::abs(p.x - task_.goal.x) + std::abs(p.y - task_.goal.y));
+                return static_cast<double>(std::abs(p.x - task_.goal.x) +
+                                           std::abs(p.y - task_.goal.y));
             };
-            result.reward += config_.shaping * (distance(before) - config_.shaping_gamma * distance(agent_));
+            result.reward +=
+                config_.shaping * (distance(before) - config_.shaping_gamma * distance(agent_));
         }
         result.state = static_cast<std::uint32_t>(m.id(agent_));
         result.truncated = !result.terminated && steps_ >= config_.max_steps;
         return result;
     }
 
-private:
+  private:
     std::vector<grid_type> maps_;
     multi_map_config config_;
     episode_task task_{};

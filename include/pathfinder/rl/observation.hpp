@@ -32,8 +32,9 @@ inline constexpr std::int32_t default_observation_window = 9;
 /// | [0, k^2)                | wall: 1 for a blocked cell and for a cell off the map, else 0  |
 /// | [k^2, 2 k^2)            | hazard: 1 for a hazard-marked cell, else 0                     |
 /// | [2 k^2, 3 k^2)          | goal: 1 on the goal cell when it lies inside the window        |
-/// | 3 k^2, 3 k^2 + 1        | goal offset (goal.x - agent.x) / width, (goal.y - agent.y) / height |
-/// | 3 k^2 + 2, 3 k^2 + 3    | goal direction: the offset in cells divided by its Euclidean length (0, 0 on the goal) |
+/// | 3 k^2, 3 k^2 + 1        | goal offset (goal.x - agent.x) / width, (goal.y - agent.y) / height
+/// | | 3 k^2 + 2, 3 k^2 + 3    | goal direction: the offset in cells divided by its Euclidean
+/// length (0, 0 on the goal) |
 ///
 /// So the observation depends only on the neighbourhood and the goal offset, never on the cell
 /// index: it transfers between maps of any size. Preconditions: window odd and >= 1; agent on

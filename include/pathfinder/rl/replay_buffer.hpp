@@ -18,14 +18,15 @@ namespace pathfinder {
 /// observations contiguous, capacity x width each); when full, each push overwrites the oldest
 /// transition. Truncated steps are stored with terminated = false, so their targets bootstrap.
 class replay_buffer {
-public:
+  public:
     /// An empty buffer with no storage.
     replay_buffer() = default;
     /// Room for `capacity` transitions of observations `width` floats wide. Precondition:
     /// capacity >= 1.
     replay_buffer(std::size_t capacity, std::size_t width)
-        : capacity_{capacity}, width_{width}, observations_(capacity * width), next_observations_(capacity * width),
-          actions_(capacity), rewards_(capacity), terminated_(capacity) {
+        : capacity_{capacity}, width_{width}, observations_(capacity * width),
+          next_observations_(capacity * width), actions_(capacity), rewards_(capacity),
+          terminated_(capacity) {
         PATHFINDER_ASSERT(capacity >= 1, "the replay buffer needs room for one transition");
     }
 
@@ -47,10 +48,11 @@ public:
     }
 
     /// Stores one transition, overwriting the oldest when full. Allocates nothing.
-    void push(const float *observation, std::uint32_t action, float reward, const float *next_observation,
-              bool terminated) noexcept {
+    void push(const float *observation, std::uint32_t action, float reward,
+              const float *next_observation, bool terminated) noexcept {
         std::copy(observation, observation + width_, observations_.data() + next_ * width_);
-        std::copy(next_observation, next_observation + width_, next_observations_.data() + next_ * width_);
+        std::copy(next_observation, next_observation + width_,
+                  next_observations_.data() + next_ * width_);
         actions_[next_] = static_cast<std::uint8_t>(action);
         rewards_[next_] = reward;
         terminated_[next_] = terminated ? 1 : 0;
@@ -71,7 +73,9 @@ public:
         return (oldest + i) % capacity_;
     }
     /// Observation stored in `slot`.
-    [[nodiscard]] const float *observation(std::size_t slot) const noexcept { return observations_.data() + slot * width_; }
+    [[nodiscard]] const float *observation(std::size_t slot) const noexcept {
+        return observations_.data() + slot * width_;
+    }
     /// Next observation stored in `slot`.
     [[nodiscard]] const float *next_observation(std::size_t slot) const noexcept {
         return next_observations_.data() + slot * width_;
@@ -81,7 +85,9 @@ public:
     /// Reward stored in `slot`.
     [[nodiscard]] float reward(std::size_t slot) const noexcept { return rewards_[slot]; }
     /// True when the transition in `slot` ended the episode by termination.
-    [[nodiscard]] bool terminated(std::size_t slot) const noexcept { return terminated_[slot] != 0; }
+    [[nodiscard]] bool terminated(std::size_t slot) const noexcept {
+        return terminated_[slot] != 0;
+    }
 
     /// Draws `count` slots uniformly with replacement into `slots`. Precondition: !empty().
     void sample(std::size_t count, rng &generator, std::size_t *slots) const noexcept {
@@ -91,7 +97,7 @@ public:
         }
     }
 
-private:
+  private:
     std::size_t capacity_{0};
     std::size_t width_{0};
     std::vector<float> observations_{};

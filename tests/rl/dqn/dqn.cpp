@@ -67,7 +67,9 @@ TEST_CASE("replay buffer: a ring that overwrites the oldest transition") {
     pathfinder::rng generator{1};
     std::size_t slots[100];
     buffer.sample(100, generator, slots);
-    for (std::size_t s : slots) { CHECK(s < 3); }
+    for (std::size_t s : slots) {
+        CHECK(s < 3);
+    }
     CHECK(buffer.bytes() == 3 * 2 * 4 * 2 + 3 + 3 * 4 + 3);
 }
 
@@ -82,14 +84,17 @@ TEST_CASE("multi-map environment: drawn pairs are connected, far enough apart, w
         CHECK(steps[maps[t.map].id(t.goal)] == t.optimal_steps);
         CHECK(t.optimal_steps >= 4);
     }
-    for (int n : per_map) { CHECK(n > 40); }
+    for (int n : per_map) {
+        CHECK(n > 40);
+    }
     CHECK(pathfinder::draw_tasks(maps, 200, 4, 7).front().start == tasks.front().start);
 }
 
 TEST_CASE("multi-map environment: bump, goal termination and step-cap truncation") {
     pathfinder::multi_map_config config;
     config.max_steps = 3;
-    pathfinder::multi_map_environment env{{pathfinder::parse_ascii_map("...\n.#.\n...\n").map}, config};
+    pathfinder::multi_map_environment env{{pathfinder::parse_ascii_map("...\n.#.\n...\n").map},
+                                          config};
     env.reset(pathfinder::episode_task{0, {0, 0}, {2, 0}, 2});
     auto r = env.step(pathfinder::action::up); // off the map
     CHECK(r.outcome == pathfinder::step_outcome::bumped);
@@ -137,9 +142,12 @@ TEST_CASE("dqn: terminated transitions do not bootstrap, truncated ones do") {
         config.max_gradient_norm = 0.0f;
         pathfinder::dqn_agent agent{4, config};
         const float o[4] = {0.3f, -0.2f, 0.5f, 1.0f};
-        // Next observation = this one, reward 1: terminated Q = 1; bootstrapped Q = 1 / (1 - 0.5) = 2.
+        // Next observation = this one, reward 1: terminated Q = 1; bootstrapped Q = 1 / (1 - 0.5)
+        // = 2.
         (void)agent.observe(o, 2, 1.0f, o, terminated);
-        for (int i = 0; i < 3000; ++i) { (void)agent.learn(); }
+        for (int i = 0; i < 3000; ++i) {
+            (void)agent.learn();
+        }
         float q[4];
         agent.q_values(o, q);
         INFO("terminated " << terminated);
@@ -161,11 +169,14 @@ TEST_CASE("dqn: solves a tiny fixed map set to 100 % greedy success (fixed seed 
         const auto rollouts = pathfinder::evaluate_dqn(agent, env, tasks);
         success = pathfinder::success_rate(rollouts);
         excess = 0.0;
-        for (const auto &r : rollouts) { excess += r.steps - r.optimal_steps; }
+        for (const auto &r : rollouts) {
+            excess += r.steps - r.optimal_steps;
+        }
         excess /= static_cast<double>(rollouts.size());
         if (success == 1.0 && excess < 0.5) { break; }
     }
-    INFO("steps " << agent.environment_steps() << ", success " << success << ", mean excess " << excess);
+    INFO("steps " << agent.environment_steps() << ", success " << success << ", mean excess "
+                  << excess);
     CHECK(success == 1.0);
     CHECK(excess < 0.5);
 }
@@ -201,7 +212,8 @@ TEST_CASE("dqn: saved weights load back into an agent, a wrong-shape file is ref
         mismatched.load(path);
         FAIL("a wrong shape was accepted");
     } catch (const pathfinder::parse_error &e) {
-        CHECK(std::string{e.what()} == path.string() + ":2: network has sizes 79-32-32-4 where 79-64-4 were expected");
+        CHECK(std::string{e.what()} ==
+              path.string() + ":2: network has sizes 79-32-32-4 where 79-64-4 were expected");
     }
     std::filesystem::remove(path);
 }
@@ -210,7 +222,8 @@ TEST_CASE("curriculum: promotion on validation success, equal step budget withou
     const auto maps = tiny_maps();
     pathfinder::curriculum_stage easy{"easy", 5, 0.0, 0.0, {maps[0]}, {maps[0]}, {}};
     easy.validation = pathfinder::draw_tasks(easy.validation_maps, 20, 2, 1);
-    pathfinder::curriculum_stage hard{"hard", 5, 0.2, 0.2, {maps[1], maps[2]}, {maps[1], maps[2]}, {}};
+    pathfinder::curriculum_stage hard{"hard", 5, 0.2, 0.2, {maps[1], maps[2]}, {maps[1], maps[2]},
+                                      {}};
     hard.validation = pathfinder::draw_tasks(hard.validation_maps, 20, 2, 2);
     pathfinder::curriculum_config config;
     config.total_steps = 6000;

@@ -20,7 +20,9 @@ dmlp::matrix random_batch(Eigen::Index rows, Eigen::Index cols, std::uint64_t se
     pathfinder::rng random{seed};
     dmlp::matrix m(rows, cols);
     for (Eigen::Index c = 0; c < cols; ++c) {
-        for (Eigen::Index r = 0; r < rows; ++r) { m(r, c) = 2.0 * random.uniform01() - 1.0; }
+        for (Eigen::Index r = 0; r < rows; ++r) {
+            m(r, c) = 2.0 * random.uniform01() - 1.0;
+        }
     }
     return m;
 }
@@ -45,7 +47,8 @@ double worst_relative_error(dmlp &net, Param &param, const Grad &analytic, const
         param.data()[i] = saved;
         const double numeric = (up - down) / (2.0 * h);
         const double a = analytic.data()[i];
-        worst = std::max(worst, std::abs(a - numeric) / std::max({std::abs(a), std::abs(numeric), 1e-6}));
+        worst = std::max(worst,
+                         std::abs(a - numeric) / std::max({std::abs(a), std::abs(numeric), 1e-6}));
     }
     return worst;
 }
@@ -91,8 +94,9 @@ TEST_CASE("mlp: Huber loss value and gradient against its definition and finite 
         dmlp::matrix up = p, down = p, unused;
         up(0, i) += h;
         down(0, i) -= h;
-        const double numeric =
-            (pathfinder::huber_loss(up, t, 1.0, unused) - pathfinder::huber_loss(down, t, 1.0, unused)) / (2 * h);
+        const double numeric = (pathfinder::huber_loss(up, t, 1.0, unused) -
+                                pathfinder::huber_loss(down, t, 1.0, unused)) /
+                               (2 * h);
         CHECK(g(0, i) == Approx(numeric).epsilon(1e-6).margin(1e-9));
     }
 }
@@ -180,7 +184,8 @@ TEST_CASE("mlp: a wrong-shape or malformed file is refused with file, line and r
         CHECK(e.file() == path.string());
         CHECK(e.line() == 2);
         CHECK(e.message() == "network has sizes 5-8-4 where 5-16-4 were expected");
-        CHECK(std::string{e.what()} == path.string() + ":2: network has sizes 5-8-4 where 5-16-4 were expected");
+        CHECK(std::string{e.what()} ==
+              path.string() + ":2: network has sizes 5-8-4 where 5-16-4 were expected");
     }
     std::string text = net.to_text();
     auto parse = [](const std::string &t) { return pathfinder::mlp::parse(t, "w.txt"); };
@@ -193,13 +198,16 @@ TEST_CASE("mlp: a wrong-shape or malformed file is refused with file, line and r
     const std::size_t line4 = cut.find('\n', cut.find("layer 1")) + 1;
     const std::size_t end4 = cut.find('\n', line4);
     cut.erase(cut.rfind(' ', end4), end4 - cut.rfind(' ', end4));
-    CHECK(parse(cut).error().to_string() == "w.txt:4: layer 1 weight row 1: expected 5 values, got 4");
+    CHECK(parse(cut).error().to_string() ==
+          "w.txt:4: layer 1 weight row 1: expected 5 values, got 4");
     std::string bad = text;
     bad.replace(line4, bad.find(' ', line4) - line4, "nan");
-    CHECK(parse(bad).error().to_string() == "w.txt:4: layer 1 weight row 1: 'nan' is not a finite number");
+    CHECK(parse(bad).error().to_string() ==
+          "w.txt:4: layer 1 weight row 1: 'nan' is not a finite number");
     // Without the last line (layer 2's biases).
     const std::string short_text = text.substr(0, text.rfind('\n', text.size() - 2) + 1);
-    const auto lines = static_cast<std::size_t>(std::count(short_text.begin(), short_text.end(), '\n'));
+    const auto lines =
+        static_cast<std::size_t>(std::count(short_text.begin(), short_text.end(), '\n'));
     CHECK(parse(short_text).error().to_string() ==
           "w.txt:" + std::to_string(lines + 1) + ": layer 2 biases: expected 4 values, got 0");
     CHECK(parse(text + "extra\n").error().message == "unexpected text after the last layer");

@@ -43,17 +43,20 @@ TEST_CASE("observation: layout size is 3 k^2 + 4") {
 TEST_CASE("observation: 5 x 5 window near the top-left edge, goal inside") {
     const auto map = pathfinder::parse_ascii_map(hand_map);
     const int k = 5;
-    std::vector<float> obs(pathfinder::observation_size(k), -7.0f); // sentinel: every float is written
+    std::vector<float> obs(pathfinder::observation_size(k),
+                           -7.0f); // sentinel: every float is written
     pathfinder::build_observation(map.map, pathfinder::point{1, 1}, *map.goal, k, obs.data());
     // Window covers x in [-1, 3], y in [-1, 3]; column x = -1 and row y = -1 are off the map.
-    CHECK(plane(obs, k, 0) == std::vector<std::string>{"11111", //
-                                                       "10100", // .#..
-                                                       "10000", // ..X.  (hazard is passable)
-                                                       "11000", // #...
+    CHECK(plane(obs, k, 0) == std::vector<std::string>{"11111",   //
+                                                       "10100",   // .#..
+                                                       "10000",   // ..X.  (hazard is passable)
+                                                       "11000",   // #...
                                                        "10000"}); // ....
-    CHECK(plane(obs, k, 1) == std::vector<std::string>{"00000", "00000", "00010", "00000", "00000"});
+    CHECK(plane(obs, k, 1) ==
+          std::vector<std::string>{"00000", "00000", "00010", "00000", "00000"});
     // The goal (4, 3) is at offset (3, 2): outside the window (r = 2) on x.
-    CHECK(plane(obs, k, 2) == std::vector<std::string>{"00000", "00000", "00000", "00000", "00000"});
+    CHECK(plane(obs, k, 2) ==
+          std::vector<std::string>{"00000", "00000", "00000", "00000", "00000"});
     CHECK(obs[75] == Approx(3.0 / 6.0));
     CHECK(obs[76] == Approx(2.0 / 5.0));
     CHECK(obs[77] == Approx(3.0 / std::sqrt(13.0)));
@@ -70,8 +73,10 @@ TEST_CASE("observation: goal inside the window, bottom-right corner off the map"
                                                        "00001", // ..G.|
                                                        "00011", // ...#|
                                                        "11111", "11111"});
-    CHECK(plane(obs, k, 1) == std::vector<std::string>{"00000", "00000", "00000", "00000", "00000"});
-    CHECK(plane(obs, k, 2) == std::vector<std::string>{"00000", "00100", "00000", "00000", "00000"});
+    CHECK(plane(obs, k, 1) ==
+          std::vector<std::string>{"00000", "00000", "00000", "00000", "00000"});
+    CHECK(plane(obs, k, 2) ==
+          std::vector<std::string>{"00000", "00100", "00000", "00000", "00000"});
     CHECK(obs[75] == 0.0f);
     CHECK(obs[76] == Approx(-1.0 / 5.0));
     CHECK(obs[77] == 0.0f);
