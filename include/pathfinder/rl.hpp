@@ -3,9 +3,10 @@
 #define PATHFINDER_RL_HPP
 
 /// The rl module: the grid-world environment, the Q-table, the four tabular learners, the
-/// trainer, value iteration and the reward check, policy execution under slip and the
-/// adaptation protocol (needs Eigen). rl/planner_policies.hpp (A* baselines, includes search/) is
-/// not included here.
+/// trainer, value iteration and the reward check, policy execution under slip, the adaptation
+/// protocol, and the deep Q-network (observation, MLP, replay, DQN, multi-map environment,
+/// curriculum); needs Eigen. rl/planner_policies.hpp (A* baselines, includes search/) is not
+/// included here.
 #include "rl/fwd.hpp"
 #include "rl/environment.hpp"
 #include "rl/q_table.hpp"
@@ -19,5 +20,11 @@
 #include "rl/value_iteration.hpp"
 #include "rl/robustness.hpp"
 #include "rl/adaptation.hpp"
+#include "rl/observation.hpp"
+#include "rl/mlp.hpp"
+#include "rl/replay_buffer.hpp"
+#include "rl/multi_map_environment.hpp"
+#include "rl/dqn.hpp"
+#include "rl/curriculum.hpp"
 
 #endif
