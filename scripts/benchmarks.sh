@@ -3,13 +3,19 @@
 # Builds the benchmarks in Release and prints every measured target in one go:
 #   - search: A*, Dijkstra, JPS, JPS+ and Boost.Graph on the MovingAI sample (bench_search);
 #   - learning: Q-learning training steps per second next to a plain reference loop (bench_rl);
+#   - the DQN: gradient updates and environment steps per second next to PyTorch (bench_dqn);
 #   - the study: the full default study's wall time (pathfinder_study, 2 threads = this machine).
 # Run it on an otherwise idle machine; figures from a loaded one are not comparable.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh
+# The DQN benchmark's peer: PyTorch from Debian (python3-torch), for the benchmarks only.
+if command -v dpkg-query >/dev/null 2>&1 && ! dpkg-query -W -f='${Status}' python3-torch 2>/dev/null | grep -q "install ok installed"; then
+  echo "benchmarks: installing python3-torch (the PyTorch peer of bench_dqn)"
+  if [ "$(id -u)" -eq 0 ]; then apt-get install -y -qq --no-install-recommends python3-torch; else sudo apt-get install -y -qq --no-install-recommends python3-torch; fi
+fi
 cmake --preset release >/dev/null
-cmake --build --preset release --target bench_search bench_rl pathfinder_study
+cmake --build --preset release --target bench_search bench_rl bench_dqn pathfinder_study
 build=build/release
 export PATHFINDER_MOVINGAI_DIR="${PATHFINDER_MOVINGAI_DIR:-$(cd .. && pwd)/shared/data/movingai}"
 echo "== bench_search (MovingAI sample at $PATHFINDER_MOVINGAI_DIR)"
@@ -17,6 +23,9 @@ echo "== bench_search (MovingAI sample at $PATHFINDER_MOVINGAI_DIR)"
 echo
 echo "== bench_rl"
 "$build/benchmarks/rl/bench_rl" --benchmark_min_time=0.5
+echo
+echo "== bench_dqn (the DQN's updates and environment steps; PyTorch, one thread, as the peer)"
+"$build/benchmarks/rl/bench_dqn" --seconds "${DQN_SECONDS:-5}"
 echo
 echo "== full default study"
 out=$(mktemp -d)

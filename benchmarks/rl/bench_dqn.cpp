@@ -190,8 +190,17 @@ int main(int argc, char **argv) {
                 memory.workspace);
     if (!peer) { return 0; }
     const std::string script = std::string{PATHFINDER_SOURCE_DIR} + "/benchmarks/rl/torch_peer.py";
+    // Debian's python3-torch belongs to the system interpreter: prefer /usr/bin/python3, which a
+    // pyenv or virtualenv python3 earlier on PATH would otherwise shadow. $PYTHON overrides both.
+    std::string python = "python3";
+    if (const char *chosen = std::getenv("PYTHON"); chosen != nullptr && *chosen != '\0') {
+        python = chosen;
+    } else if (std::FILE *system_python = std::fopen("/usr/bin/python3", "rb")) {
+        std::fclose(system_python);
+        python = "/usr/bin/python3";
+    }
     const std::string command =
-        "python3 '" + script + "' --seconds " + std::to_string(seconds) + " 2>&1";
+        python + " '" + script + "' --seconds " + std::to_string(seconds) + " 2>&1";
     std::FILE *pipe = popen(command.c_str(), "r");
     std::string output;
     if (pipe != nullptr) {
