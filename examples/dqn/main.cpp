@@ -123,7 +123,7 @@ struct map_options {
     std::int32_t window{pf::default_observation_window};
     double goal_reward{pf::multi_map_config{}.rewards.goal};
     double step_reward{pf::multi_map_config{}.rewards.step};
-    double bump_reward{pf::multi_map_config{}.rewards.bump};
+    double bump_penalty{pf::multi_map_config{}.rewards.bump_extra};
     double shaping{0.1};
     double gamma{0.99}; // set from the agent's --gamma, for the shaping term
 
@@ -141,7 +141,9 @@ struct map_options {
             ->capture_default_str();
         app.add_option("--step-reward", step_reward, "reward of an ordinary move")
             ->capture_default_str();
-        app.add_option("--bump-reward", bump_reward, "reward of a move into a wall or off the map")
+        app.add_option("--bump-penalty", bump_penalty,
+                       "extra reward of a move into a wall or off the map, on top of the step reward (a bump is "
+                       "a step that did not move)")
             ->capture_default_str();
         app.add_option(
                "--shaping", shaping,
@@ -159,9 +161,9 @@ struct map_options {
         if (!(shaping >= 0.0 && shaping <= 100.0)) {
             throw usage_error{"--shaping: must be in [0, 100]"};
         }
-        for (const double r : {goal_reward, step_reward, bump_reward}) {
+        for (const double r : {goal_reward, step_reward, bump_penalty, step_reward + bump_penalty}) {
             if (!std::isfinite(r) || std::abs(r) > pf::max_reward_magnitude) {
-                throw usage_error{"--goal-reward/--step-reward/--bump-reward: must be finite, at "
+                throw usage_error{"--goal-reward/--step-reward/--bump-penalty: must be finite, at "
                                   "most 1e6 in magnitude"};
             }
         }
@@ -176,7 +178,7 @@ struct map_options {
         config.window = window;
         config.rewards.goal = goal_reward;
         config.rewards.step = step_reward;
-        config.rewards.bump = bump_reward;
+        config.rewards.bump_extra = bump_penalty;
         config.shaping = shaping;
         config.shaping_gamma = gamma;
         return config;
@@ -450,7 +452,7 @@ json training_json(const train_options &o, const training_run &run, bool curricu
                      {"max_steps", o.maps.max_steps},
                      {"goal_reward", o.maps.goal_reward},
                      {"step_reward", o.maps.step_reward},
-                     {"bump_reward", o.maps.bump_reward},
+                     {"bump_reward", o.maps.step_reward + o.maps.bump_penalty},
                      {"shaping", o.maps.shaping}};
     return j;
 }

@@ -31,8 +31,8 @@ struct episode_task {
 /// Settings of a multi_map_environment.
 struct multi_map_config {
     /// Rewards: hazards always terminate here. The defaults are for the DQN: goal +1, step
-    /// -0.01, bump -0.05 (a wasted move), hazard -1.
-    reward_config rewards{1.0, -0.01, -0.05, -1.0, hazard_mode::terminate, 0.0};
+    /// -0.01, a bump -0.05 (a wasted move: the step plus an extra -0.04), hazard -1.
+    reward_config rewards{1.0, -0.01, -0.04, -1.0, hazard_mode::terminate, 0.0};
     std::uint32_t max_steps{200}; ///< Step cap: an episode that reaches it is truncated.
     std::int32_t min_distance{1}; ///< Fewest steps between a drawn start and goal.
     std::int32_t window{default_observation_window}; ///< Side k of the observation window.
@@ -185,7 +185,7 @@ class basic_multi_map_environment {
         result.action = a;
         ++steps_;
         if (!m.contains(next) || !m.passable(next)) {
-            result.reward = r.bump;
+            result.reward = r.bump();
             result.outcome = step_outcome::bumped;
         } else {
             agent_ = next;

@@ -98,7 +98,7 @@ TEST_CASE("multi-map environment: bump, goal termination and step-cap truncation
     env.reset(pathfinder::episode_task{0, {0, 0}, {2, 0}, 2});
     auto r = env.step(pathfinder::action::up); // off the map
     CHECK(r.outcome == pathfinder::step_outcome::bumped);
-    CHECK(r.reward == config.rewards.bump);
+    CHECK(r.reward == config.rewards.bump());
     CHECK(env.position() == pathfinder::point{0, 0});
     r = env.step(pathfinder::action::right);
     CHECK(r.outcome == pathfinder::step_outcome::moved);
@@ -123,7 +123,7 @@ TEST_CASE("multi-map environment: potential-based shaping adds gamma phi(s') - p
     pathfinder::multi_map_environment env{{pathfinder::parse_ascii_map("...\n...\n").map}, config};
     env.reset(pathfinder::episode_task{0, {0, 0}, {2, 0}, 2});
     // phi = -0.5 |s - g|_1. Bump up at distance 2: 0.5 (2 - 0.9 * 2) = 0.1 on top of the bump.
-    CHECK(env.step(pathfinder::action::up).reward == Approx(config.rewards.bump + 0.1));
+    CHECK(env.step(pathfinder::action::up).reward == Approx(config.rewards.bump() + 0.1));
     // Right, 2 -> 1: 0.5 (2 - 0.9) = 0.55; down, 1 -> 2: 0.5 (1 - 1.8) = -0.4.
     CHECK(env.step(pathfinder::action::right).reward == Approx(config.rewards.step + 0.55));
     CHECK(env.step(pathfinder::action::down).reward == Approx(config.rewards.step - 0.4));
