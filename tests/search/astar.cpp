@@ -2,6 +2,7 @@
 #include "catch.hpp"
 
 #include <cmath>
+#include <type_traits>
 #include <vector>
 
 #include "pathfinder/core/random.hpp"
@@ -279,7 +280,7 @@ TEST_CASE("4-connected searches: the integer loop expands exactly like the gener
         spec.seed = seed;
         grid map = random_obstacle_map(spec);
         check_integer_loop_matches_general(
-            map, detail::grid_neighbours<std::uint8_t, false, false, false>{map.padded_data(), map.padded_width()}, seed);
+            map, detail::grid_neighbours<std::uint8_t, false>{map.padded_data(), map.padded_width()}, seed);
         rng costs{seed + 1000}; // fixed seed
         for (std::int32_t y = 0; y < map.height(); ++y) {
             for (std::int32_t x = 0; x < map.width(); ++x) {
@@ -287,6 +288,89 @@ TEST_CASE("4-connected searches: the integer loop expands exactly like the gener
             }
         }
         check_integer_loop_matches_general(
-            map, detail::grid_neighbours<std::uint8_t, false, false, true>{map.padded_data(), map.padded_width()}, seed);
+            map, detail::grid_neighbours<std::uint8_t, false>{map.padded_data(), map.padded_width()}, seed);
+    }
+}
+
+TEST_CASE("the run-time heuristic has the values of manhattan, octile, Chebyshev and zero", "[astar]") {
+    // Every offset up to 70 in each axis, against the heuristic types' own parts and integers.
+    const auto check = [](heuristic_kind kind, connectivity moves, const auto &reference) {
+        const detail::linear_heuristic linear = detail::linear_heuristic::of(kind, moves);
+        for (std::int32_t dx = 0; dx <= 70; ++dx) {
+            for (std::int32_t dy = 0; dy <= 70; ++dy) {
+                INFO(to_string(kind) << " dx " << dx << " dy " << dy);
+                REQUIRE(linear.parts(dx, dy) == reference.parts(dx, dy));
+                if constexpr (detail::integral_heuristic<std::decay_t<decltype(reference)>>::value) {
+                    REQUIRE(linear.integer_valued());
+                    REQUIRE(linear.integral(dx, dy) == reference.integral(dx, dy));
+                }
+            }
+        }
+    };
+    check(heuristic_kind::manhattan, connectivity::eight, heuristics::manhattan{});
+    check(heuristic_kind::automatic, connectivity::four, heuristics::manhattan{});
+    check(heuristic_kind::octile, connectivity::four, heuristics::octile{});
+    check(heuristic_kind::automatic, connectivity::eight, heuristics::octile{});
+    check(heuristic_kind::chebyshev, connectivity::eight, heuristics::chebyshev{});
+    check(heuristic_kind::zero, connectivity::four, heuristics::zero{});
+    CHECK_FALSE(detail::linear_heuristic::of(heuristic_kind::octile, connectivity::eight).integer_valued());
+}
+
+namespace {
+
+/// The search loop compiled for the heuristic type of `kind` (as A* compiled it before one
+/// loop served the linear heuristics): the reference the searcher must equal.
+template<typename Policy>
+search_status run_with_type(detail::best_first_state &state, const Policy &policy, heuristic_kind kind,
+                            connectivity moves, double weight) {
+    switch (resolve(kind, moves)) {
+    case heuristic_kind::manhattan: return state.run(policy, heuristics::manhattan{}, weight, unlimited_expansions);
+    case heuristic_kind::euclidean: return state.run(policy, heuristics::euclidean{}, weight, unlimited_expansions);
+    case heuristic_kind::chebyshev: return state.run(policy, heuristics::chebyshev{}, weight, unlimited_expansions);
+    case heuristic_kind::zero: return state.run(policy, heuristics::zero{}, weight, unlimited_expansions);
+    default: return state.run(policy, heuristics::octile{}, weight, unlimited_expansions);
+    }
+}
+
+} // namespace
+
+TEST_CASE("A* expands node for node like the loop compiled for each heuristic type", "[astar][oracle]") {
+    // Fixed seeds 1..40 (odd seeds weighted); every connectivity, corner rule, heuristic and
+    // weights 1 and 1.5: same status, path, cost, expansions and generated nodes.
+    for (std::uint64_t seed = 1; seed <= 40; ++seed) {
+        const grid map = seeded_map(seed);
+        if (map.passable_count() < 2) { continue; }
+        rng random{seed + 77};
+        const point start = random_free_cell(map, random), goal = random_free_cell(map, random);
+        for (const move_model moves : {move_model{connectivity::four, corner_rule::no_cutting},
+                                       move_model{connectivity::eight, corner_rule::no_cutting},
+                                       move_model{connectivity::eight, corner_rule::allow_cutting}}) {
+            for (const auto kind : {heuristic_kind::automatic, heuristic_kind::manhattan, heuristic_kind::octile,
+                                    heuristic_kind::euclidean, heuristic_kind::chebyshev, heuristic_kind::zero}) {
+                for (const double weight : {1.0, 1.5}) {
+                    search_options options;
+                    options.moves = moves;
+                    options.heuristic = kind;
+                    options.weight = weight;
+                    const search_result result = find_path(map, start, goal, options);
+                    detail::best_first_state reference;
+                    reference.resize(map.width(), map.height());
+                    reference.begin(start, goal);
+                    const std::uint32_t sides = moves.corners == corner_rule::no_cutting ? 2u : 1u;
+                    const search_status status =
+                        moves.connectivity == connectivity::four
+                            ? run_with_type(reference, detail::grid_neighbours<std::uint8_t, false>{map.padded_data(), map.padded_width()},
+                                            kind, moves.connectivity, weight)
+                            : run_with_type(reference, detail::grid_neighbours<std::uint8_t, true>{map.padded_data(), map.padded_width(), sides},
+                                            kind, moves.connectivity, weight);
+                    INFO("seed " << seed << " " << to_string(kind) << " weight " << weight);
+                    REQUIRE(result.status == status);
+                    CHECK(result.path == reference.result().path);
+                    CHECK(result.cost == reference.result().cost);
+                    CHECK(result.expanded == reference.result().expanded);
+                    CHECK(result.generated == reference.result().generated);
+                }
+            }
+        }
     }
 }

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // JPS and JPS+ against the Dijkstra oracle on seeded random maps and mazes, expanded paths,
-// refusals (weighted maps, stale JPS+ tables) and the bit scans.
+// refusals (weighted maps, stale JPS+ tables), and JPS's word-wide jumps against JPS+'s table.
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -206,33 +206,41 @@ TEST_CASE("JPS+ rebuilds or refuses after set_blocked, and reports its precomput
     CHECK(online.find_path(start, goal).cost == Approx(before));
 }
 
-TEST_CASE("Bit scans agree with a cell-by-cell scan across word borders", "[search][jps]") {
+TEST_CASE("JPS's word-wide jumps stop where JPS+'s cell-by-cell table does, across word borders", "[search][jps]") {
+    // JPS finds jump points in its precomputed stop words, 64 cells a word (rows and transposed
+    // columns); JPS+ builds its table from cell reads of the same pruning rule. Seeds 0..39 give
+    // maps 130..169 wide and 3..10 high (then transposed: as tall), so jumps cross word borders
+    // both ways: both must expand the same jump points, with Dijkstra's costs.
     for (std::uint64_t seed = 0; seed < 40; ++seed) {
         obstacle_map_spec spec;
         spec.width = 130 + static_cast<std::int32_t>(seed);
-        spec.height = 3;
+        spec.height = 3 + static_cast<std::int32_t>(seed % 8);
         spec.density = 0.15;
         spec.start = {0, 1};
         spec.goal = {spec.width - 1, 1};
         spec.seed = seed;
-        const grid map = random_obstacle_map(spec);
-        detail::passability_bits rows;
-        rows.build(map, false);
-        const auto forced_up = [&](std::int32_t x) {
-            return (map.passable(x, 0) && !map.passable(x - 1, 0)) || (map.passable(x, 2) && !map.passable(x - 1, 2));
-        };
-        const auto forced_down = [&](std::int32_t x) {
-            return (map.passable(x, 0) && !map.passable(x + 1, 0)) || (map.passable(x, 2) && !map.passable(x + 1, 2));
-        };
-        for (std::int32_t x = 0; x <= map.width(); ++x) {
-            std::int32_t expected = x;
-            while (map.passable(expected, 1) && !forced_up(expected)) { ++expected; }
-            CHECK(rows.scan_up(rows.row(1), rows.row(0), rows.row(2), x + 1) == expected + 1);
+        const grid wide = random_obstacle_map(spec);
+        grid tall{wide.height(), wide.width()};
+        for (std::int32_t y = 0; y < wide.height(); ++y) {
+            for (std::int32_t x = 0; x < wide.width(); ++x) { tall.set_blocked(y, x, !wide.passable(x, y)); }
         }
-        for (std::int32_t x = map.width() - 1; x >= -1; --x) {
-            std::int32_t expected = x;
-            while (map.passable(expected, 1) && !forced_down(expected)) { --expected; }
-            CHECK(rows.scan_down(rows.row(1), rows.row(0), rows.row(2), x + 1) == expected + 1);
+        for (const grid *map : {&wide, static_cast<const grid *>(&tall)}) {
+            jps online{*map};
+            jps_plus plus{*map};
+            rng random{seed + 900}; // fixed seed
+            const std::vector<point> cells = random_free_cells(*map, random, 12);
+            for (std::size_t i = 0; i + 1 < cells.size(); i += 2) {
+                INFO("seed " << seed << " " << map->width() << "x" << map->height() << " from " << cells[i].x << ","
+                             << cells[i].y << " to " << cells[i + 1].x << "," << cells[i + 1].y);
+                const search_result a = online.find_path(cells[i], cells[i + 1]);
+                const search_result &b = plus.find_path(cells[i], cells[i + 1]);
+                REQUIRE(a.status == b.status);
+                CHECK(a.path == b.path);
+                CHECK(a.expanded == b.expanded);
+                CHECK(a.generated == b.generated);
+                const double expected = dijkstra_distances(*map, cells[i])[map->id(cells[i + 1])];
+                if (a.found()) { CHECK(same_cost(a.cost, expected)); } else { CHECK(std::isinf(expected)); }
+            }
         }
     }
 }

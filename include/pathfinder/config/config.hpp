@@ -33,8 +33,13 @@
 /// Forces inlining of the few small functions on a search's hot path (heap operations, the
 /// neighbour expansion). Compilers stop inlining once a translation unit has grown large, as
 /// an engine's or a benchmark's does, and the search then runs markedly slower; this keeps its
-/// speed independent of what else the unit contains.
-#if defined(__GNUC__) || defined(__clang__)
+/// speed independent of what else the unit contains. Forced inlining roughly doubles the time
+/// to compile a search instantiation: define PATHFINDER_NO_HOT_INLINE (before including
+/// pathfinder, or with -DPATHFINDER_NO_HOT_INLINE) to make it plain `inline` where compile time
+/// matters more than speed, as in test builds. Results are the same either way.
+#if defined(PATHFINDER_NO_HOT_INLINE)
+#define PATHFINDER_HOT_INLINE inline
+#elif defined(__GNUC__) || defined(__clang__)
 #define PATHFINDER_HOT_INLINE __attribute__((always_inline)) inline
 #elif defined(_MSC_VER)
 #define PATHFINDER_HOT_INLINE __forceinline

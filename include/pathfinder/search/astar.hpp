@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <limits>
+#include <utility>
 #include <vector>
 
 #include "../config/config.hpp"
@@ -36,28 +37,34 @@ namespace detail {
 
 /// Expansion policy of plain grid search: the 4 or 8 neighbours, entering cost from the cell,
 /// diagonals sqrt(2) times that, corner rule as configured. Reads the padded cell array, so no
-/// neighbour needs a bounds check.
-template<typename Cell, bool Eight, bool CutCorners, bool Weighted>
+/// neighbour needs a bounds check. The step cost is the entered cell's value on every map: a
+/// uniform map holds 1 in every free cell (basic_grid::weighted), so one compiled loop serves
+/// weighted and uniform maps with the same results. The corner rule is a run-time count too: the
+/// test is one comparison either way, and it halves the loops an A* instantiation compiles.
+template<typename Cell, bool Eight>
 struct grid_neighbours {
     /// 4-connected: every step is orthogonal, so the search can keep integer costs.
     static constexpr bool orthogonal_steps = !Eight;
-    const Cell *cells;
-    std::int32_t stride;
+    const Cell *cells;   ///< Padded cell array of the map.
+    std::int32_t stride; ///< Its row stride.
+    /// Free orthogonal neighbours a diagonal step needs: 2 without corner cutting, 1 with.
+    std::uint32_t diagonal_sides{2};
 
     template<typename Visit>
     PATHFINDER_HOT_INLINE void expand(std::int32_t x, std::int32_t y, cell_id /*parent*/, Visit &&visit) const {
         const Cell *here = cells + static_cast<std::ptrdiff_t>(y + 1) * stride + (x + 1);
         const Cell up = here[-stride], right = here[1], down = here[stride], left = here[-1];
-        const auto cost = [](Cell c) { return Weighted ? static_cast<std::uint32_t>(c) : 1u; };
+        const auto cost = [](Cell c) { return static_cast<std::uint32_t>(c); };
         if (up != 0) { visit(x, y - 1, cost(up), 0u); }
         if (right != 0) { visit(x + 1, y, cost(right), 0u); }
         if (down != 0) { visit(x, y + 1, cost(down), 0u); }
         if (left != 0) { visit(x - 1, y, cost(left), 0u); }
         if constexpr (Eight) {
+            const std::uint32_t need = diagonal_sides;
             const auto diagonal = [&](Cell side_a, Cell side_b, Cell target, std::int32_t nx, std::int32_t ny) {
                 if (target == 0) { return; }
-                const bool allowed = CutCorners ? (side_a != 0 || side_b != 0) : (side_a != 0 && side_b != 0);
-                if (allowed) { visit(nx, ny, 0u, cost(target)); }
+                const std::uint32_t sides = static_cast<std::uint32_t>(side_a != 0) + static_cast<std::uint32_t>(side_b != 0);
+                if (sides >= need) { visit(nx, ny, 0u, cost(target)); }
             };
             diagonal(up, right, here[1 - stride], x + 1, y - 1);
             diagonal(down, right, here[1 + stride], x + 1, y + 1);
@@ -65,6 +72,40 @@ struct grid_neighbours {
             diagonal(up, left, here[-1 - stride], x - 1, y - 1);
         }
     }
+};
+
+/// Manhattan, octile, Chebyshev and zero as one heuristic with run-time coefficients: with
+/// (hi, lo) the larger and the smaller of |dx| and |dy|, the estimate is a + b sqrt(2) with
+/// a = straight * hi + mixed * lo and b = diagonal * lo. Manhattan is (1, 1, 0), octile (1, -1, 1),
+/// Chebyshev (1, 0, 0), zero (0, 0, 0). The parts are the same integers, hence the same doubles,
+/// as those of the heuristic types, so the search's keys and results are the same; one compiled
+/// loop then serves the four instead of one loop each.
+struct linear_heuristic {
+    std::int32_t straight; ///< Coefficient of the larger offset in the rational part.
+    std::int32_t mixed;    ///< Coefficient of the smaller offset in the rational part.
+    std::int32_t diagonal; ///< Coefficient of the smaller offset in the sqrt(2) part.
+
+    /// The coefficients of `kind`, which must not be euclidean (automatic is resolved for `moves`).
+    [[nodiscard]] static constexpr linear_heuristic of(heuristic_kind kind, connectivity moves) noexcept {
+        switch (resolve(kind, moves)) {
+        case heuristic_kind::manhattan: return {1, 1, 0};
+        case heuristic_kind::chebyshev: return {1, 0, 0};
+        case heuristic_kind::zero: return {0, 0, 0};
+        default: return {1, -1, 1}; // octile
+        }
+    }
+    /// The estimate as (a, b), a + b sqrt(2).
+    [[nodiscard]] PATHFINDER_HOT_INLINE std::pair<double, double> parts(std::int32_t dx, std::int32_t dy) const noexcept {
+        const std::int32_t hi = dx > dy ? dx : dy, lo = dx > dy ? dy : dx;
+        return {static_cast<double>(straight * hi + mixed * lo), static_cast<double>(diagonal * lo)};
+    }
+    /// The estimate as an integer; exact when integer_valued().
+    [[nodiscard]] PATHFINDER_HOT_INLINE std::uint32_t integral(std::int32_t dx, std::int32_t dy) const noexcept {
+        const std::int32_t hi = dx > dy ? dx : dy, lo = dx > dy ? dy : dx;
+        return static_cast<std::uint32_t>(straight * hi + mixed * lo);
+    }
+    /// True when the estimate has no sqrt(2) part (manhattan, Chebyshev, zero).
+    [[nodiscard]] constexpr bool integer_valued() const noexcept { return diagonal == 0; }
 };
 
 } // namespace detail
@@ -129,35 +170,26 @@ public:
     }
 
 private:
-    template<bool Eight, bool Cut, bool Weighted>
-    void run_with(std::uint64_t budget) {
-        const detail::grid_neighbours<Cell, Eight, Cut, Weighted> policy{map_->padded_data(), map_->padded_width()};
-        const double w = options_.weight;
-        switch (resolve(options_.heuristic, options_.moves.connectivity)) {
-        case heuristic_kind::manhattan: state_.run(policy, heuristics::manhattan{}, w, budget); break;
-        case heuristic_kind::euclidean: state_.run(policy, heuristics::euclidean{}, w, budget); break;
-        case heuristic_kind::chebyshev: state_.run(policy, heuristics::chebyshev{}, w, budget); break;
-        case heuristic_kind::zero: state_.run(policy, heuristics::zero{}, w, budget); break;
-        default: state_.run(policy, heuristics::octile{}, w, budget); break;
-        }
-    }
-
-    template<bool Eight, bool Cut>
-    void run_weighted(std::uint64_t budget) {
-        if (map_->weighted()) {
-            run_with<Eight, Cut, true>(budget);
+    /// Runs the loop compiled for `policy`: one for the linear heuristics, one for euclidean.
+    template<typename Policy>
+    void run_with(const Policy &policy, std::uint64_t budget) {
+        const heuristic_kind kind = resolve(options_.heuristic, options_.moves.connectivity);
+        if (kind == heuristic_kind::euclidean) {
+            state_.run(policy, heuristics::euclidean{}, options_.weight, budget);
         } else {
-            run_with<Eight, Cut, false>(budget);
+            state_.run(policy, detail::linear_heuristic::of(kind, options_.moves.connectivity), options_.weight, budget);
         }
     }
 
+    /// The loops an instantiation compiles: per connectivity, one for the linear heuristics and
+    /// one for euclidean, plus the integer loop of the 4-connected linear one (see
+    /// best_first_state::run). Corner rule and step costs are run-time values of the policy.
     void dispatch(std::uint64_t budget) {
         if (options_.moves.connectivity == connectivity::four) {
-            run_weighted<false, false>(budget);
-        } else if (options_.moves.corners == corner_rule::no_cutting) {
-            run_weighted<true, false>(budget);
+            run_with(detail::grid_neighbours<Cell, false>{map_->padded_data(), map_->padded_width()}, budget);
         } else {
-            run_weighted<true, true>(budget);
+            const std::uint32_t sides = options_.moves.corners == corner_rule::no_cutting ? 2u : 1u;
+            run_with(detail::grid_neighbours<Cell, true>{map_->padded_data(), map_->padded_width(), sides}, budget);
         }
     }
 

@@ -198,6 +198,25 @@ template<typename Heuristic>
 struct integral_heuristic<Heuristic, std::void_t<decltype(std::declval<const Heuristic &>().integral(0, 0))>>
     : std::true_type {};
 
+/// True for heuristics whose integer values depend on a run-time choice: they say so through
+/// `bool integer_valued() const`.
+template<typename Heuristic, typename = void>
+struct run_time_integral : std::false_type {};
+template<typename Heuristic>
+struct run_time_integral<Heuristic, std::void_t<decltype(std::declval<const Heuristic &>().integer_valued())>>
+    : std::true_type {};
+
+/// True when `heuristic` has integer values (then `integral` gives them).
+template<typename Heuristic>
+[[nodiscard]] constexpr bool integer_valued(const Heuristic &heuristic) noexcept {
+    if constexpr (run_time_integral<Heuristic>::value) {
+        return heuristic.integer_valued();
+    } else {
+        (void)heuristic;
+        return integral_heuristic<Heuristic>::value;
+    }
+}
+
 /// The one search loop of pathfinder: best-first search over a grid, generic over an expansion
 /// policy (which successors a node has and what each step costs) and a heuristic. A*,
 /// Dijkstra (zero heuristic), weighted A* and JPS are all this loop with different arguments.
@@ -256,10 +275,12 @@ public:
     template<typename Policy, typename Heuristic>
     search_status run(const Policy &policy, const Heuristic &heuristic, double weight,
                       std::uint64_t max_expansions) {
-        // Orthogonal steps, an integer heuristic and weight 1: g and f are integers, and a loop
-        // compiled for that case computes them without floating point.
+        // Orthogonal steps, an integer-valued heuristic and weight 1: g and f are integers, and a
+        // loop compiled for that case computes them without floating point.
         if constexpr (orthogonal_integer_steps<Policy>::value && integral_heuristic<Heuristic>::value) {
-            if (weight == 1.0) { return run_loop<true>(policy, heuristic, weight, max_expansions); }
+            if (weight == 1.0 && integer_valued(heuristic)) {
+                return run_loop<true>(policy, heuristic, weight, max_expansions);
+            }
         }
         return run_loop<false>(policy, heuristic, weight, max_expansions);
     }
@@ -369,9 +390,9 @@ private:
                               if (next_stamp == open_mark && next_g >= exact_cost(next.orth, next.diag)) { return; }
                               next = search_node{next_orth, next_diag, current};
                               next_stamp = open_mark;
-                              const auto h = heuristic.parts(std::abs(nx - gx), std::abs(ny - gy));
+                              const auto estimate = heuristic.parts(std::abs(nx - gx), std::abs(ny - gy));
                               const open_entry entry = open_entry::make(
-                                  exact_cost(next_orth + weight * h.first, next_diag + weight * h.second),
+                                  exact_cost(next_orth + weight * estimate.first, next_diag + weight * estimate.second),
                                   next_g, nx, ny);
                               offer(entry);
                           });
@@ -406,7 +427,8 @@ private:
         done_ = true;
         auto &path = result_.path;
         path.clear();
-        for (cell_id at = dense(goal_.x, goal_.y); at != invalid_cell; at = nodes_[at].parent) {
+        // Cell ids fit cell_id: maps hold at most max_grid_cells cells.
+        for (auto at = static_cast<cell_id>(dense(goal_.x, goal_.y)); at != invalid_cell; at = nodes_[at].parent) {
             path.push_back(point{static_cast<std::int32_t>(at % static_cast<cell_id>(width_)),
                                  static_cast<std::int32_t>(at / static_cast<cell_id>(width_))});
         }

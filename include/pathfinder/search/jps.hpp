@@ -100,7 +100,7 @@ namespace detail {
 /// (x, y) is free, and the border (row 0, row height + 1, bit 0, bits width + 1 and up) is
 /// clear, so every scan stops on the map. `transposed` swaps the roles of x and y, so columns
 /// become rows and vertical scans are row scans too. Each row also has its stop words for both
-/// scan directions (stops_up, stops_down), which JPS scans instead of combining three rows.
+/// scan directions (stops_up, stops_down): the cells where a straight jump along the row ends.
 class passability_bits {
 public:
     /// Rebuilds the bits from `map`.
@@ -128,13 +128,14 @@ public:
     [[nodiscard]] const std::uint64_t *row(std::int32_t r) const noexcept {
         return bits_.data() + static_cast<std::size_t>(r + 1) * words_per_row_;
     }
-    /// Words of padded row `r` (-1 <= r <= rows) of the stops of scan_up: bit i is set where
-    /// scan_up on row r would stop (blocked in r, or forced from row r - 1 or r + 1). The border
-    /// rows -1 and rows are all set.
+    /// Words of padded row `r` (-1 <= r <= rows) of the stops of travel towards higher bits:
+    /// bit i is set where a straight jump along row r stops, the cell being blocked or having a
+    /// forced direction (jps_forced_directions: free in row r - 1 or r + 1 after a blocked bit).
+    /// The border rows -1 and rows are all set.
     [[nodiscard]] const std::uint64_t *stops_up(std::int32_t r) const noexcept {
         return stops_up_.data() + static_cast<std::size_t>(r + 1) * words_per_row_;
     }
-    /// The same for scan_down.
+    /// The same for travel towards lower bits (free in a side row before a blocked bit).
     [[nodiscard]] const std::uint64_t *stops_down(std::int32_t r) const noexcept {
         return stops_down_.data() + static_cast<std::size_t>(r + 1) * words_per_row_;
     }
@@ -145,51 +146,10 @@ public:
         return (bits_.size() + stops_up_.size() + stops_down_.size()) * sizeof(std::uint64_t);
     }
 
-    /// From bit `from` upwards in the row `mid` (with neighbour rows `side_a`, `side_b`), the
-    /// first bit that is blocked in `mid` or forced for travel towards higher bits: free in a
-    /// side row whose previous bit is blocked. Terminates because the border bits are clear.
-    [[nodiscard]] PATHFINDER_HOT_INLINE std::int32_t scan_up(const std::uint64_t *mid, const std::uint64_t *side_a,
-                                       const std::uint64_t *side_b, std::int32_t from) const noexcept {
-        std::size_t k = static_cast<std::size_t>(from) / 64;
-        std::uint64_t carry_a = k > 0 ? side_a[k - 1] >> 63 : 0;
-        std::uint64_t carry_b = k > 0 ? side_b[k - 1] >> 63 : 0;
-        std::uint64_t mask = ~std::uint64_t{0} << (static_cast<unsigned>(from) % 64);
-        for (;;) {
-            const std::uint64_t a = side_a[k], b = side_b[k];
-            const std::uint64_t stop =
-                (~mid[k] | (a & ~((a << 1) | carry_a)) | (b & ~((b << 1) | carry_b))) & mask;
-            if (stop != 0) { return static_cast<std::int32_t>(k * 64) + lowest_bit(stop); }
-            carry_a = a >> 63;
-            carry_b = b >> 63;
-            mask = ~std::uint64_t{0};
-            ++k;
-        }
-    }
-
-    /// Mirror of scan_up: from bit `from` downwards, the first bit blocked in `mid` or free in a
-    /// side row whose next bit is blocked.
-    [[nodiscard]] PATHFINDER_HOT_INLINE std::int32_t scan_down(const std::uint64_t *mid, const std::uint64_t *side_a,
-                                         const std::uint64_t *side_b, std::int32_t from) const noexcept {
-        std::size_t k = static_cast<std::size_t>(from) / 64;
-        std::uint64_t carry_a = k + 1 < words_per_row_ ? side_a[k + 1] << 63 : 0;
-        std::uint64_t carry_b = k + 1 < words_per_row_ ? side_b[k + 1] << 63 : 0;
-        const unsigned top = static_cast<unsigned>(from) % 64;
-        std::uint64_t mask = top == 63 ? ~std::uint64_t{0} : (std::uint64_t{1} << (top + 1)) - 1;
-        for (;;) {
-            const std::uint64_t a = side_a[k], b = side_b[k];
-            const std::uint64_t stop =
-                (~mid[k] | (a & ~((a >> 1) | carry_a)) | (b & ~((b >> 1) | carry_b))) & mask;
-            if (stop != 0) { return static_cast<std::int32_t>(k * 64) + highest_bit(stop); }
-            carry_a = a << 63;
-            carry_b = b << 63;
-            mask = ~std::uint64_t{0};
-            --k;
-        }
-    }
-
 private:
-    /// Fills stops_up_ and stops_down_ from bits_ (`across` rows between the borders): the stop
-    /// words of scan_up and scan_down, so a scan reads one word per 64 cells instead of three.
+    /// Fills stops_up_ and stops_down_ from bits_ (`across` rows between the borders): the
+    /// jump point test of jps_forced_directions for 64 cells a word, with the carries between
+    /// words, so a jump reads one word per 64 cells instead of three.
     void build_stops(std::int32_t across) {
         const std::size_t n = words_per_row_;
         stops_up_.assign(bits_.size(), ~std::uint64_t{0});
@@ -257,54 +217,74 @@ inline constexpr std::int32_t jps_dy[8] = {-1, 0, 1, 0, -1, 1, 1, -1};
     return point{static_cast<std::int32_t>(column), static_cast<std::int32_t>(row)};
 }
 
-/// The directions JPS explores from (x, y) under 8-connectivity without corner cutting, given
-/// the parent (invalid_cell for the start: all eight). The arrival direction is that of the last
-/// segment: a segment is diagonal steps then straight ones, so the larger offset's axis wins
-/// and equal offsets mean a diagonal.
+/// The forced directions at a cell entered by the straight step (sx, sy) (one of them 0): for
+/// each side where the neighbour beside the cell is free and the one beside the cell behind it
+/// is blocked, the side direction and the diagonal forward to that side. `free(ox, oy)` says
+/// whether the cell at offset (ox, oy) from the entered cell is free. A cell with a forced
+/// direction is a jump point of straight travel: JPS's stop words (passability_bits) are this
+/// test for 64 cells a word, JPS+'s jump table (jump_table::build) asks it cell by cell.
+template<typename Free>
+[[nodiscard]] PATHFINDER_HOT_INLINE unsigned jps_forced_directions(std::int32_t sx, std::int32_t sy,
+                                                                   const Free &free) noexcept {
+    unsigned dirs = 0;
+    if (sy == 0) { // along x: the cells above and below, here and behind
+        if (free(0, -1) && !free(-sx, -1)) { dirs |= dir_north | (sx > 0 ? dir_north_east : dir_north_west); }
+        if (free(0, 1) && !free(-sx, 1)) { dirs |= dir_south | (sx > 0 ? dir_south_east : dir_south_west); }
+    } else { // along y: the cells left and right, here and behind
+        if (free(-1, 0) && !free(-1, -sy)) { dirs |= dir_west | (sy > 0 ? dir_south_west : dir_north_west); }
+        if (free(1, 0) && !free(1, -sy)) { dirs |= dir_east | (sy > 0 ? dir_south_east : dir_north_east); }
+    }
+    return dirs;
+}
+
+/// The pruning rule of JPS and JPS+: the directions explored from (x, y) under 8-connectivity
+/// without corner cutting, given the parent (invalid_cell for the start: all eight). The arrival
+/// direction is that of the last segment: a segment is diagonal steps then straight ones, so the
+/// larger offset's axis wins and equal offsets mean a diagonal.
 ///
 /// Pruning rules for this corner rule (derived for it; the 2011 paper allowed corner cutting):
 /// - arriving diagonally (sx, sy): the natural successors (sx, 0), (0, sy), (sx, sy) only; no
 ///   neighbour is ever forced, since each other neighbour is reached at least as cheaply
 ///   through one of the two orthogonal cells the diagonal step required to be free;
-/// - arriving straight along x with sign sx: (sx, 0), and for each side sy where (x, y + sy) is
-///   free and (x - sx, y + sy) is blocked, the forced (0, sy) and (sx, sy); along y the same
-///   with the axes swapped. A diagonal successor is only followed when its step is legal.
+/// - arriving straight along x with sign sx: (sx, 0), and the forced directions of
+///   jps_forced_directions; along y the same with the axes swapped. A diagonal successor is
+///   only followed when its step is legal.
 ///
 /// `reciprocal` is width_reciprocal(width): the parent's cell is found without a division.
-template<typename Cell>
-[[nodiscard]] PATHFINDER_HOT_INLINE std::uint8_t jps_successor_directions(const Cell *cells, std::int32_t stride,
+/// `free(ox, oy)` says whether (x + ox, y + oy) is free: JPS reads its bit rows, which the scans
+/// keep warm in the cache, JPS+ the cells.
+template<typename Free>
+[[nodiscard]] PATHFINDER_HOT_INLINE std::uint8_t jps_successor_directions(std::int32_t x, std::int32_t y, cell_id parent,
                                                                           std::int32_t width, std::uint64_t reciprocal,
-                                                                          std::int32_t x, std::int32_t y,
-                                                                          cell_id parent) noexcept {
+                                                                          const Free &free) noexcept {
     if (parent == invalid_cell) { return 0xFF; }
     const point from = cell_of(parent, width, reciprocal);
     const std::int32_t dx = x - from.x;
     const std::int32_t dy = y - from.y;
     const std::int32_t ax = std::abs(dx), ay = std::abs(dy);
-    const std::int32_t sx = dx > 0 ? 1 : (dx < 0 ? -1 : 0), sy = dy > 0 ? 1 : (dy < 0 ? -1 : 0);
-    if (ax == ay) {
-        return static_cast<std::uint8_t>((1u << jps_direction_index(sx, 0)) | (1u << jps_direction_index(0, sy)) |
-                                         (1u << jps_direction_index(sx, sy)));
+    if (ax == ay) { // diagonal: (sx, 0), (0, sy), (sx, sy)
+        if (dx > 0) { return dy < 0 ? dir_east | dir_north | dir_north_east : dir_east | dir_south | dir_south_east; }
+        return dy > 0 ? dir_west | dir_south | dir_south_west : dir_west | dir_north | dir_north_west;
     }
-    const Cell *here = cells + static_cast<std::ptrdiff_t>(y + 1) * stride + (x + 1);
-    unsigned dirs = 0;
     if (ax > ay) { // straight along x
-        dirs = 1u << jps_direction_index(sx, 0);
-        for (std::int32_t side = -1; side <= 1; side += 2) {
-            if (here[side * stride] != 0 && here[side * stride - sx] == 0) {
-                dirs |= (1u << jps_direction_index(0, side)) | (1u << jps_direction_index(sx, side));
-            }
-        }
-    } else { // straight along y
-        dirs = 1u << jps_direction_index(0, sy);
-        for (std::int32_t side = -1; side <= 1; side += 2) {
-            if (here[side] != 0 && here[side - sy * stride] == 0) {
-                dirs |= (1u << jps_direction_index(side, 0)) | (1u << jps_direction_index(side, sy));
-            }
-        }
+        const std::int32_t sx = dx > 0 ? 1 : -1;
+        return static_cast<std::uint8_t>((sx > 0 ? dir_east : dir_west) | jps_forced_directions(sx, 0, free));
     }
-    return static_cast<std::uint8_t>(dirs);
+    const std::int32_t sy = dy > 0 ? 1 : -1; // straight along y
+    return static_cast<std::uint8_t>((sy > 0 ? dir_south : dir_north) | jps_forced_directions(0, sy, free));
 }
+
+/// The cells around a padded cell, for jps_successor_directions and jps_forced_directions.
+template<typename Cell>
+struct cells_around {
+    const Cell *here;    ///< The padded cell.
+    std::int32_t stride; ///< Row stride of the padded array.
+
+    /// True when the cell at offset (ox, oy) is free.
+    [[nodiscard]] PATHFINDER_HOT_INLINE bool operator()(std::int32_t ox, std::int32_t oy) const noexcept {
+        return here[static_cast<std::ptrdiff_t>(oy) * stride + ox] != 0;
+    }
+};
 
 /// True when the diagonal step (sx, sy) from the padded cell `here` is legal without corner
 /// cutting: the target and both orthogonal cells free.
@@ -334,7 +314,8 @@ struct jps_policy {
         // Everything the jumps read, copied to locals: the visits store to the search's arrays,
         // which the compiler cannot tell apart from this policy's members and the bit rows.
         const jump_view v = view();
-        const std::uint8_t dirs = successor_directions(v, x, y, parent);
+        const std::uint8_t dirs =
+            jps_successor_directions(x, y, parent, width, width_reciprocal, bits_around{v.row_bits, v.row_words, x, y});
         if ((dirs & dir_north) != 0) { straight<0, -1>(v, x, y, 0u, visit); }
         if ((dirs & dir_east) != 0) { straight<1, 0>(v, x, y, 0u, visit); }
         if ((dirs & dir_south) != 0) { straight<0, 1>(v, x, y, 0u, visit); }
@@ -377,49 +358,21 @@ private:
                          goal.y};
     }
 
-    /// True when padded bit `bit` of the row starting at `row` is set (the cell is free).
-    [[nodiscard]] static PATHFINDER_HOT_INLINE bool bit_set(const std::uint64_t *row, std::int32_t bit) noexcept {
-        return ((row[static_cast<std::size_t>(bit) / 64] >> (static_cast<unsigned>(bit) % 64)) & 1u) != 0;
-    }
+    /// The cells around (x, y) as read from the row bits (a few kilobytes, warm in the cache
+    /// from the scans, rather than the cells), for jps_successor_directions.
+    struct bits_around {
+        const std::uint64_t *row_bits; ///< Row-major bits, padded row -1 first.
+        std::size_t row_words;         ///< Words per row there.
+        std::int32_t x;                ///< Column of the cell asked about.
+        std::int32_t y;                ///< Row of the cell asked about.
 
-    /// jps_successor_directions on the bit rows.
-    [[nodiscard]] PATHFINDER_HOT_INLINE std::uint8_t successor_directions(const jump_view &v, std::int32_t x,
-                                                                        std::int32_t y, cell_id parent) const noexcept {
-        if (parent == invalid_cell) { return 0xFF; }
-        const point from = cell_of(parent, width, width_reciprocal);
-        const std::int32_t dx = x - from.x;
-        const std::int32_t dy = y - from.y;
-        const std::int32_t ax = std::abs(dx), ay = std::abs(dy);
-        if (ax == ay) { // diagonal: (sx, 0), (0, sy), (sx, sy)
-            if (dx > 0) { return dy < 0 ? dir_east | dir_north | dir_north_east : dir_east | dir_south | dir_south_east; }
-            return dy > 0 ? dir_west | dir_south | dir_south_west : dir_west | dir_north | dir_north_west;
+        /// True when the cell at offset (ox, oy) is free.
+        [[nodiscard]] PATHFINDER_HOT_INLINE bool operator()(std::int32_t ox, std::int32_t oy) const noexcept {
+            const std::uint64_t *row = row_bits + static_cast<std::size_t>(y + oy + 1) * row_words;
+            const auto bit = static_cast<std::size_t>(x + ox + 1);
+            return ((row[bit / 64] >> (bit % 64)) & 1u) != 0;
         }
-        // The forced-neighbour tests read the bit rows (a few kilobytes, warm in the cache from
-        // the scans) rather than the cells.
-        unsigned dirs = 0;
-        if (ax > ay) { // straight along x: rows y - 1 and y + 1, bits of x and x - sx
-            const std::size_t words = v.row_words;
-            const std::uint64_t *above = v.row_bits + static_cast<std::size_t>(y) * words;
-            const std::uint64_t *below = above + 2 * words;
-            const std::int32_t at = x + 1, behind = dx > 0 ? x : x + 2;
-            dirs = dx > 0 ? dir_east : dir_west;
-            if (bit_set(above, at) && !bit_set(above, behind)) {
-                dirs |= dir_north | (dx > 0 ? dir_north_east : dir_north_west);
-            }
-            if (bit_set(below, at) && !bit_set(below, behind)) {
-                dirs |= dir_south | (dx > 0 ? dir_south_east : dir_south_west);
-            }
-        } else { // straight along y: columns x - 1 and x + 1, bits of y and y - sy
-            const std::size_t words = v.column_words;
-            const std::uint64_t *left = v.column_bits + static_cast<std::size_t>(x) * words;
-            const std::uint64_t *right = left + 2 * words;
-            const std::int32_t at = y + 1, behind = dy > 0 ? y : y + 2;
-            dirs = dy > 0 ? dir_south : dir_north;
-            if (bit_set(left, at) && !bit_set(left, behind)) { dirs |= dir_west | (dy > 0 ? dir_south_west : dir_north_west); }
-            if (bit_set(right, at) && !bit_set(right, behind)) { dirs |= dir_east | (dy > 0 ? dir_south_east : dir_north_east); }
-        }
-        return static_cast<std::uint8_t>(dirs);
-    }
+    };
 
     /// Word offset of the line a straight jump from (x, y) scans: row y + 1 of the padded row
     /// bits for a horizontal jump, column x + 1 of the transposed bits for a vertical one.
@@ -515,7 +468,8 @@ private:
 };
 
 /// The driving code shared by basic_jps and basic_jps_plus: options, size and component
-/// checks, the weighted-map refusal, and optional expansion of the path to cell steps.
+/// checks, the weighted-map refusal, the stale-map check of their precomputed data, and optional
+/// expansion of the path to cell steps.
 template<typename Cell, typename Options>
 class jump_searcher_base {
 public:
@@ -554,6 +508,20 @@ protected:
         return true;
     }
 
+    /// True when the precomputed data (JPS's bit copies, JPS+'s jump table) was built from the
+    /// map as it is now: the grid's revision and size are those mark_built() recorded.
+    [[nodiscard]] bool built_for_current_map() const noexcept {
+        return built_revision_ == map_->revision() && built_width_ == map_->width() &&
+               built_height_ == map_->height();
+    }
+
+    /// Records that the precomputed data now matches the map.
+    void mark_built() noexcept {
+        built_revision_ = map_->revision();
+        built_width_ = map_->width();
+        built_height_ = map_->height();
+    }
+
     /// Runs `policy` for up to `budget` expansions, then expands the path if asked.
     template<typename Policy>
     const search_result &run(const Policy &policy, std::uint64_t budget) {
@@ -575,6 +543,9 @@ protected:
     const connected_components *components_{nullptr};
     jps_error error_{jps_error::none};
     point goal_{};
+    std::uint64_t built_revision_{0};
+    std::int32_t built_width_{-1};
+    std::int32_t built_height_{-1};
 };
 
 } // namespace detail
@@ -604,10 +575,7 @@ public:
     /// Start == goal gives a one-cell path of cost 0; a blocked or off-map endpoint, or a
     /// weighted map, gives no_path.
     [[nodiscard]] const search_result &find_path(point start, point goal) {
-        if (this->map_->revision() != revision_ || this->map_->width() != bits_width_ ||
-            this->map_->height() != bits_height_) {
-            refresh();
-        }
+        if (!this->built_for_current_map()) { refresh(); }
         if (this->begin(start, goal)) { resume(this->options_.expansion_limit); }
         return this->state_.result();
     }
@@ -627,16 +595,11 @@ private:
     void refresh() {
         rows_.build(*this->map_, false);
         columns_.build(*this->map_, true);
-        revision_ = this->map_->revision();
-        bits_width_ = this->map_->width();
-        bits_height_ = this->map_->height();
+        this->mark_built();
     }
 
     detail::passability_bits rows_{};
     detail::passability_bits columns_{};
-    std::uint64_t revision_{0};
-    std::int32_t bits_width_{-1};
-    std::int32_t bits_height_{-1};
 };
 
 /// The JPS searcher for the default one-byte grid.

@@ -67,15 +67,14 @@ public:
         const auto free = [&](std::int32_t x, std::int32_t y) {
             return cells[static_cast<std::ptrdiff_t>(y + 1) * stride + (x + 1)] != 0;
         };
-        // Straight directions: (sx, sy) with a jump point test for the cell entered.
+        // Straight directions: (sx, sy) with the jump point test of the pruning rule (a forced
+        // direction) for the cell entered.
         const auto straight = [&](int dir, std::int32_t x, std::int32_t y) {
             const std::int32_t sx = jps_dx[dir], sy = jps_dy[dir];
             const std::int32_t nx = x + sx, ny = y + sy;
             if (!free(nx, ny)) { return std::int16_t{0}; }
-            const bool jump_point =
-                sy == 0 ? ((free(nx, ny - 1) && !free(x, ny - 1)) || (free(nx, ny + 1) && !free(x, ny + 1)))
-                        : ((free(nx - 1, ny) && !free(nx - 1, y)) || (free(nx + 1, ny) && !free(nx + 1, y)));
-            if (jump_point) { return std::int16_t{1}; }
+            const cells_around<Cell> around{cells + static_cast<std::ptrdiff_t>(ny + 1) * stride + (nx + 1), stride};
+            if (jps_forced_directions(sx, sy, around) != 0) { return std::int16_t{1}; }
             const std::int16_t next = at(nx, ny, dir);
             return static_cast<std::int16_t>(next > 0 ? next + 1 : next - 1);
         };
@@ -165,7 +164,8 @@ struct jps_plus_policy {
         // What the walks read, copied to locals: the visits store to the search's arrays, which
         // the compiler cannot tell apart from this policy's members.
         const table_view v{static_cast<std::ptrdiff_t>(width) * 8, goal.x, goal.y};
-        const std::uint8_t dirs = jps_successor_directions(cells, stride, width, width_reciprocal, x, y, parent);
+        const cells_around<Cell> around{cells + static_cast<std::ptrdiff_t>(y + 1) * stride + (x + 1), stride};
+        const std::uint8_t dirs = jps_successor_directions(x, y, parent, width, width_reciprocal, around);
         const std::int16_t *here = table->cell(x, y);
         if ((dirs & dir_north) != 0) { straight<0, -1>(v, here, x, y, 0u, visit); }
         if ((dirs & dir_east) != 0) { straight<1, 0>(v, here, x, y, 0u, visit); }
@@ -281,18 +281,14 @@ public:
         stats_.bytes = fits_ ? table_.bytes() : 0;
         stats_.revision = map.revision();
         ++stats_.builds;
-        table_width_ = map.width();
-        table_height_ = map.height();
+        this->mark_built();
     }
 
     /// Time and memory of the latest build.
     [[nodiscard]] const precompute_stats &stats() const noexcept { return stats_; }
 
     /// True when the table matches the map's current revision and size.
-    [[nodiscard]] bool current() const noexcept {
-        return stats_.revision == this->map_->revision() && table_width_ == this->map_->width() &&
-               table_height_ == this->map_->height();
-    }
+    [[nodiscard]] bool current() const noexcept { return this->built_for_current_map(); }
 
     /// Searches from `start` to `goal`, expanding at most options().expansion_limit nodes.
     /// Start == goal gives a one-cell path of cost 0; a blocked or off-map endpoint gives
@@ -325,8 +321,6 @@ private:
     detail::jump_table table_{};
     precompute_stats stats_{};
     bool fits_{false};
-    std::int32_t table_width_{-1};
-    std::int32_t table_height_{-1};
 };
 
 /// The JPS+ searcher for the default one-byte grid.
