@@ -28,6 +28,17 @@ if(PATHFINDER_THIRD_PARTY_TARGETS)
   set_tests_properties("single_include: pathfinder.hpp alone" PROPERTIES LABELS packaging)
 endif()
 
+# An engine's flags: the standard-library-only headers and the regenerated single header compile
+# without a warning under -Wall -Wextra -Wpedantic -Wshadow -Wconversion -fno-exceptions
+# -fno-rtti, with g++ and with clang++ (reported as skipped when one is not installed).
+foreach(compiler IN ITEMS g++ clang++)
+  add_test(NAME "engine flags: ${compiler}"
+    COMMAND ${CMAKE_COMMAND} -DCOMPILER=${compiler} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DSINGLE_DIR=${fresh_dir}
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/engine_flags.cmake)
+  set_tests_properties("engine flags: ${compiler}" PROPERTIES FIXTURES_REQUIRED single_fresh LABELS packaging
+    SKIP_REGULAR_EXPRESSION "SKIPPED:")
+endforeach()
+
 # Every header compiles on its own (no header leans on what another included first).
 file(GLOB_RECURSE library_headers RELATIVE "${PROJECT_SOURCE_DIR}/include" "${PROJECT_SOURCE_DIR}/include/pathfinder/*.hpp")
 list(SORT library_headers)
