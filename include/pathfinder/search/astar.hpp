@@ -50,6 +50,7 @@ struct grid_neighbours {
     /// Free orthogonal neighbours a diagonal step needs: 2 without corner cutting, 1 with.
     std::uint32_t diagonal_sides{2};
 
+    /// Calls `visit(nx, ny, orth, diag)` for each neighbour of (x, y) that may be entered.
     template<typename Visit>
     PATHFINDER_HOT_INLINE void expand(std::int32_t x, std::int32_t y, cell_id /*parent*/, Visit &&visit) const {
         const Cell *here = cells + static_cast<std::ptrdiff_t>(y + 1) * stride + (x + 1);
