@@ -171,20 +171,23 @@ public:
     }
 
 private:
-    /// Runs the loop compiled for `policy`: one for the linear heuristics, one for euclidean.
+    /// Runs the loop compiled for `policy`: one for the linear heuristics, one for zero
+    /// (Dijkstra, which then computes no estimate at all), one for euclidean.
     template<typename Policy>
     void run_with(const Policy &policy, std::uint64_t budget) {
         const heuristic_kind kind = resolve(options_.heuristic, options_.moves.connectivity);
-        if (kind == heuristic_kind::euclidean) {
+        if (kind == heuristic_kind::zero) {
+            state_.run(policy, heuristics::zero{}, options_.weight, budget);
+        } else if (kind == heuristic_kind::euclidean) {
             state_.run(policy, heuristics::euclidean{}, options_.weight, budget);
         } else {
             state_.run(policy, detail::linear_heuristic::of(kind, options_.moves.connectivity), options_.weight, budget);
         }
     }
 
-    /// The loops an instantiation compiles: per connectivity, one for the linear heuristics and
-    /// one for euclidean, plus the integer loop of the 4-connected linear one (see
-    /// best_first_state::run). Corner rule and step costs are run-time values of the policy.
+    /// The loops an instantiation compiles: per connectivity, one for the linear heuristics, one
+    /// for zero and one for euclidean, plus the integer loops of the 4-connected linear and zero
+    /// ones (see best_first_state::run): 8 in all. Corner rule and step costs are run-time values of the policy.
     void dispatch(std::uint64_t budget) {
         if (options_.moves.connectivity == connectivity::four) {
             run_with(detail::grid_neighbours<Cell, false>{map_->padded_data(), map_->padded_width()}, budget);
