@@ -71,8 +71,13 @@
 /// Forces inlining of the few small functions on a search's hot path (heap operations, the
 /// neighbour expansion). Compilers stop inlining once a translation unit has grown large, as
 /// an engine's or a benchmark's does, and the search then runs markedly slower; this keeps its
-/// speed independent of what else the unit contains.
-#if defined(__GNUC__) || defined(__clang__)
+/// speed independent of what else the unit contains. Forced inlining roughly doubles the time
+/// to compile a search instantiation: define PATHFINDER_NO_HOT_INLINE (before including
+/// pathfinder, or with -DPATHFINDER_NO_HOT_INLINE) to make it plain `inline` where compile time
+/// matters more than speed, as in test builds. Results are the same either way.
+#if defined(PATHFINDER_NO_HOT_INLINE)
+#define PATHFINDER_HOT_INLINE inline
+#elif defined(__GNUC__) || defined(__clang__)
 #define PATHFINDER_HOT_INLINE __attribute__((always_inline)) inline
 #elif defined(_MSC_VER)
 #define PATHFINDER_HOT_INLINE __forceinline
@@ -1061,26 +1066,50 @@ struct ascii_map {
     return cost <= 9 ? static_cast<char>('0' + cost) : '\0';
 }
 
+/// `map` drawn for a terminal, with `path` marked '*' and the start and goal as 'S' and 'G': the
+/// ASCII format's symbols, '+' for costs above 9 and 'X' for every hazard (so it always has a
+/// form, unlike write_ascii_map; it is for looking at, not for reading back). Points off the map
+/// are ignored.
+[[nodiscard]] inline std::string render_ascii(const grid &map, const std::vector<point> &path = {},
+                                              std::optional<point> start = std::nullopt,
+                                              std::optional<point> goal = std::nullopt) {
+    std::string text;
+    text.reserve(static_cast<std::size_t>(map.width() + 1) * static_cast<std::size_t>(map.height()));
+    for (std::int32_t y = 0; y < map.height(); ++y) {
+        for (std::int32_t x = 0; x < map.width(); ++x) {
+            const auto cost = map.cost(x, y);
+            text.push_back(cost == grid::blocked ? '#'
+                           : map.hazard(x, y)   ? 'X'
+                           : cost == 1          ? '.'
+                           : cost <= 9          ? static_cast<char>('0' + cost)
+                                                : '+');
+        }
+        text.push_back('\n');
+    }
+    const auto mark = [&](point p, char symbol) {
+        if (!map.contains(p)) { return; }
+        text[static_cast<std::size_t>(p.y) * static_cast<std::size_t>(map.width() + 1) + static_cast<std::size_t>(p.x)] = symbol;
+    };
+    for (const point p : path) { mark(p, '*'); }
+    if (start) { mark(*start, 'S'); }
+    if (goal) { mark(*goal, 'G'); }
+    return text;
+}
+
 #if PATHFINDER_HAS_EXCEPTIONS
 /// Reads an ASCII map; throws parse_error naming file, line and column.
 [[nodiscard]] inline ascii_map read_ascii_map(std::istream &in, std::string_view file = "<stream>",
                                               read_options limits = {}) {
-    auto result = try_read_ascii_map(in, file, limits);
-    if (!result) { throw parse_error{result.error()}; }
-    return std::move(result).value();
+    return value_or_throw(try_read_ascii_map(in, file, limits));
 }
 /// Reads an ASCII map from text in memory; throws parse_error.
 [[nodiscard]] inline ascii_map parse_ascii_map(std::string_view text, std::string_view file = "<string>",
                                                read_options limits = {}) {
-    auto result = try_parse_ascii_map(text, file, limits);
-    if (!result) { throw parse_error{result.error()}; }
-    return std::move(result).value();
+    return value_or_throw(try_parse_ascii_map(text, file, limits));
 }
 /// Loads an ASCII map file; throws parse_error.
 [[nodiscard]] inline ascii_map load_ascii_map(const std::filesystem::path &path, read_options limits = {}) {
-    auto result = try_load_ascii_map(path, limits);
-    if (!result) { throw parse_error{result.error()}; }
-    return std::move(result).value();
+    return value_or_throw(try_load_ascii_map(path, limits));
 }
 
 /// Writes `map` in the ASCII format (comments first). Throws std::invalid_argument when a cell
@@ -2273,29 +2302,21 @@ using scaled_map_cache = basic_scaled_map_cache<>;
 /// Reads a MovingAI `.map`; throws parse_error.
 [[nodiscard]] inline grid read_movingai_map(std::istream &in, std::string_view file = "<stream>",
                                             movingai_options options = {}, read_options limits = {}) {
-    auto result = try_read_movingai_map(in, file, options, limits);
-    if (!result) { throw parse_error{result.error()}; }
-    return std::move(result).value();
+    return value_or_throw(try_read_movingai_map(in, file, options, limits));
 }
 /// Loads a MovingAI `.map` file; throws parse_error.
 [[nodiscard]] inline grid load_movingai_map(const std::filesystem::path &path, movingai_options options = {},
                                             read_options limits = {}) {
-    auto result = try_load_movingai_map(path, options, limits);
-    if (!result) { throw parse_error{result.error()}; }
-    return std::move(result).value();
+    return value_or_throw(try_load_movingai_map(path, options, limits));
 }
 /// Reads a `.scen`; throws parse_error.
 [[nodiscard]] inline scenario read_scenario(std::istream &in, std::string_view file = "<stream>",
                                             read_options limits = {}) {
-    auto result = try_read_scenario(in, file, limits);
-    if (!result) { throw parse_error{result.error()}; }
-    return std::move(result).value();
+    return value_or_throw(try_read_scenario(in, file, limits));
 }
 /// Loads a `.scen` file; throws parse_error.
 [[nodiscard]] inline scenario load_scenario(const std::filesystem::path &path, read_options limits = {}) {
-    auto result = try_load_scenario(path, limits);
-    if (!result) { throw parse_error{result.error()}; }
-    return std::move(result).value();
+    return value_or_throw(try_load_scenario(path, limits));
 }
 #endif
 
@@ -2368,9 +2389,7 @@ struct loaded_map {
 /// Loads a map file of either format; throws parse_error naming file, line and column.
 [[nodiscard]] inline loaded_map load_map(const std::filesystem::path &path, movingai_options options = {},
                                          read_options limits = {}) {
-    auto result = try_load_map(path, options, limits);
-    if (!result) { throw parse_error{result.error()}; }
-    return std::move(result).value();
+    return value_or_throw(try_load_map(path, options, limits));
 }
 #endif
 
@@ -2388,9 +2407,10 @@ struct loaded_map {
 #define PATHFINDER_RL_HPP
 
 /// The rl module: the grid-world environment, the Q-table, the four tabular learners, the
-/// trainer, value iteration and the reward check, policy execution under slip and the
-/// adaptation protocol (needs Eigen). rl/planner_policies.hpp (A* baselines, includes search/) is
-/// not included here.
+/// trainer, value iteration and the reward check, policy execution under slip, the adaptation
+/// protocol, and the deep Q-network (observation, MLP, replay, DQN, multi-map environment,
+/// curriculum); needs Eigen. rl/planner_policies.hpp (A* baselines, includes search/) is not
+/// included here.
 // ---- begin pathfinder/rl/fwd.hpp ----
 // SPDX-License-Identifier: MIT
 #ifndef PATHFINDER_RL_FWD_HPP
@@ -2458,6 +2478,39 @@ struct execution_config;
 struct execution_stats;
 class open_loop_policy;
 struct adaptation_result;
+
+struct episode_task;
+struct multi_map_config;
+template<typename Cell = std::uint8_t>
+class basic_multi_map_environment;
+/// The multi-map environment over one-byte grids.
+using multi_map_environment = basic_multi_map_environment<>;
+
+template<typename Scalar = float>
+class basic_mlp;
+template<typename Scalar = float>
+class basic_adam;
+/// The float network the DQN uses.
+using mlp = basic_mlp<float>;
+/// Adam for the float network.
+using adam = basic_adam<float>;
+struct adam_config;
+
+class replay_buffer;
+struct dqn_config;
+struct dqn_memory;
+class dqn_agent;
+struct dqn_episode;
+struct dqn_rollout;
+template<typename Cell = std::uint8_t>
+class basic_dqn_trainer;
+/// The DQN trainer over one-byte grids.
+using dqn_trainer = basic_dqn_trainer<>;
+
+struct curriculum_stage;
+struct curriculum_config;
+struct curriculum_evaluation;
+struct curriculum_result;
 
 } // namespace pathfinder
 
@@ -3140,9 +3193,7 @@ public:
     [[nodiscard]] static basic_q_table load(const std::filesystem::path &path,
                                             std::optional<std::size_t> expected_states = std::nullopt,
                                             read_options limits = {}) {
-        auto result = try_load(path, expected_states, limits);
-        if (!result) { throw parse_error{result.error()}; }
-        return std::move(result).value();
+        return value_or_throw(try_load(path, expected_states, limits));
     }
 #endif
 
@@ -4499,6 +4550,1667 @@ adaptation_result adapt(Learner &learner, const basic_environment<Cell> &changed
 
 #endif
 // ---- end pathfinder/rl/adaptation.hpp ----
+// ---- begin pathfinder/rl/observation.hpp ----
+// SPDX-License-Identifier: MIT
+#ifndef PATHFINDER_RL_OBSERVATION_HPP
+#define PATHFINDER_RL_OBSERVATION_HPP
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+
+// (../config/config.hpp: already included)
+// (../core/point.hpp: already included)
+// (../grid/grid.hpp: already included)
+
+namespace pathfinder {
+
+/// Default side k of the egocentric window.
+inline constexpr std::int32_t default_observation_window = 9;
+
+/// Number of floats in an observation with a k x k window: 3 k^2 + 4.
+[[nodiscard]] constexpr std::size_t observation_size(std::int32_t window) noexcept {
+    return 3u * static_cast<std::size_t>(window) * static_cast<std::size_t>(window) + 4u;
+}
+
+/// Fills `out` (observation_size(window) floats, the caller's buffer; nothing is allocated)
+/// with the egocentric observation of an agent on `agent` heading for `goal` on `map`.
+///
+/// Layout, with k = window (odd), r = (k - 1) / 2 and cell index c = (j + r) * k + (i + r) for
+/// the cell at offset (i, j) = (x - agent.x, y - agent.y), i, j in [-r, r] (row-major, rows
+/// top to bottom as on the map, the agent at the centre c = r * k + r):
+///
+/// | floats                  | channel                                                        |
+/// |-------------------------|----------------------------------------------------------------|
+/// | [0, k^2)                | wall: 1 for a blocked cell and for a cell off the map, else 0  |
+/// | [k^2, 2 k^2)            | hazard: 1 for a hazard-marked cell, else 0                     |
+/// | [2 k^2, 3 k^2)          | goal: 1 on the goal cell when it lies inside the window        |
+/// | 3 k^2, 3 k^2 + 1        | goal offset (goal.x - agent.x) / width, (goal.y - agent.y) / height
+/// | | 3 k^2 + 2, 3 k^2 + 3    | goal direction: the offset in cells divided by its Euclidean
+/// length (0, 0 on the goal) |
+///
+/// So the observation depends only on the neighbourhood and the goal offset, never on the cell
+/// index: it transfers between maps of any size. Preconditions: window odd and >= 1; agent on
+/// the map.
+template<typename Cell>
+void build_observation(const basic_grid<Cell> &map, point agent, point goal, std::int32_t window,
+                       float *out) noexcept {
+    PATHFINDER_ASSERT(window >= 1 && window % 2 == 1, "the observation window must be odd");
+    PATHFINDER_ASSERT(map.contains(agent), "the agent must be on the map");
+    const std::int32_t r = (window - 1) / 2;
+    const std::size_t plane = static_cast<std::size_t>(window) * static_cast<std::size_t>(window);
+    float *wall = out;
+    float *hazard = out + plane;
+    float *goal_plane = out + 2 * plane;
+    const bool hazards = map.has_hazards();
+    std::size_t c = 0;
+    for (std::int32_t j = -r; j <= r; ++j) {
+        const std::int32_t y = agent.y + j;
+        for (std::int32_t i = -r; i <= r; ++i, ++c) {
+            const std::int32_t x = agent.x + i;
+            const bool on_map = map.contains(x, y);
+            wall[c] = on_map && map.passable(x, y) ? 0.0f : 1.0f;
+            hazard[c] = hazards && on_map && map.hazard(x, y) ? 1.0f : 0.0f;
+            goal_plane[c] = x == goal.x && y == goal.y ? 1.0f : 0.0f;
+        }
+    }
+    const auto dx = static_cast<float>(goal.x - agent.x);
+    const auto dy = static_cast<float>(goal.y - agent.y);
+    float *tail = out + 3 * plane;
+    tail[0] = dx / static_cast<float>(map.width());
+    tail[1] = dy / static_cast<float>(map.height());
+    const float length = std::sqrt(dx * dx + dy * dy);
+    tail[2] = length > 0.0f ? dx / length : 0.0f;
+    tail[3] = length > 0.0f ? dy / length : 0.0f;
+}
+
+} // namespace pathfinder
+
+#endif
+// ---- end pathfinder/rl/observation.hpp ----
+// ---- begin pathfinder/rl/mlp.hpp ----
+// SPDX-License-Identifier: MIT
+#ifndef PATHFINDER_RL_MLP_HPP
+#define PATHFINDER_RL_MLP_HPP
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <iterator>
+#include <limits>
+#include <string>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+#include <Eigen/Core>
+
+// (../config/config.hpp: already included)
+// (../core/atomic_file.hpp: already included)
+// (../core/error.hpp: already included)
+// (../core/random.hpp: already included)
+// (fwd.hpp: already included)
+
+namespace pathfinder {
+
+namespace detail {
+
+/// Splits text into lines of whitespace-separated words, counting lines (for error positions).
+class mlp_lines {
+  public:
+    explicit mlp_lines(const std::string &text) : text_{text} {}
+    /// Words of the next line (empty at the end of the text).
+    std::vector<std::string> next() {
+        std::vector<std::string> words;
+        if (pos_ >= text_.size()) {
+            ++line_;
+            return words;
+        }
+        std::size_t end = text_.find('\n', pos_);
+        if (end == std::string::npos) { end = text_.size(); }
+        ++line_;
+        std::size_t i = pos_;
+        while (i < end) {
+            while (i < end && (text_[i] == ' ' || text_[i] == '\t' || text_[i] == '\r')) {
+                ++i;
+            }
+            const std::size_t start = i;
+            while (i < end && text_[i] != ' ' && text_[i] != '\t' && text_[i] != '\r') {
+                ++i;
+            }
+            if (i > start) { words.emplace_back(text_, start, i - start); }
+        }
+        pos_ = end + 1;
+        return words;
+    }
+    /// 1-based number of the line last returned.
+    [[nodiscard]] std::size_t number() const noexcept { return line_; }
+
+  private:
+    const std::string &text_;
+    std::size_t pos_{0};
+    std::size_t line_{0};
+};
+
+} // namespace detail
+
+/// Default hidden layer sizes of the Q-network: two layers of 128 ReLU units.
+inline const std::vector<std::size_t> default_hidden_sizes{128, 128};
+
+/// A fully connected network: inputs -> hidden ReLU layers -> linear outputs, with minibatch
+/// forward and backward passes as Eigen matrix products.
+///
+/// A batch is a matrix with one column per sample (inputs x B, column-major), so a sample's
+/// features are contiguous. Layer l computes z_l = W_l a_l + b_l (W_l is out x in), a_{l+1} =
+/// max(z_l, 0) for hidden layers, and the last z is the output. The buffers of the passes live
+/// in the network and keep their size between calls, so repeated passes with the same batch
+/// size allocate nothing. Initialisation is PyTorch's nn.Linear default: W and b uniform in
+/// [-1/sqrt(in), 1/sqrt(in)], drawn from pathfinder::rng (same seed, same weights).
+///
+/// File format (text, `save`/`load`): line 1 `pathfinder-mlp 1 float` (or `double`); line 2
+/// `sizes n0 n1 ... nL` (inputs, hidden sizes, outputs); then for each layer l = 1..L a line
+/// `layer l`, out lines of W_l's rows (in values each) and one line of b_l (out values). Values
+/// are written with max_digits10 significant digits, so a load gives back the same bits.
+template<typename Scalar>
+class basic_mlp {
+    static_assert(std::is_floating_point_v<Scalar>, "Scalar must be float or double");
+
+  public:
+    /// float or double.
+    using scalar_type = Scalar;
+    /// Column-major dynamic matrix of Scalar.
+    using matrix = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
+    /// Column vector of Scalar.
+    using vector = Eigen::Matrix<Scalar, Eigen::Dynamic, 1>;
+
+    /// An empty network (no layers).
+    basic_mlp() = default;
+
+    /// A network of layer sizes `sizes` = {inputs, hidden..., outputs} initialised from `seed`.
+    /// Precondition: at least two sizes, all positive.
+    basic_mlp(std::vector<std::size_t> sizes, std::uint64_t seed) : sizes_{std::move(sizes)} {
+        PATHFINDER_ASSERT(sizes_.size() >= 2, "a network needs inputs and outputs");
+        allocate();
+        rng random{seed};
+        for (std::size_t l = 0; l < layers(); ++l) {
+            const double bound = 1.0 / std::sqrt(static_cast<double>(sizes_[l]));
+            auto draw = [&] {
+                return static_cast<Scalar>((2.0 * random.uniform01() - 1.0) * bound);
+            };
+            for (Eigen::Index r = 0; r < weights_[l].rows(); ++r) {
+                for (Eigen::Index c = 0; c < weights_[l].cols(); ++c) {
+                    weights_[l](r, c) = draw();
+                }
+            }
+            for (Eigen::Index r = 0; r < biases_[l].size(); ++r) {
+                biases_[l](r) = draw();
+            }
+        }
+    }
+
+    /// A network with `inputs` inputs, the given hidden sizes and `outputs` outputs.
+    basic_mlp(std::size_t inputs, const std::vector<std::size_t> &hidden, std::size_t outputs,
+              std::uint64_t seed)
+        : basic_mlp{concat(inputs, hidden, outputs), seed} {}
+
+    /// Layer sizes {inputs, hidden..., outputs}.
+    [[nodiscard]] const std::vector<std::size_t> &sizes() const noexcept { return sizes_; }
+    /// Number of weight layers (sizes().size() - 1; 0 for an empty network).
+    [[nodiscard]] std::size_t layers() const noexcept {
+        return sizes_.empty() ? 0 : sizes_.size() - 1;
+    }
+    /// Input width.
+    [[nodiscard]] std::size_t inputs() const noexcept {
+        return sizes_.empty() ? 0 : sizes_.front();
+    }
+    /// Output width.
+    [[nodiscard]] std::size_t outputs() const noexcept {
+        return sizes_.empty() ? 0 : sizes_.back();
+    }
+    /// Number of trainable parameters.
+    [[nodiscard]] std::size_t parameters() const noexcept {
+        std::size_t n = 0;
+        for (std::size_t l = 0; l < layers(); ++l) {
+            n += sizes_[l + 1] * (sizes_[l] + 1);
+        }
+        return n;
+    }
+    /// Bytes of the parameters (the weights and biases alone).
+    [[nodiscard]] std::size_t parameter_bytes() const noexcept {
+        return parameters() * sizeof(Scalar);
+    }
+    /// Bytes of the gradients and the pass buffers at the current batch size.
+    [[nodiscard]] std::size_t workspace_bytes() const noexcept {
+        std::size_t n = parameters();
+        for (const auto &m : z_) {
+            n += static_cast<std::size_t>(m.size());
+        }
+        for (const auto &m : a_) {
+            n += static_cast<std::size_t>(m.size());
+        }
+        for (const auto &m : delta_) {
+            n += static_cast<std::size_t>(m.size());
+        }
+        return n * sizeof(Scalar);
+    }
+
+    /// W_l, out x in (0-based l).
+    [[nodiscard]] matrix &weight(std::size_t l) noexcept { return weights_[l]; }
+    /// W_l, out x in (0-based l).
+    [[nodiscard]] const matrix &weight(std::size_t l) const noexcept { return weights_[l]; }
+    /// b_l (0-based l).
+    [[nodiscard]] vector &bias(std::size_t l) noexcept { return biases_[l]; }
+    /// b_l (0-based l).
+    [[nodiscard]] const vector &bias(std::size_t l) const noexcept { return biases_[l]; }
+    /// dLoss/dW_l from the last backward pass.
+    [[nodiscard]] matrix &weight_gradient(std::size_t l) noexcept { return weight_grads_[l]; }
+    /// dLoss/dW_l from the last backward pass.
+    [[nodiscard]] const matrix &weight_gradient(std::size_t l) const noexcept {
+        return weight_grads_[l];
+    }
+    /// dLoss/db_l from the last backward pass.
+    [[nodiscard]] vector &bias_gradient(std::size_t l) noexcept { return bias_grads_[l]; }
+    /// dLoss/db_l from the last backward pass.
+    [[nodiscard]] const vector &bias_gradient(std::size_t l) const noexcept {
+        return bias_grads_[l];
+    }
+
+    /// Forward pass of a batch `x` (inputs x B); keeps what backward needs and returns the
+    /// outputs (outputs x B), valid until the next pass.
+    template<typename Derived>
+    const matrix &forward(const Eigen::MatrixBase<Derived> &x) {
+        PATHFINDER_ASSERT(static_cast<std::size_t>(x.rows()) == inputs(),
+                          "batch has the wrong width");
+        const Eigen::Index batch = x.cols();
+        a_[0].resize(x.rows(), batch);
+        a_[0] = x;
+        for (std::size_t l = 0; l < layers(); ++l) {
+            z_[l].resize(weights_[l].rows(), batch);
+            z_[l].noalias() = weights_[l] * a_[l];
+            z_[l].colwise() += biases_[l];
+            if (l + 1 < layers()) {
+                a_[l + 1].resize(z_[l].rows(), batch);
+                a_[l + 1] = z_[l].cwiseMax(Scalar{0});
+            }
+        }
+        return z_[layers() - 1];
+    }
+
+    /// Forward pass of one sample `x` (inputs values) into `out` (outputs values) without
+    /// touching the batch buffers of forward/backward; `scratch` is resized as needed.
+    void predict(const Scalar *x, Scalar *out, std::vector<vector> &scratch) const {
+        scratch.resize(2);
+        Eigen::Map<const vector> in{x, static_cast<Eigen::Index>(inputs())};
+        const vector *current = nullptr;
+        for (std::size_t l = 0; l < layers(); ++l) {
+            vector &next = scratch[l % 2];
+            next.resize(weights_[l].rows());
+            if (l == 0) {
+                next.noalias() = weights_[l] * in;
+            } else {
+                next.noalias() = weights_[l] * *current;
+            }
+            next += biases_[l];
+            if (l + 1 < layers()) { next = next.cwiseMax(Scalar{0}); }
+            current = &next;
+        }
+        Eigen::Map<vector>{out, static_cast<Eigen::Index>(outputs())} = *current;
+    }
+
+    /// Backward pass after `forward`: `grad_output` is dLoss/d(outputs) (outputs x B, same B);
+    /// overwrites the parameter gradients.
+    template<typename Derived>
+    void backward(const Eigen::MatrixBase<Derived> &grad_output) {
+        const std::size_t last = layers() - 1;
+        PATHFINDER_ASSERT(grad_output.rows() == z_[last].rows() &&
+                              grad_output.cols() == z_[last].cols(),
+                          "output gradient has the wrong shape");
+        delta_[last].resize(grad_output.rows(), grad_output.cols());
+        delta_[last] = grad_output;
+        for (std::size_t l = last + 1; l-- > 0;) {
+            weight_grads_[l].noalias() = delta_[l] * a_[l].transpose();
+            bias_grads_[l].noalias() = delta_[l].rowwise().sum();
+            if (l == 0) { break; }
+            delta_[l - 1].resize(weights_[l].cols(), delta_[l].cols());
+            delta_[l - 1].noalias() = weights_[l].transpose() * delta_[l];
+            delta_[l - 1].array() *= (z_[l - 1].array() > Scalar{0}).template cast<Scalar>();
+        }
+    }
+
+    /// Euclidean norm of all parameter gradients together.
+    [[nodiscard]] Scalar gradient_norm() const noexcept {
+        Scalar sum{0};
+        for (std::size_t l = 0; l < layers(); ++l) {
+            sum += weight_grads_[l].squaredNorm() + bias_grads_[l].squaredNorm();
+        }
+        return std::sqrt(sum);
+    }
+
+    /// Gradient-norm clipping (as torch.nn.utils.clip_grad_norm_): when the global norm exceeds
+    /// `max_norm`, every gradient is scaled by max_norm / (norm + 1e-6). Returns the norm before
+    /// clipping. max_norm <= 0 switches clipping off.
+    Scalar clip_gradients(Scalar max_norm) noexcept {
+        const Scalar norm = gradient_norm();
+        if (max_norm > Scalar{0} && norm > max_norm) {
+            const Scalar scale = max_norm / (norm + Scalar{1e-6});
+            for (std::size_t l = 0; l < layers(); ++l) {
+                weight_grads_[l] *= scale;
+                bias_grads_[l] *= scale;
+            }
+        }
+        return norm;
+    }
+
+    /// Copies the parameters of `other` (same sizes) into this network.
+    void copy_parameters(const basic_mlp &other) noexcept {
+        PATHFINDER_ASSERT(other.sizes_ == sizes_, "networks of different shapes");
+        for (std::size_t l = 0; l < layers(); ++l) {
+            weights_[l] = other.weights_[l];
+            biases_[l] = other.biases_[l];
+        }
+    }
+    /// Polyak averaging: p = tau * other + (1 - tau) * p for every parameter.
+    void blend_parameters(const basic_mlp &other, Scalar tau) noexcept {
+        PATHFINDER_ASSERT(other.sizes_ == sizes_, "networks of different shapes");
+        for (std::size_t l = 0; l < layers(); ++l) {
+            weights_[l] = tau * other.weights_[l] + (Scalar{1} - tau) * weights_[l];
+            biases_[l] = tau * other.biases_[l] + (Scalar{1} - tau) * biases_[l];
+        }
+    }
+
+    /// True when both networks have the same sizes and bit-identical parameters.
+    [[nodiscard]] bool same_parameters(const basic_mlp &other) const noexcept {
+        if (other.sizes_ != sizes_) { return false; }
+        for (std::size_t l = 0; l < layers(); ++l) {
+            if (!(weights_[l].array() == other.weights_[l].array()).all() ||
+                !(biases_[l].array() == other.biases_[l].array()).all()) {
+                return false;
+            }
+        }
+        return true;
+    }
+
+    /// The network in the text format described above.
+    [[nodiscard]] std::string to_text() const {
+        std::string text = std::string{"pathfinder-mlp 1 "} + scalar_name() + "\nsizes";
+        for (std::size_t n : sizes_) {
+            text += ' ' + std::to_string(n);
+        }
+        text += '\n';
+        char buffer[64];
+        auto put = [&](Scalar v, bool first) {
+            if (!first) { text += ' '; }
+            std::snprintf(buffer, sizeof buffer, "%.*g", std::numeric_limits<Scalar>::max_digits10,
+                          static_cast<double>(v));
+            text += buffer;
+        };
+        for (std::size_t l = 0; l < layers(); ++l) {
+            text += "layer " + std::to_string(l + 1) + '\n';
+            for (Eigen::Index r = 0; r < weights_[l].rows(); ++r) {
+                for (Eigen::Index c = 0; c < weights_[l].cols(); ++c) {
+                    put(weights_[l](r, c), c == 0);
+                }
+                text += '\n';
+            }
+            for (Eigen::Index r = 0; r < biases_[l].size(); ++r) {
+                put(biases_[l](r), r == 0);
+            }
+            text += '\n';
+        }
+        return text;
+    }
+
+    /// Writes the network to `path` atomically; throws std::runtime_error naming the file.
+    void save(const std::filesystem::path &path) const { write_file_atomically(path, to_text()); }
+
+    /// Parses the text format; `file` names the source in errors. When `expected_sizes` is not
+    /// empty, a network of other sizes is refused ("network has sizes 4-8-2 where 4-16-2 were
+    /// expected" on line 2).
+    [[nodiscard]] static parse_result<basic_mlp>
+    parse(const std::string &text, const std::string &file,
+          const std::vector<std::size_t> &expected_sizes = {}) {
+        detail::mlp_lines lines{text};
+        auto fail = [&](std::size_t line, std::string message) {
+            return parse_result<basic_mlp>{parse_failure{file, line, 0, std::move(message)}};
+        };
+        std::vector<std::string> words = lines.next();
+        if (words.empty() || words[0] != "pathfinder-mlp") {
+            return fail(lines.number(),
+                        "not a pathfinder network file (expected 'pathfinder-mlp 1 float')");
+        }
+        if (words.size() != 3 || words[1] != "1") {
+            return fail(lines.number(), "unsupported header (expected 'pathfinder-mlp 1 float' or "
+                                        "'pathfinder-mlp 1 double')");
+        }
+        if (words[2] != scalar_name()) {
+            return fail(lines.number(), "the file holds " + words[2] + " weights where " +
+                                            scalar_name() + " were expected");
+        }
+        words = lines.next();
+        if (words.empty() || words[0] != "sizes" || words.size() < 3) {
+            return fail(lines.number(), "expected 'sizes INPUTS [HIDDEN...] OUTPUTS'");
+        }
+        std::vector<std::size_t> sizes;
+        for (std::size_t i = 1; i < words.size(); ++i) {
+            char *end = nullptr;
+            const unsigned long long v = std::strtoull(words[i].c_str(), &end, 10);
+            if (words[i].empty() || words[i][0] == '-' || *end != '\0' || v == 0 ||
+                v > (1u << 20)) {
+                return fail(lines.number(),
+                            "layer size '" + words[i] + "' is not an integer in [1, 1048576]");
+            }
+            sizes.push_back(static_cast<std::size_t>(v));
+        }
+        if (!expected_sizes.empty() && sizes != expected_sizes) {
+            return fail(lines.number(), "network has sizes " + shape_text(sizes) + " where " +
+                                            shape_text(expected_sizes) + " were expected");
+        }
+        basic_mlp net;
+        net.sizes_ = sizes;
+        net.allocate();
+        auto read_row = [&](Scalar *out, std::size_t count) -> std::string {
+            const std::vector<std::string> values = lines.next();
+            if (values.size() != count) {
+                return "expected " + std::to_string(count) + " values, got " +
+                       std::to_string(values.size());
+            }
+            for (std::size_t i = 0; i < count; ++i) {
+                char *end = nullptr;
+                const char *s = values[i].c_str();
+                const Scalar v = std::is_same_v<Scalar, float>
+                                     ? static_cast<Scalar>(std::strtof(s, &end))
+                                     : static_cast<Scalar>(std::strtod(s, &end));
+                if (*end != '\0' || !std::isfinite(v)) {
+                    return "'" + values[i] + "' is not a finite number";
+                }
+                out[i] = v;
+            }
+            return {};
+        };
+        for (std::size_t l = 0; l < net.layers(); ++l) {
+            words = lines.next();
+            if (words.size() != 2 || words[0] != "layer" || words[1] != std::to_string(l + 1)) {
+                return fail(lines.number(), "expected 'layer " + std::to_string(l + 1) + "'");
+            }
+            std::vector<Scalar> row(sizes[l]);
+            for (std::size_t r = 0; r < sizes[l + 1]; ++r) {
+                if (std::string why = read_row(row.data(), sizes[l]); !why.empty()) {
+                    return fail(lines.number(), "layer " + std::to_string(l + 1) + " weight row " +
+                                                    std::to_string(r + 1) + ": " + why);
+                }
+                for (std::size_t c = 0; c < sizes[l]; ++c) {
+                    net.weights_[l](static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)) =
+                        row[c];
+                }
+            }
+            if (std::string why = read_row(net.biases_[l].data(), sizes[l + 1]); !why.empty()) {
+                return fail(lines.number(), "layer " + std::to_string(l + 1) + " biases: " + why);
+            }
+        }
+        if (!lines.next().empty()) {
+            return fail(lines.number(), "unexpected text after the last layer");
+        }
+        return parse_result<basic_mlp>{std::move(net)};
+    }
+
+    /// Reads a network file without throwing (see parse).
+    [[nodiscard]] static parse_result<basic_mlp>
+    try_load(const std::filesystem::path &path,
+             const std::vector<std::size_t> &expected_sizes = {}) {
+        auto in = detail::open_input(path);
+        if (!in) { return parse_result<basic_mlp>{in.error()}; }
+        std::string text{std::istreambuf_iterator<char>{in.value()},
+                         std::istreambuf_iterator<char>{}};
+        return parse(text, path.string(), expected_sizes);
+    }
+
+    /// Reads a network file; throws parse_error naming the file, the line and the reason.
+    [[nodiscard]] static basic_mlp load(const std::filesystem::path &path,
+                                        const std::vector<std::size_t> &expected_sizes = {}) {
+        auto result = try_load(path, expected_sizes);
+        if (!result) { throw parse_error{result.error()}; }
+        return std::move(result).value();
+    }
+
+    /// "n0-n1-...-nL".
+    [[nodiscard]] static std::string shape_text(const std::vector<std::size_t> &sizes) {
+        std::string text;
+        for (std::size_t i = 0; i < sizes.size(); ++i) {
+            if (i != 0) { text += '-'; }
+            text += std::to_string(sizes[i]);
+        }
+        return text;
+    }
+
+  private:
+    [[nodiscard]] static const char *scalar_name() noexcept {
+        return std::is_same_v<Scalar, float> ? "float" : "double";
+    }
+    [[nodiscard]] static std::vector<std::size_t>
+    concat(std::size_t inputs, const std::vector<std::size_t> &hidden, std::size_t outputs) {
+        std::vector<std::size_t> sizes{inputs};
+        sizes.insert(sizes.end(), hidden.begin(), hidden.end());
+        sizes.push_back(outputs);
+        return sizes;
+    }
+    void allocate() {
+        const std::size_t n = layers();
+        weights_.resize(n);
+        biases_.resize(n);
+        weight_grads_.resize(n);
+        bias_grads_.resize(n);
+        z_.resize(n);
+        a_.resize(n);
+        delta_.resize(n);
+        for (std::size_t l = 0; l < n; ++l) {
+            PATHFINDER_ASSERT(sizes_[l] > 0 && sizes_[l + 1] > 0, "layer sizes must be positive");
+            const auto out = static_cast<Eigen::Index>(sizes_[l + 1]);
+            const auto in = static_cast<Eigen::Index>(sizes_[l]);
+            weights_[l] = matrix::Zero(out, in);
+            biases_[l] = vector::Zero(out);
+            weight_grads_[l] = matrix::Zero(out, in);
+            bias_grads_[l] = vector::Zero(out);
+        }
+    }
+
+    std::vector<std::size_t> sizes_{};
+    std::vector<matrix> weights_{};
+    std::vector<vector> biases_{};
+    std::vector<matrix> weight_grads_{};
+    std::vector<vector> bias_grads_{};
+    std::vector<matrix> z_{};     // pre-activations per layer
+    std::vector<matrix> a_{};     // inputs of each layer (a_[0] = x)
+    std::vector<matrix> delta_{}; // dLoss/dz per layer
+};
+
+/// Huber loss (torch.nn.SmoothL1Loss with beta = delta, times delta; i.e. HuberLoss) averaged
+/// over all entries: L = mean(h(p - t)) with h(e) = e^2 / 2 for |e| <= delta and
+/// delta (|e| - delta / 2) otherwise. Writes dL/dp into `gradient` (resized to p's shape) and
+/// returns L. Precondition: prediction and target have the same shape.
+template<typename DerivedP, typename DerivedT, typename Matrix>
+typename DerivedP::Scalar huber_loss(const Eigen::MatrixBase<DerivedP> &prediction,
+                                     const Eigen::MatrixBase<DerivedT> &target,
+                                     typename DerivedP::Scalar delta, Matrix &gradient) {
+    using Scalar = typename DerivedP::Scalar;
+    PATHFINDER_ASSERT(prediction.rows() == target.rows() && prediction.cols() == target.cols(),
+                      "prediction and target differ in shape");
+    gradient.resize(prediction.rows(), prediction.cols());
+    const auto n = static_cast<Scalar>(prediction.size());
+    Scalar loss{0};
+    for (Eigen::Index c = 0; c < prediction.cols(); ++c) {
+        for (Eigen::Index r = 0; r < prediction.rows(); ++r) {
+            const Scalar e = prediction(r, c) - target(r, c);
+            const Scalar a = std::abs(e);
+            if (a <= delta) {
+                loss += Scalar{0.5} * e * e;
+                gradient(r, c) = e / n;
+            } else {
+                loss += delta * (a - Scalar{0.5} * delta);
+                gradient(r, c) = (e > 0 ? delta : -delta) / n;
+            }
+        }
+    }
+    return loss / n;
+}
+
+/// Hyperparameters of Adam (Kingma and Ba 2015), PyTorch's defaults.
+struct adam_config {
+    double learning_rate{1e-3}; ///< Step size alpha.
+    double beta1{0.9};          ///< Decay of the first-moment estimate.
+    double beta2{0.999};        ///< Decay of the second-moment estimate.
+    double epsilon{1e-8};       ///< Added to sqrt(v-hat) in the denominator.
+};
+
+/// Adam over the parameters of a basic_mlp, in PyTorch's arithmetic: with t the step count,
+/// m = b1 m + (1 - b1) g, v = b2 v + (1 - b2) g^2, and
+/// p -= (lr / (1 - b1^t)) * m / (sqrt(v) / sqrt(1 - b2^t) + eps).
+template<typename Scalar>
+class basic_adam {
+  public:
+    /// The network type it optimises.
+    using network_type = basic_mlp<Scalar>;
+
+    /// An optimiser without state.
+    basic_adam() = default;
+    /// Zero moments shaped like `net`'s parameters.
+    explicit basic_adam(const network_type &net, adam_config config = {}) : config_{config} {
+        for (std::size_t l = 0; l < net.layers(); ++l) {
+            m_w_.push_back(network_type::matrix::Zero(net.weight(l).rows(), net.weight(l).cols()));
+            v_w_.push_back(m_w_.back());
+            m_b_.push_back(network_type::vector::Zero(net.bias(l).size()));
+            v_b_.push_back(m_b_.back());
+        }
+    }
+
+    /// The hyperparameters.
+    [[nodiscard]] const adam_config &config() const noexcept { return config_; }
+    /// Changes the learning rate (e.g. from a schedule).
+    void set_learning_rate(double lr) noexcept { config_.learning_rate = lr; }
+    /// Steps taken.
+    [[nodiscard]] std::uint64_t steps() const noexcept { return t_; }
+    /// Bytes of the moment estimates.
+    [[nodiscard]] std::size_t bytes() const noexcept {
+        std::size_t n = 0;
+        for (std::size_t l = 0; l < m_w_.size(); ++l) {
+            n += static_cast<std::size_t>(m_w_[l].size() + m_b_[l].size()) * 2;
+        }
+        return n * sizeof(Scalar);
+    }
+
+    /// One update of `net`'s parameters from its current gradients. Allocates nothing.
+    void step(network_type &net) noexcept {
+        ++t_;
+        const double bias1 = 1.0 - std::pow(config_.beta1, static_cast<double>(t_));
+        const double bias2 = 1.0 - std::pow(config_.beta2, static_cast<double>(t_));
+        const auto step_size = static_cast<Scalar>(config_.learning_rate / bias1);
+        const auto inv_sqrt_bias2 = static_cast<Scalar>(1.0 / std::sqrt(bias2));
+        const auto b1 = static_cast<Scalar>(config_.beta1), b2 = static_cast<Scalar>(config_.beta2);
+        const auto eps = static_cast<Scalar>(config_.epsilon);
+        for (std::size_t l = 0; l < net.layers(); ++l) {
+            update(net.weight(l).array(), net.weight_gradient(l).array(), m_w_[l].array(),
+                   v_w_[l].array(), b1, b2, step_size, inv_sqrt_bias2, eps);
+            update(net.bias(l).array(), net.bias_gradient(l).array(), m_b_[l].array(),
+                   v_b_[l].array(), b1, b2, step_size, inv_sqrt_bias2, eps);
+        }
+    }
+
+  private:
+    template<typename P, typename G, typename M, typename V>
+    static void update(P &&p, const G &g, M &&m, V &&v, Scalar b1, Scalar b2, Scalar step_size,
+                       Scalar inv_sqrt_bias2, Scalar eps) noexcept {
+        m = b1 * m + (Scalar{1} - b1) * g;
+        v = b2 * v + (Scalar{1} - b2) * g.square();
+        p -= step_size * m / (v.sqrt() * inv_sqrt_bias2 + eps);
+    }
+
+    adam_config config_{};
+    std::vector<typename network_type::matrix> m_w_{}, v_w_{};
+    std::vector<typename network_type::vector> m_b_{}, v_b_{};
+    std::uint64_t t_{0};
+};
+
+/// The float network the DQN uses.
+using mlp = basic_mlp<float>;
+/// Adam for the float network.
+using adam = basic_adam<float>;
+
+} // namespace pathfinder
+
+#endif
+// ---- end pathfinder/rl/mlp.hpp ----
+// ---- begin pathfinder/rl/replay_buffer.hpp ----
+// SPDX-License-Identifier: MIT
+#ifndef PATHFINDER_RL_REPLAY_BUFFER_HPP
+#define PATHFINDER_RL_REPLAY_BUFFER_HPP
+
+#include <algorithm>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+// (../config/config.hpp: already included)
+// (../core/random.hpp: already included)
+// (fwd.hpp: already included)
+
+namespace pathfinder {
+
+/// A ring buffer of transitions (o, a, r, o', terminated) with fixed-width float observations,
+/// for experience replay. Storage is allocated once at construction (observations and next
+/// observations contiguous, capacity x width each); when full, each push overwrites the oldest
+/// transition. Truncated steps are stored with terminated = false, so their targets bootstrap.
+class replay_buffer {
+  public:
+    /// An empty buffer with no storage.
+    replay_buffer() = default;
+    /// Room for `capacity` transitions of observations `width` floats wide. Precondition:
+    /// capacity >= 1.
+    replay_buffer(std::size_t capacity, std::size_t width)
+        : capacity_{capacity}, width_{width}, observations_(capacity * width),
+          next_observations_(capacity * width), actions_(capacity), rewards_(capacity),
+          terminated_(capacity) {
+        PATHFINDER_ASSERT(capacity >= 1, "the replay buffer needs room for one transition");
+    }
+
+    /// Largest number of transitions held.
+    [[nodiscard]] std::size_t capacity() const noexcept { return capacity_; }
+    /// Floats per observation.
+    [[nodiscard]] std::size_t width() const noexcept { return width_; }
+    /// Transitions held, at most capacity().
+    [[nodiscard]] std::size_t size() const noexcept { return size_; }
+    /// True when nothing is held.
+    [[nodiscard]] bool empty() const noexcept { return size_ == 0; }
+    /// Transitions pushed since construction (or clear).
+    [[nodiscard]] std::uint64_t pushed() const noexcept { return pushed_; }
+    /// Bytes of the storage (allocated at construction, independent of size()).
+    [[nodiscard]] std::size_t bytes() const noexcept {
+        return (observations_.capacity() + next_observations_.capacity()) * sizeof(float) +
+               actions_.capacity() * sizeof(std::uint8_t) + rewards_.capacity() * sizeof(float) +
+               terminated_.capacity() * sizeof(std::uint8_t);
+    }
+
+    /// Stores one transition, overwriting the oldest when full. Allocates nothing.
+    void push(const float *observation, std::uint32_t action, float reward,
+              const float *next_observation, bool terminated) noexcept {
+        std::copy(observation, observation + width_, observations_.data() + next_ * width_);
+        std::copy(next_observation, next_observation + width_,
+                  next_observations_.data() + next_ * width_);
+        actions_[next_] = static_cast<std::uint8_t>(action);
+        rewards_[next_] = reward;
+        terminated_[next_] = terminated ? 1 : 0;
+        next_ = next_ + 1 == capacity_ ? 0 : next_ + 1;
+        size_ = std::min(size_ + 1, capacity_);
+        ++pushed_;
+    }
+    /// Forgets every transition (the storage stays).
+    void clear() noexcept {
+        size_ = 0;
+        next_ = 0;
+        pushed_ = 0;
+    }
+
+    /// Slot of the i-th oldest transition, i < size().
+    [[nodiscard]] std::size_t slot(std::size_t i) const noexcept {
+        const std::size_t oldest = size_ < capacity_ ? 0 : next_;
+        return (oldest + i) % capacity_;
+    }
+    /// Observation stored in `slot`.
+    [[nodiscard]] const float *observation(std::size_t slot) const noexcept {
+        return observations_.data() + slot * width_;
+    }
+    /// Next observation stored in `slot`.
+    [[nodiscard]] const float *next_observation(std::size_t slot) const noexcept {
+        return next_observations_.data() + slot * width_;
+    }
+    /// Action stored in `slot`.
+    [[nodiscard]] std::uint32_t action(std::size_t slot) const noexcept { return actions_[slot]; }
+    /// Reward stored in `slot`.
+    [[nodiscard]] float reward(std::size_t slot) const noexcept { return rewards_[slot]; }
+    /// True when the transition in `slot` ended the episode by termination.
+    [[nodiscard]] bool terminated(std::size_t slot) const noexcept {
+        return terminated_[slot] != 0;
+    }
+
+    /// Draws `count` slots uniformly with replacement into `slots`. Precondition: !empty().
+    void sample(std::size_t count, rng &generator, std::size_t *slots) const noexcept {
+        PATHFINDER_ASSERT(size_ > 0, "sampling from an empty replay buffer");
+        for (std::size_t i = 0; i < count; ++i) {
+            slots[i] = generator.uniform_below(static_cast<std::uint32_t>(size_));
+        }
+    }
+
+  private:
+    std::size_t capacity_{0};
+    std::size_t width_{0};
+    std::vector<float> observations_{};
+    std::vector<float> next_observations_{};
+    std::vector<std::uint8_t> actions_{};
+    std::vector<float> rewards_{};
+    std::vector<std::uint8_t> terminated_{};
+    std::size_t next_{0};
+    std::size_t size_{0};
+    std::uint64_t pushed_{0};
+};
+
+} // namespace pathfinder
+
+#endif
+// ---- end pathfinder/rl/replay_buffer.hpp ----
+// ---- begin pathfinder/rl/multi_map_environment.hpp ----
+// SPDX-License-Identifier: MIT
+#ifndef PATHFINDER_RL_MULTI_MAP_ENVIRONMENT_HPP
+#define PATHFINDER_RL_MULTI_MAP_ENVIRONMENT_HPP
+
+#include <cstddef>
+#include <cstdint>
+#include <cstdlib>
+#include <utility>
+#include <vector>
+
+// (../config/config.hpp: already included)
+// (../core/point.hpp: already included)
+// (../core/random.hpp: already included)
+// (../grid/grid.hpp: already included)
+// ---- begin pathfinder/search/distance_field.hpp ----
+// SPDX-License-Identifier: MIT
+#ifndef PATHFINDER_SEARCH_DISTANCE_FIELD_HPP
+#define PATHFINDER_SEARCH_DISTANCE_FIELD_HPP
+
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <queue>
+#include <utility>
+#include <vector>
+
+// (../core/point.hpp: already included)
+// (../grid/grid.hpp: already included)
+// ---- begin pathfinder/search/options.hpp ----
+// SPDX-License-Identifier: MIT
+#ifndef PATHFINDER_SEARCH_OPTIONS_HPP
+#define PATHFINDER_SEARCH_OPTIONS_HPP
+
+#include <cstdint>
+#include <limits>
+
+namespace pathfinder {
+
+/// Which moves a search may make.
+enum class connectivity : std::uint8_t {
+    four = 4,  ///< Up, right, down, left; each costs the entered cell's cost.
+    eight = 8, ///< Also the diagonals, costing sqrt(2) times the entered cell's cost.
+};
+
+/// Whether a diagonal move may pass the corner of a blocked cell.
+enum class corner_rule : std::uint8_t {
+    /// A diagonal needs both orthogonal neighbours free (the MovingAI / GPPC rule; the default).
+    no_cutting,
+    /// A diagonal needs at least one of the orthogonal neighbours free.
+    allow_cutting,
+};
+
+/// How a search steps between cells; shared by A*, Dijkstra, the distance fields and JPS.
+struct move_model {
+    pathfinder::connectivity connectivity{connectivity::eight}; ///< 4 or 8 neighbours.
+    corner_rule corners{corner_rule::no_cutting};                ///< Diagonal corner rule.
+};
+
+/// sqrt(2) as a double, the cost factor of a diagonal step.
+inline constexpr double sqrt2 = 1.4142135623730950488;
+
+} // namespace pathfinder
+
+#endif
+// ---- end pathfinder/search/options.hpp ----
+
+namespace pathfinder {
+
+/// Marks an unreachable cell in a step-count field.
+inline constexpr std::int32_t unreachable_steps = -1;
+
+/// Fewest 4-connected unit steps from `source` to every cell, ignoring cell costs (the optimal
+/// step count of the learning environment); unreachable_steps where no path exists. Indexed by
+/// dense id y * width + x. A blocked or off-map source gives a field of unreachable_steps.
+template<typename Cell>
+[[nodiscard]] std::vector<std::int32_t> bfs_distances(const basic_grid<Cell> &map, point source) {
+    std::vector<std::int32_t> steps(map.size(), unreachable_steps);
+    if (!map.passable(source)) { return steps; }
+    std::vector<cell_id> frontier;
+    frontier.reserve(map.size());
+    steps[map.id(source)] = 0;
+    frontier.push_back(map.id(source));
+    constexpr std::int32_t dx[4] = {0, 1, 0, -1};
+    constexpr std::int32_t dy[4] = {-1, 0, 1, 0};
+    for (std::size_t head = 0; head < frontier.size(); ++head) {
+        const cell_id current = frontier[head];
+        const point p = map.position(current);
+        for (int direction = 0; direction < 4; ++direction) {
+            const std::int32_t nx = p.x + dx[direction];
+            const std::int32_t ny = p.y + dy[direction];
+            if (!map.passable(nx, ny)) { continue; }
+            const cell_id next = map.id(nx, ny);
+            if (steps[next] != unreachable_steps) { continue; }
+            steps[next] = steps[current] + 1;
+            frontier.push_back(next);
+        }
+    }
+    return steps;
+}
+
+/// Least path cost from `source` to every cell under `moves`, with cell costs (entering a cell
+/// costs its value, diagonals sqrt(2) times that); +infinity where unreachable. A plain
+/// Dijkstra over a std::priority_queue, written for clarity: it is the oracle the tests hold
+/// A* and JPS to, so it shares no code with them.
+template<typename Cell>
+[[nodiscard]] std::vector<double> dijkstra_distances(const basic_grid<Cell> &map, point source,
+                                                     move_model moves = {}) {
+    constexpr double infinity = std::numeric_limits<double>::infinity();
+    std::vector<double> dist(map.size(), infinity);
+    if (!map.passable(source)) { return dist; }
+    using entry = std::pair<double, cell_id>;
+    std::priority_queue<entry, std::vector<entry>, std::greater<entry>> open;
+    dist[map.id(source)] = 0.0;
+    open.push({0.0, map.id(source)});
+    const int directions = moves.connectivity == connectivity::four ? 4 : 8;
+    // Orthogonal moves first, then the diagonals.
+    constexpr std::int32_t dx[8] = {0, 1, 0, -1, 1, 1, -1, -1};
+    constexpr std::int32_t dy[8] = {-1, 0, 1, 0, -1, 1, 1, -1};
+    while (!open.empty()) {
+        const auto [d, current] = open.top();
+        open.pop();
+        if (d > dist[current]) { continue; }
+        const point p = map.position(current);
+        for (int direction = 0; direction < directions; ++direction) {
+            const std::int32_t nx = p.x + dx[direction];
+            const std::int32_t ny = p.y + dy[direction];
+            if (!map.passable(nx, ny)) { continue; }
+            double step = static_cast<double>(map.cost(nx, ny));
+            if (direction >= 4) {
+                const bool side_a = map.passable(nx, p.y);
+                const bool side_b = map.passable(p.x, ny);
+                const bool allowed = moves.corners == corner_rule::no_cutting ? (side_a && side_b)
+                                                                              : (side_a || side_b);
+                if (!allowed) { continue; }
+                step *= sqrt2;
+            }
+            const cell_id next = map.id(nx, ny);
+            if (d + step < dist[next]) {
+                dist[next] = d + step;
+                open.push({dist[next], next});
+            }
+        }
+    }
+    return dist;
+}
+
+} // namespace pathfinder
+
+#endif
+// ---- end pathfinder/search/distance_field.hpp ----
+// (environment.hpp: already included)
+// (fwd.hpp: already included)
+// (observation.hpp: already included)
+
+namespace pathfinder {
+
+/// One episode's task: a map of the set, a start and a goal, and the fewest steps between them.
+struct episode_task {
+    std::size_t map{0}; ///< Index into the environment's map set.
+    point start{};      ///< Start cell.
+    point goal{};       ///< Goal cell.
+    std::int32_t optimal_steps{
+        0}; ///< BFS distance from start to goal (the optimal episode length).
+};
+
+/// Settings of a multi_map_environment.
+struct multi_map_config {
+    /// Rewards: hazards always terminate here. The defaults are for the DQN: goal +1, step
+    /// -0.01, a bump -0.05 (a wasted move: the step plus an extra -0.04), hazard -1.
+    reward_config rewards{1.0, -0.01, -0.04, -1.0, hazard_mode::terminate, 0.0};
+    std::uint32_t max_steps{200}; ///< Step cap: an episode that reaches it is truncated.
+    std::int32_t min_distance{1}; ///< Fewest steps between a drawn start and goal.
+    std::int32_t window{default_observation_window}; ///< Side k of the observation window.
+    /// Potential-based shaping (Ng, Harada and Russell 1999) with the potential
+    /// phi(s) = -shaping * |s - goal|_1: every move adds shaping_gamma * phi(s') - phi(s) to its
+    /// reward (about +shaping towards the goal, -shaping away from it). With shaping_gamma equal
+    /// to the agent's discount the optimal policies are unchanged. 0 switches it off.
+    double shaping{0.0};
+    double shaping_gamma{0.99}; ///< The discount the shaping term uses (set it to the agent's).
+};
+
+namespace detail {
+
+/// Draws a start and a goal on `map`: the start uniform over the passable cells, the goal
+/// uniform over the cells at BFS distance >= min_distance from it. Up to 64 starts are tried;
+/// then the farthest reachable pair seen is used. Returns false when the map has fewer than
+/// two connected passable cells.
+template<typename Cell>
+bool draw_pair(const basic_grid<Cell> &map, std::int32_t min_distance, rng &generator,
+               episode_task &task) {
+    std::vector<cell_id> free;
+    for (cell_id i = 0; i < map.size(); ++i) {
+        if (map.passable(i)) { free.push_back(i); }
+    }
+    if (free.size() < 2) { return false; }
+    std::vector<cell_id> candidates;
+    episode_task best{task.map, {}, {}, 0};
+    for (int attempt = 0; attempt < 64; ++attempt) {
+        const point start =
+            map.position(free[generator.uniform_below(static_cast<std::uint32_t>(free.size()))]);
+        const std::vector<std::int32_t> steps = bfs_distances(map, start);
+        candidates.clear();
+        for (cell_id i = 0; i < map.size(); ++i) {
+            if (steps[i] >= min_distance && steps[i] > 0) { candidates.push_back(i); }
+            if (steps[i] > best.optimal_steps) {
+                best = episode_task{task.map, start, map.position(i), steps[i]};
+            }
+        }
+        if (!candidates.empty()) {
+            const cell_id goal =
+                candidates[generator.uniform_below(static_cast<std::uint32_t>(candidates.size()))];
+            task = episode_task{task.map, start, map.position(goal), steps[goal]};
+            return true;
+        }
+    }
+    if (best.optimal_steps == 0) { return false; }
+    task = best;
+    return true;
+}
+
+} // namespace detail
+
+/// `count` episode tasks on `maps`, each on a map drawn uniformly, with a start and goal pair
+/// at least `min_distance` apart and connected (see multi_map_environment::reset), all drawn
+/// from rng(seed): the fixed evaluation episodes of a study. Maps where no pair exists are
+/// skipped. Precondition: some map has two connected passable cells.
+template<typename Cell>
+[[nodiscard]] std::vector<episode_task> draw_tasks(const std::vector<basic_grid<Cell>> &maps,
+                                                   std::size_t count, std::int32_t min_distance,
+                                                   std::uint64_t seed) {
+    rng generator{seed};
+    std::vector<episode_task> tasks;
+    std::size_t failures = 0;
+    while (tasks.size() < count && failures < 64 * count + 64) {
+        episode_task task;
+        task.map = generator.uniform_below(static_cast<std::uint32_t>(maps.size()));
+        if (detail::draw_pair(maps[task.map], min_distance, generator, task)) {
+            tasks.push_back(task);
+        } else {
+            ++failures;
+        }
+    }
+    return tasks;
+}
+
+/// A grid world over a set of maps, for agents that learn from observations rather than cell
+/// ids: each `reset` draws a map uniformly from the set and a connected start and goal pair at
+/// least config.min_distance steps apart (BFS), so one agent trains across maps. Actions are the
+/// tabular environment's (0 up, 1 right, 2 down, 3 left), moves deterministic; a move into a
+/// wall or off the map bumps (the agent stays), entering the goal or a hazard terminates,
+/// reaching max_steps otherwise truncates (step_result::terminated vs truncated, as in
+/// basic_environment). Observations are build_observation's layout.
+template<typename Cell>
+class basic_multi_map_environment {
+  public:
+    /// The map type.
+    using grid_type = basic_grid<Cell>;
+
+    /// An environment over `maps` (copied). Preconditions: at least one map with two connected
+    /// passable cells; config.max_steps >= 1; config.window odd.
+    basic_multi_map_environment(std::vector<grid_type> maps, multi_map_config config = {})
+        : maps_{std::move(maps)}, config_{config} {
+        PATHFINDER_ASSERT(!maps_.empty(), "the map set is empty");
+        PATHFINDER_ASSERT(config_.max_steps >= 1, "max_steps must be at least 1");
+        PATHFINDER_ASSERT(config_.window >= 1 && config_.window % 2 == 1, "the window must be odd");
+    }
+
+    /// The map set.
+    [[nodiscard]] const std::vector<grid_type> &maps() const noexcept { return maps_; }
+    /// The settings.
+    [[nodiscard]] const multi_map_config &config() const noexcept { return config_; }
+    /// Floats per observation.
+    [[nodiscard]] std::size_t observation_width() const noexcept {
+        return observation_size(config_.window);
+    }
+    /// The current episode's task.
+    [[nodiscard]] const episode_task &task() const noexcept { return task_; }
+    /// The current map.
+    [[nodiscard]] const grid_type &map() const noexcept { return maps_[task_.map]; }
+    /// The agent's cell.
+    [[nodiscard]] point position() const noexcept { return agent_; }
+    /// Steps since the last reset.
+    [[nodiscard]] std::uint32_t steps() const noexcept { return steps_; }
+
+    /// Starts an episode on a map drawn from `generator` with a start and goal drawn as in
+    /// draw_tasks. Maps without a valid pair are redrawn.
+    void reset(rng &generator) {
+        for (;;) {
+            task_.map = generator.uniform_below(static_cast<std::uint32_t>(maps_.size()));
+            if (detail::draw_pair(maps_[task_.map], config_.min_distance, generator, task_)) {
+                break;
+            }
+        }
+        agent_ = task_.start;
+        steps_ = 0;
+    }
+    /// Starts the episode `task` (a fixed evaluation episode). Precondition: its cells passable.
+    void reset(const episode_task &task) noexcept {
+        PATHFINDER_ASSERT(task.map < maps_.size(), "task map out of range");
+        task_ = task;
+        agent_ = task.start;
+        steps_ = 0;
+    }
+
+    /// Writes the current observation into `out` (observation_width() floats). Allocates nothing.
+    void observe(float *out) const noexcept {
+        build_observation(map(), agent_, task_.goal, config_.window, out);
+    }
+
+    /// Takes `a` (0 up, 1 right, 2 down, 3 left). Allocates nothing.
+    step_result step(std::uint32_t a) noexcept {
+        PATHFINDER_ASSERT(a < action::count, "action out of range");
+        constexpr std::int32_t dx[4] = {0, 1, 0, -1};
+        constexpr std::int32_t dy[4] = {-1, 0, 1, 0};
+        const grid_type &m = map();
+        const reward_config &r = config_.rewards;
+        const point next{agent_.x + dx[a], agent_.y + dy[a]};
+        const point before = agent_;
+        step_result result;
+        result.action = a;
+        ++steps_;
+        if (!m.contains(next) || !m.passable(next)) {
+            result.reward = r.bump();
+            result.outcome = step_outcome::bumped;
+        } else {
+            agent_ = next;
+            const double terrain = -r.terrain_weight * (static_cast<double>(m.cost(next)) - 1.0);
+            if (next == task_.goal) {
+                result.reward = r.goal + terrain;
+                result.outcome = step_outcome::goal;
+                result.terminated = true;
+            } else if (m.hazard(next)) {
+                result.reward = r.hazard + terrain;
+                result.outcome = step_outcome::hazard;
+                result.terminated = true;
+            } else {
+                result.reward = r.step + terrain;
+                result.outcome = step_outcome::moved;
+            }
+        }
+        if (config_.shaping != 0.0) {
+            auto distance = [&](point p) {
+                return static_cast<double>(std::abs(p.x - task_.goal.x) +
+                                           std::abs(p.y - task_.goal.y));
+            };
+            result.reward +=
+                config_.shaping * (distance(before) - config_.shaping_gamma * distance(agent_));
+        }
+        result.state = static_cast<std::uint32_t>(m.id(agent_));
+        result.truncated = !result.terminated && steps_ >= config_.max_steps;
+        return result;
+    }
+
+  private:
+    std::vector<grid_type> maps_;
+    multi_map_config config_;
+    episode_task task_{};
+    point agent_{};
+    std::uint32_t steps_{0};
+};
+
+/// The multi-map environment over one-byte grids.
+using multi_map_environment = basic_multi_map_environment<>;
+
+} // namespace pathfinder
+
+#endif
+// ---- end pathfinder/rl/multi_map_environment.hpp ----
+// ---- begin pathfinder/rl/dqn.hpp ----
+// SPDX-License-Identifier: MIT
+#ifndef PATHFINDER_RL_DQN_HPP
+#define PATHFINDER_RL_DQN_HPP
+
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <vector>
+
+#include <Eigen/Core>
+
+// (../config/config.hpp: already included)
+// (../core/random.hpp: already included)
+// (../schedule/schedules.hpp: already included)
+// (environment.hpp: already included)
+// (fwd.hpp: already included)
+// (mlp.hpp: already included)
+// (multi_map_environment.hpp: already included)
+// (replay_buffer.hpp: already included)
+
+namespace pathfinder {
+
+/// Hyperparameters of a dqn_agent.
+struct dqn_config {
+    std::vector<std::size_t> hidden{default_hidden_sizes}; ///< Hidden layer sizes (ReLU).
+    double gamma{0.99};                                    ///< Discount.
+    adam_config optimiser{5e-4};                           ///< Adam; learning rate 5e-4.
+    float huber_delta{1.0f};                               ///< Huber loss threshold.
+    float max_gradient_norm{10.0f};      ///< Global gradient-norm clip; <= 0: off.
+    std::size_t batch_size{64};          ///< Minibatch size.
+    std::size_t replay_capacity{50000};  ///< Ring buffer capacity (transitions).
+    std::uint64_t learning_starts{1000}; ///< Environment steps before the first update.
+    std::uint32_t train_period{1};       ///< Environment steps per gradient update.
+    /// Hard target update: the target network copies the online one every `target_period`
+    /// gradient updates (used when tau is 0).
+    std::uint32_t target_period{1000};
+    /// Polyak averaging: when > 0, after every update target = tau online + (1 - tau) target.
+    double tau{0.0};
+    bool double_q{true}; ///< Double-DQN targets (van Hasselt et al. 2016).
+    /// Exploration rate as a function of the environment step (epsilon-greedy).
+    schedule epsilon{linear_schedule{1.0, 0.05, 50000}};
+    /// Root seed: the network is initialised from derive_seed(seed, 0), exploration draws from
+    /// rng(derive_seed(seed, 1)), minibatches from rng(derive_seed(seed, 2)).
+    std::uint64_t seed{0};
+};
+
+/// Bytes a DQN agent holds, by part.
+struct dqn_memory {
+    std::size_t weights{0};   ///< Online and target parameters.
+    std::size_t optimiser{0}; ///< Adam's moment estimates.
+    std::size_t replay{0};    ///< Replay buffer storage.
+    std::size_t workspace{0}; ///< Gradients and the pass buffers.
+
+    /// All parts together.
+    [[nodiscard]] constexpr std::size_t total() const noexcept {
+        return weights + optimiser + replay + workspace;
+    }
+};
+
+/// Deep Q-network (Mnih et al. 2015) on fixed-width float observations with 4 actions: an
+/// online and a target basic_mlp, Adam on the Huber loss of the chosen action's Q-value,
+/// gradient-norm clipping, experience replay, a hard (every C updates) or Polyak target update
+/// and Double-DQN targets y = r + gamma Q_target(s', argmax_a Q_online(s', a)) (plain DQN:
+/// max_a Q_target(s', a)); transitions that terminated have y = r, truncated ones bootstrap.
+/// Single-threaded and deterministic: same seed, same build, the same weights bit for bit.
+class dqn_agent {
+  public:
+    /// Number of actions.
+    static constexpr std::uint32_t actions = action::count;
+
+    /// An agent for observations `observation_width` floats wide.
+    dqn_agent(std::size_t observation_width, dqn_config config = {})
+        : config_{std::move(config)}, online_{observation_width, config_.hidden, actions,
+                                              derive_seed(config_.seed, 0)},
+          target_{online_}, optimiser_{online_, config_.optimiser}, replay_{config_.replay_capacity,
+                                                                            observation_width},
+          explore_{derive_seed(config_.seed, 1)}, sampler_{derive_seed(config_.seed, 2)} {
+        PATHFINDER_ASSERT(config_.batch_size >= 1, "the batch size must be at least 1");
+        PATHFINDER_ASSERT(config_.train_period >= 1, "train_period must be at least 1");
+        const auto b = static_cast<Eigen::Index>(config_.batch_size);
+        const auto w = static_cast<Eigen::Index>(observation_width);
+        batch_.resize(w, b);
+        next_batch_.resize(w, b);
+        grad_.setZero(actions, b);
+        slots_.resize(config_.batch_size);
+        next_actions_.resize(config_.batch_size);
+        targets_.resize(1, b);
+        chosen_.resize(1, b);
+        output_.resize(actions);
+    }
+
+    /// The hyperparameters.
+    [[nodiscard]] const dqn_config &config() const noexcept { return config_; }
+    /// Floats per observation.
+    [[nodiscard]] std::size_t observation_width() const noexcept { return online_.inputs(); }
+    /// The online network.
+    [[nodiscard]] const mlp &network() const noexcept { return online_; }
+    /// The target network.
+    [[nodiscard]] const mlp &target_network() const noexcept { return target_; }
+    /// The replay buffer.
+    [[nodiscard]] const replay_buffer &replay() const noexcept { return replay_; }
+    /// Environment steps seen (transitions remembered).
+    [[nodiscard]] std::uint64_t environment_steps() const noexcept { return env_steps_; }
+    /// Gradient updates made.
+    [[nodiscard]] std::uint64_t updates() const noexcept { return updates_; }
+    /// Exploration rate at the current environment step.
+    [[nodiscard]] double epsilon() const noexcept { return config_.epsilon(env_steps_); }
+    /// Bytes held, by part.
+    [[nodiscard]] dqn_memory memory() const noexcept {
+        return dqn_memory{online_.parameter_bytes() + target_.parameter_bytes(), optimiser_.bytes(),
+                          replay_.bytes(), online_.workspace_bytes() + target_.workspace_bytes()};
+    }
+
+    /// Q-values of one observation into `q` (4 floats), from the online network.
+    void q_values(const float *observation, float *q) const {
+        online_.predict(observation, q, scratch_);
+    }
+    /// The greedy action: the first action of largest Q (deterministic).
+    [[nodiscard]] std::uint32_t greedy(const float *observation) const {
+        q_values(observation, output_.data());
+        std::uint32_t best = 0;
+        for (std::uint32_t a = 1; a < actions; ++a) {
+            if (output_[a] > output_[best]) { best = a; }
+        }
+        return best;
+    }
+    /// Epsilon-greedy at the current environment step's epsilon, drawn from the agent's
+    /// exploration generator.
+    [[nodiscard]] std::uint32_t act(const float *observation) {
+        if (explore_.bernoulli(epsilon())) { return explore_.uniform_below(actions); }
+        return greedy(observation);
+    }
+
+    /// Stores a transition and, every train_period steps after learning_starts, makes one
+    /// gradient update. `terminated`: the episode ended in a terminal state (no bootstrap); a
+    /// truncated step passes false. Returns the update's loss, or -1 when none was made.
+    float observe(const float *observation, std::uint32_t action, float reward,
+                  const float *next_observation, bool terminated) {
+        replay_.push(observation, action, reward, next_observation, terminated);
+        ++env_steps_;
+        if (env_steps_ >= config_.learning_starts && env_steps_ % config_.train_period == 0) {
+            return learn();
+        }
+        return -1.0f;
+    }
+
+    /// One gradient update on a minibatch drawn uniformly from the replay buffer; returns the
+    /// Huber loss before the update. Precondition: the buffer is not empty. Allocates nothing
+    /// after the first call.
+    float learn() {
+        const std::size_t n = config_.batch_size;
+        replay_.sample(n, sampler_, slots_.data());
+        const auto w = static_cast<Eigen::Index>(observation_width());
+        for (std::size_t b = 0; b < n; ++b) {
+            const auto col = static_cast<Eigen::Index>(b);
+            batch_.col(col) = Eigen::Map<const Eigen::VectorXf>{replay_.observation(slots_[b]), w};
+            next_batch_.col(col) =
+                Eigen::Map<const Eigen::VectorXf>{replay_.next_observation(slots_[b]), w};
+        }
+        // Bootstrap values: the action from the online net (Double DQN) or the target's own max.
+        if (config_.double_q) {
+            const mlp::matrix &q_next_online = online_.forward(next_batch_);
+            for (std::size_t b = 0; b < n; ++b) {
+                Eigen::Index best = 0;
+                q_next_online.col(static_cast<Eigen::Index>(b)).maxCoeff(&best);
+                next_actions_[b] = best;
+            }
+        }
+        const mlp::matrix &q_next = target_.forward(next_batch_);
+        const auto gamma = static_cast<float>(config_.gamma);
+        for (std::size_t b = 0; b < n; ++b) {
+            const auto col = static_cast<Eigen::Index>(b);
+            float bootstrap = 0.0f;
+            if (!replay_.terminated(slots_[b])) {
+                bootstrap =
+                    config_.double_q ? q_next(next_actions_[b], col) : q_next.col(col).maxCoeff();
+            }
+            targets_(0, col) = replay_.reward(slots_[b]) + gamma * bootstrap;
+        }
+        const mlp::matrix &q = online_.forward(batch_);
+        for (std::size_t b = 0; b < n; ++b) {
+            const auto col = static_cast<Eigen::Index>(b);
+            chosen_(0, col) = q(static_cast<Eigen::Index>(replay_.action(slots_[b])), col);
+        }
+        const float loss = huber_loss(chosen_, targets_, config_.huber_delta, chosen_grad_);
+        grad_.setZero();
+        for (std::size_t b = 0; b < n; ++b) {
+            const auto col = static_cast<Eigen::Index>(b);
+            grad_(static_cast<Eigen::Index>(replay_.action(slots_[b])), col) = chosen_grad_(0, col);
+        }
+        online_.backward(grad_);
+        online_.clip_gradients(config_.max_gradient_norm);
+        optimiser_.step(online_);
+        ++updates_;
+        if (config_.tau > 0.0) {
+            target_.blend_parameters(online_, static_cast<float>(config_.tau));
+        } else if (updates_ % config_.target_period == 0) {
+            target_.copy_parameters(online_);
+        }
+        return loss;
+    }
+
+    /// Saves the online network (mlp text format).
+    void save(const std::filesystem::path &path) const { online_.save(path); }
+    /// Replaces both networks by `net`. Precondition: same sizes as network().
+    void set_network(const mlp &net) {
+        PATHFINDER_ASSERT(net.sizes() == online_.sizes(), "network of the wrong shape");
+        online_.copy_parameters(net);
+        target_.copy_parameters(net);
+    }
+    /// Loads the online (and target) network from `path`; throws parse_error naming the file,
+    /// the line and the reason, e.g. a network of another shape.
+    void load(const std::filesystem::path &path) { set_network(mlp::load(path, online_.sizes())); }
+
+  private:
+    dqn_config config_;
+    mlp online_;
+    mlp target_;
+    adam optimiser_;
+    replay_buffer replay_;
+    rng explore_;
+    rng sampler_;
+    std::uint64_t env_steps_{0};
+    std::uint64_t updates_{0};
+    mlp::matrix batch_{}, next_batch_{}, grad_{}, targets_{}, chosen_{}, chosen_grad_{};
+    std::vector<std::size_t> slots_{};
+    std::vector<Eigen::Index> next_actions_{};
+    mutable std::vector<mlp::vector> scratch_{};
+    mutable std::vector<float> output_{};
+};
+
+/// What one training episode did.
+struct dqn_episode {
+    std::uint64_t end_step{0};  ///< The agent's environment step count when it ended.
+    std::uint32_t steps{0};     ///< Steps taken.
+    double episode_return{0.0}; ///< Undiscounted sum of the rewards.
+    bool success{false};        ///< Reached the goal.
+    bool truncated{false};      ///< Stopped by the step cap.
+};
+
+/// Drives a dqn_agent on a multi-map environment: epsilon-greedy steps, each transition
+/// remembered (and learnt from, per the agent's schedule), episodes reset with maps and pairs
+/// drawn from rng(seed). An episode runs on across calls to run(), so training can be paused
+/// for evaluations; set_environment (a curriculum stage change) starts a fresh episode.
+template<typename Cell>
+class basic_dqn_trainer {
+  public:
+    /// The environment type.
+    using environment_type = basic_multi_map_environment<Cell>;
+
+    /// A trainer of `agent` on `env` (both must outlive it).
+    basic_dqn_trainer(dqn_agent &agent, environment_type &env, std::uint64_t seed)
+        : agent_{&agent}, env_{&env}, world_{seed}, observation_(agent.observation_width()),
+          next_observation_(agent.observation_width()) {
+        PATHFINDER_ASSERT(env.observation_width() == agent.observation_width(),
+                          "observation widths differ");
+    }
+
+    /// Switches to another environment (same observation width); the next step starts a new
+    /// episode there.
+    void set_environment(environment_type &env) noexcept {
+        PATHFINDER_ASSERT(env.observation_width() == agent_->observation_width(),
+                          "observation widths differ");
+        env_ = &env;
+        in_episode_ = false;
+    }
+
+    /// Runs `steps` environment steps.
+    void run(std::uint64_t steps) {
+        for (std::uint64_t i = 0; i < steps; ++i) {
+            if (!in_episode_) {
+                env_->reset(world_);
+                env_->observe(observation_.data());
+                in_episode_ = true;
+                current_ = dqn_episode{};
+            }
+            const std::uint32_t a = agent_->act(observation_.data());
+            const step_result r = env_->step(a);
+            env_->observe(next_observation_.data());
+            agent_->observe(observation_.data(), a, static_cast<float>(r.reward),
+                            next_observation_.data(), r.terminated);
+            ++current_.steps;
+            current_.episode_return += r.reward;
+            if (r.done()) {
+                current_.end_step = agent_->environment_steps();
+                current_.success = r.outcome == step_outcome::goal;
+                current_.truncated = r.truncated;
+                episodes_.push_back(current_);
+                in_episode_ = false;
+            } else {
+                observation_.swap(next_observation_);
+            }
+        }
+    }
+
+    /// The episodes completed so far, in order.
+    [[nodiscard]] const std::vector<dqn_episode> &episodes() const noexcept { return episodes_; }
+
+  private:
+    dqn_agent *agent_;
+    environment_type *env_;
+    rng world_;
+    std::vector<float> observation_;
+    std::vector<float> next_observation_;
+    bool in_episode_{false};
+    dqn_episode current_{};
+    std::vector<dqn_episode> episodes_{};
+};
+
+/// The trainer over one-byte grids.
+using dqn_trainer = basic_dqn_trainer<>;
+
+/// One greedy evaluation episode.
+struct dqn_rollout {
+    bool success{false};           ///< Reached the goal within the step cap.
+    std::uint32_t steps{0};        ///< Steps taken.
+    std::int32_t optimal_steps{0}; ///< The task's BFS optimum.
+};
+
+/// Greedy rollouts (epsilon 0, first-max ties) of `agent` on the fixed tasks, under env's step
+/// cap; one result per task. Deterministic: the agent and the environment draw nothing.
+template<typename Cell>
+[[nodiscard]] std::vector<dqn_rollout> evaluate_dqn(const dqn_agent &agent,
+                                                    basic_multi_map_environment<Cell> &env,
+                                                    const std::vector<episode_task> &tasks) {
+    std::vector<dqn_rollout> results;
+    results.reserve(tasks.size());
+    std::vector<float> observation(agent.observation_width());
+    for (const episode_task &task : tasks) {
+        env.reset(task);
+        dqn_rollout rollout{false, 0, task.optimal_steps};
+        for (;;) {
+            env.observe(observation.data());
+            const step_result r = env.step(agent.greedy(observation.data()));
+            ++rollout.steps;
+            if (r.done()) {
+                rollout.success = r.outcome == step_outcome::goal;
+                break;
+            }
+        }
+        results.push_back(rollout);
+    }
+    return results;
+}
+
+/// Fraction of successful rollouts (0 for none).
+[[nodiscard]] inline double success_rate(const std::vector<dqn_rollout> &rollouts) noexcept {
+    if (rollouts.empty()) { return 0.0; }
+    std::size_t ok = 0;
+    for (const auto &r : rollouts) {
+        ok += r.success ? 1 : 0;
+    }
+    return static_cast<double>(ok) / static_cast<double>(rollouts.size());
+}
+
+} // namespace pathfinder
+
+#endif
+// ---- end pathfinder/rl/dqn.hpp ----
+// ---- begin pathfinder/rl/curriculum.hpp ----
+// SPDX-License-Identifier: MIT
+#ifndef PATHFINDER_RL_CURRICULUM_HPP
+#define PATHFINDER_RL_CURRICULUM_HPP
+
+#include <algorithm>
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+// (../config/config.hpp: already included)
+// (../core/random.hpp: already included)
+// (../grid/grid.hpp: already included)
+// (dqn.hpp: already included)
+// (fwd.hpp: already included)
+// (multi_map_environment.hpp: already included)
+
+namespace pathfinder {
+
+/// One stage of a curriculum: the maps it trains on and the validation episodes that decide
+/// promotion. `size` and the density range describe how the maps were made (for reports); the
+/// maps themselves come from the caller, so any map generator can be used.
+struct curriculum_stage {
+    std::string name{};             ///< Label in reports.
+    std::int32_t size{0};           ///< Map side (reporting only).
+    double density_low{0.0};        ///< Lowest wall density (reporting only).
+    double density_high{0.0};       ///< Highest wall density (reporting only).
+    std::vector<grid> train_maps{}; ///< Maps training episodes are drawn from.
+    std::vector<grid>
+        validation_maps{}; ///< Maps of the validation episodes (disjoint from train_maps).
+    std::vector<episode_task>
+        validation{}; ///< Fixed greedy validation episodes on validation_maps.
+};
+
+/// How train_curriculum runs.
+struct curriculum_config {
+    std::uint64_t total_steps{100000};      ///< Environment steps over all stages.
+    std::uint64_t evaluation_period{10000}; ///< Steps between two validations.
+    double promotion_threshold{0.9};        ///< Greedy validation success that promotes, in [0, 1].
+    multi_map_config environment{}; ///< Rewards, step cap, window and min distance of every stage.
+    std::uint64_t seed{0};          ///< Seed of the episode draws (the trainer's world generator).
+};
+
+/// One validation during training: the learning curve.
+struct curriculum_evaluation {
+    std::uint64_t step{0}; ///< Environment steps so far.
+    std::size_t stage{0};  ///< Stage being trained.
+    double success{0.0};   ///< Greedy success on the stage's validation episodes.
+    double training_success{
+        0.0};             ///< Success of the training episodes since the previous validation.
+    bool promoted{false}; ///< This validation promoted to the next stage.
+};
+
+/// What train_curriculum did.
+struct curriculum_result {
+    std::vector<curriculum_evaluation> curve{}; ///< Every validation, in order.
+    std::vector<std::uint64_t> promotions{};    ///< Step of each promotion (stage i -> i + 1).
+    std::size_t final_stage{0};                 ///< Stage trained last.
+    std::vector<dqn_episode> episodes{};        ///< Every training episode.
+};
+
+/// Trains `agent` through the stages in order for config.total_steps environment steps: every
+/// config.evaluation_period steps the agent is rolled out greedily on the current stage's
+/// validation episodes, and a success rate >= promotion_threshold moves training to the next
+/// stage (the last stage trains for the rest of the budget). A run without curriculum is the
+/// same call with the last stage alone and the same total_steps. `progress`, when set, is
+/// called after each validation; returning false stops training there (a wall-clock budget).
+/// Precondition: at least one stage with training maps.
+inline curriculum_result
+train_curriculum(dqn_agent &agent, const std::vector<curriculum_stage> &stages,
+                 const curriculum_config &config,
+                 const std::function<bool(const curriculum_evaluation &)> &progress = {}) {
+    PATHFINDER_ASSERT(!stages.empty(), "a curriculum needs a stage");
+    PATHFINDER_ASSERT(config.evaluation_period >= 1, "the evaluation period must be at least 1");
+    std::vector<multi_map_environment> train_envs, validation_envs;
+    for (const auto &stage : stages) {
+        train_envs.emplace_back(stage.train_maps, config.environment);
+        validation_envs.emplace_back(stage.validation_maps.empty() ? stage.train_maps
+                                                                   : stage.validation_maps,
+                                     config.environment);
+    }
+    curriculum_result result;
+    std::size_t stage = 0;
+    dqn_trainer trainer{agent, train_envs[0], config.seed};
+    std::uint64_t done = 0;
+    std::size_t episodes_seen = 0;
+    while (done < config.total_steps) {
+        const std::uint64_t chunk = std::min(config.evaluation_period, config.total_steps - done);
+        trainer.run(chunk);
+        done += chunk;
+        const auto &episodes = trainer.episodes();
+        std::size_t ok = 0;
+        for (std::size_t i = episodes_seen; i < episodes.size(); ++i) {
+            ok += episodes[i].success ? 1 : 0;
+        }
+        const std::size_t fresh = episodes.size() - episodes_seen;
+        episodes_seen = episodes.size();
+        curriculum_evaluation evaluation;
+        evaluation.step = done;
+        evaluation.stage = stage;
+        evaluation.training_success =
+            fresh == 0 ? 0.0 : static_cast<double>(ok) / static_cast<double>(fresh);
+        evaluation.success =
+            success_rate(evaluate_dqn(agent, validation_envs[stage], stages[stage].validation));
+        if (stage + 1 < stages.size() && evaluation.success >= config.promotion_threshold) {
+            evaluation.promoted = true;
+            ++stage;
+            trainer.set_environment(train_envs[stage]);
+            result.promotions.push_back(done);
+        }
+        result.curve.push_back(evaluation);
+        if (progress && !progress(evaluation)) { break; }
+    }
+    result.final_stage = stage;
+    result.episodes = trainer.episodes();
+    return result;
+}
+
+} // namespace pathfinder
+
+#endif
+// ---- end pathfinder/rl/curriculum.hpp ----
 
 #endif
 // ---- end pathfinder/rl.hpp ----
@@ -4547,6 +6259,7 @@ class schedule;
 
 #include <cstdint>
 #include <limits>
+#include <utility>
 #include <vector>
 
 // (../config/config.hpp: already included)
@@ -4569,43 +6282,7 @@ class schedule;
 
 // (../config/config.hpp: already included)
 // (../core/point.hpp: already included)
-// ---- begin pathfinder/search/options.hpp ----
-// SPDX-License-Identifier: MIT
-#ifndef PATHFINDER_SEARCH_OPTIONS_HPP
-#define PATHFINDER_SEARCH_OPTIONS_HPP
-
-#include <cstdint>
-#include <limits>
-
-namespace pathfinder {
-
-/// Which moves a search may make.
-enum class connectivity : std::uint8_t {
-    four = 4,  ///< Up, right, down, left; each costs the entered cell's cost.
-    eight = 8, ///< Also the diagonals, costing sqrt(2) times the entered cell's cost.
-};
-
-/// Whether a diagonal move may pass the corner of a blocked cell.
-enum class corner_rule : std::uint8_t {
-    /// A diagonal needs both orthogonal neighbours free (the MovingAI / GPPC rule; the default).
-    no_cutting,
-    /// A diagonal needs at least one of the orthogonal neighbours free.
-    allow_cutting,
-};
-
-/// How a search steps between cells; shared by A*, Dijkstra, the distance fields and JPS.
-struct move_model {
-    pathfinder::connectivity connectivity{connectivity::eight}; ///< 4 or 8 neighbours.
-    corner_rule corners{corner_rule::no_cutting};                ///< Diagonal corner rule.
-};
-
-/// sqrt(2) as a double, the cost factor of a diagonal step.
-inline constexpr double sqrt2 = 1.4142135623730950488;
-
-} // namespace pathfinder
-
-#endif
-// ---- end pathfinder/search/options.hpp ----
+// (options.hpp: already included)
 // ---- begin pathfinder/search/result.hpp ----
 // SPDX-License-Identifier: MIT
 #ifndef PATHFINDER_SEARCH_RESULT_HPP
@@ -4824,6 +6501,25 @@ template<typename Heuristic>
 struct integral_heuristic<Heuristic, std::void_t<decltype(std::declval<const Heuristic &>().integral(0, 0))>>
     : std::true_type {};
 
+/// True for heuristics whose integer values depend on a run-time choice: they say so through
+/// `bool integer_valued() const`.
+template<typename Heuristic, typename = void>
+struct run_time_integral : std::false_type {};
+template<typename Heuristic>
+struct run_time_integral<Heuristic, std::void_t<decltype(std::declval<const Heuristic &>().integer_valued())>>
+    : std::true_type {};
+
+/// True when `heuristic` has integer values (then `integral` gives them).
+template<typename Heuristic>
+[[nodiscard]] constexpr bool integer_valued(const Heuristic &heuristic) noexcept {
+    if constexpr (run_time_integral<Heuristic>::value) {
+        return heuristic.integer_valued();
+    } else {
+        (void)heuristic;
+        return integral_heuristic<Heuristic>::value;
+    }
+}
+
 /// The one search loop of pathfinder: best-first search over a grid, generic over an expansion
 /// policy (which successors a node has and what each step costs) and a heuristic. A*,
 /// Dijkstra (zero heuristic), weighted A* and JPS are all this loop with different arguments.
@@ -4882,10 +6578,12 @@ public:
     template<typename Policy, typename Heuristic>
     search_status run(const Policy &policy, const Heuristic &heuristic, double weight,
                       std::uint64_t max_expansions) {
-        // Orthogonal steps, an integer heuristic and weight 1: g and f are integers, and a loop
-        // compiled for that case computes them without floating point.
+        // Orthogonal steps, an integer-valued heuristic and weight 1: g and f are integers, and a
+        // loop compiled for that case computes them without floating point.
         if constexpr (orthogonal_integer_steps<Policy>::value && integral_heuristic<Heuristic>::value) {
-            if (weight == 1.0) { return run_loop<true>(policy, heuristic, weight, max_expansions); }
+            if (weight == 1.0 && integer_valued(heuristic)) {
+                return run_loop<true>(policy, heuristic, weight, max_expansions);
+            }
         }
         return run_loop<false>(policy, heuristic, weight, max_expansions);
     }
@@ -4995,9 +6693,9 @@ private:
                               if (next_stamp == open_mark && next_g >= exact_cost(next.orth, next.diag)) { return; }
                               next = search_node{next_orth, next_diag, current};
                               next_stamp = open_mark;
-                              const auto h = heuristic.parts(std::abs(nx - gx), std::abs(ny - gy));
+                              const auto estimate = heuristic.parts(std::abs(nx - gx), std::abs(ny - gy));
                               const open_entry entry = open_entry::make(
-                                  exact_cost(next_orth + weight * h.first, next_diag + weight * h.second),
+                                  exact_cost(next_orth + weight * estimate.first, next_diag + weight * estimate.second),
                                   next_g, nx, ny);
                               offer(entry);
                           });
@@ -5032,7 +6730,8 @@ private:
         done_ = true;
         auto &path = result_.path;
         path.clear();
-        for (cell_id at = dense(goal_.x, goal_.y); at != invalid_cell; at = nodes_[at].parent) {
+        // Cell ids fit cell_id: maps hold at most max_grid_cells cells.
+        for (auto at = static_cast<cell_id>(dense(goal_.x, goal_.y)); at != invalid_cell; at = nodes_[at].parent) {
             path.push_back(point{static_cast<std::int32_t>(at % static_cast<cell_id>(width_)),
                                  static_cast<std::int32_t>(at / static_cast<cell_id>(width_))});
         }
@@ -5222,28 +6921,35 @@ namespace detail {
 
 /// Expansion policy of plain grid search: the 4 or 8 neighbours, entering cost from the cell,
 /// diagonals sqrt(2) times that, corner rule as configured. Reads the padded cell array, so no
-/// neighbour needs a bounds check.
-template<typename Cell, bool Eight, bool CutCorners, bool Weighted>
+/// neighbour needs a bounds check. The step cost is the entered cell's value on every map: a
+/// uniform map holds 1 in every free cell (basic_grid::weighted), so one compiled loop serves
+/// weighted and uniform maps with the same results. The corner rule is a run-time count too: the
+/// test is one comparison either way, and it halves the loops an A* instantiation compiles.
+template<typename Cell, bool Eight>
 struct grid_neighbours {
     /// 4-connected: every step is orthogonal, so the search can keep integer costs.
     static constexpr bool orthogonal_steps = !Eight;
-    const Cell *cells;
-    std::int32_t stride;
+    const Cell *cells;   ///< Padded cell array of the map.
+    std::int32_t stride; ///< Its row stride.
+    /// Free orthogonal neighbours a diagonal step needs: 2 without corner cutting, 1 with.
+    std::uint32_t diagonal_sides{2};
 
+    /// Calls `visit(nx, ny, orth, diag)` for each neighbour of (x, y) that may be entered.
     template<typename Visit>
     PATHFINDER_HOT_INLINE void expand(std::int32_t x, std::int32_t y, cell_id /*parent*/, Visit &&visit) const {
         const Cell *here = cells + static_cast<std::ptrdiff_t>(y + 1) * stride + (x + 1);
         const Cell up = here[-stride], right = here[1], down = here[stride], left = here[-1];
-        const auto cost = [](Cell c) { return Weighted ? static_cast<std::uint32_t>(c) : 1u; };
+        const auto cost = [](Cell c) { return static_cast<std::uint32_t>(c); };
         if (up != 0) { visit(x, y - 1, cost(up), 0u); }
         if (right != 0) { visit(x + 1, y, cost(right), 0u); }
         if (down != 0) { visit(x, y + 1, cost(down), 0u); }
         if (left != 0) { visit(x - 1, y, cost(left), 0u); }
         if constexpr (Eight) {
+            const std::uint32_t need = diagonal_sides;
             const auto diagonal = [&](Cell side_a, Cell side_b, Cell target, std::int32_t nx, std::int32_t ny) {
                 if (target == 0) { return; }
-                const bool allowed = CutCorners ? (side_a != 0 || side_b != 0) : (side_a != 0 && side_b != 0);
-                if (allowed) { visit(nx, ny, 0u, cost(target)); }
+                const std::uint32_t sides = static_cast<std::uint32_t>(side_a != 0) + static_cast<std::uint32_t>(side_b != 0);
+                if (sides >= need) { visit(nx, ny, 0u, cost(target)); }
             };
             diagonal(up, right, here[1 - stride], x + 1, y - 1);
             diagonal(down, right, here[1 + stride], x + 1, y + 1);
@@ -5251,6 +6957,40 @@ struct grid_neighbours {
             diagonal(up, left, here[-1 - stride], x - 1, y - 1);
         }
     }
+};
+
+/// Manhattan, octile, Chebyshev and zero as one heuristic with run-time coefficients: with
+/// (hi, lo) the larger and the smaller of |dx| and |dy|, the estimate is a + b sqrt(2) with
+/// a = straight * hi + mixed * lo and b = diagonal * lo. Manhattan is (1, 1, 0), octile (1, -1, 1),
+/// Chebyshev (1, 0, 0), zero (0, 0, 0). The parts are the same integers, hence the same doubles,
+/// as those of the heuristic types, so the search's keys and results are the same; one compiled
+/// loop then serves the four instead of one loop each.
+struct linear_heuristic {
+    std::int32_t straight; ///< Coefficient of the larger offset in the rational part.
+    std::int32_t mixed;    ///< Coefficient of the smaller offset in the rational part.
+    std::int32_t diagonal; ///< Coefficient of the smaller offset in the sqrt(2) part.
+
+    /// The coefficients of `kind`, which must not be euclidean (automatic is resolved for `moves`).
+    [[nodiscard]] static constexpr linear_heuristic of(heuristic_kind kind, connectivity moves) noexcept {
+        switch (resolve(kind, moves)) {
+        case heuristic_kind::manhattan: return {1, 1, 0};
+        case heuristic_kind::chebyshev: return {1, 0, 0};
+        case heuristic_kind::zero: return {0, 0, 0};
+        default: return {1, -1, 1}; // octile
+        }
+    }
+    /// The estimate as (a, b), a + b sqrt(2).
+    [[nodiscard]] PATHFINDER_HOT_INLINE std::pair<double, double> parts(std::int32_t dx, std::int32_t dy) const noexcept {
+        const std::int32_t hi = dx > dy ? dx : dy, lo = dx > dy ? dy : dx;
+        return {static_cast<double>(straight * hi + mixed * lo), static_cast<double>(diagonal * lo)};
+    }
+    /// The estimate as an integer; exact when integer_valued().
+    [[nodiscard]] PATHFINDER_HOT_INLINE std::uint32_t integral(std::int32_t dx, std::int32_t dy) const noexcept {
+        const std::int32_t hi = dx > dy ? dx : dy, lo = dx > dy ? dy : dx;
+        return static_cast<std::uint32_t>(straight * hi + mixed * lo);
+    }
+    /// True when the estimate has no sqrt(2) part (manhattan, Chebyshev, zero).
+    [[nodiscard]] constexpr bool integer_valued() const noexcept { return diagonal == 0; }
 };
 
 } // namespace detail
@@ -5315,35 +7055,29 @@ public:
     }
 
 private:
-    template<bool Eight, bool Cut, bool Weighted>
-    void run_with(std::uint64_t budget) {
-        const detail::grid_neighbours<Cell, Eight, Cut, Weighted> policy{map_->padded_data(), map_->padded_width()};
-        const double w = options_.weight;
-        switch (resolve(options_.heuristic, options_.moves.connectivity)) {
-        case heuristic_kind::manhattan: state_.run(policy, heuristics::manhattan{}, w, budget); break;
-        case heuristic_kind::euclidean: state_.run(policy, heuristics::euclidean{}, w, budget); break;
-        case heuristic_kind::chebyshev: state_.run(policy, heuristics::chebyshev{}, w, budget); break;
-        case heuristic_kind::zero: state_.run(policy, heuristics::zero{}, w, budget); break;
-        default: state_.run(policy, heuristics::octile{}, w, budget); break;
-        }
-    }
-
-    template<bool Eight, bool Cut>
-    void run_weighted(std::uint64_t budget) {
-        if (map_->weighted()) {
-            run_with<Eight, Cut, true>(budget);
+    /// Runs the loop compiled for `policy`: one for the linear heuristics, one for zero
+    /// (Dijkstra, which then computes no estimate at all), one for euclidean.
+    template<typename Policy>
+    void run_with(const Policy &policy, std::uint64_t budget) {
+        const heuristic_kind kind = resolve(options_.heuristic, options_.moves.connectivity);
+        if (kind == heuristic_kind::zero) {
+            state_.run(policy, heuristics::zero{}, options_.weight, budget);
+        } else if (kind == heuristic_kind::euclidean) {
+            state_.run(policy, heuristics::euclidean{}, options_.weight, budget);
         } else {
-            run_with<Eight, Cut, false>(budget);
+            state_.run(policy, detail::linear_heuristic::of(kind, options_.moves.connectivity), options_.weight, budget);
         }
     }
 
+    /// The loops an instantiation compiles: per connectivity, one for the linear heuristics, one
+    /// for zero and one for euclidean, plus the integer loops of the 4-connected linear and zero
+    /// ones (see best_first_state::run): 8 in all. Corner rule and step costs are run-time values of the policy.
     void dispatch(std::uint64_t budget) {
         if (options_.moves.connectivity == connectivity::four) {
-            run_weighted<false, false>(budget);
-        } else if (options_.moves.corners == corner_rule::no_cutting) {
-            run_weighted<true, false>(budget);
+            run_with(detail::grid_neighbours<Cell, false>{map_->padded_data(), map_->padded_width()}, budget);
         } else {
-            run_weighted<true, true>(budget);
+            const std::uint32_t sides = options_.moves.corners == corner_rule::no_cutting ? 2u : 1u;
+            run_with(detail::grid_neighbours<Cell, true>{map_->padded_data(), map_->padded_width(), sides}, budget);
         }
     }
 
@@ -5395,106 +7129,7 @@ template<typename Cell>
 
 #endif
 // ---- end pathfinder/search/astar.hpp ----
-// ---- begin pathfinder/search/distance_field.hpp ----
-// SPDX-License-Identifier: MIT
-#ifndef PATHFINDER_SEARCH_DISTANCE_FIELD_HPP
-#define PATHFINDER_SEARCH_DISTANCE_FIELD_HPP
-
-#include <cstdint>
-#include <functional>
-#include <limits>
-#include <queue>
-#include <utility>
-#include <vector>
-
-// (../core/point.hpp: already included)
-// (../grid/grid.hpp: already included)
-// (options.hpp: already included)
-
-namespace pathfinder {
-
-/// Marks an unreachable cell in a step-count field.
-inline constexpr std::int32_t unreachable_steps = -1;
-
-/// Fewest 4-connected unit steps from `source` to every cell, ignoring cell costs (the optimal
-/// step count of the learning environment); unreachable_steps where no path exists. Indexed by
-/// dense id y * width + x. A blocked or off-map source gives a field of unreachable_steps.
-template<typename Cell>
-[[nodiscard]] std::vector<std::int32_t> bfs_distances(const basic_grid<Cell> &map, point source) {
-    std::vector<std::int32_t> steps(map.size(), unreachable_steps);
-    if (!map.passable(source)) { return steps; }
-    std::vector<cell_id> frontier;
-    frontier.reserve(map.size());
-    steps[map.id(source)] = 0;
-    frontier.push_back(map.id(source));
-    constexpr std::int32_t dx[4] = {0, 1, 0, -1};
-    constexpr std::int32_t dy[4] = {-1, 0, 1, 0};
-    for (std::size_t head = 0; head < frontier.size(); ++head) {
-        const cell_id current = frontier[head];
-        const point p = map.position(current);
-        for (int direction = 0; direction < 4; ++direction) {
-            const std::int32_t nx = p.x + dx[direction];
-            const std::int32_t ny = p.y + dy[direction];
-            if (!map.passable(nx, ny)) { continue; }
-            const cell_id next = map.id(nx, ny);
-            if (steps[next] != unreachable_steps) { continue; }
-            steps[next] = steps[current] + 1;
-            frontier.push_back(next);
-        }
-    }
-    return steps;
-}
-
-/// Least path cost from `source` to every cell under `moves`, with cell costs (entering a cell
-/// costs its value, diagonals sqrt(2) times that); +infinity where unreachable. A plain
-/// Dijkstra over a std::priority_queue, written for clarity: it is the oracle the tests hold
-/// A* and JPS to, so it shares no code with them.
-template<typename Cell>
-[[nodiscard]] std::vector<double> dijkstra_distances(const basic_grid<Cell> &map, point source,
-                                                     move_model moves = {}) {
-    constexpr double infinity = std::numeric_limits<double>::infinity();
-    std::vector<double> dist(map.size(), infinity);
-    if (!map.passable(source)) { return dist; }
-    using entry = std::pair<double, cell_id>;
-    std::priority_queue<entry, std::vector<entry>, std::greater<entry>> open;
-    dist[map.id(source)] = 0.0;
-    open.push({0.0, map.id(source)});
-    const int directions = moves.connectivity == connectivity::four ? 4 : 8;
-    // Orthogonal moves first, then the diagonals.
-    constexpr std::int32_t dx[8] = {0, 1, 0, -1, 1, 1, -1, -1};
-    constexpr std::int32_t dy[8] = {-1, 0, 1, 0, -1, 1, 1, -1};
-    while (!open.empty()) {
-        const auto [d, current] = open.top();
-        open.pop();
-        if (d > dist[current]) { continue; }
-        const point p = map.position(current);
-        for (int direction = 0; direction < directions; ++direction) {
-            const std::int32_t nx = p.x + dx[direction];
-            const std::int32_t ny = p.y + dy[direction];
-            if (!map.passable(nx, ny)) { continue; }
-            double step = static_cast<double>(map.cost(nx, ny));
-            if (direction >= 4) {
-                const bool side_a = map.passable(nx, p.y);
-                const bool side_b = map.passable(p.x, ny);
-                const bool allowed = moves.corners == corner_rule::no_cutting ? (side_a && side_b)
-                                                                              : (side_a || side_b);
-                if (!allowed) { continue; }
-                step *= sqrt2;
-            }
-            const cell_id next = map.id(nx, ny);
-            if (d + step < dist[next]) {
-                dist[next] = d + step;
-                open.push({dist[next], next});
-            }
-        }
-    }
-    return dist;
-}
-
-} // namespace pathfinder
-
-#endif
-// ---- end pathfinder/search/distance_field.hpp ----
+// (search/distance_field.hpp: already included)
 // (search/heuristics.hpp: already included)
 // ---- begin pathfinder/search/jps.hpp ----
 // SPDX-License-Identifier: MIT
@@ -5599,7 +7234,7 @@ namespace detail {
 /// (x, y) is free, and the border (row 0, row height + 1, bit 0, bits width + 1 and up) is
 /// clear, so every scan stops on the map. `transposed` swaps the roles of x and y, so columns
 /// become rows and vertical scans are row scans too. Each row also has its stop words for both
-/// scan directions (stops_up, stops_down), which JPS scans instead of combining three rows.
+/// scan directions (stops_up, stops_down): the cells where a straight jump along the row ends.
 class passability_bits {
 public:
     /// Rebuilds the bits from `map`.
@@ -5627,13 +7262,14 @@ public:
     [[nodiscard]] const std::uint64_t *row(std::int32_t r) const noexcept {
         return bits_.data() + static_cast<std::size_t>(r + 1) * words_per_row_;
     }
-    /// Words of padded row `r` (-1 <= r <= rows) of the stops of scan_up: bit i is set where
-    /// scan_up on row r would stop (blocked in r, or forced from row r - 1 or r + 1). The border
-    /// rows -1 and rows are all set.
+    /// Words of padded row `r` (-1 <= r <= rows) of the stops of travel towards higher bits:
+    /// bit i is set where a straight jump along row r stops, the cell being blocked or having a
+    /// forced direction (jps_forced_directions: free in row r - 1 or r + 1 after a blocked bit).
+    /// The border rows -1 and rows are all set.
     [[nodiscard]] const std::uint64_t *stops_up(std::int32_t r) const noexcept {
         return stops_up_.data() + static_cast<std::size_t>(r + 1) * words_per_row_;
     }
-    /// The same for scan_down.
+    /// The same for travel towards lower bits (free in a side row before a blocked bit).
     [[nodiscard]] const std::uint64_t *stops_down(std::int32_t r) const noexcept {
         return stops_down_.data() + static_cast<std::size_t>(r + 1) * words_per_row_;
     }
@@ -5644,51 +7280,10 @@ public:
         return (bits_.size() + stops_up_.size() + stops_down_.size()) * sizeof(std::uint64_t);
     }
 
-    /// From bit `from` upwards in the row `mid` (with neighbour rows `side_a`, `side_b`), the
-    /// first bit that is blocked in `mid` or forced for travel towards higher bits: free in a
-    /// side row whose previous bit is blocked. Terminates because the border bits are clear.
-    [[nodiscard]] PATHFINDER_HOT_INLINE std::int32_t scan_up(const std::uint64_t *mid, const std::uint64_t *side_a,
-                                       const std::uint64_t *side_b, std::int32_t from) const noexcept {
-        std::size_t k = static_cast<std::size_t>(from) / 64;
-        std::uint64_t carry_a = k > 0 ? side_a[k - 1] >> 63 : 0;
-        std::uint64_t carry_b = k > 0 ? side_b[k - 1] >> 63 : 0;
-        std::uint64_t mask = ~std::uint64_t{0} << (static_cast<unsigned>(from) % 64);
-        for (;;) {
-            const std::uint64_t a = side_a[k], b = side_b[k];
-            const std::uint64_t stop =
-                (~mid[k] | (a & ~((a << 1) | carry_a)) | (b & ~((b << 1) | carry_b))) & mask;
-            if (stop != 0) { return static_cast<std::int32_t>(k * 64) + lowest_bit(stop); }
-            carry_a = a >> 63;
-            carry_b = b >> 63;
-            mask = ~std::uint64_t{0};
-            ++k;
-        }
-    }
-
-    /// Mirror of scan_up: from bit `from` downwards, the first bit blocked in `mid` or free in a
-    /// side row whose next bit is blocked.
-    [[nodiscard]] PATHFINDER_HOT_INLINE std::int32_t scan_down(const std::uint64_t *mid, const std::uint64_t *side_a,
-                                         const std::uint64_t *side_b, std::int32_t from) const noexcept {
-        std::size_t k = static_cast<std::size_t>(from) / 64;
-        std::uint64_t carry_a = k + 1 < words_per_row_ ? side_a[k + 1] << 63 : 0;
-        std::uint64_t carry_b = k + 1 < words_per_row_ ? side_b[k + 1] << 63 : 0;
-        const unsigned top = static_cast<unsigned>(from) % 64;
-        std::uint64_t mask = top == 63 ? ~std::uint64_t{0} : (std::uint64_t{1} << (top + 1)) - 1;
-        for (;;) {
-            const std::uint64_t a = side_a[k], b = side_b[k];
-            const std::uint64_t stop =
-                (~mid[k] | (a & ~((a >> 1) | carry_a)) | (b & ~((b >> 1) | carry_b))) & mask;
-            if (stop != 0) { return static_cast<std::int32_t>(k * 64) + highest_bit(stop); }
-            carry_a = a << 63;
-            carry_b = b << 63;
-            mask = ~std::uint64_t{0};
-            --k;
-        }
-    }
-
 private:
-    /// Fills stops_up_ and stops_down_ from bits_ (`across` rows between the borders): the stop
-    /// words of scan_up and scan_down, so a scan reads one word per 64 cells instead of three.
+    /// Fills stops_up_ and stops_down_ from bits_ (`across` rows between the borders): the
+    /// jump point test of jps_forced_directions for 64 cells a word, with the carries between
+    /// words, so a jump reads one word per 64 cells instead of three.
     void build_stops(std::int32_t across) {
         const std::size_t n = words_per_row_;
         stops_up_.assign(bits_.size(), ~std::uint64_t{0});
@@ -5756,54 +7351,74 @@ inline constexpr std::int32_t jps_dy[8] = {-1, 0, 1, 0, -1, 1, 1, -1};
     return point{static_cast<std::int32_t>(column), static_cast<std::int32_t>(row)};
 }
 
-/// The directions JPS explores from (x, y) under 8-connectivity without corner cutting, given
-/// the parent (invalid_cell for the start: all eight). The arrival direction is that of the last
-/// segment: a segment is diagonal steps then straight ones, so the larger offset's axis wins
-/// and equal offsets mean a diagonal.
+/// The forced directions at a cell entered by the straight step (sx, sy) (one of them 0): for
+/// each side where the neighbour beside the cell is free and the one beside the cell behind it
+/// is blocked, the side direction and the diagonal forward to that side. `free(ox, oy)` says
+/// whether the cell at offset (ox, oy) from the entered cell is free. A cell with a forced
+/// direction is a jump point of straight travel: JPS's stop words (passability_bits) are this
+/// test for 64 cells a word, JPS+'s jump table (jump_table::build) asks it cell by cell.
+template<typename Free>
+[[nodiscard]] PATHFINDER_HOT_INLINE unsigned jps_forced_directions(std::int32_t sx, std::int32_t sy,
+                                                                   const Free &free) noexcept {
+    unsigned dirs = 0;
+    if (sy == 0) { // along x: the cells above and below, here and behind
+        if (free(0, -1) && !free(-sx, -1)) { dirs |= dir_north | (sx > 0 ? dir_north_east : dir_north_west); }
+        if (free(0, 1) && !free(-sx, 1)) { dirs |= dir_south | (sx > 0 ? dir_south_east : dir_south_west); }
+    } else { // along y: the cells left and right, here and behind
+        if (free(-1, 0) && !free(-1, -sy)) { dirs |= dir_west | (sy > 0 ? dir_south_west : dir_north_west); }
+        if (free(1, 0) && !free(1, -sy)) { dirs |= dir_east | (sy > 0 ? dir_south_east : dir_north_east); }
+    }
+    return dirs;
+}
+
+/// The pruning rule of JPS and JPS+: the directions explored from (x, y) under 8-connectivity
+/// without corner cutting, given the parent (invalid_cell for the start: all eight). The arrival
+/// direction is that of the last segment: a segment is diagonal steps then straight ones, so the
+/// larger offset's axis wins and equal offsets mean a diagonal.
 ///
 /// Pruning rules for this corner rule (derived for it; the 2011 paper allowed corner cutting):
 /// - arriving diagonally (sx, sy): the natural successors (sx, 0), (0, sy), (sx, sy) only; no
 ///   neighbour is ever forced, since each other neighbour is reached at least as cheaply
 ///   through one of the two orthogonal cells the diagonal step required to be free;
-/// - arriving straight along x with sign sx: (sx, 0), and for each side sy where (x, y + sy) is
-///   free and (x - sx, y + sy) is blocked, the forced (0, sy) and (sx, sy); along y the same
-///   with the axes swapped. A diagonal successor is only followed when its step is legal.
+/// - arriving straight along x with sign sx: (sx, 0), and the forced directions of
+///   jps_forced_directions; along y the same with the axes swapped. A diagonal successor is
+///   only followed when its step is legal.
 ///
 /// `reciprocal` is width_reciprocal(width): the parent's cell is found without a division.
-template<typename Cell>
-[[nodiscard]] PATHFINDER_HOT_INLINE std::uint8_t jps_successor_directions(const Cell *cells, std::int32_t stride,
+/// `free(ox, oy)` says whether (x + ox, y + oy) is free: JPS reads its bit rows, which the scans
+/// keep warm in the cache, JPS+ the cells.
+template<typename Free>
+[[nodiscard]] PATHFINDER_HOT_INLINE std::uint8_t jps_successor_directions(std::int32_t x, std::int32_t y, cell_id parent,
                                                                           std::int32_t width, std::uint64_t reciprocal,
-                                                                          std::int32_t x, std::int32_t y,
-                                                                          cell_id parent) noexcept {
+                                                                          const Free &free) noexcept {
     if (parent == invalid_cell) { return 0xFF; }
     const point from = cell_of(parent, width, reciprocal);
     const std::int32_t dx = x - from.x;
     const std::int32_t dy = y - from.y;
     const std::int32_t ax = std::abs(dx), ay = std::abs(dy);
-    const std::int32_t sx = dx > 0 ? 1 : (dx < 0 ? -1 : 0), sy = dy > 0 ? 1 : (dy < 0 ? -1 : 0);
-    if (ax == ay) {
-        return static_cast<std::uint8_t>((1u << jps_direction_index(sx, 0)) | (1u << jps_direction_index(0, sy)) |
-                                         (1u << jps_direction_index(sx, sy)));
+    if (ax == ay) { // diagonal: (sx, 0), (0, sy), (sx, sy)
+        if (dx > 0) { return dy < 0 ? dir_east | dir_north | dir_north_east : dir_east | dir_south | dir_south_east; }
+        return dy > 0 ? dir_west | dir_south | dir_south_west : dir_west | dir_north | dir_north_west;
     }
-    const Cell *here = cells + static_cast<std::ptrdiff_t>(y + 1) * stride + (x + 1);
-    unsigned dirs = 0;
     if (ax > ay) { // straight along x
-        dirs = 1u << jps_direction_index(sx, 0);
-        for (std::int32_t side = -1; side <= 1; side += 2) {
-            if (here[side * stride] != 0 && here[side * stride - sx] == 0) {
-                dirs |= (1u << jps_direction_index(0, side)) | (1u << jps_direction_index(sx, side));
-            }
-        }
-    } else { // straight along y
-        dirs = 1u << jps_direction_index(0, sy);
-        for (std::int32_t side = -1; side <= 1; side += 2) {
-            if (here[side] != 0 && here[side - sy * stride] == 0) {
-                dirs |= (1u << jps_direction_index(side, 0)) | (1u << jps_direction_index(side, sy));
-            }
-        }
+        const std::int32_t sx = dx > 0 ? 1 : -1;
+        return static_cast<std::uint8_t>((sx > 0 ? dir_east : dir_west) | jps_forced_directions(sx, 0, free));
     }
-    return static_cast<std::uint8_t>(dirs);
+    const std::int32_t sy = dy > 0 ? 1 : -1; // straight along y
+    return static_cast<std::uint8_t>((sy > 0 ? dir_south : dir_north) | jps_forced_directions(0, sy, free));
 }
+
+/// The cells around a padded cell, for jps_successor_directions and jps_forced_directions.
+template<typename Cell>
+struct cells_around {
+    const Cell *here;    ///< The padded cell.
+    std::int32_t stride; ///< Row stride of the padded array.
+
+    /// True when the cell at offset (ox, oy) is free.
+    [[nodiscard]] PATHFINDER_HOT_INLINE bool operator()(std::int32_t ox, std::int32_t oy) const noexcept {
+        return here[static_cast<std::ptrdiff_t>(oy) * stride + ox] != 0;
+    }
+};
 
 /// True when the diagonal step (sx, sy) from the padded cell `here` is legal without corner
 /// cutting: the target and both orthogonal cells free.
@@ -5833,7 +7448,8 @@ struct jps_policy {
         // Everything the jumps read, copied to locals: the visits store to the search's arrays,
         // which the compiler cannot tell apart from this policy's members and the bit rows.
         const jump_view v = view();
-        const std::uint8_t dirs = successor_directions(v, x, y, parent);
+        const std::uint8_t dirs =
+            jps_successor_directions(x, y, parent, width, width_reciprocal, bits_around{v.row_bits, v.row_words, x, y});
         if ((dirs & dir_north) != 0) { straight<0, -1>(v, x, y, 0u, visit); }
         if ((dirs & dir_east) != 0) { straight<1, 0>(v, x, y, 0u, visit); }
         if ((dirs & dir_south) != 0) { straight<0, 1>(v, x, y, 0u, visit); }
@@ -5876,49 +7492,21 @@ private:
                          goal.y};
     }
 
-    /// True when padded bit `bit` of the row starting at `row` is set (the cell is free).
-    [[nodiscard]] static PATHFINDER_HOT_INLINE bool bit_set(const std::uint64_t *row, std::int32_t bit) noexcept {
-        return ((row[static_cast<std::size_t>(bit) / 64] >> (static_cast<unsigned>(bit) % 64)) & 1u) != 0;
-    }
+    /// The cells around (x, y) as read from the row bits (a few kilobytes, warm in the cache
+    /// from the scans, rather than the cells), for jps_successor_directions.
+    struct bits_around {
+        const std::uint64_t *row_bits; ///< Row-major bits, padded row -1 first.
+        std::size_t row_words;         ///< Words per row there.
+        std::int32_t x;                ///< Column of the cell asked about.
+        std::int32_t y;                ///< Row of the cell asked about.
 
-    /// jps_successor_directions on the bit rows.
-    [[nodiscard]] PATHFINDER_HOT_INLINE std::uint8_t successor_directions(const jump_view &v, std::int32_t x,
-                                                                        std::int32_t y, cell_id parent) const noexcept {
-        if (parent == invalid_cell) { return 0xFF; }
-        const point from = cell_of(parent, width, width_reciprocal);
-        const std::int32_t dx = x - from.x;
-        const std::int32_t dy = y - from.y;
-        const std::int32_t ax = std::abs(dx), ay = std::abs(dy);
-        if (ax == ay) { // diagonal: (sx, 0), (0, sy), (sx, sy)
-            if (dx > 0) { return dy < 0 ? dir_east | dir_north | dir_north_east : dir_east | dir_south | dir_south_east; }
-            return dy > 0 ? dir_west | dir_south | dir_south_west : dir_west | dir_north | dir_north_west;
+        /// True when the cell at offset (ox, oy) is free.
+        [[nodiscard]] PATHFINDER_HOT_INLINE bool operator()(std::int32_t ox, std::int32_t oy) const noexcept {
+            const std::uint64_t *row = row_bits + static_cast<std::size_t>(y + oy + 1) * row_words;
+            const auto bit = static_cast<std::size_t>(x + ox + 1);
+            return ((row[bit / 64] >> (bit % 64)) & 1u) != 0;
         }
-        // The forced-neighbour tests read the bit rows (a few kilobytes, warm in the cache from
-        // the scans) rather than the cells.
-        unsigned dirs = 0;
-        if (ax > ay) { // straight along x: rows y - 1 and y + 1, bits of x and x - sx
-            const std::size_t words = v.row_words;
-            const std::uint64_t *above = v.row_bits + static_cast<std::size_t>(y) * words;
-            const std::uint64_t *below = above + 2 * words;
-            const std::int32_t at = x + 1, behind = dx > 0 ? x : x + 2;
-            dirs = dx > 0 ? dir_east : dir_west;
-            if (bit_set(above, at) && !bit_set(above, behind)) {
-                dirs |= dir_north | (dx > 0 ? dir_north_east : dir_north_west);
-            }
-            if (bit_set(below, at) && !bit_set(below, behind)) {
-                dirs |= dir_south | (dx > 0 ? dir_south_east : dir_south_west);
-            }
-        } else { // straight along y: columns x - 1 and x + 1, bits of y and y - sy
-            const std::size_t words = v.column_words;
-            const std::uint64_t *left = v.column_bits + static_cast<std::size_t>(x) * words;
-            const std::uint64_t *right = left + 2 * words;
-            const std::int32_t at = y + 1, behind = dy > 0 ? y : y + 2;
-            dirs = dy > 0 ? dir_south : dir_north;
-            if (bit_set(left, at) && !bit_set(left, behind)) { dirs |= dir_west | (dy > 0 ? dir_south_west : dir_north_west); }
-            if (bit_set(right, at) && !bit_set(right, behind)) { dirs |= dir_east | (dy > 0 ? dir_south_east : dir_north_east); }
-        }
-        return static_cast<std::uint8_t>(dirs);
-    }
+    };
 
     /// Word offset of the line a straight jump from (x, y) scans: row y + 1 of the padded row
     /// bits for a horizontal jump, column x + 1 of the transposed bits for a vertical one.
@@ -6014,7 +7602,8 @@ private:
 };
 
 /// The driving code shared by basic_jps and basic_jps_plus: options, size and component
-/// checks, the weighted-map refusal, and optional expansion of the path to cell steps.
+/// checks, the weighted-map refusal, the stale-map check of their precomputed data, and optional
+/// expansion of the path to cell steps.
 template<typename Cell, typename Options>
 class jump_searcher_base {
 public:
@@ -6053,6 +7642,20 @@ protected:
         return true;
     }
 
+    /// True when the precomputed data (JPS's bit copies, JPS+'s jump table) was built from the
+    /// map as it is now: the grid's revision and size are those mark_built() recorded.
+    [[nodiscard]] bool built_for_current_map() const noexcept {
+        return built_revision_ == map_->revision() && built_width_ == map_->width() &&
+               built_height_ == map_->height();
+    }
+
+    /// Records that the precomputed data now matches the map.
+    void mark_built() noexcept {
+        built_revision_ = map_->revision();
+        built_width_ = map_->width();
+        built_height_ = map_->height();
+    }
+
     /// Runs `policy` for up to `budget` expansions, then expands the path if asked.
     template<typename Policy>
     const search_result &run(const Policy &policy, std::uint64_t budget) {
@@ -6074,6 +7677,9 @@ protected:
     const connected_components *components_{nullptr};
     jps_error error_{jps_error::none};
     point goal_{};
+    std::uint64_t built_revision_{0};
+    std::int32_t built_width_{-1};
+    std::int32_t built_height_{-1};
 };
 
 } // namespace detail
@@ -6103,10 +7709,7 @@ public:
     /// Start == goal gives a one-cell path of cost 0; a blocked or off-map endpoint, or a
     /// weighted map, gives no_path.
     [[nodiscard]] const search_result &find_path(point start, point goal) {
-        if (this->map_->revision() != revision_ || this->map_->width() != bits_width_ ||
-            this->map_->height() != bits_height_) {
-            refresh();
-        }
+        if (!this->built_for_current_map()) { refresh(); }
         if (this->begin(start, goal)) { resume(this->options_.expansion_limit); }
         return this->state_.result();
     }
@@ -6126,16 +7729,11 @@ private:
     void refresh() {
         rows_.build(*this->map_, false);
         columns_.build(*this->map_, true);
-        revision_ = this->map_->revision();
-        bits_width_ = this->map_->width();
-        bits_height_ = this->map_->height();
+        this->mark_built();
     }
 
     detail::passability_bits rows_{};
     detail::passability_bits columns_{};
-    std::uint64_t revision_{0};
-    std::int32_t bits_width_{-1};
-    std::int32_t bits_height_{-1};
 };
 
 /// The JPS searcher for the default one-byte grid.
@@ -6215,15 +7813,14 @@ public:
         const auto free = [&](std::int32_t x, std::int32_t y) {
             return cells[static_cast<std::ptrdiff_t>(y + 1) * stride + (x + 1)] != 0;
         };
-        // Straight directions: (sx, sy) with a jump point test for the cell entered.
+        // Straight directions: (sx, sy) with the jump point test of the pruning rule (a forced
+        // direction) for the cell entered.
         const auto straight = [&](int dir, std::int32_t x, std::int32_t y) {
             const std::int32_t sx = jps_dx[dir], sy = jps_dy[dir];
             const std::int32_t nx = x + sx, ny = y + sy;
             if (!free(nx, ny)) { return std::int16_t{0}; }
-            const bool jump_point =
-                sy == 0 ? ((free(nx, ny - 1) && !free(x, ny - 1)) || (free(nx, ny + 1) && !free(x, ny + 1)))
-                        : ((free(nx - 1, ny) && !free(nx - 1, y)) || (free(nx + 1, ny) && !free(nx + 1, y)));
-            if (jump_point) { return std::int16_t{1}; }
+            const cells_around<Cell> around{cells + static_cast<std::ptrdiff_t>(ny + 1) * stride + (nx + 1), stride};
+            if (jps_forced_directions(sx, sy, around) != 0) { return std::int16_t{1}; }
             const std::int16_t next = at(nx, ny, dir);
             return static_cast<std::int16_t>(next > 0 ? next + 1 : next - 1);
         };
@@ -6313,7 +7910,8 @@ struct jps_plus_policy {
         // What the walks read, copied to locals: the visits store to the search's arrays, which
         // the compiler cannot tell apart from this policy's members.
         const table_view v{static_cast<std::ptrdiff_t>(width) * 8, goal.x, goal.y};
-        const std::uint8_t dirs = jps_successor_directions(cells, stride, width, width_reciprocal, x, y, parent);
+        const cells_around<Cell> around{cells + static_cast<std::ptrdiff_t>(y + 1) * stride + (x + 1), stride};
+        const std::uint8_t dirs = jps_successor_directions(x, y, parent, width, width_reciprocal, around);
         const std::int16_t *here = table->cell(x, y);
         if ((dirs & dir_north) != 0) { straight<0, -1>(v, here, x, y, 0u, visit); }
         if ((dirs & dir_east) != 0) { straight<1, 0>(v, here, x, y, 0u, visit); }
@@ -6429,18 +8027,14 @@ public:
         stats_.bytes = fits_ ? table_.bytes() : 0;
         stats_.revision = map.revision();
         ++stats_.builds;
-        table_width_ = map.width();
-        table_height_ = map.height();
+        this->mark_built();
     }
 
     /// Time and memory of the latest build.
     [[nodiscard]] const precompute_stats &stats() const noexcept { return stats_; }
 
     /// True when the table matches the map's current revision and size.
-    [[nodiscard]] bool current() const noexcept {
-        return stats_.revision == this->map_->revision() && table_width_ == this->map_->width() &&
-               table_height_ == this->map_->height();
-    }
+    [[nodiscard]] bool current() const noexcept { return this->built_for_current_map(); }
 
     /// Searches from `start` to `goal`, expanding at most options().expansion_limit nodes.
     /// Start == goal gives a one-cell path of cost 0; a blocked or off-map endpoint gives
@@ -6473,8 +8067,6 @@ private:
     detail::jump_table table_{};
     precompute_stats stats_{};
     bool fits_{false};
-    std::int32_t table_width_{-1};
-    std::int32_t table_height_{-1};
 };
 
 /// The JPS+ searcher for the default one-byte grid.

@@ -87,8 +87,13 @@
 /// Forces inlining of the few small functions on a search's hot path (heap operations, the
 /// neighbour expansion). Compilers stop inlining once a translation unit has grown large, as
 /// an engine's or a benchmark's does, and the search then runs markedly slower; this keeps its
-/// speed independent of what else the unit contains.
-#if defined(__GNUC__) || defined(__clang__)
+/// speed independent of what else the unit contains. Forced inlining roughly doubles the time
+/// to compile a search instantiation: define PATHFINDER_NO_HOT_INLINE (before including
+/// pathfinder, or with -DPATHFINDER_NO_HOT_INLINE) to make it plain `inline` where compile time
+/// matters more than speed, as in test builds. Results are the same either way.
+#if defined(PATHFINDER_NO_HOT_INLINE)
+#define PATHFINDER_HOT_INLINE inline
+#elif defined(__GNUC__) || defined(__clang__)
 #define PATHFINDER_HOT_INLINE __attribute__((always_inline)) inline
 #elif defined(_MSC_VER)
 #define PATHFINDER_HOT_INLINE __forceinline
@@ -828,26 +833,50 @@ struct ascii_map {
     return cost <= 9 ? static_cast<char>('0' + cost) : '\0';
 }
 
+/// `map` drawn for a terminal, with `path` marked '*' and the start and goal as 'S' and 'G': the
+/// ASCII format's symbols, '+' for costs above 9 and 'X' for every hazard (so it always has a
+/// form, unlike write_ascii_map; it is for looking at, not for reading back). Points off the map
+/// are ignored.
+[[nodiscard]] inline std::string render_ascii(const grid &map, const std::vector<point> &path = {},
+                                              std::optional<point> start = std::nullopt,
+                                              std::optional<point> goal = std::nullopt) {
+    std::string text;
+    text.reserve(static_cast<std::size_t>(map.width() + 1) * static_cast<std::size_t>(map.height()));
+    for (std::int32_t y = 0; y < map.height(); ++y) {
+        for (std::int32_t x = 0; x < map.width(); ++x) {
+            const auto cost = map.cost(x, y);
+            text.push_back(cost == grid::blocked ? '#'
+                           : map.hazard(x, y)   ? 'X'
+                           : cost == 1          ? '.'
+                           : cost <= 9          ? static_cast<char>('0' + cost)
+                                                : '+');
+        }
+        text.push_back('\n');
+    }
+    const auto mark = [&](point p, char symbol) {
+        if (!map.contains(p)) { return; }
+        text[static_cast<std::size_t>(p.y) * static_cast<std::size_t>(map.width() + 1) + static_cast<std::size_t>(p.x)] = symbol;
+    };
+    for (const point p : path) { mark(p, '*'); }
+    if (start) { mark(*start, 'S'); }
+    if (goal) { mark(*goal, 'G'); }
+    return text;
+}
+
 #if PATHFINDER_HAS_EXCEPTIONS
 /// Reads an ASCII map; throws parse_error naming file, line and column.
 [[nodiscard]] inline ascii_map read_ascii_map(std::istream &in, std::string_view file = "<stream>",
                                               read_options limits = {}) {
-    auto result = try_read_ascii_map(in, file, limits);
-    if (!result) { throw parse_error{result.error()}; }
-    return std::move(result).value();
+    return value_or_throw(try_read_ascii_map(in, file, limits));
 }
 /// Reads an ASCII map from text in memory; throws parse_error.
 [[nodiscard]] inline ascii_map parse_ascii_map(std::string_view text, std::string_view file = "<string>",
                                                read_options limits = {}) {
-    auto result = try_parse_ascii_map(text, file, limits);
-    if (!result) { throw parse_error{result.error()}; }
-    return std::move(result).value();
+    return value_or_throw(try_parse_ascii_map(text, file, limits));
 }
 /// Loads an ASCII map file; throws parse_error.
 [[nodiscard]] inline ascii_map load_ascii_map(const std::filesystem::path &path, read_options limits = {}) {
-    auto result = try_load_ascii_map(path, limits);
-    if (!result) { throw parse_error{result.error()}; }
-    return std::move(result).value();
+    return value_or_throw(try_load_ascii_map(path, limits));
 }
 
 /// Writes `map` in the ASCII format (comments first). Throws std::invalid_argument when a cell
@@ -2152,29 +2181,21 @@ using scaled_map_cache = basic_scaled_map_cache<>;
 /// Reads a MovingAI `.map`; throws parse_error.
 [[nodiscard]] inline grid read_movingai_map(std::istream &in, std::string_view file = "<stream>",
                                             movingai_options options = {}, read_options limits = {}) {
-    auto result = try_read_movingai_map(in, file, options, limits);
-    if (!result) { throw parse_error{result.error()}; }
-    return std::move(result).value();
+    return value_or_throw(try_read_movingai_map(in, file, options, limits));
 }
 /// Loads a MovingAI `.map` file; throws parse_error.
 [[nodiscard]] inline grid load_movingai_map(const std::filesystem::path &path, movingai_options options = {},
                                             read_options limits = {}) {
-    auto result = try_load_movingai_map(path, options, limits);
-    if (!result) { throw parse_error{result.error()}; }
-    return std::move(result).value();
+    return value_or_throw(try_load_movingai_map(path, options, limits));
 }
 /// Reads a `.scen`; throws parse_error.
 [[nodiscard]] inline scenario read_scenario(std::istream &in, std::string_view file = "<stream>",
                                             read_options limits = {}) {
-    auto result = try_read_scenario(in, file, limits);
-    if (!result) { throw parse_error{result.error()}; }
-    return std::move(result).value();
+    return value_or_throw(try_read_scenario(in, file, limits));
 }
 /// Loads a `.scen` file; throws parse_error.
 [[nodiscard]] inline scenario load_scenario(const std::filesystem::path &path, read_options limits = {}) {
-    auto result = try_load_scenario(path, limits);
-    if (!result) { throw parse_error{result.error()}; }
-    return std::move(result).value();
+    return value_or_throw(try_load_scenario(path, limits));
 }
 #endif
 
@@ -2247,9 +2268,7 @@ struct loaded_map {
 /// Loads a map file of either format; throws parse_error naming file, line and column.
 [[nodiscard]] inline loaded_map load_map(const std::filesystem::path &path, movingai_options options = {},
                                          read_options limits = {}) {
-    auto result = try_load_map(path, options, limits);
-    if (!result) { throw parse_error{result.error()}; }
-    return std::move(result).value();
+    return value_or_throw(try_load_map(path, options, limits));
 }
 #endif
 
@@ -2268,6 +2287,7 @@ struct loaded_map {
 
 #include <cstdint>
 #include <limits>
+#include <utility>
 #include <vector>
 
 // (../config/config.hpp: already included)
@@ -2545,6 +2565,25 @@ template<typename Heuristic>
 struct integral_heuristic<Heuristic, std::void_t<decltype(std::declval<const Heuristic &>().integral(0, 0))>>
     : std::true_type {};
 
+/// True for heuristics whose integer values depend on a run-time choice: they say so through
+/// `bool integer_valued() const`.
+template<typename Heuristic, typename = void>
+struct run_time_integral : std::false_type {};
+template<typename Heuristic>
+struct run_time_integral<Heuristic, std::void_t<decltype(std::declval<const Heuristic &>().integer_valued())>>
+    : std::true_type {};
+
+/// True when `heuristic` has integer values (then `integral` gives them).
+template<typename Heuristic>
+[[nodiscard]] constexpr bool integer_valued(const Heuristic &heuristic) noexcept {
+    if constexpr (run_time_integral<Heuristic>::value) {
+        return heuristic.integer_valued();
+    } else {
+        (void)heuristic;
+        return integral_heuristic<Heuristic>::value;
+    }
+}
+
 /// The one search loop of pathfinder: best-first search over a grid, generic over an expansion
 /// policy (which successors a node has and what each step costs) and a heuristic. A*,
 /// Dijkstra (zero heuristic), weighted A* and JPS are all this loop with different arguments.
@@ -2603,10 +2642,12 @@ public:
     template<typename Policy, typename Heuristic>
     search_status run(const Policy &policy, const Heuristic &heuristic, double weight,
                       std::uint64_t max_expansions) {
-        // Orthogonal steps, an integer heuristic and weight 1: g and f are integers, and a loop
-        // compiled for that case computes them without floating point.
+        // Orthogonal steps, an integer-valued heuristic and weight 1: g and f are integers, and a
+        // loop compiled for that case computes them without floating point.
         if constexpr (orthogonal_integer_steps<Policy>::value && integral_heuristic<Heuristic>::value) {
-            if (weight == 1.0) { return run_loop<true>(policy, heuristic, weight, max_expansions); }
+            if (weight == 1.0 && integer_valued(heuristic)) {
+                return run_loop<true>(policy, heuristic, weight, max_expansions);
+            }
         }
         return run_loop<false>(policy, heuristic, weight, max_expansions);
     }
@@ -2716,9 +2757,9 @@ private:
                               if (next_stamp == open_mark && next_g >= exact_cost(next.orth, next.diag)) { return; }
                               next = search_node{next_orth, next_diag, current};
                               next_stamp = open_mark;
-                              const auto h = heuristic.parts(std::abs(nx - gx), std::abs(ny - gy));
+                              const auto estimate = heuristic.parts(std::abs(nx - gx), std::abs(ny - gy));
                               const open_entry entry = open_entry::make(
-                                  exact_cost(next_orth + weight * h.first, next_diag + weight * h.second),
+                                  exact_cost(next_orth + weight * estimate.first, next_diag + weight * estimate.second),
                                   next_g, nx, ny);
                               offer(entry);
                           });
@@ -2753,7 +2794,8 @@ private:
         done_ = true;
         auto &path = result_.path;
         path.clear();
-        for (cell_id at = dense(goal_.x, goal_.y); at != invalid_cell; at = nodes_[at].parent) {
+        // Cell ids fit cell_id: maps hold at most max_grid_cells cells.
+        for (auto at = static_cast<cell_id>(dense(goal_.x, goal_.y)); at != invalid_cell; at = nodes_[at].parent) {
             path.push_back(point{static_cast<std::int32_t>(at % static_cast<cell_id>(width_)),
                                  static_cast<std::int32_t>(at / static_cast<cell_id>(width_))});
         }
@@ -2943,28 +2985,35 @@ namespace detail {
 
 /// Expansion policy of plain grid search: the 4 or 8 neighbours, entering cost from the cell,
 /// diagonals sqrt(2) times that, corner rule as configured. Reads the padded cell array, so no
-/// neighbour needs a bounds check.
-template<typename Cell, bool Eight, bool CutCorners, bool Weighted>
+/// neighbour needs a bounds check. The step cost is the entered cell's value on every map: a
+/// uniform map holds 1 in every free cell (basic_grid::weighted), so one compiled loop serves
+/// weighted and uniform maps with the same results. The corner rule is a run-time count too: the
+/// test is one comparison either way, and it halves the loops an A* instantiation compiles.
+template<typename Cell, bool Eight>
 struct grid_neighbours {
     /// 4-connected: every step is orthogonal, so the search can keep integer costs.
     static constexpr bool orthogonal_steps = !Eight;
-    const Cell *cells;
-    std::int32_t stride;
+    const Cell *cells;   ///< Padded cell array of the map.
+    std::int32_t stride; ///< Its row stride.
+    /// Free orthogonal neighbours a diagonal step needs: 2 without corner cutting, 1 with.
+    std::uint32_t diagonal_sides{2};
 
+    /// Calls `visit(nx, ny, orth, diag)` for each neighbour of (x, y) that may be entered.
     template<typename Visit>
     PATHFINDER_HOT_INLINE void expand(std::int32_t x, std::int32_t y, cell_id /*parent*/, Visit &&visit) const {
         const Cell *here = cells + static_cast<std::ptrdiff_t>(y + 1) * stride + (x + 1);
         const Cell up = here[-stride], right = here[1], down = here[stride], left = here[-1];
-        const auto cost = [](Cell c) { return Weighted ? static_cast<std::uint32_t>(c) : 1u; };
+        const auto cost = [](Cell c) { return static_cast<std::uint32_t>(c); };
         if (up != 0) { visit(x, y - 1, cost(up), 0u); }
         if (right != 0) { visit(x + 1, y, cost(right), 0u); }
         if (down != 0) { visit(x, y + 1, cost(down), 0u); }
         if (left != 0) { visit(x - 1, y, cost(left), 0u); }
         if constexpr (Eight) {
+            const std::uint32_t need = diagonal_sides;
             const auto diagonal = [&](Cell side_a, Cell side_b, Cell target, std::int32_t nx, std::int32_t ny) {
                 if (target == 0) { return; }
-                const bool allowed = CutCorners ? (side_a != 0 || side_b != 0) : (side_a != 0 && side_b != 0);
-                if (allowed) { visit(nx, ny, 0u, cost(target)); }
+                const std::uint32_t sides = static_cast<std::uint32_t>(side_a != 0) + static_cast<std::uint32_t>(side_b != 0);
+                if (sides >= need) { visit(nx, ny, 0u, cost(target)); }
             };
             diagonal(up, right, here[1 - stride], x + 1, y - 1);
             diagonal(down, right, here[1 + stride], x + 1, y + 1);
@@ -2972,6 +3021,40 @@ struct grid_neighbours {
             diagonal(up, left, here[-1 - stride], x - 1, y - 1);
         }
     }
+};
+
+/// Manhattan, octile, Chebyshev and zero as one heuristic with run-time coefficients: with
+/// (hi, lo) the larger and the smaller of |dx| and |dy|, the estimate is a + b sqrt(2) with
+/// a = straight * hi + mixed * lo and b = diagonal * lo. Manhattan is (1, 1, 0), octile (1, -1, 1),
+/// Chebyshev (1, 0, 0), zero (0, 0, 0). The parts are the same integers, hence the same doubles,
+/// as those of the heuristic types, so the search's keys and results are the same; one compiled
+/// loop then serves the four instead of one loop each.
+struct linear_heuristic {
+    std::int32_t straight; ///< Coefficient of the larger offset in the rational part.
+    std::int32_t mixed;    ///< Coefficient of the smaller offset in the rational part.
+    std::int32_t diagonal; ///< Coefficient of the smaller offset in the sqrt(2) part.
+
+    /// The coefficients of `kind`, which must not be euclidean (automatic is resolved for `moves`).
+    [[nodiscard]] static constexpr linear_heuristic of(heuristic_kind kind, connectivity moves) noexcept {
+        switch (resolve(kind, moves)) {
+        case heuristic_kind::manhattan: return {1, 1, 0};
+        case heuristic_kind::chebyshev: return {1, 0, 0};
+        case heuristic_kind::zero: return {0, 0, 0};
+        default: return {1, -1, 1}; // octile
+        }
+    }
+    /// The estimate as (a, b), a + b sqrt(2).
+    [[nodiscard]] PATHFINDER_HOT_INLINE std::pair<double, double> parts(std::int32_t dx, std::int32_t dy) const noexcept {
+        const std::int32_t hi = dx > dy ? dx : dy, lo = dx > dy ? dy : dx;
+        return {static_cast<double>(straight * hi + mixed * lo), static_cast<double>(diagonal * lo)};
+    }
+    /// The estimate as an integer; exact when integer_valued().
+    [[nodiscard]] PATHFINDER_HOT_INLINE std::uint32_t integral(std::int32_t dx, std::int32_t dy) const noexcept {
+        const std::int32_t hi = dx > dy ? dx : dy, lo = dx > dy ? dy : dx;
+        return static_cast<std::uint32_t>(straight * hi + mixed * lo);
+    }
+    /// True when the estimate has no sqrt(2) part (manhattan, Chebyshev, zero).
+    [[nodiscard]] constexpr bool integer_valued() const noexcept { return diagonal == 0; }
 };
 
 } // namespace detail
@@ -3036,35 +3119,29 @@ public:
     }
 
 private:
-    template<bool Eight, bool Cut, bool Weighted>
-    void run_with(std::uint64_t budget) {
-        const detail::grid_neighbours<Cell, Eight, Cut, Weighted> policy{map_->padded_data(), map_->padded_width()};
-        const double w = options_.weight;
-        switch (resolve(options_.heuristic, options_.moves.connectivity)) {
-        case heuristic_kind::manhattan: state_.run(policy, heuristics::manhattan{}, w, budget); break;
-        case heuristic_kind::euclidean: state_.run(policy, heuristics::euclidean{}, w, budget); break;
-        case heuristic_kind::chebyshev: state_.run(policy, heuristics::chebyshev{}, w, budget); break;
-        case heuristic_kind::zero: state_.run(policy, heuristics::zero{}, w, budget); break;
-        default: state_.run(policy, heuristics::octile{}, w, budget); break;
-        }
-    }
-
-    template<bool Eight, bool Cut>
-    void run_weighted(std::uint64_t budget) {
-        if (map_->weighted()) {
-            run_with<Eight, Cut, true>(budget);
+    /// Runs the loop compiled for `policy`: one for the linear heuristics, one for zero
+    /// (Dijkstra, which then computes no estimate at all), one for euclidean.
+    template<typename Policy>
+    void run_with(const Policy &policy, std::uint64_t budget) {
+        const heuristic_kind kind = resolve(options_.heuristic, options_.moves.connectivity);
+        if (kind == heuristic_kind::zero) {
+            state_.run(policy, heuristics::zero{}, options_.weight, budget);
+        } else if (kind == heuristic_kind::euclidean) {
+            state_.run(policy, heuristics::euclidean{}, options_.weight, budget);
         } else {
-            run_with<Eight, Cut, false>(budget);
+            state_.run(policy, detail::linear_heuristic::of(kind, options_.moves.connectivity), options_.weight, budget);
         }
     }
 
+    /// The loops an instantiation compiles: per connectivity, one for the linear heuristics, one
+    /// for zero and one for euclidean, plus the integer loops of the 4-connected linear and zero
+    /// ones (see best_first_state::run): 8 in all. Corner rule and step costs are run-time values of the policy.
     void dispatch(std::uint64_t budget) {
         if (options_.moves.connectivity == connectivity::four) {
-            run_weighted<false, false>(budget);
-        } else if (options_.moves.corners == corner_rule::no_cutting) {
-            run_weighted<true, false>(budget);
+            run_with(detail::grid_neighbours<Cell, false>{map_->padded_data(), map_->padded_width()}, budget);
         } else {
-            run_weighted<true, true>(budget);
+            const std::uint32_t sides = options_.moves.corners == corner_rule::no_cutting ? 2u : 1u;
+            run_with(detail::grid_neighbours<Cell, true>{map_->padded_data(), map_->padded_width(), sides}, budget);
         }
     }
 
@@ -3320,7 +3397,7 @@ namespace detail {
 /// (x, y) is free, and the border (row 0, row height + 1, bit 0, bits width + 1 and up) is
 /// clear, so every scan stops on the map. `transposed` swaps the roles of x and y, so columns
 /// become rows and vertical scans are row scans too. Each row also has its stop words for both
-/// scan directions (stops_up, stops_down), which JPS scans instead of combining three rows.
+/// scan directions (stops_up, stops_down): the cells where a straight jump along the row ends.
 class passability_bits {
 public:
     /// Rebuilds the bits from `map`.
@@ -3348,13 +3425,14 @@ public:
     [[nodiscard]] const std::uint64_t *row(std::int32_t r) const noexcept {
         return bits_.data() + static_cast<std::size_t>(r + 1) * words_per_row_;
     }
-    /// Words of padded row `r` (-1 <= r <= rows) of the stops of scan_up: bit i is set where
-    /// scan_up on row r would stop (blocked in r, or forced from row r - 1 or r + 1). The border
-    /// rows -1 and rows are all set.
+    /// Words of padded row `r` (-1 <= r <= rows) of the stops of travel towards higher bits:
+    /// bit i is set where a straight jump along row r stops, the cell being blocked or having a
+    /// forced direction (jps_forced_directions: free in row r - 1 or r + 1 after a blocked bit).
+    /// The border rows -1 and rows are all set.
     [[nodiscard]] const std::uint64_t *stops_up(std::int32_t r) const noexcept {
         return stops_up_.data() + static_cast<std::size_t>(r + 1) * words_per_row_;
     }
-    /// The same for scan_down.
+    /// The same for travel towards lower bits (free in a side row before a blocked bit).
     [[nodiscard]] const std::uint64_t *stops_down(std::int32_t r) const noexcept {
         return stops_down_.data() + static_cast<std::size_t>(r + 1) * words_per_row_;
     }
@@ -3365,51 +3443,10 @@ public:
         return (bits_.size() + stops_up_.size() + stops_down_.size()) * sizeof(std::uint64_t);
     }
 
-    /// From bit `from` upwards in the row `mid` (with neighbour rows `side_a`, `side_b`), the
-    /// first bit that is blocked in `mid` or forced for travel towards higher bits: free in a
-    /// side row whose previous bit is blocked. Terminates because the border bits are clear.
-    [[nodiscard]] PATHFINDER_HOT_INLINE std::int32_t scan_up(const std::uint64_t *mid, const std::uint64_t *side_a,
-                                       const std::uint64_t *side_b, std::int32_t from) const noexcept {
-        std::size_t k = static_cast<std::size_t>(from) / 64;
-        std::uint64_t carry_a = k > 0 ? side_a[k - 1] >> 63 : 0;
-        std::uint64_t carry_b = k > 0 ? side_b[k - 1] >> 63 : 0;
-        std::uint64_t mask = ~std::uint64_t{0} << (static_cast<unsigned>(from) % 64);
-        for (;;) {
-            const std::uint64_t a = side_a[k], b = side_b[k];
-            const std::uint64_t stop =
-                (~mid[k] | (a & ~((a << 1) | carry_a)) | (b & ~((b << 1) | carry_b))) & mask;
-            if (stop != 0) { return static_cast<std::int32_t>(k * 64) + lowest_bit(stop); }
-            carry_a = a >> 63;
-            carry_b = b >> 63;
-            mask = ~std::uint64_t{0};
-            ++k;
-        }
-    }
-
-    /// Mirror of scan_up: from bit `from` downwards, the first bit blocked in `mid` or free in a
-    /// side row whose next bit is blocked.
-    [[nodiscard]] PATHFINDER_HOT_INLINE std::int32_t scan_down(const std::uint64_t *mid, const std::uint64_t *side_a,
-                                         const std::uint64_t *side_b, std::int32_t from) const noexcept {
-        std::size_t k = static_cast<std::size_t>(from) / 64;
-        std::uint64_t carry_a = k + 1 < words_per_row_ ? side_a[k + 1] << 63 : 0;
-        std::uint64_t carry_b = k + 1 < words_per_row_ ? side_b[k + 1] << 63 : 0;
-        const unsigned top = static_cast<unsigned>(from) % 64;
-        std::uint64_t mask = top == 63 ? ~std::uint64_t{0} : (std::uint64_t{1} << (top + 1)) - 1;
-        for (;;) {
-            const std::uint64_t a = side_a[k], b = side_b[k];
-            const std::uint64_t stop =
-                (~mid[k] | (a & ~((a >> 1) | carry_a)) | (b & ~((b >> 1) | carry_b))) & mask;
-            if (stop != 0) { return static_cast<std::int32_t>(k * 64) + highest_bit(stop); }
-            carry_a = a << 63;
-            carry_b = b << 63;
-            mask = ~std::uint64_t{0};
-            --k;
-        }
-    }
-
 private:
-    /// Fills stops_up_ and stops_down_ from bits_ (`across` rows between the borders): the stop
-    /// words of scan_up and scan_down, so a scan reads one word per 64 cells instead of three.
+    /// Fills stops_up_ and stops_down_ from bits_ (`across` rows between the borders): the
+    /// jump point test of jps_forced_directions for 64 cells a word, with the carries between
+    /// words, so a jump reads one word per 64 cells instead of three.
     void build_stops(std::int32_t across) {
         const std::size_t n = words_per_row_;
         stops_up_.assign(bits_.size(), ~std::uint64_t{0});
@@ -3477,54 +3514,74 @@ inline constexpr std::int32_t jps_dy[8] = {-1, 0, 1, 0, -1, 1, 1, -1};
     return point{static_cast<std::int32_t>(column), static_cast<std::int32_t>(row)};
 }
 
-/// The directions JPS explores from (x, y) under 8-connectivity without corner cutting, given
-/// the parent (invalid_cell for the start: all eight). The arrival direction is that of the last
-/// segment: a segment is diagonal steps then straight ones, so the larger offset's axis wins
-/// and equal offsets mean a diagonal.
+/// The forced directions at a cell entered by the straight step (sx, sy) (one of them 0): for
+/// each side where the neighbour beside the cell is free and the one beside the cell behind it
+/// is blocked, the side direction and the diagonal forward to that side. `free(ox, oy)` says
+/// whether the cell at offset (ox, oy) from the entered cell is free. A cell with a forced
+/// direction is a jump point of straight travel: JPS's stop words (passability_bits) are this
+/// test for 64 cells a word, JPS+'s jump table (jump_table::build) asks it cell by cell.
+template<typename Free>
+[[nodiscard]] PATHFINDER_HOT_INLINE unsigned jps_forced_directions(std::int32_t sx, std::int32_t sy,
+                                                                   const Free &free) noexcept {
+    unsigned dirs = 0;
+    if (sy == 0) { // along x: the cells above and below, here and behind
+        if (free(0, -1) && !free(-sx, -1)) { dirs |= dir_north | (sx > 0 ? dir_north_east : dir_north_west); }
+        if (free(0, 1) && !free(-sx, 1)) { dirs |= dir_south | (sx > 0 ? dir_south_east : dir_south_west); }
+    } else { // along y: the cells left and right, here and behind
+        if (free(-1, 0) && !free(-1, -sy)) { dirs |= dir_west | (sy > 0 ? dir_south_west : dir_north_west); }
+        if (free(1, 0) && !free(1, -sy)) { dirs |= dir_east | (sy > 0 ? dir_south_east : dir_north_east); }
+    }
+    return dirs;
+}
+
+/// The pruning rule of JPS and JPS+: the directions explored from (x, y) under 8-connectivity
+/// without corner cutting, given the parent (invalid_cell for the start: all eight). The arrival
+/// direction is that of the last segment: a segment is diagonal steps then straight ones, so the
+/// larger offset's axis wins and equal offsets mean a diagonal.
 ///
 /// Pruning rules for this corner rule (derived for it; the 2011 paper allowed corner cutting):
 /// - arriving diagonally (sx, sy): the natural successors (sx, 0), (0, sy), (sx, sy) only; no
 ///   neighbour is ever forced, since each other neighbour is reached at least as cheaply
 ///   through one of the two orthogonal cells the diagonal step required to be free;
-/// - arriving straight along x with sign sx: (sx, 0), and for each side sy where (x, y + sy) is
-///   free and (x - sx, y + sy) is blocked, the forced (0, sy) and (sx, sy); along y the same
-///   with the axes swapped. A diagonal successor is only followed when its step is legal.
+/// - arriving straight along x with sign sx: (sx, 0), and the forced directions of
+///   jps_forced_directions; along y the same with the axes swapped. A diagonal successor is
+///   only followed when its step is legal.
 ///
 /// `reciprocal` is width_reciprocal(width): the parent's cell is found without a division.
-template<typename Cell>
-[[nodiscard]] PATHFINDER_HOT_INLINE std::uint8_t jps_successor_directions(const Cell *cells, std::int32_t stride,
+/// `free(ox, oy)` says whether (x + ox, y + oy) is free: JPS reads its bit rows, which the scans
+/// keep warm in the cache, JPS+ the cells.
+template<typename Free>
+[[nodiscard]] PATHFINDER_HOT_INLINE std::uint8_t jps_successor_directions(std::int32_t x, std::int32_t y, cell_id parent,
                                                                           std::int32_t width, std::uint64_t reciprocal,
-                                                                          std::int32_t x, std::int32_t y,
-                                                                          cell_id parent) noexcept {
+                                                                          const Free &free) noexcept {
     if (parent == invalid_cell) { return 0xFF; }
     const point from = cell_of(parent, width, reciprocal);
     const std::int32_t dx = x - from.x;
     const std::int32_t dy = y - from.y;
     const std::int32_t ax = std::abs(dx), ay = std::abs(dy);
-    const std::int32_t sx = dx > 0 ? 1 : (dx < 0 ? -1 : 0), sy = dy > 0 ? 1 : (dy < 0 ? -1 : 0);
-    if (ax == ay) {
-        return static_cast<std::uint8_t>((1u << jps_direction_index(sx, 0)) | (1u << jps_direction_index(0, sy)) |
-                                         (1u << jps_direction_index(sx, sy)));
+    if (ax == ay) { // diagonal: (sx, 0), (0, sy), (sx, sy)
+        if (dx > 0) { return dy < 0 ? dir_east | dir_north | dir_north_east : dir_east | dir_south | dir_south_east; }
+        return dy > 0 ? dir_west | dir_south | dir_south_west : dir_west | dir_north | dir_north_west;
     }
-    const Cell *here = cells + static_cast<std::ptrdiff_t>(y + 1) * stride + (x + 1);
-    unsigned dirs = 0;
     if (ax > ay) { // straight along x
-        dirs = 1u << jps_direction_index(sx, 0);
-        for (std::int32_t side = -1; side <= 1; side += 2) {
-            if (here[side * stride] != 0 && here[side * stride - sx] == 0) {
-                dirs |= (1u << jps_direction_index(0, side)) | (1u << jps_direction_index(sx, side));
-            }
-        }
-    } else { // straight along y
-        dirs = 1u << jps_direction_index(0, sy);
-        for (std::int32_t side = -1; side <= 1; side += 2) {
-            if (here[side] != 0 && here[side - sy * stride] == 0) {
-                dirs |= (1u << jps_direction_index(side, 0)) | (1u << jps_direction_index(side, sy));
-            }
-        }
+        const std::int32_t sx = dx > 0 ? 1 : -1;
+        return static_cast<std::uint8_t>((sx > 0 ? dir_east : dir_west) | jps_forced_directions(sx, 0, free));
     }
-    return static_cast<std::uint8_t>(dirs);
+    const std::int32_t sy = dy > 0 ? 1 : -1; // straight along y
+    return static_cast<std::uint8_t>((sy > 0 ? dir_south : dir_north) | jps_forced_directions(0, sy, free));
 }
+
+/// The cells around a padded cell, for jps_successor_directions and jps_forced_directions.
+template<typename Cell>
+struct cells_around {
+    const Cell *here;    ///< The padded cell.
+    std::int32_t stride; ///< Row stride of the padded array.
+
+    /// True when the cell at offset (ox, oy) is free.
+    [[nodiscard]] PATHFINDER_HOT_INLINE bool operator()(std::int32_t ox, std::int32_t oy) const noexcept {
+        return here[static_cast<std::ptrdiff_t>(oy) * stride + ox] != 0;
+    }
+};
 
 /// True when the diagonal step (sx, sy) from the padded cell `here` is legal without corner
 /// cutting: the target and both orthogonal cells free.
@@ -3554,7 +3611,8 @@ struct jps_policy {
         // Everything the jumps read, copied to locals: the visits store to the search's arrays,
         // which the compiler cannot tell apart from this policy's members and the bit rows.
         const jump_view v = view();
-        const std::uint8_t dirs = successor_directions(v, x, y, parent);
+        const std::uint8_t dirs =
+            jps_successor_directions(x, y, parent, width, width_reciprocal, bits_around{v.row_bits, v.row_words, x, y});
         if ((dirs & dir_north) != 0) { straight<0, -1>(v, x, y, 0u, visit); }
         if ((dirs & dir_east) != 0) { straight<1, 0>(v, x, y, 0u, visit); }
         if ((dirs & dir_south) != 0) { straight<0, 1>(v, x, y, 0u, visit); }
@@ -3597,49 +3655,21 @@ private:
                          goal.y};
     }
 
-    /// True when padded bit `bit` of the row starting at `row` is set (the cell is free).
-    [[nodiscard]] static PATHFINDER_HOT_INLINE bool bit_set(const std::uint64_t *row, std::int32_t bit) noexcept {
-        return ((row[static_cast<std::size_t>(bit) / 64] >> (static_cast<unsigned>(bit) % 64)) & 1u) != 0;
-    }
+    /// The cells around (x, y) as read from the row bits (a few kilobytes, warm in the cache
+    /// from the scans, rather than the cells), for jps_successor_directions.
+    struct bits_around {
+        const std::uint64_t *row_bits; ///< Row-major bits, padded row -1 first.
+        std::size_t row_words;         ///< Words per row there.
+        std::int32_t x;                ///< Column of the cell asked about.
+        std::int32_t y;                ///< Row of the cell asked about.
 
-    /// jps_successor_directions on the bit rows.
-    [[nodiscard]] PATHFINDER_HOT_INLINE std::uint8_t successor_directions(const jump_view &v, std::int32_t x,
-                                                                        std::int32_t y, cell_id parent) const noexcept {
-        if (parent == invalid_cell) { return 0xFF; }
-        const point from = cell_of(parent, width, width_reciprocal);
-        const std::int32_t dx = x - from.x;
-        const std::int32_t dy = y - from.y;
-        const std::int32_t ax = std::abs(dx), ay = std::abs(dy);
-        if (ax == ay) { // diagonal: (sx, 0), (0, sy), (sx, sy)
-            if (dx > 0) { return dy < 0 ? dir_east | dir_north | dir_north_east : dir_east | dir_south | dir_south_east; }
-            return dy > 0 ? dir_west | dir_south | dir_south_west : dir_west | dir_north | dir_north_west;
+        /// True when the cell at offset (ox, oy) is free.
+        [[nodiscard]] PATHFINDER_HOT_INLINE bool operator()(std::int32_t ox, std::int32_t oy) const noexcept {
+            const std::uint64_t *row = row_bits + static_cast<std::size_t>(y + oy + 1) * row_words;
+            const auto bit = static_cast<std::size_t>(x + ox + 1);
+            return ((row[bit / 64] >> (bit % 64)) & 1u) != 0;
         }
-        // The forced-neighbour tests read the bit rows (a few kilobytes, warm in the cache from
-        // the scans) rather than the cells.
-        unsigned dirs = 0;
-        if (ax > ay) { // straight along x: rows y - 1 and y + 1, bits of x and x - sx
-            const std::size_t words = v.row_words;
-            const std::uint64_t *above = v.row_bits + static_cast<std::size_t>(y) * words;
-            const std::uint64_t *below = above + 2 * words;
-            const std::int32_t at = x + 1, behind = dx > 0 ? x : x + 2;
-            dirs = dx > 0 ? dir_east : dir_west;
-            if (bit_set(above, at) && !bit_set(above, behind)) {
-                dirs |= dir_north | (dx > 0 ? dir_north_east : dir_north_west);
-            }
-            if (bit_set(below, at) && !bit_set(below, behind)) {
-                dirs |= dir_south | (dx > 0 ? dir_south_east : dir_south_west);
-            }
-        } else { // straight along y: columns x - 1 and x + 1, bits of y and y - sy
-            const std::size_t words = v.column_words;
-            const std::uint64_t *left = v.column_bits + static_cast<std::size_t>(x) * words;
-            const std::uint64_t *right = left + 2 * words;
-            const std::int32_t at = y + 1, behind = dy > 0 ? y : y + 2;
-            dirs = dy > 0 ? dir_south : dir_north;
-            if (bit_set(left, at) && !bit_set(left, behind)) { dirs |= dir_west | (dy > 0 ? dir_south_west : dir_north_west); }
-            if (bit_set(right, at) && !bit_set(right, behind)) { dirs |= dir_east | (dy > 0 ? dir_south_east : dir_north_east); }
-        }
-        return static_cast<std::uint8_t>(dirs);
-    }
+    };
 
     /// Word offset of the line a straight jump from (x, y) scans: row y + 1 of the padded row
     /// bits for a horizontal jump, column x + 1 of the transposed bits for a vertical one.
@@ -3735,7 +3765,8 @@ private:
 };
 
 /// The driving code shared by basic_jps and basic_jps_plus: options, size and component
-/// checks, the weighted-map refusal, and optional expansion of the path to cell steps.
+/// checks, the weighted-map refusal, the stale-map check of their precomputed data, and optional
+/// expansion of the path to cell steps.
 template<typename Cell, typename Options>
 class jump_searcher_base {
 public:
@@ -3774,6 +3805,20 @@ protected:
         return true;
     }
 
+    /// True when the precomputed data (JPS's bit copies, JPS+'s jump table) was built from the
+    /// map as it is now: the grid's revision and size are those mark_built() recorded.
+    [[nodiscard]] bool built_for_current_map() const noexcept {
+        return built_revision_ == map_->revision() && built_width_ == map_->width() &&
+               built_height_ == map_->height();
+    }
+
+    /// Records that the precomputed data now matches the map.
+    void mark_built() noexcept {
+        built_revision_ = map_->revision();
+        built_width_ = map_->width();
+        built_height_ = map_->height();
+    }
+
     /// Runs `policy` for up to `budget` expansions, then expands the path if asked.
     template<typename Policy>
     const search_result &run(const Policy &policy, std::uint64_t budget) {
@@ -3795,6 +3840,9 @@ protected:
     const connected_components *components_{nullptr};
     jps_error error_{jps_error::none};
     point goal_{};
+    std::uint64_t built_revision_{0};
+    std::int32_t built_width_{-1};
+    std::int32_t built_height_{-1};
 };
 
 } // namespace detail
@@ -3824,10 +3872,7 @@ public:
     /// Start == goal gives a one-cell path of cost 0; a blocked or off-map endpoint, or a
     /// weighted map, gives no_path.
     [[nodiscard]] const search_result &find_path(point start, point goal) {
-        if (this->map_->revision() != revision_ || this->map_->width() != bits_width_ ||
-            this->map_->height() != bits_height_) {
-            refresh();
-        }
+        if (!this->built_for_current_map()) { refresh(); }
         if (this->begin(start, goal)) { resume(this->options_.expansion_limit); }
         return this->state_.result();
     }
@@ -3847,16 +3892,11 @@ private:
     void refresh() {
         rows_.build(*this->map_, false);
         columns_.build(*this->map_, true);
-        revision_ = this->map_->revision();
-        bits_width_ = this->map_->width();
-        bits_height_ = this->map_->height();
+        this->mark_built();
     }
 
     detail::passability_bits rows_{};
     detail::passability_bits columns_{};
-    std::uint64_t revision_{0};
-    std::int32_t bits_width_{-1};
-    std::int32_t bits_height_{-1};
 };
 
 /// The JPS searcher for the default one-byte grid.
@@ -3936,15 +3976,14 @@ public:
         const auto free = [&](std::int32_t x, std::int32_t y) {
             return cells[static_cast<std::ptrdiff_t>(y + 1) * stride + (x + 1)] != 0;
         };
-        // Straight directions: (sx, sy) with a jump point test for the cell entered.
+        // Straight directions: (sx, sy) with the jump point test of the pruning rule (a forced
+        // direction) for the cell entered.
         const auto straight = [&](int dir, std::int32_t x, std::int32_t y) {
             const std::int32_t sx = jps_dx[dir], sy = jps_dy[dir];
             const std::int32_t nx = x + sx, ny = y + sy;
             if (!free(nx, ny)) { return std::int16_t{0}; }
-            const bool jump_point =
-                sy == 0 ? ((free(nx, ny - 1) && !free(x, ny - 1)) || (free(nx, ny + 1) && !free(x, ny + 1)))
-                        : ((free(nx - 1, ny) && !free(nx - 1, y)) || (free(nx + 1, ny) && !free(nx + 1, y)));
-            if (jump_point) { return std::int16_t{1}; }
+            const cells_around<Cell> around{cells + static_cast<std::ptrdiff_t>(ny + 1) * stride + (nx + 1), stride};
+            if (jps_forced_directions(sx, sy, around) != 0) { return std::int16_t{1}; }
             const std::int16_t next = at(nx, ny, dir);
             return static_cast<std::int16_t>(next > 0 ? next + 1 : next - 1);
         };
@@ -4034,7 +4073,8 @@ struct jps_plus_policy {
         // What the walks read, copied to locals: the visits store to the search's arrays, which
         // the compiler cannot tell apart from this policy's members.
         const table_view v{static_cast<std::ptrdiff_t>(width) * 8, goal.x, goal.y};
-        const std::uint8_t dirs = jps_successor_directions(cells, stride, width, width_reciprocal, x, y, parent);
+        const cells_around<Cell> around{cells + static_cast<std::ptrdiff_t>(y + 1) * stride + (x + 1), stride};
+        const std::uint8_t dirs = jps_successor_directions(x, y, parent, width, width_reciprocal, around);
         const std::int16_t *here = table->cell(x, y);
         if ((dirs & dir_north) != 0) { straight<0, -1>(v, here, x, y, 0u, visit); }
         if ((dirs & dir_east) != 0) { straight<1, 0>(v, here, x, y, 0u, visit); }
@@ -4150,18 +4190,14 @@ public:
         stats_.bytes = fits_ ? table_.bytes() : 0;
         stats_.revision = map.revision();
         ++stats_.builds;
-        table_width_ = map.width();
-        table_height_ = map.height();
+        this->mark_built();
     }
 
     /// Time and memory of the latest build.
     [[nodiscard]] const precompute_stats &stats() const noexcept { return stats_; }
 
     /// True when the table matches the map's current revision and size.
-    [[nodiscard]] bool current() const noexcept {
-        return stats_.revision == this->map_->revision() && table_width_ == this->map_->width() &&
-               table_height_ == this->map_->height();
-    }
+    [[nodiscard]] bool current() const noexcept { return this->built_for_current_map(); }
 
     /// Searches from `start` to `goal`, expanding at most options().expansion_limit nodes.
     /// Start == goal gives a one-cell path of cost 0; a blocked or off-map endpoint gives
@@ -4194,8 +4230,6 @@ private:
     detail::jump_table table_{};
     precompute_stats stats_{};
     bool fits_{false};
-    std::int32_t table_width_{-1};
-    std::int32_t table_height_{-1};
 };
 
 /// The JPS+ searcher for the default one-byte grid.
