@@ -39,19 +39,8 @@ foreach(compiler IN ITEMS g++ clang++)
     SKIP_REGULAR_EXPRESSION "SKIPPED:")
 endforeach()
 
-# Every header compiles on its own (no header leans on what another included first).
-file(GLOB_RECURSE library_headers RELATIVE "${PROJECT_SOURCE_DIR}/include" "${PROJECT_SOURCE_DIR}/include/pathfinder/*.hpp")
-list(SORT library_headers)
-set(self_contained_sources "")
-foreach(header IN LISTS library_headers)
-  string(MAKE_C_IDENTIFIER "${header}" id)
-  set(source "${CMAKE_CURRENT_BINARY_DIR}/self_contained/${id}.cpp")
-  file(WRITE "${source}.in" "#include <${header}>\n#include <${header}> // twice: guards work\n")
-  configure_file("${source}.in" "${source}" COPYONLY)
-  list(APPEND self_contained_sources "${source}")
-endforeach()
-add_library(pathfinder_headers_self_contained OBJECT ${self_contained_sources})
-target_link_libraries(pathfinder_headers_self_contained PRIVATE pathfinder::pathfinder pathfinder_dev_flags)
+# That every header compiles on its own is checked one unit a module in the test build
+# (tests/self_contained) and one unit a header in CI (scripts/check_headers.sh).
 
 # Consumer projects, configured and built from scratch by ctest.
 set(consumer_dir "${PROJECT_SOURCE_DIR}/tests/consumers")
