@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
-// pathfinder_make_maps: writes the study's three maps (data/maps/study_*.txt) with the project's
-// own generator, random_obstacle_map, recording its seed and density in `;` comment lines. The
+// pathfinder_make_maps: writes every map the study ships with the project's own generators,
+// recording seeds and densities in `;` comment lines: the three paper-like maps
+// (data/maps/study_*.txt, random_obstacle_map) and the map sets (data/maps/{random,detour}_NxN_II.txt,
+// generate_set_map: per size 10x10, 15x15, 20x20, five maps of each family, set seed 42). The
 // maps in the repository were made once by `pathfinder_make_maps data/maps`; rerunning it gives
 // the same bytes on every platform.
 #include <cstdint>
@@ -13,7 +15,8 @@
 
 #include "pathfinder/grid/ascii_map.hpp"
 #include "pathfinder/grid/generate.hpp"
-#include "pathfinder/io/atomic_file.hpp"
+#include "pathfinder/grid/map_set.hpp"
+#include "pathfinder/core/atomic_file.hpp"
 
 namespace {
 
@@ -26,6 +29,11 @@ struct map_recipe {
 
 /// The study's maps: 10x10, 15x15, 20x20, 20 % walls, seed 42, start top-left, goal bottom-right.
 constexpr map_recipe recipes[] = {{10, 0.20, 42}, {15, 0.20, 42}, {20, 0.20, 42}};
+
+/// The map sets: sides, maps per family and side, and the sets' seed.
+constexpr std::int32_t set_sides[] = {10, 15, 20};
+constexpr std::uint32_t set_count = 5;
+constexpr std::uint64_t set_seed = 42;
 
 } // namespace
 
@@ -59,6 +67,22 @@ int main(int argc, char **argv) {
             const auto path = dir / fmt::format("study_{0}x{0}.txt", r.side);
             write_file_atomically(path, to_ascii(map));
             fmt::print("wrote {}\n", path.string());
+        }
+        for (const map_family family : {map_family::random, map_family::detour}) {
+            for (const std::int32_t side : set_sides) {
+                const map_set_spec spec{family, side, set_count, set_seed};
+                for (std::uint32_t i = 0; i < set_count; ++i) {
+                    const set_map m = generate_set_map(spec, i);
+                    if (!m.result.ok) {
+                        fmt::print(stderr, "pathfinder_make_maps: {} map {} of {}x{}: {}\n", map_family_name(family), i,
+                                   side, side, m.result.error);
+                        return 1;
+                    }
+                    const auto path = dir / map_set_file_name(spec, i);
+                    write_file_atomically(path, map_set_file_text(spec, m));
+                    fmt::print("wrote {}\n", path.string());
+                }
+            }
         }
     } catch (const std::exception &error) {
         fmt::print(stderr, "pathfinder_make_maps: {}\n", error.what());

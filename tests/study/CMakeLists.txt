@@ -49,17 +49,20 @@ endfunction()
 
 pathfinder_study_cli_tests()
 
-# The shipped study maps are what the generator makes from their recorded seed, byte for byte:
+# The shipped study maps (the three paper-like maps and the map sets) are what the generator makes from their recorded seed, byte for byte:
 # the generator and the random generator reproduce across machines and compilers.
 if(TARGET pathfinder_make_maps)
   set(remade "${CMAKE_CURRENT_BINARY_DIR}/remade_maps")
   file(MAKE_DIRECTORY "${remade}")
   add_test(NAME "study maps: regenerate" COMMAND $<TARGET_FILE:pathfinder_make_maps> ${remade})
   set_tests_properties("study maps: regenerate" PROPERTIES FIXTURES_SETUP remade_maps LABELS "study;program")
-  foreach(size IN ITEMS 10x10 15x15 20x20)
-    add_test(NAME "study maps: study_${size}.txt reproduces"
-      COMMAND ${CMAKE_COMMAND} -E compare_files ${PROJECT_SOURCE_DIR}/data/maps/study_${size}.txt ${remade}/study_${size}.txt)
-    set_tests_properties("study maps: study_${size}.txt reproduces" PROPERTIES FIXTURES_REQUIRED remade_maps
+  file(GLOB shipped_maps RELATIVE "${PROJECT_SOURCE_DIR}/data/maps" CONFIGURE_DEPENDS
+    "${PROJECT_SOURCE_DIR}/data/maps/study_*.txt" "${PROJECT_SOURCE_DIR}/data/maps/random_*.txt"
+    "${PROJECT_SOURCE_DIR}/data/maps/detour_*.txt")
+  foreach(name IN LISTS shipped_maps)
+    add_test(NAME "study maps: ${name} reproduces"
+      COMMAND ${CMAKE_COMMAND} -E compare_files ${PROJECT_SOURCE_DIR}/data/maps/${name} ${remade}/${name})
+    set_tests_properties("study maps: ${name} reproduces" PROPERTIES FIXTURES_REQUIRED remade_maps
       LABELS "study;program")
   endforeach()
 endif()
