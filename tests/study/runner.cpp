@@ -57,8 +57,8 @@ TEST_CASE("runner: 1 and 3 threads give the same results, and successful paths a
 
 TEST_CASE("runner: a run is reproduced exactly by itself", "[study]") {
     const study_data d = small_study();
-    const environment env{d.maps[1].cells, d.maps[1].start, d.maps[1].goal, study_environment(d.settings)};
     const run_spec &r = d.runs[d.runs.size() - 1];
+    const environment env{d.maps[1].cells, d.maps[1].start, d.maps[1].goal, study_environment(d.settings, r.rewards)};
     policy_snapshot snap;
     const run_result a = execute_run(d.settings, r, env, d.maps[1].optimal_steps());
     const run_result b = execute_run(d.settings, r, env, d.maps[1].optimal_steps(), &snap);

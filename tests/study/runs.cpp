@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 // The run enumeration (order, count, seeds) and the shards (disjoint, covering, deterministic).
+#include <filesystem>
 #include <set>
 #include <string>
 
@@ -13,9 +14,17 @@ namespace {
 using namespace pathfinder;
 using namespace pathfinder::experiment;
 
+/// The paper's grid on its three maps with one reward model (data/studies/paper.toml's axes).
 study_settings paper_study() {
     study_settings s;
-    s.maps = default_maps(PATHFINDER_SOURCE_DIR);
+    for (const auto &m : default_maps(PATHFINDER_SOURCE_DIR)) {
+        if (m.find("/study_") != std::string::npos) { s.maps.push_back(m); }
+    }
+    s.alphas = {0.05, 0.1};
+    s.gammas = {0.9, 0.99};
+    s.epsilons = {0.3, 0.2};
+    s.seeds = 20;
+    s.reward_models = {model_of(reward_preset::success)};
     return s;
 }
 
@@ -48,7 +57,33 @@ TEST_CASE("runs: the paper's study has 3 x 2 x 2 x 2 x 4 x 20 runs in a fixed or
     std::set<std::string> keys;
     for (const auto &r : runs) { keys.insert(run_key(s, r)); }
     CHECK(keys.size() == runs.size());
-    CHECK(run_key(s, runs[0]) == "study_10x10,q-learning,0.05,0.9,0.3,500," + std::to_string(derive_seed(42, 0)));
+    CHECK(run_key(s, runs[0]) == "study_10x10,q-learning,success,0,0.05,0.9,0.3,500," + std::to_string(derive_seed(42, 0)));
+}
+
+TEST_CASE("runs: the default study is 33 maps x 2 reward presets x 4 budgets x 5 seeds", "[study]") {
+    study_settings s;
+    s.maps = default_maps(PATHFINDER_SOURCE_DIR);
+    REQUIRE(s.maps.size() == 33);
+    std::size_t random = 0, detour = 0, paper = 0;
+    for (const auto &m : s.maps) {
+        const std::string name = std::filesystem::path{m}.stem().string();
+        const std::string family = map_family_of(name);
+        random += family == "random" ? 1 : 0;
+        detour += family == "detour" ? 1 : 0;
+        paper += family == "paper" ? 1 : 0;
+        CHECK(std::filesystem::is_regular_file(m));
+    }
+    CHECK(random == 15);
+    CHECK(detour == 15);
+    CHECK(paper == 3);
+    const auto runs = enumerate_runs(s);
+    REQUIRE(runs.size() == 33 * 2 * 4 * 5);
+    // Order: map, algorithm, rewards, q_init, alpha, gamma, epsilon0, episodes, seed.
+    CHECK(runs[5].episodes == 1000);
+    CHECK(runs[19].rewards == 0);
+    CHECK(runs[20].rewards == 1);
+    CHECK(runs[40].map == 1);
+    CHECK(run_key(s, runs[20]) == "random_10x10_00,q-learning,cost,0,0.1,0.99,0.3,500," + std::to_string(derive_seed(42, 0)));
 }
 
 TEST_CASE("runs: more seeds do not change the seeds of the first ones", "[study]") {

@@ -76,13 +76,18 @@ TEST_CASE("study file: every key", "[study]") {
     CHECK(s.seeds == 3);
     CHECK(s.root_seed == 18446744073709551615ull);
     CHECK(s.max_steps == 50);
-    CHECK(s.rewards.goal == 2.0);
-    CHECK(s.rewards.step == -0.5);
-    CHECK(s.rewards.bump == -0.25);
-    CHECK(s.rewards.hazard == -3.0);
-    CHECK(s.rewards.on_hazard == hazard_mode::restart);
-    CHECK(s.rewards.terrain_weight == 1.5);
-    CHECK(s.q_init == 0.75);
+    // Explicit reward keys make one custom model; the old absolute bump_reward becomes step + extra.
+    REQUIRE(s.reward_models.size() == 1);
+    CHECK(s.reward_models[0].name == "custom");
+    const reward_config &rw = s.reward_models[0].rewards;
+    CHECK(rw.goal == 2.0);
+    CHECK(rw.step == -0.5);
+    CHECK(rw.bump() == -0.25);
+    CHECK(rw.bump_extra == 0.25);
+    CHECK(rw.hazard == -3.0);
+    CHECK(rw.on_hazard == hazard_mode::restart);
+    CHECK(rw.terrain_weight == 1.5);
+    CHECK(s.q_inits == std::vector<double>{0.75});
     CHECK(s.slip == 0.2);
     CHECK(s.decay == epsilon_decay::linear);
     CHECK(s.early_stop.window == 10);

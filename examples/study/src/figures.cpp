@@ -70,10 +70,6 @@ std::vector<figure_file> write_figures(const std::filesystem::path &out_dir, con
                     chart.lines.push_back(std::move(line));
                     ++series_index;
                 }
-                if (!steps) {
-                    chart.y_min = 0.0;
-                    chart.y_max = std::max(1.0, s.rewards.goal);
-                }
                 const std::string stem = fmt::format("curve_{}_{}_{}", steps ? "steps" : "return", budget, d.maps[m].name);
                 detail::write_figure(dir, stem, svg::render(chart), {"series", "episode", "mean", "ci_low", "ci_high", "seeds"}, rows);
                 files.push_back({"figures/" + stem + ".svg",
@@ -135,13 +131,12 @@ std::vector<figure_file> write_figures(const std::filesystem::path &out_dir, con
     }
 
     // Heat map and paths of the best configuration, per map.
-    std::vector<environment> envs;
-    for (const auto &m : d.maps) { envs.emplace_back(m.cells, m.start, m.goal, study_environment(s)); }
     for (std::size_t m = 0; m < d.maps.size(); ++m) {
         const run_spec *r = best_run(d, m);
         if (r == nullptr) { continue; }
         policy_snapshot snap;
-        (void)execute_run(s, *r, envs[m], d.maps[m].optimal_steps(), &snap);
+        const environment env{d.maps[m].cells, d.maps[m].start, d.maps[m].goal, study_environment(s, r->rewards)};
+        (void)execute_run(s, *r, env, d.maps[m].optimal_steps(), &snap);
         const study_map &map = d.maps[m];
         const std::string what = fmt::format("{}, {} episodes, seed index {}", detail::config_label(*r, true), r->episodes, r->seed_index);
         svg::heat_map heat;

@@ -32,14 +32,22 @@ std::string manifest_json(const study_data &d, const run_info &info) {
     o += "    \"root_seed\": " + std::to_string(s.root_seed) + ",\n";
     o += "    \"seed_rule\": \"seed of seed index i = derive_seed(root_seed, i)\",\n";
     o += "    \"max_steps\": " + std::to_string(s.max_steps) + ",\n";
-    o += "    \"rewards\": {\"goal\": " + num(s.rewards.goal) + ", \"step\": " + num(s.rewards.step) + ", \"bump\": " +
-         num(s.rewards.bump) + ", \"hazard\": " + num(s.rewards.hazard) + ", \"on_hazard\": " +
-         (s.rewards.on_hazard == hazard_mode::terminate ? "\"terminate\"" : "\"restart\"") + ", \"terrain_weight\": " +
-         num(s.rewards.terrain_weight) + "},\n";
-    o += "    \"q_init\": " + num(s.q_init) + ",\n";
-    o += "    \"reward_scheme_reason\": \"goal +1, step 0 and a zero-initialised table (the rl module's documented "
-         "default): with -1 per step and a zero table untried actions look best and the greedy policy loops until "
-         "the step cap; discounting alone makes shorter paths worth more\",\n";
+    o += "    \"rewards\": [";
+    for (std::size_t k = 0; k < s.reward_models.size(); ++k) {
+        const reward_config &r = s.reward_models[k].rewards;
+        o += (k ? ", " : "") + std::string{"{\"name\": "} + detail::json(s.reward_models[k].name) + ", \"goal\": " + num(r.goal) +
+             ", \"step\": " + num(r.step) + ", \"bump_extra\": " + num(r.bump_extra) + ", \"bump\": " + num(r.bump()) +
+             ", \"hazard\": " + num(r.hazard) + ", \"on_hazard\": " +
+             (r.on_hazard == hazard_mode::terminate ? "\"terminate\"" : "\"restart\"") + ", \"terrain_weight\": " +
+             num(r.terrain_weight) + "}";
+    }
+    o += "],\n";
+    o += "    \"q_init\": " + detail::json_list(s.q_inits, num) + ",\n";
+    o += "    \"reward_check\": \"value iteration on every map, reward model and gamma before any run: the optimal "
+         "policy from the start must reach the goal\",\n";
+    o += "    \"greedy_stop\": " +
+         (s.greedy_stop.checks() ? fmt::format("{{\"every\": {}, \"patience\": {}}}", s.greedy_stop.every, s.greedy_stop.patience)
+                                 : std::string{"null"}) + ",\n";
     o += "    \"slip\": " + num(s.slip) + ",\n";
     o += "    \"early_stop\": " +
          (s.early_stop.enabled() ? fmt::format("{{\"window\": {}, \"tolerance\": {}, \"min_episodes\": {}}}", s.early_stop.window,
@@ -63,7 +71,8 @@ std::string manifest_json(const study_data &d, const run_info &info) {
 }
 
 std::string report_md(const study_data &d, const std::vector<comparison> &rows,
-                                           const std::vector<figure_file> &figures, const run_info &info) {
+                                           const std::vector<figure_file> &figures, const run_info &info,
+                                           const std::string &findings) {
     const study_settings &s = d.settings;
     using detail::shortest;
     const auto shortest_text = [](double v) { return detail::shortest(v); };
@@ -88,29 +97,36 @@ std::string report_md(const study_data &d, const std::vector<comparison> &rows,
     o += "- Epsilon: " + std::string{to_string(s.decay)} +
          (s.decay == epsilon_decay::exponential ? " decay, epsilon0 exp(-kappa t) with kappa = ln 2 / (episodes / 2)" : "") +
          "; at most " + std::to_string(s.max_steps) + " steps an episode; greedy evaluation (epsilon = 0) under the same cap.\n";
-    o += fmt::format("- Rewards: goal {}, step {}, bump {}, hazard {}; Q-table initialised to {}; slip {}. This is the rl "
-                     "module's documented default: with a -1 step reward and a zero table, untried actions look best and "
-                     "the greedy policy wanders in loops until the step cap; with +1 at the goal and no step cost, "
-                     "discounting alone makes shorter paths worth more. The price: a training episode's return is 1 on "
-                     "success and 0 otherwise, so it measures success, not length.\n",
-                     shortest(s.rewards.goal), shortest(s.rewards.step), shortest(s.rewards.bump), shortest(s.rewards.hazard),
-                     shortest(s.q_init), shortest(s.slip));
+    o += "- Rewards (an axis): " + detail::join(s.reward_models, [](const reward_model &m) {
+             return fmt::format("{} (goal {}, step {}, bump {} = step + {})", m.name, detail::shortest(m.rewards.goal),
+                                detail::shortest(m.rewards.step), detail::shortest(m.rewards.bump()),
+                                detail::shortest(m.rewards.bump_extra));
+         }) + "; Q-table initialised to {" + detail::join(s.q_inits, shortest_text) + "}; slip " + shortest(s.slip) +
+         ". A bump is a step that did not move, so it costs at least a step. Before any run, value iteration checked "
+         "that the optimal policy reaches the goal on every map under every reward model and gamma.\n";
+    if (s.greedy_stop.checks()) {
+        o += fmt::format("- Greedy checks: every {} episodes one greedy rollout without learning; {}.\n", s.greedy_stop.every,
+                         s.greedy_stop.stops() ? fmt::format("training stops after {} consecutive checks that reached the "
+                                                             "goal with the same steps", s.greedy_stop.patience)
+                                               : std::string{"they never stop training"});
+    }
     if (s.early_stop.enabled()) {
         const group_summary all = summarise(d, [](const run_spec &) { return true; });
-        o += fmt::format("- Early stopping: after episode k >= max(2 x {0}, {1}) when the mean return of the last {0} "
-                         "episodes differs from that of the {0} before by at most {2}. With these rewards that means the "
-                         "training success rate has stopped changing; it fired in {3} of {4} runs, after {5:.0f} episodes "
-                         "on average, so the larger budgets are rarely used in full.\n",
+        o += fmt::format("- Reward-plateau stopping: after episode k >= max(2 x {0}, {1}) when the mean return of the last {0} "
+                         "episodes differs from that of the {0} before by at most {2} (under `success` the training "
+                         "success rate, under `cost` the mean episode length); a stopping rule fired in {3} of {4} runs, "
+                         "after {5:.0f} episodes on average.\n",
                          s.early_stop.window, s.early_stop.min_episodes, shortest(s.early_stop.tolerance), all.stopped_early,
                          all.runs, all.runs == 0 ? 0.0 : all.episodes_trained / static_cast<double>(all.runs));
     } else {
-        o += "- Early stopping: off.\n";
+        o += "- Reward-plateau stopping: off.\n";
     }
     if (!info.complete) {
         o += fmt::format("\n**Incomplete:** only {} of {} runs have results; the numbers below cover those.\n", d.done(),
                          d.runs.size());
     }
 
+    if (!findings.empty()) { o += "\n" + findings; }
     o += "\n## Table I: success rate and path length per method\n\n";
     o += "Mean and SD of the greedy steps over the runs whose greedy policy reached the goal. The paper reports that "
          "Q-learning's paths are 5-10 % longer than A*'s; its per-map values are not available to us, so that claim is "
@@ -125,16 +141,17 @@ std::string report_md(const study_data &d, const std::vector<comparison> &rows,
 
     o += "\n## Table II: success rate by configuration\n\n";
     o += "All maps together (per map: [success_by_config.csv](success_by_config.csv)).\n\n";
-    o += "| algorithm | alpha | gamma | epsilon0 | episodes | runs | success | mean episodes trained | longer than A* |\n"
-         "|---|---|---|---|---|---|---|---|---|\n";
+    o += "| algorithm | rewards | q_init | alpha | gamma | epsilon0 | episodes | runs | success | mean episodes trained | longer than A* |\n"
+         "|---|---|---|---|---|---|---|---|---|---|---|\n";
     const std::size_t per_map = d.maps.empty() ? 0 : d.runs.size() / d.maps.size();
     for (std::size_t i = 0; i < per_map; i += static_cast<std::size_t>(s.seeds)) {
         const run_spec &c = d.runs[i];
         const group_summary g = summarise(d, [&](const run_spec &r) {
-            return r.learner == c.learner && r.alpha == c.alpha && r.gamma == c.gamma && r.epsilon0 == c.epsilon0 &&
-                   r.episodes == c.episodes;
+            return r.learner == c.learner && r.rewards == c.rewards && r.q_init == c.q_init && r.alpha == c.alpha &&
+                   r.gamma == c.gamma && r.epsilon0 == c.epsilon0 && r.episodes == c.episodes;
         });
-        o += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", to_string(c.learner), shortest(c.alpha),
+        o += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", to_string(c.learner),
+                         s.reward_models[c.rewards].name, shortest(c.q_init), shortest(c.alpha),
                          shortest(c.gamma), shortest(c.epsilon0), c.episodes, g.runs, pct(g.success_pct()),
                          g.runs == 0 ? std::string{"-"} : fmt::format("{:.0f}", g.episodes_trained / static_cast<double>(g.runs)),
                          pct(g.pct_longer()));

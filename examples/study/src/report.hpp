@@ -80,8 +80,10 @@ template<typename T, typename Show>
 
 /// report.md: the settings, our Table I and II next to the paper's claims, the paired
 /// comparisons next to the paper's numbers, what agrees and what does not, every figure linked.
+/// `findings` (findings_md) is placed right after the setup: the answers in the order.
 [[nodiscard]] std::string report_md(const study_data &d, const std::vector<comparison> &rows,
-                                           const std::vector<figure_file> &figures, const run_info &info);
+                                    const std::vector<figure_file> &figures, const run_info &info,
+                                    const std::string &findings = {});
 
 } // namespace pathfinder::experiment
 

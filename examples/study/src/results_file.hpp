@@ -42,12 +42,21 @@ struct study_data {
 
 /// Header of runs.csv.
 inline constexpr std::string_view runs_csv_header =
-    "run,map,algorithm,alpha,gamma,epsilon0,episodes,seed_index,seed,success,steps,optimal_steps,deviation,"
-    "episodes_trained,stopped_early,training_steps,greedy_return,expansions,train_ms\n";
+    "run,map,algorithm,rewards,q_init,alpha,gamma,epsilon0,episodes,seed_index,seed,success,steps,optimal_steps,"
+    "deviation,episodes_trained,stopped_early,stop_reason,training_steps,greedy_return,to_success,"
+    "to_success_censored,to_optimal,to_optimal_censored,coverage,coverage_excess,expansions,train_ms\n";
+
+/// Columns of runs.csv.
+inline constexpr std::size_t runs_csv_columns = 28;
 
 /// Header of curves_by_run.csv.
 inline constexpr std::string_view curves_by_run_header =
-    "map,algorithm,alpha,gamma,epsilon0,episodes,seed,block,first_episode,block_episodes,successes,steps,returns\n";
+    "map,algorithm,rewards,q_init,alpha,gamma,epsilon0,episodes,seed,block,first_episode,block_episodes,successes,steps,"
+    "returns\n";
+
+/// Header of checks_by_run.csv.
+inline constexpr std::string_view checks_by_run_header =
+    "map,algorithm,rewards,q_init,alpha,gamma,epsilon0,episodes,seed,episode,success,steps\n";
 
 /// runs.csv: one row per map with algorithm = astar (steps, expansions, mean search time in
 /// train_ms), then one row per run that has a result, in run-index order. deviation is empty
@@ -58,7 +67,16 @@ inline constexpr std::string_view curves_by_run_header =
 /// of curves.csv, kept so that --resume and merge can rebuild the curves without rerunning).
 [[nodiscard]] std::string curves_by_run_csv(const study_data &d);
 
-/// Writes runs.csv and curves_by_run.csv into `dir`, atomically.
+/// checks_by_run.csv: the periodic greedy checks of every run with a result (episode, success,
+/// steps), the raw material of the convergence curves.
+[[nodiscard]] std::string checks_by_run_csv(const study_data &d);
+
+/// The name of a stop reason in runs.csv: budget, plateau, greedy_stable.
+[[nodiscard]] constexpr std::string_view to_string(stop_reason r) noexcept {
+    return r == stop_reason::plateau ? "plateau" : r == stop_reason::greedy_stable ? "greedy_stable" : "budget";
+}
+
+/// Writes runs.csv, curves_by_run.csv and checks_by_run.csv into `dir`, atomically.
 void write_run_files(const std::filesystem::path &dir, const study_data &d);
 
 namespace detail {
@@ -110,10 +128,11 @@ void for_each_csv_row(std::string_view text, std::string_view header, const std:
     return *v;
 }
 
-/// The run key (map,algorithm,alpha,gamma,epsilon0,episodes,seed) from the fields at `columns`.
-[[nodiscard]] inline std::string join_key(const std::vector<std::string_view> &f, const std::size_t (&columns)[7]) {
+/// The run key (map,algorithm,rewards,q_init,alpha,gamma,epsilon0,episodes,seed) from the
+/// fields at `columns`.
+[[nodiscard]] inline std::string join_key(const std::vector<std::string_view> &f, const std::size_t (&columns)[9]) {
     std::string key;
-    for (std::size_t i = 0; i < 7; ++i) {
+    for (std::size_t i = 0; i < 9; ++i) {
         if (i > 0) { key += ','; }
         key += f[columns[i]];
     }
@@ -121,9 +140,9 @@ void for_each_csv_row(std::string_view text, std::string_view header, const std:
 }
 
 /// Where the key columns are in runs.csv (seed_index sits between episodes and seed).
-inline constexpr std::size_t runs_key_columns[7] = {1, 2, 3, 4, 5, 6, 8};
-/// Where the key columns are in curves_by_run.csv.
-inline constexpr std::size_t curves_key_columns[7] = {0, 1, 2, 3, 4, 5, 6};
+inline constexpr std::size_t runs_key_columns[9] = {1, 2, 3, 4, 5, 6, 7, 8, 10};
+/// Where the key columns are in curves_by_run.csv and checks_by_run.csv.
+inline constexpr std::size_t curves_key_columns[9] = {0, 1, 2, 3, 4, 5, 6, 7, 8};
 
 } // namespace detail
 

@@ -6,7 +6,10 @@
 #include "pathfinder/rl/q_learning.hpp"
 #include "pathfinder/rl/sarsa.hpp"
 #include "pathfinder/rl/trainer.hpp"
+#include "pathfinder/rl/value_iteration.hpp"
 #include "pathfinder/search/astar.hpp"
+
+#include <fmt/core.h>
 
 namespace pathfinder::experiment {
 
@@ -15,15 +18,19 @@ namespace detail {
 template<typename Learner>
 run_result train_and_evaluate(const study_settings &s, const run_spec &r, const environment &env, std::int32_t optimal,
                               policy_snapshot *snapshot) {
-    Learner learner{env.states(), learner_params{r.alpha, r.gamma, s.q_init}};
+    epsilon_greedy behaviour;
+    Learner learner = make_learner<Learner>(env.states(), learner_params{r.alpha, r.gamma, r.q_init}, behaviour,
+                                            derive_seed(r.seed, 2));
     train_config config;
     config.episodes = r.episodes;
     config.epsilon = epsilon_schedule(s.decay, r.epsilon0, r.episodes);
     config.seed = r.seed;
     config.early_stop = s.early_stop;
+    config.greedy_stop = s.greedy_stop;
+    config.optimal_steps = optimal;
     config.record_episodes = true;
     const auto t0 = std::chrono::steady_clock::now();
-    const train_result trained = train(learner, env, config);
+    const train_result trained = train(learner, env, config, behaviour);
     run_result out;
     out.train_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     const greedy_result greedy = evaluate_greedy(learner, env, r.seed);
@@ -33,6 +40,13 @@ run_result train_and_evaluate(const study_settings &s, const run_spec &r, const 
     out.optimal_steps = optimal;
     out.episodes_trained = trained.episodes_trained;
     out.stopped_early = trained.stopped_early;
+    out.reason = trained.reason;
+    out.to_success = trained.to_success;
+    out.to_optimal = trained.to_optimal;
+    out.checks = trained.checks;
+    const coverage_result covered = greedy_coverage(learner, env, r.seed);
+    out.coverage = covered.fraction;
+    out.coverage_excess = covered.mean_excess;
     out.training_steps = trained.training_steps;
     out.greedy_return = greedy.episode_return;
     const std::uint64_t block = curve_block_size(r.episodes, s.curve_points);
@@ -71,9 +85,9 @@ run_result train_and_evaluate(const study_settings &s, const run_spec &r, const 
 
 } // namespace detail
 
-environment_config study_environment(const study_settings &s) noexcept {
+environment_config study_environment(const study_settings &s, std::size_t rewards) noexcept {
     environment_config c;
-    c.rewards = s.rewards;
+    c.rewards = s.reward_models[rewards].rewards;
     c.slip = s.slip;
     c.max_steps = s.max_steps;
     return c;
@@ -86,6 +100,25 @@ run_result execute_run(const study_settings &s, const run_spec &r, const environ
     case algorithm::expected_sarsa: return detail::train_and_evaluate<expected_sarsa>(s, r, env, optimal, snapshot);
     case algorithm::double_q: return detail::train_and_evaluate<double_q_learning>(s, r, env, optimal, snapshot);
     default: return detail::train_and_evaluate<q_learning>(s, r, env, optimal, snapshot);
+    }
+}
+
+void check_rewards(const study_settings &s, const std::vector<study_map> &maps) {
+    for (const study_map &m : maps) {
+        for (std::size_t k = 0; k < s.reward_models.size(); ++k) {
+            const environment env{m.cells, m.start, m.goal, study_environment(s, k)};
+            for (const double gamma : s.gammas) {
+                const reward_check check = check_goal_reachable(env, gamma);
+                if (check.ok) { continue; }
+                const reward_config &r = s.reward_models[k].rewards;
+                throw parse_error{parse_failure{
+                    m.path, 0, 0,
+                    fmt::format("rewards {} (goal {}, step {}, bump {}) with gamma {}: the optimal policy never reaches "
+                                "the goal: {}; not training toward an unreachable goal",
+                                s.reward_models[k].name, detail::shortest(r.goal), detail::shortest(r.step),
+                                detail::shortest(r.bump()), detail::shortest(gamma), check.message)}};
+            }
+        }
     }
 }
 
@@ -109,9 +142,12 @@ astar_result run_astar(const study_map &m, int repeats) {
 std::size_t run_runs(const study_settings &s, const std::vector<study_map> &maps, const std::vector<run_spec> &runs,
                             const std::vector<std::size_t> &todo, std::vector<run_result> &results,
                             const run_options &options) {
-    std::vector<environment> envs;
-    envs.reserve(maps.size());
-    for (const auto &m : maps) { envs.emplace_back(m.cells, m.start, m.goal, study_environment(s)); }
+    std::vector<environment> envs; // map-major: envs[map * models + rewards]
+    const std::size_t models = s.reward_models.size();
+    envs.reserve(maps.size() * models);
+    for (const auto &m : maps) {
+        for (std::size_t k = 0; k < models; ++k) { envs.emplace_back(m.cells, m.start, m.goal, study_environment(s, k)); }
+    }
     std::atomic<std::size_t> next{0};
     std::atomic<std::size_t> finished{0};
     std::exception_ptr failure;
@@ -125,7 +161,7 @@ std::size_t run_runs(const study_settings &s, const std::vector<study_map> &maps
             if (i >= limit) { return; }
             const run_spec &r = runs[todo[i]];
             try {
-                results[r.index] = execute_run(s, r, envs[r.map], maps[r.map].optimal_steps());
+                results[r.index] = execute_run(s, r, envs[r.map * models + r.rewards], maps[r.map].optimal_steps());
             } catch (...) {
                 const std::lock_guard<std::mutex> lock{failure_mutex};
                 if (!failure) { failure = std::current_exception(); }

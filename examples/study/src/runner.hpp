@@ -17,6 +17,7 @@
 
 #include "pathfinder/core/point.hpp"
 #include "pathfinder/rl/environment.hpp"
+#include "pathfinder/rl/trainer.hpp"
 #include "fwd.hpp"
 #include "runs.hpp"
 #include "settings.hpp"
@@ -39,10 +40,20 @@ struct run_result {
     std::int32_t optimal_steps{0};     ///< BFS optimum of the map.
     std::uint64_t episodes_trained{0}; ///< Episodes run (fewer than the budget after early stopping).
     bool stopped_early{false};         ///< Early stopping fired.
+    stop_reason reason{stop_reason::budget}; ///< Why training ended (budget, plateau, greedy_stable).
     std::uint64_t training_steps{0};   ///< Environment steps over all training episodes.
     double greedy_return{0.0};         ///< Undiscounted return of the greedy rollout.
     double train_ms{0.0};              ///< Wall-clock training time (differs between runs of the program).
     std::vector<curve_block> curve{};  ///< Per block of ceil(episodes / curve_points) episodes, the trained ones.
+    /// Episodes to the first greedy check that reached the goal (censored at episodes_trained).
+    censored_count to_success{};
+    /// Episodes to the first greedy check whose path was optimal (censored at episodes_trained).
+    censored_count to_optimal{};
+    /// Fraction of the free cells from which the final greedy policy reaches the goal.
+    double coverage{0.0};
+    /// Mean relative excess (steps / shortest - 1) of the greedy paths from those cells.
+    double coverage_excess{0.0};
+    std::vector<greedy_check> checks{}; ///< The periodic greedy checks (every greedy_stop.every episodes).
 
     /// steps - optimal_steps (meaningful on success only).
     [[nodiscard]] std::int64_t deviation() const noexcept {
@@ -72,16 +83,23 @@ struct policy_snapshot {
     return points == 0 ? episodes : (episodes + points - 1) / points;
 }
 
-/// The environment configuration of the study.
-[[nodiscard]] environment_config study_environment(const study_settings &s) noexcept;
+/// The environment configuration of the study's runs with reward model `rewards`.
+[[nodiscard]] environment_config study_environment(const study_settings &s, std::size_t rewards) noexcept;
+
+/// Checks, before any run, that every map, reward model and gamma of the study makes reaching
+/// the goal optimal (check_goal_reachable): throws a parse_error naming the map file, the reward
+/// model and gamma, and saying why (value iteration's verdict) for the first that does not.
+void check_rewards(const study_settings &s, const std::vector<study_map> &maps);
 
 
 
 /// Trains and evaluates one run: the learner of `r` with the run's alpha, gamma and q_init, the
-/// epsilon schedule from epsilon0, the study's early stopping and the run's seed (the trainer
+/// epsilon schedule from epsilon0, the study's early stopping rules (greedy checks against the
+/// map's optimum `optimal`, and the reward plateau when on) and the run's seed (the trainer
 /// derives its generators from it), then one greedy rollout seeded by the same seed. Uses no
-/// generator but its own, so the result depends on the run alone. With `snapshot`, also fills
-/// in the trained policy's picture.
+/// generator but its own, so the result depends on the run alone; the coverage of the final
+/// greedy policy is measured with the same seed. With `snapshot`, also fills in the trained
+/// policy's picture.
 [[nodiscard]] run_result execute_run(const study_settings &s, const run_spec &r, const environment &env,
                                             std::int32_t optimal, policy_snapshot *snapshot = nullptr);
 

@@ -27,6 +27,8 @@ struct run_spec {
     std::size_t index{0};          ///< Position in the full enumeration (0-based).
     std::size_t map{0};            ///< Index into study_settings::maps.
     algorithm learner{algorithm::q_learning}; ///< The learner.
+    std::size_t rewards{0};        ///< Index into study_settings::reward_models.
+    double q_init{0.0};            ///< Initial Q value.
     double alpha{0.1};             ///< Step size.
     double gamma{0.99};            ///< Discount.
     double epsilon0{0.3};          ///< Initial exploration rate.
@@ -42,8 +44,8 @@ struct run_spec {
     return derive_seed(root_seed, seed_index);
 }
 
-/// Every run of the study, in its one fixed order: map x algorithm x alpha x gamma x epsilon0 x
-/// episodes x seed, the seed varying fastest, each axis in the order the settings list it.
+/// Every run of the study, in its one fixed order: map x algorithm x rewards x q_init x alpha x
+/// gamma x epsilon0 x episodes x seed, the seed varying fastest, each axis in the order the settings list it.
 /// run.index is the position in this list.
 [[nodiscard]] std::vector<run_spec> enumerate_runs(const study_settings &s);
 
@@ -85,8 +87,8 @@ struct study_map {
 /// parse_error naming the map file.
 [[nodiscard]] std::vector<study_map> load_study_maps(const study_settings &s);
 
-/// The key that identifies a run in runs.csv (resume, merge): map, algorithm, alpha, gamma,
-/// epsilon0, episodes and seed, as written in the file.
+/// The key that identifies a run in runs.csv (resume, merge): map, algorithm, rewards, q_init,
+/// alpha, gamma, epsilon0, episodes and seed, as written in the file.
 [[nodiscard]] std::string run_key(const study_settings &s, const run_spec &r);
 
 } // namespace pathfinder::experiment

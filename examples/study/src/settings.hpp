@@ -68,12 +68,29 @@ enum class epsilon_decay : std::uint8_t {
     }
 }
 
-/// Everything that defines a study. The defaults are the paper's study: three maps, Q-learning,
-/// alpha {0.05, 0.1} x gamma {0.9, 0.99} x epsilon0 {0.3, 0.2} x episodes {500, 1000, 2000,
-/// 5000}, 20 seeds from root seed 42, at most 1000 steps an episode, exponential epsilon decay,
-/// early stopping on a plateau of the moving-average return, greedy evaluation. The reward
-/// scheme is the rl module's documented default (goal +1, step 0, bump 0, hazard -1, Q-table
-/// initialised to 0; see reward_config for why not -1 per step).
+/// A named reward model, one value of the study's rewards axis.
+struct reward_model {
+    std::string name;       ///< The preset's name (success, cost, cost_goal100) or "custom".
+    reward_config rewards;  ///< Its rewards.
+
+    /// Models are the same when their names are (a study lists a preset once).
+    [[nodiscard]] friend bool operator==(const reward_model &a, const reward_model &b) noexcept { return a.name == b.name; }
+};
+
+/// The model of a preset: its name and rewards_of(preset).
+[[nodiscard]] inline reward_model model_of(reward_preset preset) {
+    return reward_model{reward_preset_name(preset), rewards_of(preset)};
+}
+
+/// Everything that defines a study. The defaults are the study of issue #10: the map sets
+/// (default_maps: five random and five detour maps per size 10x10, 15x15, 20x20, plus the three
+/// paper-like maps), Q-learning, the reward presets `success` and `cost` as an axis, Q-table
+/// initialised to 0, alpha 0.1, gamma 0.99, epsilon0 0.3, budgets {500, 1000, 2000, 5000}
+/// episodes, 5 seeds per map from root seed 42, at most 1000 steps an episode, exponential
+/// epsilon decay, greedy early stopping (a greedy check every 50 episodes, stop after 5 equal
+/// successful checks). The paper's grid (alpha {0.05, 0.1} x gamma {0.9, 0.99} x epsilon0
+/// {0.3, 0.2}, 20 seeds) is a study file away (data/studies/paper.toml); the default is sized
+/// to run in a minute on two cores.
 struct study_settings {
     /// A name for the reports.
     std::string name{"GameAI-Pathfinder reproduction"};
@@ -87,47 +104,70 @@ struct study_settings {
     /// The learners, in the order runs are enumerated.
     std::vector<algorithm> algorithms{algorithm::q_learning};
     /// Step sizes, each in (0, 1].
-    std::vector<double> alphas{0.05, 0.1};
+    std::vector<double> alphas{0.1};
     /// Discounts, each in [0, 1].
-    std::vector<double> gammas{0.9, 0.99};
+    std::vector<double> gammas{0.99};
     /// Initial exploration rates, each in [0, 1].
-    std::vector<double> epsilons{0.3, 0.2};
+    std::vector<double> epsilons{0.3};
     /// Training budgets in episodes, each at least 1.
     std::vector<std::uint64_t> episodes{500, 1000, 2000, 5000};
     /// Independent seeds per configuration, at least 1.
-    std::uint64_t seeds{20};
+    std::uint64_t seeds{5};
     /// Root seed: seed index i runs with derive_seed(root_seed, i).
     std::uint64_t root_seed{42};
     /// Step cap of every episode (training and greedy evaluation), at least 1.
     std::uint32_t max_steps{1000};
-    /// Rewards (the rl module's defaults: goal 1, step 0, bump 0, hazard -1, hazards terminate).
+    /// The rewards axis, in the order runs are enumerated: the presets `success` (goal +1, step
+    /// 0) and `cost` (every move -1, bumps included, goal 0) by default. A study file's explicit
+    /// reward keys replace it by one model named "custom" made of `rewards`.
+    std::vector<reward_model> reward_models{model_of(reward_preset::success), model_of(reward_preset::cost)};
+    /// The custom rewards (a bump costs step + bump_extra), used when reward_models is {custom}.
     reward_config rewards{};
     /// Slip probability in [0, 1).
     double slip{0.0};
-    /// Initial value of every Q entry (0: the documented choice for the default rewards).
-    double q_init{0.0};
+    /// Initial values of every Q entry, an axis (0: optimistic under the cost model).
+    std::vector<double> q_inits{0.0};
     /// Epsilon decay.
     epsilon_decay decay{epsilon_decay::exponential};
-    /// Early stopping on a reward plateau: stop when the mean return of the last 100 episodes
-    /// equals that of the 100 before them (tolerance 0; see early_stopping for the rule). With
-    /// the default rewards the return is 1 on success and 0 otherwise, so this fires once the
-    /// success rate of training episodes stops changing.
-    early_stopping early_stop{100, 0.0, 0};
+    /// Early stopping on a reward plateau (off by default; see early_stopping for what it
+    /// measures under each preset): stop when the mean return of the last W episodes is within
+    /// the tolerance of that of the W before them.
+    early_stopping early_stop{0, 0.01, 0};
+    /// Early stopping on the greedy policy: a greedy check every K = 50 episodes, stop when P = 5
+    /// consecutive checks reached the goal with the same steps. The checks are also the
+    /// convergence curves and the episodes to first greedy success and to optimal.
+    greedy_stopping greedy_stop{50, 5};
     /// Points per learning curve: the episodes of a run are grouped into this many blocks.
     std::uint32_t curve_points{50};
     /// Level at which Shapiro-Wilk rejects normality in the paired comparisons.
     double stats_alpha{0.05};
 };
 
-/// The maps the default study uses: data/maps/study_{10x10,15x15,20x20}.txt under `data_root`
-/// (the repository root), as absolute paths.
+/// The maps the default study uses, under `data_root` (the repository root), as absolute paths:
+/// data/maps/{random,detour}_{10x10,15x15,20x20}_{00..04}.txt (pathfinder_make_maps), then the
+/// three paper-like maps data/maps/study_{10x10,15x15,20x20}.txt.
 [[nodiscard]] inline std::vector<std::string> default_maps(const std::string &data_root = ".") {
     std::vector<std::string> maps;
     const std::filesystem::path root = std::filesystem::absolute(data_root);
+    for (const char *family : {"random", "detour"}) {
+        for (const char *size : {"10x10", "15x15", "20x20"}) {
+            for (int i = 0; i < 5; ++i) {
+                const std::string name = std::string{family} + "_" + size + "_0" + std::to_string(i) + ".txt";
+                maps.push_back((root / "data" / "maps" / name).lexically_normal().generic_string());
+            }
+        }
+    }
     for (const char *name : {"study_10x10.txt", "study_15x15.txt", "study_20x20.txt"}) {
         maps.push_back((root / "data" / "maps" / name).lexically_normal().generic_string());
     }
     return maps;
+}
+
+/// The family of a study map by its name: "random" or "detour" (map-set files), else "paper".
+[[nodiscard]] inline std::string map_family_of(const std::string &name) {
+    if (name.rfind("random_", 0) == 0) { return "random"; }
+    if (name.rfind("detour_", 0) == 0) { return "detour"; }
+    return "paper";
 }
 
 /// Replaces the grid axes of `settings` by the small grid of a smoke run (--quick): alpha

@@ -8,6 +8,7 @@ study_data prepare_study(const study_settings &settings, bool timing) {
     d.settings = settings;
     d.timing = timing;
     d.maps = load_study_maps(settings);
+    check_rewards(settings, d.maps); // exit 2 before any run when the rewards cannot be learned
     for (const auto &m : d.maps) { d.astar.push_back(run_astar(m, timing ? 200 : 1)); } // untimed: one search
     d.runs = enumerate_runs(settings);
     d.results.assign(d.runs.size(), run_result{});
@@ -26,6 +27,14 @@ void write_study_outputs(const std::filesystem::path &dir, const study_data &d, 
     write_run_files(dir, d);
     write_file_atomically(dir / "study.toml", to_study_text(d.settings));
     write_file_atomically(dir / "curves.csv", curves_csv(d));
+    const study_findings found = compute_findings(d);
+    write_file_atomically(dir / "sample_complexity.csv", sample_complexity_csv(d, found));
+    write_file_atomically(dir / "coverage.csv", coverage_csv(d, found));
+    write_file_atomically(dir / "convergence.csv", convergence_csv(d, found));
+    write_file_atomically(dir / "table_sample_complexity.tex", sample_complexity_tex(d, found));
+
+
+
     write_file_atomically(dir / "summary.csv", summary_csv(d));
     write_file_atomically(dir / "success_by_config.csv", success_by_config_csv(d));
     write_file_atomically(dir / "table_summary.tex", table_summary_tex(d));
@@ -33,7 +42,7 @@ void write_study_outputs(const std::filesystem::path &dir, const study_data &d, 
     write_file_atomically(dir / "stats.csv", stats_csv(rows));
     write_file_atomically(dir / "stats.md", stats_md(d, rows));
     const std::vector<figure_file> figures = write_figures(dir, d);
-    write_file_atomically(dir / "report.md", report_md(d, rows, figures, info));
+    write_file_atomically(dir / "report.md", report_md(d, rows, figures, info, findings_md(d, found)));
     write_file_atomically(dir / "manifest.json", manifest_json(d, info));
 }
 

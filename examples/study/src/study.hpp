@@ -9,6 +9,7 @@
 #include "pathfinder/core/atomic_file.hpp"
 #include "aggregate.hpp"
 #include "figures.hpp"
+#include "findings.hpp"
 #include "fwd.hpp"
 #include "report.hpp"
 #include "results_file.hpp"

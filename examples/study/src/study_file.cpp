@@ -47,6 +47,8 @@ public:
             line_ = node.source().begin.line;
             apply(node, s);
         }
+        const std::string problem = detail::finish_rewards(s, keys_);
+        if (!problem.empty()) { fail(problem, 1); }
         if (const auto *maps = table.get("maps")) { check_maps(s, maps->source().begin.line); }
     }
 
@@ -59,7 +61,8 @@ private:
     }
     static std::string shown(const toml::node &node) {
         std::ostringstream out;
-        out << node;
+        if (node.is_floating_point()) { return clip_token(detail::shortest(node.value<double>().value_or(0.0))); }
+        node.visit([&out](const auto &n) { out << n; }); // operator<< is defined on the concrete node types
         return clip_token(out.str());
     }
 
@@ -174,20 +177,59 @@ private:
             }
         } else if (k == "max_steps") {
             s.max_steps = static_cast<std::uint32_t>(count(v, 1, 0xFFFFFFFFu));
+        } else if (k == "rewards") {
+            keys_.presets = true;
+            s.reward_models = list_of(v, [this](const toml::node &item) {
+                const std::string name = text(item);
+                reward_preset preset{};
+                if (!parse_reward_preset(name, preset)) {
+                    fail_at(item, key_ + ": unknown reward preset '" + clip_token(name) +
+                                      "' (expected success, cost or cost_goal100)");
+                }
+                return model_of(preset);
+            });
         } else if (k == "goal_reward") {
+            keys_.custom = true;
             s.rewards.goal = reward(v);
         } else if (k == "step_reward") {
+            keys_.custom = true;
             s.rewards.step = reward(v);
+        } else if (k == "bump_extra") {
+            keys_.custom = true;
+            s.rewards.bump_extra = reward(v);
         } else if (k == "bump_reward") {
-            s.rewards.bump = reward(v);
+            keys_.custom = true;
+            keys_.bump = reward(v);
         } else if (k == "hazard_reward") {
+            keys_.custom = true;
             s.rewards.hazard = reward(v);
         } else if (k == "hazard") {
+            keys_.custom = true;
             s.rewards.on_hazard = choice(v, {"terminate", "restart"}) == "terminate" ? hazard_mode::terminate : hazard_mode::restart;
         } else if (k == "terrain_weight") {
+            keys_.custom = true;
             s.rewards.terrain_weight = in_range(v, 0.0, false, max_reward_magnitude, false);
         } else if (k == "q_init") {
-            s.q_init = reward(v);
+            s.q_inits = list_of(v, [this](const toml::node &item) { return reward(item); });
+        } else if (k == "greedy_stop") {
+            if (v.is_string()) {
+                (void)choice(v, {"off"});
+                s.greedy_stop = greedy_stopping{0, 0};
+                return;
+            }
+            const auto *t = v.as_table();
+            if (t == nullptr) { fail_at(v, "greedy_stop: expected \"off\" or { every = K, patience = P }, got " + shown(v)); }
+            for (auto &&[inner, node] : *t) {
+                key_ = "greedy_stop." + std::string{inner.str()};
+                if (inner.str() == "every") {
+                    s.greedy_stop.every = static_cast<std::uint32_t>(count(node, 0, 0xFFFFFFFFu));
+                } else if (inner.str() == "patience") {
+                    s.greedy_stop.patience = static_cast<std::uint32_t>(count(node, 0, 0xFFFFFFFFu));
+                } else {
+                    fail_at(node, "unknown key '" + clip_token(key_) + "' (every, patience)");
+                }
+            }
+            key_ = "greedy_stop";
         } else if (k == "slip") {
             s.slip = in_range(v, 0.0, false, 1.0, true);
         } else if (k == "schedule") {
@@ -250,6 +292,7 @@ private:
     std::filesystem::path base_;
     std::size_t line_{0};
     std::string key_;
+    detail::reward_keys keys_{};
 };
 
 /// A TOML string literal of `text` (JSON's escapes are TOML's; invalid UTF-8 becomes U+FFFD).
@@ -308,19 +351,28 @@ std::string to_study_text(const study_settings &s) {
     t += "root_seed = " + (s.root_seed > 0x7FFFFFFFFFFFFFFFull ? "\"" + std::to_string(s.root_seed) + "\""
                                                                 : std::to_string(s.root_seed)) + "\n";
     t += "max_steps = " + std::to_string(s.max_steps) + "\n";
-    t += "goal_reward = " + shortest(s.rewards.goal) + "\n";
-    t += "step_reward = " + shortest(s.rewards.step) + "\n";
-    t += "bump_reward = " + shortest(s.rewards.bump) + "\n";
-    t += "hazard_reward = " + shortest(s.rewards.hazard) + "\n";
-    t += std::string{"hazard = "} + (s.rewards.on_hazard == hazard_mode::terminate ? "\"terminate\"" : "\"restart\"") + "\n";
-    t += "terrain_weight = " + shortest(s.rewards.terrain_weight) + "\n";
-    t += "q_init = " + shortest(s.q_init) + "\n";
+    const bool custom = s.reward_models.size() == 1 && s.reward_models[0].name == "custom";
+    if (custom) {
+        const reward_config &r = s.reward_models[0].rewards;
+        t += "goal_reward = " + shortest(r.goal) + "\n";
+        t += "step_reward = " + shortest(r.step) + "\n";
+        t += "bump_extra = " + shortest(r.bump_extra) + "\n";
+        t += "hazard_reward = " + shortest(r.hazard) + "\n";
+        t += std::string{"hazard = "} + (r.on_hazard == hazard_mode::terminate ? "\"terminate\"" : "\"restart\"") + "\n";
+        t += "terrain_weight = " + shortest(r.terrain_weight) + "\n";
+    } else {
+        t += "rewards = " + list(s.reward_models, [](const reward_model &m) { return toml_string(m.name); }) + "\n";
+    }
+    t += "q_init = " + list(s.q_inits, num) + "\n";
     t += "slip = " + shortest(s.slip) + "\n";
     t += "schedule = \"" + std::string{to_string(s.decay)} + "\"\n";
     t += s.early_stop.enabled()
              ? "early_stop = { window = " + std::to_string(s.early_stop.window) + ", tolerance = " +
                    shortest(s.early_stop.tolerance) + ", min_episodes = " + std::to_string(s.early_stop.min_episodes) + " }\n"
              : std::string{"early_stop = \"off\"\n"};
+    t += s.greedy_stop.checks() ? "greedy_stop = { every = " + std::to_string(s.greedy_stop.every) + ", patience = " +
+                                      std::to_string(s.greedy_stop.patience) + " }\n"
+                                : std::string{"greedy_stop = \"off\"\n"};
     t += "curve_points = " + std::to_string(s.curve_points) + "\n";
     t += "stats_alpha = " + shortest(s.stats_alpha) + "\n";
     return t;

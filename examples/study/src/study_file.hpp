@@ -68,6 +68,26 @@ namespace detail {
     return static_cast<std::uint64_t>(v);
 }
 
+/// What a study file's reward keys said, resolved once the whole file is read (finish_rewards).
+struct reward_keys {
+    bool presets{false};         ///< `rewards` (the preset list) was given.
+    bool custom{false};          ///< An explicit reward key (goal_reward, step_reward, ...) was given.
+    std::optional<double> bump{}; ///< bump_reward, the old absolute bump reward: bump_extra = bump - step.
+};
+
+/// Applies `keys` to `s`: explicit reward keys replace the rewards axis by one model "custom"
+/// made of s.rewards (a bump_reward B becomes bump_extra = B - step_reward). Returns an error
+/// message when both the preset list and explicit keys are given, else empty.
+inline std::string finish_rewards(study_settings &s, const reward_keys &keys) {
+    if (keys.presets && keys.custom) {
+        return "rewards: give either the preset list or the reward keys (goal_reward, step_reward, bump_extra, ...), "
+               "not both";
+    }
+    if (keys.bump) { s.rewards.bump_extra = *keys.bump - s.rewards.step; }
+    if (keys.custom) { s.reward_models = {reward_model{"custom", s.rewards}}; }
+    return {};
+}
+
 /// Reads one study file; every failure is a parse_error "FILE:LINE: message".
 class study_parser {
 public:
@@ -84,6 +104,10 @@ public:
             if (end == std::string_view::npos) { break; }
             begin = end + 1;
         }
+        // Old files meant an absolute bump reward with a default of 0: keep that meaning.
+        if (keys_.custom && !keys_.bump) { keys_.bump = 0.0; }
+        const std::string problem = finish_rewards(settings, keys_);
+        if (!problem.empty()) { fail(problem); }
         check_maps(settings);
     }
 
@@ -202,19 +226,27 @@ private:
         } else if (k == "max_steps") {
             s.max_steps = static_cast<std::uint32_t>(count(value_, 1, 0xFFFFFFFFu));
         } else if (k == "goal_reward") {
+            keys_.custom = true;
             s.rewards.goal = in_range(value_, -max_reward_magnitude, false, max_reward_magnitude, false);
         } else if (k == "step_reward") {
+            keys_.custom = true;
             s.rewards.step = in_range(value_, -max_reward_magnitude, false, max_reward_magnitude, false);
         } else if (k == "bump_reward") {
-            s.rewards.bump = in_range(value_, -max_reward_magnitude, false, max_reward_magnitude, false);
+            keys_.custom = true;
+            keys_.bump = in_range(value_, -max_reward_magnitude, false, max_reward_magnitude, false);
         } else if (k == "hazard_reward") {
+            keys_.custom = true;
             s.rewards.hazard = in_range(value_, -max_reward_magnitude, false, max_reward_magnitude, false);
         } else if (k == "hazard") {
+            keys_.custom = true;
             s.rewards.on_hazard = choice({"terminate", "restart"}) == "terminate" ? hazard_mode::terminate : hazard_mode::restart;
         } else if (k == "terrain_weight") {
+            keys_.custom = true;
             s.rewards.terrain_weight = in_range(value_, 0.0, false, max_reward_magnitude, false);
         } else if (k == "q_init") {
-            s.q_init = in_range(value_, -max_reward_magnitude, false, max_reward_magnitude, false);
+            s.q_inits = list_of([this](const std::string &item) {
+                return in_range(item, -max_reward_magnitude, false, max_reward_magnitude, false);
+            });
         } else if (k == "slip") {
             s.slip = in_range(value_, 0.0, false, 1.0, true);
         } else if (k == "schedule") {
@@ -287,6 +319,7 @@ private:
     std::size_t line_{0};
     std::string key_, value_;
     std::map<std::string, std::size_t> lines_{};
+    reward_keys keys_{};
 };
 
 } // namespace detail

@@ -1,0 +1,326 @@
+// SPDX-License-Identifier: MIT
+#include "findings.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <fmt/core.h>
+
+#include "pathfinder/stats/proportion.hpp"
+#include "tables.hpp"
+
+namespace pathfinder::experiment {
+
+namespace {
+
+constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+
+std::string size_of(const study_map &m) { return fmt::format("{}x{}", m.cells.width(), m.cells.height()); }
+
+/// The map sizes in the order they first appear among the maps.
+std::vector<std::string> sizes_in_order(const study_data &d) {
+    std::vector<std::string> sizes;
+    for (const auto &m : d.maps) {
+        const std::string s = size_of(m);
+        if (std::find(sizes.begin(), sizes.end(), s) == sizes.end()) { sizes.push_back(s); }
+    }
+    return sizes;
+}
+
+/// Per-map sums of one group.
+struct map_sums {
+    std::size_t runs{0}, successes{0}, optimal{0}, excess_n{0};
+    double to_success{0.0}, to_optimal{0.0}, excess{0.0}, trained{0.0}, coverage{0.0}, coverage_excess{0.0};
+};
+
+/// The per-map value `value(sums)` of every map with `keep(sums)`, NaN for the others.
+template<typename Keep, typename Value>
+std::vector<double> per_map(const std::vector<map_sums> &sums, Keep keep, Value value) {
+    std::vector<double> out;
+    for (const auto &s : sums) { out.push_back(s.runs > 0 && keep(s) ? value(s) : nan); }
+    return out;
+}
+
+/// A mean over maps as three CSV cells: mean, low, high.
+std::string cells(const over_maps &v) {
+    return detail::cell(v.value.mean) + ',' + detail::cell(v.value.low) + ',' + detail::cell(v.value.high);
+}
+
+/// "m [l, h]" with `digits` decimals, "-" when undefined.
+std::string shown(const over_maps &v, int digits = 1, double scale = 1.0) {
+    if (v.maps == 0 || std::isnan(v.value.mean)) { return "-"; }
+    return fmt::format("{:.{}f} [{:.{}f}, {:.{}f}]", scale * v.value.mean, digits, scale * v.value.low, digits,
+                       scale * v.value.high, digits);
+}
+
+/// True when the run belongs to the group.
+bool in_group(const study_data &d, const run_spec &r, const group_key &k) {
+    return r.rewards == k.rewards && r.episodes == k.episodes && size_of(d.maps[r.map]) == k.size;
+}
+
+/// The groups in their order: sizes, then reward models, then budgets.
+std::vector<group_key> groups_of(const study_data &d) {
+    std::vector<group_key> keys;
+    for (const std::string &size : sizes_in_order(d)) {
+        for (std::size_t k = 0; k < d.settings.reward_models.size(); ++k) {
+            for (const std::uint64_t e : d.settings.episodes) { keys.push_back(group_key{size, k, e}); }
+        }
+    }
+    return keys;
+}
+
+/// The greedy check of `x` in force after `episode` episodes: the last check at or before it;
+/// null before the first.
+const greedy_check *check_at(const run_result &x, std::uint64_t episode) {
+    const greedy_check *found = nullptr;
+    for (const auto &c : x.checks) {
+        if (c.episode > episode) { break; }
+        found = &c;
+    }
+    return found;
+}
+
+} // namespace
+
+over_maps mean_over_maps(const std::vector<double> &values) {
+    std::vector<double> defined;
+    for (const double v : values) {
+        if (!std::isnan(v)) { defined.push_back(v); }
+    }
+    over_maps out;
+    out.maps = defined.size();
+    if (defined.empty()) {
+        out.value = mean_interval{nan, nan, nan};
+        return out;
+    }
+    out.value = interval95(defined);
+    return out;
+}
+
+study_findings compute_findings(const study_data &d) {
+    study_findings f;
+    const std::uint32_t every = d.settings.greedy_stop.every;
+    for (const group_key &key : groups_of(d)) {
+        std::vector<map_sums> sums(d.maps.size());
+        complexity_row row;
+        row.key = key;
+        for (const run_spec &r : d.runs) {
+            const run_result &x = d.results[r.index];
+            if (!x.done || !in_group(d, r, key)) { continue; }
+            map_sums &s = sums[r.map];
+            ++s.runs;
+            ++row.runs;
+            s.trained += static_cast<double>(x.episodes_trained);
+            s.to_success += static_cast<double>(x.to_success.episodes);
+            s.to_optimal += static_cast<double>(x.to_optimal.episodes);
+            row.to_success_censored += x.to_success.censored ? 1 : 0;
+            row.to_optimal_censored += x.to_optimal.censored ? 1 : 0;
+            row.stopped_greedy += x.reason == stop_reason::greedy_stable ? 1 : 0;
+            s.coverage += x.coverage;
+            s.coverage_excess += x.coverage_excess;
+            if (x.success) {
+                ++s.successes;
+                ++row.successes;
+                s.optimal += x.steps == static_cast<std::uint32_t>(x.optimal_steps) ? 1 : 0;
+                s.excess += static_cast<double>(x.steps) / static_cast<double>(x.optimal_steps) - 1.0;
+                ++s.excess_n;
+            }
+        }
+        if (row.runs == 0) { continue; }
+        const auto all = [](const map_sums &) { return true; };
+        const auto n = [](const map_sums &s) { return static_cast<double>(s.runs); };
+        const stats::proportion_interval w = stats::wilson_interval(row.successes, row.runs);
+        row.wilson_low = w.low;
+        row.wilson_high = w.high;
+        row.success = mean_over_maps(per_map(sums, all, [&](const map_sums &s) { return s.successes / n(s); }));
+        row.to_success = mean_over_maps(per_map(sums, all, [&](const map_sums &s) { return s.to_success / n(s); }));
+        row.to_optimal = mean_over_maps(per_map(sums, all, [&](const map_sums &s) { return s.to_optimal / n(s); }));
+        row.optimal = mean_over_maps(per_map(sums, all, [&](const map_sums &s) { return s.optimal / n(s); }));
+        row.excess = mean_over_maps(per_map(sums, [](const map_sums &s) { return s.excess_n > 0; },
+                                            [](const map_sums &s) { return s.excess / static_cast<double>(s.excess_n); }));
+        row.episodes_trained = mean_over_maps(per_map(sums, all, [&](const map_sums &s) { return s.trained / n(s); }));
+        f.complexity.push_back(row);
+
+        coverage_row c;
+        c.key = key;
+        c.runs = row.runs;
+        c.coverage = mean_over_maps(per_map(sums, all, [&](const map_sums &s) { return s.coverage / n(s); }));
+        c.excess = mean_over_maps(per_map(sums, all, [&](const map_sums &s) { return s.coverage_excess / n(s); }));
+        f.coverage.push_back(c);
+
+        if (every == 0) { continue; }
+        for (std::uint64_t t = every; t <= key.episodes; t += every) {
+            convergence_row v;
+            v.key = key;
+            v.episode = t;
+            std::vector<std::size_t> count(d.maps.size(), 0), good(d.maps.size(), 0), excess_n(d.maps.size(), 0);
+            std::vector<double> excess(d.maps.size(), 0.0);
+            for (const run_spec &r : d.runs) {
+                const run_result &x = d.results[r.index];
+                if (!x.done || !in_group(d, r, key)) { continue; }
+                const greedy_check *c = check_at(x, t);
+                if (c == nullptr) { continue; }
+                ++v.runs;
+                v.stopped += x.episodes_trained < t ? 1 : 0;
+                ++count[r.map];
+                if (c->success) {
+                    ++good[r.map];
+                    excess[r.map] += static_cast<double>(c->steps) / static_cast<double>(x.optimal_steps) - 1.0;
+                    ++excess_n[r.map];
+                }
+            }
+            if (v.runs == 0) { continue; }
+            std::vector<double> success_per_map, excess_per_map;
+            for (std::size_t m = 0; m < d.maps.size(); ++m) {
+                success_per_map.push_back(count[m] == 0 ? nan : static_cast<double>(good[m]) / static_cast<double>(count[m]));
+                excess_per_map.push_back(excess_n[m] == 0 ? nan : excess[m] / static_cast<double>(excess_n[m]));
+            }
+            v.success = mean_over_maps(success_per_map);
+            v.excess = mean_over_maps(excess_per_map);
+            f.convergence.push_back(v);
+        }
+    }
+    return f;
+}
+
+std::string sample_complexity_csv(const study_data &d, const study_findings &f) {
+    std::string out =
+        "size,rewards,episodes,maps,runs,successes,success_wilson_low,success_wilson_high,success_mean,success_low,"
+        "success_high,to_success_mean,to_success_low,to_success_high,to_success_censored,to_optimal_mean,to_optimal_low,"
+        "to_optimal_high,to_optimal_censored,optimal_mean,optimal_low,optimal_high,excess_maps,excess_mean,excess_low,"
+        "excess_high,episodes_trained_mean,episodes_trained_low,episodes_trained_high,stopped_greedy\n";
+    for (const complexity_row &r : f.complexity) {
+        out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", r.key.size,
+                           d.settings.reward_models[r.key.rewards].name, r.key.episodes, r.success.maps, r.runs,
+                           r.successes, detail::cell(r.wilson_low), detail::cell(r.wilson_high), cells(r.success),
+                           cells(r.to_success), r.to_success_censored, cells(r.to_optimal), r.to_optimal_censored,
+                           cells(r.optimal), r.excess.maps, cells(r.excess), cells(r.episodes_trained), r.stopped_greedy);
+    }
+    return out;
+}
+
+std::string coverage_csv(const study_data &d, const study_findings &f) {
+    std::string out = "size,rewards,episodes,maps,runs,coverage_mean,coverage_low,coverage_high,excess_mean,excess_low,"
+                      "excess_high\n";
+    for (const coverage_row &r : f.coverage) {
+        out += fmt::format("{},{},{},{},{},{},{}\n", r.key.size, d.settings.reward_models[r.key.rewards].name,
+                           r.key.episodes, r.coverage.maps, r.runs, cells(r.coverage), cells(r.excess));
+    }
+    return out;
+}
+
+std::string convergence_csv(const study_data &d, const study_findings &f) {
+    std::string out = "size,rewards,episodes,check_episode,maps,runs,stopped,success_mean,success_low,success_high,"
+                      "excess_maps,excess_mean,excess_low,excess_high\n";
+    for (const convergence_row &r : f.convergence) {
+        out += fmt::format("{},{},{},{},{},{},{},{},{},{}\n", r.key.size, d.settings.reward_models[r.key.rewards].name,
+                           r.key.episodes, r.episode, r.success.maps, r.runs, r.stopped, cells(r.success), r.excess.maps,
+                           cells(r.excess));
+    }
+    return out;
+}
+
+std::string findings_md(const study_data &d, const study_findings &f) {
+    const auto &models = d.settings.reward_models;
+    std::string o;
+    o += "## 1. Convergence and sample complexity\n\n";
+    o += "The paper: success rises with the training budget (its Table II: the greedy policy reaches the goal more "
+         "often after more episodes) and Q-learning converges to paths close to A*'s. Here maps are the unit: each "
+         "value is averaged over a map's seeds, then over maps, with a 95 % t interval over maps in brackets; the "
+         "Wilson interval treats runs as independent trials. Episodes to the first greedy success and to a greedy "
+         "optimal path come from the periodic greedy checks (resolution " +
+         std::to_string(d.settings.greedy_stop.every) +
+         " episodes); a run in which it never happened counts with the episodes it trained (censored, so the mean is a "
+         "lower bound) and the censored runs are counted. See [sample_complexity.csv](sample_complexity.csv) and "
+         "[convergence.csv](convergence.csv).\n\n";
+    o += "| size | rewards | budget | maps | runs | success % (Wilson) | success % over maps | episodes to success "
+         "(censored) | episodes to optimal (censored) | optimal % | excess over A* % |\n";
+    o += "|---|---|---:|---:|---:|---|---|---|---|---|---|\n";
+    for (const complexity_row &r : f.complexity) {
+        o += fmt::format("| {} | {} | {} | {} | {} | {:.1f} [{:.1f}, {:.1f}] | {} | {} ({}) | {} ({}) | {} | {} |\n",
+                         r.key.size, models[r.key.rewards].name, r.key.episodes, r.success.maps, r.runs,
+                         100.0 * static_cast<double>(r.successes) / static_cast<double>(r.runs), 100.0 * r.wilson_low,
+                         100.0 * r.wilson_high, shown(r.success, 1, 100.0), shown(r.to_success, 0), r.to_success_censored,
+                         shown(r.to_optimal, 0), r.to_optimal_censored, shown(r.optimal, 1, 100.0),
+                         shown(r.excess, 2, 100.0));
+    }
+    o += "\n";
+    // Next to the paper, per reward model: success at the smallest and the largest budget (all
+    // sizes pooled) and the excess at the largest.
+    const auto &budgets = d.settings.episodes;
+    if (!budgets.empty()) {
+        const std::uint64_t lo = *std::min_element(budgets.begin(), budgets.end());
+        const std::uint64_t hi = *std::max_element(budgets.begin(), budgets.end());
+        for (std::size_t k = 0; k < models.size(); ++k) {
+            std::size_t n_lo = 0, s_lo = 0, n_hi = 0, s_hi = 0;
+            std::vector<double> excess_hi;
+            for (const complexity_row &r : f.complexity) {
+                if (r.key.rewards != k) { continue; }
+                if (r.key.episodes == lo) { n_lo += r.runs; s_lo += r.successes; }
+                if (r.key.episodes == hi) {
+                    n_hi += r.runs;
+                    s_hi += r.successes;
+                    if (r.excess.maps > 0) { excess_hi.push_back(r.excess.value.mean); }
+                }
+            }
+            if (n_lo == 0 || n_hi == 0) { continue; }
+            const auto a = stats::wilson_interval(s_lo, n_lo);
+            const auto b = stats::wilson_interval(s_hi, n_hi);
+            const bool rises = lo != hi && a.high < b.low;
+            o += fmt::format("- `{}`: greedy success {:.1f} % [{:.1f}, {:.1f}] after {} episodes and {:.1f} % [{:.1f}, {:.1f}] "
+                             "after {}: {}.",
+                             models[k].name, 100.0 * a.estimate, 100.0 * a.low, 100.0 * a.high, lo, 100.0 * b.estimate,
+                             100.0 * b.low, 100.0 * b.high, hi,
+                             rises ? "it rises with the budget, as in the paper"
+                                   : "the intervals overlap or success falls, so the paper's rise with the budget is not "
+                                     "reproduced");
+            if (!excess_hi.empty()) {
+                double mean = 0.0;
+                for (const double v : excess_hi) { mean += v; }
+                mean /= static_cast<double>(excess_hi.size());
+                o += fmt::format(" At {} episodes the successful greedy paths are {:.2f} % longer than A*'s (mean of the "
+                                 "sizes' means over maps){}.",
+                                 hi, 100.0 * mean,
+                                 mean > 0.0 ? ", as the paper's longer learned paths" : ": optimal, unlike the paper");
+            }
+            o += "\n";
+        }
+        o += "\n";
+    }
+    o += "## Coverage\n\n";
+    o += "The paper attributes the learned policy's failures to noisy values in rarely visited areas. Coverage is the "
+         "fraction of free cells from which the final greedy policy reaches the goal, and the mean excess of those "
+         "greedy paths over the shortest; per-map means over seeds, then over maps with a 95 % t interval "
+         "([coverage.csv](coverage.csv)).\n\n";
+    o += "| size | rewards | budget | maps | coverage % | excess from those cells % |\n|---|---|---:|---:|---|---|\n";
+    for (const coverage_row &r : f.coverage) {
+        o += fmt::format("| {} | {} | {} | {} | {} | {} |\n", r.key.size, models[r.key.rewards].name, r.key.episodes,
+                         r.coverage.maps, shown(r.coverage, 1, 100.0), shown(r.excess, 2, 100.0));
+    }
+    o += "\n";
+    return o;
+}
+
+std::string sample_complexity_tex(const study_data &d, const study_findings &f) {
+    std::string o = "% Generated by pathfinder_study: sample complexity per size, reward model and budget; 95 % t "
+                    "intervals over maps.\n";
+    o += "\\begin{tabular}{llrrlll}\n\\hline\n";
+    o += "Size & Rewards & Budget & Maps & Success (\\%) & Episodes to optimal & Excess (\\%) \\\\\n\\hline\n";
+    const auto tex = [](const over_maps &v, int digits, double scale) {
+        if (v.maps == 0 || std::isnan(v.value.mean)) { return std::string{"--"}; }
+        return fmt::format("{:.{}f} [{:.{}f}, {:.{}f}]", scale * v.value.mean, digits, scale * v.value.low, digits,
+                           scale * v.value.high, digits);
+    };
+    for (const complexity_row &r : f.complexity) {
+        std::string name = d.settings.reward_models[r.key.rewards].name;
+        std::string escaped;
+        for (const char c : name) { escaped += c == '_' ? std::string{"\\_"} : std::string(1, c); }
+        o += fmt::format("{} & {} & {} & {} & {} & {} & {} \\\\\n", r.key.size, escaped, r.key.episodes, r.success.maps,
+                         tex(r.success, 1, 100.0), tex(r.to_optimal, 0, 1.0), tex(r.excess, 2, 100.0));
+    }
+    o += "\\hline\n\\end{tabular}\n";
+    return o;
+}
+
+} // namespace pathfinder::experiment
