@@ -7,7 +7,7 @@ if(NOT TARGET pathfinder_study_app)
 endif()
 
 pathfinder_add_test(test_study
-  SOURCES all_headers.cpp study_file.cpp runs.cpp runner.cpp svg.cpp xml_check.cpp
+  SOURCES all_headers.cpp study_file.cpp runs.cpp runner.cpp maps.cpp svg.cpp xml_check.cpp
   LIBRARIES pathfinder_study_app
   LABELS study)
 target_compile_definitions(test_study PRIVATE PATHFINDER_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/figures")
@@ -33,6 +33,7 @@ function(pathfinder_study_cli_tests)
   foreach(case IN ITEMS
       "bad_study_file|${dir}/data/bad_alpha.txt|bad_alpha\\.txt:3: alpha: 0 is outside \\(0, 1\\]"
       "missing_study_file|${dir}/data/no_such_study.txt|no_such_study\\.txt: cannot open the study file"
+      "unsolvable_rewards|${dir}/data/bad_cost_rewards.toml|tiny\\.txt: rewards custom \\(goal 0, step -1, bump 0\\) with gamma 0\\.99: the optimal policy never reaches the goal"
       "bad_reward|${dir}/data/bad_reward.txt|bad_reward\\.txt:2: goal_reward: 1e308 is outside \\[-1e\\+06, 1e\\+06\\]"
       "missing_map|${dir}/data/bad_missing_map.txt|bad_missing_map\\.txt:2: maps: map file '.*nowhere\\.txt' not found"
       "unknown_flag|--frobnicate|unknown flag '--frobnicate'"

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "results_file.hpp"
+#include "robustness.hpp"
 #include "runner.hpp"
 #include "study.hpp"
 #include "study_file.hpp"
@@ -128,4 +129,118 @@ TEST_CASE("runner: the docs/study.md snippet runs a study and writes every outpu
     // The resolved settings read back to the same study.
     CHECK(ex::to_study_text(ex::load_study(dir / "study.toml")) == ex::to_study_text(settings));
     std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("runner: greedy early stopping ends a run once 5 checks agree, at an optimal path", "[study]") {
+    // tiny.txt: 6 x 4, BFS optimum 8 steps (hand count, see the file). Cost rewards, one run of
+    // budget 5000: the greedy rule must stop it long before the budget, on a check episode.
+    study_settings s;
+    s.maps = {std::string{PATHFINDER_SOURCE_DIR} + "/tests/study/data/tiny.txt"};
+    s.reward_models = {model_of(reward_preset::cost)};
+    s.episodes = {5000};
+    s.seeds = 1;
+    const study_data d = prepare_study(s, false);
+    REQUIRE(d.maps[0].optimal_steps() == 8);
+    const run_spec &r = d.runs[0];
+    const environment env{d.maps[0].cells, d.maps[0].start, d.maps[0].goal, study_environment(s, r.rewards)};
+    const run_result x = execute_run(s, r, env, d.maps[0].optimal_steps());
+    CHECK(x.reason == stop_reason::greedy_stable);
+    CHECK(x.stopped_early);
+    CHECK(x.episodes_trained < 5000);
+    CHECK(x.episodes_trained % 50 == 0);
+    REQUIRE(x.checks.size() == x.episodes_trained / 50);
+    REQUIRE(x.checks.size() >= 5);
+    for (std::size_t k = x.checks.size() - 5; k < x.checks.size(); ++k) {
+        CHECK(x.checks[k].episode == 50 * (k + 1));
+        CHECK(x.checks[k].success);
+        CHECK(x.checks[k].steps == x.checks.back().steps);
+    }
+    // Without slip the final greedy rollout is the last check's, and it is optimal here.
+    CHECK(x.success);
+    CHECK(x.steps == x.checks.back().steps);
+    CHECK(x.steps == 8);
+    CHECK_FALSE(x.to_success.censored);
+    CHECK_FALSE(x.to_optimal.censored);
+    CHECK(x.to_success.episodes <= x.to_optimal.episodes);
+    CHECK(x.to_optimal.episodes <= x.episodes_trained - 4 * 50);
+    CHECK(x.coverage > 0.0);
+    CHECK(x.coverage <= 1.0);
+
+    SECTION("with the rule off the run uses its whole budget") {
+        study_settings off = s;
+        off.greedy_stop = greedy_stopping{50, 0};
+        const run_result y = execute_run(off, r, env, d.maps[0].optimal_steps());
+        CHECK(y.episodes_trained == 5000);
+        CHECK(y.reason == stop_reason::budget);
+        CHECK(y.checks.size() == 100);
+        // The checks draw from their own generators: the first checks are the same bits.
+        for (std::size_t k = 0; k < x.checks.size(); ++k) {
+            CHECK(y.checks[k].success == x.checks[k].success);
+            CHECK(y.checks[k].steps == x.checks[k].steps);
+        }
+    }
+}
+
+TEST_CASE("runner: the reward check refuses rewards whose optimal policy never reaches the goal", "[study]") {
+    const std::string file = std::string{PATHFINDER_SOURCE_DIR} + "/tests/study/data/bad_cost_rewards.toml";
+    const study_settings s = load_study(file);
+    REQUIRE(s.reward_models.size() == 1);
+    CHECK(s.reward_models[0].rewards.bump() == 0.0); // the old absolute bump reward, kept
+    try {
+        (void)prepare_study(s, false);
+        FAIL("prepare_study accepted rewards that make bumping forever optimal");
+    } catch (const parse_error &e) {
+        const std::string what = e.what();
+        INFO(what);
+        CHECK(what.find("tiny.txt") != std::string::npos);
+        CHECK(what.find("never reaches the goal") != std::string::npos);
+        CHECK(what.find("bump 0") != std::string::npos);
+    }
+    study_settings fixed = s;
+    fixed.reward_models = {model_of(reward_preset::cost)}; // a bump costs a step: solvable
+    CHECK_NOTHROW(prepare_study(fixed, false));
+}
+
+TEST_CASE("robustness: the slip baselines as the study runs them", "[study]") {
+    // Two maps (a paper-like map and a detour map), the protocol as the study runs it.
+    study_settings s;
+    s.maps = {std::string{PATHFINDER_SOURCE_DIR} + "/data/maps/study_10x10.txt",
+              std::string{PATHFINDER_SOURCE_DIR} + "/data/maps/detour_10x10_00.txt"};
+    s.episodes = {3000};
+    s.seeds = 1;
+    const study_data d = prepare_study(s, false);
+    const std::vector<robustness_row> rows = run_robustness(d);
+    REQUIRE(rows.size() == 2 * 3 * 4);
+    const auto find = [&](std::size_t map, double slip, std::size_t policy) -> const robustness_row & {
+        for (const auto &r : rows) {
+            if (r.map == map && r.slip == slip && r.policy == policy) { return r; }
+        }
+        FAIL("missing robustness row");
+        return rows.front();
+    };
+    for (std::size_t m = 0; m < 2; ++m) {
+        INFO("map " << d.maps[m].name);
+        const double optimum = d.maps[m].optimal_steps();
+        // Without slip every policy is deterministic and optimal: R successes of optimum steps.
+        for (std::size_t p = 0; p < 4; ++p) {
+            const robustness_row &r = find(m, 0.0, p);
+            CHECK(r.runs == robustness_executions);
+            CHECK(r.successes == r.runs);
+            CHECK(r.mean_steps == optimum);
+        }
+        for (const double slip : {0.1, 0.2}) {
+            const robustness_row &open = find(m, slip, 1), &replan = find(m, slip, 2), &vi = find(m, slip, 3);
+            // Replanning recovers from every slip (the goal stays reachable); the open-loop plan
+            // cannot, and beyond its own length it gives up.
+            CHECK(replan.successes == replan.runs);
+            CHECK(open.successes < replan.successes);
+            CHECK(vi.successes == vi.runs);
+            // The VI optimum maximises the expected discounted return: no policy beats it by more
+            // than the sampling noise of R = 100 executions of returns within [-100, 0].
+            CHECK(vi.mean_discounted >= open.mean_discounted);
+            CHECK(vi.mean_discounted >= replan.mean_discounted - 1.0);
+            // A slip can only lengthen a path.
+            CHECK(replan.mean_steps >= optimum);
+        }
+    }
 }

@@ -83,6 +83,18 @@ const greedy_check *check_at(const run_result &x, std::uint64_t episode) {
 
 } // namespace
 
+namespace {
+
+/// mean_over_maps of fractions, the interval clipped to [0, 1].
+over_maps fraction_over_maps(const std::vector<double> &values) {
+    over_maps out = mean_over_maps(values);
+    out.value.low = std::max(out.value.low, 0.0);
+    out.value.high = std::min(out.value.high, 1.0);
+    return out;
+}
+
+} // namespace
+
 over_maps mean_over_maps(const std::vector<double> &values) {
     std::vector<double> defined;
     for (const double v : values) {
@@ -133,10 +145,10 @@ study_findings compute_findings(const study_data &d) {
         const stats::proportion_interval w = stats::wilson_interval(row.successes, row.runs);
         row.wilson_low = w.low;
         row.wilson_high = w.high;
-        row.success = mean_over_maps(per_map(sums, all, [&](const map_sums &s) { return s.successes / n(s); }));
+        row.success = fraction_over_maps(per_map(sums, all, [&](const map_sums &s) { return s.successes / n(s); }));
         row.to_success = mean_over_maps(per_map(sums, all, [&](const map_sums &s) { return s.to_success / n(s); }));
         row.to_optimal = mean_over_maps(per_map(sums, all, [&](const map_sums &s) { return s.to_optimal / n(s); }));
-        row.optimal = mean_over_maps(per_map(sums, all, [&](const map_sums &s) { return s.optimal / n(s); }));
+        row.optimal = fraction_over_maps(per_map(sums, all, [&](const map_sums &s) { return s.optimal / n(s); }));
         row.excess = mean_over_maps(per_map(sums, [](const map_sums &s) { return s.excess_n > 0; },
                                             [](const map_sums &s) { return s.excess / static_cast<double>(s.excess_n); }));
         row.episodes_trained = mean_over_maps(per_map(sums, all, [&](const map_sums &s) { return s.trained / n(s); }));
@@ -145,7 +157,7 @@ study_findings compute_findings(const study_data &d) {
         coverage_row c;
         c.key = key;
         c.runs = row.runs;
-        c.coverage = mean_over_maps(per_map(sums, all, [&](const map_sums &s) { return s.coverage / n(s); }));
+        c.coverage = fraction_over_maps(per_map(sums, all, [&](const map_sums &s) { return s.coverage / n(s); }));
         c.excess = mean_over_maps(per_map(sums, all, [&](const map_sums &s) { return s.coverage_excess / n(s); }));
         f.coverage.push_back(c);
 
@@ -176,7 +188,7 @@ study_findings compute_findings(const study_data &d) {
                 success_per_map.push_back(count[m] == 0 ? nan : static_cast<double>(good[m]) / static_cast<double>(count[m]));
                 excess_per_map.push_back(excess_n[m] == 0 ? nan : excess[m] / static_cast<double>(excess_n[m]));
             }
-            v.success = mean_over_maps(success_per_map);
+            v.success = fraction_over_maps(success_per_map);
             v.excess = mean_over_maps(excess_per_map);
             f.convergence.push_back(v);
         }

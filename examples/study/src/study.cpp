@@ -32,6 +32,8 @@ void write_study_outputs(const std::filesystem::path &dir, const study_data &d, 
     write_file_atomically(dir / "coverage.csv", coverage_csv(d, found));
     write_file_atomically(dir / "convergence.csv", convergence_csv(d, found));
     write_file_atomically(dir / "table_sample_complexity.tex", sample_complexity_tex(d, found));
+    const std::vector<robustness_row> robust = run_robustness(d);
+    write_file_atomically(dir / "robustness.csv", robustness_csv(d, robust));
 
 
 
@@ -39,10 +41,10 @@ void write_study_outputs(const std::filesystem::path &dir, const study_data &d, 
     write_file_atomically(dir / "success_by_config.csv", success_by_config_csv(d));
     write_file_atomically(dir / "table_summary.tex", table_summary_tex(d));
     const std::vector<comparison> rows = comparisons(d);
-    write_file_atomically(dir / "stats.csv", stats_csv(rows));
+    write_file_atomically(dir / "stats.csv", stats_csv(d, rows));
     write_file_atomically(dir / "stats.md", stats_md(d, rows));
     const std::vector<figure_file> figures = write_figures(dir, d);
-    write_file_atomically(dir / "report.md", report_md(d, rows, figures, info, findings_md(d, found)));
+    write_file_atomically(dir / "report.md", report_md(d, rows, figures, info, findings_md(d, found) + robustness_md(d, robust)));
     write_file_atomically(dir / "manifest.json", manifest_json(d, info));
 }
 

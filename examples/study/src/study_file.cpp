@@ -23,17 +23,15 @@ std::string clip_token(std::string_view text) {
 /// quotes), while every TOML study file with a list or a string does.
 bool is_legacy_format(std::string_view text) {
     bool in_comment = false;
-    bool has_assignment = false;
     for (const char c : text) {
         if (c == '\n') {
             in_comment = false;
         } else if (!in_comment) {
             if (c == '#') { in_comment = true; }
             if (c == '[' || c == '"' || c == '\'') { return false; }
-            if (c == '=') { has_assignment = true; }
         }
     }
-    return has_assignment;
+    return true; // also a line without '=': the old reader's message ("expected 'key = value'") says more
 }
 
 /// Reads a TOML study file's table into settings; every failure names the file and line.

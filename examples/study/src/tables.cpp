@@ -31,7 +31,7 @@ std::vector<detail::curve_point> config_curve(const study_data &d, const run_spe
 }
 
 std::string curves_csv(const study_data &d) {
-    std::string out = "map,algorithm,alpha,gamma,epsilon0,episodes,block,first_episode,last_episode,seeds,mean_return,"
+    std::string out = "map,algorithm,rewards,q_init,alpha,gamma,epsilon0,episodes,block,first_episode,last_episode,seeds,mean_return,"
                       "return_ci_low,return_ci_high,mean_steps,steps_ci_low,steps_ci_high,success_rate\n";
     for (std::size_t i = 0; i < d.runs.size(); i += static_cast<std::size_t>(d.settings.seeds)) {
         const run_spec &r = d.runs[i];
@@ -39,7 +39,7 @@ std::string curves_csv(const study_data &d) {
         for (std::size_t b = 0; b < points.size(); ++b) {
             const auto &p = points[b];
             fmt::format_to(std::back_inserter(out), "{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", d.maps[r.map].name,
-                           to_string(r.learner), detail::config_cells(r), b, p.first, p.last, p.seeds,
+                           to_string(r.learner), detail::config_cells(d.settings, r), b, p.first, p.last, p.seeds,
                            detail::cell(p.returns.mean), detail::cell(p.returns.low), detail::cell(p.returns.high),
                            detail::cell(p.steps.mean), detail::cell(p.steps.low), detail::cell(p.steps.high),
                            detail::cell(p.success));
@@ -84,7 +84,7 @@ std::string summary_csv(const study_data &d) {
 }
 
 std::string success_by_config_csv(const study_data &d) {
-    std::string out = "map,algorithm,alpha,gamma,epsilon0,episodes,runs,successes,success_pct,mean_steps,sd_steps,"
+    std::string out = "map,algorithm,rewards,q_init,alpha,gamma,epsilon0,episodes,runs,successes,success_pct,mean_steps,sd_steps,"
                       "mean_deviation,pct_longer,mean_episodes_trained,stopped_early_pct\n";
     const auto groups = summarise_configs(d);
     for (std::size_t i = 0; i < d.runs.size(); i += static_cast<std::size_t>(d.settings.seeds)) {
@@ -92,7 +92,7 @@ std::string success_by_config_csv(const study_data &d) {
         const group_summary &g = groups[config_of(d, r)];
         const double n = static_cast<double>(g.runs);
         fmt::format_to(std::back_inserter(out), "{},{},{},{},{},{},{},{},{},{},{},{}\n", d.maps[r.map].name,
-                       to_string(r.learner), detail::config_cells(r), g.runs, g.successes, detail::cell(g.success_pct()),
+                       to_string(r.learner), detail::config_cells(d.settings, r), g.runs, g.successes, detail::cell(g.success_pct()),
                        detail::cell(g.mean_steps()), detail::cell(g.sd_steps()), detail::cell(g.mean_deviation()),
                        detail::cell(g.pct_longer()), detail::cell(g.runs == 0 ? NAN : g.episodes_trained / n),
                        detail::cell(g.runs == 0 ? NAN : 100.0 * static_cast<double>(g.stopped_early) / n));
@@ -122,11 +122,11 @@ std::string table_summary_tex(const study_data &d) {
     return out;
 }
 
-std::string stats_csv(const std::vector<comparison> &rows) {
-    std::string out = "scope,map,algorithm,alpha,gamma,epsilon0,episodes,runs,n,mean_astar,mean_learned,mean_diff,pct_longer,"
+std::string stats_csv(const study_data &d, const std::vector<comparison> &rows) {
+    std::string out = "scope,map,algorithm,rewards,q_init,alpha,gamma,epsilon0,episodes,runs,n,mean_astar,mean_learned,mean_diff,pct_longer,"
                       "shapiro_W,shapiro_p,test,p,t,df,t_p,wilcoxon_V,wilcoxon_p,d_z,ci_low,ci_high,note\n";
     for (const auto &c : rows) {
-        const std::string config = c.config != nullptr ? detail::config_cells(*c.config) : std::string{",,,"};
+        const std::string config = c.config != nullptr ? detail::config_cells(d.settings, *c.config) : std::string{",,,,,"};
         fmt::format_to(std::back_inserter(out), "{},{},{},{},{},{},{},{},{},{},", c.scope, c.map, c.learner, config, c.runs,
                        c.n, detail::cell(c.mean_astar, 8), detail::cell(c.mean_learned, 8),
                        detail::cell(c.mean_astar - c.mean_learned, 8), detail::cell(c.pct_longer(), 6));

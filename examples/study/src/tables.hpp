@@ -25,9 +25,10 @@ namespace detail {
     return fmt::format("{:.{}g}", v, digits);
 }
 
-/// The configuration columns alpha,gamma,epsilon0,episodes of a run.
-[[nodiscard]] inline std::string config_cells(const run_spec &r) {
-    return shortest(r.alpha) + ',' + shortest(r.gamma) + ',' + shortest(r.epsilon0) + ',' + std::to_string(r.episodes);
+/// The configuration columns rewards,q_init,alpha,gamma,epsilon0,episodes of a run.
+[[nodiscard]] inline std::string config_cells(const study_settings &s, const run_spec &r) {
+    return s.reward_models[r.rewards].name + ',' + shortest(r.q_init) + ',' + shortest(r.alpha) + ',' + shortest(r.gamma) +
+           ',' + shortest(r.epsilon0) + ',' + std::to_string(r.episodes);
 }
 
 /// One learning-curve point over the seeds of a configuration.
@@ -70,7 +71,7 @@ struct summary_row {
 [[nodiscard]] std::string table_summary_tex(const study_data &d);
 
 /// stats.csv: every paired comparison of A* against a learner (differences A* - learner).
-[[nodiscard]] std::string stats_csv(const std::vector<comparison> &rows);
+[[nodiscard]] std::string stats_csv(const study_data &d, const std::vector<comparison> &rows);
 
 namespace detail {
 
