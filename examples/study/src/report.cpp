@@ -157,7 +157,7 @@ std::string report_md(const study_data &d, const std::vector<comparison> &rows,
                          pct(g.pct_longer()));
     }
 
-    o += "\n## The paired comparison, next to the paper's\n\n";
+    o += "\n## The paper's paired comparison (a labelled reconstruction of its numbers)\n\n";
     o += "Differences are A* steps minus learned steps (the paper's sign). The paper's W = 0.964 (p = 0.6369), t = -2.0788 "
          "(p = 0.1732) and d = 1.20 are consistent only with three pairs (e.g. the differences -7, -3, -1 give W = 27/28, "
          "p = 0.636887, t = -2.078805 with df 2, p = 0.173189, d_z = -1.2002), i.e. one pair per map. We compute that "

@@ -10,6 +10,7 @@
 #include "aggregate.hpp"
 #include "figures.hpp"
 #include "findings.hpp"
+#include "quality.hpp"
 #include "robustness.hpp"
 #include "fwd.hpp"
 #include "report.hpp"
