@@ -58,7 +58,7 @@ if(CHECK STREQUAL "files")
     endif()
   endforeach()
   foreach(f sample_complexity.csv coverage.csv convergence.csv checks_by_run.csv table_sample_complexity.tex
-            sensitivity.csv robustness.csv)
+            sensitivity.csv robustness.csv adaptation.csv)
     if(NOT EXISTS "${out}/${f}")
       message(FATAL_ERROR "${out}/${f} was not written")
     endif()
@@ -71,7 +71,7 @@ if(CHECK STREQUAL "files")
 
   # Every CSV row has as many cells as its header.
   foreach(f runs.csv curves_by_run.csv checks_by_run.csv curves.csv summary.csv success_by_config.csv stats.csv
-            sample_complexity.csv coverage.csv convergence.csv sensitivity.csv robustness.csv)
+            sample_complexity.csv coverage.csv convergence.csv sensitivity.csv robustness.csv adaptation.csv)
     file(STRINGS "${out}/${f}" lines)
     list(GET lines 0 header)
     string(REGEX REPLACE "[^,]" "" commas "${header}")
@@ -116,7 +116,7 @@ if(CHECK STREQUAL "files")
   file(READ "${out}/report.md" report)
   foreach(needle "0.964" "-2.0788" "5-10 %" "What agrees and what does not" "figures/steps_box.svg"
           "## 1. Convergence and sample complexity" "## Coverage" "sample_complexity.csv"
-          "## 2. Solution quality" "## 3. Robustness under slip" "labelled reconstruction")
+          "## 2. Solution quality" "## 3. Robustness under slip" "## 4. Adaptation" "labelled reconstruction")
     string(FIND "${report}" "${needle}" at)
     if(at EQUAL -1)
       message(FATAL_ERROR "report.md does not mention '${needle}'")

@@ -6,6 +6,8 @@
 #include <numeric>
 #include <string>
 
+#include "adaptation.hpp"
+#include "pathfinder/search/distance_field.hpp"
 #include "results_file.hpp"
 #include "robustness.hpp"
 #include "runner.hpp"
@@ -243,4 +245,46 @@ TEST_CASE("robustness: the slip baselines as the study runs them", "[study]") {
             CHECK(replan.mean_steps >= optimum);
         }
     }
+}
+
+TEST_CASE("adaptation: the protocol as the study runs it", "[study]") {
+    study_settings s;
+    s.maps = {std::string{PATHFINDER_SOURCE_DIR} + "/data/maps/detour_10x10_00.txt",
+              std::string{PATHFINDER_SOURCE_DIR} + "/data/maps/study_15x15.txt"};
+    s.episodes = {3000};
+    s.seeds = 1;
+    const study_data d = prepare_study(s, false);
+    const std::vector<adaptation_row> rows = run_adaptation(d);
+    REQUIRE(rows.size() == 4);
+    for (const adaptation_row &r : rows) {
+        INFO(d.maps[r.map].name << " " << adaptation_changes[r.change]);
+        CHECK(r.old_optimum == d.maps[r.map].optimal_steps());
+        if (!r.found) { continue; }
+        // The changed map, rebuilt here, and BFS on it as the oracle of the new optimum.
+        grid changed = d.maps[r.map].cells;
+        CHECK(changed.passable(r.cell) == (r.change == 0)); // blocked cells were free, opened cells walls
+        changed.set_blocked(r.cell.x, r.cell.y, r.change == 0);
+        const std::int32_t bfs = bfs_distances(changed, d.maps[r.map].start)[changed.id(d.maps[r.map].goal)];
+        CHECK(r.new_optimum == bfs);
+        CHECK(r.astar_steps == static_cast<std::uint32_t>(bfs));
+        CHECK(r.astar_us == 0.0); // untimed study
+        if (r.change == 0) {
+            CHECK(r.new_optimum >= r.old_optimum);
+        } else {
+            CHECK(r.new_optimum < r.old_optimum);
+            // The shortcut did not exist in training: the old greedy path cannot use it.
+            CHECK_FALSE((r.before_success && r.before_steps == static_cast<std::uint32_t>(r.new_optimum)));
+        }
+        // Fine-tuning counts are censored at the episodes it ran, and optimal comes after success.
+        CHECK(r.to_success.episodes <= r.fine_tuned);
+        CHECK(r.to_optimal.episodes <= r.fine_tuned);
+        if (!r.to_optimal.censored) {
+            CHECK_FALSE(r.to_success.censored);
+            CHECK(r.to_success.episodes <= r.to_optimal.episodes);
+        }
+        CHECK(r.fine_tuned % 50 == 0);
+    }
+    // The blocked corridor is always found on these maps (a path remains around any one cell).
+    CHECK(rows[0].found);
+    CHECK(rows[2].found);
 }

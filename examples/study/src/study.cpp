@@ -36,6 +36,8 @@ void write_study_outputs(const std::filesystem::path &dir, const study_data &d, 
     write_file_atomically(dir / "sensitivity.csv", sensitivity_csv(d, quality));
     const std::vector<robustness_row> robust = run_robustness(d);
     write_file_atomically(dir / "robustness.csv", robustness_csv(d, robust));
+    const std::vector<adaptation_row> adapted = run_adaptation(d);
+    write_file_atomically(dir / "adaptation.csv", adaptation_csv(d, adapted));
 
 
 
@@ -46,7 +48,7 @@ void write_study_outputs(const std::filesystem::path &dir, const study_data &d, 
     write_file_atomically(dir / "stats.csv", stats_csv(d, rows));
     write_file_atomically(dir / "stats.md", stats_md(d, rows));
     const std::vector<figure_file> figures = write_figures(dir, d);
-    write_file_atomically(dir / "report.md", report_md(d, rows, figures, info, findings_md(d, found) + quality_md(d, quality) + robustness_md(d, robust)));
+    write_file_atomically(dir / "report.md", report_md(d, rows, figures, info, findings_md(d, found) + quality_md(d, quality) + robustness_md(d, robust) + adaptation_md(d, adapted)));
     write_file_atomically(dir / "manifest.json", manifest_json(d, info));
 }
 

@@ -8,6 +8,7 @@
 
 #include "pathfinder/core/atomic_file.hpp"
 #include "aggregate.hpp"
+#include "adaptation.hpp"
 #include "figures.hpp"
 #include "findings.hpp"
 #include "quality.hpp"
