@@ -47,7 +47,8 @@ void write_study_outputs(const std::filesystem::path &dir, const study_data &d, 
     const std::vector<comparison> rows = comparisons(d);
     write_file_atomically(dir / "stats.csv", stats_csv(d, rows));
     write_file_atomically(dir / "stats.md", stats_md(d, rows));
-    const std::vector<figure_file> figures = write_figures(dir, d);
+    std::vector<figure_file> figures = write_figures(dir, d);
+    for (auto &f : write_question_figures(dir, d, found, robust)) { figures.push_back(std::move(f)); }
     write_file_atomically(dir / "report.md", report_md(d, rows, figures, info, findings_md(d, found) + quality_md(d, quality) + robustness_md(d, robust) + adaptation_md(d, adapted)));
     write_file_atomically(dir / "manifest.json", manifest_json(d, info));
 }

@@ -11,6 +11,7 @@
 #include "adaptation.hpp"
 #include "figures.hpp"
 #include "findings.hpp"
+#include "question_figures.hpp"
 #include "quality.hpp"
 #include "robustness.hpp"
 #include "fwd.hpp"
