@@ -49,6 +49,10 @@ struct adaptation_row {
 /// The report section "4. Adaptation".
 [[nodiscard]] std::string adaptation_md(const study_data &d, const std::vector<adaptation_row> &rows);
 
+/// Per change: maps, A* optimal, learned as is, fine-tuning to optimal, as a LaTeX tabular
+/// (table_adaptation.tex).
+[[nodiscard]] std::string adaptation_tex(const std::vector<adaptation_row> &rows);
+
 } // namespace pathfinder::experiment
 
 #endif

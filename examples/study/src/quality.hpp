@@ -51,6 +51,9 @@ struct quality_row {
 /// The report section "2. Solution quality" and the sensitivity table.
 [[nodiscard]] std::string quality_md(const study_data &d, const std::vector<quality_row> &rows);
 
+/// The sensitivity table as a LaTeX tabular (table_sensitivity.tex).
+[[nodiscard]] std::string sensitivity_tex(const study_data &d, const std::vector<quality_row> &rows);
+
 } // namespace pathfinder::experiment
 
 #endif

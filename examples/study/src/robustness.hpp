@@ -50,6 +50,9 @@ struct robustness_row {
 /// maps of the per-map rates) and mean steps, with the verdicts next to the paper's claim.
 [[nodiscard]] std::string robustness_md(const study_data &d, const std::vector<robustness_row> &rows);
 
+/// Success per slip and policy (all maps, Wilson 95 %) as a LaTeX tabular (table_robustness.tex).
+[[nodiscard]] std::string robustness_tex(const std::vector<robustness_row> &rows);
+
 } // namespace pathfinder::experiment
 
 #endif

@@ -34,10 +34,13 @@ void write_study_outputs(const std::filesystem::path &dir, const study_data &d, 
     write_file_atomically(dir / "table_sample_complexity.tex", sample_complexity_tex(d, found));
     const std::vector<quality_row> quality = solution_quality(d);
     write_file_atomically(dir / "sensitivity.csv", sensitivity_csv(d, quality));
+    write_file_atomically(dir / "table_sensitivity.tex", sensitivity_tex(d, quality));
     const std::vector<robustness_row> robust = run_robustness(d);
     write_file_atomically(dir / "robustness.csv", robustness_csv(d, robust));
+    write_file_atomically(dir / "table_robustness.tex", robustness_tex(robust));
     const std::vector<adaptation_row> adapted = run_adaptation(d);
     write_file_atomically(dir / "adaptation.csv", adaptation_csv(d, adapted));
+    write_file_atomically(dir / "table_adaptation.tex", adaptation_tex(adapted));
 
 
 
