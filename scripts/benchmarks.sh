@@ -20,5 +20,5 @@ echo "== bench_rl"
 echo
 echo "== full default study"
 out=$(mktemp -d)
-"$build/examples/study/pathfinder_study" --out "$out" | tail -n 1
+"$build/examples/study/pathfinder_study" --threads 2 --out "$out" | tail -n 1
 rm -rf "$out"
