@@ -29,5 +29,5 @@ echo "== bench_dqn (the DQN's updates and environment steps; PyTorch, one thread
 echo
 echo "== full default study"
 out=$(mktemp -d)
-"$build/examples/study/pathfinder_study" --out "$out" | tail -n 1
+"$build/examples/study/pathfinder_study" --threads 2 --out "$out" | tail -n 1
 rm -rf "$out"

@@ -7,7 +7,7 @@ if(NOT TARGET pathfinder_study_app)
 endif()
 
 pathfinder_add_test(test_study
-  SOURCES all_headers.cpp study_file.cpp runs.cpp runner.cpp svg.cpp xml_check.cpp
+  SOURCES all_headers.cpp study_file.cpp runs.cpp runner.cpp maps.cpp svg.cpp xml_check.cpp
   LIBRARIES pathfinder_study_app
   LABELS study)
 target_compile_definitions(test_study PRIVATE PATHFINDER_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/figures")
@@ -33,6 +33,7 @@ function(pathfinder_study_cli_tests)
   foreach(case IN ITEMS
       "bad_study_file|${dir}/data/bad_alpha.txt|bad_alpha\\.txt:3: alpha: 0 is outside \\(0, 1\\]"
       "missing_study_file|${dir}/data/no_such_study.txt|no_such_study\\.txt: cannot open the study file"
+      "unsolvable_rewards|${dir}/data/bad_cost_rewards.toml|tiny\\.txt: rewards custom \\(goal 0, step -1, bump 0\\) with gamma 0\\.99: the optimal policy never reaches the goal"
       "bad_reward|${dir}/data/bad_reward.txt|bad_reward\\.txt:2: goal_reward: 1e308 is outside \\[-1e\\+06, 1e\\+06\\]"
       "missing_map|${dir}/data/bad_missing_map.txt|bad_missing_map\\.txt:2: maps: map file '.*nowhere\\.txt' not found"
       "unknown_flag|--frobnicate|unknown flag '--frobnicate'"
@@ -49,17 +50,20 @@ endfunction()
 
 pathfinder_study_cli_tests()
 
-# The shipped study maps are what the generator makes from their recorded seed, byte for byte:
+# The shipped study maps (the three paper-like maps and the map sets) are what the generator makes from their recorded seed, byte for byte:
 # the generator and the random generator reproduce across machines and compilers.
 if(TARGET pathfinder_make_maps)
   set(remade "${CMAKE_CURRENT_BINARY_DIR}/remade_maps")
   file(MAKE_DIRECTORY "${remade}")
   add_test(NAME "study maps: regenerate" COMMAND $<TARGET_FILE:pathfinder_make_maps> ${remade})
   set_tests_properties("study maps: regenerate" PROPERTIES FIXTURES_SETUP remade_maps LABELS "study;program")
-  foreach(size IN ITEMS 10x10 15x15 20x20)
-    add_test(NAME "study maps: study_${size}.txt reproduces"
-      COMMAND ${CMAKE_COMMAND} -E compare_files ${PROJECT_SOURCE_DIR}/data/maps/study_${size}.txt ${remade}/study_${size}.txt)
-    set_tests_properties("study maps: study_${size}.txt reproduces" PROPERTIES FIXTURES_REQUIRED remade_maps
+  file(GLOB shipped_maps RELATIVE "${PROJECT_SOURCE_DIR}/data/maps" CONFIGURE_DEPENDS
+    "${PROJECT_SOURCE_DIR}/data/maps/study_*.txt" "${PROJECT_SOURCE_DIR}/data/maps/random_*.txt"
+    "${PROJECT_SOURCE_DIR}/data/maps/detour_*.txt")
+  foreach(name IN LISTS shipped_maps)
+    add_test(NAME "study maps: ${name} reproduces"
+      COMMAND ${CMAKE_COMMAND} -E compare_files ${PROJECT_SOURCE_DIR}/data/maps/${name} ${remade}/${name})
+    set_tests_properties("study maps: ${name} reproduces" PROPERTIES FIXTURES_REQUIRED remade_maps
       LABELS "study;program")
   endforeach()
 endif()

@@ -52,19 +52,22 @@ run_journal::run_journal(const std::filesystem::path &out_dir) : dir_{out_dir / 
     }
     curves_ = open_for_append(dir_ / "curves_by_run.csv", curves_by_run_header);
     try {
+        checks_ = open_for_append(dir_ / "checks_by_run.csv", checks_by_run_header);
         runs_ = open_for_append(dir_ / "runs.csv", runs_csv_header);
     } catch (...) {
         std::fclose(curves_);
+        if (checks_ != nullptr) { std::fclose(checks_); }
         throw;
     }
 }
 
 run_journal::~run_journal() {
     if (curves_ != nullptr) { std::fclose(curves_); }
+    if (checks_ != nullptr) { std::fclose(checks_); }
     if (runs_ != nullptr) { std::fclose(runs_); }
 }
 
-std::string run_journal::append(const std::string &curve_rows, const std::string &run_row) {
+std::string run_journal::append(const std::string &curve_rows, const std::string &check_rows, const std::string &run_row) {
     const std::lock_guard<std::mutex> lock{mutex_};
     if (!failure_.empty()) { return failure_; }
     const auto put = [this](std::FILE *f, const std::string &text, const char *name) {
@@ -76,15 +79,18 @@ std::string run_journal::append(const std::string &curve_rows, const std::string
         }
         return true;
     };
-    if (put(curves_, curve_rows, "curves_by_run.csv")) { (void)put(runs_, run_row, "runs.csv"); }
+    if (put(curves_, curve_rows, "curves_by_run.csv") && put(checks_, check_rows, "checks_by_run.csv")) {
+        (void)put(runs_, run_row, "runs.csv");
+    }
     return failure_;
 }
 
 void run_journal::remove() {
     const std::lock_guard<std::mutex> lock{mutex_};
     if (curves_ != nullptr) { std::fclose(curves_); }
+    if (checks_ != nullptr) { std::fclose(checks_); }
     if (runs_ != nullptr) { std::fclose(runs_); }
-    curves_ = runs_ = nullptr;
+    curves_ = checks_ = runs_ = nullptr;
     failure_ = "the journal is closed";
     std::error_code ignored;
     std::filesystem::remove_all(dir_, ignored);
@@ -93,11 +99,14 @@ void run_journal::remove() {
 read_summary read_journal(const std::filesystem::path &out_dir, study_data &d) {
     const auto dir = out_dir / journal_directory;
     std::error_code ec;
-    if (!std::filesystem::exists(dir / "runs.csv", ec) || !std::filesystem::exists(dir / "curves_by_run.csv", ec)) {
-        return {};
+    for (const char *name : {"runs.csv", "curves_by_run.csv", "checks_by_run.csv"}) {
+        if (!std::filesystem::exists(dir / name, ec)) { return {}; }
     }
-    return read_run_texts(whole_lines(read_file(dir / "runs.csv")), (dir / "runs.csv").string(),
-                          whole_lines(read_file(dir / "curves_by_run.csv")), (dir / "curves_by_run.csv").string(), d);
+    run_texts texts;
+    texts.runs = whole_lines(read_file(dir / "runs.csv"));
+    texts.curves = whole_lines(read_file(dir / "curves_by_run.csv"));
+    texts.checks = whole_lines(read_file(dir / "checks_by_run.csv"));
+    return read_run_texts(texts, dir, d);
 }
 
 } // namespace pathfinder::experiment

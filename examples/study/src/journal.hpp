@@ -14,9 +14,10 @@
 
 namespace pathfinder::experiment {
 
-/// Name of the journal's directory inside a study's output directory. It holds runs.csv and
-/// curves_by_run.csv in the formats of the files of the same names, appended run by run (a
-/// run's curve rows first, then its runs row, so a run counts only once all of it is there).
+/// Name of the journal's directory inside a study's output directory. It holds runs.csv,
+/// curves_by_run.csv and checks_by_run.csv in the formats of the files of the same names,
+/// appended run by run (a run's curve and check rows first, then its runs row, so a run counts
+/// only once all of it is there).
 inline constexpr const char *journal_directory = "journal";
 
 /// Appends finished runs to the journal of an output directory. Thread-safe.
@@ -32,11 +33,12 @@ public:
     /// Closes the files.
     ~run_journal();
 
-    /// Appends one finished run (its curves_by_run.csv rows and its runs.csv row) and hands
-    /// both to the operating system at once (fflush), so a killed process keeps them. Returns an
-    /// empty string, or a message naming the file and the system's reason (a full disk); after
-    /// a failure every later append fails too, so nothing is written half.
-    [[nodiscard]] std::string append(const std::string &curve_rows, const std::string &run_row);
+    /// Appends one finished run (its curves_by_run.csv and checks_by_run.csv rows, then its
+    /// runs.csv row) and hands them to the operating system at once (fflush), so a killed
+    /// process keeps them. Returns an empty string, or a message naming the file and the
+    /// system's reason (a full disk); after a failure every later append fails too.
+    [[nodiscard]] std::string append(const std::string &curve_rows, const std::string &check_rows,
+                                     const std::string &run_row);
 
     /// Closes the journal and deletes it (once the final files hold everything).
     void remove();
@@ -47,6 +49,7 @@ public:
 private:
     std::filesystem::path dir_;
     std::FILE *curves_{nullptr};
+    std::FILE *checks_{nullptr};
     std::FILE *runs_{nullptr};
     std::string failure_{};
     std::mutex mutex_{};

@@ -8,7 +8,12 @@
 
 #include "pathfinder/core/atomic_file.hpp"
 #include "aggregate.hpp"
+#include "adaptation.hpp"
 #include "figures.hpp"
+#include "findings.hpp"
+#include "question_figures.hpp"
+#include "quality.hpp"
+#include "robustness.hpp"
 #include "fwd.hpp"
 #include "report.hpp"
 #include "results_file.hpp"
