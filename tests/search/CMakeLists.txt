@@ -23,7 +23,10 @@ if(TARGET pathfinder_astar)
       "blocked_start|--start^8,0|--start: \\(8, 0\\) is blocked"
       "count_overflow|--start^99999999999999999999999,0|--start: '99999999999999999999999' is too large"
       "signed_count|--start^ 1,0|--start: ' 1' is not a non-negative integer"
-      "scen_blocked_goal|--map^${CMAKE_CURRENT_SOURCE_DIR}/data/blocked.map^--scen^${CMAKE_CURRENT_SOURCE_DIR}/data/blocked.scen|blocked.scen:3: start \\(1, 1\\) is blocked")
+      "scen_blocked_goal|--map^${CMAKE_CURRENT_SOURCE_DIR}/data/blocked.map^--scen^${CMAKE_CURRENT_SOURCE_DIR}/data/blocked.scen|blocked.scen:3: start \\(1, 1\\) is blocked"
+      # #13: a 54-byte .scen declaring 65536 x 4096 beside a 3 x 3 map allocated 4.46 GB.
+      "scen_huge_size|--map^${CMAKE_CURRENT_SOURCE_DIR}/data/blocked.map^--scen^${CMAKE_CURRENT_SOURCE_DIR}/data/huge_size.scen|huge_size.scen:2: .*16777216"
+      "duplicate_flag|--json^--json|--json: given more than once")
     string(REPLACE "|" ";" parts "${case}")
     list(GET parts 0 name)
     list(GET parts 1 args)

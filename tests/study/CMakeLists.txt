@@ -28,6 +28,15 @@ function(pathfinder_study_cli_tests)
     set_tests_properties("pathfinder_study: ${check}" PROPERTIES LABELS "study;program")
   endforeach()
 
+  # Two SIGINTs 50 ms apart, then --resume: the same files as an uninterrupted study (#13).
+  find_program(PATHFINDER_BASH bash)
+  if(PATHFINDER_BASH AND NOT WIN32)
+    add_test(NAME "pathfinder_study: two SIGINTs, then --resume"
+      COMMAND ${PATHFINDER_BASH} "${dir}/interrupt.sh" $<TARGET_FILE:pathfinder_study> "${work}/interrupt"
+        "${dir}/data/quick.txt" --seeds 12)
+    set_tests_properties("pathfinder_study: two SIGINTs, then --resume" PROPERTIES LABELS "study;program" TIMEOUT 600)
+  endif()
+
   set(run_expect "${PROJECT_SOURCE_DIR}/cmake/PathfinderRunExpect.cmake")
   # NAME|ARGS (separated by ^)|stderr regex: each must exit with 2 before any work.
   foreach(case IN ITEMS

@@ -281,3 +281,10 @@ TEST_CASE("study file (TOML): bad files name the file, the line and what is wron
     const parse_error unquoted = failure_of("name = my study\nalpha = [0.1]\n");
     CHECK(unquoted.line() == 1);
 }
+
+TEST_CASE("study file: quick.toml and the old-format quick.txt are the same study", "[study][toml]") {
+    const study_settings toml = load_study(data_dir + "/quick.toml");
+    const study_settings old = load_study(data_dir + "/quick.txt");
+    CHECK(to_study_text(toml) == to_study_text(old));
+    CHECK(toml.maps.size() == 2);
+}
