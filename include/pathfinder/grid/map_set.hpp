@@ -3,8 +3,9 @@
 #define PATHFINDER_GRID_MAP_SET_HPP
 
 // The text of generated map files. Separate from generate.hpp because it writes through
-// ascii_map.hpp's to_ascii, which throws on a blocked start or goal (never the case here); the
-// generators themselves stay exception-free.
+// ascii_map.hpp's to_ascii, which throws on a blocked start or goal (never the case here), so,
+// like to_ascii, it exists only where exceptions are enabled; the generators themselves stay
+// exception-free.
 
 #include <cstdint>
 #include <cstdio>
@@ -16,6 +17,9 @@
 #include "generate.hpp"
 #include "grid.hpp"
 
+#include "../config/config.hpp"
+
+#if PATHFINDER_HAS_EXCEPTIONS
 namespace pathfinder {
 
 /// The four header lines of the study's map files (data/maps/study_*.txt), byte for byte:
@@ -75,5 +79,6 @@ namespace pathfinder {
 }
 
 } // namespace pathfinder
+#endif
 
 #endif
