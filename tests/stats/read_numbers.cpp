@@ -84,3 +84,10 @@ TEST_CASE("messages quote at most 60 characters of a huge token", "[stats][read_
     REQUIRE(stats::number_error_message(stats::number_error::not_a_number, std::string(60, 'a')) ==
             "'" + std::string(60, 'a') + "' is not a number"); // exactly 60: quoted whole
 }
+
+TEST_CASE("read_numbers skips a UTF-8 byte-order mark", "[stats][numbers]") {
+    // Regression (#13, item 9): a BOM was refused as a bad token.
+    const auto with_bom = pathfinder::stats::try_parse_numbers("\xEF\xBB\xBF" "1.5, 2\n3\n");
+    REQUIRE(with_bom);
+    CHECK(with_bom.value().values == std::vector<double>{1.5, 2.0, 3.0});
+}

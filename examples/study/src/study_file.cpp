@@ -269,7 +269,7 @@ private:
         for (const auto &path : s.maps) {
             std::error_code ec;
             if (!std::filesystem::is_regular_file(path, ec)) {
-                fail("maps: map file '" + clip_token(path) + "' not found", line);
+                fail("maps: map file '" + path + "' not found", line);
             }
             const std::string name = std::filesystem::path{path}.stem().string();
             if (name.find_first_of(",\"\n") != std::string::npos) {

@@ -279,7 +279,8 @@ private:
         if (line == 0) { return; } // the default maps are checked where they are loaded
         std::vector<std::string> names;
         for (const auto &path : s.maps) {
-            if (!std::filesystem::is_regular_file(path)) { fail("maps: map file '" + path + "' not found", line); }
+            std::error_code ec; // a name the system refuses (over 255 bytes, say) is "not found", not an exception
+            if (!std::filesystem::is_regular_file(path, ec)) { fail("maps: map file '" + path + "' not found", line); }
             const std::string name = std::filesystem::path{path}.stem().string();
             if (name.find_first_of(",\"\n") != std::string::npos) { fail("maps: map name '" + name + "' holds a comma or quote", line); }
             if (std::find(names.begin(), names.end(), name) != names.end()) {

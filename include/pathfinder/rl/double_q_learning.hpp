@@ -3,6 +3,7 @@
 #define PATHFINDER_RL_DOUBLE_Q_LEARNING_HPP
 
 #include <cstddef>
+#include <cmath>
 #include <cstdint>
 
 #include "../core/random.hpp"
@@ -39,6 +40,7 @@ public:
         if (!terminated) { target += this->gamma_ * other(s1, self.greedy(s1, rng_)); }
         Scalar &q = self(s, a);
         q += this->alpha_ * (target - q);
+        PATHFINDER_ASSERT(std::isfinite(static_cast<double>(q)), "a Q-value became non-finite: the rewards or gamma are out of range");
     }
 
     /// Greedy action of A + B in s, ties broken uniformly at random by `generator`.

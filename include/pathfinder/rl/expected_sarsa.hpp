@@ -3,6 +3,7 @@
 #define PATHFINDER_RL_EXPECTED_SARSA_HPP
 
 #include <cstddef>
+#include <cmath>
 #include <cstdint>
 
 #include "fwd.hpp"
@@ -37,6 +38,7 @@ public:
         if (!terminated) { target += this->gamma_ * policy_->expected_value(this->table_.row(s1)); }
         Scalar &q = this->table_(s, a);
         q += this->alpha_ * (target - q);
+        PATHFINDER_ASSERT(std::isfinite(static_cast<double>(q)), "a Q-value became non-finite: the rewards or gamma are out of range");
     }
 
 private:

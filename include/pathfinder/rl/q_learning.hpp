@@ -3,6 +3,7 @@
 #define PATHFINDER_RL_Q_LEARNING_HPP
 
 #include <cstddef>
+#include <cmath>
 #include <cstdint>
 
 #include "fwd.hpp"
@@ -26,6 +27,7 @@ public:
         const Scalar target = terminated ? r : r + this->gamma_ * this->table_.max(s1);
         Scalar &q = this->table_(s, a);
         q += this->alpha_ * (target - q);
+        PATHFINDER_ASSERT(std::isfinite(static_cast<double>(q)), "a Q-value became non-finite: the rewards or gamma are out of range");
     }
 };
 

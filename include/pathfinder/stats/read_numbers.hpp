@@ -99,6 +99,7 @@ namespace detail {
 /// the offending token (at most quoted_token_max characters of it; its column in the message).
 [[nodiscard]] inline parse_result<number_list> try_parse_numbers(std::string_view text,
                                                                  std::string_view source = "<string>") {
+    (void)skip_bom(text); // a file saved "with BOM" reads as one without
     number_list list;
     std::size_t line = 1;
     std::size_t line_start = 0;
