@@ -97,7 +97,7 @@ std::string adaptation_csv(const study_data &d, const std::vector<adaptation_row
     return out;
 }
 
-std::string adaptation_md(const study_data &d, const std::vector<adaptation_row> &rows) {
+std::string adaptation_md(const study_data & /*d*/, const std::vector<adaptation_row> &rows) {
     std::string o = "## 4. Adaptation to a changed map\n\n";
     o += "The paper claims learning adapts where planning does not. After training (Q-learning, `cost` preset, greedy "
          "early stopping) the map changes: a cell of the optimal corridor is blocked where a path remains, or "

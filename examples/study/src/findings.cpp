@@ -171,14 +171,14 @@ study_findings compute_findings(const study_data &d) {
             for (const run_spec &r : d.runs) {
                 const run_result &x = d.results[r.index];
                 if (!x.done || !in_group(d, r, key)) { continue; }
-                const greedy_check *c = check_at(x, t);
-                if (c == nullptr) { continue; }
+                const greedy_check *check = check_at(x, t);
+                if (check == nullptr) { continue; }
                 ++v.runs;
                 v.stopped += x.episodes_trained < t ? 1 : 0;
                 ++count[r.map];
-                if (c->success) {
+                if (check->success) {
                     ++good[r.map];
-                    excess[r.map] += static_cast<double>(c->steps) / static_cast<double>(x.optimal_steps) - 1.0;
+                    excess[r.map] += static_cast<double>(check->steps) / static_cast<double>(x.optimal_steps) - 1.0;
                     ++excess_n[r.map];
                 }
             }
