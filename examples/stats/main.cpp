@@ -182,6 +182,28 @@ int main(int argc, char **argv) {
         ->check(pathfinder::cli::number_in(0.0, true, 1.0, true))->capture_default_str();
     CLI::App *welch = app.add_subcommand("welch", "Welch's two-sample t-test of FILE_A and FILE_B");
     welch->add_option("FILES", two, "FILE_A FILE_B")->required()->expected(2);
+    // The subcommand and its flags are checked before CLI11 parses, so the messages name them.
+    if (argc < 2) {
+        std::fprintf(stderr, "pathfinder_stats: missing subcommand (shapiro, paired or welch; see --help)\n");
+        return exit_usage;
+    }
+    const std::string first{argv[1]};
+    if (!first.empty() && first[0] != '-' && first != "shapiro" && first != "paired" && first != "welch") {
+        std::fprintf(stderr, "pathfinder_stats: unknown subcommand '%s' (shapiro, paired or welch; see --help)\n",
+                     pathfinder::cli::clip(first).c_str());
+        return exit_usage;
+    }
+    for (int i = 2; i < argc; ++i) {
+        const std::string arg{argv[i]};
+        if (arg.rfind("--", 0) != 0) { continue; }
+        const std::string name = arg.substr(0, arg.find('='));
+        const bool known = name == "--help" || (first == "paired" && (name == "--alternative" || name == "--confidence"));
+        if (!known) {
+            std::fprintf(stderr, "pathfinder_stats: unknown option '%s' for %s (see --help)\n",
+                         pathfinder::cli::clip(name).c_str(), first.c_str());
+            return exit_usage;
+        }
+    }
     return pathfinder::cli::run(app, argc, argv, [&]() {
         try {
             if (shapiro->parsed()) { return run_shapiro(one); }

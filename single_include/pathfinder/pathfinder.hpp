@@ -1753,8 +1753,9 @@ template<typename Cell>
 #define PATHFINDER_GRID_MAP_SET_HPP
 
 // The text of generated map files. Separate from generate.hpp because it writes through
-// ascii_map.hpp's to_ascii, which throws on a blocked start or goal (never the case here); the
-// generators themselves stay exception-free.
+// ascii_map.hpp's to_ascii, which throws on a blocked start or goal (never the case here), so,
+// like to_ascii, it exists only where exceptions are enabled; the generators themselves stay
+// exception-free.
 
 #include <cstdint>
 #include <cstdio>
@@ -1766,6 +1767,9 @@ template<typename Cell>
 // (generate.hpp: already included)
 // (grid.hpp: already included)
 
+// (../config/config.hpp: already included)
+
+#if PATHFINDER_HAS_EXCEPTIONS
 namespace pathfinder {
 
 /// The four header lines of the study's map files (data/maps/study_*.txt), byte for byte:
@@ -1825,6 +1829,7 @@ namespace pathfinder {
 }
 
 } // namespace pathfinder
+#endif
 
 #endif
 // ---- end pathfinder/grid/map_set.hpp ----
@@ -3399,6 +3404,7 @@ protected:
 #define PATHFINDER_RL_Q_LEARNING_HPP
 
 #include <cstddef>
+#include <cmath>
 #include <cstdint>
 
 // (fwd.hpp: already included)
@@ -3422,6 +3428,7 @@ public:
         const Scalar target = terminated ? r : r + this->gamma_ * this->table_.max(s1);
         Scalar &q = this->table_(s, a);
         q += this->alpha_ * (target - q);
+        PATHFINDER_ASSERT(std::isfinite(static_cast<double>(q)), "a Q-value became non-finite: the rewards or gamma are out of range");
     }
 };
 
@@ -3435,6 +3442,7 @@ public:
 #define PATHFINDER_RL_SARSA_HPP
 
 #include <cstddef>
+#include <cmath>
 #include <cstdint>
 
 // (fwd.hpp: already included)
@@ -3461,6 +3469,7 @@ public:
         const Scalar target = terminated ? r : r + this->gamma_ * this->table_(s1, a1);
         Scalar &q = this->table_(s, a);
         q += this->alpha_ * (target - q);
+        PATHFINDER_ASSERT(std::isfinite(static_cast<double>(q)), "a Q-value became non-finite: the rewards or gamma are out of range");
     }
 };
 
@@ -3474,6 +3483,7 @@ public:
 #define PATHFINDER_RL_EXPECTED_SARSA_HPP
 
 #include <cstddef>
+#include <cmath>
 #include <cstdint>
 
 // (fwd.hpp: already included)
@@ -3508,6 +3518,7 @@ public:
         if (!terminated) { target += this->gamma_ * policy_->expected_value(this->table_.row(s1)); }
         Scalar &q = this->table_(s, a);
         q += this->alpha_ * (target - q);
+        PATHFINDER_ASSERT(std::isfinite(static_cast<double>(q)), "a Q-value became non-finite: the rewards or gamma are out of range");
     }
 
 private:
@@ -3524,6 +3535,7 @@ private:
 #define PATHFINDER_RL_DOUBLE_Q_LEARNING_HPP
 
 #include <cstddef>
+#include <cmath>
 #include <cstdint>
 
 // (../core/random.hpp: already included)
@@ -3560,6 +3572,7 @@ public:
         if (!terminated) { target += this->gamma_ * other(s1, self.greedy(s1, rng_)); }
         Scalar &q = self(s, a);
         q += this->alpha_ * (target - q);
+        PATHFINDER_ASSERT(std::isfinite(static_cast<double>(q)), "a Q-value became non-finite: the rewards or gamma are out of range");
     }
 
     /// Greedy action of A + B in s, ties broken uniformly at random by `generator`.
@@ -10187,6 +10200,7 @@ namespace detail {
 /// the offending token (at most quoted_token_max characters of it; its column in the message).
 [[nodiscard]] inline parse_result<number_list> try_parse_numbers(std::string_view text,
                                                                  std::string_view source = "<string>") {
+    (void)skip_bom(text); // a file saved "with BOM" reads as one without
     number_list list;
     std::size_t line = 1;
     std::size_t line_start = 0;

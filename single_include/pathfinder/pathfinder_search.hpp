@@ -1632,8 +1632,9 @@ template<typename Cell>
 #define PATHFINDER_GRID_MAP_SET_HPP
 
 // The text of generated map files. Separate from generate.hpp because it writes through
-// ascii_map.hpp's to_ascii, which throws on a blocked start or goal (never the case here); the
-// generators themselves stay exception-free.
+// ascii_map.hpp's to_ascii, which throws on a blocked start or goal (never the case here), so,
+// like to_ascii, it exists only where exceptions are enabled; the generators themselves stay
+// exception-free.
 
 #include <cstdint>
 #include <cstdio>
@@ -1645,6 +1646,9 @@ template<typename Cell>
 // (generate.hpp: already included)
 // (grid.hpp: already included)
 
+// (../config/config.hpp: already included)
+
+#if PATHFINDER_HAS_EXCEPTIONS
 namespace pathfinder {
 
 /// The four header lines of the study's map files (data/maps/study_*.txt), byte for byte:
@@ -1704,6 +1708,7 @@ namespace pathfinder {
 }
 
 } // namespace pathfinder
+#endif
 
 #endif
 // ---- end pathfinder/grid/map_set.hpp ----

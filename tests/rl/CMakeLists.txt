@@ -64,7 +64,12 @@ function(pathfinder_qlearn_cli_tests)
     string(REGEX MATCH "^([^|]*)[|]([^|]*)[|](.*)$" _ "${case}")
     set(name "${CMAKE_MATCH_1}")
     set(expected "${CMAKE_MATCH_3}")
-    separate_arguments(args UNIX_COMMAND "--map ${data}/small.txt ${CMAKE_MATCH_2}")
+    set(case_args "${CMAKE_MATCH_2}") # if(MATCHES) below overwrites CMAKE_MATCH_*
+    if(case_args MATCHES "--map ")
+      separate_arguments(args UNIX_COMMAND "${case_args}") # the case names its own map
+    else()
+      separate_arguments(args UNIX_COMMAND "--map ${data}/small.txt ${case_args}")
+    endif()
     add_test(NAME "pathfinder_qlearn: ${name} exits 2"
       COMMAND ${CMAKE_COMMAND} -DPROGRAM=${qlearn} "-DARGS=${args}" -DEXPECT_CODE=2 "-DEXPECT_STDERR=${expected}"
         -P ${run_expect})

@@ -25,7 +25,7 @@ if(TARGET pathfinder_astar)
       "signed_count|--start^ 1,0|--start: ' 1' is not a non-negative integer"
       "scen_blocked_goal|--map^${CMAKE_CURRENT_SOURCE_DIR}/data/blocked.map^--scen^${CMAKE_CURRENT_SOURCE_DIR}/data/blocked.scen|blocked.scen:3: start \\(1, 1\\) is blocked"
       # #13: a 54-byte .scen declaring 65536 x 4096 beside a 3 x 3 map allocated 4.46 GB.
-      "scen_huge_size|--map^${CMAKE_CURRENT_SOURCE_DIR}/data/blocked.map^--scen^${CMAKE_CURRENT_SOURCE_DIR}/data/huge_size.scen|huge_size.scen:2: .*16777216"
+      "scen_huge_size|--map^${CMAKE_CURRENT_SOURCE_DIR}/data/blocked.map^--scen^${CMAKE_CURRENT_SOURCE_DIR}/data/huge_size.scen|huge_size\\.scen:2:[0-9]+: scenario map size 65536 x 4096 exceeds the limit of 16777216 cells"
       "duplicate_flag|--json^--json|--json: given more than once")
     string(REPLACE "|" ";" parts "${case}")
     list(GET parts 0 name)

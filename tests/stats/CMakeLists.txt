@@ -78,7 +78,7 @@ function(pathfinder_stats_cli_tests)
   stats_cli_ok("welch sleep"
     "^\\{\"n_a\": 10, \"n_b\": 10, \"t\": -1\\.8608[0-9]*, \"df\": 17\\.776[0-9]*, \"p\": 0\\.07939[0-9]*, \"cohen_ds\": -0\\.832[0-9]*\\}"
     welch "${data}/sleep_group1.txt" "${data}/sleep_group2.txt")
-  stats_cli_ok("help" "usage: pathfinder_stats shapiro FILE" --help)
+  stats_cli_ok("help" "Usage: pathfinder_stats .*shapiro.*paired.*welch" --help)
 
   stats_cli_fails("bad token" "bad_token\\.txt:3: '1\\.5x' is not a number" shapiro "${data}/bad_token.txt")
   stats_cli_fails("empty field" "empty_field\\.txt:1: missing value around ','" shapiro "${data}/empty_field.txt")
@@ -93,11 +93,11 @@ function(pathfinder_stats_cli_tests)
   stats_cli_fails("constant differences" "paper_a\\.txt:2: compare_paired: the differences a - b are all equal"
     paired "${data}/paper_a.txt" "${data}/paper_a.txt")
   stats_cli_fails("missing file" "no_such_file\\.txt: no such file" shapiro "${data}/no_such_file.txt")
-  stats_cli_fails("unknown subcommand" "unknown subcommand 'median'.*usage: pathfinder_stats" median "${data}/paper_a.txt")
-  stats_cli_fails("unknown flag" "unknown option '--tails' for paired.*usage:" paired "${data}/paper_a.txt" "${data}/paper_b.txt" --tails 2)
-  stats_cli_fails("bad alternative" "--alternative: 'both' is not two-sided, less or greater"
+  stats_cli_fails("unknown subcommand" "unknown subcommand 'median' \\(shapiro, paired or welch; see --help\\)" median "${data}/paper_a.txt")
+  stats_cli_fails("unknown flag" "unknown option '--tails' for paired \\(see --help\\)" paired "${data}/paper_a.txt" "${data}/paper_b.txt" --tails 2)
+  stats_cli_fails("bad alternative" "--alternative: unknown value 'both' \\(two-sided, less, greater\\)"
     paired "${data}/paper_a.txt" "${data}/paper_b.txt" --alternative both)
-  stats_cli_fails("bad confidence" "--confidence: must lie strictly between 0 and 1"
+  stats_cli_fails("bad confidence" "--confidence: must be in \\(0, 1\\), got 95"
     paired "${data}/paper_a.txt" "${data}/paper_b.txt" --confidence 95)
   stats_cli_fails("no subcommand" "missing subcommand")
 endfunction()
