@@ -288,3 +288,10 @@ TEST_CASE("study file: quick.toml and the old-format quick.txt are the same stud
     CHECK(to_study_text(toml) == to_study_text(old));
     CHECK(toml.maps.size() == 2);
 }
+
+TEST_CASE("study file: a map name the file system refuses is a FILE:LINE error", "[study][toml]") {
+    // Regression (#13, item 6): a name over 255 bytes escaped as std::filesystem::filesystem_error.
+    const std::string name(300, 'a');
+    check_failure("name = \"x\"\nmaps = [\"" + name + ".txt\"]\n", 2, "maps: map file '" + data_dir + "/" + name + ".txt' not found");
+    check_failure("maps = " + name + ".txt\n", 1, "maps: map file '" + data_dir + "/" + name + ".txt' not found");
+}
