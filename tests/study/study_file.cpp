@@ -295,3 +295,12 @@ TEST_CASE("study file: a map name the file system refuses is a FILE:LINE error",
     check_failure("name = \"x\"\nmaps = [\"" + name + ".txt\"]\n", 2, "maps: map file '" + data_dir + "/" + name + ".txt' not found");
     check_failure("maps = " + name + ".txt\n", 1, "maps: map file '" + data_dir + "/" + name + ".txt' not found");
 }
+
+TEST_CASE("study file (TOML): control characters and DEL in a name round-trip", "[study][toml]") {
+    // Regression, found by the study-file fuzz target: DEL (0x7f) was written unescaped, which
+    // TOML refuses, so to_study_text's own output did not read back.
+    study_settings s;
+    s.name = std::string{"a\x7f" "b\x01" "c\x1f"} + "\td";
+    const study_settings t = parse_study(to_study_text(s));
+    CHECK(t.name == s.name);
+}

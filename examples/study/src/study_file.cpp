@@ -293,9 +293,21 @@ private:
     detail::reward_keys keys_{};
 };
 
-/// A TOML string literal of `text` (JSON's escapes are TOML's; invalid UTF-8 becomes U+FFFD).
+/// A TOML string literal of `text`: JSON's escapes are TOML's, invalid UTF-8 becomes U+FFFD, and
+/// DEL, which JSON leaves as it is but TOML refuses unescaped, is written \u007f (found by the
+/// study-file fuzz target).
 std::string toml_string(const std::string &text) {
-    return nlohmann::json(text).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+    const std::string json = nlohmann::json(text).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+    std::string out;
+    out.reserve(json.size());
+    for (const char c : json) {
+        if (c == '\x7f') {
+            out += "\\u007f";
+        } else {
+            out += c;
+        }
+    }
+    return out;
 }
 
 } // namespace
