@@ -35,6 +35,11 @@ function(pathfinder_study_cli_tests)
       COMMAND ${PATHFINDER_BASH} "${dir}/interrupt.sh" $<TARGET_FILE:pathfinder_study> "${work}/interrupt"
         "${dir}/data/quick.txt" --seeds 12)
     set_tests_properties("pathfinder_study: two SIGINTs, then --resume" PROPERTIES LABELS "study;program" TIMEOUT 600)
+    # A write that fails mid-study (the file-size limit standing in for a full disk), then --resume.
+    add_test(NAME "pathfinder_study: a failed journal write, then --resume"
+      COMMAND ${PATHFINDER_BASH} "${dir}/full_disk.sh" $<TARGET_FILE:pathfinder_study> "${work}/full_disk"
+        "${dir}/data/quick.txt" --seeds 12)
+    set_tests_properties("pathfinder_study: a failed journal write, then --resume" PROPERTIES LABELS "study;program" TIMEOUT 600)
   endif()
 
   set(run_expect "${PROJECT_SOURCE_DIR}/cmake/PathfinderRunExpect.cmake")
