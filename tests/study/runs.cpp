@@ -5,6 +5,7 @@
 #include <string>
 
 #include "runs.hpp"
+#include "report.hpp"
 #include "runner.hpp"
 
 #include "catch.hpp"
@@ -141,4 +142,10 @@ TEST_CASE("runs: A* on the study maps equals the BFS distance", "[study]") {
         CHECK(walls / static_cast<double>(maps[m].cells.size()) >= 0.15);
         CHECK(walls / static_cast<double>(maps[m].cells.size()) <= 0.25);
     }
+}
+
+TEST_CASE("report JSON: invalid UTF-8 in a study's text becomes U+FFFD, never invalid JSON", "[study]") {
+    // Regression (#13, item 9): a non-UTF-8 study name produced invalid JSON in manifest.json.
+    CHECK(pathfinder::experiment::detail::json("a\xff" "b") == "\"a\xef\xbf\xbd" "b\"");
+    CHECK(pathfinder::experiment::detail::json("q\"\n") == "\"q\\\"\\n\"");
 }
