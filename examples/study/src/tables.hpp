@@ -67,6 +67,13 @@ struct summary_row {
 /// success_by_config.csv (the paper's Table II): per map, algorithm and configuration.
 [[nodiscard]] std::string success_by_config_csv(const study_data &d);
 
+/// `text` with LaTeX's underscore escaped, for the names (maps, presets) in the .tex tables.
+[[nodiscard]] inline std::string tex_text(const std::string &text) {
+    std::string out;
+    for (const char c : text) { out += c == '_' ? std::string{"\\_"} : std::string(1, c); }
+    return out;
+}
+
 /// table_summary.tex: Table I as a booktabs table (needs \usepackage{booktabs}).
 [[nodiscard]] std::string table_summary_tex(const study_data &d);
 
