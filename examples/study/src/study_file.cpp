@@ -12,8 +12,8 @@ namespace pathfinder::experiment {
 
 namespace {
 
-/// At most 60 characters of an offending token, then an ellipsis, so a huge token never floods
-/// stderr.
+/// At most 60 characters of a value shown unquoted (numbers, lists), then an ellipsis, so a huge
+/// one never floods stderr; quoted tokens go through quote_token (core/error.hpp) as in every reader.
 std::string clip_token(std::string_view text) {
     return text.size() <= 60 ? std::string{text} : std::string{text.substr(0, 60)} + "...";
 }
@@ -123,7 +123,7 @@ private:
             if (c == value) { return value; }
             names += (names.empty() ? "" : ", ") + std::string{c};
         }
-        fail_at(node, key_ + ": unknown value '" + clip_token(value) + "' (expected one of " + names + ")");
+        fail_at(node, key_ + ": unknown value " + quote_token(value) + " (expected one of " + names + ")");
     }
     [[nodiscard]] double reward(const toml::node &node) const {
         return in_range(node, -max_reward_magnitude, false, max_reward_magnitude, false);
@@ -168,7 +168,7 @@ private:
             if (v.is_string()) {
                 const std::string digits = text(v);
                 const auto seed = detail::to_count(digits);
-                if (!seed) { fail_at(v, "root_seed: '" + clip_token(digits) + "' is not a non-negative integer"); }
+                if (!seed) { fail_at(v, "root_seed: " + quote_token(digits) + " is not a non-negative integer"); }
                 s.root_seed = *seed;
             } else {
                 s.root_seed = count(v, 0);
@@ -224,7 +224,7 @@ private:
                 } else if (inner.str() == "patience") {
                     s.greedy_stop.patience = static_cast<std::uint32_t>(count(node, 0, 0xFFFFFFFFu));
                 } else {
-                    fail_at(node, "unknown key '" + clip_token(key_) + "' (every, patience)");
+                    fail_at(node, "unknown key " + quote_token(key_) + " (every, patience)");
                 }
             }
             key_ = "greedy_stop";
@@ -250,7 +250,7 @@ private:
                 } else if (inner.str() == "min_episodes") {
                     s.early_stop.min_episodes = count(node, 0);
                 } else {
-                    fail_at(node, "unknown key '" + clip_token(key_) + "' (window, tolerance, min_episodes)");
+                    fail_at(node, "unknown key " + quote_token(key_) + " (window, tolerance, min_episodes)");
                 }
             }
             key_ = "early_stop";
@@ -259,7 +259,7 @@ private:
         } else if (k == "stats_alpha") {
             s.stats_alpha = in_range(v, 0.0, true, 1.0, true);
         } else {
-            fail("unknown key '" + clip_token(k) + "' (see docs/study.md for the keys)");
+            fail("unknown key " + quote_token(k) + " (see docs/study.md for the keys)");
         }
     }
 
@@ -273,7 +273,7 @@ private:
             }
             const std::string name = std::filesystem::path{path}.stem().string();
             if (name.find_first_of(",\"\n") != std::string::npos) {
-                fail("maps: map name '" + clip_token(name) + "' holds a comma or quote", line);
+                fail("maps: map name " + quote_token(name) + " holds a comma or quote", line);
             }
             if (std::find(names.begin(), names.end(), name) != names.end()) {
                 fail("maps: two maps named '" + name + "' (names are file names without the extension)", line);
