@@ -148,8 +148,8 @@ private:
                 const std::string name = text(item);
                 const auto a = algorithm_from_string(name);
                 if (!a) {
-                    fail_at(item, key_ + ": unknown algorithm '" + clip_token(name) +
-                                      "' (expected q-learning, sarsa, expected-sarsa or double-q)");
+                    fail_at(item, key_ + ": unknown algorithm " + quote_token(name) +
+                                      " (expected q-learning, sarsa, expected-sarsa or double-q)");
                 }
                 return *a;
             });
@@ -181,8 +181,8 @@ private:
                 const std::string name = text(item);
                 reward_preset preset{};
                 if (!parse_reward_preset(name, preset)) {
-                    fail_at(item, key_ + ": unknown reward preset '" + clip_token(name) +
-                                      "' (expected success, cost or cost_goal100)");
+                    fail_at(item, key_ + ": unknown reward preset " + quote_token(name) +
+                                      " (expected success, cost or cost_goal100)");
                 }
                 return model_of(preset);
             });
