@@ -4,7 +4,8 @@
 # and UBSan; Debian packages clang and libfuzzer-14-dev) and runs each for SECONDS seconds
 # (default 60, or $FUZZ_SECONDS) from its seed corpus in tests/fuzz/corpus/<target>/. New
 # inputs go to build/fuzz/corpus/<target>/ (the source tree is never written), crashes to
-# build/fuzz/artifacts/; $FUZZ_JOBS sets the build jobs. Prints the executions of each target;
+# build/fuzz/artifacts/; $FUZZ_JOBS sets the build jobs. The random seed is fixed ($FUZZ_SEED,
+# default 1), so a CI run explores the same inputs as a local run of the same length. Prints the executions of each target;
 # exits 1 when any target fails.
 #
 #   scripts/fuzz.sh [SECONDS] [TARGET...]     e.g. scripts/fuzz.sh 20 ascii_map q_table
@@ -51,7 +52,7 @@ run_one() { # target -> writes $build/fuzz_<target>.result
   if [[ ! -d "$seeds" ]]; then echo "fuzz.sh: no seed corpus $seeds" >&2; echo "$target FAILED ?" > "$build/fuzz_$target.result"; return; fi
   mkdir -p "$work"
   echo "== fuzz_$target for ${seconds}s (log: $log)"
-  if ! "$program" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=4096 \
+  if ! "$program" -seed="${FUZZ_SEED:-1}" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=4096 \
       -print_final_stats=1 -artifact_prefix="$build/artifacts/$target-" "$work" "$seeds" >"$log" 2>&1; then
     result=FAILED
     tail -n 40 "$log" >&2

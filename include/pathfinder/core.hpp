@@ -6,6 +6,7 @@
 #include "config/config.hpp"
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "core/number_text.hpp"
 #include "core/point.hpp"
 #include "core/random.hpp"
 

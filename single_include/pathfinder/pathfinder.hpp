@@ -402,6 +402,37 @@ inline void write_file_atomically(const std::filesystem::path &path, std::string
 #endif
 // ---- end pathfinder/core/atomic_file.hpp ----
 // (core/error.hpp: already included)
+// ---- begin pathfinder/core/number_text.hpp ----
+// SPDX-License-Identifier: MIT
+#ifndef PATHFINDER_CORE_NUMBER_TEXT_HPP
+#define PATHFINDER_CORE_NUMBER_TEXT_HPP
+
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+// (../config/config.hpp: already included)
+
+namespace pathfinder::detail {
+
+/// The shortest decimal that reads back as `x` ("0.2", "0.173", "1e+20"), like fmt's "{}".
+/// Zero of either sign is "0": "-0" would read back in TOML as the integer 0, so writing it
+/// would not round-trip a study file (found by the study-file fuzzer). Non-finite values give
+/// printf's "inf"/"nan"; callers that write files refuse those first.
+[[nodiscard]] inline std::string shortest_decimal(double x) {
+    if (x == 0.0) { return "0"; }
+    char buffer[40];
+    for (int precision = 1; precision <= 17; ++precision) {
+        std::snprintf(buffer, sizeof buffer, "%.*g", precision, x);
+        if (std::strtod(buffer, nullptr) == x) { break; }
+    }
+    return buffer;
+}
+
+} // namespace pathfinder::detail
+
+#endif
+// ---- end pathfinder/core/number_text.hpp ----
 // ---- begin pathfinder/core/point.hpp ----
 // SPDX-License-Identifier: MIT
 #ifndef PATHFINDER_CORE_POINT_HPP
@@ -1252,13 +1283,13 @@ private:
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <cstdio>
 #include <cstdlib>
 #include <string>
 #include <utility>
 #include <vector>
 
 // (../config/config.hpp: already included)
+// (../core/number_text.hpp: already included)
 // (../core/point.hpp: already included)
 // (../core/random.hpp: already included)
 // (components.hpp: already included)
@@ -1386,16 +1417,6 @@ template<typename Cell>
         }
     }
     return steps;
-}
-
-/// The shortest decimal that reads back as `x` ("0.2", "0.173"), like fmt's "{}".
-inline std::string shortest_decimal(double x) {
-    char buffer[40];
-    for (int precision = 1; precision <= 17; ++precision) {
-        std::snprintf(buffer, sizeof buffer, "%.*g", precision, x);
-        if (std::strtod(buffer, nullptr) == x) { break; }
-    }
-    return buffer;
 }
 
 } // namespace detail

@@ -304,3 +304,12 @@ TEST_CASE("study file (TOML): control characters and DEL in a name round-trip", 
     const study_settings t = parse_study(to_study_text(s));
     CHECK(t.name == s.name);
 }
+
+TEST_CASE("study file: a negative zero reads, writes and reads back the same", "[study][toml]") {
+    // Regression, found by the study-file fuzz target in CI: `epsilon0 = 0.9, -0` (old format)
+    // was written as TOML `-0`, which reads back as the integer 0 and then writes as `0`.
+    const study_settings s = parse_study("epsilon0 = 0.9, -0, 0.99, .09\n");
+    const std::string written = to_study_text(s);
+    CHECK(written.find("epsilon0 = [0.9, 0, 0.99, 0.09]") != std::string::npos);
+    CHECK(to_study_text(parse_study(written)) == written);
+}

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "pathfinder/core/error.hpp"
+#include "pathfinder/core/number_text.hpp"
 #include "pathfinder/core/point.hpp"
 #include "pathfinder/grid/map_file.hpp"
 #include "pathfinder/search/distance_field.hpp"
@@ -340,15 +341,8 @@ private:
 
 namespace detail {
 
-/// Shortest text that reads back as the same double.
-[[nodiscard]] inline std::string shortest(double v) {
-    char buffer[32];
-    for (int digits = 1; digits <= 17; ++digits) {
-        std::snprintf(buffer, sizeof buffer, "%.*g", digits, v);
-        if (std::strtod(buffer, nullptr) == v) { break; }
-    }
-    return buffer;
-}
+/// Shortest text that reads back as the same double (the library's shortest_decimal).
+[[nodiscard]] inline std::string shortest(double v) { return pathfinder::detail::shortest_decimal(v); }
 
 template<typename T, typename Show>
 [[nodiscard]] std::string join(const std::vector<T> &items, Show show) {

@@ -5,13 +5,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <cstdio>
 #include <cstdlib>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "../config/config.hpp"
+#include "../core/number_text.hpp"
 #include "../core/point.hpp"
 #include "../core/random.hpp"
 #include "components.hpp"
@@ -139,16 +139,6 @@ template<typename Cell>
         }
     }
     return steps;
-}
-
-/// The shortest decimal that reads back as `x` ("0.2", "0.173"), like fmt's "{}".
-inline std::string shortest_decimal(double x) {
-    char buffer[40];
-    for (int precision = 1; precision <= 17; ++precision) {
-        std::snprintf(buffer, sizeof buffer, "%.*g", precision, x);
-        if (std::strtod(buffer, nullptr) == x) { break; }
-    }
-    return buffer;
 }
 
 } // namespace detail
