@@ -32,9 +32,21 @@ function(pathfinder_study_cli_tests)
   find_program(PATHFINDER_BASH bash)
   if(PATHFINDER_BASH AND NOT WIN32)
     add_test(NAME "pathfinder_study: two SIGINTs, then --resume"
-      COMMAND ${PATHFINDER_BASH} "${dir}/interrupt.sh" $<TARGET_FILE:pathfinder_study> "${work}/interrupt"
+      COMMAND ${PATHFINDER_BASH} "${dir}/interrupt.sh" sigint2 $<TARGET_FILE:pathfinder_study> "${work}/interrupt"
         "${dir}/data/quick.txt" --seeds 12)
     set_tests_properties("pathfinder_study: two SIGINTs, then --resume" PROPERTIES LABELS "study;program" TIMEOUT 600)
+    # kill -9 mid-study, then --resume: the journal alone carries the finished runs (#13, item 4).
+    add_test(NAME "pathfinder_study: kill -9, then --resume"
+      COMMAND ${PATHFINDER_BASH} "${dir}/interrupt.sh" kill9 $<TARGET_FILE:pathfinder_study> "${work}/kill9"
+        "${dir}/data/quick.txt" --seeds 12)
+    set_tests_properties("pathfinder_study: kill -9, then --resume" PROPERTIES LABELS "study;program" TIMEOUT 600)
+    # --out naming a file, under a file, or in a read-only directory: exit 2 before the first run,
+    # naming the destination and the system's reason (#13, item 5).
+    add_test(NAME "pathfinder_study: an unwritable --out exits 2 before the first run"
+      COMMAND ${PATHFINDER_BASH} "${dir}/unwritable_out.sh" $<TARGET_FILE:pathfinder_study> "${work}/unwritable"
+        "${dir}/data/quick.txt")
+    set_tests_properties("pathfinder_study: an unwritable --out exits 2 before the first run" PROPERTIES
+      LABELS "study;program" TIMEOUT 300 SKIP_RETURN_CODE 77)
     # A write that fails mid-study (the file-size limit standing in for a full disk), then --resume.
     add_test(NAME "pathfinder_study: a failed journal write, then --resume"
       COMMAND ${PATHFINDER_BASH} "${dir}/full_disk.sh" $<TARGET_FILE:pathfinder_study> "${work}/full_disk"
