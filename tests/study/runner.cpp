@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // The runner: a run depends on its seed alone, results do not depend on the thread count, the
 // stop flag and max_runs stop taking runs, and runs.csv reads back to the same results.
+#include <algorithm>
 #include <atomic>
 #include <filesystem>
 #include <numeric>
@@ -13,6 +14,8 @@
 #include "runner.hpp"
 #include "study.hpp"
 #include "study_file.hpp"
+#include "journal.hpp"
+#include "summary.hpp"
 
 #include "catch.hpp"
 
@@ -62,16 +65,15 @@ TEST_CASE("runner: a run is reproduced exactly by itself", "[study]") {
     const study_data d = small_study();
     const run_spec &r = d.runs[d.runs.size() - 1];
     const environment env{d.maps[1].cells, d.maps[1].start, d.maps[1].goal, study_environment(d.settings, r.rewards)};
-    policy_snapshot snap;
     const run_result a = execute_run(d.settings, r, env, d.maps[1].optimal_steps());
-    const run_result b = execute_run(d.settings, r, env, d.maps[1].optimal_steps(), &snap);
+    const run_result b = execute_run(d.settings, r, env, d.maps[1].optimal_steps());
     CHECK(a.steps == b.steps);
     CHECK(a.training_steps == b.training_steps);
     CHECK(a.episodes_trained == b.episodes_trained);
-    CHECK(snap.result.steps == a.steps);
-    CHECK(snap.path.size() == a.steps + 1);
-    CHECK(snap.max_q.size() == env.states());
-    CHECK(snap.arrows.size() == env.states());
+    CHECK(a.snapshot == b.snapshot);
+    // The last run is double-q, not the first algorithm: it keeps no snapshot.
+    CHECK(r.learner == algorithm::double_q);
+    CHECK(a.snapshot.empty());
 }
 
 TEST_CASE("runner: the stop flag and max_runs stop taking runs", "[study]") {
@@ -287,4 +289,190 @@ TEST_CASE("adaptation: the protocol as the study runs it", "[study]") {
     // The blocked corridor is always found on these maps (a path remains around any one cell).
     CHECK(rows[0].found);
     CHECK(rows[2].found);
+}
+
+namespace {
+
+/// Every run of the small study, run on two threads.
+study_data finished_study() {
+    study_data d = small_study();
+    run_options o;
+    o.threads = 2;
+    REQUIRE(run_runs(d.settings, d.maps, d.runs, all_of(d), d.results, o) == d.runs.size());
+    return d;
+}
+
+/// The files of the figures that draw a chosen run (heat maps and paths), by name.
+std::vector<std::pair<std::string, std::string>> run_figures(const std::filesystem::path &dir, const study_data &d) {
+    std::filesystem::remove_all(dir);
+    (void)write_figures(dir, d, summarise_study(d));
+    std::vector<std::pair<std::string, std::string>> files;
+    for (const auto &entry : std::filesystem::directory_iterator{dir / "figures"}) {
+        const std::string name = entry.path().filename().string();
+        if (name.rfind("q_heatmap_", 0) == 0 || name.rfind("paths_", 0) == 0) { files.emplace_back(name, read_file(entry.path())); }
+    }
+    std::sort(files.begin(), files.end());
+    std::filesystem::remove_all(dir);
+    return files;
+}
+
+} // namespace
+
+TEST_CASE("summary: configurations are grouped by identity, not by run order", "[study]") {
+    const study_data d = finished_study();
+    const study_summary a = summarise_study(d);
+    // Oracle: a configuration is every run with the same key but the seed, one run per seed index.
+    const auto identity = [&](const run_spec &r) {
+        const std::string key = run_key(d.settings, r);
+        return key.substr(0, key.rfind(','));
+    };
+    std::size_t runs = 0;
+    for (const config_group &c : a.configs) {
+        REQUIRE(c.runs.size() == d.settings.seeds);
+        for (std::size_t k = 0; k < c.runs.size(); ++k) {
+            CHECK(c.runs[k]->seed_index == k);
+            CHECK(identity(*c.runs[k]) == identity(*c.first));
+        }
+        CHECK(c.g.runs == d.settings.seeds);
+        runs += c.runs.size();
+    }
+    CHECK(runs == d.runs.size());
+    CHECK(a.configs.size() == d.runs.size() / d.settings.seeds);
+
+    // The same runs in another order (a fixed-seed Fisher-Yates shuffle): the same summary.
+    study_data shuffled = d;
+    rng generator{2026};
+    for (std::size_t i = shuffled.runs.size(); i > 1; --i) {
+        std::swap(shuffled.runs[i - 1], shuffled.runs[generator.uniform_below(static_cast<std::uint32_t>(i))]);
+    }
+    REQUIRE(shuffled.runs.front().index != 0); // the shuffle moved something
+    const study_summary b = summarise_study(shuffled);
+    REQUIRE(b.configs.size() == a.configs.size());
+    for (std::size_t i = 0; i < a.configs.size(); ++i) {
+        CHECK(a.configs[i].first->index == b.configs[i].first->index);
+        CHECK(a.configs[i].g.steps == b.configs[i].g.steps);
+    }
+    REQUIRE(a.best.size() == b.best.size());
+    for (std::size_t m = 0; m < a.best.size(); ++m) {
+        REQUIRE(a.best[m] != nullptr);
+        REQUIRE(b.best[m] != nullptr);
+        CHECK(a.best[m]->index == b.best[m]->index);
+    }
+    CHECK(curves_csv(d, a) == curves_csv(shuffled, b));
+    CHECK(summary_csv(a) == summary_csv(b));
+    CHECK(success_by_config_csv(d, a) == success_by_config_csv(shuffled, b));
+    CHECK(stats_csv(d, a) == stats_csv(shuffled, b));
+    CHECK(stats_md(d, a) == stats_md(shuffled, b));
+    CHECK(sample_complexity_csv(d, a.findings) == sample_complexity_csv(shuffled, b.findings));
+    CHECK(convergence_csv(d, a.findings) == convergence_csv(shuffled, b.findings));
+    CHECK(coverage_csv(d, a.findings) == coverage_csv(shuffled, b.findings));
+    CHECK(sensitivity_csv(d, a.quality) == sensitivity_csv(shuffled, b.quality));
+    CHECK(report_md(d, a, {}, run_info{}) == report_md(shuffled, b, {}, run_info{}));
+}
+
+TEST_CASE("summary: the best run of a map follows its rule", "[study]") {
+    const study_data d = finished_study();
+    const study_summary sum = summarise_study(d);
+    for (std::size_t m = 0; m < d.maps.size(); ++m) {
+        const run_spec *best = sum.best[m];
+        REQUIRE(best != nullptr);
+        CHECK(best->map == m);
+        CHECK(best->learner == d.settings.algorithms.front());
+        // Brute force over the first learner's runs of the map: no configuration has a higher
+        // success rate, and none of the chosen configuration's successful seeds is shorter.
+        const auto same_config = [&](const run_spec &x, const run_spec &y) {
+            return x.map == y.map && x.learner == y.learner && x.rewards == y.rewards && x.q_init == y.q_init &&
+                   x.alpha == y.alpha && x.gamma == y.gamma && x.epsilon0 == y.epsilon0 && x.episodes == y.episodes;
+        };
+        const auto rate = [&](const run_spec &c) {
+            double n = 0, ok = 0;
+            for (const run_spec &r : d.runs) {
+                if (same_config(r, c)) { n += 1; ok += d.results[r.index].success ? 1 : 0; }
+            }
+            return ok / n;
+        };
+        for (const run_spec &r : d.runs) {
+            if (r.map == m && r.learner == best->learner) { CHECK(rate(r) <= rate(*best)); }
+            if (same_config(r, *best) && d.results[r.index].success) {
+                CHECK(d.results[best->index].success);
+                CHECK(d.results[best->index].steps <= d.results[r.index].steps);
+            }
+        }
+    }
+}
+
+TEST_CASE("runner: a run's snapshot is the library's greedy picture of it", "[study]") {
+    const study_data d = finished_study();
+    std::size_t kept = 0;
+    for (const run_spec &r : d.runs) {
+        const run_result &x = d.results[r.index];
+        if (r.learner != d.settings.algorithms.front()) {
+            CHECK(x.snapshot.empty());
+            continue;
+        }
+        ++kept;
+        const policy_snapshot &snap = x.snapshot;
+        const grid &cells = d.maps[r.map].cells;
+        REQUIRE(snap.max_q.size() == cells.size());
+        REQUIRE(snap.arrows.size() == cells.size());
+        REQUIRE(snap.path.size() == x.steps + 1); // the greedy rollout, start included
+        CHECK(snap.path.front() == d.maps[r.map].start);
+        CHECK((snap.path.back() == d.maps[r.map].goal) == x.success);
+        for (std::size_t i = 0; i < cells.size(); ++i) {
+            const point p = cells.position(static_cast<cell_id>(i));
+            const bool open = cells.passable(p.x, p.y);
+            CHECK(std::isnan(snap.max_q[i]) == !open);
+            CHECK((snap.arrows[i] == -1) == (!open || p == d.maps[r.map].goal));
+        }
+        // The arrow of the start is the first move of the greedy rollout (same rule, same tie
+        // generator; no slip in this study), unless that move bumped into a wall.
+        const point a = snap.path[0], b = snap.path[1];
+        const int expected = b.y < a.y ? 0 : b.x > a.x ? 1 : b.y > a.y ? 2 : b.x < a.x ? 3 : -1;
+        if (expected >= 0) { CHECK(snap.arrows[cells.id(a)] == expected); }
+    }
+    CHECK(kept == d.runs.size() / 2);
+}
+
+TEST_CASE("runner: snapshots written to the files and the journal read back to the same figures", "[study]") {
+    const study_data d = finished_study();
+    const auto tmp = std::filesystem::temp_directory_path();
+    const auto figures = run_figures(tmp / "pathfinder_test_snapshot_figures", d);
+    REQUIRE(figures.size() == 4 * d.maps.size()); // a heat map and a path figure per map, svg and dat each
+
+    // Through runs.csv and its companions (merge, --resume of finished files).
+    const auto dir = tmp / "pathfinder_test_snapshot_files";
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+    write_run_files(dir, d);
+    study_data from_files = small_study();
+    CHECK(read_run_files(dir, from_files).loaded == d.runs.size());
+    for (const run_spec &r : d.runs) { CHECK(from_files.results[r.index].snapshot == d.results[r.index].snapshot); }
+    CHECK(run_figures(tmp / "pathfinder_test_snapshot_figures", from_files) == figures);
+
+    // Through the journal (--resume after an interruption).
+    const auto out = tmp / "pathfinder_test_snapshot_journal";
+    std::filesystem::remove_all(out);
+    {
+        run_journal journal{out};
+        for (const run_spec &r : d.runs) {
+            REQUIRE(journal.append(curve_rows(d, r), check_rows(d, r), snapshot_row(d, r), run_row(d, r)).empty());
+        }
+    }
+    study_data from_journal = small_study();
+    CHECK(read_journal(out, from_journal).loaded == d.runs.size());
+    CHECK(run_figures(tmp / "pathfinder_test_snapshot_figures", from_journal) == figures);
+
+    // A damaged snapshot row is refused with the file, the line and what is wrong.
+    std::string text = read_file(dir / "snapshots_by_run.csv");
+    const auto second_line = text.find('\n') + 1;
+    const auto row_end = text.find('\n', second_line); // the row: ...,max_q,greedy_action,greedy_path
+    const auto path_comma = text.rfind(',', row_end);
+    const auto action_comma = text.rfind(',', path_comma - 1);
+    text[action_comma + 1] = 'x';
+    write_file_atomically(dir / "snapshots_by_run.csv", text);
+    study_data damaged = small_study();
+    CHECK_THROWS_WITH(read_run_files(dir, damaged),
+                      Catch::Contains("snapshots_by_run.csv:2") && Catch::Contains("greedy_action: 'x' is not 0-3 or -"));
+    std::filesystem::remove_all(dir);
+    std::filesystem::remove_all(out);
 }

@@ -3,18 +3,6 @@
 
 namespace pathfinder::experiment {
 
-std::size_t config_of(const study_data &d, const run_spec &r) noexcept {
-    return r.index / static_cast<std::size_t>(d.settings.seeds);
-}
-
-std::vector<group_summary> summarise_configs(const study_data &d) {
-    std::vector<group_summary> groups(d.runs.size() / static_cast<std::size_t>(d.settings.seeds));
-    for (const auto &r : d.runs) {
-        if (d.results[r.index].done) { groups[config_of(d, r)].add(d.results[r.index]); }
-    }
-    return groups;
-}
-
 mean_interval interval95(const std::vector<double> &values) {
     mean_interval m;
     m.mean = group_summary::mean_of(values);
@@ -58,41 +46,6 @@ comparison compare(std::string scope, std::string map, std::string learner, std:
         c.note = error.what();
     }
     return c;
-}
-
-std::vector<comparison> comparisons(const study_data &d) {
-    std::vector<comparison> out;
-    const double alpha = d.settings.stats_alpha;
-    const auto groups = summarise_configs(d);
-    for (const algorithm a : d.settings.algorithms) {
-        const std::string name{to_string(a)};
-        for (std::size_t i = 0; i < d.runs.size(); i += static_cast<std::size_t>(d.settings.seeds)) {
-            const run_spec &r = d.runs[i];
-            if (r.learner != a) { continue; }
-            const group_summary &g = groups[config_of(d, r)];
-            comparison c = compare("config", d.maps[r.map].name, name, g.runs, g.optimal, g.steps, alpha);
-            c.config = &r;
-            out.push_back(std::move(c));
-        }
-        std::vector<double> map_astar, map_learned;
-        std::size_t all_runs = 0;
-        for (std::size_t m = 0; m < d.maps.size(); ++m) {
-            const group_summary g = summarise(d, [&](const run_spec &r) { return r.map == m && r.learner == a; });
-            all_runs += g.runs;
-            out.push_back(compare("map", d.maps[m].name, name, g.runs, g.optimal, g.steps, alpha));
-            if (!g.steps.empty()) {
-                map_astar.push_back(static_cast<double>(d.maps[m].optimal_steps()));
-                map_learned.push_back(g.mean_steps());
-            }
-        }
-        comparison paper = compare("paper", "all", name, all_runs, map_astar, map_learned, alpha);
-        paper.note = "one pair per map: A* steps vs the mean steps of the successful runs" +
-                     (paper.note.empty() ? std::string{} : "; " + paper.note);
-        out.push_back(std::move(paper));
-        const group_summary g = summarise(d, [&](const run_spec &r) { return r.learner == a; });
-        out.push_back(compare("all_runs", "all", name, g.runs, g.optimal, g.steps, alpha));
-    }
-    return out;
 }
 
 } // namespace pathfinder::experiment

@@ -2,6 +2,7 @@
 #ifndef PATHFINDER_EXPERIMENT_AGGREGATE_HPP
 #define PATHFINDER_EXPERIMENT_AGGREGATE_HPP
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -12,6 +13,7 @@
 
 #include "pathfinder/stats/compare.hpp"
 #include "pathfinder/stats/descriptive.hpp"
+#include "pathfinder/stats/proportion.hpp"
 #include "pathfinder/stats/t_test.hpp"
 #include "fwd.hpp"
 #include "results_file.hpp"
@@ -59,23 +61,21 @@ struct group_summary {
     [[nodiscard]] double mean_deviation() const { return mean_of(steps) - mean_of(optimal); }
     /// Mean percent by which successful paths are longer than A*'s: 100 (sum steps / sum optimal - 1).
     [[nodiscard]] double pct_longer() const { return 100.0 * (mean_of(steps) / mean_of(optimal) - 1.0); }
-};
-
-/// The configuration id of a run: runs differing only by seed share it (index / seeds).
-[[nodiscard]] std::size_t config_of(const study_data &d, const run_spec &r) noexcept;
-
-/// Summaries per configuration, indexed by config_of.
-[[nodiscard]] std::vector<group_summary> summarise_configs(const study_data &d);
-
-/// Summary of the runs that satisfy `keep(run)`.
-template<typename Keep>
-[[nodiscard]] group_summary summarise(const study_data &d, Keep keep) {
-    group_summary g;
-    for (const auto &r : d.runs) {
-        if (d.results[r.index].done && keep(r)) { g.add(d.results[r.index]); }
+    /// Mean episodes trained per run (NaN without runs).
+    [[nodiscard]] double mean_episodes_trained() const noexcept {
+        return runs == 0 ? std::numeric_limits<double>::quiet_NaN() : episodes_trained / static_cast<double>(runs);
     }
-    return g;
-}
+    /// The smallest steps - optimal over the successful runs; 0 when there are none or all are positive.
+    [[nodiscard]] double min_deviation() const noexcept {
+        double least = 0.0;
+        for (std::size_t i = 0; i < steps.size(); ++i) { least = std::min(least, steps[i] - optimal[i]); }
+        return least;
+    }
+    /// The success rate's Wilson 95 % interval (runs as trials). Precondition: runs > 0.
+    [[nodiscard]] stats::proportion_interval success_interval() const {
+        return stats::wilson_interval(successes, runs);
+    }
+};
 
 /// The t-interval of a mean at 95 %: [mean - t sd / sqrt(n), mean + t sd / sqrt(n)]; the mean
 /// itself at both ends for one value or zero spread.
@@ -110,12 +110,6 @@ struct comparison {
 [[nodiscard]] comparison compare(std::string scope, std::string map, std::string learner, std::size_t runs,
                                         const std::vector<double> &astar, const std::vector<double> &learned,
                                         double alpha);
-
-/// Every comparison the study reports, for each learner: per configuration (pairs: the
-/// successful seeds), per map (all successful runs of the map), the paper's global comparison
-/// (one pair per map: A* steps against the learner's mean steps over its successful runs), and
-/// all successful runs pooled.
-[[nodiscard]] std::vector<comparison> comparisons(const study_data &d);
 
 } // namespace pathfinder::experiment
 

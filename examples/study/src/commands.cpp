@@ -86,7 +86,9 @@ int run_study_command(const study_command &c, const command_context &context) {
     run_journal journal{c.out};
     run_options run;
     run.threads = c.threads;
-    run.on_finished = [&](const run_spec &r) { return journal.append(curve_rows(d, r), check_rows(d, r), run_row(d, r)); };
+    run.on_finished = [&](const run_spec &r) {
+        return journal.append(curve_rows(d, r), check_rows(d, r), snapshot_row(d, r), run_row(d, r));
+    };
     run.stop = context.stop;
     run.max_runs = c.max_runs;
     if (context.progress) {

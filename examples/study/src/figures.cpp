@@ -1,42 +1,15 @@
 // SPDX-License-Identifier: MIT
 #include "figures.hpp"
 
+#include <stdexcept>
+
 namespace pathfinder::experiment {
 
-const run_spec *best_run(const study_data &d, std::size_t map) {
-    if (d.settings.algorithms.empty()) { return nullptr; }
-    const auto groups = summarise_configs(d);
-    const run_spec *best = nullptr;
-    const group_summary *best_g = nullptr;
-    for (std::size_t i = 0; i < d.runs.size(); i += static_cast<std::size_t>(d.settings.seeds)) {
-        const run_spec &r = d.runs[i];
-        if (r.map != map || r.learner != d.settings.algorithms.front()) { continue; }
-        const group_summary &g = groups[config_of(d, r)];
-        if (g.runs == 0) { continue; }
-        const auto dev = [](const group_summary &x) { return x.steps.empty() ? std::numeric_limits<double>::infinity() : x.mean_deviation(); };
-        if (best_g == nullptr || g.success_pct() > best_g->success_pct() ||
-            (g.success_pct() == best_g->success_pct() && dev(g) < dev(*best_g))) {
-            best = &r;
-            best_g = &g;
-        }
-    }
-    if (best == nullptr) { return nullptr; }
-    const run_spec *pick = nullptr;
-    for (std::uint64_t s = 0; s < d.settings.seeds; ++s) {
-        const run_spec &r = d.runs[best->index + s];
-        const run_result &x = d.results[r.index];
-        if (x.done && x.success && (pick == nullptr || x.steps < d.results[pick->index].steps)) { pick = &r; }
-    }
-    return pick != nullptr ? pick : best;
-}
-
-std::vector<figure_file> write_figures(const std::filesystem::path &out_dir, const study_data &d) {
-    
+std::vector<figure_file> write_figures(const std::filesystem::path &out_dir, const study_data &d, const study_summary &sum) {
     const std::filesystem::path dir = out_dir / "figures";
     std::filesystem::create_directories(dir);
     std::vector<figure_file> files;
     const study_settings &s = d.settings;
-    const auto seeds = static_cast<std::size_t>(s.seeds);
     const bool several_learners = s.algorithms.size() > 1;
 
     // Learning curves for the two largest budgets.
@@ -53,12 +26,12 @@ std::vector<figure_file> write_figures(const std::filesystem::path &out_dir, con
                 chart.y_label = steps ? "steps" : "return (1 = reached the goal)";
                 std::vector<std::vector<double>> rows;
                 std::size_t series_index = 0;
-                for (std::size_t i = 0; i < d.runs.size(); i += seeds) {
-                    const run_spec &r = d.runs[i];
+                for (const config_group &c : sum.configs) {
+                    const run_spec &r = *c.first;
                     if (r.map != m || r.episodes != budget) { continue; }
                     svg::series line;
                     line.label = detail::config_label(r, several_learners);
-                    for (const auto &p : config_curve(d, r)) {
+                    for (const curve_point &p : c.curve) {
                         const double x = 0.5 * static_cast<double>(p.first + p.last) + 1.0;
                         const mean_interval &v = steps ? p.steps : p.returns;
                         line.x.push_back(x);
@@ -90,21 +63,19 @@ std::vector<figure_file> write_figures(const std::filesystem::path &out_dir, con
         chart.y_max = 100.0;
         std::vector<std::vector<double>> rows;
         std::size_t series_index = 0;
-        for (const algorithm a : s.algorithms) {
-            for (std::size_t m = 0; m < d.maps.size(); ++m) {
-                svg::series line;
-                line.label = several_learners ? d.maps[m].name + " " + std::string{to_string(a)} : d.maps[m].name;
-                std::vector<std::uint64_t> sorted = s.episodes;
-                std::sort(sorted.begin(), sorted.end());
-                for (const std::uint64_t e : sorted) {
-                    const group_summary g = summarise(d, [&](const run_spec &r) { return r.learner == a && r.map == m && r.episodes == e; });
-                    line.x.push_back(static_cast<double>(e));
-                    line.y.push_back(g.success_pct());
-                    rows.push_back({static_cast<double>(series_index), static_cast<double>(e), g.success_pct()});
-                }
-                chart.lines.push_back(std::move(line));
-                ++series_index;
+        const std::size_t budgets_count = s.episodes.size();
+        for (std::size_t k = 0; k < sum.by_budget.size(); k += budgets_count) {
+            const budget_point &first = sum.by_budget[k];
+            svg::series line;
+            line.label = several_learners ? d.maps[first.map].name + " " + std::string{to_string(first.learner)} : d.maps[first.map].name;
+            for (std::size_t j = k; j < k + budgets_count; ++j) {
+                const budget_point &p = sum.by_budget[j];
+                line.x.push_back(static_cast<double>(p.episodes));
+                line.y.push_back(p.g.success_pct());
+                rows.push_back({static_cast<double>(series_index), static_cast<double>(p.episodes), p.g.success_pct()});
             }
+            chart.lines.push_back(std::move(line));
+            ++series_index;
         }
         detail::write_figure(dir, "success_vs_episodes", svg::render(chart), {"series", "episodes", "success_pct"}, rows);
         files.push_back({"figures/success_vs_episodes.svg", "greedy success rate (%) against the episode budget, per map"});
@@ -119,9 +90,9 @@ std::vector<figure_file> write_figures(const std::filesystem::path &out_dir, con
         for (std::size_t m = 0; m < d.maps.size(); ++m) {
             plot.groups.push_back({"A* " + d.maps[m].name, {static_cast<double>(d.astar[m].steps)}});
             rows.push_back({static_cast<double>(plot.groups.size() - 1), static_cast<double>(d.astar[m].steps)});
-            for (const algorithm a : s.algorithms) {
-                const group_summary g = summarise(d, [&](const run_spec &r) { return r.learner == a && r.map == m; });
-                plot.groups.push_back({std::string{to_string(a)} + " " + d.maps[m].name, g.steps});
+            for (std::size_t l = 0; l < s.algorithms.size(); ++l) {
+                const group_summary &g = sum.method(m, l);
+                plot.groups.push_back({std::string{to_string(s.algorithms[l])} + " " + d.maps[m].name, g.steps});
                 for (const double v : g.steps) { rows.push_back({static_cast<double>(plot.groups.size() - 1), v}); }
             }
         }
@@ -132,11 +103,13 @@ std::vector<figure_file> write_figures(const std::filesystem::path &out_dir, con
 
     // Heat map and paths of the best configuration, per map.
     for (std::size_t m = 0; m < d.maps.size(); ++m) {
-        const run_spec *r = best_run(d, m);
+        const run_spec *r = sum.best[m];
         if (r == nullptr) { continue; }
-        policy_snapshot snap;
-        const environment env{d.maps[m].cells, d.maps[m].start, d.maps[m].goal, study_environment(s, r->rewards)};
-        (void)execute_run(s, *r, env, d.maps[m].optimal_steps(), &snap);
+        const run_result &result = d.results[r->index];
+        const policy_snapshot &snap = result.snapshot;
+        if (snap.empty()) {
+            throw std::runtime_error{"run " + run_key(s, *r) + " has no policy snapshot to draw (snapshots_by_run.csv)"};
+        }
         const study_map &map = d.maps[m];
         const std::string what = fmt::format("{}, {} episodes, seed index {}", detail::config_label(*r, true), r->episodes, r->seed_index);
         svg::heat_map heat;
@@ -159,7 +132,7 @@ std::vector<figure_file> write_figures(const std::filesystem::path &out_dir, con
 
         svg::map_figure fig;
         fig.title = fmt::format("{}: A* ({} steps) and the learned greedy path ({} steps{})", map.name, d.astar[m].steps,
-                                snap.result.steps, snap.result.success ? "" : ", did not reach the goal");
+                                result.steps, result.success ? "" : ", did not reach the goal");
         fig.map = &map.cells;
         fig.paths.push_back({"A*", d.astar[m].path, {}});
         fig.paths.push_back({std::string{to_string(r->learner)} + " greedy", snap.path, {}});

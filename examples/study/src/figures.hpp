@@ -20,15 +20,10 @@
 #include "report.hpp"
 #include "results_file.hpp"
 #include "runner.hpp"
+#include "summary.hpp"
 #include "tables.hpp"
 
 namespace pathfinder::experiment {
-
-/// The configuration a map's figures show: for the first learner, the highest success rate,
-/// then the smallest mean deviation from A*, then the first in enumeration order; and its
-/// representative run: the successful seed with the fewest steps (the first seed if none
-/// succeeded). Nothing when the map has no learner results.
-[[nodiscard]] const run_spec *best_run(const study_data &d, std::size_t map);
 
 namespace detail {
 
@@ -49,9 +44,10 @@ inline void write_figure(const std::filesystem::path &dir, const std::string &st
 /// .dat) into dir/figures and returns them, for report.md: learning curves (mean return and
 /// mean steps with 95 % bands) for the two largest episode budgets on each map, success rate
 /// against the budget, a box plot of greedy steps per map and method, and for each map the
-/// max_a Q heat map with greedy arrows and the learned path over A*'s, of the best
-/// configuration's representative run (retrained: runs are deterministic).
-std::vector<figure_file> write_figures(const std::filesystem::path &out_dir, const study_data &d);
+/// max_a Q heat map with greedy arrows and the learned path over A*'s of its best run
+/// (study_summary::best), drawn from the policy_snapshot the run kept (nothing is retrained).
+/// Every value comes from `sum`; throws std::runtime_error when a best run has no snapshot.
+std::vector<figure_file> write_figures(const std::filesystem::path &out_dir, const study_data &d, const study_summary &sum);
 
 } // namespace pathfinder::experiment
 

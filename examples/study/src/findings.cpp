@@ -110,14 +110,15 @@ over_maps mean_over_maps(const std::vector<double> &values) {
     return out;
 }
 
-study_findings compute_findings(const study_data &d) {
+study_findings compute_findings(const study_data &d, const std::vector<const run_spec *> &runs) {
     study_findings f;
     const std::uint32_t every = d.settings.greedy_stop.every;
     for (const group_key &key : groups_of(d)) {
         std::vector<map_sums> sums(d.maps.size());
         complexity_row row;
         row.key = key;
-        for (const run_spec &r : d.runs) {
+        for (const run_spec *run : runs) {
+            const run_spec &r = *run;
             const run_result &x = d.results[r.index];
             if (!x.done || !in_group(d, r, key)) { continue; }
             map_sums &s = sums[r.map];
@@ -168,7 +169,8 @@ study_findings compute_findings(const study_data &d) {
             v.episode = t;
             std::vector<std::size_t> count(d.maps.size(), 0), good(d.maps.size(), 0), excess_n(d.maps.size(), 0);
             std::vector<double> excess(d.maps.size(), 0.0);
-            for (const run_spec &r : d.runs) {
+            for (const run_spec *run : runs) {
+                const run_spec &r = *run;
                 const run_result &x = d.results[r.index];
                 if (!x.done || !in_group(d, r, key)) { continue; }
                 const greedy_check *check = check_at(x, t);

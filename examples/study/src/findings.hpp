@@ -77,11 +77,12 @@ struct study_findings {
 /// over_maps of per-map values; NaN entries (maps without a defined value) are left out.
 [[nodiscard]] over_maps mean_over_maps(const std::vector<double> &per_map);
 
-/// Computes the findings from the runs that have results. Groups follow the order of the map
+/// Computes the findings from `runs`, the runs of `d` that have results in run-index order
+/// (study_summary::by_index; sums follow that order). Groups follow the order of the map
 /// sizes as they first appear in the settings, then reward models, then budgets; a map's
 /// per-map value is the mean over its seeds (and over the other axes inside the group, e.g.
 /// alpha, when they have several values).
-[[nodiscard]] study_findings compute_findings(const study_data &d);
+[[nodiscard]] study_findings compute_findings(const study_data &d, const std::vector<const run_spec *> &runs);
 
 /// sample_complexity.csv (see docs/study.md for the columns).
 [[nodiscard]] std::string sample_complexity_csv(const study_data &d, const study_findings &f);

@@ -53,10 +53,12 @@ run_journal::run_journal(const std::filesystem::path &out_dir) : dir_{out_dir / 
     curves_ = open_for_append(dir_ / "curves_by_run.csv", curves_by_run_header);
     try {
         checks_ = open_for_append(dir_ / "checks_by_run.csv", checks_by_run_header);
+        snapshots_ = open_for_append(dir_ / "snapshots_by_run.csv", snapshots_by_run_header);
         runs_ = open_for_append(dir_ / "runs.csv", runs_csv_header);
     } catch (...) {
         std::fclose(curves_);
         if (checks_ != nullptr) { std::fclose(checks_); }
+        if (snapshots_ != nullptr) { std::fclose(snapshots_); }
         throw;
     }
 }
@@ -64,10 +66,12 @@ run_journal::run_journal(const std::filesystem::path &out_dir) : dir_{out_dir / 
 run_journal::~run_journal() {
     if (curves_ != nullptr) { std::fclose(curves_); }
     if (checks_ != nullptr) { std::fclose(checks_); }
+    if (snapshots_ != nullptr) { std::fclose(snapshots_); }
     if (runs_ != nullptr) { std::fclose(runs_); }
 }
 
-std::string run_journal::append(const std::string &curve_rows, const std::string &check_rows, const std::string &run_row) {
+std::string run_journal::append(const std::string &curve_rows, const std::string &check_rows,
+                                const std::string &snapshot_rows, const std::string &run_row) {
     const std::lock_guard<std::mutex> lock{mutex_};
     if (!failure_.empty()) { return failure_; }
     const auto put = [this](std::FILE *f, const std::string &text, const char *name) {
@@ -79,7 +83,8 @@ std::string run_journal::append(const std::string &curve_rows, const std::string
         }
         return true;
     };
-    if (put(curves_, curve_rows, "curves_by_run.csv") && put(checks_, check_rows, "checks_by_run.csv")) {
+    if (put(curves_, curve_rows, "curves_by_run.csv") && put(checks_, check_rows, "checks_by_run.csv") &&
+        put(snapshots_, snapshot_rows, "snapshots_by_run.csv")) {
         (void)put(runs_, run_row, "runs.csv");
     }
     return failure_;
@@ -89,8 +94,9 @@ void run_journal::remove() {
     const std::lock_guard<std::mutex> lock{mutex_};
     if (curves_ != nullptr) { std::fclose(curves_); }
     if (checks_ != nullptr) { std::fclose(checks_); }
+    if (snapshots_ != nullptr) { std::fclose(snapshots_); }
     if (runs_ != nullptr) { std::fclose(runs_); }
-    curves_ = checks_ = runs_ = nullptr;
+    curves_ = checks_ = snapshots_ = runs_ = nullptr;
     failure_ = "the journal is closed";
     std::error_code ignored;
     std::filesystem::remove_all(dir_, ignored);
@@ -99,13 +105,14 @@ void run_journal::remove() {
 read_summary read_journal(const std::filesystem::path &out_dir, study_data &d) {
     const auto dir = out_dir / journal_directory;
     std::error_code ec;
-    for (const char *name : {"runs.csv", "curves_by_run.csv", "checks_by_run.csv"}) {
+    for (const char *name : {"runs.csv", "curves_by_run.csv", "checks_by_run.csv", "snapshots_by_run.csv"}) {
         if (!std::filesystem::exists(dir / name, ec)) { return {}; }
     }
     run_texts texts;
     texts.runs = whole_lines(read_file(dir / "runs.csv"));
     texts.curves = whole_lines(read_file(dir / "curves_by_run.csv"));
     texts.checks = whole_lines(read_file(dir / "checks_by_run.csv"));
+    texts.snapshots = whole_lines(read_file(dir / "snapshots_by_run.csv"));
     return read_run_texts(texts, dir, d);
 }
 

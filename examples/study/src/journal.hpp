@@ -15,9 +15,9 @@
 namespace pathfinder::experiment {
 
 /// Name of the journal's directory inside a study's output directory. It holds runs.csv,
-/// curves_by_run.csv and checks_by_run.csv in the formats of the files of the same names,
-/// appended run by run (a run's curve and check rows first, then its runs row, so a run counts
-/// only once all of it is there).
+/// curves_by_run.csv, checks_by_run.csv and snapshots_by_run.csv in the formats of the files of
+/// the same names, appended run by run (a run's curve, check and snapshot rows first, then its
+/// runs row, so a run counts only once all of it is there).
 inline constexpr const char *journal_directory = "journal";
 
 /// Appends finished runs to the journal of an output directory. Thread-safe.
@@ -33,12 +33,13 @@ public:
     /// Closes the files.
     ~run_journal();
 
-    /// Appends one finished run (its curves_by_run.csv and checks_by_run.csv rows, then its
-    /// runs.csv row) and hands them to the operating system at once (fflush), so a killed
-    /// process keeps them. Returns an empty string, or a message naming the file and the
-    /// system's reason (a full disk); after a failure every later append fails too.
+    /// Appends one finished run (its curves_by_run.csv, checks_by_run.csv and
+    /// snapshots_by_run.csv rows, then its runs.csv row) and hands them to the operating system
+    /// at once (fflush), so a killed process keeps them. Returns an empty string, or a message
+    /// naming the file and the system's reason (a full disk); after a failure every later append
+    /// fails too.
     [[nodiscard]] std::string append(const std::string &curve_rows, const std::string &check_rows,
-                                     const std::string &run_row);
+                                     const std::string &snapshot_rows, const std::string &run_row);
 
     /// Closes the journal and deletes it (once the final files hold everything).
     void remove();
@@ -50,6 +51,7 @@ private:
     std::filesystem::path dir_;
     std::FILE *curves_{nullptr};
     std::FILE *checks_{nullptr};
+    std::FILE *snapshots_{nullptr};
     std::FILE *runs_{nullptr};
     std::string failure_{};
     std::mutex mutex_{};

@@ -15,7 +15,7 @@
 
 namespace pathfinder::experiment {
 
-std::vector<quality_row> solution_quality(const study_data &d) {
+std::vector<quality_row> solution_quality(const study_data &d, const std::vector<const run_spec *> &runs) {
     constexpr double nan = std::numeric_limits<double>::quiet_NaN();
     const study_settings &s = d.settings;
     std::vector<quality_row> rows;
@@ -26,7 +26,8 @@ std::vector<quality_row> solution_quality(const study_data &d) {
             q.episodes = e;
             std::vector<std::vector<double>> clusters(d.maps.size());
             std::vector<std::size_t> runs_of(d.maps.size(), 0);
-            for (const run_spec &r : d.runs) {
+            for (const run_spec *run : runs) {
+                const run_spec &r = *run;
                 const run_result &x = d.results[r.index];
                 if (!x.done || r.rewards != k || r.episodes != e) { continue; }
                 ++q.runs;

@@ -41,9 +41,10 @@ struct quality_row {
     std::string note{};            ///< Why the bootstrap or the TOST is not defined, if so.
 };
 
-/// The rows in settings order (reward models, then budgets). Deterministic: the bootstrap is
-/// seeded from the root seed and the row.
-[[nodiscard]] std::vector<quality_row> solution_quality(const study_data &d);
+/// The rows in settings order (reward models, then budgets), from `runs`: the runs of `d` that
+/// have results, in run-index order (study_summary::by_index; the bootstrap's clusters follow
+/// it). Deterministic: the bootstrap is seeded from the root seed and the row.
+[[nodiscard]] std::vector<quality_row> solution_quality(const study_data &d, const std::vector<const run_spec *> &runs);
 
 /// sensitivity.csv (see docs/study.md for the columns).
 [[nodiscard]] std::string sensitivity_csv(const study_data &d, const std::vector<quality_row> &rows);

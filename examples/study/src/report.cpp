@@ -1,8 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "report.hpp"
 
-#include "pathfinder/stats/proportion.hpp"
-
 namespace pathfinder::experiment {
 
 std::string manifest_json(const study_data &d, const run_info &info) {
@@ -72,7 +70,7 @@ std::string manifest_json(const study_data &d, const run_info &info) {
     return o;
 }
 
-std::string report_md(const study_data &d, const std::vector<comparison> &rows,
+std::string report_md(const study_data &d, const study_summary &sum,
                                            const std::vector<figure_file> &figures, const run_info &info,
                                            const std::string &findings) {
     const study_settings &s = d.settings;
@@ -81,7 +79,7 @@ std::string report_md(const study_data &d, const std::vector<comparison> &rows,
     const auto pct = [](double v) { return std::isnan(v) ? std::string{"-"} : fmt::format("{:.2f} %", v); };
     const auto rate = [](const group_summary &g) { // a success rate with its Wilson 95 % interval
         if (g.runs == 0) { return std::string{"-"}; }
-        const auto w = stats::wilson_interval(g.successes, g.runs);
+        const auto w = g.success_interval();
         return fmt::format("{:.1f} % [{:.1f}, {:.1f}]", 100.0 * w.estimate, 100.0 * w.low, 100.0 * w.high);
     };
     std::string o = "# " + s.name + ": report\n\n";
@@ -118,13 +116,13 @@ std::string report_md(const study_data &d, const std::vector<comparison> &rows,
                                                : std::string{"they never stop training"});
     }
     if (s.early_stop.enabled()) {
-        const group_summary all = summarise(d, [](const run_spec &) { return true; });
+        const group_summary &all = sum.all;
         o += fmt::format("- Reward-plateau stopping: after episode k >= max(2 x {0}, {1}) when the mean return of the last {0} "
                          "episodes differs from that of the {0} before by at most {2} (under `success` the training "
                          "success rate, under `cost` the mean episode length); a stopping rule fired in {3} of {4} runs, "
                          "after {5:.0f} episodes on average.\n",
                          s.early_stop.window, s.early_stop.min_episodes, shortest(s.early_stop.tolerance), all.stopped_early,
-                         all.runs, all.runs == 0 ? 0.0 : all.episodes_trained / static_cast<double>(all.runs));
+                         all.runs, all.runs == 0 ? 0.0 : all.mean_episodes_trained());
     } else {
         o += "- Reward-plateau stopping: off.\n";
     }
@@ -139,7 +137,7 @@ std::string report_md(const study_data &d, const std::vector<comparison> &rows,
          "Q-learning's paths are 5-10 % longer than A*'s; its per-map values are not available to us, so that claim is "
          "the column to compare with. Also in [summary.csv](summary.csv) and [table_summary.tex](table_summary.tex).\n\n";
     o += "| map | method | runs | success [Wilson 95 %] | mean steps | SD | longer than A* | paper |\n|---|---|---|---|---|---|---|---|\n";
-    for (const auto &row : summary_rows(d)) {
+    for (const auto &row : sum.table) {
         const group_summary &g = row.g;
         o += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} |\n", row.map, row.method == "astar" ? "A*" : row.method,
                          g.runs, row.method == "astar" ? pct(g.success_pct()) : rate(g), detail::md(g.mean_steps()), detail::md(g.sd_steps()),
@@ -150,17 +148,13 @@ std::string report_md(const study_data &d, const std::vector<comparison> &rows,
     o += "All maps together (per map: [success_by_config.csv](success_by_config.csv)).\n\n";
     o += "| algorithm | rewards | q_init | alpha | gamma | epsilon0 | episodes | runs | success | mean episodes trained | longer than A* |\n"
          "|---|---|---|---|---|---|---|---|---|---|---|\n";
-    const std::size_t per_map = d.maps.empty() ? 0 : d.runs.size() / d.maps.size();
-    for (std::size_t i = 0; i < per_map; i += static_cast<std::size_t>(s.seeds)) {
-        const run_spec &c = d.runs[i];
-        const group_summary g = summarise(d, [&](const run_spec &r) {
-            return r.learner == c.learner && r.rewards == c.rewards && r.q_init == c.q_init && r.alpha == c.alpha &&
-                   r.gamma == c.gamma && r.epsilon0 == c.epsilon0 && r.episodes == c.episodes;
-        });
+    for (const pooled_config &p : sum.pooled) {
+        const run_spec &c = *p.first;
+        const group_summary &g = p.g;
         o += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", to_string(c.learner),
                          s.reward_models[c.rewards].name, shortest(c.q_init), shortest(c.alpha),
                          shortest(c.gamma), shortest(c.epsilon0), c.episodes, g.runs, rate(g),
-                         g.runs == 0 ? std::string{"-"} : fmt::format("{:.0f}", g.episodes_trained / static_cast<double>(g.runs)),
+                         g.runs == 0 ? std::string{"-"} : fmt::format("{:.0f}", g.mean_episodes_trained()),
                          pct(g.pct_longer()));
     }
 
@@ -172,10 +166,10 @@ std::string report_md(const study_data &d, const std::vector<comparison> &rows,
          "[stats.csv](stats.csv).\n\n";
     o += "| quantity | paper | ours: one pair per map | ours: all successful runs |\n|---|---|---|---|\n";
     std::vector<std::string> verdicts;
-    for (const algorithm a : s.algorithms) {
-        const std::string name{to_string(a)};
-        const comparison *per_map_c = detail::find_comparison(rows, "paper", name);
-        const comparison *all_c = detail::find_comparison(rows, "all_runs", name);
+    for (std::size_t l = 0; l < s.algorithms.size(); ++l) {
+        const std::string name{to_string(s.algorithms[l])};
+        const comparison *per_map_c = detail::find_comparison(sum.comparisons, "paper", name);
+        const comparison *all_c = detail::find_comparison(sum.comparisons, "all_runs", name);
         const auto cell = [](const comparison *c, auto field) -> std::string {
             if (c == nullptr) { return "-"; }
             if (!c->test) { return "not defined: " + c->note.substr(c->note.rfind(';') == std::string::npos ? 0 : c->note.rfind(';') + 2); }
@@ -198,7 +192,7 @@ std::string report_md(const study_data &d, const std::vector<comparison> &rows,
                          cell(all_c, [](const stats::paired_comparison &t) { return fmt::format("{:.3f}", t.effects.d_z); }));
 
         // What agrees and what does not, in words.
-        const group_summary g = summarise(d, [&](const run_spec &r) { return r.learner == a; });
+        const group_summary &g = sum.method(d.maps.size(), l);
         const double longer = g.pct_longer();
         if (!std::isnan(longer)) {
             const bool in_band = longer >= paper::longer_low_pct && longer <= paper::longer_high_pct;
@@ -207,8 +201,7 @@ std::string report_md(const study_data &d, const std::vector<comparison> &rows,
                                            name, longer, g.successes, g.runs,
                                            in_band ? "agrees" : longer < paper::longer_low_pct ? "does not agree: ours are less than 5 % longer" : "does not agree: ours are more than 10 % longer"));
         }
-        double min_dev = 0.0;
-        for (std::size_t i = 0; i < g.steps.size(); ++i) { min_dev = std::min(min_dev, g.steps[i] - g.optimal[i]); }
+        const double min_dev = g.min_deviation();
         verdicts.push_back(fmt::format("{}: no successful learned path is shorter than A*'s (smallest deviation {}){}.", name,
                                        min_dev, min_dev < 0 ? " -- VIOLATED: a bug" : ", as it must be"));
         if (per_map_c != nullptr && per_map_c->test) {
@@ -247,10 +240,10 @@ std::string report_md(const study_data &d, const std::vector<comparison> &rows,
         }
     }
     if (s.early_stop.enabled()) {
-        const group_summary all = summarise(d, [](const run_spec &) { return true; });
+        const group_summary &all = sum.all;
         std::uint64_t smallest = 0;
         for (const std::uint64_t e : s.episodes) { smallest = smallest == 0 ? e : std::min(smallest, e); }
-        const double mean_trained = all.runs == 0 ? 0.0 : all.episodes_trained / static_cast<double>(all.runs);
+        const double mean_trained = all.runs == 0 ? 0.0 : all.mean_episodes_trained();
         if (mean_trained < static_cast<double>(smallest)) {
             verdicts.push_back(fmt::format(
                 "Early stopping ended training after {:.0f} episodes on average, fewer than the smallest budget ({}), so the "

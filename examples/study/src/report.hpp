@@ -19,6 +19,7 @@
 #include "aggregate.hpp"
 #include "fwd.hpp"
 #include "results_file.hpp"
+#include "summary.hpp"
 #include "tables.hpp"
 
 namespace pathfinder::experiment {
@@ -79,9 +80,10 @@ template<typename T, typename Show>
 [[nodiscard]] std::string manifest_json(const study_data &d, const run_info &info);
 
 /// report.md: the settings, our Table I and II next to the paper's claims, the paired
-/// comparisons next to the paper's numbers, what agrees and what does not, every figure linked.
+/// comparisons next to the paper's numbers, what agrees and what does not, every figure linked;
+/// every number from the summary `sum`.
 /// `findings` (findings_md) is placed right after the setup: the answers in the order.
-[[nodiscard]] std::string report_md(const study_data &d, const std::vector<comparison> &rows,
+[[nodiscard]] std::string report_md(const study_data &d, const study_summary &sum,
                                     const std::vector<figure_file> &figures, const run_info &info,
                                     const std::string &findings = {});
 

@@ -3,6 +3,56 @@
 
 namespace pathfinder::experiment {
 
+namespace detail {
+
+policy_snapshot parse_snapshot(const std::vector<std::string_view> &f, const grid &cells, const std::string &file,
+                               std::size_t line) {
+    const auto fail = [&](const std::string &what) { return parse_error{parse_failure{file, line, 0, what}}; };
+    if (csv_count(f[9], file, line) != static_cast<std::uint64_t>(cells.width()) ||
+        csv_count(f[10], file, line) != static_cast<std::uint64_t>(cells.height())) {
+        throw fail(fmt::format("the snapshot is {} x {}, the map {} x {}", f[9], f[10], cells.width(), cells.height()));
+    }
+    const std::size_t n = cells.size();
+    policy_snapshot snap;
+    for (std::string_view rest = f[11];;) {
+        const auto space = rest.find(' ');
+        const std::string_view token = rest.substr(0, space);
+        snap.max_q.push_back(token == "-" ? std::numeric_limits<double>::quiet_NaN() : csv_number(token, file, line));
+        if (space == std::string_view::npos) { break; }
+        rest.remove_prefix(space + 1);
+    }
+    if (snap.max_q.size() != n) { throw fail(fmt::format("max_q: expected {} values, got {}", n, snap.max_q.size())); }
+    if (f[12].size() != n) { throw fail(fmt::format("greedy_action: expected {} characters, got {}", n, f[12].size())); }
+    for (const char c : f[12]) {
+        if (c != '-' && (c < '0' || c > '3')) { throw fail(std::string{"greedy_action: '"} + c + "' is not 0-3 or -"); }
+        snap.arrows.push_back(c == '-' ? -1 : c - '0');
+    }
+    for (std::string_view rest = f[13]; !rest.empty();) {
+        const auto space = rest.find(' ');
+        const std::uint64_t id = csv_count(rest.substr(0, space), file, line);
+        if (id >= n) { throw fail(fmt::format("greedy_path: cell {} is outside the map", id)); }
+        snap.path.push_back(cells.position(static_cast<cell_id>(id)));
+        if (space == std::string_view::npos) { break; }
+        rest.remove_prefix(space + 1);
+    }
+    return snap;
+}
+
+} // namespace detail
+
+namespace {
+
+/// `header`, then the rows `rows(d, r)` of every run with a result, in enumeration order.
+std::string by_run_csv(const study_data &d, std::string_view header, std::string (*rows)(const study_data &, const run_spec &)) {
+    std::string out{header};
+    for (const run_spec &r : d.runs) {
+        if (d.results[r.index].done) { out += rows(d, r); }
+    }
+    return out;
+}
+
+} // namespace
+
 std::string run_row(const study_data &d, const run_spec &r) {
     const run_result &x = d.results[r.index];
     std::string out;
@@ -46,13 +96,7 @@ std::string curve_rows(const study_data &d, const run_spec &r) {
     return out;
 }
 
-std::string curves_by_run_csv(const study_data &d) {
-    std::string out{curves_by_run_header};
-    for (const run_spec &r : d.runs) {
-        if (d.results[r.index].done) { out += curve_rows(d, r); }
-    }
-    return out;
-}
+std::string curves_by_run_csv(const study_data &d) { return by_run_csv(d, curves_by_run_header, curve_rows); }
 
 std::string check_rows(const study_data &d, const run_spec &r) {
     const run_result &x = d.results[r.index];
@@ -64,17 +108,39 @@ std::string check_rows(const study_data &d, const run_spec &r) {
     return out;
 }
 
-std::string checks_by_run_csv(const study_data &d) {
-    std::string out{checks_by_run_header};
-    for (const run_spec &r : d.runs) {
-        if (d.results[r.index].done) { out += check_rows(d, r); }
+std::string checks_by_run_csv(const study_data &d) { return by_run_csv(d, checks_by_run_header, check_rows); }
+
+std::string snapshot_row(const study_data &d, const run_spec &r) {
+    const policy_snapshot &snap = d.results[r.index].snapshot;
+    if (snap.empty()) { return {}; }
+    const grid &cells = d.maps[r.map].cells;
+    std::string out = run_key(d.settings, r);
+    fmt::format_to(std::back_inserter(out), ",{},{},", cells.width(), cells.height());
+    for (std::size_t i = 0; i < snap.max_q.size(); ++i) {
+        if (i > 0) { out += ' '; }
+        if (std::isnan(snap.max_q[i])) {
+            out += '-';
+        } else {
+            fmt::format_to(std::back_inserter(out), "{}", snap.max_q[i]); // shortest text that reads back exactly
+        }
     }
+    out += ',';
+    for (const int a : snap.arrows) { out += a >= 0 && a <= 3 ? static_cast<char>('0' + a) : '-'; }
+    out += ',';
+    for (std::size_t k = 0; k < snap.path.size(); ++k) {
+        if (k > 0) { out += ' '; }
+        out += std::to_string(cells.id(snap.path[k]));
+    }
+    out += '\n';
     return out;
 }
+
+std::string snapshots_by_run_csv(const study_data &d) { return by_run_csv(d, snapshots_by_run_header, snapshot_row); }
 
 void write_run_files(const std::filesystem::path &dir, const study_data &d) {
     write_file_atomically(dir / "curves_by_run.csv", curves_by_run_csv(d));
     write_file_atomically(dir / "checks_by_run.csv", checks_by_run_csv(d));
+    write_file_atomically(dir / "snapshots_by_run.csv", snapshots_by_run_csv(d));
     write_file_atomically(dir / "runs.csv", runs_csv(d));
 }
 
@@ -83,13 +149,18 @@ read_summary read_run_files(const std::filesystem::path &dir, study_data &d) {
     texts.runs = read_file(dir / "runs.csv");
     texts.curves = read_file(dir / "curves_by_run.csv");
     texts.checks = read_file(dir / "checks_by_run.csv");
+    texts.snapshots = read_file(dir / "snapshots_by_run.csv");
     return read_run_texts(texts, dir, d);
 }
 
 read_summary read_run_texts(const run_texts &texts, const std::filesystem::path &dir, study_data &d) {
     std::unordered_map<std::string, std::size_t> index;
     index.reserve(d.runs.size());
-    for (const auto &r : d.runs) { index.emplace(run_key(d.settings, r), r.index); }
+    std::vector<std::size_t> map_of(d.results.size(), 0); // by run index
+    for (const auto &r : d.runs) {
+        index.emplace(run_key(d.settings, r), r.index);
+        map_of[r.index] = r.map;
+    }
     read_summary summary;
     const std::string runs_file = (dir / "runs.csv").string();
     std::vector<run_result> fresh(d.results.size());
@@ -125,13 +196,21 @@ read_summary read_run_texts(const run_texts &texts, const std::filesystem::path 
         x.train_ms = detail::csv_number(f[27], runs_file, line);
         fresh[it->second] = std::move(x);
     });
+    // The rows of a run's curves, checks or snapshot whose run has a runs.csv row.
+    const auto for_each_run_row = [&](const std::string &text, std::string_view header, std::size_t columns,
+                                      const std::string &file, auto row) {
+        detail::for_each_csv_row(text, header, file, [&](std::size_t line, const std::vector<std::string_view> &f) {
+            if (f.size() != columns) {
+                throw parse_error{parse_failure{file, line, 0, "expected " + std::to_string(columns) + " columns"}};
+            }
+            const auto it = index.find(detail::join_key(f, detail::curves_key_columns));
+            if (it != index.end() && fresh[it->second].done) { row(it->second, line, f); }
+        });
+    };
     const std::string curves_file = (dir / "curves_by_run.csv").string();
-    detail::for_each_csv_row(texts.curves, curves_by_run_header, curves_file,
-                             [&](std::size_t line, const std::vector<std::string_view> &f) {
-        if (f.size() != 15) { throw parse_error{parse_failure{curves_file, line, 0, "expected 15 columns"}}; }
-        const auto it = index.find(detail::join_key(f, detail::curves_key_columns));
-        if (it == index.end() || !fresh[it->second].done) { return; }
-        auto &curve = fresh[it->second].curve;
+    for_each_run_row(texts.curves, curves_by_run_header, 15, curves_file,
+                     [&](std::size_t run, std::size_t line, const std::vector<std::string_view> &f) {
+        auto &curve = fresh[run].curve;
         const auto b = static_cast<std::size_t>(detail::csv_count(f[9], curves_file, line));
         // Block 0 starts a run's record anew: a journal can hold the blocks of a run twice when
         // a kill fell between its rows and its runs row (the run was then run again).
@@ -141,23 +220,27 @@ read_summary read_run_texts(const run_texts &texts, const std::filesystem::path 
                                     detail::csv_count(f[13], curves_file, line), detail::csv_number(f[14], curves_file, line)});
     });
     const std::string checks_file = (dir / "checks_by_run.csv").string();
-    detail::for_each_csv_row(texts.checks, checks_by_run_header, checks_file,
-                             [&](std::size_t line, const std::vector<std::string_view> &f) {
-        if (f.size() != 12) { throw parse_error{parse_failure{checks_file, line, 0, "expected 12 columns"}}; }
-        const auto it = index.find(detail::join_key(f, detail::curves_key_columns));
-        if (it == index.end() || !fresh[it->second].done) { return; }
-        auto &checks = fresh[it->second].checks;
+    for_each_run_row(texts.checks, checks_by_run_header, 12, checks_file,
+                     [&](std::size_t run, std::size_t line, const std::vector<std::string_view> &f) {
+        auto &checks = fresh[run].checks;
         const std::uint64_t episode = detail::csv_count(f[9], checks_file, line);
         if (!checks.empty() && episode <= checks.back().episode) { checks.clear(); } // a run recorded again
         checks.push_back(greedy_check{episode,
                                                         detail::csv_count(f[10], checks_file, line) != 0,
                                                         static_cast<std::uint32_t>(detail::csv_count(f[11], checks_file, line))});
     });
+    const std::string snapshots_file = (dir / "snapshots_by_run.csv").string();
+    for_each_run_row(texts.snapshots, snapshots_by_run_header, 14, snapshots_file,
+                     [&](std::size_t run, std::size_t line, const std::vector<std::string_view> &f) {
+        // A snapshot recorded again (a run run twice) replaces the earlier one.
+        fresh[run].snapshot = detail::parse_snapshot(f, d.maps[map_of[run]].cells, snapshots_file, line);
+    });
     for (std::size_t i = 0; i < fresh.size(); ++i) {
         if (!fresh[i].done) { continue; }
         run_result &old = d.results[i];
         if (old.done && (old.success != fresh[i].success || old.steps != fresh[i].steps ||
-                         old.episodes_trained != fresh[i].episodes_trained || old.curve.size() != fresh[i].curve.size())) {
+                         old.episodes_trained != fresh[i].episodes_trained || old.curve.size() != fresh[i].curve.size() ||
+                         old.snapshot != fresh[i].snapshot)) {
             throw parse_error{parse_failure{runs_file, 0, 0, "run " + run_key(d.settings, d.runs[i]) +
                                                                  " is recorded twice with different results"}};
         }

@@ -4,7 +4,9 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <filesystem>
 #include <string>
 #include <string_view>
@@ -58,6 +60,10 @@ inline constexpr std::string_view curves_by_run_header =
 inline constexpr std::string_view checks_by_run_header =
     "map,algorithm,rewards,q_init,alpha,gamma,epsilon0,episodes,seed,episode,success,steps\n";
 
+/// Header of snapshots_by_run.csv.
+inline constexpr std::string_view snapshots_by_run_header =
+    "map,algorithm,rewards,q_init,alpha,gamma,epsilon0,episodes,seed,width,height,max_q,greedy_action,greedy_path\n";
+
 /// The runs.csv row of run `r` (which must have a result), newline included.
 [[nodiscard]] std::string run_row(const study_data &d, const run_spec &r);
 
@@ -66,6 +72,13 @@ inline constexpr std::string_view checks_by_run_header =
 
 /// The checks_by_run.csv rows of run `r` (which must have a result).
 [[nodiscard]] std::string check_rows(const study_data &d, const run_spec &r);
+
+/// The snapshots_by_run.csv row of run `r` (which must have a result): empty when the run kept
+/// no policy_snapshot. max_q: width x height numbers separated by spaces, row-major, each the
+/// shortest text that reads back to the same double, `-` for a blocked cell; greedy_action: one
+/// character per cell, `0`-`3` (up, right, down, left) or `-` for none; greedy_path: the cell
+/// ids (y * width + x) of the greedy rollout, separated by spaces.
+[[nodiscard]] std::string snapshot_row(const study_data &d, const run_spec &r);
 
 /// runs.csv: one row per map with algorithm = astar (steps, expansions, mean search time in
 /// train_ms), then one row per run that has a result, in run-index order. deviation is empty
@@ -80,12 +93,17 @@ inline constexpr std::string_view checks_by_run_header =
 /// steps), the raw material of the convergence curves.
 [[nodiscard]] std::string checks_by_run_csv(const study_data &d);
 
+/// snapshots_by_run.csv: the policy snapshots of every run with a result that kept one (the
+/// first algorithm's: the figures draw them), so --resume and merge redraw the same figures.
+[[nodiscard]] std::string snapshots_by_run_csv(const study_data &d);
+
 /// The name of a stop reason in runs.csv: budget, plateau, greedy_stable.
 [[nodiscard]] constexpr std::string_view to_string(stop_reason r) noexcept {
     return r == stop_reason::plateau ? "plateau" : r == stop_reason::greedy_stable ? "greedy_stable" : "budget";
 }
 
-/// Writes runs.csv, curves_by_run.csv and checks_by_run.csv into `dir`, atomically.
+/// Writes runs.csv, curves_by_run.csv, checks_by_run.csv and snapshots_by_run.csv into `dir`,
+/// atomically.
 void write_run_files(const std::filesystem::path &dir, const study_data &d);
 
 namespace detail {
@@ -153,6 +171,12 @@ inline constexpr std::size_t runs_key_columns[9] = {1, 2, 3, 4, 5, 6, 7, 8, 10};
 /// Where the key columns are in curves_by_run.csv and checks_by_run.csv.
 inline constexpr std::size_t curves_key_columns[9] = {0, 1, 2, 3, 4, 5, 6, 7, 8};
 
+/// The policy_snapshot of a snapshots_by_run.csv row's fields `f` on `cells`; throws
+/// parse_error naming `file` and `line` for a size that does not match the map, a token that is
+/// not a number, an action that is not 0-3 or -, or a path cell outside the map.
+[[nodiscard]] policy_snapshot parse_snapshot(const std::vector<std::string_view> &f, const grid &cells,
+                                             const std::string &file, std::size_t line);
+
 } // namespace detail
 
 /// What read_run_files found.
@@ -161,17 +185,19 @@ struct read_summary {
     std::size_t foreign{0};  ///< Rows whose key is not a run of this study (ignored).
 };
 
-/// Reads runs.csv and curves_by_run.csv from `dir` into d.results, matching rows to runs by
+/// Reads runs.csv, curves_by_run.csv, checks_by_run.csv and snapshots_by_run.csv from `dir`
+/// into d.results, matching rows to runs by
 /// their key columns (map, algorithm, alpha, gamma, epsilon0, episodes, seed). A run found
 /// twice with different numbers is an error (two shards that disagree); the same row twice is
 /// fine. Throws parse_error naming file and line for a malformed file.
 read_summary read_run_files(const std::filesystem::path &dir, study_data &d);
 
-/// The texts of a study's three run files (runs.csv, curves_by_run.csv, checks_by_run.csv).
+/// The texts of a study's four run files.
 struct run_texts {
-    std::string runs{};   ///< runs.csv.
-    std::string curves{}; ///< curves_by_run.csv.
-    std::string checks{}; ///< checks_by_run.csv.
+    std::string runs{};      ///< runs.csv.
+    std::string curves{};    ///< curves_by_run.csv.
+    std::string checks{};    ///< checks_by_run.csv.
+    std::string snapshots{}; ///< snapshots_by_run.csv.
 };
 
 /// read_run_files on texts already read; `dir` names the files in errors. A run's curve blocks

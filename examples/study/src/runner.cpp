@@ -18,8 +18,7 @@ namespace pathfinder::experiment {
 namespace detail {
 
 template<typename Learner>
-run_result train_and_evaluate(const study_settings &s, const run_spec &r, const environment &env, std::int32_t optimal,
-                              policy_snapshot *snapshot) {
+run_result train_and_evaluate(const study_settings &s, const run_spec &r, const environment &env, std::int32_t optimal) {
     epsilon_greedy behaviour;
     Learner learner = make_learner<Learner>(env.states(), learner_params{r.alpha, r.gamma, r.q_init}, behaviour,
                                             derive_seed(r.seed, 2));
@@ -62,25 +61,19 @@ run_result train_and_evaluate(const study_settings &s, const run_spec &r, const 
         c.steps += rec.steps;
         c.returns += rec.episode_return;
     }
-    if (snapshot != nullptr) {
+    if (captures_snapshot(s, r)) {
         const auto table = learner.table();
-        snapshot->max_q.assign(env.states(), std::numeric_limits<double>::quiet_NaN());
-        snapshot->arrows.assign(env.states(), -1);
+        policy_snapshot &snap = out.snapshot;
+        snap.max_q.assign(env.states(), std::numeric_limits<double>::quiet_NaN());
+        snap.arrows.assign(env.states(), -1);
         for (std::uint32_t st = 0; st < env.states(); ++st) {
             if (!env.passable(st)) { continue; }
-            snapshot->max_q[st] = static_cast<double>(table.max(st));
+            snap.max_q[st] = static_cast<double>(table.max(st));
             if (env.terminal(st)) { continue; }
-            const auto *row = table.row(st);
-            int best = 0;
-            bool all_equal = true;
-            for (int a = 1; a < 4; ++a) {
-                if (row[a] != row[0]) { all_equal = false; }
-                if (row[a] > row[best]) { best = a; }
-            }
-            snapshot->arrows[st] = all_equal ? -1 : best;
+            rng ties{derive_seed(r.seed, 3)}; // a greedy rollout's generator, fresh from each cell (greedy_coverage)
+            snap.arrows[st] = static_cast<int>(learner.greedy(st, ties));
         }
-        snapshot->path = greedy.path;
-        snapshot->result = out;
+        snap.path = greedy.path;
     }
     return out;
 }
@@ -95,13 +88,16 @@ environment_config study_environment(const study_settings &s, std::size_t reward
     return c;
 }
 
-run_result execute_run(const study_settings &s, const run_spec &r, const environment &env,
-                                            std::int32_t optimal, policy_snapshot *snapshot) {
+bool captures_snapshot(const study_settings &s, const run_spec &r) noexcept {
+    return !s.algorithms.empty() && r.learner == s.algorithms.front();
+}
+
+run_result execute_run(const study_settings &s, const run_spec &r, const environment &env, std::int32_t optimal) {
     switch (r.learner) {
-    case algorithm::sarsa: return detail::train_and_evaluate<sarsa>(s, r, env, optimal, snapshot);
-    case algorithm::expected_sarsa: return detail::train_and_evaluate<expected_sarsa>(s, r, env, optimal, snapshot);
-    case algorithm::double_q: return detail::train_and_evaluate<double_q_learning>(s, r, env, optimal, snapshot);
-    default: return detail::train_and_evaluate<q_learning>(s, r, env, optimal, snapshot);
+    case algorithm::sarsa: return detail::train_and_evaluate<sarsa>(s, r, env, optimal);
+    case algorithm::expected_sarsa: return detail::train_and_evaluate<expected_sarsa>(s, r, env, optimal);
+    case algorithm::double_q: return detail::train_and_evaluate<double_q_learning>(s, r, env, optimal);
+    default: return detail::train_and_evaluate<q_learning>(s, r, env, optimal);
     }
 }
 

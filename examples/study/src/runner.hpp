@@ -32,6 +32,30 @@ struct curve_block {
     double returns{0.0};         ///< Sum of their returns.
 };
 
+/// A trained agent's greedy picture, captured when its run ends (for the figures, so nothing is
+/// retrained to draw them): max_a Q per cell, the greedy action per cell and the greedy path.
+struct policy_snapshot {
+    std::vector<double> max_q{}; ///< Per cell (y * width + x); NaN on blocked cells.
+    /// Per cell: the first action of a greedy rollout from the cell, by the learner's own rule
+    /// (q_table::greedy, ties from rng(derive_seed(seed, 3)) as in evaluate_greedy and
+    /// greedy_coverage); 0 up, 1 right, 2 down, 3 left; -1 on blocked and terminal cells.
+    std::vector<int> arrows{};
+    std::vector<point> path{}; ///< The greedy rollout from the start (the run's evaluation).
+
+    /// True when nothing was captured.
+    [[nodiscard]] bool empty() const noexcept { return max_q.empty(); }
+    /// Same cells, the same values (NaN equal to NaN), the same arrows and path.
+    [[nodiscard]] friend bool operator==(const policy_snapshot &a, const policy_snapshot &b) noexcept {
+        if (a.max_q.size() != b.max_q.size() || a.arrows != b.arrows || a.path != b.path) { return false; }
+        for (std::size_t i = 0; i < a.max_q.size(); ++i) {
+            if (!(a.max_q[i] == b.max_q[i] || (std::isnan(a.max_q[i]) && std::isnan(b.max_q[i])))) { return false; }
+        }
+        return true;
+    }
+    /// Negation of ==.
+    [[nodiscard]] friend bool operator!=(const policy_snapshot &a, const policy_snapshot &b) noexcept { return !(a == b); }
+};
+
 /// What one run found.
 struct run_result {
     bool done{false};                  ///< False for a run not (yet) run.
@@ -54,6 +78,9 @@ struct run_result {
     /// Mean relative excess (steps / shortest - 1) of the greedy paths from those cells.
     double coverage_excess{0.0};
     std::vector<greedy_check> checks{}; ///< The periodic greedy checks (every greedy_stop.every episodes).
+    /// The trained policy's picture: runs of the study's first algorithm only (see
+    /// captures_snapshot), empty for the others.
+    policy_snapshot snapshot{};
 
     /// steps - optimal_steps (meaningful on success only).
     [[nodiscard]] std::int64_t deviation() const noexcept {
@@ -68,14 +95,6 @@ struct astar_result {
     std::uint64_t expansions{0};    ///< Nodes expanded.
     double time_ms{0.0};            ///< Mean wall-clock time of one search.
     std::vector<point> path{};      ///< Start to goal.
-};
-
-/// A trained agent's greedy picture, for figures: max_a Q per cell and the greedy arrows.
-struct policy_snapshot {
-    std::vector<double> max_q{};    ///< Per cell (y * width + x); NaN on blocked cells.
-    std::vector<int> arrows{};      ///< Greedy action per cell (0 up, 1 right, 2 down, 3 left), -1 none.
-    std::vector<point> path{};      ///< The greedy rollout from the start.
-    run_result result{};            ///< The run's numbers.
 };
 
 /// Episodes per curve block of a run of `episodes` episodes: ceil(episodes / points).
@@ -93,15 +112,19 @@ void check_rewards(const study_settings &s, const std::vector<study_map> &maps);
 
 
 
+/// True when the runs of `r`'s learner keep a policy_snapshot: the study's first algorithm, the
+/// one whose best run per map the figures draw.
+[[nodiscard]] bool captures_snapshot(const study_settings &s, const run_spec &r) noexcept;
+
 /// Trains and evaluates one run: the learner of `r` with the run's alpha, gamma and q_init, the
 /// epsilon schedule from epsilon0, the study's early stopping rules (greedy checks against the
 /// map's optimum `optimal`, and the reward plateau when on) and the run's seed (the trainer
 /// derives its generators from it), then one greedy rollout seeded by the same seed. Uses no
 /// generator but its own, so the result depends on the run alone; the coverage of the final
-/// greedy policy is measured with the same seed. With `snapshot`, also fills in the trained
-/// policy's picture.
+/// greedy policy is measured with the same seed. When captures_snapshot(s, r), the result
+/// also holds the trained policy's picture.
 [[nodiscard]] run_result execute_run(const study_settings &s, const run_spec &r, const environment &env,
-                                            std::int32_t optimal, policy_snapshot *snapshot = nullptr);
+                                     std::int32_t optimal);
 
 /// A* (4-connected, unit costs, Manhattan heuristic) from the map's start to its goal; the time
 /// is the mean over `repeats` searches.

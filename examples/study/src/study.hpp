@@ -21,6 +21,7 @@
 #include "runs.hpp"
 #include "settings.hpp"
 #include "study_file.hpp"
+#include "summary.hpp"
 #include "tables.hpp"
 
 namespace pathfinder::experiment {
@@ -29,12 +30,13 @@ namespace pathfinder::experiment {
 /// Throws parse_error for a map that cannot be used.
 [[nodiscard]] study_data prepare_study(const study_settings &settings, bool timing = true);
 
-/// The files of a shard (or of an interrupted run): runs.csv, curves_by_run.csv, study.toml and
-/// manifest.json, enough for `merge` and `--resume`.
+/// The files of a shard (or of an interrupted run): runs.csv, curves_by_run.csv,
+/// checks_by_run.csv, snapshots_by_run.csv, study.toml and manifest.json, enough for `merge` and
+/// `--resume`.
 void write_partial_outputs(const std::filesystem::path &dir, const study_data &d, const run_info &info);
 
-/// Every output of a study into `dir`, each file written atomically: runs.csv,
-/// curves_by_run.csv, study.toml, curves.csv, summary.csv, success_by_config.csv,
+/// Every output of a study into `dir`, each file written atomically, from one study_summary:
+/// runs.csv, curves_by_run.csv, checks_by_run.csv, snapshots_by_run.csv, study.toml, curves.csv, summary.csv, success_by_config.csv,
 /// table_summary.tex, stats.csv, stats.md, figures/*.svg with *.dat, report.md and, last,
 /// manifest.json. Apart from manifest.json (threads, wall time, command) and the timing columns
 /// of runs.csv, the files depend only on the results, so they are the same byte for byte

@@ -14,6 +14,7 @@
 #include "aggregate.hpp"
 #include "fwd.hpp"
 #include "results_file.hpp"
+#include "summary.hpp"
 
 namespace pathfinder::experiment {
 
@@ -31,41 +32,18 @@ namespace detail {
            ',' + shortest(r.epsilon0) + ',' + std::to_string(r.episodes);
 }
 
-/// One learning-curve point over the seeds of a configuration.
-struct curve_point {
-    std::uint64_t first{0}, last{0}; ///< Episode range (0-based, inclusive).
-    std::size_t seeds{0};            ///< Seeds that trained at least one episode of the block.
-    mean_interval returns{}, steps{};
-    double success{0.0};             ///< Mean over those seeds of their success fraction in the block.
-};
-
 } // namespace detail
-
-/// The learning curve of the configuration whose first run is `first`: one point per block of
-/// ceil(episodes / curve_points) episodes, over the seeds that trained in the block (early
-/// stopping ends some seeds sooner; `seeds` says how many remain).
-[[nodiscard]] std::vector<detail::curve_point> config_curve(const study_data &d, const run_spec &first);
 
 /// curves.csv: per map x algorithm x configuration x block of episodes, over the seeds: mean
 /// return with its 95 % t-interval, mean steps with its interval, mean success fraction.
-[[nodiscard]] std::string curves_csv(const study_data &d);
-
-/// One row of the paper's Table I.
-struct summary_row {
-    std::string map;    ///< Map name or "all".
-    std::string method; ///< astar or an algorithm.
-    group_summary g;    ///< Its runs.
-};
-
-/// The rows of Table I: per map (then all maps), A* then each learner.
-[[nodiscard]] std::vector<summary_row> summary_rows(const study_data &d);
+[[nodiscard]] std::string curves_csv(const study_data &d, const study_summary &sum);
 
 /// summary.csv (the paper's Table I): per map and method, success %, mean and sd of the steps
 /// of successful runs, mean deviation from A* in steps and percent.
-[[nodiscard]] std::string summary_csv(const study_data &d);
+[[nodiscard]] std::string summary_csv(const study_summary &sum);
 
 /// success_by_config.csv (the paper's Table II): per map, algorithm and configuration.
-[[nodiscard]] std::string success_by_config_csv(const study_data &d);
+[[nodiscard]] std::string success_by_config_csv(const study_data &d, const study_summary &sum);
 
 /// `text` with LaTeX's underscore escaped, for the names (maps, presets) in the .tex tables.
 [[nodiscard]] inline std::string tex_text(const std::string &text) {
@@ -75,10 +53,10 @@ struct summary_row {
 }
 
 /// table_summary.tex: Table I as a booktabs table (needs \usepackage{booktabs}).
-[[nodiscard]] std::string table_summary_tex(const study_data &d);
+[[nodiscard]] std::string table_summary_tex(const study_summary &sum);
 
 /// stats.csv: every paired comparison of A* against a learner (differences A* - learner).
-[[nodiscard]] std::string stats_csv(const study_data &d, const std::vector<comparison> &rows);
+[[nodiscard]] std::string stats_csv(const study_data &d, const study_summary &sum);
 
 namespace detail {
 
@@ -107,7 +85,7 @@ namespace detail {
 } // namespace detail
 
 /// stats.md: the comparisons as Markdown tables, the paper's global comparison first.
-[[nodiscard]] std::string stats_md(const study_data &d, const std::vector<comparison> &rows);
+[[nodiscard]] std::string stats_md(const study_data &d, const study_summary &sum);
 
 } // namespace pathfinder::experiment
 
