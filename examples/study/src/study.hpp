@@ -36,9 +36,9 @@ namespace pathfinder::experiment {
 void write_partial_outputs(const std::filesystem::path &dir, const study_data &d, const run_info &info);
 
 /// Every output of a study into `dir`, each file written atomically, from one study_summary:
-/// runs.csv, curves_by_run.csv, checks_by_run.csv, snapshots_by_run.csv, study.toml, curves.csv, summary.csv, success_by_config.csv,
-/// table_summary.tex, stats.csv, stats.md, figures/*.svg with *.dat, report.md and, last,
-/// manifest.json. Apart from manifest.json (threads, wall time, command) and the timing columns
+/// runs.csv, curves_by_run.csv, checks_by_run.csv, snapshots_by_run.csv, study.toml, curves.csv,
+/// summary.csv, success_by_config.csv, table_summary.tex, stats.csv, stats.md, figures/*.svg
+/// with *.dat, report.md and, last, manifest.json. Apart from manifest.json (threads, wall time, command) and the timing columns
 /// of runs.csv, the files depend only on the results, so they are the same byte for byte
 /// whatever the thread count, sharding or resumption.
 void write_study_outputs(const std::filesystem::path &dir, const study_data &d, const run_info &info);

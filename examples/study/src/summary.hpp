@@ -80,14 +80,13 @@ struct study_summary {
     group_summary all{};                 ///< Every run with a result.
     study_findings findings{};           ///< Convergence, sample complexity, coverage.
     std::vector<quality_row> quality{};  ///< Solution quality and sensitivity.
+    std::size_t learners{0};             ///< Learners of the settings (Table I has 1 + learners rows a map).
 
     /// Table I's group of learner number `learner` (its position in the settings) on map `map`,
     /// or over all maps when map is the number of maps.
     [[nodiscard]] const group_summary &method(std::size_t map, std::size_t learner) const noexcept {
         return table[map * (learners + 1) + 1 + learner].g;
     }
-
-    std::size_t learners{0}; ///< Learners of the settings.
 };
 
 /// Summarises the runs of `d` that have results, once:
