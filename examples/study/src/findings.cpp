@@ -195,6 +195,41 @@ study_findings compute_findings(const study_data &d, const std::vector<const run
             f.convergence.push_back(v);
         }
     }
+    const auto &budgets = d.settings.episodes;
+    if (budgets.empty()) { return f; }
+    const std::uint64_t lo = *std::min_element(budgets.begin(), budgets.end());
+    const std::uint64_t hi = *std::max_element(budgets.begin(), budgets.end());
+    for (std::size_t k = 0; k < d.settings.reward_models.size(); ++k) {
+        std::size_t n_lo = 0, s_lo = 0, n_hi = 0, s_hi = 0;
+        std::vector<double> excess_hi;
+        for (const complexity_row &r : f.complexity) {
+            if (r.key.rewards != k) { continue; }
+            if (r.key.episodes == lo) {
+                n_lo += r.runs;
+                s_lo += r.successes;
+            }
+            if (r.key.episodes == hi) {
+                n_hi += r.runs;
+                s_hi += r.successes;
+                if (r.excess.maps > 0) { excess_hi.push_back(r.excess.value.mean); }
+            }
+        }
+        if (n_lo == 0 || n_hi == 0) { continue; }
+        budget_contrast c;
+        c.rewards = k;
+        c.low_budget = lo;
+        c.high_budget = hi;
+        c.low = stats::wilson_interval(s_lo, n_lo);
+        c.high = stats::wilson_interval(s_hi, n_hi);
+        c.rises = lo != hi && c.low.high < c.high.low;
+        c.high_excess = nan;
+        if (!excess_hi.empty()) {
+            double mean = 0.0;
+            for (const double v : excess_hi) { mean += v; }
+            c.high_excess = mean / static_cast<double>(excess_hi.size());
+        }
+        f.contrasts.push_back(c);
+    }
     return f;
 }
 
@@ -262,46 +297,23 @@ std::string findings_md(const study_data &d, const study_findings &f) {
     o += "\n";
     // Next to the paper, per reward model: success at the smallest and the largest budget (all
     // sizes pooled) and the excess at the largest.
-    const auto &budgets = d.settings.episodes;
-    if (!budgets.empty()) {
-        const std::uint64_t lo = *std::min_element(budgets.begin(), budgets.end());
-        const std::uint64_t hi = *std::max_element(budgets.begin(), budgets.end());
-        for (std::size_t k = 0; k < models.size(); ++k) {
-            std::size_t n_lo = 0, s_lo = 0, n_hi = 0, s_hi = 0;
-            std::vector<double> excess_hi;
-            for (const complexity_row &r : f.complexity) {
-                if (r.key.rewards != k) { continue; }
-                if (r.key.episodes == lo) { n_lo += r.runs; s_lo += r.successes; }
-                if (r.key.episodes == hi) {
-                    n_hi += r.runs;
-                    s_hi += r.successes;
-                    if (r.excess.maps > 0) { excess_hi.push_back(r.excess.value.mean); }
-                }
-            }
-            if (n_lo == 0 || n_hi == 0) { continue; }
-            const auto a = stats::wilson_interval(s_lo, n_lo);
-            const auto b = stats::wilson_interval(s_hi, n_hi);
-            const bool rises = lo != hi && a.high < b.low;
-            o += fmt::format("- `{}`: greedy success {:.1f} % [{:.1f}, {:.1f}] after {} episodes and {:.1f} % [{:.1f}, {:.1f}] "
-                             "after {}: {}.",
-                             models[k].name, 100.0 * a.estimate, 100.0 * a.low, 100.0 * a.high, lo, 100.0 * b.estimate,
-                             100.0 * b.low, 100.0 * b.high, hi,
-                             rises ? "it rises with the budget, as in the paper"
-                                   : "the intervals overlap or success falls, so the paper's rise with the budget is not "
-                                     "reproduced");
-            if (!excess_hi.empty()) {
-                double mean = 0.0;
-                for (const double v : excess_hi) { mean += v; }
-                mean /= static_cast<double>(excess_hi.size());
-                o += fmt::format(" At {} episodes the successful greedy paths are {:.2f} % longer than A*'s (mean of the "
-                                 "sizes' means over maps){}.",
-                                 hi, 100.0 * mean,
-                                 mean > 0.0 ? ", as the paper's longer learned paths" : ": optimal, unlike the paper");
-            }
-            o += "\n";
+    for (const budget_contrast &c : f.contrasts) {
+        o += fmt::format("- `{}`: greedy success {:.1f} % [{:.1f}, {:.1f}] after {} episodes and {:.1f} % [{:.1f}, {:.1f}] "
+                         "after {}: {}.",
+                         models[c.rewards].name, 100.0 * c.low.estimate, 100.0 * c.low.low, 100.0 * c.low.high,
+                         c.low_budget, 100.0 * c.high.estimate, 100.0 * c.high.low, 100.0 * c.high.high, c.high_budget,
+                         c.rises ? "it rises with the budget, as in the paper"
+                                 : "the intervals overlap or success falls, so the paper's rise with the budget is not "
+                                   "reproduced");
+        if (!std::isnan(c.high_excess)) {
+            o += fmt::format(" At {} episodes the successful greedy paths are {:.2f} % longer than A*'s (mean of the "
+                             "sizes' means over maps){}.",
+                             c.high_budget, 100.0 * c.high_excess,
+                             c.high_excess > 0.0 ? ", as the paper's longer learned paths" : ": optimal, unlike the paper");
         }
         o += "\n";
     }
+    if (!d.settings.episodes.empty()) { o += "\n"; }
     o += "## Coverage\n\n";
     o += "The paper attributes the learned policy's failures to noisy values in rarely visited areas. Coverage is the "
          "fraction of free cells from which the final greedy policy reaches the goal, and the mean excess of those "
@@ -327,10 +339,7 @@ std::string sample_complexity_tex(const study_data &d, const study_findings &f) 
                            scale * v.value.high, digits);
     };
     for (const complexity_row &r : f.complexity) {
-        std::string name = d.settings.reward_models[r.key.rewards].name;
-        std::string escaped;
-        for (const char c : name) { escaped += c == '_' ? std::string{"\\_"} : std::string(1, c); }
-        o += fmt::format("{} & {} & {} & {} & {} & {} & {} \\\\\n", r.key.size, escaped, r.key.episodes, r.success.maps,
+        o += fmt::format("{} & {} & {} & {} & {} & {} & {} \\\\\n", r.key.size, tex_text(d.settings.reward_models[r.key.rewards].name), r.key.episodes, r.success.maps,
                          tex(r.success, 1, 100.0), tex(r.to_optimal, 0, 1.0), tex(r.excess, 2, 100.0));
     }
     o += "\\hline\n\\end{tabular}\n";

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "pathfinder/stats/proportion.hpp"
 #include "aggregate.hpp"
 #include "fwd.hpp"
 #include "results_file.hpp"
@@ -67,11 +68,27 @@ struct convergence_row {
     over_maps excess{};        ///< Per-map mean excess of the successful checks.
 };
 
+/// Per reward model, all sizes pooled: greedy success at the smallest and the largest budget
+/// (Wilson 95 % intervals, runs as trials) and the excess over A* at the largest.
+struct budget_contrast {
+    std::size_t rewards{0};        ///< Index into study_settings::reward_models.
+    std::uint64_t low_budget{0};   ///< The smallest budget.
+    std::uint64_t high_budget{0};  ///< The largest budget.
+    stats::proportion_interval low{};  ///< Success at the smallest budget.
+    stats::proportion_interval high{}; ///< Success at the largest budget.
+    /// The budgets differ and the intervals do not overlap, the larger budget above.
+    bool rises{false};
+    /// Mean over the sizes of their mean excess over maps at the largest budget; NaN when no
+    /// size has a successful run there.
+    double high_excess{0.0};
+};
+
 /// Everything the study's new outputs say, computed once from the results.
 struct study_findings {
     std::vector<complexity_row> complexity{};   ///< Size x rewards x budget, in settings order.
     std::vector<coverage_row> coverage{};       ///< Same order.
     std::vector<convergence_row> convergence{}; ///< Per group, by check episode.
+    std::vector<budget_contrast> contrasts{};   ///< Per reward model with runs at both budgets.
 };
 
 /// over_maps of per-map values; NaN entries (maps without a defined value) are left out.
