@@ -3,7 +3,10 @@
 
 #include <clocale>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <limits>
 #include <regex>
 #include <string>
@@ -11,6 +14,7 @@
 
 #include "catch.hpp"
 #include "pathfinder/core/atomic_file.hpp"
+#include "pathfinder/core/random.hpp"
 #include "xml_check.hpp"
 
 namespace svg = pathfinder::experiment::svg;
@@ -389,4 +393,322 @@ TEST_CASE("numbers are written with '.' whatever the C locale", "[io][svg]") {
         CHECK(table == "x\n0.5\n");
     }
     std::setlocale(LC_NUMERIC, saved.c_str());
+}
+
+// ---- Layout: text measured with the font metrics stays on the canvas and never overlaps ----
+
+namespace {
+
+using pathfinder::test::layout_error;
+using pathfinder::test::text_boxes;
+
+// Every text box inside the canvas and no two overlapping.
+void check_layout(const std::string &s) {
+    const std::string error = layout_error(s, svg::text_width);
+    INFO(s.substr(0, 300));
+    CAPTURE(error);
+    CHECK(error.empty());
+}
+
+// The longest map name and configuration label the default study produces.
+const std::string long_map = "detour_20x20_04";
+const std::string long_config = "expected-sarsa a=0.05 g=0.999 e0=0.5";
+
+// A learning-curve chart as figures.cpp builds one, with `n` series of `points` points.
+svg::line_chart study_curves(std::size_t n, int points, int width = 720) {
+    svg::line_chart chart;
+    chart.title = long_map + ": steps per episode, 5000 episodes (mean over seeds, 95 % interval)";
+    chart.x_label = "episode";
+    chart.y_label = "steps";
+    chart.width = width;
+    chart.x_end = 5000;
+    chart.references.push_back({"A* optimum (114 steps)", 114});
+    for (std::size_t k = 0; k < n; ++k) {
+        svg::series s;
+        s.label = long_config + " #" + std::to_string(k);
+        for (int i = 0; i < points; ++i) {
+            const double x = 25 + 50.0 * i;
+            const double m = 114 + 800 * std::exp(-x / (60.0 + 20 * static_cast<double>(k)));
+            s.x.push_back(x);
+            s.y.push_back(m);
+            s.low.push_back(m - 20);
+            s.high.push_back(m + 20);
+        }
+        if (k % 2 == 1) { s.stopped_at = s.x.back(); }
+        chart.lines.push_back(s);
+    }
+    return chart;
+}
+
+// A box plot of A* and a learner on every map of the default study (33 maps).
+svg::box_plot study_boxes(int width) {
+    svg::box_plot plot;
+    plot.title = "Greedy path length per map: A* and the learned policies (successful runs)";
+    plot.y_label = "steps";
+    plot.width = width;
+    for (const char *family : {"random", "detour"}) {
+        for (const char *size : {"10x10", "15x15", "20x20"}) {
+            for (int i = 0; i < 5; ++i) {
+                const std::string map = std::string{family} + "_" + size + "_0" + std::to_string(i);
+                plot.groups.push_back({"A* " + map, {40}});
+                plot.groups.push_back({"q-learning " + map, {40, 41, 44, 48, 60}});
+            }
+        }
+    }
+    for (const char *size : {"10x10", "15x15", "20x20"}) {
+        plot.groups.push_back({std::string{"A* study_"} + size, {30}});
+        plot.groups.push_back({std::string{"q-learning study_"} + size, {30, 32}});
+    }
+    return plot;
+}
+
+} // namespace
+
+TEST_CASE("text_width sums DejaVu Sans advance widths", "[io][svg][layout]") {
+    // DejaVu Sans 2.37 (hmtx, 2048 units an em): 'M' 1767, 'i' 569, space 651, '0' 1303; bold 'M' 2038.
+    CHECK(svg::text_width("M", 2048) == Approx(1767));
+    CHECK(svg::text_width("Mi 0", 2048) == Approx(1767 + 569 + 651 + 1303));
+    CHECK(svg::text_width("M", 2048, true) == Approx(2038));
+    CHECK(svg::text_width("", 12) == 0);
+    // At 12 px "episode" is 12 / 2048 * (e 1260 + p 1300 + i 569 + s 1067 + o 1253 + d 1300 + e 1260).
+    CHECK(svg::text_width("episode", 12) == Approx(12.0 / 2048 * (1260 + 1300 + 569 + 1067 + 1253 + 1300 + 1260)));
+    // A code point beyond ASCII counts one em, however many bytes it takes.
+    CHECK(svg::text_width("\xC3\xA9", 10) == Approx(10));
+    CHECK(svg::text_width("\xE2\x80\x94x", 10) == Approx(10 + 10.0 * 1212 / 2048));
+}
+
+TEST_CASE("fit_text and wrap_text keep text within a width", "[io][svg][layout]") {
+    const std::string long_text = "Convergence, cost rewards, 5000 episodes: greedy success per map size";
+    CHECK(svg::fit_text("short", 12, 500) == "short");
+    const std::string cut = svg::fit_text(long_text, 12, 120);
+    CHECK(svg::text_width(cut, 12) <= 120);
+    CHECK(cut.size() > 3);
+    CHECK(cut.substr(cut.size() - 3) == "...");
+    CHECK(long_text.rfind(cut.substr(0, cut.size() - 3), 0) == 0);
+    CHECK(svg::fit_text("abc", 12, 1).empty());
+    // A cut never splits a UTF-8 sequence: "é" is two bytes.
+    const std::string accents = svg::fit_text("\xC3\xA9\xC3\xA9\xC3\xA9\xC3\xA9\xC3\xA9", 10, 40);
+    CHECK(accents == "\xC3\xA9\xC3\xA9\xC3\xA9..."); // 3 em + "..." (0.95 em) <= 4 em
+    const auto lines = svg::wrap_text(long_text, 16, 300, 5, true);
+    REQUIRE(lines.size() >= 2);
+    std::string joined;
+    for (std::size_t i = 0; i < lines.size(); ++i) {
+        CHECK(svg::text_width(lines[i], 16, true) <= 300);
+        joined += (joined.empty() ? "" : " ") + lines[i];
+        // Greedy: the next line's first word would not have fitted on this one.
+        if (i + 1 < lines.size()) {
+            const std::string next_word = lines[i + 1].substr(0, lines[i + 1].find(' '));
+            CHECK(svg::text_width(lines[i] + " " + next_word, 16, true) > 300);
+        }
+    }
+    CHECK(joined == long_text);
+    const auto one = svg::wrap_text(long_text, 16, 300, 1, true);
+    REQUIRE(one.size() == 1);
+    CHECK(one[0].substr(one[0].size() - 3) == "...");
+    CHECK(svg::wrap_text("", 12, 100, 2).empty());
+}
+
+TEST_CASE("the layout checker sees overlaps, rotation and the canvas edge", "[io][svg][layout]") {
+    // The oracle is tested too: hand-placed texts, boxes from the metrics by hand.
+    const std::string head = "<svg width=\"200\" height=\"100\">";
+    const auto width = [](std::string_view t, double size, bool) { return static_cast<double>(t.size()) * size; };
+    CHECK(layout_error(head + "<text x=\"10\" y=\"20\" font-size=\"10\">abc</text></svg>", width).empty());
+    // "abc" at 10 px: [10, 40] x [12.4, 22.4]; a second text at x = 39 overlaps by 1 px.
+    CHECK_FALSE(layout_error(head + "<text x=\"10\" y=\"20\" font-size=\"10\">abc</text><text x=\"39\" y=\"20\" "
+                                    "font-size=\"10\">d</text></svg>", width).empty());
+    CHECK(layout_error(head + "<text x=\"10\" y=\"20\" font-size=\"10\">abc</text><text x=\"40\" y=\"20\" "
+                              "font-size=\"10\">d</text></svg>", width).empty());
+    // Inherited size and anchor: "abcd" at 20 px centred on 190 reaches 230 > 200.
+    CHECK_FALSE(layout_error(head + "<g font-size=\"20\" text-anchor=\"middle\"><text x=\"190\" y=\"50\">abcd</text></g></svg>", width).empty());
+    // Rotated -90 about (20, 90), anchor end: x in [20 - 7.6, 20 + 2.4], y in [90, 90 + 50].
+    const auto boxes = text_boxes(head + "<text x=\"0\" y=\"0\" font-size=\"10\" text-anchor=\"end\" "
+                                         "transform=\"translate(20 90) rotate(-90)\">abcde</text></svg>", width);
+    REQUIRE(boxes.size() == 1);
+    CHECK(boxes[0].left == Approx(12.4));
+    CHECK(boxes[0].right == Approx(22.4));
+    CHECK(boxes[0].top == Approx(90));
+    CHECK(boxes[0].bottom == Approx(140));
+    CHECK(text_boxes("<svg><text x=\"1\" y=\"2\">a &amp; b&#39;</text></svg>", width)[0].text == "a & b'");
+}
+
+TEST_CASE("every study figure keeps its text on the canvas without overlaps", "[io][svg][layout]") {
+    // Eight configurations with the longest labels: drawn as two panels of four.
+    check_layout(svg::render(study_curves(8, 9)));
+    check_layout(svg::render(study_curves(8, 100)));
+    check_layout(svg::render(study_curves(3, 100, 480)));
+    check_layout(svg::render(study_curves(1, 1, 240)));
+    // Success against the budget: one series a map of the default study, Wilson intervals.
+    svg::line_chart success;
+    success.title = "Greedy success rate against the training budget (all configurations)";
+    success.x_label = "episodes (budget)";
+    success.y_label = "success (%)";
+    success.log_x = true;
+    success.y_min = 0.0;
+    success.y_max = 100.0;
+    for (int m = 0; m < 33; ++m) {
+        svg::series s{long_map + " q-learning", {500, 1000, 2000, 5000}, {7, 25, 56, 93}, {3, 18, 48, 88}, {12, 33, 63, 96}};
+        success.lines.push_back(s);
+    }
+    const std::string success_svg = svg::render(success);
+    save("layout_success.svg", success_svg);
+    check_layout(success_svg);
+    const std::string box720 = svg::render(study_boxes(720));
+    save("layout_box_720.svg", box720);
+    check_layout(box720);
+    check_layout(svg::render(study_boxes(120 * 72)));
+    check_layout(svg::render(study_boxes(240)));
+    svg::heat_map heat;
+    heat.title = long_map + ": max_a Q and greedy actions (" + long_config + ", 5000 episodes, seed index 19)";
+    heat.width = 20;
+    heat.height = 20;
+    heat.values.assign(400, -113.456789);
+    heat.values[0] = -0.000123456;
+    heat.value_label = "max_a Q(s, a)";
+    check_layout(svg::render(heat));
+    pathfinder::grid g{20, 20};
+    svg::map_figure map;
+    map.title = long_map + ": A* (114 steps) and the learned greedy path (1000 steps, did not reach the goal)";
+    map.map = &g;
+    map.paths.push_back({"A*", {{0, 0}, {1, 0}}});
+    map.paths.push_back({"expected-sarsa greedy", {{0, 0}, {0, 1}}});
+    map.start = pathfinder::point{0, 0};
+    map.goal = pathfinder::point{19, 19};
+    check_layout(svg::render(map));
+    check_layout(svg::render(svg::box_plot{}));
+    check_layout(svg::render(svg::line_chart{}));
+    check_layout(svg::detail::no_data_document(heat.title));
+}
+
+TEST_CASE("random labels and canvas sizes never put text off the canvas or on other text", "[io][svg][layout]") {
+    // Fixed seed: 200 charts and box plots with words of random length, widths 240 to 1200.
+    pathfinder::rng random{20261216};
+    const auto words = [&](std::uint32_t most) {
+        std::string s;
+        const std::uint32_t n = random.uniform_below(most + 1);
+        for (std::uint32_t w = 0; w < n; ++w) {
+            if (w != 0) { s += ' '; }
+            const std::uint32_t len = 1 + random.uniform_below(14);
+            for (std::uint32_t c = 0; c < len; ++c) { s += static_cast<char>('A' + random.uniform_below(58)); }
+        }
+        return s;
+    };
+    for (int trial = 0; trial < 100; ++trial) {
+        svg::line_chart chart;
+        chart.title = words(30);
+        chart.x_label = words(8);
+        chart.y_label = words(8);
+        chart.width = 240 + static_cast<int>(random.uniform_below(961));
+        chart.height = 180 + static_cast<int>(random.uniform_below(500));
+        chart.log_x = random.bernoulli(0.3);
+        chart.caption = words(40);
+        const std::uint32_t n = random.uniform_below(10);
+        for (std::uint32_t k = 0; k < n; ++k) {
+            svg::series s;
+            s.label = words(6);
+            const std::uint32_t points = 1 + random.uniform_below(40);
+            const double scale = std::pow(10.0, static_cast<double>(random.uniform_below(12)) - 4);
+            for (std::uint32_t i = 0; i < points; ++i) {
+                s.x.push_back(1 + i * scale);
+                s.y.push_back(random.uniform01() * scale);
+            }
+            if (random.bernoulli(0.5)) {
+                s.low = s.y;
+                s.high = s.y;
+                for (double &v : s.high) { v += scale; }
+            }
+            if (random.bernoulli(0.3)) { s.stopped_at = s.x.back(); }
+            chart.lines.push_back(s);
+        }
+        if (random.bernoulli(0.5)) { chart.references.push_back({words(5), random.uniform01()}); }
+        const std::string s = svg::render(chart);
+        CAPTURE(trial);
+        check_document(s);
+        check_layout(s);
+
+        svg::box_plot plot;
+        plot.title = words(20);
+        plot.y_label = words(5);
+        plot.width = 240 + static_cast<int>(random.uniform_below(961));
+        plot.height = 180 + static_cast<int>(random.uniform_below(500));
+        const std::uint32_t groups = random.uniform_below(80);
+        for (std::uint32_t i = 0; i < groups; ++i) { plot.groups.push_back({words(4), {random.uniform01(), random.uniform01()}}); }
+        const std::string b = svg::render(plot);
+        check_document(b);
+        check_layout(b);
+    }
+}
+
+TEST_CASE("a chart of more than four series is drawn as panels of at most four", "[io][svg][layout]") {
+    const auto chart = study_curves(8, 30);
+    const auto panels = svg::split_into_panels(chart);
+    REQUIRE(panels.panels.size() == 2);
+    CHECK(panels.panels[0].lines.size() == 4);
+    CHECK(panels.panels[1].lines.size() == 4);
+    CHECK(panels.panels[1].lines[0].label == chart.lines[4].label);
+    const std::string s = svg::render(chart);
+    save("layout_panels.svg", s);
+    check_document(s);
+    CHECK(s == svg::render(panels));
+    CHECK(count(s, "class=\"panel\"") == 2);
+    CHECK(count(s, "class=\"line\"") == 8);
+    CHECK(s.find(">(a) series 1-4 of 8</text>") != std::string::npos);
+    // Within a panel the four lines differ in colour, dash pattern and marker shape.
+    const std::string one = svg::render(study_curves(4, 30));
+    const std::regex line_re{"class=\"line\" d=\"[^\"]*\" fill=\"none\" stroke=\"(#[0-9A-Fa-f]{6})\"[^>]*?( stroke-dasharray=\"([^\"]*)\")?/>"};
+    std::vector<std::string> colours, dashes;
+    for (auto it = std::sregex_iterator(one.begin(), one.end(), line_re); it != std::sregex_iterator(); ++it) {
+        colours.push_back((*it)[1]);
+        dashes.push_back((*it)[3]);
+    }
+    REQUIRE(colours.size() == 4);
+    for (std::size_t a = 0; a < 4; ++a) {
+        for (std::size_t b = a + 1; b < 4; ++b) {
+            CHECK(colours[a] != colours[b]);
+            CHECK(dashes[a] != dashes[b]);
+        }
+    }
+    // Marker shapes: circles, squares and two kinds of path (triangle, diamond) in the data.
+    CHECK(std::regex_search(one, std::regex{"<circle [^>]*class=\"marker\""}));
+    CHECK(std::regex_search(one, std::regex{"<rect [^>]*class=\"marker\""}));
+    CHECK(count(one, "Z\" class=\"marker\"") >= 2);
+}
+
+TEST_CASE("reference lines, early stops and error bars are drawn and named in the legend", "[io][svg][line]") {
+    const std::string s = svg::render(study_curves(2, 9));
+    save("layout_reference_stop.svg", s);
+    check_document(s);
+    // The reference line in the plot and in the legend.
+    CHECK(count(s, "class=\"reference\"") == 2);
+    CHECK(s.find(">A* optimum (114 steps)</text>") != std::string::npos);
+    // Series 1 stopped at its last point, episode 25 + 50 * 8 = 425; the axis still reaches 5000.
+    CHECK(count(s, "class=\"stop\"") == 2); // the mark at the last point and the legend key
+    CHECK(s.find("(stopped early at episode 425)") != std::string::npos);
+    CHECK(s.find(">5000</text>") != std::string::npos);
+    // Nine points a series: error bars rather than bands.
+    CHECK(count(s, "class=\"error-bar\"") == 2);
+    CHECK(count(s, "class=\"band\"") == 0);
+    auto banded = study_curves(2, 9);
+    banded.intervals = svg::interval_style::band;
+    CHECK(count(svg::render(banded), "class=\"band\"") == 2);
+    CHECK(count(svg::render(study_curves(2, 13)), "class=\"band\"") == 2);
+}
+
+TEST_CASE("every SVG in $PATHFINDER_CHECK_FIGURES passes the layout checks", "[io][svg][layout][files]") {
+    // Point it at a study's figures directory: PATHFINDER_CHECK_FIGURES=results/figures test_study '[files]'.
+    const char *dir = std::getenv("PATHFINDER_CHECK_FIGURES");
+    if (dir == nullptr) {
+        WARN("PATHFINDER_CHECK_FIGURES is not set: no study output checked");
+        return;
+    }
+    std::size_t files = 0;
+    for (const auto &entry : std::filesystem::directory_iterator{dir}) {
+        if (entry.path().extension() != ".svg") { continue; }
+        std::ifstream in{entry.path(), std::ios::binary};
+        const std::string s{std::istreambuf_iterator<char>{in}, std::istreambuf_iterator<char>{}};
+        CAPTURE(entry.path().string());
+        check_document(s);
+        check_layout(s);
+        ++files;
+    }
+    CHECK(files > 0);
 }

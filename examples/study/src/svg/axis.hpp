@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "format.hpp"
@@ -179,17 +181,46 @@ struct plot_area {
     [[nodiscard]] bool x_ok(double v) const noexcept { return std::isfinite(v) && (!x.log || v > 0); }
 };
 
-/// Widest tick label of `scale`, in characters' pixels at 11 px.
+/// Size of tick labels.
+inline constexpr double tick_size = 11;
+/// Size of axis labels.
+inline constexpr double axis_label_size = 13;
+
+/// Widest tick label of `scale`, in pixels at tick_size.
 [[nodiscard]] inline double widest_tick_label(const axis_scale &scale) {
     double widest = 0;
-    for (const double t : scale.ticks) { widest = std::max(widest, text_width(label_number(t), 11)); }
+    for (const double t : scale.ticks) { widest = std::max(widest, text_width(label_number(t), tick_size)); }
     return widest;
 }
 
+/// Half the width of the last tick label of the horizontal axis: how far it reaches past the
+/// plot's right edge.
+[[nodiscard]] inline double last_tick_overhang(const axis_scale &scale) {
+    return scale.ticks.empty() ? 0 : text_width(label_number(scale.ticks.back()), tick_size) / 2;
+}
+
+/// Every how many ticks a label goes so that neighbouring labels keep `gap` pixels between them:
+/// `extent(t)` is a label's extent along the axis and `at(t)` its centre.
+template<typename Extent, typename At>
+[[nodiscard]] std::size_t label_stride(const std::vector<double> &ticks, Extent extent, At at, double gap) {
+    for (std::size_t stride = 1; stride < ticks.size(); ++stride) {
+        bool clear = true;
+        for (std::size_t i = stride; i < ticks.size() && clear; i += stride) {
+            clear = std::abs(at(ticks[i]) - at(ticks[i - stride])) >=
+                    (extent(ticks[i]) + extent(ticks[i - stride])) / 2 + gap;
+        }
+        if (clear) { return stride; }
+    }
+    return ticks.empty() ? 1 : ticks.size();
+}
+
 /// Draws the grid lines, the frame, ticks, tick labels and the two axis labels. `x_ticks` false
-/// leaves the horizontal axis unlabelled (for categorical axes drawn by the caller).
-inline void axes(std::string &out, const plot_area &area, std::string_view x_label,
-                 std::string_view y_label, bool x_ticks = true) {
+/// leaves the horizontal axis unlabelled (for categorical axes drawn by the caller). Tick labels
+/// that would touch their neighbours are thinned to every second, third... tick; the axis labels
+/// are shortened with "..." to the plot's width and height. `y_label_x` is where the rotated
+/// vertical label's baseline goes.
+inline void axes(std::string &out, const plot_area &area, std::string_view x_label, std::string_view y_label,
+                 bool x_ticks, double y_label_x) {
     const double bottom = area.top + area.height;
     const double right = area.left + area.width;
     out += "<g class=\"grid\" stroke=\"#e6e6e6\" stroke-width=\"1\">\n";
@@ -218,26 +249,41 @@ inline void axes(std::string &out, const plot_area &area, std::string_view x_lab
     }
     out += "</g>\n";
     out += "<g class=\"tick-labels\" font-size=\"11\" fill=\"#000000\">\n";
-    for (const double t : area.y.ticks) {
+    const std::size_t y_stride = label_stride(
+        area.y.ticks, [](double) { return tick_size * (font_ascent + font_descent); },
+        [&](double t) { return area.map_y(t); }, 2);
+    for (std::size_t i = 0; i < area.y.ticks.size(); i += y_stride) {
+        const double t = area.y.ticks[i];
         text(out, area.left - 8, area.map_y(t) + 4, label_number(t), "text-anchor=\"end\"");
     }
     if (x_ticks) {
-        for (const double t : area.x.ticks) {
+        const std::size_t x_stride = label_stride(
+            area.x.ticks, [](double t) { return text_width(label_number(t), tick_size); },
+            [&](double t) { return area.map_x(t); }, 6);
+        for (std::size_t i = 0; i < area.x.ticks.size(); i += x_stride) {
+            const double t = area.x.ticks[i];
             text(out, area.map_x(t), bottom + 18, label_number(t), "text-anchor=\"middle\"");
         }
     }
     out += "</g>\n";
-    if (!x_label.empty()) {
-        text(out, area.left + area.width / 2, bottom + 40, x_label,
+    if (const std::string fitted = fit_text(x_label, axis_label_size, area.width); !fitted.empty()) {
+        text(out, area.left + area.width / 2, bottom + 38, fitted,
              "class=\"x-label\" font-size=\"13\" text-anchor=\"middle\"");
     }
-    if (!y_label.empty()) {
-        const double x = area.left - widest_tick_label(area.y) - 20;
+    if (const std::string fitted = fit_text(y_label, axis_label_size, area.height); !fitted.empty()) {
         const double y = area.top + area.height / 2;
         out += "<text class=\"y-label\" x=\"0\" y=\"0\" font-size=\"13\" text-anchor=\"middle\" "
-               "transform=\"translate(" + px(x) + " " + px(y) + ") rotate(-90)\">" +
-               escape(y_label) + "</text>\n";
+               "transform=\"translate(" + px(y_label_x) + " " + px(y) + ") rotate(-90)\">" +
+               escape(fitted) + "</text>\n";
     }
+}
+
+/// Left margin of a plot whose vertical axis is `y` (tick labels and, if any, the rotated axis
+/// label), and where that label's baseline goes: `margin` pixels from the edge `x0`.
+[[nodiscard]] inline double axis_left(const axis_scale &y, bool has_y_label, double x0, double &y_label_x) {
+    const double label = has_y_label ? axis_label_size * (font_ascent + font_descent) + 6 : 0;
+    y_label_x = x0 + 10 + axis_label_size * font_ascent;
+    return x0 + 10 + label + widest_tick_label(y) + 10;
 }
 
 } // namespace detail

@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "format.hpp"
@@ -29,6 +30,13 @@ namespace detail {
 
 /// Colour of blocked cells in heat maps and maps.
 inline constexpr rgb blocked_colour{38, 38, 38};
+
+/// Width of a figure whose content is `content` pixels wide: wider for a long title, up to 720
+/// pixels (or the content's width), beyond which the title wraps.
+[[nodiscard]] inline int figure_width(double content, std::string_view figure_title) {
+    const double wanted = text_width(figure_title, title_size, true) + 24;
+    return static_cast<int>(std::ceil(std::max(content, std::min(wanted, std::max(content, 720.0)))));
+}
 
 /// Direction (dx, dy) of arrow code `a` (0 up, 1 right, 2 down, 3 left).
 inline void arrow_direction(int a, double &dx, double &dy) noexcept {
@@ -60,7 +68,6 @@ inline void arrow_direction(int a, double &dx, double &dy) noexcept {
     const bool valid = map.width > 0 && map.height > 0 &&
                        map.values.size() == static_cast<std::size_t>(map.width) * static_cast<std::size_t>(map.height);
     std::string out;
-    const double top = map.title.empty() ? 16 : 40;
     const double left = 16;
     if (!valid) {
         return no_data_document(map.title);
@@ -80,7 +87,8 @@ inline void arrow_direction(int a, double &dx, double &dy) noexcept {
     const double legend_text = std::max({text_width(lo_text, 11), text_width(hi_text, 11),
                                          text_width("blocked", 11), text_width(map.value_label, 12) - 22});
     const double legend_w = 20 + 16 + 6 + legend_text + 16;
-    const int width = static_cast<int>(std::ceil(std::max(left + map_w + legend_w, text_width(map.title, 16) + 32)));
+    const int width = figure_width(left + map_w + legend_w, map.title);
+    const double top = title_height(width, map.title);
     const int height = static_cast<int>(std::ceil(std::max(top + map_h, top + 18 + bar_h + 40) + 16));
     open_document(out, width, height, map.title);
     title(out, width, map.title);

@@ -59,7 +59,6 @@ inline constexpr rgb terrain_dark{166, 138, 91};
 [[nodiscard]] inline std::string render(const map_figure &figure) {
     using namespace detail;
     std::string out;
-    const double top = figure.title.empty() ? 16 : 40;
     const double left = 16;
     if (figure.map == nullptr || figure.map->size() == 0) {
         return no_data_document(figure.title);
@@ -95,8 +94,8 @@ inline constexpr rgb terrain_dark{166, 138, 91};
     double legend_text = 0;
     for (const entry &e : legend) { legend_text = std::max(legend_text, text_width(e.label, 12)); }
     const double legend_h = 18.0 * static_cast<double>(legend.size()) + 8;
-    const int width = static_cast<int>(std::ceil(std::max(left + map_w + 20 + 34 + legend_text + 16,
-                                                            text_width(figure.title, 16) + 32)));
+    const int width = figure_width(left + map_w + 20 + 34 + legend_text + 16, figure.title);
+    const double top = title_height(width, figure.title);
     const int height = static_cast<int>(std::ceil(top + std::max(map_h, legend_h) + 16));
     open_document(out, width, height, figure.title);
     title(out, width, figure.title);
