@@ -44,7 +44,9 @@ void check_document(const std::string &s) {
     INFO(s.substr(0, 400));
     CHECK(xml_error(s).empty());
     CAPTURE(xml_error(s));
-    CHECK(s.rfind("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\"", 0) == 0);
+    CHECK(s.rfind("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg "
+                  "xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\"",
+                  0) == 0);
     CHECK(s.find("viewBox=\"0 0 ") != std::string::npos);
     CHECK(s.find(" width=\"") != std::string::npos);
     CHECK(s.find(" height=\"") != std::string::npos);
@@ -73,7 +75,8 @@ svg::line_chart learning_curves() {
 } // namespace
 
 TEST_CASE("escape replaces the five XML specials and drops control characters", "[io][svg]") {
-    CHECK(svg::escape("a < b & c > \"d\" 'e'") == "a &lt; b &amp; c &gt; &quot;d&quot; &#39;e&#39;");
+    CHECK(svg::escape("a < b & c > \"d\" 'e'") ==
+          "a &lt; b &amp; c &gt; &quot;d&quot; &#39;e&#39;");
     CHECK(svg::escape("tab\tnew\nline\x01") == "tab\tnew\nline ");
     CHECK(svg::escape("Ünïcode") == "Ünïcode");
 }
@@ -101,12 +104,14 @@ TEST_CASE("nice_scale picks 1-2-5 steps and grows to multiples of the step", "[i
     CHECK(a.ticks[3] == 0.6);
     // Degenerate and bad ranges.
     CHECK_THAT(svg::nice_scale(0, 0).ticks, Approx(std::vector<double>{-1, -0.5, 0, 0.5, 1}));
-    CHECK_THAT(svg::nice_scale(50, 50).ticks, Approx(std::vector<double>{44, 46, 48, 50, 52, 54, 56}));
+    CHECK_THAT(svg::nice_scale(50, 50).ticks,
+               Approx(std::vector<double>{44, 46, 48, 50, 52, 54, 56}));
     CHECK_THAT(svg::nice_scale(1, 0).ticks, Approx(a.ticks));
     CHECK_THAT(svg::nice_scale(not_a_number, 1).ticks, Approx(a.ticks));
 }
 
-TEST_CASE("log_scale ticks 1-2-5 values up to three decades, powers of ten beyond", "[io][svg][ticks]") {
+TEST_CASE("log_scale ticks 1-2-5 values up to three decades, powers of ten beyond",
+          "[io][svg][ticks]") {
     using Catch::Matchers::Approx;
     const auto a = svg::log_scale(500, 5000);
     CHECK(a.log);
@@ -116,15 +121,19 @@ TEST_CASE("log_scale ticks 1-2-5 values up to three decades, powers of ten beyon
     const auto c = svg::log_scale(0.003, 400000);
     CHECK(c.low == Catch::Detail::Approx(0.001));
     CHECK(c.high == Catch::Detail::Approx(1e6));
-    CHECK_THAT(c.ticks, Approx(std::vector<double>{0.001, 0.01, 0.1, 1, 10, 100, 1000, 1e4, 1e5, 1e6}));
+    CHECK_THAT(c.ticks,
+               Approx(std::vector<double>{0.001, 0.01, 0.1, 1, 10, 100, 1000, 1e4, 1e5, 1e6}));
     const auto d = svg::log_scale(1, 1e30);
     // 31 powers of ten: every third one (ceil(30 / 10) = 3).
-    CHECK_THAT(d.ticks, Approx(std::vector<double>{1, 1e3, 1e6, 1e9, 1e12, 1e15, 1e18, 1e21, 1e24, 1e27, 1e30}).epsilon(1e-9));
+    CHECK_THAT(d.ticks, Approx(std::vector<double>{1, 1e3, 1e6, 1e9, 1e12, 1e15, 1e18, 1e21, 1e24,
+                                                   1e27, 1e30})
+                            .epsilon(1e-9));
     CHECK_THAT(svg::log_scale(-1, 0).ticks, Approx(std::vector<double>{1, 2, 5, 10}));
     CHECK_THAT(svg::log_scale(100, 100).ticks, Approx(std::vector<double>{50, 100, 200}));
 }
 
-TEST_CASE("a line chart is well-formed SVG with title, labels, legend and bands", "[io][svg][line]") {
+TEST_CASE("a line chart is well-formed SVG with title, labels, legend and bands",
+          "[io][svg][line]") {
     const auto chart = learning_curves();
     const std::string s = svg::render(chart);
     save("line_chart.svg", s);
@@ -302,7 +311,8 @@ TEST_CASE("a heat map draws every cell, every arrow and a min/max scale", "[io][
     CHECK_FALSE(mentions_non_finite(svg::render(flat)));
 }
 
-TEST_CASE("a map figure draws walls, hazards, terrain, offset paths and a legend", "[io][svg][map]") {
+TEST_CASE("a map figure draws walls, hazards, terrain, offset paths and a legend",
+          "[io][svg][map]") {
     pathfinder::grid g{6, 5};
     g.set_blocked(2, 0);
     g.set_blocked(3, 0);
@@ -315,7 +325,8 @@ TEST_CASE("a map figure draws walls, hazards, terrain, offset paths and a legend
     svg::map_figure figure;
     figure.title = "10x10 & paths";
     figure.map = &g;
-    const std::vector<pathfinder::point> route{{0, 0}, {0, 1}, {0, 2}, {0, 3}, {1, 3}, {2, 3}, {3, 3}, {4, 3}, {5, 3}};
+    const std::vector<pathfinder::point> route{{0, 0}, {0, 1}, {0, 2}, {0, 3}, {1, 3},
+                                               {2, 3}, {3, 3}, {4, 3}, {5, 3}};
     figure.paths.push_back({"A*", route});
     figure.paths.push_back({"Q-learning \"greedy\"", route, "#123456"});
     figure.paths.push_back({"one cell", {{5, 0}}});
@@ -354,19 +365,19 @@ TEST_CASE("crash course: a figure and the table behind it (docs/figures.md)", "[
     chart.y_label = "mean return";
     chart.log_x = true;
     svg::series q{"Q-learning", {500, 1000, 2000, 5000}, {-40, -12, -3, -1}};
-    q.low = {-55, -20, -6, -2};    // a 95 % interval, one value per x
+    q.low = {-55, -20, -6, -2}; // a 95 % interval, one value per x
     q.high = {-25, -4, 0, 0};
     chart.lines.push_back(q);
 
-    const std::string picture = svg::render(chart);   // a standalone SVG 1.1 document
-    const std::string table = svg::pgfplots_table({"episode", "mean", "low", "high"},
-                                                  {{500, -40, -55, -25}, {1000, -12, -20, -4},
-                                                   {2000, -3, -6, 0}, {5000, -1, -2, 0}});
+    const std::string picture = svg::render(chart); // a standalone SVG 1.1 document
+    const std::string table = svg::pgfplots_table(
+        {"episode", "mean", "low", "high"},
+        {{500, -40, -55, -25}, {1000, -12, -20, -4}, {2000, -3, -6, 0}, {5000, -1, -2, 0}});
     // pathfinder::write_file_atomically("curve.svg", picture);
     // pathfinder::write_file_atomically("curve.dat", table);
 
     CHECK(xml_error(picture).empty());
-    CHECK(picture.find(">1000</text>") != std::string::npos);   // log ticks 500, 1000, 2000, 5000
+    CHECK(picture.find(">1000</text>") != std::string::npos); // log ticks 500, 1000, 2000, 5000
     CHECK(table.rfind("episode mean low high\n500 -40 -55 -25\n", 0) == 0);
     save("crash_course.svg", picture);
 }
@@ -465,20 +476,101 @@ svg::box_plot study_boxes(int width) {
 } // namespace
 
 TEST_CASE("text_width sums DejaVu Sans advance widths", "[io][svg][layout]") {
-    // DejaVu Sans 2.37 (hmtx, 2048 units an em): 'M' 1767, 'i' 569, space 651, '0' 1303; bold 'M' 2038.
+    // DejaVu Sans 2.37 (hmtx, 2048 units an em): 'M' 1767, 'i' 569, space 651, '0' 1303; bold 'M'
+    // 2038.
     CHECK(svg::text_width("M", 2048) == Approx(1767));
     CHECK(svg::text_width("Mi 0", 2048) == Approx(1767 + 569 + 651 + 1303));
     CHECK(svg::text_width("M", 2048, true) == Approx(2038));
     CHECK(svg::text_width("", 12) == 0);
-    // At 12 px "episode" is 12 / 2048 * (e 1260 + p 1300 + i 569 + s 1067 + o 1253 + d 1300 + e 1260).
-    CHECK(svg::text_width("episode", 12) == Approx(12.0 / 2048 * (1260 + 1300 + 569 + 1067 + 1253 + 1300 + 1260)));
+    // At 12 px "episode" is 12 / 2048 * (e 1260 + p 1300 + i 569 + s 1067 + o 1253 + d 1300 + e
+    // 1260).
+    CHECK(svg::text_width("episode", 12) ==
+          Approx(12.0 / 2048 * (1260 + 1300 + 569 + 1067 + 1253 + 1300 + 1260)));
     // A code point beyond ASCII counts one em, however many bytes it takes.
     CHECK(svg::text_width("\xC3\xA9", 10) == Approx(10));
     CHECK(svg::text_width("\xE2\x80\x94x", 10) == Approx(10 + 10.0 * 1212 / 2048));
 }
 
+namespace {
+
+// Big-endian reads from a font file.
+std::uint32_t be(const std::string &f, std::size_t at, int bytes) {
+    std::uint32_t v = 0;
+    for (int i = 0; i < bytes; ++i) {
+        v = v << 8 | static_cast<unsigned char>(f.at(at + static_cast<std::size_t>(i)));
+    }
+    return v;
+}
+
+// Advance widths (font units) of U+0020..U+007E and units per em, read from a TrueType file's
+// head, hhea, hmtx and cmap (format 4) tables; empty when the file is missing.
+std::vector<double> ttf_ascii_advances(const std::string &path, double &units_per_em) {
+    std::ifstream in{path, std::ios::binary};
+    if (!in) { return {}; }
+    const std::string f{std::istreambuf_iterator<char>{in}, std::istreambuf_iterator<char>{}};
+    std::size_t head = 0, hhea = 0, hmtx = 0, cmap = 0;
+    for (std::uint32_t t = 0; t < be(f, 4, 2); ++t) {
+        const std::string tag = f.substr(12 + 16 * t, 4);
+        const std::size_t offset = be(f, 12 + 16 * t + 8, 4);
+        if (tag == "head") { head = offset; }
+        if (tag == "hhea") { hhea = offset; }
+        if (tag == "hmtx") { hmtx = offset; }
+        if (tag == "cmap") { cmap = offset; }
+    }
+    units_per_em = be(f, head + 18, 2);
+    const std::uint32_t metrics = be(f, hhea + 34, 2);
+    std::size_t table = 0;
+    for (std::uint32_t k = 0; k < be(f, cmap + 2, 2); ++k) {
+        if (be(f, cmap + 4 + 8 * k, 2) == 3 && be(f, cmap + 6 + 8 * k, 2) == 1) {
+            table = cmap + be(f, cmap + 8 + 8 * k, 4);
+        }
+    }
+    const std::uint32_t segments = be(f, table + 6, 2) / 2;
+    std::vector<double> out;
+    for (std::uint32_t c = 0x20; c < 0x7F; ++c) {
+        std::uint32_t glyph = 0;
+        for (std::uint32_t s = 0; s < segments; ++s) {
+            const std::size_t ends = table + 14, starts = ends + 2 * segments + 2,
+                              deltas = starts + 2 * segments, ranges = deltas + 2 * segments;
+            if (c > be(f, ends + 2 * s, 2) || c < be(f, starts + 2 * s, 2)) { continue; }
+            const std::uint32_t delta = be(f, deltas + 2 * s, 2), range = be(f, ranges + 2 * s, 2);
+            glyph = range == 0
+                        ? (c + delta) & 0xFFFF
+                        : (be(f, ranges + 2 * s + range + 2 * (c - be(f, starts + 2 * s, 2)), 2) +
+                           delta) &
+                              0xFFFF;
+            break;
+        }
+        out.push_back(be(f, hmtx + 4 * std::min(glyph, metrics - 1), 2));
+    }
+    return out;
+}
+
+} // namespace
+
+TEST_CASE("text_width agrees with the installed DejaVu Sans files", "[io][svg][layout]") {
+    // Independent oracle: the fonts' own tables, where Debian's fonts-dejavu-core put them.
+    for (const bool bold : {false, true}) {
+        double units = 0;
+        const std::string path = std::string{"/usr/share/fonts/truetype/dejavu/DejaVuSans"} +
+                                 (bold ? "-Bold" : "") + ".ttf";
+        const auto advances = ttf_ascii_advances(path, units);
+        if (advances.empty()) {
+            WARN(path + " is not installed: the width table is not compared with the font");
+            continue;
+        }
+        REQUIRE(advances.size() == 95);
+        for (char c = 0x20; c < 0x7F; ++c) {
+            CAPTURE(c, bold);
+            CHECK(svg::text_width(std::string(1, c), units, bold) ==
+                  Approx(advances[static_cast<std::size_t>(c - 0x20)]));
+        }
+    }
+}
+
 TEST_CASE("fit_text and wrap_text keep text within a width", "[io][svg][layout]") {
-    const std::string long_text = "Convergence, cost rewards, 5000 episodes: greedy success per map size";
+    const std::string long_text =
+        "Convergence, cost rewards, 5000 episodes: greedy success per map size";
     CHECK(svg::fit_text("short", 12, 500) == "short");
     const std::string cut = svg::fit_text(long_text, 12, 120);
     CHECK(svg::text_width(cut, 12) <= 120);
@@ -511,24 +603,40 @@ TEST_CASE("fit_text and wrap_text keep text within a width", "[io][svg][layout]"
 TEST_CASE("the layout checker sees overlaps, rotation and the canvas edge", "[io][svg][layout]") {
     // The oracle is tested too: hand-placed texts, boxes from the metrics by hand.
     const std::string head = "<svg width=\"200\" height=\"100\">";
-    const auto width = [](std::string_view t, double size, bool) { return static_cast<double>(t.size()) * size; };
-    CHECK(layout_error(head + "<text x=\"10\" y=\"20\" font-size=\"10\">abc</text></svg>", width).empty());
+    const auto width = [](std::string_view t, double size, bool) {
+        return static_cast<double>(t.size()) * size;
+    };
+    CHECK(layout_error(head + "<text x=\"10\" y=\"20\" font-size=\"10\">abc</text></svg>", width)
+              .empty());
     // "abc" at 10 px: [10, 40] x [12.4, 22.4]; a second text at x = 39 overlaps by 1 px.
-    CHECK_FALSE(layout_error(head + "<text x=\"10\" y=\"20\" font-size=\"10\">abc</text><text x=\"39\" y=\"20\" "
-                                    "font-size=\"10\">d</text></svg>", width).empty());
-    CHECK(layout_error(head + "<text x=\"10\" y=\"20\" font-size=\"10\">abc</text><text x=\"40\" y=\"20\" "
-                              "font-size=\"10\">d</text></svg>", width).empty());
+    CHECK_FALSE(
+        layout_error(
+            head + "<text x=\"10\" y=\"20\" font-size=\"10\">abc</text><text x=\"39\" y=\"20\" "
+                   "font-size=\"10\">d</text></svg>",
+            width)
+            .empty());
+    CHECK(layout_error(
+              head + "<text x=\"10\" y=\"20\" font-size=\"10\">abc</text><text x=\"40\" y=\"20\" "
+                     "font-size=\"10\">d</text></svg>",
+              width)
+              .empty());
     // Inherited size and anchor: "abcd" at 20 px centred on 190 reaches 230 > 200.
-    CHECK_FALSE(layout_error(head + "<g font-size=\"20\" text-anchor=\"middle\"><text x=\"190\" y=\"50\">abcd</text></g></svg>", width).empty());
+    CHECK_FALSE(layout_error(head + "<g font-size=\"20\" text-anchor=\"middle\"><text x=\"190\" "
+                                    "y=\"50\">abcd</text></g></svg>",
+                             width)
+                    .empty());
     // Rotated -90 about (20, 90), anchor end: x in [20 - 7.6, 20 + 2.4], y in [90, 90 + 50].
-    const auto boxes = text_boxes(head + "<text x=\"0\" y=\"0\" font-size=\"10\" text-anchor=\"end\" "
-                                         "transform=\"translate(20 90) rotate(-90)\">abcde</text></svg>", width);
+    const auto boxes =
+        text_boxes(head + "<text x=\"0\" y=\"0\" font-size=\"10\" text-anchor=\"end\" "
+                          "transform=\"translate(20 90) rotate(-90)\">abcde</text></svg>",
+                   width);
     REQUIRE(boxes.size() == 1);
     CHECK(boxes[0].left == Approx(12.4));
     CHECK(boxes[0].right == Approx(22.4));
     CHECK(boxes[0].top == Approx(90));
     CHECK(boxes[0].bottom == Approx(140));
-    CHECK(text_boxes("<svg><text x=\"1\" y=\"2\">a &amp; b&#39;</text></svg>", width)[0].text == "a & b'");
+    CHECK(text_boxes("<svg><text x=\"1\" y=\"2\">a &amp; b&#39;</text></svg>", width)[0].text ==
+          "a & b'");
 }
 
 TEST_CASE("every study figure keeps its text on the canvas without overlaps", "[io][svg][layout]") {
@@ -546,7 +654,11 @@ TEST_CASE("every study figure keeps its text on the canvas without overlaps", "[
     success.y_min = 0.0;
     success.y_max = 100.0;
     for (int m = 0; m < 33; ++m) {
-        svg::series s{long_map + " q-learning", {500, 1000, 2000, 5000}, {7, 25, 56, 93}, {3, 18, 48, 88}, {12, 33, 63, 96}};
+        svg::series s{long_map + " q-learning",
+                      {500, 1000, 2000, 5000},
+                      {7, 25, 56, 93},
+                      {3, 18, 48, 88},
+                      {12, 33, 63, 96}};
         success.lines.push_back(s);
     }
     const std::string success_svg = svg::render(success);
@@ -558,7 +670,8 @@ TEST_CASE("every study figure keeps its text on the canvas without overlaps", "[
     check_layout(svg::render(study_boxes(120 * 72)));
     check_layout(svg::render(study_boxes(240)));
     svg::heat_map heat;
-    heat.title = long_map + ": max_a Q and greedy actions (" + long_config + ", 5000 episodes, seed index 19)";
+    heat.title = long_map + ": max_a Q and greedy actions (" + long_config +
+                 ", 5000 episodes, seed index 19)";
     heat.width = 20;
     heat.height = 20;
     heat.values.assign(400, -113.456789);
@@ -567,7 +680,8 @@ TEST_CASE("every study figure keeps its text on the canvas without overlaps", "[
     check_layout(svg::render(heat));
     pathfinder::grid g{20, 20};
     svg::map_figure map;
-    map.title = long_map + ": A* (114 steps) and the learned greedy path (1000 steps, did not reach the goal)";
+    map.title = long_map +
+                ": A* (114 steps) and the learned greedy path (1000 steps, did not reach the goal)";
     map.map = &g;
     map.paths.push_back({"A*", {{0, 0}, {1, 0}}});
     map.paths.push_back({"expected-sarsa greedy", {{0, 0}, {0, 1}}});
@@ -579,7 +693,8 @@ TEST_CASE("every study figure keeps its text on the canvas without overlaps", "[
     check_layout(svg::detail::no_data_document(heat.title));
 }
 
-TEST_CASE("random labels and canvas sizes never put text off the canvas or on other text", "[io][svg][layout]") {
+TEST_CASE("random labels and canvas sizes never put text off the canvas or on other text",
+          "[io][svg][layout]") {
     // Fixed seed: 200 charts and box plots with words of random length, widths 240 to 1200.
     pathfinder::rng random{20261216};
     const auto words = [&](std::uint32_t most) {
@@ -588,7 +703,9 @@ TEST_CASE("random labels and canvas sizes never put text off the canvas or on ot
         for (std::uint32_t w = 0; w < n; ++w) {
             if (w != 0) { s += ' '; }
             const std::uint32_t len = 1 + random.uniform_below(14);
-            for (std::uint32_t c = 0; c < len; ++c) { s += static_cast<char>('A' + random.uniform_below(58)); }
+            for (std::uint32_t c = 0; c < len; ++c) {
+                s += static_cast<char>('A' + random.uniform_below(58));
+            }
         }
         return s;
     };
@@ -614,7 +731,9 @@ TEST_CASE("random labels and canvas sizes never put text off the canvas or on ot
             if (random.bernoulli(0.5)) {
                 s.low = s.y;
                 s.high = s.y;
-                for (double &v : s.high) { v += scale; }
+                for (double &v : s.high) {
+                    v += scale;
+                }
             }
             if (random.bernoulli(0.3)) { s.stopped_at = s.x.back(); }
             chart.lines.push_back(s);
@@ -631,14 +750,17 @@ TEST_CASE("random labels and canvas sizes never put text off the canvas or on ot
         plot.width = 240 + static_cast<int>(random.uniform_below(961));
         plot.height = 180 + static_cast<int>(random.uniform_below(500));
         const std::uint32_t groups = random.uniform_below(80);
-        for (std::uint32_t i = 0; i < groups; ++i) { plot.groups.push_back({words(4), {random.uniform01(), random.uniform01()}}); }
+        for (std::uint32_t i = 0; i < groups; ++i) {
+            plot.groups.push_back({words(4), {random.uniform01(), random.uniform01()}});
+        }
         const std::string b = svg::render(plot);
         check_document(b);
         check_layout(b);
     }
 }
 
-TEST_CASE("a chart of more than four series is drawn as panels of at most four", "[io][svg][layout]") {
+TEST_CASE("a chart of more than four series is drawn as panels of at most four",
+          "[io][svg][layout]") {
     const auto chart = study_curves(8, 30);
     const auto panels = svg::split_into_panels(chart);
     REQUIRE(panels.panels.size() == 2);
@@ -654,9 +776,12 @@ TEST_CASE("a chart of more than four series is drawn as panels of at most four",
     CHECK(s.find(">(a) series 1-4 of 8</text>") != std::string::npos);
     // Within a panel the four lines differ in colour, dash pattern and marker shape.
     const std::string one = svg::render(study_curves(4, 30));
-    const std::regex line_re{"class=\"line\" d=\"[^\"]*\" fill=\"none\" stroke=\"(#[0-9A-Fa-f]{6})\"[^>]*?( stroke-dasharray=\"([^\"]*)\")?/>"};
+    const std::regex line_re{
+        "class=\"line\" d=\"[^\"]*\" fill=\"none\" stroke=\"(#[0-9A-Fa-f]{6})\"[^>]*?( "
+        "stroke-dasharray=\"([^\"]*)\")?/>"};
     std::vector<std::string> colours, dashes;
-    for (auto it = std::sregex_iterator(one.begin(), one.end(), line_re); it != std::sregex_iterator(); ++it) {
+    for (auto it = std::sregex_iterator(one.begin(), one.end(), line_re);
+         it != std::sregex_iterator(); ++it) {
         colours.push_back((*it)[1]);
         dashes.push_back((*it)[3]);
     }
@@ -673,7 +798,8 @@ TEST_CASE("a chart of more than four series is drawn as panels of at most four",
     CHECK(count(one, "Z\" class=\"marker\"") >= 2);
 }
 
-TEST_CASE("reference lines, early stops and error bars are drawn and named in the legend", "[io][svg][line]") {
+TEST_CASE("reference lines, early stops and error bars are drawn and named in the legend",
+          "[io][svg][line]") {
     const std::string s = svg::render(study_curves(2, 9));
     save("layout_reference_stop.svg", s);
     check_document(s);
@@ -693,8 +819,10 @@ TEST_CASE("reference lines, early stops and error bars are drawn and named in th
     CHECK(count(svg::render(study_curves(2, 13)), "class=\"band\"") == 2);
 }
 
-TEST_CASE("every SVG in $PATHFINDER_CHECK_FIGURES passes the layout checks", "[io][svg][layout][files]") {
-    // Point it at a study's figures directory: PATHFINDER_CHECK_FIGURES=results/figures test_study '[files]'.
+TEST_CASE("every SVG in $PATHFINDER_CHECK_FIGURES passes the layout checks",
+          "[io][svg][layout][files]") {
+    // Point it at a study's figures directory: PATHFINDER_CHECK_FIGURES=results/figures test_study
+    // '[files]'.
     const char *dir = std::getenv("PATHFINDER_CHECK_FIGURES");
     if (dir == nullptr) {
         WARN("PATHFINDER_CHECK_FIGURES is not set: no study output checked");

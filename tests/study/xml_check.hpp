@@ -22,25 +22,30 @@ namespace pathfinder::test {
 inline std::string xml_error(std::string_view doc) {
     std::size_t i = 0;
     const auto fail = [&](const std::string &what) {
-        return what + " at offset " + std::to_string(i) + ": '" +
-               std::string{doc.substr(i, 40)} + "'";
+        return what + " at offset " + std::to_string(i) + ": '" + std::string{doc.substr(i, 40)} +
+               "'";
     };
     const auto name_start = [](char c) {
         return std::isalpha(static_cast<unsigned char>(c)) != 0 || c == '_' || c == ':';
     };
     const auto name_char = [&](char c) {
-        return name_start(c) || std::isdigit(static_cast<unsigned char>(c)) != 0 || c == '-' || c == '.';
+        return name_start(c) || std::isdigit(static_cast<unsigned char>(c)) != 0 || c == '-' ||
+               c == '.';
     };
     const auto read_name = [&]() {
         const std::size_t start = i;
         if (i < doc.size() && name_start(doc[i])) {
             ++i;
-            while (i < doc.size() && name_char(doc[i])) { ++i; }
+            while (i < doc.size() && name_char(doc[i])) {
+                ++i;
+            }
         }
         return std::string{doc.substr(start, i - start)};
     };
     const auto skip_space = [&]() {
-        while (i < doc.size() && std::isspace(static_cast<unsigned char>(doc[i])) != 0) { ++i; }
+        while (i < doc.size() && std::isspace(static_cast<unsigned char>(doc[i])) != 0) {
+            ++i;
+        }
     };
     // Checks an entity reference starting at doc[at] == '&'; returns its length or 0.
     const auto entity = [&](std::size_t at) -> std::size_t {
@@ -55,7 +60,8 @@ inline std::string xml_error(std::string_view doc) {
             const std::string_view digits = body.substr(hex ? 2 : 1);
             if (digits.empty()) { return 0; }
             for (const char c : digits) {
-                if (!(hex ? std::isxdigit(static_cast<unsigned char>(c)) : std::isdigit(static_cast<unsigned char>(c)))) {
+                if (!(hex ? std::isxdigit(static_cast<unsigned char>(c))
+                          : std::isdigit(static_cast<unsigned char>(c)))) {
                     return 0;
                 }
             }
@@ -146,12 +152,16 @@ inline std::string xml_error(std::string_view doc) {
             if (i == before) { return fail("no space before an attribute"); }
             const std::string attribute = read_name();
             if (attribute.empty()) { return fail("bad attribute name"); }
-            if (!attributes.insert(attribute).second) { return fail("duplicate attribute " + attribute); }
+            if (!attributes.insert(attribute).second) {
+                return fail("duplicate attribute " + attribute);
+            }
             skip_space();
             if (i >= doc.size() || doc[i] != '=') { return fail("attribute without '='"); }
             ++i;
             skip_space();
-            if (i >= doc.size() || (doc[i] != '"' && doc[i] != '\'')) { return fail("unquoted attribute"); }
+            if (i >= doc.size() || (doc[i] != '"' && doc[i] != '\'')) {
+                return fail("unquoted attribute");
+            }
             const char quote = doc[i++];
             const std::size_t end = doc.find(quote, i);
             if (end == std::string_view::npos) { return fail("unterminated attribute"); }
@@ -180,11 +190,16 @@ struct text_box {
 namespace detail {
 
 /// The value of attribute `name` in the start tag `tag`, or `fallback`.
-inline std::string attribute(std::string_view tag, std::string_view name, std::string fallback = {}) {
-    for (std::size_t at = tag.find(name); at != std::string_view::npos; at = tag.find(name, at + 1)) {
+inline std::string attribute(std::string_view tag, std::string_view name,
+                             std::string fallback = {}) {
+    for (std::size_t at = tag.find(name); at != std::string_view::npos;
+         at = tag.find(name, at + 1)) {
         const bool starts = at > 0 && std::isspace(static_cast<unsigned char>(tag[at - 1])) != 0;
         const std::size_t eq = at + name.size();
-        if (!starts || eq + 1 >= tag.size() || tag[eq] != '=' || (tag[eq + 1] != '"' && tag[eq + 1] != '\'')) { continue; }
+        if (!starts || eq + 1 >= tag.size() || tag[eq] != '=' ||
+            (tag[eq + 1] != '"' && tag[eq + 1] != '\'')) {
+            continue;
+        }
         const std::size_t end = tag.find(tag[eq + 1], eq + 2);
         if (end == std::string_view::npos) { return fallback; }
         return std::string{tag.substr(eq + 2, end - eq - 2)};
@@ -203,14 +218,20 @@ inline std::string unescape(std::string_view text) {
         }
         const std::size_t semi = text.find(';', i);
         const std::string_view body = text.substr(i + 1, semi - i - 1);
-        if (body == "amp") { out += '&'; }
-        else if (body == "lt") { out += '<'; }
-        else if (body == "gt") { out += '>'; }
-        else if (body == "quot") { out += '"'; }
-        else if (body == "apos") { out += '\''; }
-        else if (!body.empty() && body[0] == '#') {
-            const long v = body.size() > 1 && body[1] == 'x' ? std::stol(std::string{body.substr(2)}, nullptr, 16)
-                                                             : std::stol(std::string{body.substr(1)});
+        if (body == "amp") {
+            out += '&';
+        } else if (body == "lt") {
+            out += '<';
+        } else if (body == "gt") {
+            out += '>';
+        } else if (body == "quot") {
+            out += '"';
+        } else if (body == "apos") {
+            out += '\'';
+        } else if (!body.empty() && body[0] == '#') {
+            const long v = body.size() > 1 && body[1] == 'x'
+                               ? std::stol(std::string{body.substr(2)}, nullptr, 16)
+                               : std::stol(std::string{body.substr(1)});
             out += v > 0 && v < 0x80 ? static_cast<char>(v) : '?';
         }
         i = semi;
@@ -253,7 +274,8 @@ std::vector<text_box> text_boxes(std::string_view doc, Width width) {
             const double w = width(b.text, st.size, st.bold);
             const double u0 = st.anchor == "middle" ? -w / 2 : (st.anchor == "end" ? -w : 0);
             const double v0 = -0.76 * st.size, v1 = 0.24 * st.size;
-            const double x = std::stod(detail::attribute(tag, "x", "0")), y = std::stod(detail::attribute(tag, "y", "0"));
+            const double x = std::stod(detail::attribute(tag, "x", "0")),
+                         y = std::stod(detail::attribute(tag, "y", "0"));
             const std::string transform = detail::attribute(tag, "transform");
             if (transform.empty()) {
                 b.left = x + u0;
@@ -261,10 +283,12 @@ std::vector<text_box> text_boxes(std::string_view doc, Width width) {
                 b.top = y + v0;
                 b.bottom = y + v1;
             } else {
-                // translate(tx ty) rotate(-90): the local point (x + u, y + v) goes to (tx + y + v, ty - x - u).
+                // translate(tx ty) rotate(-90): the local point (x + u, y + v) goes to (tx + y + v,
+                // ty - x - u).
                 double tx = 0, ty = 0;
                 char rest[32] = {};
-                if (std::sscanf(transform.c_str(), "translate(%lf %lf) rotate(%31[^)])", &tx, &ty, rest) != 3 ||
+                if (std::sscanf(transform.c_str(), "translate(%lf %lf) rotate(%31[^)])", &tx, &ty,
+                                rest) != 3 ||
                     std::string{rest} != "-90") {
                     b.text = "unsupported transform " + transform;
                 }
@@ -293,13 +317,15 @@ std::string layout_error(std::string_view doc, Width width, double tolerance = 0
     const double canvas_h = std::stod(detail::attribute(tag, "height", "0"));
     const auto boxes = text_boxes(doc, width);
     const auto describe = [](const text_box &b) {
-        return "'" + b.text + "' [" + std::to_string(b.left) + ", " + std::to_string(b.right) + "] x [" +
-               std::to_string(b.top) + ", " + std::to_string(b.bottom) + "]";
+        return "'" + b.text + "' [" + std::to_string(b.left) + ", " + std::to_string(b.right) +
+               "] x [" + std::to_string(b.top) + ", " + std::to_string(b.bottom) + "]";
     };
     for (const text_box &b : boxes) {
         if (b.text.rfind("unsupported transform", 0) == 0) { return b.text; }
-        if (b.left < -tolerance || b.top < -tolerance || b.right > canvas_w + tolerance || b.bottom > canvas_h + tolerance) {
-            return describe(b) + " leaves the " + std::to_string(canvas_w) + " x " + std::to_string(canvas_h) + " canvas";
+        if (b.left < -tolerance || b.top < -tolerance || b.right > canvas_w + tolerance ||
+            b.bottom > canvas_h + tolerance) {
+            return describe(b) + " leaves the " + std::to_string(canvas_w) + " x " +
+                   std::to_string(canvas_h) + " canvas";
         }
     }
     for (std::size_t a = 0; a < boxes.size(); ++a) {

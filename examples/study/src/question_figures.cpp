@@ -8,8 +8,8 @@
 
 #include <fmt/core.h>
 
-#include "pathfinder/stats/proportion.hpp"
 #include "figures.hpp"
+#include "pathfinder/stats/proportion.hpp"
 #include "svg/line_chart.hpp"
 
 namespace pathfinder::experiment {
@@ -48,13 +48,16 @@ svg::line_chart fraction_panel(std::string title, std::string y_label) {
 /// The convergence figure of reward model `k`: greedy success and excess of the periodic checks
 /// against the episodes trained (largest budget), one line per map size; a size's curve ends at
 /// the first check by which every run had stopped.
-void convergence_figure(const std::filesystem::path &dir, const study_data &d, const study_findings &f,
-                        const std::vector<std::string> &sizes, std::size_t k, std::uint64_t budget,
-                        std::vector<figure_file> &files) {
+void convergence_figure(const std::filesystem::path &dir, const study_data &d,
+                        const study_findings &f, const std::vector<std::string> &sizes,
+                        std::size_t k, std::uint64_t budget, std::vector<figure_file> &files) {
     const auto &model = d.settings.reward_models[k];
     svg::line_panels fig = two_panels(fmt::format(
-        "Convergence, {} rewards, {} episodes: greedy checks per map size (95 % CI over maps)", model.name, budget));
-    svg::line_chart success = fraction_panel("(a) greedy success", "greedy success (fraction of runs)"), excess;
+        "Convergence, {} rewards, {} episodes: greedy checks per map size (95 % CI over maps)",
+        model.name, budget));
+    svg::line_chart success =
+                        fraction_panel("(a) greedy success", "greedy success (fraction of runs)"),
+                    excess;
     excess.title = "(b) excess over A* of the successful checks";
     excess.y_label = "steps / optimum - 1";
     excess.references.push_back({"A* optimum (0)", 0.0});
@@ -67,13 +70,15 @@ void convergence_figure(const std::filesystem::path &dir, const study_data &d, c
         svg::series a, b;
         a.label = b.label = sizes[z];
         for (const auto &v : f.convergence) {
-            if (v.key.rewards != k || v.key.episodes != budget || v.key.size != sizes[z]) { continue; }
+            if (v.key.rewards != k || v.key.episodes != budget || v.key.size != sizes[z]) {
+                continue;
+            }
             const auto x = static_cast<double>(v.episode);
             add_point(a, x, v.success.value);
             add_point(b, x, v.excess.value);
-            rows.push_back({static_cast<double>(z), x, v.success.value.mean, v.success.value.low, v.success.value.high,
-                            static_cast<double>(v.stopped), v.excess.value.mean, v.excess.value.low,
-                            v.excess.value.high});
+            rows.push_back({static_cast<double>(z), x, v.success.value.mean, v.success.value.low,
+                            v.success.value.high, static_cast<double>(v.stopped),
+                            v.excess.value.mean, v.excess.value.low, v.excess.value.high});
             if (v.runs > 0 && v.stopped == v.runs) {
                 // Every run had stopped: later checks only carry their last state forward.
                 if (v.episode < budget) { a.stopped_at = b.stopped_at = x; }
@@ -84,27 +89,36 @@ void convergence_figure(const std::filesystem::path &dir, const study_data &d, c
         excess.lines.push_back(std::move(b));
     }
     fig.panels = {std::move(success), std::move(excess)};
-    fig.caption = "Each check is a greedy rollout without learning every K episodes; a run stopped by the greedy rule "
-                  "keeps its last check. A curve ends (cross) at the first check by which every run of that size had "
+    fig.caption = "Each check is a greedy rollout without learning every K episodes; a run stopped "
+                  "by the greedy rule "
+                  "keeps its last check. A curve ends (cross) at the first check by which every "
+                  "run of that size had "
                   "stopped early." +
-                  std::string{sizes.size() > svg::max_series_per_panel ? " Only the first four map sizes are drawn." : ""};
+                  std::string{sizes.size() > svg::max_series_per_panel
+                                  ? " Only the first four map sizes are drawn."
+                                  : ""};
     const std::string stem = "convergence_" + model.name;
     detail::write_figure(dir, stem, svg::render(fig),
-                         {"series", "episode", "mean", "ci_low", "ci_high", "stopped", "excess", "excess_low", "excess_high"},
+                         {"series", "episode", "mean", "ci_low", "ci_high", "stopped", "excess",
+                          "excess_low", "excess_high"},
                          rows);
-    files.push_back({"figures/" + stem + ".svg",
-                     fmt::format("greedy success and excess over A* of the periodic checks against episodes trained "
-                                 "({} rewards, {} episodes), 95 % CI over maps; curves end where every run had stopped",
-                                 model.name, budget)});
+    files.push_back(
+        {"figures/" + stem + ".svg",
+         fmt::format(
+             "greedy success and excess over A* of the periodic checks against episodes trained "
+             "({} rewards, {} episodes), 95 % CI over maps; curves end where every run had stopped",
+             model.name, budget)});
 }
 
 /// The sample-complexity figure of reward model `k`: episodes to a greedy optimal path against
 /// the budget, one line per map size.
-void sample_complexity_figure(const std::filesystem::path &dir, const study_data &d, const study_findings &f,
-                              const std::vector<std::string> &sizes, std::size_t k, std::vector<figure_file> &files) {
+void sample_complexity_figure(const std::filesystem::path &dir, const study_data &d,
+                              const study_findings &f, const std::vector<std::string> &sizes,
+                              std::size_t k, std::vector<figure_file> &files) {
     const auto &model = d.settings.reward_models[k];
     svg::line_chart sc;
-    sc.title = fmt::format("Sample complexity, {} rewards: episodes to a greedy optimal path", model.name);
+    sc.title =
+        fmt::format("Sample complexity, {} rewards: episodes to a greedy optimal path", model.name);
     sc.x_label = "training budget (episodes)";
     sc.y_label = "episodes to optimal";
     sc.log_x = true;
@@ -118,25 +132,31 @@ void sample_complexity_figure(const std::filesystem::path &dir, const study_data
             add_point(line, static_cast<double>(r.key.episodes), r.to_optimal.value);
             censored += r.to_optimal_censored;
             runs += r.runs;
-            rows.push_back({static_cast<double>(z), static_cast<double>(r.key.episodes), r.to_optimal.value.mean,
-                            r.to_optimal.value.low, r.to_optimal.value.high, static_cast<double>(r.to_optimal_censored)});
+            rows.push_back({static_cast<double>(z), static_cast<double>(r.key.episodes),
+                            r.to_optimal.value.mean, r.to_optimal.value.low,
+                            r.to_optimal.value.high, static_cast<double>(r.to_optimal_censored)});
         }
         sc.lines.push_back(std::move(line));
     }
-    sc.caption = fmt::format("Mean over maps with 95 % CI. Censored at the budget: {} of {} runs never had an optimal "
-                             "greedy path at a check and count with the episodes they trained.",
-                             censored, runs);
+    sc.caption = fmt::format(
+        "Mean over maps with 95 % CI. Censored at the budget: {} of {} runs never had an optimal "
+        "greedy path at a check and count with the episodes they trained.",
+        censored, runs);
     const std::string stem = "sample_complexity_" + model.name;
-    detail::write_figure(dir, stem, svg::render(sc), {"series", "budget", "mean", "ci_low", "ci_high", "censored"}, rows);
-    files.push_back({"figures/" + stem + ".svg",
-                     fmt::format("episodes to a greedy optimal path per map size ({} rewards), 95 % CI over maps; "
-                                 "censored runs count with the episodes they trained",
-                                 model.name)});
+    detail::write_figure(dir, stem, svg::render(sc),
+                         {"series", "budget", "mean", "ci_low", "ci_high", "censored"}, rows);
+    files.push_back(
+        {"figures/" + stem + ".svg",
+         fmt::format(
+             "episodes to a greedy optimal path per map size ({} rewards), 95 % CI over maps; "
+             "censored runs count with the episodes they trained",
+             model.name)});
 }
 
 /// Robustness: success (Wilson) and steps of successful executions over the optimum (CI over
 /// maps) against slip, one line per policy, the A* optimum as a reference line.
-void robustness_figures(const std::filesystem::path &dir, const study_data &d, const std::vector<robustness_row> &robust,
+void robustness_figures(const std::filesystem::path &dir, const study_data &d,
+                        const std::vector<robustness_row> &robust,
                         std::vector<figure_file> &files) {
     svg::line_chart success, steps;
     success.title = "Robustness: success under slip per policy (Wilson 95 %, all maps)";
@@ -159,7 +179,9 @@ void robustness_figures(const std::filesystem::path &dir, const study_data &d, c
                 if (r.policy != p || r.slip != slip) { continue; }
                 n += r.runs;
                 good += r.successes;
-                if (!std::isnan(r.mean_steps)) { ratios.push_back(r.mean_steps / d.maps[r.map].optimal_steps()); }
+                if (!std::isnan(r.mean_steps)) {
+                    ratios.push_back(r.mean_steps / d.maps[r.map].optimal_steps());
+                }
             }
             if (n == 0) { continue; }
             const auto w = stats::wilson_interval(good, n);
@@ -168,37 +190,43 @@ void robustness_figures(const std::filesystem::path &dir, const study_data &d, c
             if (!ratios.empty()) {
                 const over_maps ratio = mean_over_maps(ratios);
                 add_point(b, slip, ratio.value);
-                rows_steps.push_back({static_cast<double>(p), slip, ratio.value.mean, ratio.value.low, ratio.value.high,
+                rows_steps.push_back({static_cast<double>(p), slip, ratio.value.mean,
+                                      ratio.value.low, ratio.value.high,
                                       static_cast<double>(ratio.maps)});
             }
         }
         success.lines.push_back(std::move(a));
         steps.lines.push_back(std::move(b));
     }
-    detail::write_figure(dir, "robustness_success", svg::render(success), {"policy", "slip", "rate", "ci_low", "ci_high"},
-                         rows_success);
-    files.push_back({"figures/robustness_success.svg",
-                     "success under slip of the learned policy, A* open loop, A* replanning and the VI optimum"});
-    detail::write_figure(dir, "robustness_steps", svg::render(steps), {"policy", "slip", "ratio", "ci_low", "ci_high", "maps"},
-                         rows_steps);
-    files.push_back({"figures/robustness_steps.svg",
-                     "mean steps of successful executions relative to the A* optimum, 95 % CI over maps (reference line at 1)"});
+    detail::write_figure(dir, "robustness_success", svg::render(success),
+                         {"policy", "slip", "rate", "ci_low", "ci_high"}, rows_success);
+    files.push_back(
+        {"figures/robustness_success.svg", "success under slip of the learned policy, A* open "
+                                           "loop, A* replanning and the VI optimum"});
+    detail::write_figure(dir, "robustness_steps", svg::render(steps),
+                         {"policy", "slip", "ratio", "ci_low", "ci_high", "maps"}, rows_steps);
+    files.push_back(
+        {"figures/robustness_steps.svg", "mean steps of successful executions relative to the A* "
+                                         "optimum, 95 % CI over maps (reference line at 1)"});
 }
 
 /// Adaptation: per map size and change, (a) how often the learned policy as it is still reaches
 /// the goal on the changed map (Wilson, against A*'s replanning, which always does) and (b) the
 /// fine-tuning episodes to a greedy success and to a greedy optimal path (95 % CI over maps,
 /// against A*'s 0).
-void adaptation_figure(const std::filesystem::path &dir, const study_data &d, const std::vector<adaptation_row> &adapted,
+void adaptation_figure(const std::filesystem::path &dir, const study_data &d,
+                       const std::vector<adaptation_row> &adapted,
                        std::vector<figure_file> &files) {
     std::vector<std::int32_t> widths;
     for (const adaptation_row &r : adapted) {
         const std::int32_t w = d.maps[r.map].cells.width();
-        if (r.found && std::find(widths.begin(), widths.end(), w) == widths.end()) { widths.push_back(w); }
+        if (r.found && std::find(widths.begin(), widths.end(), w) == widths.end()) {
+            widths.push_back(w);
+        }
     }
     std::sort(widths.begin(), widths.end());
-    svg::line_panels fig =
-        two_panels("Adaptation to a changed map: the learned policy as it is and after fine-tuning, against A* replanning");
+    svg::line_panels fig = two_panels("Adaptation to a changed map: the learned policy as it is "
+                                      "and after fine-tuning, against A* replanning");
     svg::line_chart as_is = fraction_panel("(a) learned policy as it is: greedy success",
                                            "success on the changed map (Wilson 95 %)"),
                     tuning;
@@ -206,7 +234,9 @@ void adaptation_figure(const std::filesystem::path &dir, const study_data &d, co
     tuning.title = "(b) fine-tuning episodes (95 % CI over maps)";
     tuning.y_label = "episodes of fine-tuning";
     tuning.references.push_back({"A* replanning (0 episodes)", 0.0});
-    for (svg::line_chart *c : {&as_is, &tuning}) { c->x_label = "map width (cells)"; }
+    for (svg::line_chart *c : {&as_is, &tuning}) {
+        c->x_label = "map width (cells)";
+    }
     std::vector<std::vector<double>> rows;
     std::size_t censored = 0, changed = 0;
     for (std::size_t k = 0; k < std::size(adaptation_changes); ++k) {
@@ -233,43 +263,50 @@ void adaptation_figure(const std::filesystem::path &dir, const study_data &d, co
             add_point(success, w, mean_interval{wi.estimate, wi.low, wi.high});
             add_point(to_success, w, a.value);
             add_point(to_optimal, w, b.value);
-            rows.push_back({static_cast<double>(k), static_cast<double>(w), static_cast<double>(n), wi.estimate, wi.low,
-                            wi.high, a.value.mean, a.value.low, a.value.high, b.value.mean, b.value.low, b.value.high,
-                            static_cast<double>(cut)});
+            rows.push_back({static_cast<double>(k), static_cast<double>(w), static_cast<double>(n),
+                            wi.estimate, wi.low, wi.high, a.value.mean, a.value.low, a.value.high,
+                            b.value.mean, b.value.low, b.value.high, static_cast<double>(cut)});
         }
         as_is.lines.push_back(std::move(success));
         tuning.lines.push_back(std::move(to_success));
         tuning.lines.push_back(std::move(to_optimal));
     }
     fig.panels = {std::move(as_is), std::move(tuning)};
-    fig.caption = fmt::format("block_corridor blocks a cell of the optimal corridor where a path remains; open_shortcut "
-                              "opens the wall that shortens the optimum most. Fine-tuning: epsilon 0.1, episodes at the "
-                              "greedy checks' resolution; {} of {} changed maps never became optimal again within the "
-                              "budget and count with the episodes they ran.",
-                              censored, changed);
+    fig.caption = fmt::format(
+        "block_corridor blocks a cell of the optimal corridor where a path remains; open_shortcut "
+        "opens the wall that shortens the optimum most. Fine-tuning: epsilon 0.1, episodes at the "
+        "greedy checks' resolution; {} of {} changed maps never became optimal again within the "
+        "budget and count with the episodes they ran.",
+        censored, changed);
     detail::write_figure(dir, "adaptation", svg::render(fig),
-                         {"change", "width", "maps", "as_is_success", "wilson_low", "wilson_high", "to_success",
-                          "to_success_low", "to_success_high", "to_optimal", "to_optimal_low", "to_optimal_high",
-                          "to_optimal_censored"},
+                         {"change", "width", "maps", "as_is_success", "wilson_low", "wilson_high",
+                          "to_success", "to_success_low", "to_success_high", "to_optimal",
+                          "to_optimal_low", "to_optimal_high", "to_optimal_censored"},
                          rows);
     files.push_back({"figures/adaptation.svg",
-                     "adaptation to a changed map per map width: the learned policy's greedy success as it is (Wilson) "
-                     "and the fine-tuning episodes to success and to optimal (95 % CI over maps), against A* replanning"});
+                     "adaptation to a changed map per map width: the learned policy's greedy "
+                     "success as it is (Wilson) "
+                     "and the fine-tuning episodes to success and to optimal (95 % CI over maps), "
+                     "against A* replanning"});
 }
 
 } // namespace
 
-std::vector<figure_file> write_question_figures(const std::filesystem::path &out_dir, const study_data &d,
-                                                const study_findings &f, const std::vector<robustness_row> &robust,
+std::vector<figure_file> write_question_figures(const std::filesystem::path &out_dir,
+                                                const study_data &d, const study_findings &f,
+                                                const std::vector<robustness_row> &robust,
                                                 const std::vector<adaptation_row> &adapted) {
     const std::filesystem::path dir = out_dir / "figures";
     std::filesystem::create_directories(dir);
     std::vector<figure_file> files;
     if (d.settings.episodes.empty()) { return files; }
-    const std::uint64_t budget = *std::max_element(d.settings.episodes.begin(), d.settings.episodes.end());
+    const std::uint64_t budget =
+        *std::max_element(d.settings.episodes.begin(), d.settings.episodes.end());
     std::vector<std::string> sizes;
     for (const auto &r : f.complexity) {
-        if (std::find(sizes.begin(), sizes.end(), r.key.size) == sizes.end()) { sizes.push_back(r.key.size); }
+        if (std::find(sizes.begin(), sizes.end(), r.key.size) == sizes.end()) {
+            sizes.push_back(r.key.size);
+        }
     }
     for (std::size_t k = 0; k < d.settings.reward_models.size(); ++k) {
         convergence_figure(dir, d, f, sizes, k, budget, files);

@@ -23,8 +23,9 @@ namespace pathfinder::experiment {
 /// model), figures/robustness_success.svg, figures/robustness_steps.svg and, when `adapted` has
 /// rows, figures/adaptation.svg (each with a .dat beside it) into out_dir and returns them for
 /// report.md.
-std::vector<figure_file> write_question_figures(const std::filesystem::path &out_dir, const study_data &d,
-                                                const study_findings &f, const std::vector<robustness_row> &robust,
+std::vector<figure_file> write_question_figures(const std::filesystem::path &out_dir,
+                                                const study_data &d, const study_findings &f,
+                                                const std::vector<robustness_row> &robust,
                                                 const std::vector<adaptation_row> &adapted = {});
 
 } // namespace pathfinder::experiment

@@ -15,10 +15,10 @@ namespace pathfinder::experiment::svg {
 
 /// An axis: the range it spans and where its labelled ticks go.
 struct axis_scale {
-    double low{0};              ///< Value at the start of the axis.
-    double high{1};             ///< Value at the end of the axis.
+    double low{0};               ///< Value at the start of the axis.
+    double high{1};              ///< Value at the end of the axis.
     std::vector<double> ticks{}; ///< Tick values, ascending, all within [low, high].
-    bool log{false};            ///< True for a base-10 logarithmic axis.
+    bool log{false};             ///< True for a base-10 logarithmic axis.
 };
 
 namespace detail {
@@ -26,7 +26,9 @@ namespace detail {
 /// 10^k, exact for |k| <= 22.
 [[nodiscard]] inline double power_of_ten(int k) noexcept {
     double p = 1;
-    for (int i = 0; i < (k < 0 ? -k : k); ++i) { p *= 10; }
+    for (int i = 0; i < (k < 0 ? -k : k); ++i) {
+        p *= 10;
+    }
     return k < 0 ? 1 / p : p;
 }
 
@@ -78,7 +80,9 @@ namespace detail {
     const double first = std::floor(low / step + 1e-9);
     const double last = std::ceil(high / step - 1e-9);
     axis_scale scale;
-    for (double i = first; i <= last; i += 1) { scale.ticks.push_back(detail::scaled(i * mantissa, k)); }
+    for (double i = first; i <= last; i += 1) {
+        scale.ticks.push_back(detail::scaled(i * mantissa, k));
+    }
     scale.low = scale.ticks.front();
     scale.high = scale.ticks.back();
     return scale;
@@ -142,7 +146,9 @@ namespace detail {
         const int every = (k1 - k0 + 9) / 10;
         lo = detail::scaled(1, k0);
         hi = detail::scaled(1, k1);
-        for (int k = k0; k <= k1; k += every) { scale.ticks.push_back(detail::scaled(1, k)); }
+        for (int k = k0; k <= k1; k += every) {
+            scale.ticks.push_back(detail::scaled(1, k));
+        }
     }
     scale.low = lo;
     scale.high = hi;
@@ -178,7 +184,9 @@ struct plot_area {
         return top + height * (1 - std::clamp(fraction(y, v), -10.0, 11.0));
     }
     /// True when `v` can be placed on the horizontal axis.
-    [[nodiscard]] bool x_ok(double v) const noexcept { return std::isfinite(v) && (!x.log || v > 0); }
+    [[nodiscard]] bool x_ok(double v) const noexcept {
+        return std::isfinite(v) && (!x.log || v > 0);
+    }
 };
 
 /// Size of tick labels.
@@ -189,7 +197,9 @@ inline constexpr double axis_label_size = 13;
 /// Widest tick label of `scale`, in pixels at tick_size.
 [[nodiscard]] inline double widest_tick_label(const axis_scale &scale) {
     double widest = 0;
-    for (const double t : scale.ticks) { widest = std::max(widest, text_width(label_number(t), tick_size)); }
+    for (const double t : scale.ticks) {
+        widest = std::max(widest, text_width(label_number(t), tick_size));
+    }
     return widest;
 }
 
@@ -202,7 +212,8 @@ inline constexpr double axis_label_size = 13;
 /// Every how many ticks a label goes so that neighbouring labels keep `gap` pixels between them:
 /// `extent(t)` is a label's extent along the axis and `at(t)` its centre.
 template<typename Extent, typename At>
-[[nodiscard]] std::size_t label_stride(const std::vector<double> &ticks, Extent extent, At at, double gap) {
+[[nodiscard]] std::size_t label_stride(const std::vector<double> &ticks, Extent extent, At at,
+                                       double gap) {
     for (std::size_t stride = 1; stride < ticks.size(); ++stride) {
         bool clear = true;
         for (std::size_t i = stride; i < ticks.size() && clear; i += stride) {
@@ -219,8 +230,8 @@ template<typename Extent, typename At>
 /// that would touch their neighbours are thinned to every second, third... tick; the axis labels
 /// are shortened with "..." to the plot's width and height. `y_label_x` is where the rotated
 /// vertical label's baseline goes.
-inline void axes(std::string &out, const plot_area &area, std::string_view x_label, std::string_view y_label,
-                 bool x_ticks, double y_label_x) {
+inline void axes(std::string &out, const plot_area &area, std::string_view x_label,
+                 std::string_view y_label, bool x_ticks, double y_label_x) {
     const double bottom = area.top + area.height;
     const double right = area.left + area.width;
     out += "<g class=\"grid\" stroke=\"#e6e6e6\" stroke-width=\"1\">\n";
@@ -266,21 +277,24 @@ inline void axes(std::string &out, const plot_area &area, std::string_view x_lab
         }
     }
     out += "</g>\n";
-    if (const std::string fitted = fit_text(x_label, axis_label_size, area.width); !fitted.empty()) {
+    if (const std::string fitted = fit_text(x_label, axis_label_size, area.width);
+        !fitted.empty()) {
         text(out, area.left + area.width / 2, bottom + 38, fitted,
              "class=\"x-label\" font-size=\"13\" text-anchor=\"middle\"");
     }
-    if (const std::string fitted = fit_text(y_label, axis_label_size, area.height); !fitted.empty()) {
+    if (const std::string fitted = fit_text(y_label, axis_label_size, area.height);
+        !fitted.empty()) {
         const double y = area.top + area.height / 2;
         out += "<text class=\"y-label\" x=\"0\" y=\"0\" font-size=\"13\" text-anchor=\"middle\" "
-               "transform=\"translate(" + px(y_label_x) + " " + px(y) + ") rotate(-90)\">" +
-               escape(fitted) + "</text>\n";
+               "transform=\"translate(" +
+               px(y_label_x) + " " + px(y) + ") rotate(-90)\">" + escape(fitted) + "</text>\n";
     }
 }
 
 /// Left margin of a plot whose vertical axis is `y` (tick labels and, if any, the rotated axis
 /// label), and where that label's baseline goes: `margin` pixels from the edge `x0`.
-[[nodiscard]] inline double axis_left(const axis_scale &y, bool has_y_label, double x0, double &y_label_x) {
+[[nodiscard]] inline double axis_left(const axis_scale &y, bool has_y_label, double x0,
+                                      double &y_label_x) {
     const double label = has_y_label ? axis_label_size * (font_ascent + font_descent) + 6 : 0;
     y_label_x = x0 + 10 + axis_label_size * font_ascent;
     return x0 + 10 + label + widest_tick_label(y) + 10;

@@ -32,14 +32,14 @@ struct box_plot {
 
 /// What a box shows for one sample.
 struct box_summary {
-    std::size_t count{0};                        ///< Number of finite values.
-    double q1{std::nan("")};                     ///< First quartile (R type 7).
-    double median{std::nan("")};                 ///< Median.
-    double q3{std::nan("")};                     ///< Third quartile (R type 7).
-    double low_whisker{std::nan("")};            ///< Smallest value >= q1 - 1.5 IQR.
-    double high_whisker{std::nan("")};           ///< Largest value <= q3 + 1.5 IQR.
-    double mean{std::nan("")};                   ///< Arithmetic mean.
-    std::vector<double> outliers{};              ///< Values beyond the whiskers, ascending.
+    std::size_t count{0};              ///< Number of finite values.
+    double q1{std::nan("")};           ///< First quartile (R type 7).
+    double median{std::nan("")};       ///< Median.
+    double q3{std::nan("")};           ///< Third quartile (R type 7).
+    double low_whisker{std::nan("")};  ///< Smallest value >= q1 - 1.5 IQR.
+    double high_whisker{std::nan("")}; ///< Largest value <= q3 + 1.5 IQR.
+    double mean{std::nan("")};         ///< Arithmetic mean.
+    std::vector<double> outliers{};    ///< Values beyond the whiskers, ascending.
 };
 
 /// Quantile `p` in [0, 1] of ascending `sorted` by R's type 7: h = (n - 1) p, linear between
@@ -54,8 +54,9 @@ struct box_summary {
 
 /// The box of `values` (non-finite values are dropped); all NaN when none is left.
 [[nodiscard]] inline box_summary summarize(std::vector<double> values) {
-    values.erase(std::remove_if(values.begin(), values.end(), [](double v) { return !std::isfinite(v); }),
-                 values.end());
+    values.erase(
+        std::remove_if(values.begin(), values.end(), [](double v) { return !std::isfinite(v); }),
+        values.end());
     std::sort(values.begin(), values.end());
     box_summary s;
     s.count = values.size();
@@ -110,8 +111,8 @@ inline constexpr double group_label_line = 15;
 /// label fits its slot, else on two lines when that makes every one fit, else rotated and at most
 /// `max_rotated` pixels long (shortened with "..."), every second, third... one when the slots
 /// are narrower than a line of text.
-[[nodiscard]] inline group_labels layout_group_labels(const std::vector<box_group> &groups, double slot,
-                                                      double max_rotated) {
+[[nodiscard]] inline group_labels layout_group_labels(const std::vector<box_group> &groups,
+                                                      double slot, double max_rotated) {
     group_labels out;
     const double room = slot - 6;
     bool one_line = true, two_lines = true;
@@ -119,7 +120,9 @@ inline constexpr double group_label_line = 15;
         one_line = one_line && text_width(g.label, group_label_size) <= room;
         const auto wrapped = wrap_text(g.label, group_label_size, room, 2);
         std::string joined;
-        for (const auto &l : wrapped) { joined += (joined.empty() ? "" : " ") + l; }
+        for (const auto &l : wrapped) {
+            joined += (joined.empty() ? "" : " ") + l;
+        }
         std::string words;
         for (std::size_t i = 0; i < g.label.size();) {
             const std::size_t space = std::min(g.label.find(' ', i), g.label.size());
@@ -131,7 +134,8 @@ inline constexpr double group_label_line = 15;
     if (one_line || two_lines) {
         std::size_t most = 0;
         for (const box_group &g : groups) {
-            out.lines.push_back(one_line ? std::vector<std::string>{g.label} : wrap_text(g.label, group_label_size, room, 2));
+            out.lines.push_back(one_line ? std::vector<std::string>{g.label}
+                                         : wrap_text(g.label, group_label_size, room, 2));
             most = std::max(most, out.lines.back().size());
         }
         out.height = 10 + group_label_line * static_cast<double>(most);
@@ -139,7 +143,8 @@ inline constexpr double group_label_line = 15;
     }
     out.rotated = true;
     const double line_height = group_label_size * (font_ascent + font_descent) + 3;
-    const std::size_t stride = slot >= line_height ? 1 : static_cast<std::size_t>(std::ceil(line_height / slot));
+    const std::size_t stride =
+        slot >= line_height ? 1 : static_cast<std::size_t>(std::ceil(line_height / slot));
     double longest = 0;
     for (std::size_t i = 0; i < groups.size(); ++i) {
         if (i % stride != 0) {
@@ -160,8 +165,8 @@ struct key_entry {
 };
 
 /// Where each key entry goes when they flow in rows `width` pixels wide from `x0`.
-[[nodiscard]] inline std::vector<std::pair<double, std::size_t>> key_layout(const std::vector<key_entry> &entries,
-                                                                             double x0, double width) {
+[[nodiscard]] inline std::vector<std::pair<double, std::size_t>>
+key_layout(const std::vector<key_entry> &entries, double x0, double width) {
     std::vector<std::pair<double, std::size_t>> at;
     double x = x0;
     std::size_t row = 0;
@@ -203,12 +208,17 @@ struct key_entry {
     double y_label_x = 0;
     area.left = axis_left(area.y, !plot.y_label.empty(), 0, y_label_x);
     area.width = std::max(40.0, width - area.left - 16);
-    const double slot = plot.groups.empty() ? area.width : area.width / static_cast<double>(plot.groups.size());
+    const double slot =
+        plot.groups.empty() ? area.width : area.width / static_cast<double>(plot.groups.size());
 
-    const std::vector<key_entry> key{{0, "quartiles (R type 7), median"}, {1, "whiskers: 1.5 IQR"}, {2, "mean"}, {3, "outliers"}};
+    const std::vector<key_entry> key{{0, "quartiles (R type 7), median"},
+                                     {1, "whiskers: 1.5 IQR"},
+                                     {2, "mean"},
+                                     {3, "outliers"}};
     const auto key_at = key_layout(key, area.left, width - area.left - 12);
     const double key_rows = static_cast<double>(key_at.back().second + 1);
-    const group_labels labels = layout_group_labels(plot.groups, slot, std::max(40.0, (height - area.top) * 0.3));
+    const group_labels labels =
+        layout_group_labels(plot.groups, slot, std::max(40.0, (height - area.top) * 0.3));
     const double chrome = labels.height + key_rows * 16 + 12;
     height = std::max(height, static_cast<int>(std::ceil(area.top + 80 + chrome)));
     area.height = height - area.top - chrome;
@@ -226,33 +236,43 @@ struct key_entry {
         const auto &label = labels.lines[i];
         if (labels.rotated && !label.empty()) {
             const double tx = x + (font_ascent - font_descent) * group_label_size / 2;
-            out += "<text class=\"group-label\" x=\"0\" y=\"0\" font-size=\"12\" text-anchor=\"end\" transform=\"translate(" +
-                   px(tx) + " " + px(bottom + 10) + ") rotate(-90)\">" + escape(label.front()) + "</text>\n";
+            out += "<text class=\"group-label\" x=\"0\" y=\"0\" font-size=\"12\" "
+                   "text-anchor=\"end\" transform=\"translate(" +
+                   px(tx) + " " + px(bottom + 10) + ") rotate(-90)\">" + escape(label.front()) +
+                   "</text>\n";
         } else {
             for (std::size_t l = 0; l < label.size(); ++l) {
-                text(out, x, bottom + 6 + group_label_size * font_ascent + group_label_line * static_cast<double>(l), label[l],
-                     "class=\"group-label\" font-size=\"12\" text-anchor=\"middle\"");
+                text(out, x,
+                     bottom + 6 + group_label_size * font_ascent +
+                         group_label_line * static_cast<double>(l),
+                     label[l], "class=\"group-label\" font-size=\"12\" text-anchor=\"middle\"");
             }
         }
         line(out, x, bottom, x, bottom + 5, "stroke=\"#000000\"");
         if (b.count == 0) {
-            text(out, x, area.top + area.height / 2, fit_text("no data", 12, slot - 2), "class=\"no-data\" fill=\"#666666\" text-anchor=\"middle\"");
+            text(out, x, area.top + area.height / 2, fit_text("no data", 12, slot - 2),
+                 "class=\"no-data\" fill=\"#666666\" text-anchor=\"middle\"");
             continue;
         }
         out += "<g class=\"box\" stroke=\"#000000\" stroke-width=\"1.2\">\n";
         const double cap = box_width * 0.5;
         line(out, x, area.map_y(b.low_whisker), x, area.map_y(b.q1), "class=\"whisker\"");
         line(out, x, area.map_y(b.q3), x, area.map_y(b.high_whisker), "class=\"whisker\"");
-        line(out, x - cap / 2, area.map_y(b.low_whisker), x + cap / 2, area.map_y(b.low_whisker), "class=\"cap\"");
-        line(out, x - cap / 2, area.map_y(b.high_whisker), x + cap / 2, area.map_y(b.high_whisker), "class=\"cap\"");
-        rect(out, x - box_width / 2, area.map_y(b.q3), box_width, area.map_y(b.q1) - area.map_y(b.q3),
+        line(out, x - cap / 2, area.map_y(b.low_whisker), x + cap / 2, area.map_y(b.low_whisker),
+             "class=\"cap\"");
+        line(out, x - cap / 2, area.map_y(b.high_whisker), x + cap / 2, area.map_y(b.high_whisker),
+             "class=\"cap\"");
+        rect(out, x - box_width / 2, area.map_y(b.q3), box_width,
+             area.map_y(b.q1) - area.map_y(b.q3),
              "class=\"quartiles\" fill=\"" + colour + "\" fill-opacity=\"0.35\"");
         line(out, x - box_width / 2, area.map_y(b.median), x + box_width / 2, area.map_y(b.median),
              "class=\"median\" stroke-width=\"2.5\"");
-        out += "<path class=\"mean\" d=\"" + diamond(x, area.map_y(b.mean), std::min(4.5, slot * 0.3)) +
+        out += "<path class=\"mean\" d=\"" +
+               diamond(x, area.map_y(b.mean), std::min(4.5, slot * 0.3)) +
                "\" fill=\"#ffffff\"/>\n";
         for (const double v : b.outliers) {
-            circle(out, x, area.map_y(v), 2.5, "class=\"outlier\" fill=\"none\" stroke=\"" + colour + "\"");
+            circle(out, x, area.map_y(v), 2.5,
+                   "class=\"outlier\" fill=\"none\" stroke=\"" + colour + "\"");
         }
         out += "</g>\n";
     }
@@ -265,13 +285,19 @@ struct key_entry {
         const double x = key_at[k].first;
         const double y = key_top + 12 + 16 * static_cast<double>(key_at[k].second);
         switch (key[k].mark) {
-        case 0: rect(out, x, y - 8, 14, 10, "fill=\"#bbbbbb\" stroke=\"#000000\""); break;
+        case 0:
+            rect(out, x, y - 8, 14, 10, "fill=\"#bbbbbb\" stroke=\"#000000\"");
+            break;
         case 1:
             line(out, x + 7, y - 9, x + 7, y + 1, "stroke=\"#000000\"");
             line(out, x + 3, y - 9, x + 11, y - 9, "stroke=\"#000000\"");
             break;
-        case 2: out += "<path d=\"" + diamond(x + 7, y - 4, 4.5) + "\" fill=\"#ffffff\" stroke=\"#000000\"/>\n"; break;
-        default: circle(out, x + 7, y - 4, 2.5, "fill=\"none\" stroke=\"#000000\"");
+        case 2:
+            out += "<path d=\"" + diamond(x + 7, y - 4, 4.5) +
+                   "\" fill=\"#ffffff\" stroke=\"#000000\"/>\n";
+            break;
+        default:
+            circle(out, x + 7, y - 4, 2.5, "fill=\"none\" stroke=\"#000000\"");
         }
         text(out, x + 20, y, key[k].text);
     }

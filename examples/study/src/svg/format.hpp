@@ -25,7 +25,8 @@ inline constexpr std::array<std::string_view, 8> okabe_ito{
 /// The font the figures ask for first and whose metrics lay them out. Bitstream Vera Sans has the
 /// same metrics; Verdana is as wide; a fallback sans-serif such as Arial or Helvetica is narrower,
 /// so text that fits in DejaVu Sans fits there too.
-inline constexpr std::string_view font_family = "DejaVu Sans, Bitstream Vera Sans, Verdana, sans-serif";
+inline constexpr std::string_view font_family =
+    "DejaVu Sans, Bitstream Vera Sans, Verdana, sans-serif";
 
 /// Height above the baseline of the tallest ASCII glyphs (ascenders, accents aside), in em.
 inline constexpr double font_ascent = 0.76;
@@ -40,22 +41,22 @@ inline constexpr double font_units_per_em = 2048;
 /// Advance widths of printable ASCII (U+0020 space to U+007E tilde) in DejaVu Sans Book 2.37, in
 /// 1/2048 em, as its hmtx table gives them (read with the cmap from DejaVuSans.ttf).
 inline constexpr std::uint16_t dejavu_sans_advance[95] = {
-    651, 821, 942, 1716, 1303, 1946, 1597, 563, 799, 799, 1024, 1716, 651, 739, 651, 690,
-    1303, 1303, 1303, 1303, 1303, 1303, 1303, 1303, 1303, 1303, 690, 690, 1716, 1716, 1716, 1087,
-    2048, 1401, 1405, 1430, 1577, 1294, 1178, 1587, 1540, 604, 604, 1343, 1141, 1767, 1532, 1612,
-    1235, 1612, 1423, 1300, 1251, 1499, 1401, 2025, 1403, 1251, 1403, 799, 690, 799, 1716, 1024,
-    1024, 1255, 1300, 1126, 1300, 1260, 721, 1300, 1298, 569, 569, 1186, 569, 1995, 1298, 1253,
-    1300, 1300, 842, 1067, 803, 1298, 1212, 1675, 1212, 1212, 1075, 1303, 690, 1303, 1716,
+    651,  821,  942,  1716, 1303, 1946, 1597, 563,  799,  799,  1024, 1716, 651,  739,  651,  690,
+    1303, 1303, 1303, 1303, 1303, 1303, 1303, 1303, 1303, 1303, 690,  690,  1716, 1716, 1716, 1087,
+    2048, 1401, 1405, 1430, 1577, 1294, 1178, 1587, 1540, 604,  604,  1343, 1141, 1767, 1532, 1612,
+    1235, 1612, 1423, 1300, 1251, 1499, 1401, 2025, 1403, 1251, 1403, 799,  690,  799,  1716, 1024,
+    1024, 1255, 1300, 1126, 1300, 1260, 721,  1300, 1298, 569,  569,  1186, 569,  1995, 1298, 1253,
+    1300, 1300, 842,  1067, 803,  1298, 1212, 1675, 1212, 1212, 1075, 1303, 690,  1303, 1716,
 };
 
 /// The same for DejaVu Sans Bold 2.37 (DejaVuSans-Bold.ttf).
 inline constexpr std::uint16_t dejavu_sans_bold_advance[95] = {
-    713, 934, 1067, 1716, 1425, 2052, 1786, 627, 936, 936, 1071, 1716, 778, 850, 778, 748,
-    1425, 1425, 1425, 1425, 1425, 1425, 1425, 1425, 1425, 1425, 819, 819, 1716, 1716, 1716, 1188,
-    2048, 1585, 1561, 1503, 1700, 1399, 1399, 1681, 1714, 762, 762, 1587, 1305, 2038, 1714, 1741,
-    1501, 1741, 1577, 1475, 1397, 1663, 1585, 2259, 1579, 1483, 1485, 936, 748, 936, 1716, 1024,
-    1024, 1382, 1466, 1214, 1466, 1389, 891, 1466, 1458, 702, 702, 1362, 702, 2134, 1458, 1407,
-    1466, 1466, 1010, 1219, 979, 1458, 1335, 1892, 1321, 1335, 1192, 1458, 748, 1458, 1716,
+    713,  934,  1067, 1716, 1425, 2052, 1786, 627,  936,  936,  1071, 1716, 778,  850,  778,  748,
+    1425, 1425, 1425, 1425, 1425, 1425, 1425, 1425, 1425, 1425, 819,  819,  1716, 1716, 1716, 1188,
+    2048, 1585, 1561, 1503, 1700, 1399, 1399, 1681, 1714, 762,  762,  1587, 1305, 2038, 1714, 1741,
+    1501, 1741, 1577, 1475, 1397, 1663, 1585, 2259, 1579, 1483, 1485, 936,  748,  936,  1716, 1024,
+    1024, 1382, 1466, 1214, 1466, 1389, 891,  1466, 1458, 702,  702,  1362, 702,  2134, 1458, 1407,
+    1466, 1466, 1010, 1219, 979,  1458, 1335, 1892, 1321, 1335, 1192, 1458, 748,  1458, 1716,
 };
 
 } // namespace detail
@@ -67,11 +68,21 @@ inline constexpr std::uint16_t dejavu_sans_bold_advance[95] = {
     out.reserve(text.size());
     for (const char c : text) {
         switch (c) {
-        case '&': out += "&amp;"; break;
-        case '<': out += "&lt;"; break;
-        case '>': out += "&gt;"; break;
-        case '"': out += "&quot;"; break;
-        case '\'': out += "&#39;"; break;
+        case '&':
+            out += "&amp;";
+            break;
+        case '<':
+            out += "&lt;";
+            break;
+        case '>':
+            out += "&gt;";
+            break;
+        case '"':
+            out += "&quot;";
+            break;
+        case '\'':
+            out += "&#39;";
+            break;
         default:
             if (static_cast<unsigned char>(c) < 0x20 && c != '\t' && c != '\n' && c != '\r') {
                 out += ' ';
@@ -90,9 +101,9 @@ namespace detail {
     char buffer[64];
     const int n = std::snprintf(buffer, sizeof buffer, format, value);
     std::string out{buffer, n > 0 ? static_cast<std::size_t>(n) : std::size_t{0}};
-    if (const std::lconv *lc = std::localeconv();
-        lc != nullptr && lc->decimal_point != nullptr && lc->decimal_point[0] != '.' &&
-        lc->decimal_point[0] != 0) {
+    if (const std::lconv *lc = std::localeconv(); lc != nullptr && lc->decimal_point != nullptr &&
+                                                  lc->decimal_point[0] != '.' &&
+                                                  lc->decimal_point[0] != 0) {
         for (char &c : out) {
             if (c == lc->decimal_point[0]) { c = '.'; }
         }
@@ -117,7 +128,9 @@ namespace detail {
     if (value < -1e7) { value = -1e7; }
     std::string out = printf_number("%.2f", value);
     if (out.find('.') != std::string::npos) {
-        while (!out.empty() && out.back() == '0') { out.pop_back(); }
+        while (!out.empty() && out.back() == '0') {
+            out.pop_back();
+        }
         if (!out.empty() && out.back() == '.') { out.pop_back(); }
     }
     if (out == "-0") { out = "0"; }
@@ -173,7 +186,9 @@ struct rgb {
         const unsigned index = c < 0x20 || c == 0x7F ? 0u : c - 0x20u;
         return bold ? dejavu_sans_bold_advance[index] : dejavu_sans_advance[index];
     }
-    while (i < text.size() && (static_cast<unsigned char>(text[i]) & 0xC0) == 0x80) { ++i; }
+    while (i < text.size() && (static_cast<unsigned char>(text[i]) & 0xC0) == 0x80) {
+        ++i;
+    }
     return static_cast<int>(font_units_per_em);
 }
 
@@ -182,9 +197,12 @@ struct rgb {
 /// Width in pixels of `text` set in DejaVu Sans (bold: DejaVu Sans Bold) at `font_size` pixels,
 /// the sum of the glyphs' advance widths (no kerning, which DejaVu applies to few ASCII pairs and
 /// only ever narrows). UTF-8 code points beyond ASCII count 1 em each.
-[[nodiscard]] constexpr double text_width(std::string_view text, double font_size, bool bold = false) noexcept {
+[[nodiscard]] constexpr double text_width(std::string_view text, double font_size,
+                                          bool bold = false) noexcept {
     long units = 0;
-    for (std::size_t i = 0; i < text.size();) { units += detail::advance_at(text, i, bold); }
+    for (std::size_t i = 0; i < text.size();) {
+        units += detail::advance_at(text, i, bold);
+    }
     return static_cast<double>(units) * font_size / detail::font_units_per_em;
 }
 
@@ -192,8 +210,8 @@ namespace detail {
 
 /// The longest prefix of `text` that ends on a code point boundary and is at most `max_width`
 /// pixels wide, as a byte count.
-[[nodiscard]] inline std::size_t fitting_prefix(std::string_view text, double font_size, double max_width,
-                                                bool bold) noexcept {
+[[nodiscard]] inline std::size_t fitting_prefix(std::string_view text, double font_size,
+                                                double max_width, bool bold) noexcept {
     long units = 0;
     std::size_t fits = 0;
     for (std::size_t i = 0; i < text.size();) {
@@ -208,20 +226,25 @@ namespace detail {
 
 /// `text` if it is at most `max_width` pixels wide at `font_size`, else its longest prefix that
 /// fits together with "..." (trailing spaces dropped), or "" when not even "..." fits.
-[[nodiscard]] inline std::string fit_text(std::string_view text, double font_size, double max_width, bool bold = false) {
+[[nodiscard]] inline std::string fit_text(std::string_view text, double font_size, double max_width,
+                                          bool bold = false) {
     if (text_width(text, font_size, bold) <= max_width) { return std::string{text}; }
     const double dots = text_width("...", font_size, bold);
     if (dots > max_width) { return {}; }
-    std::string out{text.substr(0, detail::fitting_prefix(text, font_size, max_width - dots, bold))};
-    while (!out.empty() && out.back() == ' ') { out.pop_back(); }
+    std::string out{
+        text.substr(0, detail::fitting_prefix(text, font_size, max_width - dots, bold))};
+    while (!out.empty() && out.back() == ' ') {
+        out.pop_back();
+    }
     return out + "...";
 }
 
 /// `text` broken at spaces into at most `max_lines` lines of at most `max_width` pixels at
 /// `font_size`: greedy, a word too long for a line is shortened with "...", and when the text
 /// needs more lines the last one is shortened with "...". Empty text gives no lines.
-[[nodiscard]] inline std::vector<std::string> wrap_text(std::string_view text, double font_size, double max_width,
-                                                        std::size_t max_lines, bool bold = false) {
+[[nodiscard]] inline std::vector<std::string> wrap_text(std::string_view text, double font_size,
+                                                        double max_width, std::size_t max_lines,
+                                                        bool bold = false) {
     std::vector<std::string> lines;
     if (max_lines == 0) { return lines; }
     std::vector<std::string_view> words;
@@ -232,14 +255,17 @@ namespace detail {
     }
     std::string line;
     for (std::size_t w = 0; w < words.size(); ++w) {
-        const std::string candidate = line.empty() ? std::string{words[w]} : line + " " + std::string{words[w]};
+        const std::string candidate =
+            line.empty() ? std::string{words[w]} : line + " " + std::string{words[w]};
         if (text_width(candidate, font_size, bold) <= max_width || line.empty()) {
             line = candidate;
             continue;
         }
         if (lines.size() + 1 == max_lines) {
             std::string rest = line;
-            for (std::size_t r = w; r < words.size(); ++r) { rest += " " + std::string{words[r]}; }
+            for (std::size_t r = w; r < words.size(); ++r) {
+                rest += " " + std::string{words[r]};
+            }
             lines.push_back(fit_text(rest, font_size, max_width, bold));
             return lines;
         }
@@ -302,7 +328,8 @@ inline constexpr std::size_t title_lines = 3;
 inline double title(std::string &out, double width, std::string_view content) {
     const auto lines = wrap_text(content, title_size, width - 24, title_lines, true);
     for (std::size_t i = 0; i < lines.size(); ++i) {
-        text(out, width / 2.0, 12 + title_line * static_cast<double>(i) + title_size * font_ascent + 2, lines[i],
+        text(out, width / 2.0,
+             12 + title_line * static_cast<double>(i) + title_size * font_ascent + 2, lines[i],
              "class=\"title\" font-size=\"16\" font-weight=\"bold\" text-anchor=\"middle\"");
     }
     return title_height(width, content);
@@ -345,7 +372,8 @@ inline void circle(std::string &out, double cx, double cy, double r, std::string
 
 /// The "no data" note, centred at (x, y).
 inline void no_data(std::string &out, double x, double y) {
-    text(out, x, y, "no data", "class=\"no-data\" fill=\"#666666\" font-size=\"14\" text-anchor=\"middle\"");
+    text(out, x, y, "no data",
+         "class=\"no-data\" fill=\"#666666\" font-size=\"14\" text-anchor=\"middle\"");
 }
 
 /// A whole 320 x 200 figure that only says "no data", for inputs with nothing to draw.

@@ -35,7 +35,8 @@ inline constexpr rgb blocked_colour{38, 38, 38};
 /// pixels (or the content's width), beyond which the title wraps.
 [[nodiscard]] inline int figure_width(double content, std::string_view figure_title) {
     const double wanted = text_width(figure_title, title_size, true) + 24;
-    return static_cast<int>(std::ceil(std::max(content, std::min(wanted, std::max(content, 720.0)))));
+    return static_cast<int>(
+        std::ceil(std::max(content, std::min(wanted, std::max(content, 720.0)))));
 }
 
 /// Direction (dx, dy) of arrow code `a` (0 up, 1 right, 2 down, 3 left).
@@ -47,7 +48,8 @@ inline void arrow_direction(int a, double &dx, double &dy) noexcept {
 }
 
 /// Path data of an arrow centred at (cx, cy) pointing along (dx, dy), `size` pixels long.
-[[nodiscard]] inline std::string arrow_path(double cx, double cy, double dx, double dy, double size) {
+[[nodiscard]] inline std::string arrow_path(double cx, double cy, double dx, double dy,
+                                            double size) {
     const double half = size * 0.32;
     const double head = size * 0.16;
     const double tx = cx + dx * half, ty = cy + dy * half;
@@ -66,12 +68,11 @@ inline void arrow_direction(int a, double &dx, double &dy) noexcept {
     using namespace detail;
     const double cs = map.cell_size >= 1 ? map.cell_size : 24;
     const bool valid = map.width > 0 && map.height > 0 &&
-                       map.values.size() == static_cast<std::size_t>(map.width) * static_cast<std::size_t>(map.height);
+                       map.values.size() == static_cast<std::size_t>(map.width) *
+                                                static_cast<std::size_t>(map.height);
     std::string out;
     const double left = 16;
-    if (!valid) {
-        return no_data_document(map.title);
-    }
+    if (!valid) { return no_data_document(map.title); }
     double lo = HUGE_VAL, hi = -HUGE_VAL;
     for (const double v : map.values) {
         if (std::isfinite(v)) {
@@ -84,12 +85,14 @@ inline void arrow_direction(int a, double &dx, double &dy) noexcept {
     const std::string hi_text = any ? label_number(hi) : std::string{};
     const double map_w = cs * map.width, map_h = cs * map.height;
     const double bar_h = std::max(120.0, std::min(map_h, 240.0));
-    const double legend_text = std::max({text_width(lo_text, 11), text_width(hi_text, 11),
-                                         text_width("blocked", 11), text_width(map.value_label, 12) - 22});
+    const double legend_text =
+        std::max({text_width(lo_text, 11), text_width(hi_text, 11), text_width("blocked", 11),
+                  text_width(map.value_label, 12) - 22});
     const double legend_w = 20 + 16 + 6 + legend_text + 16;
     const int width = figure_width(left + map_w + legend_w, map.title);
     const double top = title_height(width, map.title);
-    const int height = static_cast<int>(std::ceil(std::max(top + map_h, top + 18 + bar_h + 40) + 16));
+    const int height =
+        static_cast<int>(std::ceil(std::max(top + map_h, top + 18 + bar_h + 40) + 16));
     open_document(out, width, height, map.title);
     title(out, width, map.title);
 
@@ -98,18 +101,22 @@ inline void arrow_direction(int a, double &dx, double &dy) noexcept {
     out += "<g class=\"cells\" stroke=\"none\">\n";
     for (std::int32_t y = 0; y < map.height; ++y) {
         for (std::int32_t x = 0; x < map.width; ++x) {
-            const std::size_t i = static_cast<std::size_t>(y) * static_cast<std::size_t>(map.width) +
-                                  static_cast<std::size_t>(x);
+            const std::size_t i =
+                static_cast<std::size_t>(y) * static_cast<std::size_t>(map.width) +
+                static_cast<std::size_t>(x);
             const double v = map.values[i];
             const bool finite = std::isfinite(v);
-            const rgb colour = !finite ? blocked_colour : viridis(hi > lo ? (v - lo) / (hi - lo) : 0.5);
-            rect(out, left + x * cs, top + y * cs, cs, cs, "class=\"cell\" fill=\"" + hex(colour) + "\"");
+            const rgb colour =
+                !finite ? blocked_colour : viridis(hi > lo ? (v - lo) / (hi - lo) : 0.5);
+            rect(out, left + x * cs, top + y * cs, cs, cs,
+                 "class=\"cell\" fill=\"" + hex(colour) + "\"");
             if (arrows && map.arrows[i] >= 0 && map.arrows[i] <= 3) {
                 double dx = 0, dy = 0;
                 arrow_direction(map.arrows[i], dx, dy);
                 arrow_out += "<path class=\"arrow\" d=\"" +
                              arrow_path(left + (x + 0.5) * cs, top + (y + 0.5) * cs, dx, dy, cs) +
-                             "\" stroke=\"" + (luminance(colour) > 0.45 ? "#000000" : "#ffffff") + "\"/>\n";
+                             "\" stroke=\"" + (luminance(colour) > 0.45 ? "#000000" : "#ffffff") +
+                             "\"/>\n";
             }
         }
     }
@@ -129,10 +136,12 @@ inline void arrow_direction(int a, double &dx, double &dy) noexcept {
     if (any) {
         out += "<defs><linearGradient id=\"heat-scale\" x1=\"0\" y1=\"1\" x2=\"0\" y2=\"0\">";
         for (int k = 0; k <= 10; ++k) {
-            out += "<stop offset=\"" + px(k / 10.0) + "\" stop-color=\"" + hex(viridis(k / 10.0)) + "\"/>";
+            out += "<stop offset=\"" + px(k / 10.0) + "\" stop-color=\"" + hex(viridis(k / 10.0)) +
+                   "\"/>";
         }
         out += "</linearGradient></defs>\n";
-        rect(out, bx, by, 16, bar_h, "class=\"scale\" fill=\"url(#heat-scale)\" stroke=\"#000000\"");
+        rect(out, bx, by, 16, bar_h,
+             "class=\"scale\" fill=\"url(#heat-scale)\" stroke=\"#000000\"");
         text(out, bx + 22, by + 8, hi_text, "class=\"scale-max\"");
         text(out, bx + 22, by + bar_h, lo_text, "class=\"scale-min\"");
     }

@@ -19,11 +19,11 @@ namespace pathfinder::experiment::svg {
 /// One line of a line chart, with an optional interval (say a 95 % interval) drawn as a band or
 /// as error bars.
 struct series {
-    std::string label;                  ///< Legend text; empty: not in the legend.
-    std::vector<double> x;              ///< Horizontal values.
-    std::vector<double> y;              ///< Vertical values, one per x.
-    std::vector<double> low{};          ///< Lower end of the interval, one per x, or empty for none.
-    std::vector<double> high{};         ///< Upper end of the interval, one per x, or empty for none.
+    std::string label;          ///< Legend text; empty: not in the legend.
+    std::vector<double> x;      ///< Horizontal values.
+    std::vector<double> y;      ///< Vertical values, one per x.
+    std::vector<double> low{};  ///< Lower end of the interval, one per x, or empty for none.
+    std::vector<double> high{}; ///< Upper end of the interval, one per x, or empty for none.
     std::optional<double> stopped_at{}; ///< Set when the curve ends early (early stopping): the
                                         ///< episode it stopped at. Its last point is marked with a
                                         ///< cross and the legend says "stopped early at episode N".
@@ -50,20 +50,20 @@ inline constexpr std::size_t max_series_per_panel = 4;
 /// there. A chart with more than max_series_per_panel lines is drawn as small multiples
 /// (split_into_panels) by render.
 struct line_chart {
-    std::string title;                         ///< Figure title (also the SVG <title>); wrapped to the width.
-    std::string x_label;                       ///< Horizontal axis label.
-    std::string y_label;                       ///< Vertical axis label.
-    std::vector<series> lines;                 ///< The lines, styled in order (colour, marker, dashes).
-    bool log_x{false};                         ///< Logarithmic horizontal axis.
-    std::optional<double> y_min{};             ///< Fixed bottom of the vertical axis, else from the data.
-    std::optional<double> y_max{};             ///< Fixed top of the vertical axis, else from the data.
-    int width{720};                            ///< Figure width in pixels (at least 240).
-    int height{440};                           ///< Figure height in pixels (at least 180).
-    std::vector<reference_line> references{};  ///< Horizontal reference lines (in the legend too).
-    std::optional<double> x_end{};             ///< Where the horizontal axis must reach at least (the
-                                               ///< training budget), so a curve that ends early shows it.
+    std::string title;             ///< Figure title (also the SVG <title>); wrapped to the width.
+    std::string x_label;           ///< Horizontal axis label.
+    std::string y_label;           ///< Vertical axis label.
+    std::vector<series> lines;     ///< The lines, styled in order (colour, marker, dashes).
+    bool log_x{false};             ///< Logarithmic horizontal axis.
+    std::optional<double> y_min{}; ///< Fixed bottom of the vertical axis, else from the data.
+    std::optional<double> y_max{}; ///< Fixed top of the vertical axis, else from the data.
+    int width{720};                ///< Figure width in pixels (at least 240).
+    int height{440};               ///< Figure height in pixels (at least 180).
+    std::vector<reference_line> references{}; ///< Horizontal reference lines (in the legend too).
+    std::optional<double> x_end{}; ///< Where the horizontal axis must reach at least (the
+                                   ///< training budget), so a curve that ends early shows it.
     interval_style intervals{interval_style::automatic}; ///< How the intervals are drawn.
-    std::string caption{};                     ///< A note under the legend, wrapped (at most 4 lines).
+    std::string caption{}; ///< A note under the legend, wrapped (at most 4 lines).
 };
 
 /// Several line charts side by side on one canvas (small multiples), in rows of `columns`. Each
@@ -98,8 +98,11 @@ struct line_panels {
         panel.lines.clear();
         const std::size_t first = p * per_panel;
         const std::size_t last = std::min(chart.lines.size(), first + per_panel);
-        for (std::size_t k = first; k < last; ++k) { panel.lines.push_back(chart.lines[k]); }
-        panel.title = "(" + std::string(1, static_cast<char>('a' + p % 26)) + ") series " + std::to_string(first + 1) +
+        for (std::size_t k = first; k < last; ++k) {
+            panel.lines.push_back(chart.lines[k]);
+        }
+        panel.title = "(" + std::string(1, static_cast<char>('a' + p % 26)) + ") series " +
+                      std::to_string(first + 1) +
                       (last > first + 1 ? "-" + std::to_string(last) : std::string{}) + " of " +
                       std::to_string(chart.lines.size());
         out.panels.push_back(std::move(panel));
@@ -121,26 +124,33 @@ namespace detail {
 }
 
 /// Appends marker `shape` (0 circle, 1 square, 2 triangle, 3 diamond) centred at (x, y).
-inline void marker(std::string &out, std::size_t shape, double x, double y, std::string_view colour) {
-    const std::string paint = "class=\"marker\" fill=\"" + std::string{colour} + "\" stroke=\"#ffffff\" stroke-width=\"0.8\"";
+inline void marker(std::string &out, std::size_t shape, double x, double y,
+                   std::string_view colour) {
+    const std::string paint = "class=\"marker\" fill=\"" + std::string{colour} +
+                              "\" stroke=\"#ffffff\" stroke-width=\"0.8\"";
     switch (shape % 4) {
-    case 0: circle(out, x, y, 3.4, paint); break;
-    case 1: rect(out, x - 3, y - 3, 6, 6, paint); break;
+    case 0:
+        circle(out, x, y, 3.4, paint);
+        break;
+    case 1:
+        rect(out, x - 3, y - 3, 6, 6, paint);
+        break;
     case 2:
-        out += "<path d=\"M" + px(x) + " " + px(y - 4.2) + " L" + px(x + 4) + " " + px(y + 2.8) + " L" + px(x - 4) + " " +
-               px(y + 2.8) + " Z\" " + paint + "/>\n";
+        out += "<path d=\"M" + px(x) + " " + px(y - 4.2) + " L" + px(x + 4) + " " + px(y + 2.8) +
+               " L" + px(x - 4) + " " + px(y + 2.8) + " Z\" " + paint + "/>\n";
         break;
     default:
-        out += "<path d=\"M" + px(x) + " " + px(y - 4.4) + " L" + px(x + 4) + " " + px(y) + " L" + px(x) + " " +
-               px(y + 4.4) + " L" + px(x - 4) + " " + px(y) + " Z\" " + paint + "/>\n";
+        out += "<path d=\"M" + px(x) + " " + px(y - 4.4) + " L" + px(x + 4) + " " + px(y) + " L" +
+               px(x) + " " + px(y + 4.4) + " L" + px(x - 4) + " " + px(y) + " Z\" " + paint +
+               "/>\n";
     }
 }
 
 /// The cross that marks where a curve stopped early.
 inline void stop_mark(std::string &out, double x, double y, std::string_view colour) {
-    out += "<path class=\"stop\" d=\"M" + px(x - 5) + " " + px(y - 5) + " L" + px(x + 5) + " " + px(y + 5) + " M" +
-           px(x + 5) + " " + px(y - 5) + " L" + px(x - 5) + " " + px(y + 5) + "\" stroke=\"" + std::string{colour} +
-           "\" stroke-width=\"2.5\" fill=\"none\"/>\n";
+    out += "<path class=\"stop\" d=\"M" + px(x - 5) + " " + px(y - 5) + " L" + px(x + 5) + " " +
+           px(y + 5) + " M" + px(x + 5) + " " + px(y - 5) + " L" + px(x - 5) + " " + px(y + 5) +
+           "\" stroke=\"" + std::string{colour} + "\" stroke-width=\"2.5\" fill=\"none\"/>\n";
 }
 
 /// Range of the finite values of `v` into [lo, hi] (for log axes, positive values only).
@@ -257,10 +267,10 @@ inline void chart_scales(const line_chart &chart, data_range r, axis_scale &x, a
 /// One legend entry: what its swatch shows and its text.
 struct legend_entry {
     enum class kind { series, reference, stop } what{kind::series}; ///< The swatch.
-    std::size_t style{0};                                            ///< Series style index.
-    bool interval{false};                                            ///< The series has an interval.
-    bool bars{false};                                                ///< Drawn as error bars.
-    std::string text;                                                ///< The text, unfitted.
+    std::size_t style{0};                                           ///< Series style index.
+    bool interval{false};                                           ///< The series has an interval.
+    bool bars{false};                                               ///< Drawn as error bars.
+    std::string text;                                               ///< The text, unfitted.
 };
 
 /// Width of a legend entry's swatch and the gap after it.
@@ -271,9 +281,12 @@ inline constexpr double legend_row = 18;
 inline constexpr double legend_size = 12;
 
 /// Columns of a legend of `entries` in `width` pixels, and the text width each may take.
-inline std::size_t legend_columns(const std::vector<legend_entry> &entries, double width, double &text_room) {
+inline std::size_t legend_columns(const std::vector<legend_entry> &entries, double width,
+                                  double &text_room) {
     double widest = 0;
-    for (const legend_entry &e : entries) { widest = std::max(widest, text_width(e.text, legend_size)); }
+    for (const legend_entry &e : entries) {
+        widest = std::max(widest, text_width(e.text, legend_size));
+    }
     const double column = legend_swatch + widest + 16;
     const std::size_t columns = std::clamp<std::size_t>(static_cast<std::size_t>(width / column), 1,
                                                         std::max<std::size_t>(entries.size(), 1));
@@ -284,7 +297,9 @@ inline std::size_t legend_columns(const std::vector<legend_entry> &entries, doub
 /// Appends a legend entry's swatch at (x, y), y the row's centre line.
 inline void legend_swatch_of(std::string &out, const legend_entry &e, double x, double y) {
     if (e.what == legend_entry::kind::reference) {
-        line(out, x, y, x + 30, y, "class=\"reference\" stroke=\"#555555\" stroke-width=\"1.5\" stroke-dasharray=\"10 4\"");
+        line(out, x, y, x + 30, y,
+             "class=\"reference\" stroke=\"#555555\" stroke-width=\"1.5\" stroke-dasharray=\"10 "
+             "4\"");
         return;
     }
     if (e.what == legend_entry::kind::stop) {
@@ -292,7 +307,9 @@ inline void legend_swatch_of(std::string &out, const legend_entry &e, double x, 
         return;
     }
     const std::string colour{series_colour(e.style)};
-    if (e.interval && !e.bars) { rect(out, x, y - 6, 30, 12, "fill=\"" + colour + "\" fill-opacity=\"0.2\""); }
+    if (e.interval && !e.bars) {
+        rect(out, x, y - 6, 30, 12, "fill=\"" + colour + "\" fill-opacity=\"0.2\"");
+    }
     if (e.interval && e.bars) {
         line(out, x + 15, y - 7, x + 15, y + 7, "stroke=\"" + colour + "\" stroke-width=\"1.2\"");
     }
@@ -318,26 +335,29 @@ inline constexpr double min_plot_height = 100;
 
 /// Everything around a chart's plot area, laid out for a width.
 struct chart_chrome {
-    std::vector<std::string> subtitle{};    ///< Subtitle lines (panels only).
-    std::vector<legend_entry> entries{};    ///< Legend entries.
-    bool bars{false};                       ///< Intervals drawn as error bars.
-    std::size_t columns{1};                 ///< Legend columns.
-    double text_room{0};                    ///< Width a legend text may take.
-    std::size_t rows{0};                    ///< Legend rows.
-    std::vector<std::string> caption{};     ///< Caption lines.
-    double head{0};                         ///< Height above the plot area.
-    double below{0};                        ///< Height under it.
+    std::vector<std::string> subtitle{}; ///< Subtitle lines (panels only).
+    std::vector<legend_entry> entries{}; ///< Legend entries.
+    bool bars{false};                    ///< Intervals drawn as error bars.
+    std::size_t columns{1};              ///< Legend columns.
+    double text_room{0};                 ///< Width a legend text may take.
+    std::size_t rows{0};                 ///< Legend rows.
+    std::vector<std::string> caption{};  ///< Caption lines.
+    double head{0};                      ///< Height above the plot area.
+    double below{0};                     ///< Height under it.
 };
 
 /// The chrome of `chart` drawn `w` pixels wide (with its title as a subtitle when `subtitle`).
 [[nodiscard]] inline chart_chrome chrome_of(const line_chart &chart, double w, bool subtitle) {
     chart_chrome c;
     if (subtitle) { c.subtitle = wrap_text(chart.title, subtitle_size, w - 20, 2, true); }
-    c.head = (c.subtitle.empty() ? 0 : 6 + subtitle_line * static_cast<double>(c.subtitle.size())) + 8;
+    c.head =
+        (c.subtitle.empty() ? 0 : 6 + subtitle_line * static_cast<double>(c.subtitle.size())) + 8;
     c.bars = chart.intervals == interval_style::error_bars;
     if (chart.intervals == interval_style::automatic) {
         std::size_t most = 0;
-        for (const series &s : chart.lines) { most = std::max(most, std::min(s.x.size(), s.y.size())); }
+        for (const series &s : chart.lines) {
+            most = std::max(most, std::min(s.x.size(), s.y.size()));
+        }
         c.bars = most <= 12;
     }
     bool any_stop = false;
@@ -347,22 +367,30 @@ struct chart_chrome {
         const bool interval = n > 0 && s.low.size() >= n && s.high.size() >= n;
         std::string label = s.label;
         if (s.stopped_at && std::isfinite(*s.stopped_at)) {
-            label += (label.empty() ? "" : " ") + std::string{"(stopped early at episode "} + label_number(*s.stopped_at) + ")";
+            label += (label.empty() ? "" : " ") + std::string{"(stopped early at episode "} +
+                     label_number(*s.stopped_at) + ")";
             any_stop = true;
         }
-        if (!label.empty()) { c.entries.push_back({legend_entry::kind::series, k, interval, c.bars, label}); }
+        if (!label.empty()) {
+            c.entries.push_back({legend_entry::kind::series, k, interval, c.bars, label});
+        }
     }
     for (const reference_line &ref : chart.references) {
         if (std::isfinite(ref.y) && !ref.label.empty()) {
             c.entries.push_back({legend_entry::kind::reference, 0, false, false, ref.label});
         }
     }
-    if (any_stop) { c.entries.push_back({legend_entry::kind::stop, 0, false, false, "last point before the early stop"}); }
+    if (any_stop) {
+        c.entries.push_back(
+            {legend_entry::kind::stop, 0, false, false, "last point before the early stop"});
+    }
     c.columns = legend_columns(c.entries, w - 24, c.text_room);
     c.rows = (c.entries.size() + c.columns - 1) / c.columns;
     c.caption = wrap_text(chart.caption, caption_size, w - 24, 4);
-    c.below = 26 + (chart.x_label.empty() ? 0 : 20) + (c.rows > 0 ? 8 + legend_row * static_cast<double>(c.rows) : 0) +
-              (c.caption.empty() ? 0 : 4 + caption_line * static_cast<double>(c.caption.size())) + 6;
+    c.below = 26 + (chart.x_label.empty() ? 0 : 20) +
+              (c.rows > 0 ? 8 + legend_row * static_cast<double>(c.rows) : 0) +
+              (c.caption.empty() ? 0 : 4 + caption_line * static_cast<double>(c.caption.size())) +
+              6;
     return c;
 }
 
@@ -370,14 +398,17 @@ struct chart_chrome {
 /// the rectangle (x0, y0, w, h) over the data range `r`, leaving at least `head` pixels above
 /// the plot area and `below` under it (so that panels side by side align); `id` keeps its clip
 /// path unique.
-inline void draw_chart(std::string &out, const line_chart &chart, const data_range &r, double x0, double y0, double w,
-                       double h, bool subtitle, std::size_t id, double head = 0, double below_at_least = 0) {
+inline void draw_chart(std::string &out, const line_chart &chart, const data_range &r, double x0,
+                       double y0, double w, double h, bool subtitle, std::size_t id,
+                       double head = 0, double below_at_least = 0) {
     plot_area area;
     chart_scales(chart, r, area.x, area.y);
     const chart_chrome chrome = chrome_of(chart, w, subtitle);
     for (std::size_t i = 0; i < chrome.subtitle.size(); ++i) {
-        text(out, x0 + w / 2, y0 + 4 + subtitle_size * font_ascent + subtitle_line * static_cast<double>(i),
-             chrome.subtitle[i], "class=\"subtitle\" font-size=\"13\" font-weight=\"bold\" text-anchor=\"middle\"");
+        text(out, x0 + w / 2,
+             y0 + 4 + subtitle_size * font_ascent + subtitle_line * static_cast<double>(i),
+             chrome.subtitle[i],
+             "class=\"subtitle\" font-size=\"13\" font-weight=\"bold\" text-anchor=\"middle\"");
     }
     const double top = y0 + std::max(head, chrome.head);
     const bool bars = chrome.bars;
@@ -398,8 +429,8 @@ inline void draw_chart(std::string &out, const line_chart &chart, const data_ran
     axes(out, area, chart.x_label, chart.y_label, true, y_label_x);
     const std::string clip = "plot-clip-" + std::to_string(id);
     out += "<defs><clipPath id=\"" + clip + "\">";
-    out += "<rect x=\"" + px(area.left) + "\" y=\"" + px(area.top) + "\" width=\"" + px(area.width) + "\" height=\"" +
-           px(area.height) + "\"/></clipPath></defs>\n";
+    out += "<rect x=\"" + px(area.left) + "\" y=\"" + px(area.top) + "\" width=\"" +
+           px(area.width) + "\" height=\"" + px(area.height) + "\"/></clipPath></defs>\n";
     out += "<g class=\"data\" clip-path=\"url(#" + clip + ")\">\n";
     const std::size_t count = chart.lines.size();
     // Error bars of series at the same x are dodged sideways, 5 px apart.
@@ -420,12 +451,13 @@ inline void draw_chart(std::string &out, const line_chart &chart, const data_ran
                 if (!ok(i)) { continue; }
                 const double x = area.map_x(s.x[i]) + dodge(k);
                 const double lo = area.map_y(s.low[i]), hi = area.map_y(s.high[i]);
-                d += (d.empty() ? "M" : " M") + px(x) + " " + px(lo) + " V" + px(hi) + " M" + px(x - 3) + " " + px(lo) +
-                     " H" + px(x + 3) + " M" + px(x - 3) + " " + px(hi) + " H" + px(x + 3);
+                d += (d.empty() ? "M" : " M") + px(x) + " " + px(lo) + " V" + px(hi) + " M" +
+                     px(x - 3) + " " + px(lo) + " H" + px(x + 3) + " M" + px(x - 3) + " " + px(hi) +
+                     " H" + px(x + 3);
             }
             if (!d.empty()) {
-                out += "<path class=\"error-bar\" d=\"" + d + "\" fill=\"none\" stroke=\"" + colour +
-                       "\" stroke-width=\"1.2\"/>\n";
+                out += "<path class=\"error-bar\" d=\"" + d + "\" fill=\"none\" stroke=\"" +
+                       colour + "\" stroke-width=\"1.2\"/>\n";
             }
             continue;
         }
@@ -438,24 +470,31 @@ inline void draw_chart(std::string &out, const line_chart &chart, const data_ran
                 continue;
             }
             std::size_t j = i;
-            while (j < n && ok(j)) { ++j; }
+            while (j < n && ok(j)) {
+                ++j;
+            }
             d += d.empty() ? "M" : " M";
             for (std::size_t a = i; a < j; ++a) {
-                d += (a == i ? "" : " L") + px(area.map_x(s.x[a])) + " " + px(area.map_y(s.high[a]));
+                d +=
+                    (a == i ? "" : " L") + px(area.map_x(s.x[a])) + " " + px(area.map_y(s.high[a]));
             }
-            for (std::size_t a = j; a-- > i;) { d += " L" + px(area.map_x(s.x[a])) + " " + px(area.map_y(s.low[a])); }
+            for (std::size_t a = j; a-- > i;) {
+                d += " L" + px(area.map_x(s.x[a])) + " " + px(area.map_y(s.low[a]));
+            }
             d += " Z";
             i = j;
         }
         if (!d.empty()) {
-            out += "<path class=\"band\" d=\"" + d + "\" fill=\"" + colour + "\" fill-opacity=\"0.2\" stroke=\"none\"/>\n";
+            out += "<path class=\"band\" d=\"" + d + "\" fill=\"" + colour +
+                   "\" fill-opacity=\"0.2\" stroke=\"none\"/>\n";
         }
     }
     for (const reference_line &ref : chart.references) {
         if (!std::isfinite(ref.y)) { continue; }
         const double y = area.map_y(ref.y);
         line(out, area.left, y, area.left + area.width, y,
-             "class=\"reference\" stroke=\"#555555\" stroke-width=\"1.5\" stroke-dasharray=\"10 4\"");
+             "class=\"reference\" stroke=\"#555555\" stroke-width=\"1.5\" stroke-dasharray=\"10 "
+             "4\"");
     }
     for (std::size_t k = 0; k < count; ++k) {
         const series &s = chart.lines[k];
@@ -474,10 +513,13 @@ inline void draw_chart(std::string &out, const line_chart &chart, const data_ran
             }
             out += "/>\n";
         }
-        for (const std::size_t i : isolated) { circle(out, mx(i), my(i), 2.5, "class=\"point\" fill=\"" + colour + "\""); }
+        for (const std::size_t i : isolated) {
+            circle(out, mx(i), my(i), 2.5, "class=\"point\" fill=\"" + colour + "\"");
+        }
         // Markers: every point up to 20, else about ten a line, staggered between lines.
         const std::size_t stride = n <= 20 ? 1 : (n + 9) / 10;
-        for (std::size_t i = stride == 1 ? 0 : (k * stride) / max_series_per_panel % stride; i < n; i += stride) {
+        for (std::size_t i = stride == 1 ? 0 : (k * stride) / max_series_per_panel % stride; i < n;
+             i += stride) {
             if (ok(i)) { marker(out, k, mx(i), my(i), colour); }
         }
         if (s.stopped_at && std::isfinite(*s.stopped_at)) {
@@ -500,13 +542,15 @@ inline void draw_chart(std::string &out, const line_chart &chart, const data_ran
             const double x = x0 + 12 + column * static_cast<double>(e % columns);
             const double row_y = y + legend_row * static_cast<double>(e / columns) + legend_row / 2;
             legend_swatch_of(out, entries[e], x, row_y);
-            text(out, x + legend_swatch, row_y + 4, fit_text(entries[e].text, legend_size, text_room));
+            text(out, x + legend_swatch, row_y + 4,
+                 fit_text(entries[e].text, legend_size, text_room));
         }
         out += "</g>\n";
         y += legend_row * static_cast<double>(rows);
     }
     for (std::size_t i = 0; i < caption.size(); ++i) {
-        text(out, x0 + 12, y + 4 + caption_size * font_ascent + caption_line * static_cast<double>(i), caption[i],
+        text(out, x0 + 12,
+             y + 4 + caption_size * font_ascent + caption_line * static_cast<double>(i), caption[i],
              "class=\"caption\" font-size=\"11\" fill=\"#333333\"");
     }
 }
@@ -532,23 +576,30 @@ inline void draw_chart(std::string &out, const line_chart &chart, const data_ran
     const double width = pw * static_cast<double>(std::min(columns, count));
     const double top = title_height(width, panels.title);
     const auto caption = wrap_text(panels.caption, caption_size, width - 24, 6);
-    const double height = top + ph * static_cast<double>(rows) +
-                          (caption.empty() ? 0 : 8 + caption_line * static_cast<double>(caption.size()));
+    const double height =
+        top + ph * static_cast<double>(rows) +
+        (caption.empty() ? 0 : 8 + caption_line * static_cast<double>(caption.size()));
     data_range shared;
-    for (const line_chart &c : panels.panels) { shared.merge(range_of(c)); }
+    for (const line_chart &c : panels.panels) {
+        shared.merge(range_of(c));
+    }
     std::string out;
-    open_document(out, static_cast<int>(std::ceil(width)), static_cast<int>(std::ceil(height)), panels.title);
+    open_document(out, static_cast<int>(std::ceil(width)), static_cast<int>(std::ceil(height)),
+                  panels.title);
     title(out, width, panels.title);
     if (panels.panels.empty()) { no_data(out, width / 2, top + ph / 2); }
     for (std::size_t p = 0; p < panels.panels.size(); ++p) {
         const line_chart &c = panels.panels[p];
         out += "<g class=\"panel\">\n";
-        draw_chart(out, c, panels.shared_axes ? shared : range_of(c), pw * static_cast<double>(p % columns),
+        draw_chart(out, c, panels.shared_axes ? shared : range_of(c),
+                   pw * static_cast<double>(p % columns),
                    top + ph * static_cast<double>(p / columns), pw, ph, true, p, head, below);
         out += "</g>\n";
     }
     for (std::size_t i = 0; i < caption.size(); ++i) {
-        text(out, 12, top + ph * static_cast<double>(rows) + 4 + caption_size * font_ascent + caption_line * static_cast<double>(i),
+        text(out, 12,
+             top + ph * static_cast<double>(rows) + 4 + caption_size * font_ascent +
+                 caption_line * static_cast<double>(i),
              caption[i], "class=\"caption\" font-size=\"11\" fill=\"#333333\"");
     }
     close_document(out);
@@ -563,7 +614,9 @@ inline void draw_chart(std::string &out, const line_chart &chart, const data_ran
     const int width = std::max(chart.width, 240);
     const double top_needed = title_height(width, chart.title) - 8;
     const chart_chrome chrome = chrome_of(chart, width, false);
-    const int height = std::max({chart.height, 180, static_cast<int>(std::ceil(top_needed + chrome.head + min_plot_height + chrome.below))});
+    const int height = std::max(
+        {chart.height, 180,
+         static_cast<int>(std::ceil(top_needed + chrome.head + min_plot_height + chrome.below))});
     std::string out;
     open_document(out, width, height, chart.title);
     const double top = title(out, width, chart.title);

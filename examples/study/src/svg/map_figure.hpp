@@ -12,38 +12,38 @@
 #include <string_view>
 #include <vector>
 
-#include "pathfinder/core/point.hpp"
-#include "pathfinder/grid/grid.hpp"
 #include "format.hpp"
 #include "heat_map.hpp"
+#include "pathfinder/core/point.hpp"
+#include "pathfinder/grid/grid.hpp"
 
 namespace pathfinder::experiment::svg {
 
 /// One path drawn over a map.
 struct path_layer {
-    std::string label;         ///< Legend text.
-    std::vector<point> cells;  ///< The cells in order, drawn through their centres.
-    std::string colour{};      ///< Any SVG colour; empty: the next palette colour.
+    std::string label;        ///< Legend text.
+    std::vector<point> cells; ///< The cells in order, drawn through their centres.
+    std::string colour{};     ///< Any SVG colour; empty: the next palette colour.
 };
 
 /// A map with paths over it: walls dark, hazards yellow with a cross, terrain cost shaded in tan,
 /// the paths as polylines through cell centres, each layer shifted a little along the diagonal
 /// so overlapping paths stay visible, start and goal marked, and a legend.
 struct map_figure {
-    std::string title;                ///< Figure title (also the SVG <title>).
-    const grid *map{nullptr};         ///< The map; not owned, must outlive render().
-    std::vector<path_layer> paths;    ///< Paths, drawn in order (the last on top).
-    std::optional<point> start{};     ///< Start cell, marked "S".
-    std::optional<point> goal{};      ///< Goal cell, marked "G".
-    int cell_size{16};                ///< Pixels a cell (values < 1 mean 16).
+    std::string title;             ///< Figure title (also the SVG <title>).
+    const grid *map{nullptr};      ///< The map; not owned, must outlive render().
+    std::vector<path_layer> paths; ///< Paths, drawn in order (the last on top).
+    std::optional<point> start{};  ///< Start cell, marked "S".
+    std::optional<point> goal{};   ///< Goal cell, marked "G".
+    int cell_size{16};             ///< Pixels a cell (values < 1 mean 16).
 };
 
 namespace detail {
 
 /// Colours of paths with no colour of their own: Okabe-Ito without black and yellow, which the
 /// map uses for walls and hazards.
-inline constexpr std::array<std::string_view, 6> path_palette{
-    "#0072B2", "#D55E00", "#009E73", "#E69F00", "#CC79A7", "#56B4E9"};
+inline constexpr std::array<std::string_view, 6> path_palette{"#0072B2", "#D55E00", "#009E73",
+                                                              "#E69F00", "#CC79A7", "#56B4E9"};
 
 /// Hazard cells' fill.
 inline constexpr rgb hazard_colour{240, 228, 66};
@@ -60,15 +60,15 @@ inline constexpr rgb terrain_dark{166, 138, 91};
     using namespace detail;
     std::string out;
     const double left = 16;
-    if (figure.map == nullptr || figure.map->size() == 0) {
-        return no_data_document(figure.title);
-    }
+    if (figure.map == nullptr || figure.map->size() == 0) { return no_data_document(figure.title); }
     const grid &map = *figure.map;
     const double cs = figure.cell_size >= 1 ? figure.cell_size : 16;
     const double map_w = cs * map.width(), map_h = cs * map.height();
     unsigned max_cost = 1;
     for (std::int32_t y = 0; y < map.height(); ++y) {
-        for (std::int32_t x = 0; x < map.width(); ++x) { max_cost = std::max<unsigned>(max_cost, map.cost(x, y)); }
+        for (std::int32_t x = 0; x < map.width(); ++x) {
+            max_cost = std::max<unsigned>(max_cost, map.cost(x, y));
+        }
     }
 
     // Legend entries (what, text, colour), laid out to the right of the map.
@@ -80,7 +80,8 @@ inline constexpr rgb terrain_dark{166, 138, 91};
     std::vector<entry> legend{{"wall", "wall", hex(blocked_colour)}};
     if (map.has_hazards()) { legend.push_back({"hazard", "hazard", hex(hazard_colour)}); }
     if (max_cost > 1) {
-        legend.push_back({"terrain", "terrain cost 2-" + std::to_string(max_cost), hex(terrain_dark)});
+        legend.push_back(
+            {"terrain", "terrain cost 2-" + std::to_string(max_cost), hex(terrain_dark)});
     }
     std::vector<std::string> colours;
     for (std::size_t k = 0; k < figure.paths.size(); ++k) {
@@ -92,7 +93,9 @@ inline constexpr rgb terrain_dark{166, 138, 91};
     if (figure.start) { legend.push_back({"start", "start", "#ffffff"}); }
     if (figure.goal) { legend.push_back({"goal", "goal", "#000000"}); }
     double legend_text = 0;
-    for (const entry &e : legend) { legend_text = std::max(legend_text, text_width(e.label, 12)); }
+    for (const entry &e : legend) {
+        legend_text = std::max(legend_text, text_width(e.label, 12));
+    }
     const double legend_h = 18.0 * static_cast<double>(legend.size()) + 8;
     const int width = figure_width(left + map_w + 20 + 34 + legend_text + 16, figure.title);
     const double top = title_height(width, figure.title);
@@ -117,20 +120,25 @@ inline constexpr rgb terrain_dark{166, 138, 91};
             };
             const std::string kind = fill_of(x);
             std::int32_t end = x + 1;
-            while (end < map.width() && fill_of(end) == kind) { ++end; }
+            while (end < map.width() && fill_of(end) == kind) {
+                ++end;
+            }
             if (!kind.empty()) {
                 const bool terrain = kind[0] == '#';
-                const std::string fill = kind == "wall" ? hex(blocked_colour)
-                                         : kind == "hazard" ? hex(hazard_colour) : kind;
+                const std::string fill = kind == "wall"     ? hex(blocked_colour)
+                                         : kind == "hazard" ? hex(hazard_colour)
+                                                            : kind;
                 rect(out, left + x * cs, top + y * cs, (end - x) * cs, cs,
-                     "class=\"" + (terrain ? std::string{"terrain"} : kind) + "\" fill=\"" + fill + "\"");
+                     "class=\"" + (terrain ? std::string{"terrain"} : kind) + "\" fill=\"" + fill +
+                         "\"");
             }
             if (kind == "hazard") {
                 for (std::int32_t hx = x; hx < end; ++hx) {
                     const double x0 = left + hx * cs + cs * 0.25, y0 = top + y * cs + cs * 0.25;
                     const double s = cs * 0.5;
-                    hazard_marks += "M" + px(x0) + " " + px(y0) + " L" + px(x0 + s) + " " + px(y0 + s) +
-                                    " M" + px(x0 + s) + " " + px(y0) + " L" + px(x0) + " " + px(y0 + s) + " ";
+                    hazard_marks += "M" + px(x0) + " " + px(y0) + " L" + px(x0 + s) + " " +
+                                    px(y0 + s) + " M" + px(x0 + s) + " " + px(y0) + " L" + px(x0) +
+                                    " " + px(y0 + s) + " ";
                 }
             }
             x = end;
@@ -146,20 +154,25 @@ inline constexpr rgb terrain_dark{166, 138, 91};
     if (cs >= 6) {
         std::string d;
         for (std::int32_t x = 1; x < map.width(); ++x) {
-            d += (d.empty() ? "M" : " M") + px(left + x * cs) + " " + px(top) + " V" + px(top + map_h);
+            d += (d.empty() ? "M" : " M") + px(left + x * cs) + " " + px(top) + " V" +
+                 px(top + map_h);
         }
         for (std::int32_t y = 1; y < map.height(); ++y) {
-            d += (d.empty() ? "M" : " M") + px(left) + " " + px(top + y * cs) + " H" + px(left + map_w);
+            d += (d.empty() ? "M" : " M") + px(left) + " " + px(top + y * cs) + " H" +
+                 px(left + map_w);
         }
         if (!d.empty()) {
-            out += "<path class=\"grid-lines\" d=\"" + d + "\" fill=\"none\" stroke=\"#888888\" stroke-opacity=\"0.35\" stroke-width=\"0.5\"/>\n";
+            out += "<path class=\"grid-lines\" d=\"" + d +
+                   "\" fill=\"none\" stroke=\"#888888\" stroke-opacity=\"0.35\" "
+                   "stroke-width=\"0.5\"/>\n";
         }
     }
     rect(out, left, top, map_w, map_h, "fill=\"none\" stroke=\"#000000\"");
 
     // Paths, shifted along the diagonal by layer so overlapping ones stay visible.
     const std::size_t layers = figure.paths.size();
-    const double step = layers > 1 ? std::min(cs * 0.2, cs * 0.6 / static_cast<double>(layers - 1)) : 0;
+    const double step =
+        layers > 1 ? std::min(cs * 0.2, cs * 0.6 / static_cast<double>(layers - 1)) : 0;
     const double stroke = std::max(1.5, cs * 0.12);
     for (std::size_t k = 0; k < layers; ++k) {
         const path_layer &layer = figure.paths[k];
@@ -168,7 +181,8 @@ inline constexpr rgb terrain_dark{166, 138, 91};
         const auto cx = [&](const point &p) { return left + (p.x + 0.5) * cs + offset; };
         const auto cy = [&](const point &p) { return top + (p.y + 0.5) * cs + offset; };
         if (layer.cells.size() == 1) {
-            circle(out, cx(layer.cells[0]), cy(layer.cells[0]), stroke, "class=\"path\" fill=\"" + colours[k] + "\"");
+            circle(out, cx(layer.cells[0]), cy(layer.cells[0]), stroke,
+                   "class=\"path\" fill=\"" + colours[k] + "\"");
             continue;
         }
         out += "<polyline class=\"path\" points=\"";
@@ -183,18 +197,25 @@ inline constexpr rgb terrain_dark{166, 138, 91};
     // Start and goal.
     const auto marker = [&](bool is_start, double x, double y, double size) {
         if (is_start) {
-            circle(out, x, y, size * 0.38, "class=\"start\" fill=\"#ffffff\" stroke=\"#000000\" stroke-width=\"2\"");
+            circle(out, x, y, size * 0.38,
+                   "class=\"start\" fill=\"#ffffff\" stroke=\"#000000\" stroke-width=\"2\"");
         } else {
-            rect(out, x - size * 0.36, y - size * 0.36, size * 0.72, size * 0.72, "class=\"goal\" fill=\"#000000\"");
+            rect(out, x - size * 0.36, y - size * 0.36, size * 0.72, size * 0.72,
+                 "class=\"goal\" fill=\"#000000\"");
         }
         if (size >= 10) {
             text(out, x, y + size * 0.2, is_start ? "S" : "G",
-                 "font-size=\"" + px(size * 0.55) + "\" font-weight=\"bold\" text-anchor=\"middle\" fill=\"" +
+                 "font-size=\"" + px(size * 0.55) +
+                     "\" font-weight=\"bold\" text-anchor=\"middle\" fill=\"" +
                      (is_start ? "#000000" : "#ffffff") + "\"");
         }
     };
-    if (figure.start) { marker(true, left + (figure.start->x + 0.5) * cs, top + (figure.start->y + 0.5) * cs, cs); }
-    if (figure.goal) { marker(false, left + (figure.goal->x + 0.5) * cs, top + (figure.goal->y + 0.5) * cs, cs); }
+    if (figure.start) {
+        marker(true, left + (figure.start->x + 0.5) * cs, top + (figure.start->y + 0.5) * cs, cs);
+    }
+    if (figure.goal) {
+        marker(false, left + (figure.goal->x + 0.5) * cs, top + (figure.goal->y + 0.5) * cs, cs);
+    }
 
     // Legend.
     out += "<g class=\"legend\">\n";
@@ -202,11 +223,13 @@ inline constexpr rgb terrain_dark{166, 138, 91};
     double ly = top + 10;
     for (const entry &e : legend) {
         if (e.kind == "path") {
-            line(out, lx, ly, lx + 26, ly, "stroke=\"" + e.colour + "\" stroke-width=\"3\" stroke-linecap=\"round\"");
+            line(out, lx, ly, lx + 26, ly,
+                 "stroke=\"" + e.colour + "\" stroke-width=\"3\" stroke-linecap=\"round\"");
         } else if (e.kind == "start" || e.kind == "goal") {
             marker(e.kind == "start", lx + 13, ly, 14);
         } else {
-            rect(out, lx + 6, ly - 7, 14, 14, "fill=\"" + e.colour + "\" stroke=\"#000000\" stroke-width=\"0.5\"");
+            rect(out, lx + 6, ly - 7, 14, 14,
+                 "fill=\"" + e.colour + "\" stroke=\"#000000\" stroke-width=\"0.5\"");
         }
         text(out, lx + 34, ly + 4, e.label);
         ly += 18;
