@@ -64,6 +64,15 @@ endfunction()
 
 pathfinder_study_cli_tests()
 
+# Every SVG the quick study writes keeps its text on the canvas and off other text (docs/figures.md).
+if(TARGET pathfinder_study)
+  set_tests_properties("pathfinder_study: files" PROPERTIES FIXTURES_SETUP study_quick_figures)
+  add_test(NAME "study figures: the layout of every SVG of pathfinder_study --quick" COMMAND test_study "[files]")
+  set_tests_properties("study figures: the layout of every SVG of pathfinder_study --quick" PROPERTIES
+    ENVIRONMENT "PATHFINDER_CHECK_FIGURES=${CMAKE_CURRENT_BINARY_DIR}/study_e2e/files/out/figures"
+    FIXTURES_REQUIRED study_quick_figures LABELS "study;program")
+endif()
+
 # The shipped study maps (the three paper-like maps and the map sets) are what the generator makes from their recorded seed, byte for byte:
 # the generator and the random generator reproduce across machines and compilers.
 if(TARGET pathfinder_make_maps)
