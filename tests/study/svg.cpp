@@ -774,6 +774,15 @@ TEST_CASE("a chart of more than four series is drawn as panels of at most four",
     CHECK(count(s, "class=\"panel\"") == 2);
     CHECK(count(s, "class=\"line\"") == 8);
     CHECK(s.find(">(a) series 1-4 of 8</text>") != std::string::npos);
+    // A caller's panel of six lines is split too: four and two.
+    svg::line_panels given;
+    given.panels.push_back(study_curves(6, 30));
+    given.panels[0].title = "alpha 0.1";
+    const std::string split = svg::render(given);
+    check_layout(split);
+    CHECK(count(split, "class=\"panel\"") == 2);
+    CHECK(count(split, "class=\"line\"") == 6);
+    CHECK(split.find(">alpha 0.1 (2 of 2)</text>") != std::string::npos);
     // Within a panel the four lines differ in colour, dash pattern and marker shape.
     const std::string one = svg::render(study_curves(4, 30));
     const std::regex line_re{

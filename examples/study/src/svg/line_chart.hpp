@@ -558,9 +558,25 @@ inline void draw_chart(std::string &out, const line_chart &chart, const data_ran
 } // namespace detail
 
 /// Renders `panels` as one standalone SVG 1.1 document: the title across the top, the panels in
-/// rows of `columns`, the caption under them.
-[[nodiscard]] inline std::string render(const line_panels &panels) {
+/// rows of `columns`, the caption under them. A panel of more than max_series_per_panel lines is
+/// split (as split_into_panels does) into panels titled "TITLE (1 of N)".
+[[nodiscard]] inline std::string render(const line_panels &given) {
     using namespace detail;
+    // A panel of more than max_series_per_panel lines becomes several, titled "... (1 of 2)".
+    line_panels panels = given;
+    panels.panels.clear();
+    for (const line_chart &c : given.panels) {
+        if (c.lines.size() <= max_series_per_panel) {
+            panels.panels.push_back(c);
+            continue;
+        }
+        line_panels parts = split_into_panels(c);
+        for (std::size_t p = 0; p < parts.panels.size(); ++p) {
+            parts.panels[p].title = c.title + " (" + std::to_string(p + 1) + " of " +
+                                    std::to_string(parts.panels.size()) + ")";
+            panels.panels.push_back(std::move(parts.panels[p]));
+        }
+    }
     const std::size_t columns = std::max<std::size_t>(panels.columns, 1);
     const double pw = std::max(panels.panel_width, 240);
     double ph = std::max(panels.panel_height, 180);
