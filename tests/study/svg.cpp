@@ -3,7 +3,10 @@
 
 #include <clocale>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <limits>
 #include <regex>
 #include <string>
@@ -11,6 +14,7 @@
 
 #include "catch.hpp"
 #include "pathfinder/core/atomic_file.hpp"
+#include "pathfinder/core/random.hpp"
 #include "xml_check.hpp"
 
 namespace svg = pathfinder::experiment::svg;
@@ -40,7 +44,9 @@ void check_document(const std::string &s) {
     INFO(s.substr(0, 400));
     CHECK(xml_error(s).empty());
     CAPTURE(xml_error(s));
-    CHECK(s.rfind("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\"", 0) == 0);
+    CHECK(s.rfind("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg "
+                  "xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\"",
+                  0) == 0);
     CHECK(s.find("viewBox=\"0 0 ") != std::string::npos);
     CHECK(s.find(" width=\"") != std::string::npos);
     CHECK(s.find(" height=\"") != std::string::npos);
@@ -69,7 +75,8 @@ svg::line_chart learning_curves() {
 } // namespace
 
 TEST_CASE("escape replaces the five XML specials and drops control characters", "[io][svg]") {
-    CHECK(svg::escape("a < b & c > \"d\" 'e'") == "a &lt; b &amp; c &gt; &quot;d&quot; &#39;e&#39;");
+    CHECK(svg::escape("a < b & c > \"d\" 'e'") ==
+          "a &lt; b &amp; c &gt; &quot;d&quot; &#39;e&#39;");
     CHECK(svg::escape("tab\tnew\nline\x01") == "tab\tnew\nline ");
     CHECK(svg::escape("Ünïcode") == "Ünïcode");
 }
@@ -97,12 +104,14 @@ TEST_CASE("nice_scale picks 1-2-5 steps and grows to multiples of the step", "[i
     CHECK(a.ticks[3] == 0.6);
     // Degenerate and bad ranges.
     CHECK_THAT(svg::nice_scale(0, 0).ticks, Approx(std::vector<double>{-1, -0.5, 0, 0.5, 1}));
-    CHECK_THAT(svg::nice_scale(50, 50).ticks, Approx(std::vector<double>{44, 46, 48, 50, 52, 54, 56}));
+    CHECK_THAT(svg::nice_scale(50, 50).ticks,
+               Approx(std::vector<double>{44, 46, 48, 50, 52, 54, 56}));
     CHECK_THAT(svg::nice_scale(1, 0).ticks, Approx(a.ticks));
     CHECK_THAT(svg::nice_scale(not_a_number, 1).ticks, Approx(a.ticks));
 }
 
-TEST_CASE("log_scale ticks 1-2-5 values up to three decades, powers of ten beyond", "[io][svg][ticks]") {
+TEST_CASE("log_scale ticks 1-2-5 values up to three decades, powers of ten beyond",
+          "[io][svg][ticks]") {
     using Catch::Matchers::Approx;
     const auto a = svg::log_scale(500, 5000);
     CHECK(a.log);
@@ -112,15 +121,19 @@ TEST_CASE("log_scale ticks 1-2-5 values up to three decades, powers of ten beyon
     const auto c = svg::log_scale(0.003, 400000);
     CHECK(c.low == Catch::Detail::Approx(0.001));
     CHECK(c.high == Catch::Detail::Approx(1e6));
-    CHECK_THAT(c.ticks, Approx(std::vector<double>{0.001, 0.01, 0.1, 1, 10, 100, 1000, 1e4, 1e5, 1e6}));
+    CHECK_THAT(c.ticks,
+               Approx(std::vector<double>{0.001, 0.01, 0.1, 1, 10, 100, 1000, 1e4, 1e5, 1e6}));
     const auto d = svg::log_scale(1, 1e30);
     // 31 powers of ten: every third one (ceil(30 / 10) = 3).
-    CHECK_THAT(d.ticks, Approx(std::vector<double>{1, 1e3, 1e6, 1e9, 1e12, 1e15, 1e18, 1e21, 1e24, 1e27, 1e30}).epsilon(1e-9));
+    CHECK_THAT(d.ticks, Approx(std::vector<double>{1, 1e3, 1e6, 1e9, 1e12, 1e15, 1e18, 1e21, 1e24,
+                                                   1e27, 1e30})
+                            .epsilon(1e-9));
     CHECK_THAT(svg::log_scale(-1, 0).ticks, Approx(std::vector<double>{1, 2, 5, 10}));
     CHECK_THAT(svg::log_scale(100, 100).ticks, Approx(std::vector<double>{50, 100, 200}));
 }
 
-TEST_CASE("a line chart is well-formed SVG with title, labels, legend and bands", "[io][svg][line]") {
+TEST_CASE("a line chart is well-formed SVG with title, labels, legend and bands",
+          "[io][svg][line]") {
     const auto chart = learning_curves();
     const std::string s = svg::render(chart);
     save("line_chart.svg", s);
@@ -298,7 +311,8 @@ TEST_CASE("a heat map draws every cell, every arrow and a min/max scale", "[io][
     CHECK_FALSE(mentions_non_finite(svg::render(flat)));
 }
 
-TEST_CASE("a map figure draws walls, hazards, terrain, offset paths and a legend", "[io][svg][map]") {
+TEST_CASE("a map figure draws walls, hazards, terrain, offset paths and a legend",
+          "[io][svg][map]") {
     pathfinder::grid g{6, 5};
     g.set_blocked(2, 0);
     g.set_blocked(3, 0);
@@ -311,7 +325,8 @@ TEST_CASE("a map figure draws walls, hazards, terrain, offset paths and a legend
     svg::map_figure figure;
     figure.title = "10x10 & paths";
     figure.map = &g;
-    const std::vector<pathfinder::point> route{{0, 0}, {0, 1}, {0, 2}, {0, 3}, {1, 3}, {2, 3}, {3, 3}, {4, 3}, {5, 3}};
+    const std::vector<pathfinder::point> route{{0, 0}, {0, 1}, {0, 2}, {0, 3}, {1, 3},
+                                               {2, 3}, {3, 3}, {4, 3}, {5, 3}};
     figure.paths.push_back({"A*", route});
     figure.paths.push_back({"Q-learning \"greedy\"", route, "#123456"});
     figure.paths.push_back({"one cell", {{5, 0}}});
@@ -350,19 +365,19 @@ TEST_CASE("crash course: a figure and the table behind it (docs/figures.md)", "[
     chart.y_label = "mean return";
     chart.log_x = true;
     svg::series q{"Q-learning", {500, 1000, 2000, 5000}, {-40, -12, -3, -1}};
-    q.low = {-55, -20, -6, -2};    // a 95 % interval, one value per x
+    q.low = {-55, -20, -6, -2}; // a 95 % interval, one value per x
     q.high = {-25, -4, 0, 0};
     chart.lines.push_back(q);
 
-    const std::string picture = svg::render(chart);   // a standalone SVG 1.1 document
-    const std::string table = svg::pgfplots_table({"episode", "mean", "low", "high"},
-                                                  {{500, -40, -55, -25}, {1000, -12, -20, -4},
-                                                   {2000, -3, -6, 0}, {5000, -1, -2, 0}});
+    const std::string picture = svg::render(chart); // a standalone SVG 1.1 document
+    const std::string table = svg::pgfplots_table(
+        {"episode", "mean", "low", "high"},
+        {{500, -40, -55, -25}, {1000, -12, -20, -4}, {2000, -3, -6, 0}, {5000, -1, -2, 0}});
     // pathfinder::write_file_atomically("curve.svg", picture);
     // pathfinder::write_file_atomically("curve.dat", table);
 
     CHECK(xml_error(picture).empty());
-    CHECK(picture.find(">1000</text>") != std::string::npos);   // log ticks 500, 1000, 2000, 5000
+    CHECK(picture.find(">1000</text>") != std::string::npos); // log ticks 500, 1000, 2000, 5000
     CHECK(table.rfind("episode mean low high\n500 -40 -55 -25\n", 0) == 0);
     save("crash_course.svg", picture);
 }
@@ -389,4 +404,448 @@ TEST_CASE("numbers are written with '.' whatever the C locale", "[io][svg]") {
         CHECK(table == "x\n0.5\n");
     }
     std::setlocale(LC_NUMERIC, saved.c_str());
+}
+
+// ---- Layout: text measured with the font metrics stays on the canvas and never overlaps ----
+
+namespace {
+
+using pathfinder::test::layout_error;
+using pathfinder::test::text_boxes;
+
+// Every text box inside the canvas and no two overlapping.
+void check_layout(const std::string &s) {
+    const std::string error = layout_error(s, svg::text_width);
+    INFO(s.substr(0, 300));
+    CAPTURE(error);
+    CHECK(error.empty());
+}
+
+// The longest map name and configuration label the default study produces.
+const std::string long_map = "detour_20x20_04";
+const std::string long_config = "expected-sarsa a=0.05 g=0.999 e0=0.5";
+
+// A learning-curve chart as figures.cpp builds one, with `n` series of `points` points.
+svg::line_chart study_curves(std::size_t n, int points, int width = 720) {
+    svg::line_chart chart;
+    chart.title = long_map + ": steps per episode, 5000 episodes (mean over seeds, 95 % interval)";
+    chart.x_label = "episode";
+    chart.y_label = "steps";
+    chart.width = width;
+    chart.x_end = 5000;
+    chart.references.push_back({"A* optimum (114 steps)", 114});
+    for (std::size_t k = 0; k < n; ++k) {
+        svg::series s;
+        s.label = long_config + " #" + std::to_string(k);
+        for (int i = 0; i < points; ++i) {
+            const double x = 25 + 50.0 * i;
+            const double m = 114 + 800 * std::exp(-x / (60.0 + 20 * static_cast<double>(k)));
+            s.x.push_back(x);
+            s.y.push_back(m);
+            s.low.push_back(m - 20);
+            s.high.push_back(m + 20);
+        }
+        if (k % 2 == 1) { s.stopped_at = s.x.back(); }
+        chart.lines.push_back(s);
+    }
+    return chart;
+}
+
+// A box plot of A* and a learner on every map of the default study (33 maps).
+svg::box_plot study_boxes(int width) {
+    svg::box_plot plot;
+    plot.title = "Greedy path length per map: A* and the learned policies (successful runs)";
+    plot.y_label = "steps";
+    plot.width = width;
+    for (const char *family : {"random", "detour"}) {
+        for (const char *size : {"10x10", "15x15", "20x20"}) {
+            for (int i = 0; i < 5; ++i) {
+                const std::string map = std::string{family} + "_" + size + "_0" + std::to_string(i);
+                plot.groups.push_back({"A* " + map, {40}});
+                plot.groups.push_back({"q-learning " + map, {40, 41, 44, 48, 60}});
+            }
+        }
+    }
+    for (const char *size : {"10x10", "15x15", "20x20"}) {
+        plot.groups.push_back({std::string{"A* study_"} + size, {30}});
+        plot.groups.push_back({std::string{"q-learning study_"} + size, {30, 32}});
+    }
+    return plot;
+}
+
+} // namespace
+
+TEST_CASE("text_width sums DejaVu Sans advance widths", "[io][svg][layout]") {
+    // DejaVu Sans 2.37 (hmtx, 2048 units an em): 'M' 1767, 'i' 569, space 651, '0' 1303; bold 'M'
+    // 2038.
+    CHECK(svg::text_width("M", 2048) == Approx(1767));
+    CHECK(svg::text_width("Mi 0", 2048) == Approx(1767 + 569 + 651 + 1303));
+    CHECK(svg::text_width("M", 2048, true) == Approx(2038));
+    CHECK(svg::text_width("", 12) == 0);
+    // At 12 px "episode" is 12 / 2048 * (e 1260 + p 1300 + i 569 + s 1067 + o 1253 + d 1300 + e
+    // 1260).
+    CHECK(svg::text_width("episode", 12) ==
+          Approx(12.0 / 2048 * (1260 + 1300 + 569 + 1067 + 1253 + 1300 + 1260)));
+    // A code point beyond ASCII counts one em, however many bytes it takes.
+    CHECK(svg::text_width("\xC3\xA9", 10) == Approx(10));
+    CHECK(svg::text_width("\xE2\x80\x94x", 10) == Approx(10 + 10.0 * 1212 / 2048));
+}
+
+namespace {
+
+// Big-endian reads from a font file.
+std::uint32_t be(const std::string &f, std::size_t at, int bytes) {
+    std::uint32_t v = 0;
+    for (int i = 0; i < bytes; ++i) {
+        v = v << 8 | static_cast<unsigned char>(f.at(at + static_cast<std::size_t>(i)));
+    }
+    return v;
+}
+
+// Advance widths (font units) of U+0020..U+007E and units per em, read from a TrueType file's
+// head, hhea, hmtx and cmap (format 4) tables; empty when the file is missing.
+std::vector<double> ttf_ascii_advances(const std::string &path, double &units_per_em) {
+    std::ifstream in{path, std::ios::binary};
+    if (!in) { return {}; }
+    const std::string f{std::istreambuf_iterator<char>{in}, std::istreambuf_iterator<char>{}};
+    std::size_t head = 0, hhea = 0, hmtx = 0, cmap = 0;
+    for (std::uint32_t t = 0; t < be(f, 4, 2); ++t) {
+        const std::string tag = f.substr(12 + 16 * t, 4);
+        const std::size_t offset = be(f, 12 + 16 * t + 8, 4);
+        if (tag == "head") { head = offset; }
+        if (tag == "hhea") { hhea = offset; }
+        if (tag == "hmtx") { hmtx = offset; }
+        if (tag == "cmap") { cmap = offset; }
+    }
+    units_per_em = be(f, head + 18, 2);
+    const std::uint32_t metrics = be(f, hhea + 34, 2);
+    std::size_t table = 0;
+    for (std::uint32_t k = 0; k < be(f, cmap + 2, 2); ++k) {
+        if (be(f, cmap + 4 + 8 * k, 2) == 3 && be(f, cmap + 6 + 8 * k, 2) == 1) {
+            table = cmap + be(f, cmap + 8 + 8 * k, 4);
+        }
+    }
+    const std::uint32_t segments = be(f, table + 6, 2) / 2;
+    std::vector<double> out;
+    for (std::uint32_t c = 0x20; c < 0x7F; ++c) {
+        std::uint32_t glyph = 0;
+        for (std::uint32_t s = 0; s < segments; ++s) {
+            const std::size_t ends = table + 14, starts = ends + 2 * segments + 2,
+                              deltas = starts + 2 * segments, ranges = deltas + 2 * segments;
+            if (c > be(f, ends + 2 * s, 2) || c < be(f, starts + 2 * s, 2)) { continue; }
+            const std::uint32_t delta = be(f, deltas + 2 * s, 2), range = be(f, ranges + 2 * s, 2);
+            glyph = range == 0
+                        ? (c + delta) & 0xFFFF
+                        : (be(f, ranges + 2 * s + range + 2 * (c - be(f, starts + 2 * s, 2)), 2) +
+                           delta) &
+                              0xFFFF;
+            break;
+        }
+        out.push_back(be(f, hmtx + 4 * std::min(glyph, metrics - 1), 2));
+    }
+    return out;
+}
+
+} // namespace
+
+TEST_CASE("text_width agrees with the installed DejaVu Sans files", "[io][svg][layout]") {
+    // Independent oracle: the fonts' own tables, where Debian's fonts-dejavu-core put them.
+    for (const bool bold : {false, true}) {
+        double units = 0;
+        const std::string path = std::string{"/usr/share/fonts/truetype/dejavu/DejaVuSans"} +
+                                 (bold ? "-Bold" : "") + ".ttf";
+        const auto advances = ttf_ascii_advances(path, units);
+        if (advances.empty()) {
+            WARN(path + " is not installed: the width table is not compared with the font");
+            continue;
+        }
+        REQUIRE(advances.size() == 95);
+        for (char c = 0x20; c < 0x7F; ++c) {
+            CAPTURE(c, bold);
+            CHECK(svg::text_width(std::string(1, c), units, bold) ==
+                  Approx(advances[static_cast<std::size_t>(c - 0x20)]));
+        }
+    }
+}
+
+TEST_CASE("fit_text and wrap_text keep text within a width", "[io][svg][layout]") {
+    const std::string long_text =
+        "Convergence, cost rewards, 5000 episodes: greedy success per map size";
+    CHECK(svg::fit_text("short", 12, 500) == "short");
+    const std::string cut = svg::fit_text(long_text, 12, 120);
+    CHECK(svg::text_width(cut, 12) <= 120);
+    CHECK(cut.size() > 3);
+    CHECK(cut.substr(cut.size() - 3) == "...");
+    CHECK(long_text.rfind(cut.substr(0, cut.size() - 3), 0) == 0);
+    CHECK(svg::fit_text("abc", 12, 1).empty());
+    // A cut never splits a UTF-8 sequence: "é" is two bytes.
+    const std::string accents = svg::fit_text("\xC3\xA9\xC3\xA9\xC3\xA9\xC3\xA9\xC3\xA9", 10, 40);
+    CHECK(accents == "\xC3\xA9\xC3\xA9\xC3\xA9..."); // 3 em + "..." (0.95 em) <= 4 em
+    const auto lines = svg::wrap_text(long_text, 16, 300, 5, true);
+    REQUIRE(lines.size() >= 2);
+    std::string joined;
+    for (std::size_t i = 0; i < lines.size(); ++i) {
+        CHECK(svg::text_width(lines[i], 16, true) <= 300);
+        joined += (joined.empty() ? "" : " ") + lines[i];
+        // Greedy: the next line's first word would not have fitted on this one.
+        if (i + 1 < lines.size()) {
+            const std::string next_word = lines[i + 1].substr(0, lines[i + 1].find(' '));
+            CHECK(svg::text_width(lines[i] + " " + next_word, 16, true) > 300);
+        }
+    }
+    CHECK(joined == long_text);
+    const auto one = svg::wrap_text(long_text, 16, 300, 1, true);
+    REQUIRE(one.size() == 1);
+    CHECK(one[0].substr(one[0].size() - 3) == "...");
+    CHECK(svg::wrap_text("", 12, 100, 2).empty());
+}
+
+TEST_CASE("the layout checker sees overlaps, rotation and the canvas edge", "[io][svg][layout]") {
+    // The oracle is tested too: hand-placed texts, boxes from the metrics by hand.
+    const std::string head = "<svg width=\"200\" height=\"100\">";
+    const auto width = [](std::string_view t, double size, bool) {
+        return static_cast<double>(t.size()) * size;
+    };
+    CHECK(layout_error(head + "<text x=\"10\" y=\"20\" font-size=\"10\">abc</text></svg>", width)
+              .empty());
+    // "abc" at 10 px: [10, 40] x [12.4, 22.4]; a second text at x = 39 overlaps by 1 px.
+    CHECK_FALSE(
+        layout_error(
+            head + "<text x=\"10\" y=\"20\" font-size=\"10\">abc</text><text x=\"39\" y=\"20\" "
+                   "font-size=\"10\">d</text></svg>",
+            width)
+            .empty());
+    CHECK(layout_error(
+              head + "<text x=\"10\" y=\"20\" font-size=\"10\">abc</text><text x=\"40\" y=\"20\" "
+                     "font-size=\"10\">d</text></svg>",
+              width)
+              .empty());
+    // Inherited size and anchor: "abcd" at 20 px centred on 190 reaches 230 > 200.
+    CHECK_FALSE(layout_error(head + "<g font-size=\"20\" text-anchor=\"middle\"><text x=\"190\" "
+                                    "y=\"50\">abcd</text></g></svg>",
+                             width)
+                    .empty());
+    // Rotated -90 about (20, 90), anchor end: x in [20 - 7.6, 20 + 2.4], y in [90, 90 + 50].
+    const auto boxes =
+        text_boxes(head + "<text x=\"0\" y=\"0\" font-size=\"10\" text-anchor=\"end\" "
+                          "transform=\"translate(20 90) rotate(-90)\">abcde</text></svg>",
+                   width);
+    REQUIRE(boxes.size() == 1);
+    CHECK(boxes[0].left == Approx(12.4));
+    CHECK(boxes[0].right == Approx(22.4));
+    CHECK(boxes[0].top == Approx(90));
+    CHECK(boxes[0].bottom == Approx(140));
+    CHECK(text_boxes("<svg><text x=\"1\" y=\"2\">a &amp; b&#39;</text></svg>", width)[0].text ==
+          "a & b'");
+}
+
+TEST_CASE("every study figure keeps its text on the canvas without overlaps", "[io][svg][layout]") {
+    // Eight configurations with the longest labels: drawn as two panels of four.
+    check_layout(svg::render(study_curves(8, 9)));
+    check_layout(svg::render(study_curves(8, 100)));
+    check_layout(svg::render(study_curves(3, 100, 480)));
+    check_layout(svg::render(study_curves(1, 1, 240)));
+    // Success against the budget: one series a map of the default study, Wilson intervals.
+    svg::line_chart success;
+    success.title = "Greedy success rate against the training budget (all configurations)";
+    success.x_label = "episodes (budget)";
+    success.y_label = "success (%)";
+    success.log_x = true;
+    success.y_min = 0.0;
+    success.y_max = 100.0;
+    for (int m = 0; m < 33; ++m) {
+        svg::series s{long_map + " q-learning",
+                      {500, 1000, 2000, 5000},
+                      {7, 25, 56, 93},
+                      {3, 18, 48, 88},
+                      {12, 33, 63, 96}};
+        success.lines.push_back(s);
+    }
+    const std::string success_svg = svg::render(success);
+    save("layout_success.svg", success_svg);
+    check_layout(success_svg);
+    const std::string box720 = svg::render(study_boxes(720));
+    save("layout_box_720.svg", box720);
+    check_layout(box720);
+    check_layout(svg::render(study_boxes(120 * 72)));
+    check_layout(svg::render(study_boxes(240)));
+    svg::heat_map heat;
+    heat.title = long_map + ": max_a Q and greedy actions (" + long_config +
+                 ", 5000 episodes, seed index 19)";
+    heat.width = 20;
+    heat.height = 20;
+    heat.values.assign(400, -113.456789);
+    heat.values[0] = -0.000123456;
+    heat.value_label = "max_a Q(s, a)";
+    check_layout(svg::render(heat));
+    pathfinder::grid g{20, 20};
+    svg::map_figure map;
+    map.title = long_map +
+                ": A* (114 steps) and the learned greedy path (1000 steps, did not reach the goal)";
+    map.map = &g;
+    map.paths.push_back({"A*", {{0, 0}, {1, 0}}});
+    map.paths.push_back({"expected-sarsa greedy", {{0, 0}, {0, 1}}});
+    map.start = pathfinder::point{0, 0};
+    map.goal = pathfinder::point{19, 19};
+    check_layout(svg::render(map));
+    check_layout(svg::render(svg::box_plot{}));
+    check_layout(svg::render(svg::line_chart{}));
+    check_layout(svg::detail::no_data_document(heat.title));
+}
+
+TEST_CASE("random labels and canvas sizes never put text off the canvas or on other text",
+          "[io][svg][layout]") {
+    // Fixed seed: 200 charts and box plots with words of random length, widths 240 to 1200.
+    pathfinder::rng random{20261216};
+    const auto words = [&](std::uint32_t most) {
+        std::string s;
+        const std::uint32_t n = random.uniform_below(most + 1);
+        for (std::uint32_t w = 0; w < n; ++w) {
+            if (w != 0) { s += ' '; }
+            const std::uint32_t len = 1 + random.uniform_below(14);
+            for (std::uint32_t c = 0; c < len; ++c) {
+                s += static_cast<char>('A' + random.uniform_below(58));
+            }
+        }
+        return s;
+    };
+    for (int trial = 0; trial < 100; ++trial) {
+        svg::line_chart chart;
+        chart.title = words(30);
+        chart.x_label = words(8);
+        chart.y_label = words(8);
+        chart.width = 240 + static_cast<int>(random.uniform_below(961));
+        chart.height = 180 + static_cast<int>(random.uniform_below(500));
+        chart.log_x = random.bernoulli(0.3);
+        chart.caption = words(40);
+        const std::uint32_t n = random.uniform_below(10);
+        for (std::uint32_t k = 0; k < n; ++k) {
+            svg::series s;
+            s.label = words(6);
+            const std::uint32_t points = 1 + random.uniform_below(40);
+            const double scale = std::pow(10.0, static_cast<double>(random.uniform_below(12)) - 4);
+            for (std::uint32_t i = 0; i < points; ++i) {
+                s.x.push_back(1 + i * scale);
+                s.y.push_back(random.uniform01() * scale);
+            }
+            if (random.bernoulli(0.5)) {
+                s.low = s.y;
+                s.high = s.y;
+                for (double &v : s.high) {
+                    v += scale;
+                }
+            }
+            if (random.bernoulli(0.3)) { s.stopped_at = s.x.back(); }
+            chart.lines.push_back(s);
+        }
+        if (random.bernoulli(0.5)) { chart.references.push_back({words(5), random.uniform01()}); }
+        const std::string s = svg::render(chart);
+        CAPTURE(trial);
+        check_document(s);
+        check_layout(s);
+
+        svg::box_plot plot;
+        plot.title = words(20);
+        plot.y_label = words(5);
+        plot.width = 240 + static_cast<int>(random.uniform_below(961));
+        plot.height = 180 + static_cast<int>(random.uniform_below(500));
+        const std::uint32_t groups = random.uniform_below(80);
+        for (std::uint32_t i = 0; i < groups; ++i) {
+            plot.groups.push_back({words(4), {random.uniform01(), random.uniform01()}});
+        }
+        const std::string b = svg::render(plot);
+        check_document(b);
+        check_layout(b);
+    }
+}
+
+TEST_CASE("a chart of more than four series is drawn as panels of at most four",
+          "[io][svg][layout]") {
+    const auto chart = study_curves(8, 30);
+    const auto panels = svg::split_into_panels(chart);
+    REQUIRE(panels.panels.size() == 2);
+    CHECK(panels.panels[0].lines.size() == 4);
+    CHECK(panels.panels[1].lines.size() == 4);
+    CHECK(panels.panels[1].lines[0].label == chart.lines[4].label);
+    const std::string s = svg::render(chart);
+    save("layout_panels.svg", s);
+    check_document(s);
+    CHECK(s == svg::render(panels));
+    CHECK(count(s, "class=\"panel\"") == 2);
+    CHECK(count(s, "class=\"line\"") == 8);
+    CHECK(s.find(">(a) series 1-4 of 8</text>") != std::string::npos);
+    // A caller's panel of six lines is split too: four and two.
+    svg::line_panels given;
+    given.panels.push_back(study_curves(6, 30));
+    given.panels[0].title = "alpha 0.1";
+    const std::string split = svg::render(given);
+    check_layout(split);
+    CHECK(count(split, "class=\"panel\"") == 2);
+    CHECK(count(split, "class=\"line\"") == 6);
+    CHECK(split.find(">alpha 0.1 (2 of 2)</text>") != std::string::npos);
+    // Within a panel the four lines differ in colour, dash pattern and marker shape.
+    const std::string one = svg::render(study_curves(4, 30));
+    const std::regex line_re{
+        "class=\"line\" d=\"[^\"]*\" fill=\"none\" stroke=\"(#[0-9A-Fa-f]{6})\"[^>]*?( "
+        "stroke-dasharray=\"([^\"]*)\")?/>"};
+    std::vector<std::string> colours, dashes;
+    for (auto it = std::sregex_iterator(one.begin(), one.end(), line_re);
+         it != std::sregex_iterator(); ++it) {
+        colours.push_back((*it)[1]);
+        dashes.push_back((*it)[3]);
+    }
+    REQUIRE(colours.size() == 4);
+    for (std::size_t a = 0; a < 4; ++a) {
+        for (std::size_t b = a + 1; b < 4; ++b) {
+            CHECK(colours[a] != colours[b]);
+            CHECK(dashes[a] != dashes[b]);
+        }
+    }
+    // Marker shapes: circles, squares and two kinds of path (triangle, diamond) in the data.
+    CHECK(std::regex_search(one, std::regex{"<circle [^>]*class=\"marker\""}));
+    CHECK(std::regex_search(one, std::regex{"<rect [^>]*class=\"marker\""}));
+    CHECK(count(one, "Z\" class=\"marker\"") >= 2);
+}
+
+TEST_CASE("reference lines, early stops and error bars are drawn and named in the legend",
+          "[io][svg][line]") {
+    const std::string s = svg::render(study_curves(2, 9));
+    save("layout_reference_stop.svg", s);
+    check_document(s);
+    // The reference line in the plot and in the legend.
+    CHECK(count(s, "class=\"reference\"") == 2);
+    CHECK(s.find(">A* optimum (114 steps)</text>") != std::string::npos);
+    // Series 1 stopped at its last point, episode 25 + 50 * 8 = 425; the axis still reaches 5000.
+    CHECK(count(s, "class=\"stop\"") == 2); // the mark at the last point and the legend key
+    CHECK(s.find("(stopped early at episode 425)") != std::string::npos);
+    CHECK(s.find(">5000</text>") != std::string::npos);
+    // Nine points a series: error bars rather than bands.
+    CHECK(count(s, "class=\"error-bar\"") == 2);
+    CHECK(count(s, "class=\"band\"") == 0);
+    auto banded = study_curves(2, 9);
+    banded.intervals = svg::interval_style::band;
+    CHECK(count(svg::render(banded), "class=\"band\"") == 2);
+    CHECK(count(svg::render(study_curves(2, 13)), "class=\"band\"") == 2);
+}
+
+TEST_CASE("every SVG in $PATHFINDER_CHECK_FIGURES passes the layout checks",
+          "[io][svg][layout][files]") {
+    // Point it at a study's figures directory: PATHFINDER_CHECK_FIGURES=results/figures test_study
+    // '[files]'.
+    const char *dir = std::getenv("PATHFINDER_CHECK_FIGURES");
+    if (dir == nullptr) {
+        WARN("PATHFINDER_CHECK_FIGURES is not set: no study output checked");
+        return;
+    }
+    std::size_t files = 0;
+    for (const auto &entry : std::filesystem::directory_iterator{dir}) {
+        if (entry.path().extension() != ".svg") { continue; }
+        std::ifstream in{entry.path(), std::ios::binary};
+        const std::string s{std::istreambuf_iterator<char>{in}, std::istreambuf_iterator<char>{}};
+        CAPTURE(entry.path().string());
+        check_document(s);
+        check_layout(s);
+        ++files;
+    }
+    CHECK(files > 0);
 }
