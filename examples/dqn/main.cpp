@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -43,6 +44,11 @@ class usage_error : public std::runtime_error {
 
 double seconds_since(steady::time_point start) {
     return std::chrono::duration<double>(steady::now() - start).count();
+}
+
+/// CPU seconds of the process since `start` (std::clock).
+double cpu_seconds_since(std::clock_t start) {
+    return static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -121,6 +127,7 @@ struct map_options {
     std::int32_t min_distance{0}; // 0: size / 2
     std::uint32_t max_steps{0};   // 0: 10 * size
     std::int32_t window{pf::default_observation_window};
+    pf::observation_layout layout{pf::observation_layout::standard};
     double goal_reward{pf::multi_map_config{}.rewards.goal};
     double step_reward{pf::multi_map_config{}.rewards.step};
     double bump_penalty{pf::multi_map_config{}.rewards.bump_extra};
@@ -176,6 +183,7 @@ struct map_options {
         config.max_steps = max_steps;
         config.min_distance = min_distance;
         config.window = window;
+        config.layout = layout;
         config.rewards.goal = goal_reward;
         config.rewards.step = step_reward;
         config.rewards.bump_extra = bump_penalty;
@@ -192,6 +200,8 @@ struct train_options {
     std::size_t validation_episodes{100};
     std::uint64_t seed{1};
     double minutes{10.0};
+    double cpu_minutes{0.0}; // 0: no CPU-time budget
+    std::string observation{"standard"};
     std::uint64_t steps{300000};
     std::uint64_t eval_period{10000};
     std::string out{};
@@ -225,6 +235,13 @@ struct train_options {
                        "agent seed (network, exploration, minibatches, episode draws)")
             ->capture_default_str();
         app.add_option("--minutes", minutes, "wall-clock training budget")->capture_default_str();
+        app.add_option("--cpu-minutes", cpu_minutes,
+                       "CPU-time budget of the process (0: none; the first budget reached stops)")
+            ->capture_default_str();
+        app.add_option("--observation", observation,
+                       "observation layout: standard (3 k^2 + 4 floats) or visits (plus the "
+                       "agent's trail, 4 k^2 + 4)")
+            ->capture_default_str();
         app.add_option("--steps", steps,
                        "environment-step budget (training stops at the first budget reached)")
             ->capture_default_str();
@@ -269,6 +286,17 @@ struct train_options {
         }
         if (!(minutes > 0.0) || !std::isfinite(minutes)) {
             throw usage_error{"--minutes: must be positive"};
+        }
+        if (!(cpu_minutes >= 0.0) || !std::isfinite(cpu_minutes)) {
+            throw usage_error{"--cpu-minutes: must be >= 0"};
+        }
+        if (observation == "standard") {
+            maps.layout = pf::observation_layout::standard;
+        } else if (observation == "visits") {
+            maps.layout = pf::observation_layout::visits;
+        } else {
+            throw usage_error{"--observation: expected standard or visits, got '" + observation +
+                              "'"};
         }
         if (steps < 1) { throw usage_error{"--steps: must be at least 1"}; }
         if (eval_period < 1) { throw usage_error{"--eval-period: must be at least 1"}; }
@@ -360,6 +388,7 @@ struct training_run {
     std::vector<curve_row> curve;
     std::vector<pf::curriculum_stage> stages;
     double seconds{0.0};
+    double cpu_seconds{0.0};
     bool out_of_time{false};
 };
 
@@ -367,7 +396,8 @@ training_run train(const train_options &o, bool curriculum) {
     training_run run;
     run.stages = make_stages(o, curriculum);
     const pf::multi_map_config env = o.maps.environment();
-    run.agent = std::make_unique<pf::dqn_agent>(pf::observation_size(env.window), o.agent_config());
+    run.agent = std::make_unique<pf::dqn_agent>(pf::observation_size(env.window, env.layout),
+                                                o.agent_config());
     pf::curriculum_config config;
     config.total_steps = o.steps;
     config.evaluation_period = o.eval_period;
@@ -376,7 +406,9 @@ training_run train(const train_options &o, bool curriculum) {
     config.seed = pf::derive_seed(o.seed, 7);
     const bool show = o.progress && isatty(STDERR_FILENO) != 0;
     const auto start = steady::now();
+    const std::clock_t cpu_start = std::clock();
     const double budget = o.minutes * 60.0;
+    const double cpu_budget = o.cpu_minutes * 60.0;
     run.result = pf::train_curriculum(
         *run.agent, run.stages, config, [&](const pf::curriculum_evaluation &e) {
             const double t = seconds_since(start);
@@ -392,7 +424,9 @@ training_run train(const train_options &o, bool curriculum) {
             }
             // Stop when the next chunk would not fit in the budget (the chunks take similar time).
             const double per_chunk = t / static_cast<double>(run.curve.size());
-            if (t + per_chunk > budget) {
+            const double cpu = cpu_seconds_since(cpu_start);
+            const double cpu_per_chunk = cpu / static_cast<double>(run.curve.size());
+            if (t + per_chunk > budget || (cpu_budget > 0.0 && cpu + cpu_per_chunk > cpu_budget)) {
                 run.out_of_time = e.step < o.steps;
                 return false;
             }
@@ -400,6 +434,7 @@ training_run train(const train_options &o, bool curriculum) {
         });
     if (show) { std::fprintf(stderr, "\n"); }
     run.seconds = seconds_since(start);
+    run.cpu_seconds = cpu_seconds_since(cpu_start);
     return run;
 }
 
@@ -421,6 +456,7 @@ json training_json(const train_options &o, const training_run &run, bool curricu
     j["gradient_updates"] = run.agent->updates();
     j["episodes"] = run.result.episodes.size();
     j["train_seconds"] = run.seconds;
+    j["train_cpu_seconds"] = run.cpu_seconds;
     j["stopped_by_time"] = run.out_of_time;
     j["final_stage"] = run.result.final_stage + 1;
     j["promotions"] = run.result.promotions;
@@ -437,7 +473,9 @@ json training_json(const train_options &o, const training_run &run, bool curricu
                      {"seed", o.seed},
                      {"steps", o.steps},
                      {"minutes", o.minutes},
+                     {"cpu_minutes", o.cpu_minutes},
                      {"window", o.maps.window},
+                     {"observation", o.observation},
                      {"hidden", o.hidden},
                      {"lr", o.learning_rate},
                      {"gamma", o.gamma},
@@ -601,20 +639,27 @@ std::string rows_csv(const std::vector<eval_row> &rows) {
     return text;
 }
 
-/// The agent a weight file describes: window from the input width (3 k^2 + 4), hidden sizes from
-/// the file. Exits 2 (usage_error) when the file is unreadable or not a Q-network.
-std::unique_ptr<pf::dqn_agent> load_agent(const std::string &path, std::int32_t &window) {
+/// The agent a weight file describes: window and layout from the input width (3 k^2 + 4
+/// standard, 4 k^2 + 4 with the visit plane), hidden sizes from the file. Exits 2 (usage_error)
+/// when the file is unreadable or not a Q-network.
+std::unique_ptr<pf::dqn_agent> load_agent(const std::string &path, std::int32_t &window,
+                                          pf::observation_layout &layout) {
     auto loaded = pf::mlp::try_load(path);
     if (!loaded) { throw usage_error{loaded.error().to_string()}; }
     const pf::mlp &net = loaded.value();
     window = 0;
     for (std::int32_t k = 1; k <= 63; k += 2) {
-        if (pf::observation_size(k) == net.inputs()) { window = k; }
+        for (const auto l : {pf::observation_layout::standard, pf::observation_layout::visits}) {
+            if (pf::observation_size(k, l) == net.inputs()) {
+                window = k;
+                layout = l;
+            }
+        }
     }
     if (window == 0 || net.outputs() != pf::action::count) {
-        throw usage_error{
-            path + ": a network of sizes " + pf::mlp::shape_text(net.sizes()) +
-            " is not a grid Q-network (needs 3 k^2 + 4 inputs for an odd k, and 4 outputs)"};
+        throw usage_error{path + ": a network of sizes " + pf::mlp::shape_text(net.sizes()) +
+                          " is not a grid Q-network (needs 3 k^2 + 4 or 4 k^2 + 4 inputs for an "
+                          "odd k, and 4 outputs)"};
     }
     pf::dqn_config config;
     config.hidden.assign(net.sizes().begin() + 1, net.sizes().end() - 1);
@@ -653,9 +698,11 @@ int run_train(train_options &o) {
     write_text(dir / "curve.csv", curve_csv(run));
     const json j = training_json(o, run, o.curriculum);
     write_text(dir / "train.json", j.dump(2) + "\n");
-    fmt::print("trained {} environment steps, {} updates, {} episodes in {:.1f} s{}\n",
+    fmt::print("trained {} environment steps, {} updates, {} episodes in {:.1f} s ({:.1f} s of "
+               "CPU){}\n",
                run.agent->environment_steps(), run.agent->updates(), run.result.episodes.size(),
-               run.seconds, run.out_of_time ? " (stopped by --minutes)" : "");
+               run.seconds, run.cpu_seconds,
+               run.out_of_time ? " (stopped by the time budget)" : "");
     fmt::print("final validation success {:.3f} (stage {} of {})\n",
                j["final_validation_success"].get<double>(), run.result.final_stage + 1,
                run.stages.size());
@@ -674,7 +721,7 @@ struct eval_options {
 };
 
 int run_eval(eval_options &o) {
-    const auto agent = load_agent(o.weights, o.maps.window);
+    const auto agent = load_agent(o.weights, o.maps.window, o.maps.layout);
     o.maps.check();
     if (o.test_maps < 1) { throw usage_error{"--test-maps: must be at least 1"}; }
     const density_range d = parse_density(o.maps.density);

@@ -2,6 +2,7 @@
 #ifndef PATHFINDER_RL_MULTI_MAP_ENVIRONMENT_HPP
 #define PATHFINDER_RL_MULTI_MAP_ENVIRONMENT_HPP
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
@@ -36,6 +37,9 @@ struct multi_map_config {
     std::uint32_t max_steps{200}; ///< Step cap: an episode that reaches it is truncated.
     std::int32_t min_distance{1}; ///< Fewest steps between a drawn start and goal.
     std::int32_t window{default_observation_window}; ///< Side k of the observation window.
+    /// Channels of the observations: standard (3 k^2 + 4 floats) or with the agent's visit
+    /// plane (4 k^2 + 4; see build_visit_plane).
+    observation_layout layout{observation_layout::standard};
     /// Potential-based shaping (Ng, Harada and Russell 1999) with the potential
     /// phi(s) = -shaping * |s - goal|_1: every move adds shaping_gamma * phi(s') - phi(s) to its
     /// reward (about +shaping towards the goal, -shaping away from it). With shaping_gamma equal
@@ -114,7 +118,10 @@ template<typename Cell>
 /// tabular environment's (0 up, 1 right, 2 down, 3 left), moves deterministic; a move into a
 /// wall or off the map bumps (the agent stays), entering the goal or a hazard terminates,
 /// reaching max_steps otherwise truncates (step_result::terminated vs truncated, as in
-/// basic_environment). Observations are build_observation's layout.
+/// basic_environment). Observations are build_observation's layout (config.layout). The
+/// environment keeps the episode's trail, a visit count per cell (the start counts once, every
+/// step adds one to the cell it ends on, saturating at 255), in storage sized once at
+/// construction for the largest map, so steps and observations allocate nothing.
 template<typename Cell>
 class basic_multi_map_environment {
   public:
@@ -126,6 +133,11 @@ class basic_multi_map_environment {
     basic_multi_map_environment(std::vector<grid_type> maps, multi_map_config config = {})
         : maps_{std::move(maps)}, config_{config} {
         PATHFINDER_ASSERT(!maps_.empty(), "the map set is empty");
+        std::size_t cells = 0;
+        for (const grid_type &m : maps_) {
+            cells = std::max(cells, static_cast<std::size_t>(m.size()));
+        }
+        visits_.assign(cells, 0);
         PATHFINDER_ASSERT(config_.max_steps >= 1, "max_steps must be at least 1");
         PATHFINDER_ASSERT(config_.window >= 1 && config_.window % 2 == 1, "the window must be odd");
     }
@@ -136,7 +148,7 @@ class basic_multi_map_environment {
     [[nodiscard]] const multi_map_config &config() const noexcept { return config_; }
     /// Floats per observation.
     [[nodiscard]] std::size_t observation_width() const noexcept {
-        return observation_size(config_.window);
+        return observation_size(config_.window, config_.layout);
     }
     /// The current episode's task.
     [[nodiscard]] const episode_task &task() const noexcept { return task_; }
@@ -146,6 +158,11 @@ class basic_multi_map_environment {
     [[nodiscard]] point position() const noexcept { return agent_; }
     /// Steps since the last reset.
     [[nodiscard]] std::uint32_t steps() const noexcept { return steps_; }
+    /// Steps of this episode that ended on `p` (the start counts as one), saturating at 255; 0
+    /// off the map.
+    [[nodiscard]] std::uint32_t visits(point p) const noexcept {
+        return map().contains(p) ? visits_[static_cast<std::size_t>(map().id(p))] : 0u;
+    }
 
     /// Starts an episode on a map drawn from `generator` with a start and goal drawn as in
     /// draw_tasks. Maps without a valid pair are redrawn.
@@ -156,20 +173,19 @@ class basic_multi_map_environment {
                 break;
             }
         }
-        agent_ = task_.start;
-        steps_ = 0;
+        begin_episode();
     }
     /// Starts the episode `task` (a fixed evaluation episode). Precondition: its cells passable.
     void reset(const episode_task &task) noexcept {
         PATHFINDER_ASSERT(task.map < maps_.size(), "task map out of range");
         task_ = task;
-        agent_ = task.start;
-        steps_ = 0;
+        begin_episode();
     }
 
     /// Writes the current observation into `out` (observation_width() floats). Allocates nothing.
     void observe(float *out) const noexcept {
-        build_observation(map(), agent_, task_.goal, config_.window, out);
+        build_observation(map(), agent_, task_.goal, config_.window, config_.layout, visits_.data(),
+                          out);
     }
 
     /// Takes `a` (0 up, 1 right, 2 down, 3 left). Allocates nothing.
@@ -212,16 +228,28 @@ class basic_multi_map_environment {
                 config_.shaping * (distance(before) - config_.shaping_gamma * distance(agent_));
         }
         result.state = static_cast<std::uint32_t>(m.id(agent_));
+        std::uint8_t &count = visits_[result.state];
+        count = count == 255 ? count : static_cast<std::uint8_t>(count + 1);
         result.truncated = !result.terminated && steps_ >= config_.max_steps;
         return result;
     }
 
   private:
+    /// Puts the agent on the task's start with a fresh trail (the start visited once).
+    void begin_episode() noexcept {
+        agent_ = task_.start;
+        steps_ = 0;
+        std::fill(visits_.begin(), visits_.begin() + static_cast<std::ptrdiff_t>(map().size()),
+                  std::uint8_t{0});
+        visits_[static_cast<std::size_t>(map().id(agent_))] = 1;
+    }
+
     std::vector<grid_type> maps_;
     multi_map_config config_;
     episode_task task_{};
     point agent_{};
     std::uint32_t steps_{0};
+    std::vector<std::uint8_t> visits_{};
 };
 
 /// The multi-map environment over one-byte grids.

@@ -5,7 +5,7 @@ if(NOT TARGET Eigen3::Eigen)
   return()
 endif()
 pathfinder_add_test(test_dqn
-  SOURCES observation.cpp mlp.cpp dqn.cpp
+  SOURCES observation.cpp mlp.cpp dqn.cpp allocations.cpp
   LABELS rl dqn)
 
 # Smoke tests of pathfinder_dqn (examples/ is added before tests/).

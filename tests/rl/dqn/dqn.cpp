@@ -12,6 +12,9 @@
 #include "pathfinder/rl/dqn.hpp"
 #include "pathfinder/search/distance_field.hpp"
 
+/// Heap allocations through operator new so far in this program (allocations.cpp).
+std::size_t allocation_count() noexcept;
+
 namespace {
 
 /// Three tiny fixed maps (5 x 5).
@@ -114,6 +117,77 @@ TEST_CASE("multi-map environment: bump, goal termination and step-cap truncation
     CHECK(r.outcome == pathfinder::step_outcome::bumped);
     CHECK(r.truncated);
     CHECK(!r.terminated);
+}
+
+TEST_CASE("multi-map environment: the episode trail counts every step's cell, reset clears it") {
+    pathfinder::multi_map_config config;
+    config.window = 3;
+    config.layout = pathfinder::observation_layout::visits;
+    pathfinder::multi_map_environment env{{pathfinder::parse_ascii_map("....\n.#..\n....\n").map},
+                                          config};
+    CHECK(env.observation_width() == 40);
+    env.reset(pathfinder::episode_task{0, {0, 0}, {3, 2}, 5});
+    namespace action = pathfinder::action;
+    // right to (1, 0); down bumps into the wall (1, 1), staying on (1, 0); left, right, right to
+    // (2, 0); down to (2, 1).
+    for (const auto a :
+         {action::right, action::down, action::left, action::right, action::right, action::down}) {
+        (void)env.step(a);
+    }
+    REQUIRE(env.position() == pathfinder::point{2, 1});
+    // Hand count: (0, 0) start + 1, (1, 0) 3 (one of them the bump), (2, 0) 1, (2, 1) 1.
+    const std::vector<std::string> expected{"2310", "0010", "0000"};
+    for (int y = 0; y < 3; ++y) {
+        for (int x = 0; x < 4; ++x) {
+            INFO("cell " << x << ", " << y);
+            CHECK(env.visits(pathfinder::point{x, y}) ==
+                  static_cast<std::uint32_t>(expected[y][x] - '0'));
+        }
+    }
+    CHECK(env.visits(pathfinder::point{-1, 0}) == 0);
+    // The observation's visit plane around (2, 1): x in [1, 3], y in [0, 2].
+    std::vector<float> obs(40, -7.0f);
+    env.observe(obs.data());
+    const std::vector<float> plane(obs.begin() + 31, obs.end());
+    CHECK(plane == std::vector<float>{0.75f, 0.25f, 0.0f, 0.0f, 0.25f, 0.0f, 0.0f, 0.0f, 0.0f});
+    // Bumping on the spot keeps counting and the plane saturates at 1; a reset clears the trail.
+    for (int i = 0; i < 5; ++i) {
+        (void)env.step(action::left); // into the wall (1, 1)
+    }
+    CHECK(env.visits(pathfinder::point{2, 1}) == 6);
+    env.observe(obs.data());
+    CHECK(obs[31 + 4] == 1.0f);
+    env.reset(pathfinder::episode_task{0, {3, 0}, {0, 2}, 5});
+    for (int y = 0; y < 3; ++y) {
+        for (int x = 0; x < 4; ++x) {
+            CHECK(env.visits(pathfinder::point{x, y}) == (x == 3 && y == 0 ? 1u : 0u));
+        }
+    }
+}
+
+TEST_CASE("multi-map environment: steps and observations allocate nothing, in both layouts") {
+    for (const auto layout :
+         {pathfinder::observation_layout::standard, pathfinder::observation_layout::visits}) {
+        pathfinder::multi_map_config config;
+        config.layout = layout;
+        pathfinder::multi_map_environment env{tiny_maps(), config};
+        std::vector<float> obs(env.observation_width());
+        pathfinder::rng generator{3}; // fixed seed
+        env.reset(generator);
+        const std::size_t before = allocation_count();
+        for (std::uint32_t i = 0; i < 500; ++i) {
+            if (env.step(generator.uniform_below(4)).done()) {
+                env.reset(env.task()); // a fixed-task reset: no drawing, no BFS
+            }
+            env.observe(obs.data());
+        }
+        CHECK(allocation_count() == before);
+    }
+    // The counter sees an allocation (so the checks above can fail).
+    const std::size_t before = allocation_count();
+    std::vector<int> control(3, 1);
+    CHECK(allocation_count() > before);
+    CHECK(control.size() == 3);
 }
 
 TEST_CASE("multi-map environment: potential-based shaping adds gamma phi(s') - phi(s)") {

@@ -2,6 +2,7 @@
 // The egocentric observation, checked cell by cell on a hand-drawn map.
 #include <catch2/catch.hpp>
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -92,4 +93,98 @@ TEST_CASE("observation: on the goal the direction is zero, window 1 sees only th
     CHECK(obs[0] == 0.0f);
     CHECK(obs[1] == 1.0f); // standing on the hazard
     CHECK(obs[2] == 0.0f);
+}
+
+namespace {
+
+/// Visit counts per cell id of a map `rows.size()` high, from rows of digits (a hand-drawn trail).
+std::vector<std::uint8_t> counts_from(const std::vector<std::string> &rows) {
+    std::vector<std::uint8_t> counts;
+    for (const auto &row : rows) {
+        for (const char c : row) {
+            counts.push_back(static_cast<std::uint8_t>(c - '0'));
+        }
+    }
+    return counts;
+}
+
+/// A k x k visit plane as rows of digits, each value times visit_saturation (so '0'-'4').
+std::vector<std::string> visit_rows(const float *plane, int k) {
+    std::vector<std::string> rows;
+    for (int j = 0; j < k; ++j) {
+        std::string row;
+        for (int i = 0; i < k; ++i) {
+            const float v = plane[j * k + i] * static_cast<float>(pathfinder::visit_saturation);
+            REQUIRE(v == static_cast<float>(static_cast<int>(v))); // a whole number of quarters
+            row += static_cast<char>('0' + static_cast<int>(v));
+        }
+        rows.push_back(row);
+    }
+    return rows;
+}
+
+} // namespace
+
+TEST_CASE("observation: the visits layout is 4 k^2 + 4 and never collides with the standard one") {
+    using pathfinder::observation_layout;
+    CHECK(pathfinder::observation_size(9, observation_layout::standard) == 247);
+    CHECK(pathfinder::observation_size(9, observation_layout::visits) == 328);
+    CHECK(pathfinder::observation_size(3, observation_layout::visits) == 40);
+    // 3 k^2 + 4 = 4 m^2 + 4 has no solution (sqrt(3 / 4) is irrational): checked for every odd
+    // window up to 63, so a weight file's input width names its layout.
+    for (int k = 1; k <= 63; k += 2) {
+        for (int m = 1; m <= 63; m += 2) {
+            CHECK(pathfinder::observation_size(k, observation_layout::standard) !=
+                  pathfinder::observation_size(m, observation_layout::visits));
+        }
+    }
+    CHECK(pathfinder::visit_value(0) == 0.0f);
+    CHECK(pathfinder::visit_value(1) == 0.25f);
+    CHECK(pathfinder::visit_value(3) == 0.75f);
+    CHECK(pathfinder::visit_value(4) == 1.0f);
+    CHECK(pathfinder::visit_value(200) == 1.0f);
+}
+
+TEST_CASE("observation: visit plane cell by cell on a hand-drawn trail, off-map cells 0") {
+    const auto map = pathfinder::parse_ascii_map(hand_map);
+    // The trail: counts per cell (walls at (1, 0) and (0, 2) never visited); the agent is on
+    // (1, 1), visited 5 times, (2, 1) 8 times (both saturate at 4).
+    const auto counts = counts_from({"102000", //
+                                     "358100", //
+                                     "010000", //
+                                     "000000", //
+                                     "000000"});
+    const int k = 5;
+    std::vector<float> obs(pathfinder::observation_size(k, pathfinder::observation_layout::visits) +
+                               1,
+                           -7.0f); // sentinel, also one past the end
+    pathfinder::build_observation(map.map, pathfinder::point{1, 1}, *map.goal, k,
+                                  pathfinder::observation_layout::visits, counts.data(),
+                                  obs.data());
+    // The standard prefix is build_observation's.
+    std::vector<float> standard(pathfinder::observation_size(k));
+    pathfinder::build_observation(map.map, pathfinder::point{1, 1}, *map.goal, k, standard.data());
+    CHECK(std::vector<float>(obs.begin(), obs.begin() + 79) == standard);
+    // Window x in [-1, 3], y in [-1, 3]: row y = -1 and column x = -1 are off the map.
+    CHECK(visit_rows(obs.data() + 79, k) == std::vector<std::string>{"00000",   // y = -1
+                                                                     "01020",   // y = 0
+                                                                     "03441",   // y = 1
+                                                                     "00100",   // y = 2
+                                                                     "00000"}); // y = 3
+    CHECK(obs[104] == -7.0f);
+    // On the right edge, (5, 3), with a 3 x 3 window: x in [4, 6], y in [2, 4]; x = 6 is off.
+    const auto edge = counts_from({"000000", "000000", "000000", "000021", "000030"});
+    std::vector<float> plane(9, -7.0f);
+    pathfinder::build_visit_plane(map.map, pathfinder::point{5, 3}, 3, edge.data(), plane.data());
+    CHECK(visit_rows(plane.data(), 3) == std::vector<std::string>{"000", "210", "300"});
+}
+
+TEST_CASE("observation: the standard layout through the layout overload ignores the counts") {
+    const auto map = pathfinder::parse_ascii_map(hand_map);
+    std::vector<float> a(pathfinder::observation_size(3) + 1, -7.0f), b(a);
+    pathfinder::build_observation(map.map, pathfinder::point{3, 2}, *map.goal, 3,
+                                  pathfinder::observation_layout::standard, nullptr, a.data());
+    pathfinder::build_observation(map.map, pathfinder::point{3, 2}, *map.goal, 3, b.data());
+    CHECK(a == b);
+    CHECK(a.back() == -7.0f);
 }
