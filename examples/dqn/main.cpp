@@ -193,6 +193,25 @@ struct map_options {
     }
 };
 
+/// --loop-penalty: the agent's loop-breaking rule (dqn_config::loop_penalty), on train and eval.
+void add_loop_penalty(CLI::App &app, double &penalty) {
+    app.add_option("--loop-penalty", penalty,
+                   "loop breaking, part of the policy (visits observations only): greedy "
+                   "maximises Q minus this times the visit value of the cell each action leads "
+                   "to (0: off)")
+        ->capture_default_str();
+}
+
+void check_loop_penalty(double penalty, const map_options &maps) {
+    if (!(penalty >= 0.0 && penalty <= 1000.0)) {
+        throw usage_error{"--loop-penalty: must be in [0, 1000]"};
+    }
+    if (penalty > 0.0 && (maps.layout != pf::observation_layout::visits || maps.window < 3)) {
+        throw usage_error{"--loop-penalty: needs --observation visits and a window of at least 3 "
+                          "(the weights must have 4 k^2 + 4 inputs, k >= 3)"};
+    }
+}
+
 struct train_options {
     map_options maps;
     std::size_t train_maps{200};
@@ -218,6 +237,7 @@ struct train_options {
     double tau{0.0};
     std::uint64_t epsilon_steps{0}; // 0: steps / 3
     double epsilon_floor{0.05};
+    double loop_penalty{0.0};
     bool plain_dqn{false};
     bool progress{false};
 
@@ -275,6 +295,7 @@ struct train_options {
             ->capture_default_str();
         app.add_option("--epsilon-floor", epsilon_floor, "final epsilon")->capture_default_str();
         app.add_flag("--plain-dqn", plain_dqn, "max target instead of Double DQN");
+        add_loop_penalty(app, loop_penalty);
         app.add_flag("--progress", progress, "progress on stderr when it is a terminal");
     }
     void check() {
@@ -318,6 +339,7 @@ struct train_options {
             throw usage_error{"--epsilon-floor: must be in [0, 1]"};
         }
         if (epsilon_steps == 0) { epsilon_steps = std::max<std::uint64_t>(1, steps / 3); }
+        check_loop_penalty(loop_penalty, maps);
     }
     [[nodiscard]] pf::dqn_config agent_config() const {
         pf::dqn_config config;
@@ -332,6 +354,7 @@ struct train_options {
         config.tau = tau;
         config.double_q = !plain_dqn;
         config.epsilon = pf::linear_schedule{1.0, epsilon_floor, epsilon_steps};
+        config.loop_penalty = static_cast<float>(loop_penalty);
         config.seed = seed;
         return config;
     }
@@ -485,6 +508,7 @@ json training_json(const train_options &o, const training_run &run, bool curricu
                      {"tau", o.tau},
                      {"epsilon_steps", o.epsilon_steps},
                      {"epsilon_floor", o.epsilon_floor},
+                     {"loop_penalty", o.loop_penalty},
                      {"double_dqn", !o.plain_dqn},
                      {"min_distance", o.maps.min_distance},
                      {"max_steps", o.maps.max_steps},
@@ -639,11 +663,14 @@ std::string rows_csv(const std::vector<eval_row> &rows) {
     return text;
 }
 
-/// The agent a weight file describes: window and layout from the input width (3 k^2 + 4
-/// standard, 4 k^2 + 4 with the visit plane), hidden sizes from the file. Exits 2 (usage_error)
-/// when the file is unreadable or not a Q-network.
-std::unique_ptr<pf::dqn_agent> load_agent(const std::string &path, std::int32_t &window,
-                                          pf::observation_layout &layout) {
+/// The agent a weight file describes, with `loop_penalty`: window and layout (set in `maps`) from
+/// the input width (3 k^2 + 4 standard, 4 k^2 + 4 with the visit plane), hidden sizes from the
+/// file. Exits 2 (usage_error) when the file is unreadable or not a Q-network, or the penalty
+/// does not fit its layout.
+std::unique_ptr<pf::dqn_agent> load_agent(const std::string &path, map_options &maps,
+                                          double loop_penalty) {
+    std::int32_t &window = maps.window;
+    pf::observation_layout &layout = maps.layout;
     auto loaded = pf::mlp::try_load(path);
     if (!loaded) { throw usage_error{loaded.error().to_string()}; }
     const pf::mlp &net = loaded.value();
@@ -661,9 +688,11 @@ std::unique_ptr<pf::dqn_agent> load_agent(const std::string &path, std::int32_t 
                           " is not a grid Q-network (needs 3 k^2 + 4 or 4 k^2 + 4 inputs for an "
                           "odd k, and 4 outputs)"};
     }
+    check_loop_penalty(loop_penalty, maps);
     pf::dqn_config config;
     config.hidden.assign(net.sizes().begin() + 1, net.sizes().end() - 1);
     config.replay_capacity = 1;
+    config.loop_penalty = static_cast<float>(loop_penalty);
     auto agent = std::make_unique<pf::dqn_agent>(net.inputs(), config);
     agent->set_network(net);
     return agent;
@@ -718,10 +747,11 @@ struct eval_options {
     std::size_t episodes{0}; // 0: 4 per map
     std::string csv{};
     bool json_out{false};
+    double loop_penalty{0.0};
 };
 
 int run_eval(eval_options &o) {
-    const auto agent = load_agent(o.weights, o.maps.window, o.maps.layout);
+    const auto agent = load_agent(o.weights, o.maps, o.loop_penalty);
     o.maps.check();
     if (o.test_maps < 1) { throw usage_error{"--test-maps: must be at least 1"}; }
     const density_range d = parse_density(o.maps.density);
@@ -919,6 +949,7 @@ int main(int argc, char **argv) {
         ->capture_default_str();
     eval_cmd->add_option("--csv", eval_o.csv, "per-episode CSV file");
     eval_cmd->add_flag("--json", eval_o.json_out, "print only the JSON summary line");
+    add_loop_penalty(*eval_cmd, eval_o.loop_penalty);
     experiment_options exp_o;
     CLI::App *exp_cmd = app.add_subcommand(
         "experiment",

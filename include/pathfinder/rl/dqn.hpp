@@ -16,6 +16,7 @@
 #include "fwd.hpp"
 #include "mlp.hpp"
 #include "multi_map_environment.hpp"
+#include "observation.hpp"
 #include "replay_buffer.hpp"
 
 namespace pathfinder {
@@ -39,6 +40,15 @@ struct dqn_config {
     bool double_q{true}; ///< Double-DQN targets (van Hasselt et al. 2016).
     /// Exploration rate as a function of the environment step (epsilon-greedy).
     schedule epsilon{linear_schedule{1.0, 0.05, 50000}};
+    /// Loop breaking, a part of the agent's policy (0: off, the plain argmax of Q). For
+    /// observations of the visits layout (4 k^2 + 4 floats, k >= 3) the greedy action maximises
+    /// Q(o, a) - loop_penalty * v(a), where v(a) is the visit plane's value (see visit_value) of
+    /// the cell action a leads to, the agent's own cell when a wall or the map's edge is in the
+    /// way. So a move back onto a well-trodden cell must be worth that much more than another:
+    /// a policy that would loop sees its loop's cells grow dearer until it leaves. The same rule
+    /// is used wherever the agent acts greedily (greedy(), the greedy part of act(), hence
+    /// evaluate_dqn); the learning targets are unchanged (max or Double-DQN over Q alone).
+    float loop_penalty{0.0f};
     /// Root seed: the network is initialised from derive_seed(seed, 0), exploration draws from
     /// rng(derive_seed(seed, 1)), minibatches from rng(derive_seed(seed, 2)).
     std::uint64_t seed{0};
@@ -87,6 +97,25 @@ class dqn_agent {
         targets_.resize(1, b);
         chosen_.resize(1, b);
         output_.resize(actions);
+        if (config_.loop_penalty != 0.0f) {
+            PATHFINDER_ASSERT(config_.loop_penalty > 0.0f, "loop_penalty must be >= 0");
+            std::int32_t window = 0;
+            for (std::int32_t k = 3; k <= 255 && window == 0; k += 2) {
+                if (observation_size(k, observation_layout::visits) == observation_width) {
+                    window = k;
+                }
+            }
+            PATHFINDER_ASSERT(window != 0,
+                              "loop_penalty needs observations of the visits layout, k >= 3");
+            const auto k = static_cast<std::size_t>(window);
+            const std::size_t centre = (k / 2) * k + k / 2;
+            const std::size_t neighbour[actions] = {centre - k, centre + 1, centre + k, centre - 1};
+            for (std::uint32_t a = 0; a < actions; ++a) {
+                neighbour_[a] = neighbour[a];
+            }
+            centre_ = centre;
+            visit_plane_ = observation_size(window);
+        }
     }
 
     /// The hyperparameters.
@@ -115,9 +144,19 @@ class dqn_agent {
     void q_values(const float *observation, float *q) const {
         online_.predict(observation, q, scratch_);
     }
-    /// The greedy action: the first action of largest Q (deterministic).
+    /// The greedy action: the first action of largest Q (deterministic), less the loop penalty
+    /// when config().loop_penalty > 0 (see dqn_config::loop_penalty).
     [[nodiscard]] std::uint32_t greedy(const float *observation) const {
         q_values(observation, output_.data());
+        if (config_.loop_penalty > 0.0f) {
+            const float *visits = observation + visit_plane_;
+            for (std::uint32_t a = 0; a < actions; ++a) {
+                const std::size_t n = neighbour_[a];
+                // The wall plane comes first: a blocked neighbour leaves the agent where it is.
+                const std::size_t target = observation[n] != 0.0f ? centre_ : n;
+                output_[a] -= config_.loop_penalty * visits[target];
+            }
+        }
         std::uint32_t best = 0;
         for (std::uint32_t a = 1; a < actions; ++a) {
             if (output_[a] > output_[best]) { best = a; }
@@ -227,6 +266,9 @@ class dqn_agent {
     std::vector<Eigen::Index> next_actions_{};
     mutable std::vector<mlp::vector> scratch_{};
     mutable std::vector<float> output_{};
+    std::size_t neighbour_[actions]{}; ///< Loop breaking: window index of each action's cell.
+    std::size_t centre_{0};            ///< Loop breaking: window index of the agent's cell.
+    std::size_t visit_plane_{0};       ///< Loop breaking: offset of the visit plane.
 };
 
 /// What one training episode did.
@@ -317,7 +359,8 @@ struct dqn_rollout {
     std::int32_t optimal_steps{0}; ///< The task's BFS optimum.
 };
 
-/// Greedy rollouts (epsilon 0, first-max ties) of `agent` on the fixed tasks, under env's step
+/// Greedy rollouts (epsilon 0, first-max ties, the agent's loop breaking when it has one) of
+/// `agent` on the fixed tasks, under env's step
 /// cap; one result per task. Deterministic: the agent and the environment draw nothing.
 template<typename Cell>
 [[nodiscard]] std::vector<dqn_rollout> evaluate_dqn(const dqn_agent &agent,

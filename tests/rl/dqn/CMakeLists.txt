@@ -20,6 +20,16 @@ if(TARGET pathfinder_dqn)
     --density 0.1,0.2 --test-maps 5 --map-seed 9 --json)
   set_tests_properties("pathfinder_dqn: eval json" PROPERTIES LABELS "rl;dqn;program" FIXTURES_REQUIRED dqn_weights
     PASS_REGULAR_EXPRESSION "^\\{\"success_rate\":[0-9.e-]+,\"mean_excess\":[0-9.e-]+,\"episodes\":20,\"astar_success_rate\":1\\.0,")
+  # The visits layout with loop breaking: eval reads the layout from the weights' input width.
+  add_test(NAME "pathfinder_dqn: train visits" COMMAND ${dqn} train --size 8 --density 0.1,0.2 --train-maps 5
+    --map-seed 1 --seed 1 --steps 2000 --eval-period 1000 --window 3 --hidden 16 --minutes 5
+    --observation visits --loop-penalty 0.5 --out ${out}v)
+  set_tests_properties("pathfinder_dqn: train visits" PROPERTIES LABELS "rl;dqn;program" FIXTURES_SETUP dqn_visit_weights
+    PASS_REGULAR_EXPRESSION "trained 2000 environment steps, 1001 updates")
+  add_test(NAME "pathfinder_dqn: eval visits json" COMMAND ${dqn} eval --weights ${out}v/weights.txt --size 8
+    --density 0.1,0.2 --test-maps 5 --map-seed 9 --loop-penalty 0.5 --json)
+  set_tests_properties("pathfinder_dqn: eval visits json" PROPERTIES LABELS "rl;dqn;program" FIXTURES_REQUIRED dqn_visit_weights
+    PASS_REGULAR_EXPRESSION "^\\{\"success_rate\":[0-9.e-]+,\"mean_excess\":[0-9.e-]+,\"episodes\":20,\"astar_success_rate\":1\\.0,")
   set(run_expect "${PROJECT_SOURCE_DIR}/cmake/PathfinderRunExpect.cmake")
   file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/not_a_q_network.txt" "pathfinder-mlp 1 float\nsizes 2 1\nlayer 1\n0.5 0.25\n0\n")
   foreach(case IN ITEMS
@@ -28,7 +38,9 @@ if(TARGET pathfinder_dqn)
       "size|train --out ${out}2 --size 1|--size: must be in \\[3, 1024\\], got 1"
       "missing_weights|eval --weights ${out}/nope.txt|nope\\.txt: no such file"
       "not_a_q_network|eval --weights ${CMAKE_CURRENT_BINARY_DIR}/not_a_q_network.txt|not_a_q_network\\.txt: a network of sizes 2-1 is not a grid Q-network"
-      "same_map_seed|experiment --map-seed 4 --test-map-seed 4|--test-map-seed: must differ from --map-seed")
+      "same_map_seed|experiment --map-seed 4 --test-map-seed 4|--test-map-seed: must differ from --map-seed"
+      "loop_penalty_needs_visits|train --out ${out}2 --loop-penalty 1|--loop-penalty: needs --observation visits"
+      "observation|train --out ${out}2 --observation trail|--observation: expected standard or visits, got 'trail'")
     string(REGEX MATCH "^([^|]*)[|]([^|]*)[|](.*)$" _ "${case}")
     set(name "${CMAKE_MATCH_1}")
     set(expected "${CMAKE_MATCH_3}")

@@ -322,3 +322,65 @@ TEST_CASE("curriculum: promotion on validation success, equal step budget withou
     CHECK(flat.environment_steps() == 6000);
     CHECK(without.curve.size() == 6);
 }
+
+TEST_CASE("dqn: loop breaking takes Q less the penalty times the visit value of each move's cell") {
+    // A hand-made visits-layout observation, window 3 (40 floats): planes wall [0, 9), hazard
+    // [9, 18), goal [18, 27), the goal tail [27, 31), visits [31, 40); the agent at index 4.
+    std::vector<float> obs(40, 0.0f);
+    obs[27] = 0.5f; // goal offset and direction: anything
+    obs[29] = 1.0f;
+    obs[1] = 1.0f;       // up (index 1) is a wall: moving up stays on the agent's cell
+    obs[31 + 4] = 0.5f;  // the agent's cell, visited twice
+    obs[31 + 5] = 1.0f;  // right (index 5), visited 4 times or more
+    obs[31 + 7] = 0.25f; // down (index 7), visited once
+    obs[31 + 1] = 0.75f; // the wall's own count is never read
+    const float visit[4] = {0.5f, 1.0f, 0.25f, 0.0f}; // up, right, down, left: by hand
+    for (const float penalty : {0.0f, 0.05f, 0.3f, 1000.0f}) {
+        pathfinder::dqn_config config = small_config(6);
+        config.loop_penalty = penalty;
+        const pathfinder::dqn_agent agent{40, config};
+        float q[4];
+        agent.q_values(obs.data(), q);
+        std::uint32_t expected = 0;
+        for (std::uint32_t a = 1; a < 4; ++a) {
+            if (q[a] - penalty * visit[a] > q[expected] - penalty * visit[expected]) {
+                expected = a;
+            }
+        }
+        INFO("penalty " << penalty << ", q " << q[0] << " " << q[1] << " " << q[2] << " " << q[3]);
+        CHECK(agent.greedy(obs.data()) == expected);
+        if (penalty == 1000.0f) { CHECK(expected == 3); } // the only unvisited cell: left
+    }
+    // With left a wall too, the least visited cell is down's.
+    obs[3] = 1.0f;
+    pathfinder::dqn_config config = small_config(6);
+    config.loop_penalty = 1000.0f;
+    CHECK(pathfinder::dqn_agent{40, config}.greedy(obs.data()) == 2);
+}
+
+TEST_CASE("dqn: loop breaking gets an untrained greedy agent out of its loops (fixed seed 11)") {
+    // An untrained network's greedy policy is a fixed map from observations to actions: on an
+    // open 5 x 5 map it walks into a wall or a cycle and stays there until the step cap. With a
+    // large penalty every step goes to a least-visited neighbour instead, so the agent keeps
+    // covering new cells and reaches the goal.
+    const std::vector<pathfinder::grid> maps{
+        pathfinder::parse_ascii_map(".....\n.....\n.....\n.....\n.....\n").map};
+    pathfinder::multi_map_config env_config;
+    env_config.window = 3;
+    env_config.layout = pathfinder::observation_layout::visits;
+    env_config.max_steps = 200;
+    pathfinder::multi_map_environment env{maps, env_config};
+    const std::vector<pathfinder::episode_task> tasks{
+        {0, {0, 0}, {4, 4}, 8}, {0, {4, 0}, {0, 4}, 8}, {0, {2, 2}, {0, 0}, 4}};
+    pathfinder::dqn_config config = small_config(11);
+    const pathfinder::dqn_agent plain{env.observation_width(), config};
+    config.loop_penalty = 1000.0f;
+    const pathfinder::dqn_agent breaker{env.observation_width(), config};
+    const auto looped = pathfinder::evaluate_dqn(plain, env, tasks);
+    const auto broken = pathfinder::evaluate_dqn(breaker, env, tasks);
+    CHECK(pathfinder::success_rate(looped) < 1.0);
+    for (const auto &r : broken) {
+        CHECK(r.success);
+        CHECK(r.steps < 200);
+    }
+}
