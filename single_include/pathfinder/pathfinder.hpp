@@ -4581,9 +4581,37 @@ namespace pathfinder {
 /// Default side k of the egocentric window.
 inline constexpr std::int32_t default_observation_window = 9;
 
-/// Number of floats in an observation with a k x k window: 3 k^2 + 4.
+/// Which channels an observation has. The layout is not stored in a weight file: the network's
+/// input width tells the two apart (3 k^2 + 4 and 4 k^2 + 4 are never equal for k >= 1).
+enum class observation_layout : std::uint8_t {
+    standard, ///< Wall, hazard and goal planes, then the goal offset and direction: 3 k^2 + 4.
+    /// The standard layout followed by a visit plane, the agent's own trail this episode:
+    /// 4 k^2 + 4 floats (see build_visit_plane).
+    visits,
+};
+
+/// Number of floats in a standard observation with a k x k window: 3 k^2 + 4.
 [[nodiscard]] constexpr std::size_t observation_size(std::int32_t window) noexcept {
     return 3u * static_cast<std::size_t>(window) * static_cast<std::size_t>(window) + 4u;
+}
+
+/// Number of floats in an observation of `layout` with a k x k window: 3 k^2 + 4 (standard) or
+/// 4 k^2 + 4 (visits).
+[[nodiscard]] constexpr std::size_t observation_size(std::int32_t window,
+                                                     observation_layout layout) noexcept {
+    const std::size_t plane = static_cast<std::size_t>(window) * static_cast<std::size_t>(window);
+    return observation_size(window) + (layout == observation_layout::visits ? plane : 0u);
+}
+
+/// Visit count at which the visit plane saturates: a cell visited n times reads
+/// min(n, visit_saturation) / visit_saturation.
+inline constexpr std::uint32_t visit_saturation = 4;
+
+/// The visit plane's value for a cell the agent has been on `count` times this episode:
+/// min(count, visit_saturation) / visit_saturation, so 0, 0.25, 0.5, 0.75, 1.
+[[nodiscard]] constexpr float visit_value(std::uint32_t count) noexcept {
+    return static_cast<float>(count < visit_saturation ? count : visit_saturation) /
+           static_cast<float>(visit_saturation);
 }
 
 /// Fills `out` (observation_size(window) floats, the caller's buffer; nothing is allocated)
@@ -4635,6 +4663,44 @@ void build_observation(const basic_grid<Cell> &map, point agent, point goal, std
     const float length = std::sqrt(dx * dx + dy * dy);
     tail[2] = length > 0.0f ? dx / length : 0.0f;
     tail[3] = length > 0.0f ? dy / length : 0.0f;
+}
+
+/// Fills `out` (window^2 floats, the caller's buffer; nothing is allocated) with the visit plane
+/// around `agent`: at cell index c = (j + r) * k + (i + r), as in build_observation, the value
+/// visit_value(visits[map.id(x, y)]) of the cell (x, y) = (agent.x + i, agent.y + j), and 0 off
+/// the map. `visits` holds one count per cell id of `map`: the number of steps this episode
+/// that ended on the cell, the start counting as the first (so the agent's own cell reads at
+/// least 1 / visit_saturation, and a bump, which ends on the same cell, counts again).
+/// Preconditions: window odd and >= 1; agent on the map.
+template<typename Cell>
+void build_visit_plane(const basic_grid<Cell> &map, point agent, std::int32_t window,
+                       const std::uint8_t *visits, float *out) noexcept {
+    PATHFINDER_ASSERT(window >= 1 && window % 2 == 1, "the observation window must be odd");
+    PATHFINDER_ASSERT(map.contains(agent), "the agent must be on the map");
+    const std::int32_t r = (window - 1) / 2;
+    std::size_t c = 0;
+    for (std::int32_t j = -r; j <= r; ++j) {
+        const std::int32_t y = agent.y + j;
+        for (std::int32_t i = -r; i <= r; ++i, ++c) {
+            const std::int32_t x = agent.x + i;
+            out[c] = map.contains(x, y) ? visit_value(visits[map.id(x, y)]) : 0.0f;
+        }
+    }
+}
+
+/// Fills `out` (observation_size(window, layout) floats; nothing is allocated) with the
+/// observation of `layout`: build_observation's 3 k^2 + 4 floats and, for
+/// observation_layout::visits, build_visit_plane's k^2 floats after them, at
+/// [3 k^2 + 4, 4 k^2 + 4). `visits` (one count per cell id) is read only for the visits layout
+/// and may be null for the standard one.
+template<typename Cell>
+void build_observation(const basic_grid<Cell> &map, point agent, point goal, std::int32_t window,
+                       observation_layout layout, const std::uint8_t *visits, float *out) noexcept {
+    build_observation(map, agent, goal, window, out);
+    if (layout == observation_layout::visits) {
+        PATHFINDER_ASSERT(visits != nullptr, "the visits layout needs the visit counts");
+        build_visit_plane(map, agent, window, visits, out + observation_size(window));
+    }
 }
 
 } // namespace pathfinder
@@ -5376,6 +5442,7 @@ class replay_buffer {
 #ifndef PATHFINDER_RL_MULTI_MAP_ENVIRONMENT_HPP
 #define PATHFINDER_RL_MULTI_MAP_ENVIRONMENT_HPP
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
@@ -5545,6 +5612,9 @@ struct multi_map_config {
     std::uint32_t max_steps{200}; ///< Step cap: an episode that reaches it is truncated.
     std::int32_t min_distance{1}; ///< Fewest steps between a drawn start and goal.
     std::int32_t window{default_observation_window}; ///< Side k of the observation window.
+    /// Channels of the observations: standard (3 k^2 + 4 floats) or with the agent's visit
+    /// plane (4 k^2 + 4; see build_visit_plane).
+    observation_layout layout{observation_layout::standard};
     /// Potential-based shaping (Ng, Harada and Russell 1999) with the potential
     /// phi(s) = -shaping * |s - goal|_1: every move adds shaping_gamma * phi(s') - phi(s) to its
     /// reward (about +shaping towards the goal, -shaping away from it). With shaping_gamma equal
@@ -5623,7 +5693,10 @@ template<typename Cell>
 /// tabular environment's (0 up, 1 right, 2 down, 3 left), moves deterministic; a move into a
 /// wall or off the map bumps (the agent stays), entering the goal or a hazard terminates,
 /// reaching max_steps otherwise truncates (step_result::terminated vs truncated, as in
-/// basic_environment). Observations are build_observation's layout.
+/// basic_environment). Observations are build_observation's layout (config.layout). The
+/// environment keeps the episode's trail, a visit count per cell (the start counts once, every
+/// step adds one to the cell it ends on, saturating at 255), in storage sized once at
+/// construction for the largest map, so steps and observations allocate nothing.
 template<typename Cell>
 class basic_multi_map_environment {
   public:
@@ -5635,6 +5708,11 @@ class basic_multi_map_environment {
     basic_multi_map_environment(std::vector<grid_type> maps, multi_map_config config = {})
         : maps_{std::move(maps)}, config_{config} {
         PATHFINDER_ASSERT(!maps_.empty(), "the map set is empty");
+        std::size_t cells = 0;
+        for (const grid_type &m : maps_) {
+            cells = std::max(cells, static_cast<std::size_t>(m.size()));
+        }
+        visits_.assign(cells, 0);
         PATHFINDER_ASSERT(config_.max_steps >= 1, "max_steps must be at least 1");
         PATHFINDER_ASSERT(config_.window >= 1 && config_.window % 2 == 1, "the window must be odd");
     }
@@ -5645,7 +5723,7 @@ class basic_multi_map_environment {
     [[nodiscard]] const multi_map_config &config() const noexcept { return config_; }
     /// Floats per observation.
     [[nodiscard]] std::size_t observation_width() const noexcept {
-        return observation_size(config_.window);
+        return observation_size(config_.window, config_.layout);
     }
     /// The current episode's task.
     [[nodiscard]] const episode_task &task() const noexcept { return task_; }
@@ -5655,6 +5733,11 @@ class basic_multi_map_environment {
     [[nodiscard]] point position() const noexcept { return agent_; }
     /// Steps since the last reset.
     [[nodiscard]] std::uint32_t steps() const noexcept { return steps_; }
+    /// Steps of this episode that ended on `p` (the start counts as one), saturating at 255; 0
+    /// off the map.
+    [[nodiscard]] std::uint32_t visits(point p) const noexcept {
+        return map().contains(p) ? visits_[static_cast<std::size_t>(map().id(p))] : 0u;
+    }
 
     /// Starts an episode on a map drawn from `generator` with a start and goal drawn as in
     /// draw_tasks. Maps without a valid pair are redrawn.
@@ -5665,20 +5748,19 @@ class basic_multi_map_environment {
                 break;
             }
         }
-        agent_ = task_.start;
-        steps_ = 0;
+        begin_episode();
     }
     /// Starts the episode `task` (a fixed evaluation episode). Precondition: its cells passable.
     void reset(const episode_task &task) noexcept {
         PATHFINDER_ASSERT(task.map < maps_.size(), "task map out of range");
         task_ = task;
-        agent_ = task.start;
-        steps_ = 0;
+        begin_episode();
     }
 
     /// Writes the current observation into `out` (observation_width() floats). Allocates nothing.
     void observe(float *out) const noexcept {
-        build_observation(map(), agent_, task_.goal, config_.window, out);
+        build_observation(map(), agent_, task_.goal, config_.window, config_.layout, visits_.data(),
+                          out);
     }
 
     /// Takes `a` (0 up, 1 right, 2 down, 3 left). Allocates nothing.
@@ -5721,16 +5803,28 @@ class basic_multi_map_environment {
                 config_.shaping * (distance(before) - config_.shaping_gamma * distance(agent_));
         }
         result.state = static_cast<std::uint32_t>(m.id(agent_));
+        std::uint8_t &count = visits_[result.state];
+        count = count == 255 ? count : static_cast<std::uint8_t>(count + 1);
         result.truncated = !result.terminated && steps_ >= config_.max_steps;
         return result;
     }
 
   private:
+    /// Puts the agent on the task's start with a fresh trail (the start visited once).
+    void begin_episode() noexcept {
+        agent_ = task_.start;
+        steps_ = 0;
+        std::fill(visits_.begin(), visits_.begin() + static_cast<std::ptrdiff_t>(map().size()),
+                  std::uint8_t{0});
+        visits_[static_cast<std::size_t>(map().id(agent_))] = 1;
+    }
+
     std::vector<grid_type> maps_;
     multi_map_config config_;
     episode_task task_{};
     point agent_{};
     std::uint32_t steps_{0};
+    std::vector<std::uint8_t> visits_{};
 };
 
 /// The multi-map environment over one-byte grids.
@@ -5759,6 +5853,7 @@ using multi_map_environment = basic_multi_map_environment<>;
 // (fwd.hpp: already included)
 // (mlp.hpp: already included)
 // (multi_map_environment.hpp: already included)
+// (observation.hpp: already included)
 // (replay_buffer.hpp: already included)
 
 namespace pathfinder {
@@ -5782,6 +5877,15 @@ struct dqn_config {
     bool double_q{true}; ///< Double-DQN targets (van Hasselt et al. 2016).
     /// Exploration rate as a function of the environment step (epsilon-greedy).
     schedule epsilon{linear_schedule{1.0, 0.05, 50000}};
+    /// Loop breaking, a part of the agent's policy (0: off, the plain argmax of Q). For
+    /// observations of the visits layout (4 k^2 + 4 floats, k >= 3) the greedy action maximises
+    /// Q(o, a) - loop_penalty * v(a), where v(a) is the visit plane's value (see visit_value) of
+    /// the cell action a leads to, the agent's own cell when a wall or the map's edge is in the
+    /// way. So a move back onto a well-trodden cell must be worth that much more than another:
+    /// a policy that would loop sees its loop's cells grow dearer until it leaves. The same rule
+    /// is used wherever the agent acts greedily (greedy(), the greedy part of act(), hence
+    /// evaluate_dqn); the learning targets are unchanged (max or Double-DQN over Q alone).
+    float loop_penalty{0.0f};
     /// Root seed: the network is initialised from derive_seed(seed, 0), exploration draws from
     /// rng(derive_seed(seed, 1)), minibatches from rng(derive_seed(seed, 2)).
     std::uint64_t seed{0};
@@ -5830,6 +5934,25 @@ class dqn_agent {
         targets_.resize(1, b);
         chosen_.resize(1, b);
         output_.resize(actions);
+        if (config_.loop_penalty != 0.0f) {
+            PATHFINDER_ASSERT(config_.loop_penalty > 0.0f, "loop_penalty must be >= 0");
+            std::int32_t window = 0;
+            for (std::int32_t k = 3; k <= 255 && window == 0; k += 2) {
+                if (observation_size(k, observation_layout::visits) == observation_width) {
+                    window = k;
+                }
+            }
+            PATHFINDER_ASSERT(window != 0,
+                              "loop_penalty needs observations of the visits layout, k >= 3");
+            const auto k = static_cast<std::size_t>(window);
+            const std::size_t centre = (k / 2) * k + k / 2;
+            const std::size_t neighbour[actions] = {centre - k, centre + 1, centre + k, centre - 1};
+            for (std::uint32_t a = 0; a < actions; ++a) {
+                neighbour_[a] = neighbour[a];
+            }
+            centre_ = centre;
+            visit_plane_ = observation_size(window);
+        }
     }
 
     /// The hyperparameters.
@@ -5858,9 +5981,19 @@ class dqn_agent {
     void q_values(const float *observation, float *q) const {
         online_.predict(observation, q, scratch_);
     }
-    /// The greedy action: the first action of largest Q (deterministic).
+    /// The greedy action: the first action of largest Q (deterministic), less the loop penalty
+    /// when config().loop_penalty > 0 (see dqn_config::loop_penalty).
     [[nodiscard]] std::uint32_t greedy(const float *observation) const {
         q_values(observation, output_.data());
+        if (config_.loop_penalty > 0.0f) {
+            const float *visits = observation + visit_plane_;
+            for (std::uint32_t a = 0; a < actions; ++a) {
+                const std::size_t n = neighbour_[a];
+                // The wall plane comes first: a blocked neighbour leaves the agent where it is.
+                const std::size_t target = observation[n] != 0.0f ? centre_ : n;
+                output_[a] -= config_.loop_penalty * visits[target];
+            }
+        }
         std::uint32_t best = 0;
         for (std::uint32_t a = 1; a < actions; ++a) {
             if (output_[a] > output_[best]) { best = a; }
@@ -5970,6 +6103,9 @@ class dqn_agent {
     std::vector<Eigen::Index> next_actions_{};
     mutable std::vector<mlp::vector> scratch_{};
     mutable std::vector<float> output_{};
+    std::size_t neighbour_[actions]{}; ///< Loop breaking: window index of each action's cell.
+    std::size_t centre_{0};            ///< Loop breaking: window index of the agent's cell.
+    std::size_t visit_plane_{0};       ///< Loop breaking: offset of the visit plane.
 };
 
 /// What one training episode did.
@@ -6060,7 +6196,8 @@ struct dqn_rollout {
     std::int32_t optimal_steps{0}; ///< The task's BFS optimum.
 };
 
-/// Greedy rollouts (epsilon 0, first-max ties) of `agent` on the fixed tasks, under env's step
+/// Greedy rollouts (epsilon 0, first-max ties, the agent's loop breaking when it has one) of
+/// `agent` on the fixed tasks, under env's step
 /// cap; one result per task. Deterministic: the agent and the environment draw nothing.
 template<typename Cell>
 [[nodiscard]] std::vector<dqn_rollout> evaluate_dqn(const dqn_agent &agent,
