@@ -384,3 +384,22 @@ TEST_CASE("dqn: loop breaking gets an untrained greedy agent out of its loops (f
         CHECK(r.steps < 200);
     }
 }
+
+TEST_CASE("dqn: the visits layout with loop breaking is deterministic too (seeds 4 and 5)") {
+    const auto maps = tiny_maps();
+    auto train = [&](std::uint64_t seed) {
+        pathfinder::multi_map_config env_config = small_env();
+        env_config.layout = pathfinder::observation_layout::visits;
+        pathfinder::multi_map_environment env{maps, env_config};
+        pathfinder::dqn_config config = small_config(seed);
+        config.loop_penalty = 0.1f;
+        pathfinder::dqn_agent agent{env.observation_width(), config};
+        pathfinder::dqn_trainer trainer{agent, env, seed};
+        trainer.run(1500);
+        return agent.network();
+    };
+    const pathfinder::mlp a = train(4), b = train(4), c = train(5);
+    CHECK(a.inputs() == 104); // 4 * 25 + 4
+    CHECK(a.same_parameters(b));
+    CHECK(!a.same_parameters(c));
+}
