@@ -6197,8 +6197,8 @@ struct dqn_rollout {
 };
 
 /// Greedy rollouts (epsilon 0, first-max ties, the agent's loop breaking when it has one) of
-/// `agent` on the fixed tasks, under env's step
-/// cap; one result per task. Deterministic: the agent and the environment draw nothing.
+/// `agent` on the fixed tasks, under env's step cap; one result per task. Deterministic: the
+/// agent and the environment draw nothing.
 template<typename Cell>
 [[nodiscard]] std::vector<dqn_rollout> evaluate_dqn(const dqn_agent &agent,
                                                     basic_multi_map_environment<Cell> &env,
