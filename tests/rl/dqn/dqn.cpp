@@ -12,6 +12,9 @@
 #include "pathfinder/rl/dqn.hpp"
 #include "pathfinder/search/distance_field.hpp"
 
+/// Heap allocations through operator new so far in this program (allocations.cpp).
+std::size_t allocation_count() noexcept;
+
 namespace {
 
 /// Three tiny fixed maps (5 x 5).
@@ -114,6 +117,77 @@ TEST_CASE("multi-map environment: bump, goal termination and step-cap truncation
     CHECK(r.outcome == pathfinder::step_outcome::bumped);
     CHECK(r.truncated);
     CHECK(!r.terminated);
+}
+
+TEST_CASE("multi-map environment: the episode trail counts every step's cell, reset clears it") {
+    pathfinder::multi_map_config config;
+    config.window = 3;
+    config.layout = pathfinder::observation_layout::visits;
+    pathfinder::multi_map_environment env{{pathfinder::parse_ascii_map("....\n.#..\n....\n").map},
+                                          config};
+    CHECK(env.observation_width() == 40);
+    env.reset(pathfinder::episode_task{0, {0, 0}, {3, 2}, 5});
+    namespace action = pathfinder::action;
+    // right to (1, 0); down bumps into the wall (1, 1), staying on (1, 0); left, right, right to
+    // (2, 0); down to (2, 1).
+    for (const auto a :
+         {action::right, action::down, action::left, action::right, action::right, action::down}) {
+        (void)env.step(a);
+    }
+    REQUIRE(env.position() == pathfinder::point{2, 1});
+    // Hand count: (0, 0) start + 1, (1, 0) 3 (one of them the bump), (2, 0) 1, (2, 1) 1.
+    const std::vector<std::string> expected{"2310", "0010", "0000"};
+    for (int y = 0; y < 3; ++y) {
+        for (int x = 0; x < 4; ++x) {
+            INFO("cell " << x << ", " << y);
+            CHECK(env.visits(pathfinder::point{x, y}) ==
+                  static_cast<std::uint32_t>(expected[y][x] - '0'));
+        }
+    }
+    CHECK(env.visits(pathfinder::point{-1, 0}) == 0);
+    // The observation's visit plane around (2, 1): x in [1, 3], y in [0, 2].
+    std::vector<float> obs(40, -7.0f);
+    env.observe(obs.data());
+    const std::vector<float> plane(obs.begin() + 31, obs.end());
+    CHECK(plane == std::vector<float>{0.75f, 0.25f, 0.0f, 0.0f, 0.25f, 0.0f, 0.0f, 0.0f, 0.0f});
+    // Bumping on the spot keeps counting and the plane saturates at 1; a reset clears the trail.
+    for (int i = 0; i < 5; ++i) {
+        (void)env.step(action::left); // into the wall (1, 1)
+    }
+    CHECK(env.visits(pathfinder::point{2, 1}) == 6);
+    env.observe(obs.data());
+    CHECK(obs[31 + 4] == 1.0f);
+    env.reset(pathfinder::episode_task{0, {3, 0}, {0, 2}, 5});
+    for (int y = 0; y < 3; ++y) {
+        for (int x = 0; x < 4; ++x) {
+            CHECK(env.visits(pathfinder::point{x, y}) == (x == 3 && y == 0 ? 1u : 0u));
+        }
+    }
+}
+
+TEST_CASE("multi-map environment: steps and observations allocate nothing, in both layouts") {
+    for (const auto layout :
+         {pathfinder::observation_layout::standard, pathfinder::observation_layout::visits}) {
+        pathfinder::multi_map_config config;
+        config.layout = layout;
+        pathfinder::multi_map_environment env{tiny_maps(), config};
+        std::vector<float> obs(env.observation_width());
+        pathfinder::rng generator{3}; // fixed seed
+        env.reset(generator);
+        const std::size_t before = allocation_count();
+        for (std::uint32_t i = 0; i < 500; ++i) {
+            if (env.step(generator.uniform_below(4)).done()) {
+                env.reset(env.task()); // a fixed-task reset: no drawing, no BFS
+            }
+            env.observe(obs.data());
+        }
+        CHECK(allocation_count() == before);
+    }
+    // The counter sees an allocation (so the checks above can fail).
+    const std::size_t before = allocation_count();
+    std::vector<int> control(3, 1);
+    CHECK(allocation_count() > before);
+    CHECK(control.size() == 3);
 }
 
 TEST_CASE("multi-map environment: potential-based shaping adds gamma phi(s') - phi(s)") {
@@ -247,4 +321,85 @@ TEST_CASE("curriculum: promotion on validation success, equal step budget withou
     const auto without = pathfinder::train_curriculum(flat, {hard}, config);
     CHECK(flat.environment_steps() == 6000);
     CHECK(without.curve.size() == 6);
+}
+
+TEST_CASE("dqn: loop breaking takes Q less the penalty times the visit value of each move's cell") {
+    // A hand-made visits-layout observation, window 3 (40 floats): planes wall [0, 9), hazard
+    // [9, 18), goal [18, 27), the goal tail [27, 31), visits [31, 40); the agent at index 4.
+    std::vector<float> obs(40, 0.0f);
+    obs[27] = 0.5f; // goal offset and direction: anything
+    obs[29] = 1.0f;
+    obs[1] = 1.0f;       // up (index 1) is a wall: moving up stays on the agent's cell
+    obs[31 + 4] = 0.5f;  // the agent's cell, visited twice
+    obs[31 + 5] = 1.0f;  // right (index 5), visited 4 times or more
+    obs[31 + 7] = 0.25f; // down (index 7), visited once
+    obs[31 + 1] = 0.75f; // the wall's own count is never read
+    const float visit[4] = {0.5f, 1.0f, 0.25f, 0.0f}; // up, right, down, left: by hand
+    for (const float penalty : {0.0f, 0.05f, 0.3f, 1000.0f}) {
+        pathfinder::dqn_config config = small_config(6);
+        config.loop_penalty = penalty;
+        const pathfinder::dqn_agent agent{40, config};
+        float q[4];
+        agent.q_values(obs.data(), q);
+        std::uint32_t expected = 0;
+        for (std::uint32_t a = 1; a < 4; ++a) {
+            if (q[a] - penalty * visit[a] > q[expected] - penalty * visit[expected]) {
+                expected = a;
+            }
+        }
+        INFO("penalty " << penalty << ", q " << q[0] << " " << q[1] << " " << q[2] << " " << q[3]);
+        CHECK(agent.greedy(obs.data()) == expected);
+        if (penalty == 1000.0f) { CHECK(expected == 3); } // the only unvisited cell: left
+    }
+    // With left a wall too, the least visited cell is down's.
+    obs[3] = 1.0f;
+    pathfinder::dqn_config config = small_config(6);
+    config.loop_penalty = 1000.0f;
+    CHECK(pathfinder::dqn_agent{40, config}.greedy(obs.data()) == 2);
+}
+
+TEST_CASE("dqn: loop breaking gets an untrained greedy agent out of its loops (fixed seed 11)") {
+    // An untrained network's greedy policy is a fixed map from observations to actions: on an
+    // open 5 x 5 map it walks into a wall or a cycle and stays there until the step cap. With a
+    // large penalty every step goes to a least-visited neighbour instead, so the agent keeps
+    // covering new cells and reaches the goal.
+    const std::vector<pathfinder::grid> maps{
+        pathfinder::parse_ascii_map(".....\n.....\n.....\n.....\n.....\n").map};
+    pathfinder::multi_map_config env_config;
+    env_config.window = 3;
+    env_config.layout = pathfinder::observation_layout::visits;
+    env_config.max_steps = 200;
+    pathfinder::multi_map_environment env{maps, env_config};
+    const std::vector<pathfinder::episode_task> tasks{
+        {0, {0, 0}, {4, 4}, 8}, {0, {4, 0}, {0, 4}, 8}, {0, {2, 2}, {0, 0}, 4}};
+    pathfinder::dqn_config config = small_config(11);
+    const pathfinder::dqn_agent plain{env.observation_width(), config};
+    config.loop_penalty = 1000.0f;
+    const pathfinder::dqn_agent breaker{env.observation_width(), config};
+    const auto looped = pathfinder::evaluate_dqn(plain, env, tasks);
+    const auto broken = pathfinder::evaluate_dqn(breaker, env, tasks);
+    CHECK(pathfinder::success_rate(looped) < 1.0);
+    for (const auto &r : broken) {
+        CHECK(r.success);
+        CHECK(r.steps < 200);
+    }
+}
+
+TEST_CASE("dqn: the visits layout with loop breaking is deterministic too (seeds 4 and 5)") {
+    const auto maps = tiny_maps();
+    auto train = [&](std::uint64_t seed) {
+        pathfinder::multi_map_config env_config = small_env();
+        env_config.layout = pathfinder::observation_layout::visits;
+        pathfinder::multi_map_environment env{maps, env_config};
+        pathfinder::dqn_config config = small_config(seed);
+        config.loop_penalty = 0.1f;
+        pathfinder::dqn_agent agent{env.observation_width(), config};
+        pathfinder::dqn_trainer trainer{agent, env, seed};
+        trainer.run(1500);
+        return agent.network();
+    };
+    const pathfinder::mlp a = train(4), b = train(4), c = train(5);
+    CHECK(a.inputs() == 104); // 4 * 25 + 4
+    CHECK(a.same_parameters(b));
+    CHECK(!a.same_parameters(c));
 }
