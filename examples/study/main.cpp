@@ -109,7 +109,8 @@ ex::shard parse_shard_flag(const std::string &text) {
 
 int main(int argc, char **argv) {
     namespace cli = pathfinder::cli;
-    CLI::App app{"Runs the GameAI-Pathfinder study (or the study in STUDY_FILE) and writes runs.csv, curves.csv, "
+    CLI::App app{"Runs the GameAI-Pathfinder study (or the study in STUDY_FILE) and writes runs.csv, "
+                 "curves_by_run.csv, checks_by_run.csv, snapshots_by_run.csv, curves.csv, "
                  "summary.csv, success_by_config.csv, table_summary.tex, stats.csv, stats.md, report.md, "
                  "manifest.json and figures/ into --out. Exit codes: 0 done, 1 failure, 2 bad usage or bad study "
                  "file, 3 stopped by --max-runs, 128 + signal when interrupted (rerun with --resume).",

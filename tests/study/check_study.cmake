@@ -50,15 +50,16 @@ if(CHECK STREQUAL "files")
   set(out "${WORK}/out")
   foreach(f runs.csv curves_by_run.csv curves.csv summary.csv success_by_config.csv table_summary.tex stats.csv
             stats.md report.md manifest.json study.toml figures/success_vs_episodes.svg figures/success_vs_episodes.dat
-            figures/steps_box.svg figures/steps_box.dat figures/curve_return_300_study_20x20.svg
+            figures/steps_box_10x10.svg figures/steps_box_20x20.dat figures/curve_return_300_study_20x20.svg
             figures/curve_steps_100_study_10x10.dat figures/q_heatmap_study_15x15.svg figures/paths_study_20x20.svg
             figures/paths_study_20x20.dat)
     if(NOT EXISTS "${out}/${f}")
       message(FATAL_ERROR "${out}/${f} was not written")
     endif()
   endforeach()
-  foreach(f sample_complexity.csv coverage.csv convergence.csv checks_by_run.csv table_sample_complexity.tex
-            sensitivity.csv robustness.csv adaptation.csv)
+  foreach(f sample_complexity.csv coverage.csv convergence.csv checks_by_run.csv snapshots_by_run.csv
+            table_sample_complexity.tex sensitivity.csv robustness.csv adaptation.csv figures/adaptation.svg
+            figures/adaptation.dat figures/steps_box_15x15.svg)
     if(NOT EXISTS "${out}/${f}")
       message(FATAL_ERROR "${out}/${f} was not written")
     endif()
@@ -114,7 +115,8 @@ if(CHECK STREQUAL "files")
     message(FATAL_ERROR "runs.csv: ${astar} A* rows and ${learned} learned rows, expected 33 and 1320")
   endif()
   file(READ "${out}/report.md" report)
-  foreach(needle "0.964" "-2.0788" "5-10 %" "What agrees and what does not" "figures/steps_box.svg"
+  foreach(needle "0.964" "-2.0788" "5-10 %" "What agrees and what does not" "figures/steps_box_15x15.svg"
+          "figures/adaptation.svg"
           "## 1. Convergence and sample complexity" "## Coverage" "sample_complexity.csv"
           "## 2. Solution quality" "## 3. Robustness under slip" "## 4. Adaptation" "labelled reconstruction")
     string(FIND "${report}" "${needle}" at)

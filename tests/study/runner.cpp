@@ -3,11 +3,13 @@
 // stop flag and max_runs stop taking runs, and runs.csv reads back to the same results.
 #include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <filesystem>
 #include <numeric>
 #include <string>
 
 #include "adaptation.hpp"
+#include "figures.hpp"
 #include "pathfinder/search/distance_field.hpp"
 #include "results_file.hpp"
 #include "robustness.hpp"
@@ -125,8 +127,9 @@ TEST_CASE("runner: the docs/study.md snippet runs a study and writes every outpu
     ex::write_study_outputs(dir, data, ex::run_info{});
     for (const char *file : {"runs.csv", "curves_by_run.csv", "curves.csv", "summary.csv", "success_by_config.csv",
                              "table_summary.tex", "stats.csv", "stats.md", "report.md", "manifest.json", "study.toml",
-                             "figures/steps_box.svg", "figures/steps_box.dat", "figures/paths_tiny.svg",
-                             "figures/q_heatmap_study_10x10.svg", "figures/curve_return_150_tiny.svg"}) {
+                             "figures/steps_box_6x4.svg", "figures/steps_box_10x10.dat", "figures/paths_tiny.svg",
+                             "figures/q_heatmap_study_10x10.svg", "figures/curve_return_150_tiny.svg",
+                             "snapshots_by_run.csv", "figures/adaptation.svg", "figures/success_vs_episodes.svg"}) {
         INFO(file);
         CHECK(std::filesystem::exists(dir / file));
     }
@@ -475,4 +478,124 @@ TEST_CASE("runner: snapshots written to the files and the journal read back to t
                       Catch::Contains("snapshots_by_run.csv:2") && Catch::Contains("greedy_action: 'x' is not 0-3 or -"));
     std::filesystem::remove_all(dir);
     std::filesystem::remove_all(out);
+}
+
+namespace {
+
+/// The texts of every legend (<g class="legend"> ... </g>) of an SVG document, one list each.
+std::vector<std::vector<std::string>> legends_of(const std::string &svg_text) {
+    std::vector<std::vector<std::string>> legends;
+    for (std::size_t at = svg_text.find("<g class=\"legend\">"); at != std::string::npos;
+         at = svg_text.find("<g class=\"legend\">", at + 1)) {
+        const std::size_t end = svg_text.find("</g>", at);
+        legends.emplace_back();
+        for (std::size_t t = svg_text.find("<text", at); t < end; t = svg_text.find("<text", t + 1)) {
+            const std::size_t open = svg_text.find('>', t) + 1;
+            legends.back().push_back(svg_text.substr(open, svg_text.find("</text>", open) - open));
+        }
+    }
+    return legends;
+}
+
+std::string size_name(const study_map &m) { return std::to_string(m.cells.width()) + "x" + std::to_string(m.cells.height()); }
+
+} // namespace
+
+TEST_CASE("summary: success against the budget per reward model, map family and size, with Wilson intervals", "[study]") {
+    const study_data d = finished_study();
+    const study_summary sum = summarise_study(d);
+    // quick.txt: 2 learners x 2 reward presets x 2 kinds of map (paper 6x4, paper 10x10) x 2 budgets.
+    REQUIRE(sum.by_budget.size() == 16);
+    std::size_t covered = 0;
+    for (const budget_point &p : sum.by_budget) {
+        // Brute force over the runs.
+        std::size_t n = 0, k = 0;
+        for (const run_spec &r : d.runs) {
+            if (r.learner == p.learner && r.rewards == p.rewards && r.episodes == p.episodes &&
+                map_family_of(d.maps[r.map].name) == p.family && size_name(d.maps[r.map]) == p.size) {
+                ++n;
+                k += d.results[r.index].success ? 1 : 0;
+            }
+        }
+        CHECK(p.g.runs == n);
+        CHECK(p.g.successes == k);
+        covered += n;
+        REQUIRE(n > 0);
+        // Wilson's closed form with z = 1.959963984540054 (the normal quantile at 0.975), and its
+        // exact ends at k = 0 and k = n.
+        const double z = 1.959963984540054, nn = static_cast<double>(n), q = static_cast<double>(k) / nn;
+        const double centre = (q + z * z / (2 * nn)) / (1 + z * z / nn);
+        const double half = z * std::sqrt(q * (1 - q) / nn + z * z / (4 * nn * nn)) / (1 + z * z / nn);
+        CHECK(p.success.estimate == Approx(q));
+        CHECK(p.success.low == Approx(k == 0 ? 0.0 : centre - half).margin(1e-12));
+        CHECK(p.success.high == Approx(k == n ? 1.0 : centre + half).margin(1e-12));
+    }
+    CHECK(covered == d.runs.size()); // every run in exactly one point
+}
+
+TEST_CASE("summary: a configuration's most_episodes is the most any of its runs trained", "[study]") {
+    const study_data d = finished_study();
+    const study_summary sum = summarise_study(d);
+    std::size_t early = 0;
+    for (const config_group &c : sum.configs) {
+        std::uint64_t most = 0;
+        for (const run_spec &r : d.runs) {
+            if (run_key(d.settings, r).substr(0, run_key(d.settings, r).rfind(',')) ==
+                run_key(d.settings, *c.first).substr(0, run_key(d.settings, *c.first).rfind(','))) {
+                most = std::max(most, d.results[r.index].episodes_trained);
+            }
+        }
+        CHECK(c.most_episodes == most);
+        early += most < c.first->episodes ? 1 : 0;
+    }
+    CHECK(early > 0); // quick.txt stops on a reward plateau: some configurations end early
+}
+
+TEST_CASE("figures: learning curves name what differs, mark early stops and A*'s optimum; one box plot a size", "[study]") {
+    const study_data d = finished_study();
+    const study_summary sum = summarise_study(d);
+    const auto dir = std::filesystem::temp_directory_path() / "pathfinder_test_curve_figures";
+    std::filesystem::remove_all(dir);
+    (void)write_figures(dir, d, sum);
+    for (std::size_t m = 0; m < d.maps.size(); ++m) {
+        for (const std::uint64_t budget : {std::uint64_t{60}, std::uint64_t{150}}) {
+            for (const char *kind : {"return", "steps"}) {
+                const std::string name = std::string{"curve_"} + kind + "_" + std::to_string(budget) + "_" + d.maps[m].name + ".svg";
+                INFO(name);
+                const std::string text = read_file(dir / "figures" / name);
+                // 2 learners x 2 presets x 2 gammas: 8 configurations, a panel per reward preset.
+                CHECK(text.find(">(a) success rewards<") != std::string::npos);
+                CHECK(text.find(">(b) cost rewards<") != std::string::npos);
+                const auto legends = legends_of(text);
+                CHECK(legends.size() == 2);
+                for (const auto &legend : legends) {
+                    // Four distinct entries a panel (the legend names learner and gamma, what differs in it).
+                    std::vector<std::string> series;
+                    for (const auto &t : legend) {
+                        if (t.rfind("q-learning g=", 0) == 0 || t.rfind("double-q g=", 0) == 0) { series.push_back(t); }
+                    }
+                    CHECK(series.size() == 4);
+                    std::sort(series.begin(), series.end());
+                    CHECK(std::adjacent_find(series.begin(), series.end()) == series.end());
+                }
+                const bool steps = std::string{kind} == "steps";
+                const std::string reference = "A* optimum (" + std::to_string(d.astar[m].steps) + " steps)";
+                CHECK((text.find(">" + reference + "<") != std::string::npos) == steps);
+                for (const config_group &c : sum.configs) {
+                    if (c.first->map != m || c.first->episodes != budget) { continue; }
+                    const std::string stop = "(stopped early at episode " + std::to_string(c.most_episodes) + ")";
+                    if (c.most_episodes < budget) { CHECK(text.find(stop) != std::string::npos); }
+                }
+            }
+        }
+    }
+    // One box plot per map size, holding that size's maps only.
+    const std::string tiny = read_file(dir / "figures" / "steps_box_6x4.svg");
+    const std::string ten = read_file(dir / "figures" / "steps_box_10x10.svg");
+    CHECK(tiny.find("A* tiny") != std::string::npos);
+    CHECK(tiny.find("study_10x10") == std::string::npos);
+    CHECK(ten.find("A* study_10x10") != std::string::npos);
+    CHECK(ten.find("tiny") == std::string::npos);
+    CHECK(!std::filesystem::exists(dir / "figures" / "steps_box.svg"));
+    std::filesystem::remove_all(dir);
 }

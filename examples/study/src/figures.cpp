@@ -5,46 +5,201 @@
 
 namespace pathfinder::experiment {
 
+namespace {
+
+/// The configurations of map `m` with budget `budget`, in the summary's order.
+std::vector<const config_group *> configs_of(const study_summary &sum, std::size_t m, std::uint64_t budget) {
+    std::vector<const config_group *> out;
+    for (const config_group &c : sum.configs) {
+        if (c.first->map == m && c.first->episodes == budget) { out.push_back(&c); }
+    }
+    return out;
+}
+
+/// The configurations' learning curves grouped for a figure: the axes that differ among them
+/// (`varies`), the axes that group them into panels (`grouping`: reward model, then learner,
+/// alpha, gamma, epsilon0, q_init, added until no group holds more than four; none when they
+/// all fit one chart) and the groups, each a list of indices into `configs`, in order.
+struct curve_grouping {
+    std::vector<std::vector<std::string>> parts{}; ///< config_parts of each configuration.
+    std::vector<bool> varies{};                    ///< Per axis: not the same in every configuration.
+    std::vector<bool> grouping{};                  ///< Per axis: one panel per value.
+    std::vector<std::vector<std::size_t>> groups{}; ///< The panels' configurations.
+};
+
+/// The grouping of `configs` (curve_grouping).
+curve_grouping group_curves(const study_settings &s, const std::vector<const config_group *> &configs) {
+    curve_grouping g;
+    for (const config_group *c : configs) { g.parts.push_back(detail::config_parts(s, *c->first)); }
+    g.varies.assign(detail::config_axes, false);
+    g.grouping.assign(detail::config_axes, false);
+    for (std::size_t k = 0; k < detail::config_axes; ++k) {
+        for (const auto &p : g.parts) { g.varies[k] = g.varies[k] || p[k] != g.parts.front()[k]; }
+    }
+    const auto regroup = [&] {
+        g.groups.clear();
+        std::vector<std::string> keys;
+        for (std::size_t i = 0; i < g.parts.size(); ++i) {
+            const std::string key = detail::join_parts(g.parts[i], g.grouping, "\n");
+            const auto at = static_cast<std::size_t>(std::find(keys.begin(), keys.end(), key) - keys.begin());
+            if (at == keys.size()) {
+                keys.push_back(key);
+                g.groups.emplace_back();
+            }
+            g.groups[at].push_back(i);
+        }
+    };
+    regroup();
+    for (const std::size_t k : {std::size_t{1}, std::size_t{0}, std::size_t{3}, std::size_t{4}, std::size_t{5}, std::size_t{2}}) {
+        const auto largest = std::max_element(g.groups.begin(), g.groups.end(),
+                                              [](const auto &a, const auto &b) { return a.size() < b.size(); });
+        if (largest == g.groups.end() || largest->size() <= svg::max_series_per_panel) { break; }
+        if (!g.varies[k]) { continue; }
+        g.grouping[k] = true;
+        regroup();
+    }
+    return g;
+}
+
+/// The learning curves (mean return or mean steps) of the configurations of map `m` with budget
+/// `budget`; appends the .dat rows (panel, series, episode, mean, ci_low, ci_high, seeds).
+std::string curve_figure(const study_data &d, const study_summary &sum, std::size_t m, std::uint64_t budget, bool steps,
+                         std::vector<std::vector<double>> &rows) {
+    const std::vector<const config_group *> configs = configs_of(sum, m, budget);
+    const curve_grouping grouping = group_curves(d.settings, configs);
+    std::vector<bool> in_label(detail::config_axes);
+    for (std::size_t k = 0; k < detail::config_axes; ++k) { in_label[k] = grouping.varies[k] && !grouping.grouping[k]; }
+    const bool any_label = std::find(in_label.begin(), in_label.end(), true) != in_label.end();
+    std::vector<svg::line_chart> charts;
+    std::size_t series_index = 0;
+    for (std::size_t p = 0; p < grouping.groups.size(); ++p) {
+        svg::line_chart chart;
+        chart.x_label = "episode";
+        chart.y_label = steps ? "steps" : "return";
+        chart.x_end = static_cast<double>(budget);
+        if (steps) {
+            chart.y_min = 0.0;
+            chart.references.push_back({fmt::format("A* optimum ({} steps)", d.astar[m].steps),
+                                        static_cast<double>(d.astar[m].steps)});
+        }
+        chart.title = fmt::format("({}) {}", static_cast<char>('a' + p % 26),
+                                  detail::join_parts(grouping.parts[grouping.groups[p].front()], grouping.grouping, ", "));
+        for (const std::size_t i : grouping.groups[p]) {
+            const config_group &c = *configs[i];
+            svg::series line;
+            line.label = any_label ? detail::join_parts(grouping.parts[i], in_label) : detail::config_label(d.settings, *c.first);
+            for (const curve_point &q : c.curve) {
+                const double x = 0.5 * static_cast<double>(q.first + q.last) + 1.0;
+                const mean_interval &v = steps ? q.steps : q.returns;
+                line.x.push_back(x);
+                line.y.push_back(v.mean);
+                line.low.push_back(v.low);
+                line.high.push_back(v.high);
+                rows.push_back({static_cast<double>(p), static_cast<double>(series_index), x, v.mean, v.low, v.high,
+                                static_cast<double>(q.seeds)});
+            }
+            if (c.most_episodes > 0 && c.most_episodes < budget) { line.stopped_at = static_cast<double>(c.most_episodes); }
+            chart.lines.push_back(std::move(line));
+            ++series_index;
+        }
+        charts.push_back(std::move(chart));
+    }
+    const std::string title = fmt::format("{}: {} per episode, {} episodes (mean over seeds, 95 % interval)",
+                                          d.maps[m].name, steps ? "steps" : "return", budget);
+    const std::string caption = "Training episodes (exploring), not the greedy policy. A cross marks the last block "
+                                "of a configuration whose every seed stopped early.";
+    if (charts.size() == 1) {
+        charts.front().title = title;
+        charts.front().caption = caption;
+        return svg::render(charts.front());
+    }
+    svg::line_panels panels;
+    panels.title = title;
+    panels.caption = caption;
+    panels.panels = std::move(charts);
+    panels.shared_axes = steps; // returns differ in scale between reward models
+    return svg::render(panels);
+}
+
+/// Success against the budget: a panel per reward model and map family, a line per map size
+/// (and learner), Wilson intervals; appends the .dat rows.
+std::string success_figure(const study_data &d, const study_summary &sum, std::vector<std::vector<double>> &rows) {
+    const bool several_learners = d.settings.algorithms.size() > 1;
+    std::vector<std::string> families;
+    for (const budget_point &p : sum.by_budget) {
+        if (std::find(families.begin(), families.end(), p.family) == families.end()) { families.push_back(p.family); }
+    }
+    svg::line_panels fig;
+    fig.title = "Greedy success rate against the training budget, per reward model and map family (Wilson 95 %)";
+    fig.columns = std::max<std::size_t>(1, std::min<std::size_t>(3, families.size()));
+    fig.panel_width = 400;
+    std::size_t series_index = 0;
+    for (std::size_t w = 0; w < d.settings.reward_models.size(); ++w) {
+        for (const std::string &family : families) {
+            svg::line_chart panel;
+            panel.title = fmt::format("({}) {} rewards, {} maps", static_cast<char>('a' + fig.panels.size() % 26),
+                                      d.settings.reward_models[w].name, family);
+            panel.x_label = "episodes (budget)";
+            panel.y_label = "success (%)";
+            panel.log_x = true;
+            panel.y_min = 0.0;
+            panel.y_max = 100.0;
+            for (std::size_t k = 0; k < sum.by_budget.size();) {
+                const budget_point &first = sum.by_budget[k];
+                std::size_t j = k;
+                svg::series line;
+                line.label = (several_learners ? std::string{to_string(first.learner)} + " " : std::string{}) + first.size;
+                const bool mine = first.rewards == w && first.family == family;
+                for (; j < sum.by_budget.size() && sum.by_budget[j].learner == first.learner &&
+                       sum.by_budget[j].rewards == first.rewards && sum.by_budget[j].family == first.family &&
+                       sum.by_budget[j].size == first.size;
+                     ++j) {
+                    const budget_point &p = sum.by_budget[j];
+                    if (!mine || p.g.runs == 0) { continue; }
+                    line.x.push_back(static_cast<double>(p.episodes));
+                    line.y.push_back(100.0 * p.success.estimate);
+                    line.low.push_back(100.0 * p.success.low);
+                    line.high.push_back(100.0 * p.success.high);
+                    rows.push_back({static_cast<double>(fig.panels.size()), static_cast<double>(series_index),
+                                    static_cast<double>(p.episodes), 100.0 * p.success.estimate, 100.0 * p.success.low,
+                                    100.0 * p.success.high, static_cast<double>(p.g.runs)});
+                }
+                k = j;
+                if (!line.x.empty()) {
+                    panel.lines.push_back(std::move(line));
+                    ++series_index;
+                }
+            }
+            if (!panel.lines.empty()) { fig.panels.push_back(std::move(panel)); }
+        }
+    }
+    fig.caption = "Success of the final greedy policy, pooled over the maps of a family and size and the other axes; "
+                  "Wilson 95 % intervals with runs as trials (seeds and maps are not independent trials, so they are "
+                  "narrower than intervals over maps; see sample_complexity.csv).";
+    return svg::render(fig);
+}
+
+} // namespace
+
 std::vector<figure_file> write_figures(const std::filesystem::path &out_dir, const study_data &d, const study_summary &sum) {
     const std::filesystem::path dir = out_dir / "figures";
     std::filesystem::create_directories(dir);
     std::vector<figure_file> files;
     const study_settings &s = d.settings;
-    const bool several_learners = s.algorithms.size() > 1;
 
     // Learning curves for the two largest budgets.
     std::vector<std::uint64_t> budgets = s.episodes;
     std::sort(budgets.begin(), budgets.end());
+    budgets.erase(std::unique(budgets.begin(), budgets.end()), budgets.end());
     budgets.erase(budgets.begin(), budgets.end() - static_cast<std::ptrdiff_t>(std::min<std::size_t>(2, budgets.size())));
     for (const std::uint64_t budget : budgets) {
         for (std::size_t m = 0; m < d.maps.size(); ++m) {
             for (const bool steps : {false, true}) {
-                svg::line_chart chart;
-                chart.title = fmt::format("{}: {} per episode, {} episodes (mean over seeds, 95 % interval)", d.maps[m].name,
-                                          steps ? "steps" : "return", budget);
-                chart.x_label = "episode";
-                chart.y_label = steps ? "steps" : "return (1 = reached the goal)";
                 std::vector<std::vector<double>> rows;
-                std::size_t series_index = 0;
-                for (const config_group &c : sum.configs) {
-                    const run_spec &r = *c.first;
-                    if (r.map != m || r.episodes != budget) { continue; }
-                    svg::series line;
-                    line.label = detail::config_label(r, several_learners);
-                    for (const curve_point &p : c.curve) {
-                        const double x = 0.5 * static_cast<double>(p.first + p.last) + 1.0;
-                        const mean_interval &v = steps ? p.steps : p.returns;
-                        line.x.push_back(x);
-                        line.y.push_back(v.mean);
-                        line.low.push_back(v.low);
-                        line.high.push_back(v.high);
-                        rows.push_back({static_cast<double>(series_index), x, v.mean, v.low, v.high, static_cast<double>(p.seeds)});
-                    }
-                    chart.lines.push_back(std::move(line));
-                    ++series_index;
-                }
+                const std::string picture = curve_figure(d, sum, m, budget, steps, rows);
                 const std::string stem = fmt::format("curve_{}_{}_{}", steps ? "steps" : "return", budget, d.maps[m].name);
-                detail::write_figure(dir, stem, svg::render(chart), {"series", "episode", "mean", "ci_low", "ci_high", "seeds"}, rows);
+                detail::write_figure(dir, stem, picture, {"panel", "series", "episode", "mean", "ci_low", "ci_high", "seeds"},
+                                     rows);
                 files.push_back({"figures/" + stem + ".svg",
                                  fmt::format("learning curve ({}) on {} with {} episodes; series numbered in legend order",
                                              steps ? "mean steps" : "mean return", d.maps[m].name, budget)});
@@ -52,42 +207,30 @@ std::vector<figure_file> write_figures(const std::filesystem::path &out_dir, con
         }
     }
 
-    // Success rate against the budget, per map and learner.
+    // Success rate against the budget, per reward model, map family and size.
     {
-        svg::line_chart chart;
-        chart.title = "Greedy success rate against the training budget (all configurations)";
-        chart.x_label = "episodes (budget)";
-        chart.y_label = "success (%)";
-        chart.log_x = true;
-        chart.y_min = 0.0;
-        chart.y_max = 100.0;
         std::vector<std::vector<double>> rows;
-        std::size_t series_index = 0;
-        const std::size_t budgets_count = s.episodes.size();
-        for (std::size_t k = 0; k < sum.by_budget.size(); k += budgets_count) {
-            const budget_point &first = sum.by_budget[k];
-            svg::series line;
-            line.label = several_learners ? d.maps[first.map].name + " " + std::string{to_string(first.learner)} : d.maps[first.map].name;
-            for (std::size_t j = k; j < k + budgets_count; ++j) {
-                const budget_point &p = sum.by_budget[j];
-                line.x.push_back(static_cast<double>(p.episodes));
-                line.y.push_back(p.g.success_pct());
-                rows.push_back({static_cast<double>(series_index), static_cast<double>(p.episodes), p.g.success_pct()});
-            }
-            chart.lines.push_back(std::move(line));
-            ++series_index;
-        }
-        detail::write_figure(dir, "success_vs_episodes", svg::render(chart), {"series", "episodes", "success_pct"}, rows);
-        files.push_back({"figures/success_vs_episodes.svg", "greedy success rate (%) against the episode budget, per map"});
+        const std::string picture = success_figure(d, sum, rows);
+        detail::write_figure(dir, "success_vs_episodes", picture,
+                             {"panel", "series", "episodes", "success_pct", "ci_low", "ci_high", "runs"}, rows);
+        files.push_back({"figures/success_vs_episodes.svg",
+                         "greedy success rate (%) against the episode budget with Wilson 95 % intervals, a panel per "
+                         "reward model and map family, a line per map size"});
     }
 
-    // Box plot of greedy steps: A* and each learner, per map.
-    {
+    // Box plots of greedy steps: A* and each learner, per map, one figure per map size.
+    std::vector<std::string> sizes;
+    const auto size_of = [](const study_map &m) { return fmt::format("{}x{}", m.cells.width(), m.cells.height()); };
+    for (const study_map &m : d.maps) {
+        if (std::find(sizes.begin(), sizes.end(), size_of(m)) == sizes.end()) { sizes.push_back(size_of(m)); }
+    }
+    for (const std::string &size : sizes) {
         svg::box_plot plot;
-        plot.title = "Greedy path length per map: A* and the learned policies (successful runs)";
+        plot.title = fmt::format("Greedy path length on the {} maps: A* and the learned policies (successful runs)", size);
         plot.y_label = "steps";
         std::vector<std::vector<double>> rows;
         for (std::size_t m = 0; m < d.maps.size(); ++m) {
+            if (size_of(d.maps[m]) != size) { continue; }
             plot.groups.push_back({"A* " + d.maps[m].name, {static_cast<double>(d.astar[m].steps)}});
             rows.push_back({static_cast<double>(plot.groups.size() - 1), static_cast<double>(d.astar[m].steps)});
             for (std::size_t l = 0; l < s.algorithms.size(); ++l) {
@@ -96,9 +239,11 @@ std::vector<figure_file> write_figures(const std::filesystem::path &out_dir, con
                 for (const double v : g.steps) { rows.push_back({static_cast<double>(plot.groups.size() - 1), v}); }
             }
         }
-        plot.width = std::max(720, 120 * static_cast<int>(plot.groups.size()));
-        detail::write_figure(dir, "steps_box", svg::render(plot), {"group", "steps"}, rows);
-        files.push_back({"figures/steps_box.svg", "box plot of greedy steps per map: A* (one value) and each learner's successful runs"});
+        plot.width = std::max(720, 60 * static_cast<int>(plot.groups.size()));
+        const std::string stem = "steps_box_" + size;
+        detail::write_figure(dir, stem, svg::render(plot), {"group", "steps"}, rows);
+        files.push_back({"figures/" + stem + ".svg",
+                         "box plot of greedy steps per " + size + " map: A* (one value) and each learner's successful runs"});
     }
 
     // Heat map and paths of the best configuration, per map.
@@ -111,7 +256,7 @@ std::vector<figure_file> write_figures(const std::filesystem::path &out_dir, con
             throw std::runtime_error{"run " + run_key(s, *r) + " has no policy snapshot to draw (snapshots_by_run.csv)"};
         }
         const study_map &map = d.maps[m];
-        const std::string what = fmt::format("{}, {} episodes, seed index {}", detail::config_label(*r, true), r->episodes, r->seed_index);
+        const std::string what = fmt::format("{}, {} episodes, seed index {}", detail::config_label(s, *r), r->episodes, r->seed_index);
         svg::heat_map heat;
         heat.title = fmt::format("{}: max_a Q and greedy actions ({})", map.name, what);
         heat.width = map.cells.width();

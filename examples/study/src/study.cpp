@@ -47,7 +47,7 @@ void write_study_outputs(const std::filesystem::path &dir, const study_data &d, 
     write_file_atomically(dir / "stats.csv", stats_csv(d, sum));
     write_file_atomically(dir / "stats.md", stats_md(d, sum));
     std::vector<figure_file> figures = write_figures(dir, d, sum);
-    for (auto &f : write_question_figures(dir, d, found, robust)) { figures.push_back(std::move(f)); }
+    for (auto &f : write_question_figures(dir, d, found, robust, adapted)) { figures.push_back(std::move(f)); }
     write_file_atomically(dir / "report.md", report_md(d, sum, figures, info,
                                                        findings_md(d, found) + quality_md(d, sum.quality) +
                                                            robustness_md(d, robust) + adaptation_md(d, adapted)));

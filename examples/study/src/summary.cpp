@@ -5,6 +5,9 @@
 #include <limits>
 #include <map>
 #include <tuple>
+#include <utility>
+
+#include <fmt/core.h>
 
 namespace pathfinder::experiment {
 
@@ -37,7 +40,9 @@ std::vector<config_group> group_configs(const study_data &d) {
                   [](const run_spec *a, const run_spec *b) { return a->seed_index < b->seed_index; });
         c.first = c.runs.front();
         for (const run_spec *r : c.runs) {
-            if (d.results[r->index].done) { c.g.add(d.results[r->index]); }
+            if (!d.results[r->index].done) { continue; }
+            c.g.add(d.results[r->index]);
+            c.most_episodes = std::max(c.most_episodes, d.results[r->index].episodes_trained);
         }
     }
     const auto smallest = [](const config_group &c) {
@@ -177,19 +182,41 @@ const run_spec *best_run(const study_data &d, const std::vector<config_group> &c
     return pick != nullptr ? pick : best->first;
 }
 
-/// Success against the budget: per learner, map and budget (ascending).
+/// Success against the budget: per learner, reward model, map family and size, budget
+/// (ascending), with Wilson intervals.
 std::vector<budget_point> by_budget(const study_data &d, const std::vector<const run_spec *> &by_index) {
     std::vector<std::uint64_t> budgets = d.settings.episodes;
     std::sort(budgets.begin(), budgets.end());
+    budgets.erase(std::unique(budgets.begin(), budgets.end()), budgets.end());
+    const auto size_of = [](const study_map &m) { return fmt::format("{}x{}", m.cells.width(), m.cells.height()); };
+    std::vector<std::pair<std::string, std::string>> kinds; // (family, size), first appearance
+    for (const study_map &m : d.maps) {
+        const std::pair<std::string, std::string> k{map_family_of(m.name), size_of(m)};
+        if (std::find(kinds.begin(), kinds.end(), k) == kinds.end()) { kinds.push_back(k); }
+    }
     std::vector<budget_point> points;
+    std::map<std::tuple<algorithm, std::size_t, std::pair<std::string, std::string>, std::uint64_t>, std::size_t> slot;
     for (const algorithm a : d.settings.algorithms) {
-        for (std::size_t m = 0; m < d.maps.size(); ++m) {
-            for (const std::uint64_t e : budgets) { points.push_back(budget_point{a, m, e, {}}); }
+        for (std::size_t w = 0; w < d.settings.reward_models.size(); ++w) {
+            for (const auto &k : kinds) {
+                for (const std::uint64_t e : budgets) {
+                    slot.emplace(std::make_tuple(a, w, k, e), points.size());
+                    points.push_back(budget_point{a, w, k.first, k.second, e, {}, {}});
+                }
+            }
         }
     }
     for (const run_spec *r : by_index) {
-        for (budget_point &p : points) {
-            if (p.learner == r->learner && p.map == r->map && p.episodes == r->episodes) { p.g.add(d.results[r->index]); }
+        const study_map &m = d.maps[r->map];
+        const auto found = slot.find(std::make_tuple(r->learner, r->rewards, std::make_pair(map_family_of(m.name), size_of(m)), r->episodes));
+        if (found != slot.end()) { points[found->second].g.add(d.results[r->index]); }
+    }
+    constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+    for (budget_point &p : points) {
+        if (p.g.runs > 0) {
+            p.success = p.g.success_interval();
+        } else {
+            p.success.estimate = p.success.low = p.success.high = nan;
         }
     }
     return points;

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "pathfinder/stats/proportion.hpp"
 #include "aggregate.hpp"
 #include "findings.hpp"
 #include "fwd.hpp"
@@ -36,6 +37,9 @@ struct config_group {
     /// Its learning curve: one point per block of ceil(episodes / curve_points) episodes, over
     /// the seeds that trained in the block (early stopping ends some seeds sooner).
     std::vector<curve_point> curve{};
+    /// The most episodes any of its runs with a result trained: where its curve ends (below the
+    /// budget when every seed stopped early).
+    std::uint64_t most_episodes{0};
 };
 
 /// One row of the paper's Table I.
@@ -52,12 +56,17 @@ struct pooled_config {
     group_summary g{};              ///< What its runs found, over all maps.
 };
 
-/// The runs of one learner on one map with one budget (success against the budget).
+/// The runs of one learner and reward model on the maps of one family and size with one budget
+/// (success against the budget).
 struct budget_point {
     algorithm learner{};        ///< The learner.
-    std::size_t map{0};         ///< Index into study_data::maps.
+    std::size_t rewards{0};     ///< Index into study_settings::reward_models.
+    std::string family{};       ///< Map family (map_family_of): random, detour or paper.
+    std::string size{};         ///< Map size "WxH".
     std::uint64_t episodes{0};  ///< The budget.
-    group_summary g{};          ///< Its runs, over every other axis.
+    group_summary g{};          ///< Its runs, over the maps and every other axis.
+    /// The greedy success rate's Wilson 95 % interval with runs as trials; NaN without runs.
+    stats::proportion_interval success{};
 };
 
 /// Everything the writers show, computed once from a study's results.
@@ -75,7 +84,8 @@ struct study_summary {
     std::vector<comparison> comparisons{};
     /// Per map: the run its figures show (see summarise_study), null when it has none.
     std::vector<const run_spec *> best{};
-    /// Per learner, map and budget (ascending): the greedy success against the budget.
+    /// Per learner, reward model, map family and size (in the order they first appear among the
+    /// maps) and budget (ascending): the greedy success against the budget.
     std::vector<budget_point> by_budget{};
     group_summary all{};                 ///< Every run with a result.
     study_findings findings{};           ///< Convergence, sample complexity, coverage.
@@ -100,7 +110,7 @@ struct study_summary {
 ///   deviation from A* (a configuration without successes counts as infinitely far), then the
 ///   first in enumeration order; of it, the successful seed with the fewest steps (the smallest
 ///   seed index on ties), or its first seed when none succeeded;
-/// - success against the budget, the findings and solution quality.
+/// - success against the budget (with Wilson intervals), the findings and solution quality.
 /// Nothing depends on the order of d.runs: pooled groups add their runs in run-index order.
 [[nodiscard]] study_summary summarise_study(const study_data &d);
 
