@@ -18,6 +18,8 @@
 #include "study_file.hpp"
 #include "journal.hpp"
 #include "summary.hpp"
+#include "svg.hpp"
+#include "xml_check.hpp"
 
 #include "catch.hpp"
 
@@ -592,10 +594,56 @@ TEST_CASE("figures: learning curves name what differs, mark early stops and A*'s
     // One box plot per map size, holding that size's maps only.
     const std::string tiny = read_file(dir / "figures" / "steps_box_6x4.svg");
     const std::string ten = read_file(dir / "figures" / "steps_box_10x10.svg");
-    CHECK(tiny.find("A* tiny") != std::string::npos);
-    CHECK(tiny.find("study_10x10") == std::string::npos);
-    CHECK(ten.find("A* study_10x10") != std::string::npos);
+    CHECK(tiny.find(">A* tiny<") != std::string::npos);
+    CHECK(tiny.find("A* study") == std::string::npos);
+    // The title names the size, so study_10x10's label leaves it out.
+    CHECK(ten.find(">A* study<") != std::string::npos);
+    CHECK(ten.find(">double-q study<") != std::string::npos);
     CHECK(ten.find("tiny") == std::string::npos);
     CHECK(!std::filesystem::exists(dir / "figures" / "steps_box.svg"));
+    std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("figures: sixteen configurations are grouped by reward model, then alpha, four to a panel", "[study]") {
+    // tiny.txt, 2 presets x alpha {0.1, 0.2} x gamma {0.9, 0.99} x epsilon0 {0.3, 0.2}: 16
+    // configurations of one map and budget. Rewards alone leave panels of 8, so alpha (the next
+    // axis that varies; there is one learner) groups too: 4 panels of 4, named by both.
+    study_settings s = load_study(std::string{PATHFINDER_SOURCE_DIR} + "/tests/study/data/quick.txt");
+    s.maps = {s.maps.front()};
+    s.algorithms = {algorithm::q_learning};
+    s.alphas = {0.1, 0.2};
+    s.epsilons = {0.3, 0.2};
+    s.episodes = {40};
+    s.seeds = 2;
+    study_data d = prepare_study(s, false);
+    REQUIRE(d.maps.front().name == "tiny");
+    run_options o;
+    o.threads = 2;
+    REQUIRE(run_runs(d.settings, d.maps, d.runs, all_of(d), d.results, o) == d.runs.size());
+    const auto dir = std::filesystem::temp_directory_path() / "pathfinder_test_grouped_curves";
+    std::filesystem::remove_all(dir);
+    (void)write_figures(dir, d, summarise_study(d));
+    const std::string text = read_file(dir / "figures" / "curve_steps_40_tiny.svg");
+    for (const char *title : {">(a) success rewards, a=0.1<", ">(b) success rewards, a=0.2<", ">(c) cost rewards, a=0.1<",
+                              ">(d) cost rewards, a=0.2<"}) {
+        INFO(title);
+        CHECK(text.find(title) != std::string::npos);
+    }
+    const auto legends = legends_of(text);
+    REQUIRE(legends.size() == 4);
+    for (const auto &legend : legends) {
+        std::vector<std::string> series;
+        for (const auto &t : legend) {
+            if (t.rfind("g=", 0) == 0) { series.push_back(t.substr(0, t.find(" (stopped"))); }
+        }
+        std::sort(series.begin(), series.end());
+        CHECK(series == std::vector<std::string>{"g=0.9 e0=0.2", "g=0.9 e0=0.3", "g=0.99 e0=0.2", "g=0.99 e0=0.3"});
+    }
+    // Every figure of this study keeps its text on the canvas and off other text.
+    for (const auto &entry : std::filesystem::directory_iterator{dir / "figures"}) {
+        if (entry.path().extension() != ".svg") { continue; }
+        INFO(entry.path().filename().string());
+        CHECK(pathfinder::test::layout_error(read_file(entry.path()), svg::text_width).empty());
+    }
     std::filesystem::remove_all(dir);
 }

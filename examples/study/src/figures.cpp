@@ -231,15 +231,19 @@ std::vector<figure_file> write_figures(const std::filesystem::path &out_dir, con
         std::vector<std::vector<double>> rows;
         for (std::size_t m = 0; m < d.maps.size(); ++m) {
             if (size_of(d.maps[m]) != size) { continue; }
-            plot.groups.push_back({"A* " + d.maps[m].name, {static_cast<double>(d.astar[m].steps)}});
+            // The title names the size: random_10x10_03 is labelled random_03.
+            std::string name = d.maps[m].name;
+            if (const auto at = name.find("_" + size); at != std::string::npos) { name.erase(at, size.size() + 1); }
+            plot.groups.push_back({"A* " + name, {static_cast<double>(d.astar[m].steps)}});
             rows.push_back({static_cast<double>(plot.groups.size() - 1), static_cast<double>(d.astar[m].steps)});
             for (std::size_t l = 0; l < s.algorithms.size(); ++l) {
                 const group_summary &g = sum.method(m, l);
-                plot.groups.push_back({std::string{to_string(s.algorithms[l])} + " " + d.maps[m].name, g.steps});
+                plot.groups.push_back({std::string{to_string(s.algorithms[l])} + " " + name, g.steps});
                 for (const double v : g.steps) { rows.push_back({static_cast<double>(plot.groups.size() - 1), v}); }
             }
         }
         plot.width = std::max(720, 60 * static_cast<int>(plot.groups.size()));
+        plot.height = 520;
         const std::string stem = "steps_box_" + size;
         detail::write_figure(dir, stem, svg::render(plot), {"group", "steps"}, rows);
         files.push_back({"figures/" + stem + ".svg",
