@@ -211,12 +211,12 @@ std::vector<budget_point> by_budget(const study_data &d, const std::vector<const
         const auto found = slot.find(std::make_tuple(r->learner, r->rewards, std::make_pair(map_family_of(m.name), size_of(m)), r->episodes));
         if (found != slot.end()) { points[found->second].g.add(d.results[r->index]); }
     }
-    constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+    constexpr double missing = std::numeric_limits<double>::quiet_NaN();
     for (budget_point &p : points) {
         if (p.g.runs > 0) {
             p.success = p.g.success_interval();
         } else {
-            p.success.estimate = p.success.low = p.success.high = nan;
+            p.success.estimate = p.success.low = p.success.high = missing;
         }
     }
     return points;
