@@ -19,6 +19,17 @@ function(pathfinder_add_test name)
   target_compile_definitions(${name} PRIVATE
     PATHFINDER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     PATHFINDER_MOVINGAI_DIR_DEFAULT="${PATHFINDER_MOVINGAI_DIR}")
+  if(PATHFINDER_UNITY_TESTS)
+    # A test file's compile time is mostly parsing the library, Eigen, Boost.Math and Catch2;
+    # batches of files share that parse. Files named all_headers.cpp check that each header
+    # includes what it uses, so they stay alone.
+    set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+    foreach(source IN LISTS arg_SOURCES)
+      if(source MATCHES "all_headers\\.cpp$")
+        set_source_files_properties(${source} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+      endif()
+    endforeach()
+  endif()
   catch_discover_tests(${name}
     TEST_PREFIX "${name}: "
     EXTRA_ARGS --order rand --rng-seed 20261212

@@ -13,6 +13,9 @@ target_include_directories(pathfinder_study_app PUBLIC "${CMAKE_CURRENT_SOURCE_D
   "${PROJECT_SOURCE_DIR}/examples/common")
 target_link_libraries(pathfinder_study_app PUBLIC pathfinder::pathfinder ${PATHFINDER_PROGRAM_LIBRARIES} Threads::Threads
   PRIVATE pathfinder_dev_flags)
+if(PATHFINDER_UNITY_TESTS)
+  set_target_properties(pathfinder_study_app PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 10)
+endif()
 
 # pathfinder_study: the paper's whole experiment in one command (see docs/study.md).
 pathfinder_add_program(pathfinder_study SOURCES main.cpp LIBRARIES pathfinder_study_app)

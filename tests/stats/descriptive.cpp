@@ -2,6 +2,7 @@
 #include "pathfinder/stats/descriptive.hpp"
 
 #include "catch.hpp"
+#include "stats_test_data.hpp"
 
 #include <cmath>
 #include <vector>
@@ -9,8 +10,9 @@
 namespace stats = pathfinder::stats;
 
 namespace {
-// R datasets::sleep, extra for groups 1 and 2 (Cushny and Peebles 1905).
-const std::vector<double> sleep1{0.7, -1.6, -0.2, -1.2, -0.1, 3.4, 3.7, 0.8, 0.0, 2.0};
+using stats_test::sleep1;
+using stats_test::sleep2;
+using stats_test::close;
 } // namespace
 
 TEST_CASE("mean, variance and sd of the sleep data", "[stats][descriptive]") {

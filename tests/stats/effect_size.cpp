@@ -3,6 +3,7 @@
 #include "pathfinder/stats/t_test.hpp"
 
 #include "catch.hpp"
+#include "stats_test_data.hpp"
 
 #include <cmath>
 #include <vector>
@@ -10,8 +11,9 @@
 namespace stats = pathfinder::stats;
 
 namespace {
-const std::vector<double> sleep1{0.7, -1.6, -0.2, -1.2, -0.1, 3.4, 3.7, 0.8, 0.0, 2.0};
-const std::vector<double> sleep2{1.9, 0.8, 1.1, 0.1, -0.1, 4.4, 5.5, 1.6, 4.6, 3.4};
+using stats_test::sleep1;
+using stats_test::sleep2;
+using stats_test::close;
 } // namespace
 
 TEST_CASE("the study's d_z = -1.2002", "[stats][effect_size]") {

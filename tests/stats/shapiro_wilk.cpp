@@ -2,6 +2,7 @@
 #include "pathfinder/stats/shapiro_wilk.hpp"
 
 #include "catch.hpp"
+#include "stats_test_data.hpp"
 
 #include <boost/math/distributions/normal.hpp>
 
@@ -14,9 +15,10 @@
 namespace stats = pathfinder::stats;
 
 namespace {
+using stats_test::sleep1;
+using stats_test::sleep2;
+using stats_test::close;
 
-/// |a - b| <= rel * max(|a|, |b|) (so two zeros agree).
-bool close(double a, double b, double rel) { return std::fabs(a - b) <= rel * std::max(std::fabs(a), std::fabs(b)); }
 
 // Independent oracle: AS R94 written straight from the published formulas (Royston 1995,
 // Applied Statistics 44, 547-551; Royston 1992, Statistics and Computing 2, 117-119), in long

@@ -2,6 +2,7 @@
 #include "pathfinder/stats/t_test.hpp"
 
 #include "catch.hpp"
+#include "stats_test_data.hpp"
 
 #include <boost/math/distributions/students_t.hpp>
 #include <boost/math/special_functions/beta.hpp>
@@ -13,12 +14,11 @@
 namespace stats = pathfinder::stats;
 
 namespace {
+using stats_test::sleep1;
+using stats_test::sleep2;
+using stats_test::close;
 
-bool close(double a, double b, double rel) { return std::fabs(a - b) <= rel * std::max(std::fabs(a), std::fabs(b)); }
 
-// R datasets::sleep (Cushny and Peebles 1905; Student 1908), extra for groups 1 and 2.
-const std::vector<double> sleep1{0.7, -1.6, -0.2, -1.2, -0.1, 3.4, 3.7, 0.8, 0.0, 2.0};
-const std::vector<double> sleep2{1.9, 0.8, 1.1, 0.1, -0.1, 4.4, 5.5, 1.6, 4.6, 3.4};
 
 /// Two-sided p = P(|T| >= t) for integer df from the closed forms of Abramowitz and Stegun,
 /// 26.7.3 and 26.7.4 (finite series in cos(theta), theta = atan(t / sqrt(df))), in long double;

@@ -2,6 +2,7 @@
 #include "pathfinder/stats/wilcoxon.hpp"
 
 #include "catch.hpp"
+#include "stats_test_data.hpp"
 
 #include <boost/math/distributions/normal.hpp>
 
@@ -12,15 +13,15 @@
 namespace stats = pathfinder::stats;
 
 namespace {
+using stats_test::sleep1;
+using stats_test::sleep2;
+using stats_test::close;
 
 // Hollander and Wolfe (1973), p. 29: Hamilton depression scale factor IV before (x) and after
 // (y) a tranquilizer, the example of R's ?wilcox.test (also NSM3::pPairedWilcoxon, Hollander,
 // Wolfe and Chicken Example 3.1).
 const std::vector<double> depression_x{1.83, 0.50, 1.62, 2.48, 1.68, 1.88, 1.55, 3.06, 1.30};
 const std::vector<double> depression_y{0.878, 0.647, 0.598, 2.05, 1.06, 1.29, 1.06, 3.14, 1.29};
-// R datasets::sleep, groups 1 and 2.
-const std::vector<double> sleep1{0.7, -1.6, -0.2, -1.2, -0.1, 3.4, 3.7, 0.8, 0.0, 2.0};
-const std::vector<double> sleep2{1.9, 0.8, 1.1, 0.1, -0.1, 4.4, 5.5, 1.6, 4.6, 3.4};
 
 /// Brute force: the number of the 2^n subsets of {1..n} whose sum is <= v.
 std::uint64_t subsets_at_most(unsigned n, unsigned v) {

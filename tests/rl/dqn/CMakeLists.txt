@@ -7,6 +7,8 @@ endif()
 pathfinder_add_test(test_dqn
   SOURCES observation.cpp mlp.cpp dqn.cpp allocations.cpp
   LABELS rl dqn)
+# The counting operator new stays in its own translation unit (see the file), unity build or not.
+set_source_files_properties(allocations.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 
 # Smoke tests of pathfinder_dqn (examples/ is added before tests/).
 if(TARGET pathfinder_dqn)
