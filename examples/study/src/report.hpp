@@ -26,7 +26,7 @@ namespace pathfinder::experiment {
 
 /// A figure written beside the report: its file (relative to the output directory) and caption.
 struct figure_file {
-    std::string file;    ///< e.g. figures/steps_box.svg (its data: the same name with .dat).
+    std::string file;    ///< e.g. figures/steps_box_20x20.svg (its data: the same name with .dat).
     std::string caption; ///< One line saying what it shows.
 };
 
