@@ -57,7 +57,7 @@ if(CHECK STREQUAL "files")
       message(FATAL_ERROR "${out}/${f} was not written")
     endif()
   endforeach()
-  foreach(f sample_complexity.csv coverage.csv convergence.csv checks_by_run.csv snapshots_by_run.csv
+  foreach(f sample_complexity.csv coverage.csv table_coverage.tex convergence.csv checks_by_run.csv snapshots_by_run.csv
             table_sample_complexity.tex sensitivity.csv robustness.csv adaptation.csv figures/adaptation.svg
             figures/adaptation.dat figures/steps_box_15x15.svg)
     if(NOT EXISTS "${out}/${f}")

@@ -6,7 +6,11 @@
 #include <cmath>
 #include <filesystem>
 #include <numeric>
+#include <sstream>
 #include <string>
+#include <vector>
+
+#include <fmt/format.h>
 
 #include "adaptation.hpp"
 #include "figures.hpp"
@@ -646,4 +650,50 @@ TEST_CASE("figures: sixteen configurations are grouped by reward model, then alp
         CHECK(pathfinder::test::layout_error(read_file(entry.path()), svg::text_width).empty());
     }
     std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("findings: table_coverage.tex has coverage.csv's rows, rounded, with their intervals", "[study]") {
+    const study_data d = finished_study();
+    const study_summary sum = summarise_study(d);
+    const std::string tex = coverage_tex(d, sum.findings);
+    const std::string csv = coverage_csv(d, sum.findings);
+    REQUIRE(!sum.findings.coverage.empty());
+    // Oracle: coverage.csv, line by line.
+    std::istringstream lines{csv};
+    std::string line;
+    std::getline(lines, line); // header
+    std::size_t rows = 0;
+    while (std::getline(lines, line)) {
+        std::vector<std::string> c;
+        std::istringstream cells{line};
+        for (std::string cell; std::getline(cells, cell, ',');) { c.push_back(cell); }
+        REQUIRE(c.size() == 11); // size,rewards,episodes,maps,runs,coverage x3,excess x3
+        // The row with this CSV line's key columns, then its six numbers against the CSV's (which
+        // has 6 significant digits): within half a unit of the last decimal shown, plus that.
+        const std::string prefix = fmt::format("{} & {} & {} & {} & {} & ", c[0], c[1], c[2], c[3], c[4]);
+        const auto at = tex.find(prefix);
+        REQUIRE(at != std::string::npos);
+        std::string row = tex.substr(at + prefix.size(), tex.find('\\', at) - at - prefix.size());
+        INFO(line << "\n" << row);
+        for (char &ch : row) { ch = (ch == '[' || ch == ']' || ch == ',' || ch == '&') ? ' ' : ch; }
+        std::istringstream numbers{row};
+        for (const std::size_t first : {std::size_t{5}, std::size_t{8}}) {
+            const double half_unit = first == 5 ? 0.05 : 0.005; // coverage 1 decimal, excess 2 (percent)
+            if (c[first].empty()) { // undefined in the CSV: an en dash in the table
+                std::string dash;
+                CHECK((numbers >> dash && dash == "--"));
+                continue;
+            }
+            for (std::size_t k = first; k < first + 3; ++k) {
+                double shown = 0.0;
+                REQUIRE(numbers >> shown);
+                const double value = 100.0 * std::stod(c[k]);
+                CHECK(std::fabs(shown - value) <= half_unit + 1e-5 * std::fabs(value));
+            }
+        }
+        ++rows;
+    }
+    CHECK(rows == sum.findings.coverage.size());
+    CHECK(tex.find("\\begin{tabular}") != std::string::npos);
+    CHECK(tex.find("\\end{tabular}") != std::string::npos);
 }

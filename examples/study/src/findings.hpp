@@ -105,6 +105,9 @@ struct study_findings {
 [[nodiscard]] std::string sample_complexity_csv(const study_data &d, const study_findings &f);
 /// coverage.csv.
 [[nodiscard]] std::string coverage_csv(const study_data &d, const study_findings &f);
+
+/// table_coverage.tex: coverage.csv as a LaTeX tabular (mean [95 % interval over maps]).
+[[nodiscard]] std::string coverage_tex(const study_data &d, const study_findings &f);
 /// convergence.csv.
 [[nodiscard]] std::string convergence_csv(const study_data &d, const study_findings &f);
 /// The report's sections on convergence and sample complexity, solution quality and coverage

@@ -31,6 +31,7 @@ void write_study_outputs(const std::filesystem::path &dir, const study_data &d, 
     write_file_atomically(dir / "curves.csv", curves_csv(d, sum));
     write_file_atomically(dir / "sample_complexity.csv", sample_complexity_csv(d, found));
     write_file_atomically(dir / "coverage.csv", coverage_csv(d, found));
+    write_file_atomically(dir / "table_coverage.tex", coverage_tex(d, found));
     write_file_atomically(dir / "convergence.csv", convergence_csv(d, found));
     write_file_atomically(dir / "table_sample_complexity.tex", sample_complexity_tex(d, found));
     write_file_atomically(dir / "sensitivity.csv", sensitivity_csv(d, sum.quality));
