@@ -173,22 +173,13 @@ void robustness_figures(const std::filesystem::path &dir, const study_data &d,
         svg::series a, b;
         a.label = b.label = robustness_policies[p];
         for (const double slip : robustness_slips) {
-            std::size_t n = 0, good = 0;
-            std::vector<double> ratios;
-            for (const auto &r : robust) {
-                if (r.policy != p || r.slip != slip) { continue; }
-                n += r.runs;
-                good += r.successes;
-                if (!std::isnan(r.mean_steps)) {
-                    ratios.push_back(r.mean_steps / d.maps[r.map].optimal_steps());
-                }
-            }
-            if (n == 0) { continue; }
-            const auto w = stats::wilson_interval(good, n);
+            const robustness_pool pool = pool_robustness(d, robust, slip, p);
+            if (pool.runs == 0) { continue; }
+            const auto w = stats::wilson_interval(pool.successes, pool.runs);
             add_point(a, slip, mean_interval{w.estimate, w.low, w.high});
             rows_success.push_back({static_cast<double>(p), slip, w.estimate, w.low, w.high});
-            if (!ratios.empty()) {
-                const over_maps ratio = mean_over_maps(ratios);
+            const over_maps ratio = mean_over_maps(pool.steps_ratio_per_map); // NaN (no success) skipped
+            if (ratio.maps > 0) {
                 add_point(b, slip, ratio.value);
                 rows_steps.push_back({static_cast<double>(p), slip, ratio.value.mean,
                                       ratio.value.low, ratio.value.high,

@@ -78,6 +78,19 @@ std::vector<robustness_row> run_robustness(const study_data &d) {
     return rows;
 }
 
+robustness_pool pool_robustness(const study_data &d, const std::vector<robustness_row> &rows, double slip,
+                                std::size_t policy) {
+    robustness_pool pool;
+    for (const robustness_row &r : rows) {
+        if (r.slip != slip || r.policy != policy) { continue; }
+        pool.runs += r.runs;
+        pool.successes += r.successes;
+        pool.success_per_map.push_back(static_cast<double>(r.successes) / static_cast<double>(r.runs));
+        pool.steps_ratio_per_map.push_back(std::isnan(r.mean_steps) ? nan : r.mean_steps / d.maps[r.map].optimal_steps());
+    }
+    return pool;
+}
+
 std::string robustness_csv(const study_data &d, const std::vector<robustness_row> &rows) {
     std::string out = "map,family,size,slip,policy,runs,successes,success_rate,wilson_low,wilson_high,mean_steps_success,"
                       "optimal_steps,mean_discounted_return,episodes_trained\n";
@@ -109,22 +122,15 @@ std::string robustness_md(const study_data &d, const std::vector<robustness_row>
     std::vector<std::vector<double>> rate(std::size(robustness_slips) * std::size(robustness_policies));
     for (std::size_t k = 0; k < std::size(robustness_slips); ++k) {
         for (std::size_t p = 0; p < std::size(robustness_policies); ++p) {
-            std::size_t n = 0, good = 0;
-            std::vector<double> per_map, ratio;
-            for (const robustness_row &r : rows) {
-                if (r.slip != robustness_slips[k] || r.policy != p) { continue; }
-                n += r.runs;
-                good += r.successes;
-                per_map.push_back(static_cast<double>(r.successes) / static_cast<double>(r.runs));
-                ratio.push_back(std::isnan(r.mean_steps) ? nan : r.mean_steps / d.maps[r.map].optimal_steps());
-            }
-            if (n == 0) { continue; }
+            const robustness_pool pool = pool_robustness(d, rows, robustness_slips[k], p);
+            if (pool.runs == 0) { continue; }
+            const std::vector<double> &per_map = pool.success_per_map;
             rate[k * std::size(robustness_policies) + p] = per_map;
-            const auto w = stats::wilson_interval(good, n);
+            const auto w = stats::wilson_interval(pool.successes, pool.runs);
             over_maps success = mean_over_maps(per_map);
             success.value.low = std::max(0.0, success.value.low);
             success.value.high = std::min(1.0, success.value.high);
-            const over_maps steps = mean_over_maps(ratio);
+            const over_maps steps = mean_over_maps(pool.steps_ratio_per_map);
             o += fmt::format("| {} | {} | {} | {:.1f} [{:.1f}, {:.1f}] | {:.1f} [{:.1f}, {:.1f}] | {} |\n",
                              detail::shortest(robustness_slips[k]), robustness_policies[p], per_map.size(),
                              100.0 * w.estimate, 100.0 * w.low, 100.0 * w.high, 100.0 * success.value.mean,

@@ -9,6 +9,7 @@
 // the first configuration, greedy early stopping), A* open loop (its planned actions replayed), A*
 // replanning after every deviation, and value iteration's optimum of the slippery MDP.
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -42,6 +43,20 @@ struct robustness_row {
 /// Runs the protocol on every map of `d` (deterministic: seeds derived from the root seed, the
 /// map index and the slip index; no dependence on threads or run order).
 [[nodiscard]] std::vector<robustness_row> run_robustness(const study_data &d);
+
+/// The rows of one slip and policy pooled over the maps: runs and successes summed (for a
+/// Wilson interval), and per map its success rate and its mean successful steps over the A*
+/// optimum (NaN without a success). The report and the robustness figures both read this.
+struct robustness_pool {
+    std::size_t runs{0};                     ///< Executions over every map.
+    std::size_t successes{0};                ///< Of which reached the goal.
+    std::vector<double> success_per_map{};   ///< successes / runs, map by map.
+    std::vector<double> steps_ratio_per_map{}; ///< mean_steps / optimum, map by map (NaN: no success).
+};
+
+/// pool_robustness: the rows of `rows` with this slip and policy, pooled.
+[[nodiscard]] robustness_pool pool_robustness(const study_data &d, const std::vector<robustness_row> &rows,
+                                              double slip, std::size_t policy);
 
 /// robustness.csv: one row per map x slip x policy (see docs/study.md for the columns).
 [[nodiscard]] std::string robustness_csv(const study_data &d, const std::vector<robustness_row> &rows);
