@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
-# Builds the libFuzzer targets of the text readers (the `fuzz` preset: clang++, libFuzzer, ASan
-# and UBSan; Debian packages clang and libfuzzer-14-dev) and runs each for SECONDS seconds
+# Builds the libFuzzer program of the text readers, fuzz_all, which holds every target (the
+# `fuzz` preset: clang++, libFuzzer, ASan and UBSan; Debian packages clang and
+# libfuzzer-14-dev), and runs each target ($PATHFINDER_FUZZ_TARGET) for SECONDS seconds
 # (default 60, or $FUZZ_SECONDS) from its seed corpus in tests/fuzz/corpus/<target>/. New
 # inputs go to build/fuzz/corpus/<target>/ (the source tree is never written), crashes to
 # build/fuzz/artifacts/; $FUZZ_JOBS sets the build jobs. The random seed is fixed ($FUZZ_SEED,
@@ -29,13 +30,9 @@ bin_dir="$build/tests/fuzz"
 if [[ $# -gt 0 ]]; then
   targets=("$@")
 else
-  # Every fuzz_<name> program the preset built (a target added to tests/fuzz/CMakeLists.txt
-  # is picked up without editing this script).
-  targets=()
-  for program in "$bin_dir"/fuzz_*; do
-    name="$(basename "$program")"
-    [[ -x "$program" && "$name" != fuzz_replay_* ]] && targets+=("${name#fuzz_}")
-  done
+  # Every target of tests/fuzz/CMakeLists.txt (the build lists them in fuzz_targets.txt, so a
+  # target added there is picked up without editing this script).
+  mapfile -t targets < "$bin_dir/fuzz_targets.txt"
 fi
 [[ ${#targets[@]} -gt 0 ]] || { echo "fuzz.sh: no fuzz targets in $bin_dir" >&2; exit 1; }
 
@@ -46,13 +43,13 @@ export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
 parallel="${FUZZ_PARALLEL:-2}"
 run_one() { # target -> writes $build/fuzz_<target>.result
   local target=$1
-  local program="$bin_dir/fuzz_$target" seeds="tests/fuzz/corpus/$target" work="$build/corpus/$target"
+  local program="$bin_dir/fuzz_all" seeds="tests/fuzz/corpus/$target" work="$build/corpus/$target"
   local log="$build/fuzz_$target.log" result=ok
   if [[ ! -x "$program" ]]; then echo "fuzz.sh: no program $program" >&2; echo "$target FAILED ?" > "$build/fuzz_$target.result"; return; fi
   if [[ ! -d "$seeds" ]]; then echo "fuzz.sh: no seed corpus $seeds" >&2; echo "$target FAILED ?" > "$build/fuzz_$target.result"; return; fi
   mkdir -p "$work"
-  echo "== fuzz_$target for ${seconds}s (log: $log)"
-  if ! "$program" -seed="${FUZZ_SEED:-1}" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=4096 \
+  echo "== fuzz_all $target for ${seconds}s (log: $log)"
+  if ! PATHFINDER_FUZZ_TARGET="$target" "$program" -seed="${FUZZ_SEED:-1}" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=4096 \
       -print_final_stats=1 -artifact_prefix="$build/artifacts/$target-" "$work" "$seeds" >"$log" 2>&1; then
     result=FAILED
     tail -n 40 "$log" >&2

@@ -10,7 +10,7 @@
 
 using namespace pathfinder;
 
-extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size) {
+PATHFINDER_FUZZ_TARGET(ascii_map) {
     const auto text = fuzz::as_text(data, size);
     const auto parsed = try_parse_ascii_map(text, "fuzz.txt", read_options{fuzz::fuzz_max_cells});
     if (!parsed) {

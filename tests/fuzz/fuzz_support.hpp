@@ -12,6 +12,9 @@
 #include <cstdlib>
 #include <string_view>
 
+#include "../support/pipe_buffer.hpp"
+#include "fuzz_registry.hpp"
+
 #include "pathfinder/grid/grid.hpp"
 #include "pathfinder/rl.hpp"
 #include "pathfinder/search/astar.hpp"
@@ -21,6 +24,16 @@
 /// Aborts with the failed condition: libFuzzer and the replay driver both report an abort.
 #define PATHFINDER_FUZZ_CHECK(condition)                                                           \
     ((condition) ? static_cast<void>(0) : ::pathfinder::fuzz::fail(#condition, __FILE__, __LINE__))
+
+/// Opens the body of the fuzz target `name`, a function registered under `name` (the body sees
+/// the input as `data` and `size`). All targets live in one program: `fuzz_replay` (replay_main.cpp)
+/// replays a corpus through the target named on its command line, and the libFuzzer program
+/// `fuzz_all` (libfuzzer_entry.cpp) fuzzes the target named by $PATHFINDER_FUZZ_TARGET.
+#define PATHFINDER_FUZZ_TARGET(name)                                                               \
+    static int pathfinder_fuzz_##name(const std::uint8_t *data, std::size_t size);                 \
+    [[maybe_unused]] static const bool pathfinder_fuzz_registered_##name =                         \
+        ::pathfinder::fuzz::register_target(#name, &pathfinder_fuzz_##name);                      \
+    static int pathfinder_fuzz_##name(const std::uint8_t *data, std::size_t size)
 
 namespace pathfinder::fuzz {
 

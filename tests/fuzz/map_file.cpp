@@ -12,7 +12,7 @@
 
 using namespace pathfinder;
 
-extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size) {
+PATHFINDER_FUZZ_TARGET(map_file) {
     const std::string text{fuzz::as_text(data, size)};
     const read_options limits{fuzz::fuzz_max_cells};
     std::istringstream in{text};

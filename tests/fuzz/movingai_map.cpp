@@ -14,30 +14,14 @@
 
 using namespace pathfinder;
 
-namespace {
-
-/// A stream buffer that cannot seek, like a pipe.
-class pipe_buffer : public std::stringbuf {
-public:
-    explicit pipe_buffer(const std::string &text) : std::stringbuf{text, std::ios::in} {}
-
-protected:
-    pos_type seekoff(off_type, std::ios_base::seekdir, std::ios_base::openmode) override {
-        return pos_type(off_type(-1));
-    }
-    pos_type seekpos(pos_type, std::ios_base::openmode) override { return pos_type(off_type(-1)); }
-};
-
-} // namespace
-
-extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size) {
+PATHFINDER_FUZZ_TARGET(movingai_map) {
     const std::string text{fuzz::as_text(data, size)};
     const read_options limits{fuzz::fuzz_max_cells};
     // The first byte, when odd, reads swamps as blocked: both options get exercised.
     const movingai_options options{size == 0 || (data[0] & 1u) == 0};
     std::istringstream in{text};
     const auto parsed = try_read_movingai_map(in, "fuzz.map", options, limits);
-    pipe_buffer pipe{text};
+    testing::pipe_buffer pipe{text};
     std::istream piped{&pipe};
     const auto from_pipe = try_read_movingai_map(piped, "fuzz.map", options, limits);
     PATHFINDER_FUZZ_CHECK(parsed.has_value() == from_pipe.has_value());

@@ -18,25 +18,13 @@ using namespace pathfinder;
 
 namespace {
 
-/// A stream buffer that cannot seek, like a pipe.
-class pipe_buffer : public std::stringbuf {
-public:
-    explicit pipe_buffer(const std::string &text) : std::stringbuf{text, std::ios::in} {}
-
-protected:
-    pos_type seekoff(off_type, std::ios_base::seekdir, std::ios_base::openmode) override {
-        return pos_type(off_type(-1));
-    }
-    pos_type seekpos(pos_type, std::ios_base::openmode) override { return pos_type(off_type(-1)); }
-};
-
 template<typename Scalar>
 void check(const std::string &text) {
     using table_type = basic_q_table<Scalar>;
     const read_options limits{fuzz::fuzz_max_cells};
     std::istringstream in{text};
     const auto parsed = table_type::try_read(in, "fuzz.qtable", std::nullopt, limits);
-    pipe_buffer pipe{text};
+    testing::pipe_buffer pipe{text};
     std::istream piped{&pipe};
     const auto from_pipe = table_type::try_read(piped, "fuzz.qtable", std::nullopt, limits);
     PATHFINDER_FUZZ_CHECK(parsed.has_value() == from_pipe.has_value());
@@ -70,7 +58,7 @@ void check(const std::string &text) {
 
 } // namespace
 
-extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size) {
+PATHFINDER_FUZZ_TARGET(q_table) {
     const std::string text{fuzz::as_text(data, size)};
     check<double>(text);
     check<float>(text);

@@ -12,7 +12,7 @@
 
 using namespace pathfinder;
 
-extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size) {
+PATHFINDER_FUZZ_TARGET(read_numbers) {
     const auto text = fuzz::as_text(data, size);
     const auto parsed = stats::try_parse_numbers(text, "fuzz.txt");
     if (!parsed) {

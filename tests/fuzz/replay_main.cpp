@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 // Replays a corpus through a fuzz target without libFuzzer, so the targets run as ordinary
-// tests under any compiler: each argument is a file, or a directory whose files (recursively,
-// in sorted order) are fed one by one to LLVMFuzzerTestOneInput.
+// tests under any compiler. One program holds every target (built with PATHFINDER_FUZZ_REPLAY):
+//   fuzz_replay TARGET FILE_OR_DIR...
+// feeds each file, or each file of a directory (recursively, in sorted order), to TARGET.
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
@@ -13,11 +14,20 @@
 #include <system_error>
 #include <vector>
 
-extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size);
+#include "fuzz_registry.hpp"
 
 int main(int argc, char **argv) {
+    const auto &targets = pathfinder::fuzz::targets();
+    const auto target = argc > 1 ? targets.find(argv[1]) : targets.end();
+    if (target == targets.end()) {
+        std::fprintf(stderr, "usage: %s TARGET CORPUS_DIR_OR_FILE...  (%s%s; targets:", argc > 0 ? argv[0] : "fuzz_replay",
+                     argc > 1 ? "no target named " : "no target given", argc > 1 ? argv[1] : "");
+        for (const auto &entry : targets) { std::fprintf(stderr, " %s", entry.first.c_str()); }
+        std::fprintf(stderr, ")\n");
+        return 2;
+    }
     std::vector<std::filesystem::path> inputs;
-    for (int i = 1; i < argc; ++i) {
+    for (int i = 2; i < argc; ++i) {
         const std::filesystem::path arg{argv[i]};
         std::error_code ec;
         if (std::filesystem::is_directory(arg, ec)) {
@@ -33,7 +43,7 @@ int main(int argc, char **argv) {
     }
     std::sort(inputs.begin(), inputs.end());
     if (inputs.empty()) {
-        std::fprintf(stderr, "usage: %s CORPUS_DIR_OR_FILE...  (no inputs found)\n", argc > 0 ? argv[0] : "replay");
+        std::fprintf(stderr, "usage: %s TARGET CORPUS_DIR_OR_FILE...  (no inputs found)\n", argv[0]);
         return 2;
     }
     for (const auto &path : inputs) {
@@ -44,8 +54,8 @@ int main(int argc, char **argv) {
             return 2;
         }
         std::fprintf(stderr, "replay %s (%zu bytes)\n", path.string().c_str(), bytes.size());
-        (void)LLVMFuzzerTestOneInput(reinterpret_cast<const std::uint8_t *>(bytes.data()), bytes.size());
+        (void)target->second(reinterpret_cast<const std::uint8_t *>(bytes.data()), bytes.size());
     }
-    std::printf("replayed %zu inputs\n", inputs.size());
+    std::printf("replayed %zu inputs through %s\n", inputs.size(), argv[1]);
     return 0;
 }

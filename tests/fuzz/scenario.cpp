@@ -14,7 +14,7 @@
 
 using namespace pathfinder;
 
-extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size) {
+PATHFINDER_FUZZ_TARGET(scenario) {
     const std::string text{fuzz::as_text(data, size)};
     read_options limits{fuzz::fuzz_max_cells};
     limits.max_scenario_problems = 1000;

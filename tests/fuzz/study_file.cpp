@@ -15,7 +15,7 @@
 
 namespace ex = pathfinder::experiment;
 
-extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size) {
+PATHFINDER_FUZZ_TARGET(study_file) {
     const std::string_view text{reinterpret_cast<const char *>(data), size};
     const std::string base = std::string{PATHFINDER_SOURCE_DIR} + "/tests/study/data";
     ex::study_settings settings;

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "pathfinder/grid/movingai.hpp"
+#include "pipe_buffer.hpp"
 
 using namespace pathfinder;
 
@@ -25,18 +26,6 @@ parse_failure scen_failure(const std::string &text, read_options limits = {}) {
     REQUIRE_FALSE(result.has_value());
     return result.error();
 }
-
-/// A stream buffer that cannot seek, like a pipe: readers cannot learn how much input is left.
-class pipe_buffer : public std::stringbuf {
-public:
-    explicit pipe_buffer(const std::string &text) : std::stringbuf{text, std::ios::in} {}
-
-protected:
-    pos_type seekoff(off_type, std::ios_base::seekdir, std::ios_base::openmode) override {
-        return pos_type(off_type(-1));
-    }
-    pos_type seekpos(pos_type, std::ios_base::openmode) override { return pos_type(off_type(-1)); }
-};
 
 } // namespace
 
@@ -68,7 +57,7 @@ TEST_CASE("bad movingai maps: a header that lies about the size", "[movingai][ba
     const auto from_length = map_failure(big_claim);
     CHECK(from_length.line == 4);
     CHECK(from_length.message == "the header declares 300 rows of 300 cells (at least 90299 bytes) but only 301 bytes follow");
-    pipe_buffer pipe{big_claim};
+    testing::pipe_buffer pipe{big_claim};
     std::istream piped{&pipe};
     const auto from_pipe = try_read_movingai_map(piped, "pipe.map");
     REQUIRE_FALSE(from_pipe);
