@@ -31,6 +31,20 @@ elseif(MSVC)
   endif()
 endif()
 
+# Extra compile flags of the units that spend their time being compiled, not run: test programs
+# whose tests take little time, the compile-only checks and the programs the tests run only
+# briefly. The `test` preset sets -O0, which compiles them about 30 % faster; the test programs
+# marked RUNS_LONG (and the study and DQN programs) would run 3-50x longer at -O0.
+set(PATHFINDER_QUICK_TEST_FLAGS "" CACHE STRING
+  "Compile flags appended for test units that run briefly (the test preset: -O0)")
+separate_arguments(pathfinder_quick_test_flags NATIVE_COMMAND "${PATHFINDER_QUICK_TEST_FLAGS}")
+# pathfinder_quick_test_build(target...): applies PATHFINDER_QUICK_TEST_FLAGS to the targets.
+function(pathfinder_quick_test_build)
+  foreach(target IN LISTS ARGN)
+    target_compile_options(${target} PRIVATE ${pathfinder_quick_test_flags})
+  endforeach()
+endfunction()
+
 # Adds every immediate subdirectory of the current source directory that has a CMakeLists.txt,
 # in sorted order, so modules can add their own tests and programs without editing a shared list.
 function(pathfinder_add_subdirectories)

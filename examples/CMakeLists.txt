@@ -1,8 +1,12 @@
 # SPDX-License-Identifier: MIT
-# pathfinder_add_program(NAME SOURCES file... [LIBRARIES target...])
+# pathfinder_add_program(NAME SOURCES file... [LIBRARIES target...] [QUICK_IN_TESTS])
+# QUICK_IN_TESTS: the tests run it only briefly, so it takes PATHFINDER_QUICK_TEST_FLAGS.
 function(pathfinder_add_program name)
-  cmake_parse_arguments(arg "" "" "SOURCES;LIBRARIES" ${ARGN})
+  cmake_parse_arguments(arg "QUICK_IN_TESTS" "" "SOURCES;LIBRARIES" ${ARGN})
   add_executable(${name} ${arg_SOURCES})
+  if(arg_QUICK_IN_TESTS)
+    pathfinder_quick_test_build(${name})
+  endif()
   target_link_libraries(${name} PRIVATE pathfinder::pathfinder pathfinder_dev_flags ${PATHFINDER_PROGRAM_LIBRARIES} ${arg_LIBRARIES})
   target_include_directories(${name} PRIVATE "${CMAKE_CURRENT_FUNCTION_LIST_DIR}/common")
 endfunction()

@@ -1,22 +1,46 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
-# CI's per-header check: every public header compiles alone (-fsyntax-only, one unit a header,
-# included twice for its guards). The test build checks one unit a module instead
-# (tests/self_contained), and the engine-flags check is a ctest test (tests/packaging).
+# CI's per-header checks, one unit a header, -fsyntax-only:
+#   1. every public header (include/pathfinder) and every header of the study application
+#      (examples/study/src) compiles alone, included twice for its guards;
+#   2. every standard-library-only header compiles alone without a warning under an engine's
+#      flags (-Wconversion -fno-exceptions -fno-rtti ...), with g++ and clang++
+#      (tests/packaging/engine_flags.cmake -DPER_HEADER=ON; ctest checks the same headers
+#      together).
+# The test build checks one unit a module instead (tests/self_contained).
 # Usage: scripts/check_headers.sh   ($JOBS units at a time, default 2; $CXX, default g++)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=${JOBS:-2}
 compiler=${CXX:-g++}
-mapfile -t headers < <(cd include && find pathfinder -name '*.hpp' | sort)
-echo "check_headers: ${#headers[@]} headers, each alone, with $compiler -fsyntax-only"
-failures=$(printf '%s\n' "${headers[@]}" | xargs -P "$jobs" -I{} sh -c \
-  'printf "#include <%s>\n#include <%s>\n" "$1" "$1" | '"$compiler"' -std=c++17 -fsyntax-only -Wall -Wextra -Wpedantic -Iinclude -isystem /usr/include/eigen3 -x c++ - >/dev/null 2>&1 || echo "$1"' _ {})
+
+# Compiles each header named on stdin alone with the given include directories; prints failures.
+check_alone() {
+  xargs -P "$jobs" -I{} sh -c \
+    'printf "#include \"%s\"\n#include \"%s\"\n" "$1" "$1" | '"$compiler"' -std=c++17 -fsyntax-only -Wall -Wextra -Wpedantic '"$*"' -isystem /usr/include/eigen3 -x c++ - >/dev/null 2>&1 || echo "$1"' _ {}
+}
+
+mapfile -t public < <(find include/pathfinder -name '*.hpp' | sort)
+mapfile -t study < <(find examples/study/src -name '*.hpp' | sort)
+echo "check_headers: ${#public[@]} public and ${#study[@]} study-application headers, each alone, with $compiler -fsyntax-only"
+failures=$( { printf '%s\n' "${public[@]}" | check_alone -I. -Iinclude;
+              printf '%s\n' "${study[@]}" | check_alone -I. -Iinclude -Iexamples/study/src; } )
 if [ -n "$failures" ]; then
   echo "check_headers: these do not compile alone:"; echo "$failures"
   for header in $failures; do
-    printf '#include <%s>\n' "$header" | "$compiler" -std=c++17 -fsyntax-only -Iinclude -isystem /usr/include/eigen3 -x c++ - 2>&1 | head -20
+    printf '#include "%s"\n' "$header" | "$compiler" -std=c++17 -fsyntax-only -I. -Iinclude -Iexamples/study/src \
+      -isystem /usr/include/eigen3 -x c++ - 2>&1 | head -20
   done
   exit 1
 fi
-echo "check_headers: all ${#headers[@]} compile alone"
+echo "check_headers: all $(( ${#public[@]} + ${#study[@]} )) compile alone"
+
+# The engine flags, one header at a time, both compilers side by side.
+status=0
+pids=()
+for engine_compiler in g++ clang++; do
+  cmake -DCOMPILER="$engine_compiler" -DSOURCE_DIR="$PWD" -DPER_HEADER=ON -P tests/packaging/engine_flags.cmake &
+  pids+=($!)
+done
+for pid in "${pids[@]}"; do wait "$pid" || status=1; done
+exit "$status"

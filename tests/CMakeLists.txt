@@ -9,11 +9,15 @@ target_compile_options(pathfinder_catch_main PRIVATE $<$<CXX_COMPILER_ID:GNU,Cla
 target_link_libraries(pathfinder_catch_main PUBLIC Catch2::Catch2)
 target_include_directories(pathfinder_catch_main PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/support")
 
-# pathfinder_add_test(NAME SOURCES file... [LIBRARIES target...] [LABELS label...])
-# Builds one test program and registers each of its Catch2 test cases with ctest.
+# pathfinder_add_test(NAME SOURCES file... [LIBRARIES target...] [LABELS label...] [RUNS_LONG])
+# Builds one test program and registers each of its Catch2 test cases with ctest. RUNS_LONG:
+# its tests need optimised code (PATHFINDER_QUICK_TEST_FLAGS are not applied).
 function(pathfinder_add_test name)
-  cmake_parse_arguments(arg "" "" "SOURCES;LIBRARIES;LABELS" ${ARGN})
+  cmake_parse_arguments(arg "RUNS_LONG" "" "SOURCES;LIBRARIES;LABELS" ${ARGN})
   add_executable(${name} ${arg_SOURCES})
+  if(NOT arg_RUNS_LONG)
+    pathfinder_quick_test_build(${name})
+  endif()
   target_link_libraries(${name} PRIVATE pathfinder_catch_main pathfinder::pathfinder
     pathfinder_dev_flags ${arg_LIBRARIES})
   target_compile_definitions(${name} PRIVATE
@@ -21,14 +25,9 @@ function(pathfinder_add_test name)
     PATHFINDER_MOVINGAI_DIR_DEFAULT="${PATHFINDER_MOVINGAI_DIR}")
   if(PATHFINDER_UNITY_TESTS)
     # A test file's compile time is mostly parsing the library, Eigen, Boost.Math and Catch2;
-    # batches of files share that parse. Files named all_headers.cpp check that each header
-    # includes what it uses, so they stay alone.
-    set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
-    foreach(source IN LISTS arg_SOURCES)
-      if(source MATCHES "all_headers\\.cpp$")
-        set_source_files_properties(${source} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
-      endif()
-    endforeach()
+    # batches of files share that parse. That each header includes what it uses is checked
+    # elsewhere (tests/self_contained, one unit a module; scripts/check_headers.sh in CI).
+    set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 16)
   endif()
   catch_discover_tests(${name}
     TEST_PREFIX "${name}: "

@@ -1,2 +1,2 @@
 # SPDX-License-Identifier: MIT
-pathfinder_add_program(pathfinder_qlearn SOURCES main.cpp)
+pathfinder_add_program(pathfinder_qlearn SOURCES main.cpp QUICK_IN_TESTS)

@@ -21,4 +21,4 @@ endif()
 pathfinder_add_program(pathfinder_study SOURCES main.cpp LIBRARIES pathfinder_study_app)
 target_compile_definitions(pathfinder_study PRIVATE PATHFINDER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # pathfinder_make_maps: regenerates data/maps/study_*.txt (the study's maps) with the seeds recorded in them.
-pathfinder_add_program(pathfinder_make_maps SOURCES make_maps.cpp)
+pathfinder_add_program(pathfinder_make_maps SOURCES make_maps.cpp QUICK_IN_TESTS)

@@ -17,6 +17,7 @@ add_executable(single_search_alone single_search_alone.cpp)
 target_compile_features(single_search_alone PRIVATE cxx_std_17)
 target_include_directories(single_search_alone PRIVATE ${single_dir})
 target_link_libraries(single_search_alone PRIVATE pathfinder_dev_flags)
+pathfinder_quick_test_build(single_search_alone)
 add_test(NAME "single_include: pathfinder_search.hpp alone" COMMAND single_search_alone)
 set_tests_properties("single_include: pathfinder_search.hpp alone" PROPERTIES LABELS packaging)
 if(PATHFINDER_THIRD_PARTY_TARGETS)
@@ -24,6 +25,7 @@ if(PATHFINDER_THIRD_PARTY_TARGETS)
   target_compile_features(single_whole_alone PRIVATE cxx_std_17)
   target_include_directories(single_whole_alone PRIVATE ${single_dir})
   target_link_libraries(single_whole_alone PRIVATE pathfinder_dev_flags ${PATHFINDER_THIRD_PARTY_TARGETS})
+  pathfinder_quick_test_build(single_whole_alone)
   add_test(NAME "single_include: pathfinder.hpp alone" COMMAND single_whole_alone)
   set_tests_properties("single_include: pathfinder.hpp alone" PROPERTIES LABELS packaging)
 endif()
@@ -42,24 +44,25 @@ endforeach()
 # That every header compiles on its own is checked one unit a module in the test build
 # (tests/self_contained) and one unit a header in CI (scripts/check_headers.sh).
 
-# Consumer projects, configured and built from scratch by ctest.
+# Consumer projects, configured and built from scratch by ctest, without optimisation (their one
+# query checks that the package works; -O3 only made each build 60 % longer).
 set(consumer_dir "${PROJECT_SOURCE_DIR}/tests/consumers")
 set(prefix "${CMAKE_CURRENT_BINARY_DIR}/install-prefix")
 add_test(NAME "consumer: install" COMMAND ${CMAKE_COMMAND} --install ${PROJECT_BINARY_DIR} --prefix ${prefix})
 set_tests_properties("consumer: install" PROPERTIES FIXTURES_SETUP installed LABELS "packaging;consumer")
 add_test(NAME "consumer: find_package"
   COMMAND ${CMAKE_CTEST_COMMAND} --build-and-test ${consumer_dir}/find_package ${CMAKE_CURRENT_BINARY_DIR}/find_package
-    --build-generator ${CMAKE_GENERATOR} --build-options -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=Release
+    --build-generator ${CMAKE_GENERATOR} --build-options -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG=-O0
     --test-command consumer)
 set_tests_properties("consumer: find_package" PROPERTIES FIXTURES_REQUIRED installed LABELS "packaging;consumer")
 add_test(NAME "consumer: add_subdirectory"
   COMMAND ${CMAKE_CTEST_COMMAND} --build-and-test ${consumer_dir}/add_subdirectory ${CMAKE_CURRENT_BINARY_DIR}/add_subdirectory
-    --build-generator ${CMAKE_GENERATOR} --build-options -DPATHFINDER_SOURCE_DIR=${PROJECT_SOURCE_DIR} -DCMAKE_BUILD_TYPE=Release
+    --build-generator ${CMAKE_GENERATOR} --build-options -DPATHFINDER_SOURCE_DIR=${PROJECT_SOURCE_DIR} -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG=-O0
     --test-command consumer)
 set_tests_properties("consumer: add_subdirectory" PROPERTIES LABELS "packaging;consumer")
 add_test(NAME "consumer: single header"
   COMMAND ${CMAKE_CTEST_COMMAND} --build-and-test ${consumer_dir}/single_header ${CMAKE_CURRENT_BINARY_DIR}/single_header
-    --build-generator ${CMAKE_GENERATOR} --build-options -DPATHFINDER_SINGLE_INCLUDE_DIR=${single_dir} -DCMAKE_BUILD_TYPE=Release
+    --build-generator ${CMAKE_GENERATOR} --build-options -DPATHFINDER_SINGLE_INCLUDE_DIR=${single_dir} -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG=-O0
     --test-command consumer)
 set_tests_properties("consumer: single header" PROPERTIES LABELS "packaging;consumer")
 

@@ -1,14 +1,16 @@
 # SPDX-License-Identifier: MIT
-# An engine's flags: every standard-library-only header (config, core, grid, search, schedule,
-# their module headers) compiles alone, and so does the single header pathfinder_search.hpp,
-# with no warning under
+# An engine's flags: the standard-library-only headers (config, core, grid, search, schedule,
+# their module headers) and the single header pathfinder_search.hpp compile with no warning
+# under
 #   -std=c++17 -Wall -Wextra -Wpedantic -Wshadow -Wconversion -fno-exceptions -fno-rtti
 # (-Werror, -fsyntax-only: the front end only, which is where these warnings come from). A unit
-# that instantiates the templates of those headers (engine_flags_use.cpp) is checked the same
-# way against the headers and against the single header, since a template's body is only
-# checked once it is instantiated.
+# that includes all of those headers and instantiates their templates (engine_flags_use.cpp) is
+# checked against the headers and against the single header, since a template's body is only
+# checked once it is instantiated; the single header is also compiled alone. With
+# -DPER_HEADER=ON every one of those headers is compiled alone as well (CI runs that from
+# scripts/check_headers.sh; ctest runs the three units above, which see the same warnings).
 #
-#   cmake -DCOMPILER=clang++ -DSOURCE_DIR=<checkout> [-DSINGLE_DIR=<dir>] -P tests/packaging/engine_flags.cmake
+#   cmake -DCOMPILER=clang++ -DSOURCE_DIR=<checkout> [-DSINGLE_DIR=<dir>] [-DPER_HEADER=ON] -P tests/packaging/engine_flags.cmake
 #
 # COMPILER is a program name (g++ or clang++; versioned names such as clang++-14 are tried
 # too). When it is not installed the check prints "SKIPPED: ..." and succeeds, which ctest
@@ -60,9 +62,11 @@ function(check source)
   endif()
 endfunction()
 
-foreach(header IN LISTS headers)
-  check("${header}" "-I${include}")
-endforeach()
+if(PER_HEADER)
+  foreach(header IN LISTS headers)
+    check("${header}" "-I${include}")
+  endforeach()
+endif()
 set(single "${SINGLE_DIR}/pathfinder_search.hpp")
 if(NOT EXISTS "${single}")
   message(FATAL_ERROR "${single} not found (regenerate it: cmake -P scripts/amalgamate.cmake)")

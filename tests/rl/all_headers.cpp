@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // Includes every rl and schedule header in one translation unit (the headers' own
-// self-containment is checked by compiling each alone; see docs/rl.md).
+// self-containment: tests/self_contained, one unit a module, and scripts/check_headers.sh).
 #include "pathfinder/rl/adaptation.hpp"
 #include "pathfinder/rl/double_q_learning.hpp"
 #include "pathfinder/rl/environment.hpp"

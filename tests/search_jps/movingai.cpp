@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: MIT
-// Every problem of every .scen under the MovingAI directory, solved to its optimum by A*,
-// Dijkstra, JPS and JPS+ (one test case per algorithm, so ctest times them apart).
+// Every problem of every .scen under the MovingAI directory, solved to its optimum by A*, JPS
+// and JPS+, and every fifth problem by Dijkstra (A* with the zero heuristic: the same search
+// loop, which expands most of the map on every long problem, so all of them cost 46 s of the
+// test run for no path the other three do not already check); one test case per algorithm,
+// so ctest times them apart.
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -32,7 +35,8 @@ std::vector<std::filesystem::path> scenario_files(const std::filesystem::path &d
     return files;
 }
 
-void solve_every_scenario(algorithm which) {
+/// Solves the problems of every scenario whose index (in file order) is a multiple of `stride`.
+void solve_every_scenario(algorithm which, std::size_t stride = 1) {
     const auto dir = test::movingai_dir();
     if (dir.empty()) {
         WARN("SKIPPED: MovingAI sample not found (set PATHFINDER_MOVINGAI_DIR); no scenario checked");
@@ -54,7 +58,8 @@ void solve_every_scenario(algorithm which) {
             std::unique_ptr<jps_plus> plus{};
         };
         std::map<std::pair<std::int32_t, std::int32_t>, solvers> fitted;
-        for (const auto &problem : scen.problems) {
+        for (std::size_t index = 0; index < scen.problems.size(); index += stride) {
+            const scenario_problem &problem = scen.problems[index];
             const auto size = std::make_pair(problem.map_width, problem.map_height);
             auto found = fitted.find(size);
             if (found == fitted.end()) {
@@ -97,8 +102,8 @@ void solve_every_scenario(algorithm which) {
 TEST_CASE("MovingAI scenarios: A* finds every optimum", "[search][jps][movingai]") {
     solve_every_scenario(algorithm::astar);
 }
-TEST_CASE("MovingAI scenarios: Dijkstra finds every optimum", "[search][jps][movingai]") {
-    solve_every_scenario(algorithm::dijkstra);
+TEST_CASE("MovingAI scenarios: Dijkstra finds the optimum of every fifth problem", "[search][jps][movingai]") {
+    solve_every_scenario(algorithm::dijkstra, 5);
 }
 TEST_CASE("MovingAI scenarios: JPS finds every optimum", "[search][jps][movingai]") {
     solve_every_scenario(algorithm::jps);

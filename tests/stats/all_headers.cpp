@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
-// Every stats header on its own and through the umbrella: catches headers that are not
-// self-contained (each is included first once in some translation unit of this program).
+// Every stats header and the umbrella together, and the stats error types (each header alone:
+// tests/self_contained and scripts/check_headers.sh).
 #include "pathfinder/stats/fwd.hpp"
 #include "pathfinder/stats/common.hpp"
 #include "pathfinder/stats.hpp"

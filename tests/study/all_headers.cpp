@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
-// Every experiment header compiles on its own and through the umbrella header.
+// Every study-application header together and through study.hpp, and the study's defaults
+// (each header alone: tests/self_contained and scripts/check_headers.sh).
 #include "fwd.hpp"
 #include "settings.hpp"
 #include "study_file.hpp"

@@ -6,7 +6,7 @@ if(NOT TARGET Eigen3::Eigen)
 endif()
 pathfinder_add_test(test_dqn
   SOURCES observation.cpp mlp.cpp dqn.cpp allocations.cpp
-  LABELS rl dqn)
+  LABELS rl dqn RUNS_LONG)
 # The counting operator new stays in its own translation unit (see the file), unity build or not.
 set_source_files_properties(allocations.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 
