@@ -1,12 +1,12 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
 # CI's per-header checks, one unit a header, -fsyntax-only:
-#   1. every public header (include/pathfinder) and every header of the study application
-#      (examples/study/src) compiles alone, included twice for its guards;
-#   2. every standard-library-only header compiles alone without a warning under an engine's
-#      flags (-Wconversion -fno-exceptions -fno-rtti ...), with g++ and clang++
-#      (tests/packaging/engine_flags.cmake -DPER_HEADER=ON; ctest checks the same headers
-#      together).
+#   1. every standard-library-only header (config, core, grid, search, schedule) compiles alone,
+#      included twice for its guard, without a warning under an engine's flags (-Wconversion
+#      -fno-exceptions -fno-rtti ...), with g++ and clang++ (tests/packaging/engine_flags.cmake
+#      -DPER_HEADER=ON; ctest checks the same headers together);
+#   2. every other public header (include/pathfinder) and every header of the study application
+#      (examples/study/src) compiles alone, included twice, with g++ -Wall -Wextra -Wpedantic.
 # The test build checks one unit a module instead (tests/self_contained).
 # Usage: scripts/check_headers.sh   ($JOBS units at a time, default 2; $CXX, default g++)
 set -euo pipefail
@@ -20,9 +20,11 @@ check_alone() {
     'printf "#include \"%s\"\n#include \"%s\"\n" "$1" "$1" | '"$compiler"' -std=c++17 -fsyntax-only -Wall -Wextra -Wpedantic '"$*"' -isystem /usr/include/eigen3 -x c++ - >/dev/null 2>&1 || echo "$1"' _ {}
 }
 
-mapfile -t public < <(find include/pathfinder -name '*.hpp' | sort)
+# Standard-library-only modules: checked by the engine-flags pass below.
+std_only='^include/pathfinder/(config|core|grid|search|schedule)(/|\.hpp$)'
+mapfile -t public < <(find include/pathfinder -name '*.hpp' | grep -Ev "$std_only" | sort)
 mapfile -t study < <(find examples/study/src -name '*.hpp' | sort)
-echo "check_headers: ${#public[@]} public and ${#study[@]} study-application headers, each alone, with $compiler -fsyntax-only"
+echo "check_headers: ${#public[@]} public headers with third-party dependencies and ${#study[@]} study-application headers, each alone, with $compiler -fsyntax-only"
 failures=$( { printf '%s\n' "${public[@]}" | check_alone -I. -Iinclude;
               printf '%s\n' "${study[@]}" | check_alone -I. -Iinclude -Iexamples/study/src; } )
 if [ -n "$failures" ]; then
@@ -35,11 +37,13 @@ if [ -n "$failures" ]; then
 fi
 echo "check_headers: all $(( ${#public[@]} + ${#study[@]} )) compile alone"
 
-# The engine flags, one header at a time, both compilers side by side.
+# The standard-library-only headers under the engine flags, one at a time, both compilers side by side.
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
 status=0
 pids=()
 for engine_compiler in g++ clang++; do
-  cmake -DCOMPILER="$engine_compiler" -DSOURCE_DIR="$PWD" -DPER_HEADER=ON -P tests/packaging/engine_flags.cmake &
+  cmake -DCOMPILER="$engine_compiler" -DSOURCE_DIR="$PWD" -DPER_HEADER=ON -DWORK_DIR="$work" -P tests/packaging/engine_flags.cmake &
   pids+=($!)
 done
 for pid in "${pids[@]}"; do wait "$pid" || status=1; done

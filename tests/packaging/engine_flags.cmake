@@ -10,7 +10,9 @@
 # -DPER_HEADER=ON every one of those headers is compiled alone as well (CI runs that from
 # scripts/check_headers.sh; ctest runs the three units above, which see the same warnings).
 #
-#   cmake -DCOMPILER=clang++ -DSOURCE_DIR=<checkout> [-DSINGLE_DIR=<dir>] [-DPER_HEADER=ON] -P tests/packaging/engine_flags.cmake
+#   cmake -DCOMPILER=clang++ -DSOURCE_DIR=<checkout> [-DSINGLE_DIR=<dir>] [-DPER_HEADER=ON [-DWORK_DIR=<dir>]] -P tests/packaging/engine_flags.cmake
+#
+# (WORK_DIR holds the one-line unit of the per-header pass; default: the current directory.)
 #
 # COMPILER is a program name (g++ or clang++; versioned names such as clang++-14 are tried
 # too). When it is not installed the check prints "SKIPPED: ..." and succeeds, which ctest
@@ -56,16 +58,24 @@ function(check source)
   math(EXPR n "${checked} + 1")
   set(checked ${n} PARENT_SCOPE)
   if(NOT code EQUAL 0 OR NOT out STREQUAL "")
-    file(RELATIVE_PATH shown "${SOURCE_DIR}" "${source}")
-    string(APPEND failures "\n---- ${shown} ${ARGN}\n${out}")
+    string(APPEND failures "\n---- ${source} ${ARGN}\n${out}")
     set(failures "${failures}" PARENT_SCOPE)
   endif()
 endfunction()
 
 if(PER_HEADER)
+  # Each header alone, included twice (its include guard).
+  string(MAKE_C_IDENTIFIER "${COMPILER}" unit_name)
+  if(NOT DEFINED WORK_DIR)
+    set(WORK_DIR "${CMAKE_CURRENT_BINARY_DIR}")
+  endif()
+  set(unit "${WORK_DIR}/engine_flags_${unit_name}.cpp")
   foreach(header IN LISTS headers)
-    check("${header}" "-I${include}")
+    file(WRITE "${unit}" "#include \"${header}\"\n#include \"${header}\"\n")
+    check("${unit}" "-I${include}")
+    string(REPLACE "---- ${unit}" "---- ${header}" failures "${failures}")
   endforeach()
+  file(REMOVE "${unit}")
 endif()
 set(single "${SINGLE_DIR}/pathfinder_search.hpp")
 if(NOT EXISTS "${single}")
