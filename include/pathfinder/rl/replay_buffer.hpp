@@ -13,10 +13,13 @@
 
 namespace pathfinder {
 
-/// A ring buffer of transitions (o, a, r, o', terminated) with fixed-width float observations,
-/// for experience replay. Storage is allocated once at construction (observations and next
-/// observations contiguous, capacity x width each); when full, each push overwrites the oldest
-/// transition. Truncated steps are stored with terminated = false, so their targets bootstrap.
+/// A ring buffer of transitions (o, a, r, o', terminated, k) with fixed-width float
+/// observations, for experience replay. Storage is allocated once at construction (observations
+/// and next observations contiguous, capacity x width each); when full, each push overwrites the
+/// oldest transition. Truncated steps are stored with terminated = false, so their targets
+/// bootstrap. k is the number of environment steps the transition spans (1 for a one-step
+/// transition; an n-step one stores the discounted sum of its k rewards as r and o' = o_{t+k}),
+/// so its target bootstraps with gamma^k.
 class replay_buffer {
   public:
     /// An empty buffer with no storage.
@@ -26,7 +29,7 @@ class replay_buffer {
     replay_buffer(std::size_t capacity, std::size_t width)
         : capacity_{capacity}, width_{width}, observations_(capacity * width),
           next_observations_(capacity * width), actions_(capacity), rewards_(capacity),
-          terminated_(capacity) {
+          terminated_(capacity), steps_(capacity) {
         PATHFINDER_ASSERT(capacity >= 1, "the replay buffer needs room for one transition");
     }
 
@@ -44,18 +47,25 @@ class replay_buffer {
     [[nodiscard]] std::size_t bytes() const noexcept {
         return (observations_.capacity() + next_observations_.capacity()) * sizeof(float) +
                actions_.capacity() * sizeof(std::uint8_t) + rewards_.capacity() * sizeof(float) +
-               terminated_.capacity() * sizeof(std::uint8_t);
+               terminated_.capacity() * sizeof(std::uint8_t) +
+               steps_.capacity() * sizeof(std::uint8_t);
     }
 
-    /// Stores one transition, overwriting the oldest when full. Allocates nothing.
+    /// Largest number of steps a transition can span.
+    static constexpr std::uint32_t max_steps = 255;
+
+    /// Stores one transition spanning `steps` environment steps (1 <= steps <= max_steps),
+    /// overwriting the oldest when full. Allocates nothing.
     void push(const float *observation, std::uint32_t action, float reward,
-              const float *next_observation, bool terminated) noexcept {
+              const float *next_observation, bool terminated, std::uint32_t steps = 1) noexcept {
+        PATHFINDER_ASSERT(steps >= 1 && steps <= max_steps, "a transition spans 1 to 255 steps");
         std::copy(observation, observation + width_, observations_.data() + next_ * width_);
         std::copy(next_observation, next_observation + width_,
                   next_observations_.data() + next_ * width_);
         actions_[next_] = static_cast<std::uint8_t>(action);
         rewards_[next_] = reward;
         terminated_[next_] = terminated ? 1 : 0;
+        steps_[next_] = static_cast<std::uint8_t>(steps);
         next_ = next_ + 1 == capacity_ ? 0 : next_ + 1;
         size_ = std::min(size_ + 1, capacity_);
         ++pushed_;
@@ -88,6 +98,8 @@ class replay_buffer {
     [[nodiscard]] bool terminated(std::size_t slot) const noexcept {
         return terminated_[slot] != 0;
     }
+    /// Environment steps k the transition in `slot` spans (its target bootstraps with gamma^k).
+    [[nodiscard]] std::uint32_t steps(std::size_t slot) const noexcept { return steps_[slot]; }
 
     /// Draws `count` slots uniformly with replacement into `slots`. Precondition: !empty().
     void sample(std::size_t count, rng &generator, std::size_t *slots) const noexcept {
@@ -105,6 +117,7 @@ class replay_buffer {
     std::vector<std::uint8_t> actions_{};
     std::vector<float> rewards_{};
     std::vector<std::uint8_t> terminated_{};
+    std::vector<std::uint8_t> steps_{};
     std::size_t next_{0};
     std::size_t size_{0};
     std::uint64_t pushed_{0};

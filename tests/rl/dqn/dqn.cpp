@@ -2,6 +2,8 @@
 // Replay buffer, multi-map environment, DQN targets, determinism, weight files, curriculum.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -73,7 +75,14 @@ TEST_CASE("replay buffer: a ring that overwrites the oldest transition") {
     for (std::size_t s : slots) {
         CHECK(s < 3);
     }
-    CHECK(buffer.bytes() == 3 * 2 * 4 * 2 + 3 + 3 * 4 + 3);
+    for (std::size_t i = 0; i < 3; ++i) {
+        CHECK(buffer.steps(buffer.slot(i)) == 1); // the default: one-step transitions
+    }
+    const float o[2] = {5.0f, 0.0f}, n[2] = {6.0f, 1.0f};
+    buffer.push(o, 1, 2.0f, n, false, 7); // an n-step transition spanning 7 steps
+    CHECK(buffer.steps(buffer.slot(2)) == 7);
+    // Observations and next observations (floats), actions, rewards (floats), flags, steps.
+    CHECK(buffer.bytes() == 3 * 2 * 4 * 2 + 3 + 3 * 4 + 3 + 3);
 }
 
 TEST_CASE("multi-map environment: drawn pairs are connected, far enough apart, with BFS optimum") {
@@ -402,4 +411,274 @@ TEST_CASE("dqn: the visits layout with loop breaking is deterministic too (seeds
     CHECK(a.inputs() == 104); // 4 * 25 + 4
     CHECK(a.same_parameters(b));
     CHECK(!a.same_parameters(c));
+}
+
+TEST_CASE("dqn: n-step transitions of hand-made episodes, at termination and truncation (n = 3)") {
+    // Rewards 2^t and gamma 0.5, so every return is exact in float. Hand arithmetic:
+    // R_0 = 1 + 0.5 * 2 + 0.25 * 4 = 3, R_1 = 2 + 0.5 * 4 + 0.25 * 8 = 6, R_2 = 4 + 4 + 4 = 12,
+    // and the tail of the 5-step episode R_3 = 8 + 0.5 * 16 = 16 (k = 2), R_4 = 16 (k = 1).
+    for (const bool terminated : {true, false}) {
+        INFO("terminated " << terminated);
+        pathfinder::dqn_config config = small_config(1);
+        config.learning_starts = 1u << 30; // stores only
+        config.gamma = 0.5;
+        config.n_step = 3;
+        pathfinder::dqn_agent agent{2, config};
+        for (int t = 0; t < 5; ++t) {
+            const float o[2] = {static_cast<float>(t), 0.0f};
+            const float next[2] = {static_cast<float>(t + 1), 0.0f};
+            const bool end = t == 4;
+            CHECK(agent.observe(o, static_cast<std::uint32_t>(t % 4),
+                                static_cast<float>(1 << t), next, end && terminated,
+                                end && !terminated) == -1.0f);
+            // Held back until its three rewards are known: 1, 2, then 2 while the episode runs.
+            CHECK(agent.pending() == (end ? 0u : std::min<std::size_t>(t + 1, 2)));
+            CHECK(agent.replay().size() == (end ? 5u : (t >= 2 ? static_cast<std::size_t>(t - 1) : 0u)));
+        }
+        const float returns[5] = {3.0f, 6.0f, 12.0f, 16.0f, 16.0f};
+        const std::uint32_t steps[5] = {3, 3, 3, 2, 1};
+        const float next_first[5] = {3.0f, 4.0f, 5.0f, 5.0f, 5.0f}; // o_{t+k}: the tail ends at o_5
+        const pathfinder::replay_buffer &replay = agent.replay();
+        REQUIRE(replay.size() == 5);
+        for (std::size_t i = 0; i < 5; ++i) {
+            INFO("transition " << i);
+            const std::size_t s = replay.slot(i);
+            CHECK(replay.observation(s)[0] == static_cast<float>(i));
+            CHECK(replay.action(s) == i % 4);
+            CHECK(replay.reward(s) == returns[i]);
+            CHECK(replay.steps(s) == steps[i]);
+            CHECK(replay.next_observation(s)[0] == next_first[i]);
+            // Only the transitions that reach the terminal step (the last n) are terminated.
+            CHECK(replay.terminated(s) == (terminated && i >= 2));
+        }
+        // A second episode shorter than n, cut by end_episode(): both of its steps are stored,
+        // ending at its last o' (o = 11 -> 12), bootstrapping; nothing spans the two episodes.
+        const float a[2] = {10.0f, 0.0f}, b[2] = {11.0f, 0.0f}, c[2] = {12.0f, 0.0f};
+        (void)agent.observe(a, 1, 4.0f, b, false);
+        (void)agent.observe(b, 2, 8.0f, c, false);
+        CHECK(agent.pending() == 2);
+        CHECK(replay.size() == 5);
+        agent.end_episode();
+        CHECK(agent.pending() == 0);
+        REQUIRE(replay.size() == 7);
+        const std::size_t first = replay.slot(5), second = replay.slot(6);
+        CHECK(replay.observation(first)[0] == 10.0f);
+        CHECK(replay.reward(first) == 4.0f + 0.5f * 8.0f);
+        CHECK(replay.steps(first) == 2);
+        CHECK(replay.next_observation(first)[0] == 12.0f);
+        CHECK(!replay.terminated(first));
+        CHECK(replay.observation(second)[0] == 11.0f);
+        CHECK(replay.action(second) == 2);
+        CHECK(replay.reward(second) == 8.0f);
+        CHECK(replay.steps(second) == 1);
+        CHECK(replay.next_observation(second)[0] == 12.0f);
+        CHECK(!replay.terminated(second));
+        agent.end_episode(); // nothing held: stores nothing
+        CHECK(replay.size() == 7);
+    }
+    // n = 1 stores each step at once: R = r, k = 1.
+    pathfinder::dqn_config config = small_config(1);
+    config.learning_starts = 1u << 30;
+    pathfinder::dqn_agent one{2, config};
+    const float o[2] = {1.0f, 2.0f}, next[2] = {3.0f, 4.0f};
+    (void)one.observe(o, 3, 0.25f, next, false);
+    CHECK(one.pending() == 0);
+    REQUIRE(one.replay().size() == 1);
+    CHECK(one.replay().reward(0) == 0.25f);
+    CHECK(one.replay().steps(0) == 1);
+    CHECK(one.memory().replay == one.replay().bytes()); // no ring for n = 1
+    // n = 3 on 2-float observations: the ring holds 3 observations, 3 actions, 3 rewards and
+    // the last o'.
+    config.n_step = 3;
+    const pathfinder::dqn_agent three{2, config};
+    CHECK(three.memory().replay == three.replay().bytes() + (3 * 2 + 3 + 2) * 4 + 3 * 4);
+}
+
+TEST_CASE("dqn: the n-step targets' fixed points in closed form (n = 3, gamma 0.5)") {
+    pathfinder::dqn_config config = small_config(3);
+    config.learning_starts = 1u << 30; // no automatic updates
+    config.target_period = 1;
+    config.gamma = 0.5;
+    config.max_gradient_norm = 0.0f;
+    config.n_step = 3;
+    auto fit = [](pathfinder::dqn_agent &agent) {
+        for (int i = 0; i < 3000; ++i) {
+            (void)agent.learn();
+        }
+    };
+    SECTION("a terminating chain: Q(o_t) = sum of the discounted rewards to the end") {
+        // Five one-hot states, reward 1 per step, the fifth step terminates: Q(o_t) =
+        // (1 - 0.5^(5 - t)) / (1 - 0.5) = 1.9375, 1.875, 1.75, 1.5, 1. The first two targets
+        // bootstrap through gamma^3 (e.g. 1.75 + 0.125 Q(o_3)); with gamma instead of gamma^3
+        // Q(o_0) would be 1.75 + 0.5 * 1.5 = 2.5.
+        pathfinder::dqn_agent agent{5, config};
+        float states[6][5] = {};
+        for (int t = 0; t < 5; ++t) {
+            states[t][t] = 1.0f;
+        }
+        for (int t = 0; t < 5; ++t) {
+            (void)agent.observe(states[t], 1, 1.0f, states[t + 1], t == 4);
+        }
+        REQUIRE(agent.replay().size() == 5);
+        fit(agent);
+        for (int t = 0; t < 5; ++t) {
+            float q[4];
+            agent.q_values(states[t], q);
+            INFO("state " << t);
+            CHECK(q[1] == Approx(2.0 * (1.0 - std::pow(0.5, 5 - t))).epsilon(0.02));
+        }
+    }
+    SECTION("a self-loop cut by truncation: Q = r / (1 - gamma) through k = 3, 2 and 1") {
+        // Four steps on one observation, reward 1, truncated: transitions of k = 3, 3, 2, 1
+        // with R = (1 - 0.5^k) / 0.5, each bootstrapping from the same observation, so each
+        // has the fixed point 2; a wrong discount would pull Q off it (gamma for k = 3: 3.5).
+        pathfinder::dqn_agent agent{4, config};
+        const float o[4] = {0.3f, -0.2f, 0.5f, 1.0f};
+        for (int t = 0; t < 4; ++t) {
+            (void)agent.observe(o, 2, 1.0f, o, false, t == 3);
+        }
+        REQUIRE(agent.replay().size() == 4);
+        fit(agent);
+        float q[4];
+        agent.q_values(o, q);
+        CHECK(q[2] == Approx(2.0).epsilon(0.02));
+    }
+}
+
+TEST_CASE("dqn: with n_step = 1 each update is the one-step Double-DQN update, bit for bit") {
+    // The oracle: the one-step update written out here from the network, loss and optimiser
+    // pieces, on the transitions the test made (not the replay's copies of them), with
+    // minibatches from the documented sampler rng(derive_seed(seed, 2)) and y = r + gamma
+    // Q_target(o', argmax Q_online(o')) (y = r when terminated). It pins n = 1 to the targets
+    // the agent had before n-step returns. Fixed seeds 7 (agent) and 12 (transitions).
+    using pathfinder::mlp;
+    pathfinder::dqn_config config = small_config(7);
+    config.learning_starts = 1u << 30; // updates only by learn() below
+    config.target_period = 3;
+    constexpr std::size_t width = 6, count = 40;
+    pathfinder::dqn_agent agent{width, config};
+    pathfinder::rng draw{12};
+    std::vector<std::vector<float>> obs(count, std::vector<float>(width)), next = obs;
+    std::vector<std::uint32_t> actions(count);
+    std::vector<float> rewards(count);
+    std::vector<bool> terminal(count);
+    for (std::size_t i = 0; i < count; ++i) {
+        for (std::size_t j = 0; j < width; ++j) {
+            obs[i][j] = static_cast<float>(draw.uniform01() * 2.0 - 1.0);
+            next[i][j] = static_cast<float>(draw.uniform01() * 2.0 - 1.0);
+        }
+        actions[i] = draw.uniform_below(4);
+        rewards[i] = static_cast<float>(draw.uniform01() - 0.5);
+        terminal[i] = i % 5 == 4;
+        (void)agent.observe(obs[i].data(), actions[i], rewards[i], next[i].data(), terminal[i],
+                            i % 7 == 6); // truncation flags change nothing for n = 1
+    }
+    mlp online{width, config.hidden, 4, pathfinder::derive_seed(config.seed, 0)};
+    mlp target = online;
+    pathfinder::adam optimiser{online, config.optimiser};
+    pathfinder::rng sampler{pathfinder::derive_seed(config.seed, 2)};
+    const auto batch = static_cast<Eigen::Index>(config.batch_size);
+    mlp::matrix x(width, batch), x_next(width, batch), y(1, batch), chosen(1, batch), dchosen,
+        grad(4, batch);
+    std::vector<std::size_t> picked(config.batch_size);
+    const auto gamma = static_cast<float>(config.gamma);
+    for (int update = 1; update <= 8; ++update) {
+        for (Eigen::Index b = 0; b < batch; ++b) {
+            picked[b] = sampler.uniform_below(static_cast<std::uint32_t>(count));
+            for (std::size_t j = 0; j < width; ++j) {
+                x(j, b) = obs[picked[b]][j];
+                x_next(j, b) = next[picked[b]][j];
+            }
+        }
+        const mlp::matrix q_online_next = online.forward(x_next);
+        const mlp::matrix &q_target_next = target.forward(x_next);
+        for (Eigen::Index b = 0; b < batch; ++b) {
+            Eigen::Index best = 0;
+            q_online_next.col(b).maxCoeff(&best);
+            const float bootstrap = terminal[picked[b]] ? 0.0f : q_target_next(best, b);
+            y(0, b) = rewards[picked[b]] + gamma * bootstrap;
+        }
+        const mlp::matrix &q = online.forward(x);
+        for (Eigen::Index b = 0; b < batch; ++b) {
+            chosen(0, b) = q(actions[picked[b]], b);
+        }
+        const float loss = pathfinder::huber_loss(chosen, y, config.huber_delta, dchosen);
+        grad.setZero();
+        for (Eigen::Index b = 0; b < batch; ++b) {
+            grad(actions[picked[b]], b) = dchosen(0, b);
+        }
+        online.backward(grad);
+        online.clip_gradients(config.max_gradient_norm);
+        optimiser.step(online);
+        if (update % 3 == 0) { target.copy_parameters(online); }
+        INFO("update " << update);
+        CHECK(agent.learn() == loss);
+        CHECK(agent.network().same_parameters(online));
+        CHECK(agent.target_network().same_parameters(target));
+    }
+}
+
+TEST_CASE("dqn: n = 3 is deterministic (seeds 4 and 5) and stores every step by episode ends") {
+    const auto maps = tiny_maps();
+    auto train = [&](std::uint64_t seed, std::uint32_t n) {
+        pathfinder::multi_map_environment env{maps, small_env()};
+        pathfinder::dqn_config config = small_config(seed);
+        config.n_step = n;
+        pathfinder::dqn_agent agent{env.observation_width(), config};
+        pathfinder::dqn_trainer trainer{agent, env, seed};
+        trainer.run(1500);
+        // Every step is stored or held back for the running episode, fewer than n of them.
+        CHECK(agent.replay().pushed() + agent.pending() == 1500);
+        CHECK(agent.pending() < n);
+        // A stage change ends the running episode as a truncation: nothing stays held back.
+        pathfinder::multi_map_environment other{maps, small_env()};
+        trainer.set_environment(other);
+        CHECK(agent.pending() == 0);
+        CHECK(agent.replay().pushed() == 1500);
+        return agent.network();
+    };
+    const pathfinder::mlp a = train(4, 3), b = train(4, 3), c = train(5, 3), one = train(4, 1);
+    CHECK(a.same_parameters(b));
+    CHECK(!a.same_parameters(c));
+    CHECK(!a.same_parameters(one)); // the n-step targets do change the training
+}
+
+TEST_CASE("dqn: acting, storing and learning allocate nothing after warm-up, n = 1 and n = 3") {
+    for (const std::uint32_t n : {1u, 3u}) {
+        INFO("n_step " << n);
+        pathfinder::multi_map_config env_config = small_env();
+        env_config.layout = pathfinder::observation_layout::visits;
+        pathfinder::multi_map_environment env{tiny_maps(), env_config};
+        pathfinder::dqn_config config = small_config(2);
+        config.n_step = n;
+        config.learning_starts = 50;
+        config.loop_penalty = 0.1f;
+        pathfinder::dqn_agent agent{env.observation_width(), config};
+        std::vector<float> obs(env.observation_width()), next(env.observation_width());
+        pathfinder::rng generator{3}; // fixed seed
+        env.reset(generator);
+        env.observe(obs.data());
+        auto step = [&] {
+            const std::uint32_t a = agent.act(obs.data());
+            const pathfinder::step_result r = env.step(a);
+            env.observe(next.data());
+            (void)agent.observe(obs.data(), a, static_cast<float>(r.reward), next.data(),
+                                r.terminated, r.truncated);
+            if (r.done()) {
+                env.reset(env.task()); // a fixed-task reset: no drawing, no BFS
+                env.observe(obs.data());
+            } else {
+                obs.swap(next);
+            }
+        };
+        for (int i = 0; i < 100; ++i) {
+            step(); // past learning_starts: the first update sizes the pass buffers
+        }
+        const std::size_t before = allocation_count();
+        for (int i = 0; i < 500; ++i) {
+            step();
+        }
+        CHECK(allocation_count() == before);
+        CHECK(agent.updates() == 551);
+    }
 }
