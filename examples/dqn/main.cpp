@@ -194,12 +194,12 @@ struct map_options {
 };
 
 /// --loop-penalty: the agent's loop-breaking rule (dqn_config::loop_penalty), on train and eval.
-void add_loop_penalty(CLI::App &app, double &penalty) {
-    app.add_option("--loop-penalty", penalty,
-                   "loop breaking, part of the policy (visits observations only): greedy "
-                   "maximises Q minus this times the visit value of the cell each action leads "
-                   "to (0: off)")
-        ->capture_default_str();
+void add_loop_penalty(CLI::App &app, double &penalty, const std::string &default_text = "") {
+    CLI::Option *option = app.add_option(
+        "--loop-penalty", penalty,
+        "loop breaking, part of the policy (visits observations only): greedy maximises Q minus "
+        "this times the visit value of the cell each action leads to (0: off)" + default_text);
+    if (default_text.empty()) { option->capture_default_str(); }
 }
 
 void check_loop_penalty(double penalty, const map_options &maps) {
@@ -234,6 +234,7 @@ struct train_options {
     std::uint64_t learning_starts{1000};
     std::uint32_t train_period{1};
     std::uint32_t target_period{1000};
+    std::uint32_t n_step{1};
     double tau{0.0};
     std::uint64_t epsilon_steps{0}; // 0: steps / 3
     double epsilon_floor{0.05};
@@ -290,6 +291,10 @@ struct train_options {
             ->capture_default_str();
         app.add_option("--tau", tau, "Polyak rate (> 0 replaces hard updates)")
             ->capture_default_str();
+        app.add_option("--n-step", n_step,
+                       "n-step returns: targets sum n discounted rewards, then bootstrap with "
+                       "gamma^n (1: one-step)")
+            ->capture_default_str();
         app.add_option("--epsilon-steps", epsilon_steps,
                        "steps of linear epsilon decay from 1 (0: steps / 3)")
             ->capture_default_str();
@@ -335,6 +340,9 @@ struct train_options {
             throw usage_error{"--train-period/--target-period: must be at least 1"};
         }
         if (!(tau >= 0.0 && tau <= 1.0)) { throw usage_error{"--tau: must be in [0, 1]"}; }
+        if (n_step < 1 || n_step > pf::replay_buffer::max_steps) {
+            throw usage_error{"--n-step: must be in [1, 255], got " + std::to_string(n_step)};
+        }
         if (!(epsilon_floor >= 0.0 && epsilon_floor <= 1.0)) {
             throw usage_error{"--epsilon-floor: must be in [0, 1]"};
         }
@@ -352,6 +360,7 @@ struct train_options {
         config.train_period = train_period;
         config.target_period = target_period;
         config.tau = tau;
+        config.n_step = n_step;
         config.double_q = !plain_dqn;
         config.epsilon = pf::linear_schedule{1.0, epsilon_floor, epsilon_steps};
         config.loop_penalty = static_cast<float>(loop_penalty);
@@ -506,6 +515,7 @@ json training_json(const train_options &o, const training_run &run, bool curricu
                      {"replay", o.replay},
                      {"target_period", o.target_period},
                      {"tau", o.tau},
+                     {"n_step", o.n_step},
                      {"epsilon_steps", o.epsilon_steps},
                      {"epsilon_floor", o.epsilon_floor},
                      {"loop_penalty", o.loop_penalty},
@@ -748,9 +758,41 @@ struct eval_options {
     std::string csv{};
     bool json_out{false};
     double loop_penalty{0.0};
+    bool loop_penalty_given{false}; // false: from the train.json next to the weights, else 0
 };
 
+/// The loop penalty the weights were trained with: settings.loop_penalty of the train.json in
+/// the weight file's directory, 0 when there is none. Exits 2 (usage_error) naming the file when
+/// it exists but is not JSON or its setting is not a number in [0, 1000].
+double trained_loop_penalty(const std::string &weights, bool &found) {
+    const std::filesystem::path path = std::filesystem::path{weights}.parent_path() / "train.json";
+    found = false;
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec)) { return 0.0; }
+    json j;
+    try {
+        j = json::parse(pf::read_file(path));
+    } catch (const std::exception &e) {
+        throw usage_error{path.string() + ": not a training record: " + e.what()};
+    }
+    const json *value = nullptr;
+    if (j.is_object() && j.contains("settings") && j["settings"].is_object() &&
+        j["settings"].contains("loop_penalty")) {
+        value = &j["settings"]["loop_penalty"];
+    }
+    if (value == nullptr) { return 0.0; } // written before loop breaking existed: off
+    if (!value->is_number() || !(value->get<double>() >= 0.0 && value->get<double>() <= 1000.0)) {
+        throw usage_error{path.string() +
+                          ": settings.loop_penalty must be a number in [0, 1000], got " +
+                          value->dump()};
+    }
+    found = true;
+    return value->get<double>();
+}
+
 int run_eval(eval_options &o) {
+    bool from_training = false;
+    if (!o.loop_penalty_given) { o.loop_penalty = trained_loop_penalty(o.weights, from_training); }
     const auto agent = load_agent(o.weights, o.maps, o.loop_penalty);
     o.maps.check();
     if (o.test_maps < 1) { throw usage_error{"--test-maps: must be at least 1"}; }
@@ -767,6 +809,8 @@ int run_eval(eval_options &o) {
     if (!o.json_out) {
         fmt::print("unseen maps {} ({}x{}, density {}), episodes {}\n", maps.size(), o.maps.size,
                    o.maps.size, o.maps.density, s.episodes);
+        fmt::print("loop penalty        {}{}\n", o.loop_penalty,
+                   from_training ? " (from train.json)" : "");
         fmt::print("A* success          {:.3f}\n", s.astar_success_rate);
         fmt::print("DQN greedy success  {:.3f}  (95% CI over maps {:.3f} +- {:.3f})\n",
                    s.success_rate, s.success_over_maps.mean, s.success_over_maps.half);
@@ -949,7 +993,9 @@ int main(int argc, char **argv) {
         ->capture_default_str();
     eval_cmd->add_option("--csv", eval_o.csv, "per-episode CSV file");
     eval_cmd->add_flag("--json", eval_o.json_out, "print only the JSON summary line");
-    add_loop_penalty(*eval_cmd, eval_o.loop_penalty);
+    add_loop_penalty(*eval_cmd, eval_o.loop_penalty,
+                     "; default: settings.loop_penalty of the train.json next to --weights, 0 "
+                     "without one");
     experiment_options exp_o;
     CLI::App *exp_cmd = app.add_subcommand(
         "experiment",
@@ -980,7 +1026,10 @@ int main(int argc, char **argv) {
     }
     try {
         if (train_cmd->parsed()) { return run_train(train_o); }
-        if (eval_cmd->parsed()) { return run_eval(eval_o); }
+        if (eval_cmd->parsed()) {
+            eval_o.loop_penalty_given = eval_cmd->get_option("--loop-penalty")->count() > 0;
+            return run_eval(eval_o);
+        }
         return run_experiment(exp_o);
     } catch (const usage_error &e) {
         std::fprintf(stderr, "pathfinder_dqn: %s\n", e.what());

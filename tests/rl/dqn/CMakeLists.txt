@@ -32,6 +32,11 @@ if(TARGET pathfinder_dqn)
     --density 0.1,0.2 --test-maps 5 --map-seed 9 --loop-penalty 0.5 --json)
   set_tests_properties("pathfinder_dqn: eval visits json" PROPERTIES LABELS "rl;dqn;program" FIXTURES_REQUIRED dqn_visit_weights
     PASS_REGULAR_EXPRESSION "^\\{\"success_rate\":[0-9.e-]+,\"mean_excess\":[0-9.e-]+,\"episodes\":20,\"astar_success_rate\":1\\.0,")
+  # Without --loop-penalty, eval takes the penalty the weights were trained with from train.json.
+  add_test(NAME "pathfinder_dqn: eval penalty from train.json" COMMAND ${dqn} eval --weights ${out}v/weights.txt
+    --size 8 --density 0.1,0.2 --test-maps 5 --map-seed 9)
+  set_tests_properties("pathfinder_dqn: eval penalty from train.json" PROPERTIES LABELS "rl;dqn;program"
+    FIXTURES_REQUIRED dqn_visit_weights PASS_REGULAR_EXPRESSION "loop penalty +0.5 \\(from train.json\\)")
   set(run_expect "${PROJECT_SOURCE_DIR}/cmake/PathfinderRunExpect.cmake")
   file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/not_a_q_network.txt" "pathfinder-mlp 1 float\nsizes 2 1\nlayer 1\n0.5 0.25\n0\n")
   foreach(case IN ITEMS
@@ -42,7 +47,8 @@ if(TARGET pathfinder_dqn)
       "not_a_q_network|eval --weights ${CMAKE_CURRENT_BINARY_DIR}/not_a_q_network.txt|not_a_q_network\\.txt: a network of sizes 2-1 is not a grid Q-network"
       "same_map_seed|experiment --map-seed 4 --test-map-seed 4|--test-map-seed: must differ from --map-seed"
       "loop_penalty_needs_visits|train --out ${out}2 --loop-penalty 1|--loop-penalty: needs --observation visits"
-      "observation|train --out ${out}2 --observation trail|--observation: expected standard or visits, got 'trail'")
+      "observation|train --out ${out}2 --observation trail|--observation: expected standard or visits, got 'trail'"
+      "n_step|train --out ${out}2 --n-step 0|--n-step: must be in \\[1, 255\\], got 0")
     string(REGEX MATCH "^([^|]*)[|]([^|]*)[|](.*)$" _ "${case}")
     set(name "${CMAKE_MATCH_1}")
     set(expected "${CMAKE_MATCH_3}")
