@@ -5357,10 +5357,13 @@ using adam = basic_adam<float>;
 
 namespace pathfinder {
 
-/// A ring buffer of transitions (o, a, r, o', terminated) with fixed-width float observations,
-/// for experience replay. Storage is allocated once at construction (observations and next
-/// observations contiguous, capacity x width each); when full, each push overwrites the oldest
-/// transition. Truncated steps are stored with terminated = false, so their targets bootstrap.
+/// A ring buffer of transitions (o, a, r, o', terminated, k) with fixed-width float
+/// observations, for experience replay. Storage is allocated once at construction (observations
+/// and next observations contiguous, capacity x width each); when full, each push overwrites the
+/// oldest transition. Truncated steps are stored with terminated = false, so their targets
+/// bootstrap. k is the number of environment steps the transition spans (1 for a one-step
+/// transition; an n-step one stores the discounted sum of its k rewards as r and o' = o_{t+k}),
+/// so its target bootstraps with gamma^k.
 class replay_buffer {
   public:
     /// An empty buffer with no storage.
@@ -5370,7 +5373,7 @@ class replay_buffer {
     replay_buffer(std::size_t capacity, std::size_t width)
         : capacity_{capacity}, width_{width}, observations_(capacity * width),
           next_observations_(capacity * width), actions_(capacity), rewards_(capacity),
-          terminated_(capacity) {
+          terminated_(capacity), steps_(capacity) {
         PATHFINDER_ASSERT(capacity >= 1, "the replay buffer needs room for one transition");
     }
 
@@ -5388,18 +5391,25 @@ class replay_buffer {
     [[nodiscard]] std::size_t bytes() const noexcept {
         return (observations_.capacity() + next_observations_.capacity()) * sizeof(float) +
                actions_.capacity() * sizeof(std::uint8_t) + rewards_.capacity() * sizeof(float) +
-               terminated_.capacity() * sizeof(std::uint8_t);
+               terminated_.capacity() * sizeof(std::uint8_t) +
+               steps_.capacity() * sizeof(std::uint8_t);
     }
 
-    /// Stores one transition, overwriting the oldest when full. Allocates nothing.
+    /// Largest number of steps a transition can span.
+    static constexpr std::uint32_t max_steps = 255;
+
+    /// Stores one transition spanning `steps` environment steps (1 <= steps <= max_steps),
+    /// overwriting the oldest when full. Allocates nothing.
     void push(const float *observation, std::uint32_t action, float reward,
-              const float *next_observation, bool terminated) noexcept {
+              const float *next_observation, bool terminated, std::uint32_t steps = 1) noexcept {
+        PATHFINDER_ASSERT(steps >= 1 && steps <= max_steps, "a transition spans 1 to 255 steps");
         std::copy(observation, observation + width_, observations_.data() + next_ * width_);
         std::copy(next_observation, next_observation + width_,
                   next_observations_.data() + next_ * width_);
         actions_[next_] = static_cast<std::uint8_t>(action);
         rewards_[next_] = reward;
         terminated_[next_] = terminated ? 1 : 0;
+        steps_[next_] = static_cast<std::uint8_t>(steps);
         next_ = next_ + 1 == capacity_ ? 0 : next_ + 1;
         size_ = std::min(size_ + 1, capacity_);
         ++pushed_;
@@ -5432,6 +5442,8 @@ class replay_buffer {
     [[nodiscard]] bool terminated(std::size_t slot) const noexcept {
         return terminated_[slot] != 0;
     }
+    /// Environment steps k the transition in `slot` spans (its target bootstraps with gamma^k).
+    [[nodiscard]] std::uint32_t steps(std::size_t slot) const noexcept { return steps_[slot]; }
 
     /// Draws `count` slots uniformly with replacement into `slots`. Precondition: !empty().
     void sample(std::size_t count, rng &generator, std::size_t *slots) const noexcept {
@@ -5449,6 +5461,7 @@ class replay_buffer {
     std::vector<std::uint8_t> actions_{};
     std::vector<float> rewards_{};
     std::vector<std::uint8_t> terminated_{};
+    std::vector<std::uint8_t> steps_{};
     std::size_t next_{0};
     std::size_t size_{0};
     std::uint64_t pushed_{0};
@@ -5860,6 +5873,7 @@ using multi_map_environment = basic_multi_map_environment<>;
 #ifndef PATHFINDER_RL_DQN_HPP
 #define PATHFINDER_RL_DQN_HPP
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
@@ -5896,6 +5910,14 @@ struct dqn_config {
     /// Polyak averaging: when > 0, after every update target = tau online + (1 - tau) target.
     double tau{0.0};
     bool double_q{true}; ///< Double-DQN targets (van Hasselt et al. 2016).
+    /// n-step returns (1: one-step targets), in [1, replay_buffer::max_steps]. With n > 1 the
+    /// agent keeps the last n (o, a, r) of the current episode in a fixed ring and stores the
+    /// transition (o_t, a_t, R = sum_{i<k} gamma^i r_{t+i}, o_{t+k}, terminated, k) with k = n;
+    /// at the episode's end (termination or truncation, see dqn_agent::observe) it stores the
+    /// remaining shorter ones (k < n, all ending at the last o'). The target is then
+    /// y = R + gamma^k Q'(o_{t+k}, a*) (y = R when terminated), with gamma^k and R computed in
+    /// double and rounded to float, so n = 1 is the one-step DQN exactly.
+    std::uint32_t n_step{1};
     /// Exploration rate as a function of the environment step (epsilon-greedy).
     schedule epsilon{linear_schedule{1.0, 0.05, 50000}};
     /// Loop breaking, a part of the agent's policy (0: off, the plain argmax of Q). For
@@ -5930,6 +5952,8 @@ struct dqn_memory {
 /// gradient-norm clipping, experience replay, a hard (every C updates) or Polyak target update
 /// and Double-DQN targets y = r + gamma Q_target(s', argmax_a Q_online(s', a)) (plain DQN:
 /// max_a Q_target(s', a)); transitions that terminated have y = r, truncated ones bootstrap.
+/// With dqn_config::n_step = n > 1 the stored transitions are n-step ones:
+/// y = R + gamma^k Q_target(o_{t+k}, a*) with R the discounted sum of k <= n rewards.
 /// Single-threaded and deterministic: same seed, same build, the same weights bit for bit.
 class dqn_agent {
   public:
@@ -5945,6 +5969,20 @@ class dqn_agent {
           explore_{derive_seed(config_.seed, 1)}, sampler_{derive_seed(config_.seed, 2)} {
         PATHFINDER_ASSERT(config_.batch_size >= 1, "the batch size must be at least 1");
         PATHFINDER_ASSERT(config_.train_period >= 1, "train_period must be at least 1");
+        PATHFINDER_ASSERT(config_.n_step >= 1 && config_.n_step <= replay_buffer::max_steps,
+                          "n_step must be in [1, 255]");
+        discounts_.resize(config_.n_step + 1);
+        double power = 1.0;
+        for (std::uint32_t k = 0; k <= config_.n_step; ++k) {
+            discounts_[k] = static_cast<float>(power);
+            power *= config_.gamma;
+        }
+        if (config_.n_step > 1) {
+            ring_observations_.resize(config_.n_step * observation_width);
+            ring_actions_.resize(config_.n_step);
+            ring_rewards_.resize(config_.n_step);
+            last_next_observation_.resize(observation_width);
+        }
         const auto b = static_cast<Eigen::Index>(config_.batch_size);
         const auto w = static_cast<Eigen::Index>(observation_width);
         batch_.resize(w, b);
@@ -5992,10 +6030,17 @@ class dqn_agent {
     [[nodiscard]] std::uint64_t updates() const noexcept { return updates_; }
     /// Exploration rate at the current environment step.
     [[nodiscard]] double epsilon() const noexcept { return config_.epsilon(env_steps_); }
-    /// Bytes held, by part.
+    /// Transitions of the current episode held back for their n-step returns (< n_step).
+    [[nodiscard]] std::size_t pending() const noexcept { return ring_count_; }
+    /// Bytes held, by part; the n-step ring counts as replay storage.
     [[nodiscard]] dqn_memory memory() const noexcept {
+        const std::size_t ring =
+            (ring_observations_.capacity() + ring_rewards_.capacity() +
+             last_next_observation_.capacity()) * sizeof(float) +
+            ring_actions_.capacity() * sizeof(std::uint32_t);
         return dqn_memory{online_.parameter_bytes() + target_.parameter_bytes(), optimiser_.bytes(),
-                          replay_.bytes(), online_.workspace_bytes() + target_.workspace_bytes()};
+                          replay_.bytes() + ring,
+                          online_.workspace_bytes() + target_.workspace_bytes()};
     }
 
     /// Q-values of one observation into `q` (4 floats), from the online network.
@@ -6028,17 +6073,50 @@ class dqn_agent {
         return greedy(observation);
     }
 
-    /// Stores a transition and, every train_period steps after learning_starts, makes one
-    /// gradient update. `terminated`: the episode ended in a terminal state (no bootstrap); a
-    /// truncated step passes false. Returns the update's loss, or -1 when none was made.
+    /// Remembers one environment step and, every train_period steps after learning_starts,
+    /// makes one gradient update. `terminated`: the episode ended in a terminal state (no
+    /// bootstrap); `truncated`: it was cut (the step cap) and its targets bootstrap from
+    /// `next_observation`. With n_step = 1 the step is stored at once as (o, a, r, o',
+    /// terminated, 1) and `truncated` changes nothing; with n_step > 1 the step waits in the
+    /// ring until its n-step transition is complete, and a step that ends the episode (either
+    /// flag) stores the ring's remaining shorter transitions, so the caller must say when an
+    /// episode ends (or call end_episode()). Returns the update's loss, or -1 when none was
+    /// made (also while the replay buffer is still empty). Allocates nothing.
     float observe(const float *observation, std::uint32_t action, float reward,
-                  const float *next_observation, bool terminated) {
-        replay_.push(observation, action, reward, next_observation, terminated);
+                  const float *next_observation, bool terminated, bool truncated = false) {
+        if (config_.n_step == 1) {
+            replay_.push(observation, action, reward, next_observation, terminated);
+        } else {
+            const std::size_t w = observation_width();
+            const std::size_t slot = (ring_head_ + ring_count_) % config_.n_step;
+            std::copy(observation, observation + w, ring_observations_.data() + slot * w);
+            ring_actions_[slot] = action;
+            ring_rewards_[slot] = reward;
+            ++ring_count_;
+            if (ring_count_ == config_.n_step) { emit_oldest(next_observation, terminated); }
+            if (terminated || truncated) {
+                while (ring_count_ > 0) {
+                    emit_oldest(next_observation, terminated);
+                }
+            } else {
+                std::copy(next_observation, next_observation + w, last_next_observation_.data());
+            }
+        }
         ++env_steps_;
-        if (env_steps_ >= config_.learning_starts && env_steps_ % config_.train_period == 0) {
+        if (env_steps_ >= config_.learning_starts && env_steps_ % config_.train_period == 0 &&
+            !replay_.empty()) {
             return learn();
         }
         return -1.0f;
+    }
+
+    /// Ends the current episode without a terminal state (as a truncation: the held-back
+    /// transitions are stored ending at the last step's o', bootstrapping), e.g. when training
+    /// switches environments mid-episode. Nothing to do with n_step = 1. Allocates nothing.
+    void end_episode() noexcept {
+        while (ring_count_ > 0) {
+            emit_oldest(last_next_observation_.data(), false);
+        }
     }
 
     /// One gradient update on a minibatch drawn uniformly from the replay buffer; returns the
@@ -6064,7 +6142,6 @@ class dqn_agent {
             }
         }
         const mlp::matrix &q_next = target_.forward(next_batch_);
-        const auto gamma = static_cast<float>(config_.gamma);
         for (std::size_t b = 0; b < n; ++b) {
             const auto col = static_cast<Eigen::Index>(b);
             float bootstrap = 0.0f;
@@ -6072,7 +6149,9 @@ class dqn_agent {
                 bootstrap =
                     config_.double_q ? q_next(next_actions_[b], col) : q_next.col(col).maxCoeff();
             }
-            targets_(0, col) = replay_.reward(slots_[b]) + gamma * bootstrap;
+            // gamma^k for a transition spanning k steps (k = 1: gamma rounded to float).
+            const float discount = discounts_[replay_.steps(slots_[b])];
+            targets_(0, col) = replay_.reward(slots_[b]) + discount * bootstrap;
         }
         const mlp::matrix &q = online_.forward(batch_);
         for (std::size_t b = 0; b < n; ++b) {
@@ -6110,6 +6189,23 @@ class dqn_agent {
     void load(const std::filesystem::path &path) { set_network(mlp::load(path, online_.sizes())); }
 
   private:
+    /// Stores the ring's oldest step as a transition of k = pending() steps ending at
+    /// `next_observation`: R = sum_{i<k} gamma^i r_{t+i}, summed in double.
+    void emit_oldest(const float *next_observation, bool terminated) noexcept {
+        const std::size_t n = config_.n_step;
+        double ret = 0.0;
+        double power = 1.0;
+        for (std::size_t i = 0; i < ring_count_; ++i) {
+            ret += power * static_cast<double>(ring_rewards_[(ring_head_ + i) % n]);
+            power *= config_.gamma;
+        }
+        replay_.push(ring_observations_.data() + ring_head_ * observation_width(),
+                     ring_actions_[ring_head_], static_cast<float>(ret), next_observation,
+                     terminated, static_cast<std::uint32_t>(ring_count_));
+        ring_head_ = ring_head_ + 1 == n ? 0 : ring_head_ + 1;
+        --ring_count_;
+    }
+
     dqn_config config_;
     mlp online_;
     mlp target_;
@@ -6124,6 +6220,14 @@ class dqn_agent {
     std::vector<Eigen::Index> next_actions_{};
     mutable std::vector<mlp::vector> scratch_{};
     mutable std::vector<float> output_{};
+    std::vector<float> discounts_{}; ///< gamma^k, k in [0, n_step], computed in double.
+    // The n-step ring (n_step > 1 only): the current episode's last steps not yet stored.
+    std::vector<float> ring_observations_{};     ///< n_step observations, slot-major.
+    std::vector<std::uint32_t> ring_actions_{};  ///< Their actions.
+    std::vector<float> ring_rewards_{};          ///< Their rewards.
+    std::vector<float> last_next_observation_{}; ///< o' of the last step (for end_episode).
+    std::size_t ring_head_{0};                   ///< Slot of the oldest held step.
+    std::size_t ring_count_{0};                  ///< Steps held.
     std::size_t neighbour_[actions]{}; ///< Loop breaking: window index of each action's cell.
     std::size_t centre_{0};            ///< Loop breaking: window index of the agent's cell.
     std::size_t visit_plane_{0};       ///< Loop breaking: offset of the visit plane.
@@ -6157,11 +6261,12 @@ class basic_dqn_trainer {
     }
 
     /// Switches to another environment (same observation width); the next step starts a new
-    /// episode there.
+    /// episode there. An episode in progress ends as a truncation (dqn_agent::end_episode).
     void set_environment(environment_type &env) noexcept {
         PATHFINDER_ASSERT(env.observation_width() == agent_->observation_width(),
                           "observation widths differ");
         env_ = &env;
+        if (in_episode_) { agent_->end_episode(); } // stores an n-step agent's held-back steps
         in_episode_ = false;
     }
 
@@ -6178,7 +6283,7 @@ class basic_dqn_trainer {
             const step_result r = env_->step(a);
             env_->observe(next_observation_.data());
             agent_->observe(observation_.data(), a, static_cast<float>(r.reward),
-                            next_observation_.data(), r.terminated);
+                            next_observation_.data(), r.terminated, r.truncated);
             ++current_.steps;
             current_.episode_return += r.reward;
             if (r.done()) {
