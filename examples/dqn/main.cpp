@@ -235,6 +235,7 @@ struct train_options {
     std::uint32_t train_period{1};
     std::uint32_t target_period{1000};
     std::uint32_t n_step{1};
+    bool n_step_cut{false};
     double tau{0.0};
     std::uint64_t epsilon_steps{0}; // 0: steps / 3
     double epsilon_floor{0.05};
@@ -295,6 +296,9 @@ struct train_options {
                        "n-step returns: targets sum n discounted rewards, then bootstrap with "
                        "gamma^n (1: one-step)")
             ->capture_default_str();
+        app.add_flag("--n-step-cut", n_step_cut,
+                     "with --n-step > 1: end each return before the first later action that was "
+                     "not the argmax of Q (Watkins), so it is a return of the greedy policy");
         app.add_option("--epsilon-steps", epsilon_steps,
                        "steps of linear epsilon decay from 1 (0: steps / 3)")
             ->capture_default_str();
@@ -343,6 +347,9 @@ struct train_options {
         if (n_step < 1 || n_step > pf::replay_buffer::max_steps) {
             throw usage_error{"--n-step: must be in [1, 255], got " + std::to_string(n_step)};
         }
+        if (n_step_cut && n_step < 2) {
+            throw usage_error{"--n-step-cut: needs --n-step of at least 2"};
+        }
         if (!(epsilon_floor >= 0.0 && epsilon_floor <= 1.0)) {
             throw usage_error{"--epsilon-floor: must be in [0, 1]"};
         }
@@ -361,6 +368,7 @@ struct train_options {
         config.target_period = target_period;
         config.tau = tau;
         config.n_step = n_step;
+        config.n_step_cut = n_step_cut;
         config.double_q = !plain_dqn;
         config.epsilon = pf::linear_schedule{1.0, epsilon_floor, epsilon_steps};
         config.loop_penalty = static_cast<float>(loop_penalty);
@@ -516,6 +524,7 @@ json training_json(const train_options &o, const training_run &run, bool curricu
                      {"target_period", o.target_period},
                      {"tau", o.tau},
                      {"n_step", o.n_step},
+                     {"n_step_cut", o.n_step_cut},
                      {"epsilon_steps", o.epsilon_steps},
                      {"epsilon_floor", o.epsilon_floor},
                      {"loop_penalty", o.loop_penalty},

@@ -47,6 +47,13 @@ struct dqn_config {
     /// y = R + gamma^k Q'(o_{t+k}, a*) (y = R when terminated), with gamma^k and R computed in
     /// double and rounded to float, so n = 1 is the one-step DQN exactly.
     std::uint32_t n_step{1};
+    /// With n_step > 1: cut each n-step return at the first later step whose action is not the
+    /// online network's argmax of Q at that step's observation (Watkins's rule for Q(lambda)),
+    /// so R sums only rewards of the greedy policy the targets evaluate: the transition from t
+    /// spans k = 1 + the number of steps t + 1, t + 2, ... (fewer than n, within the episode)
+    /// whose actions were that argmax, and ends at o_{t+k}. Costs one forward pass per step.
+    /// Off (false): the plain n-step return of the behaviour policy.
+    bool n_step_cut{false};
     /// Exploration rate as a function of the environment step (epsilon-greedy).
     schedule epsilon{linear_schedule{1.0, 0.05, 50000}};
     /// Loop breaking, a part of the agent's policy (0: off, the plain argmax of Q). For
@@ -110,6 +117,7 @@ class dqn_agent {
             ring_observations_.resize(config_.n_step * observation_width);
             ring_actions_.resize(config_.n_step);
             ring_rewards_.resize(config_.n_step);
+            ring_greedy_.resize(config_.n_step);
             last_next_observation_.resize(observation_width);
         }
         const auto b = static_cast<Eigen::Index>(config_.batch_size);
@@ -166,7 +174,8 @@ class dqn_agent {
         const std::size_t ring =
             (ring_observations_.capacity() + ring_rewards_.capacity() +
              last_next_observation_.capacity()) * sizeof(float) +
-            ring_actions_.capacity() * sizeof(std::uint32_t);
+            ring_actions_.capacity() * sizeof(std::uint32_t) +
+            ring_greedy_.capacity() * sizeof(std::uint8_t);
         return dqn_memory{online_.parameter_bytes() + target_.parameter_bytes(), optimiser_.bytes(),
                           replay_.bytes() + ring,
                           online_.workspace_bytes() + target_.workspace_bytes()};
@@ -189,11 +198,7 @@ class dqn_agent {
                 output_[a] -= config_.loop_penalty * visits[target];
             }
         }
-        std::uint32_t best = 0;
-        for (std::uint32_t a = 1; a < actions; ++a) {
-            if (output_[a] > output_[best]) { best = a; }
-        }
-        return best;
+        return first_max();
     }
     /// Epsilon-greedy at the current environment step's epsilon, drawn from the agent's
     /// exploration generator.
@@ -221,6 +226,7 @@ class dqn_agent {
             std::copy(observation, observation + w, ring_observations_.data() + slot * w);
             ring_actions_[slot] = action;
             ring_rewards_[slot] = reward;
+            ring_greedy_[slot] = config_.n_step_cut ? is_argmax(observation, action) : 1;
             ++ring_count_;
             if (ring_count_ == config_.n_step) { emit_oldest(next_observation, terminated); }
             if (terminated || truncated) {
@@ -318,19 +324,43 @@ class dqn_agent {
     void load(const std::filesystem::path &path) { set_network(mlp::load(path, online_.sizes())); }
 
   private:
-    /// Stores the ring's oldest step as a transition of k = pending() steps ending at
-    /// `next_observation`: R = sum_{i<k} gamma^i r_{t+i}, summed in double.
+    /// The first action of largest value in output_.
+    [[nodiscard]] std::uint32_t first_max() const noexcept {
+        std::uint32_t best = 0;
+        for (std::uint32_t a = 1; a < actions; ++a) {
+            if (output_[a] > output_[best]) { best = a; }
+        }
+        return best;
+    }
+    /// 1 when `action` is the first action of largest online Q at `observation`, else 0.
+    [[nodiscard]] std::uint8_t is_argmax(const float *observation, std::uint32_t action) const {
+        q_values(observation, output_.data());
+        return first_max() == action ? 1 : 0;
+    }
+
+    /// Stores the ring's oldest step as a transition of k steps: k = pending(), ending at
+    /// `next_observation` (with `terminated`), or with n_step_cut fewer, ending at the held
+    /// observation of the first later non-greedy step (not terminated). R = sum_{i<k} gamma^i
+    /// r_{t+i}, summed in double.
     void emit_oldest(const float *next_observation, bool terminated) noexcept {
         const std::size_t n = config_.n_step;
+        const std::size_t w = observation_width();
+        std::size_t k = 1;
+        while (k < ring_count_ && ring_greedy_[(ring_head_ + k) % n] != 0) {
+            ++k;
+        }
+        const bool whole = k == ring_count_;
         double ret = 0.0;
         double power = 1.0;
-        for (std::size_t i = 0; i < ring_count_; ++i) {
+        for (std::size_t i = 0; i < k; ++i) {
             ret += power * static_cast<double>(ring_rewards_[(ring_head_ + i) % n]);
             power *= config_.gamma;
         }
-        replay_.push(ring_observations_.data() + ring_head_ * observation_width(),
-                     ring_actions_[ring_head_], static_cast<float>(ret), next_observation,
-                     terminated, static_cast<std::uint32_t>(ring_count_));
+        const float *end =
+            whole ? next_observation : ring_observations_.data() + ((ring_head_ + k) % n) * w;
+        replay_.push(ring_observations_.data() + ring_head_ * w, ring_actions_[ring_head_],
+                     static_cast<float>(ret), end, whole && terminated,
+                     static_cast<std::uint32_t>(k));
         ring_head_ = ring_head_ + 1 == n ? 0 : ring_head_ + 1;
         --ring_count_;
     }
@@ -354,6 +384,7 @@ class dqn_agent {
     std::vector<float> ring_observations_{};     ///< n_step observations, slot-major.
     std::vector<std::uint32_t> ring_actions_{};  ///< Their actions.
     std::vector<float> ring_rewards_{};          ///< Their rewards.
+    std::vector<std::uint8_t> ring_greedy_{};    ///< 1: the action was the argmax (n_step_cut).
     std::vector<float> last_next_observation_{}; ///< o' of the last step (for end_episode).
     std::size_t ring_head_{0};                   ///< Slot of the oldest held step.
     std::size_t ring_count_{0};                  ///< Steps held.

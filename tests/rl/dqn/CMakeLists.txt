@@ -48,7 +48,8 @@ if(TARGET pathfinder_dqn)
       "same_map_seed|experiment --map-seed 4 --test-map-seed 4|--test-map-seed: must differ from --map-seed"
       "loop_penalty_needs_visits|train --out ${out}2 --loop-penalty 1|--loop-penalty: needs --observation visits"
       "observation|train --out ${out}2 --observation trail|--observation: expected standard or visits, got 'trail'"
-      "n_step|train --out ${out}2 --n-step 0|--n-step: must be in \\[1, 255\\], got 0")
+      "n_step|train --out ${out}2 --n-step 0|--n-step: must be in \\[1, 255\\], got 0"
+      "n_step_cut|train --out ${out}2 --n-step-cut|--n-step-cut: needs --n-step of at least 2")
     string(REGEX MATCH "^([^|]*)[|]([^|]*)[|](.*)$" _ "${case}")
     set(name "${CMAKE_MATCH_1}")
     set(expected "${CMAKE_MATCH_3}")

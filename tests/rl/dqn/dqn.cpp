@@ -487,11 +487,63 @@ TEST_CASE("dqn: n-step transitions of hand-made episodes, at termination and tru
     CHECK(one.replay().reward(0) == 0.25f);
     CHECK(one.replay().steps(0) == 1);
     CHECK(one.memory().replay == one.replay().bytes()); // no ring for n = 1
-    // n = 3 on 2-float observations: the ring holds 3 observations, 3 actions, 3 rewards and
-    // the last o'.
+    // n = 3 on 2-float observations: the ring holds 3 observations, 3 rewards and the last o'
+    // (floats), 3 actions (4 bytes) and 3 greedy flags (1 byte).
     config.n_step = 3;
     const pathfinder::dqn_agent three{2, config};
-    CHECK(three.memory().replay == three.replay().bytes() + (3 * 2 + 3 + 2) * 4 + 3 * 4);
+    CHECK(three.memory().replay == three.replay().bytes() + (3 * 2 + 3 + 2) * 4 + 3 * 4 + 3);
+}
+
+TEST_CASE("dqn: n_step_cut ends each return before the first later non-greedy action (n = 3)") {
+    // The network does not learn here (learning_starts is never reached), so the argmax of Q at
+    // each observation is fixed: step t takes it when greedy[t], else the next action. Rewards
+    // 2^t, gamma 0.5; six steps, the last one ends the episode. By hand, with k = 1 + the
+    // greedy steps after t (at most 3 in all, within the episode):
+    //   t = 0: step 1 greedy, step 2 not: k = 2, R = 1 + 0.5 * 2 = 2, ends at o_2
+    //   t = 1: step 2 not greedy:          k = 1, R = 2, ends at o_2
+    //   t = 2: steps 3, 4 greedy:          k = 3, R = 4 + 0.5 * 8 + 0.25 * 16 = 12, ends at o_5
+    //   t = 3: step 4 greedy, 5 not:       k = 2, R = 8 + 0.5 * 16 = 16, ends at o_5
+    //   t = 4: step 5 not greedy:          k = 1, R = 16, ends at o_5
+    //   t = 5: the last step:              k = 1, R = 32, ends at o_6 (terminated or not)
+    // Only the last reaches the episode's end, so only it can be terminated.
+    const bool greedy[6] = {false, true, false, true, true, false};
+    const float returns[6] = {2.0f, 2.0f, 12.0f, 16.0f, 16.0f, 32.0f};
+    const std::uint32_t steps[6] = {2, 1, 3, 2, 1, 1};
+    const float ends[6] = {2.0f, 2.0f, 5.0f, 5.0f, 5.0f, 6.0f};
+    for (const bool terminated : {true, false}) {
+        INFO("terminated " << terminated);
+        pathfinder::dqn_config config = small_config(5);
+        config.learning_starts = 1u << 30;
+        config.gamma = 0.5;
+        config.n_step = 3;
+        config.n_step_cut = true;
+        pathfinder::dqn_agent agent{2, config};
+        for (int t = 0; t < 6; ++t) {
+            const float o[2] = {static_cast<float>(t), 0.5f};
+            const float next[2] = {static_cast<float>(t + 1), 0.5f};
+            float q[4];
+            agent.q_values(o, q);
+            std::uint32_t best = 0;
+            for (std::uint32_t a = 1; a < 4; ++a) {
+                if (q[a] > q[best]) { best = a; }
+            }
+            const std::uint32_t action = greedy[t] ? best : (best + 1) % 4;
+            const bool end = t == 5;
+            (void)agent.observe(o, action, static_cast<float>(1 << t), next, end && terminated,
+                                end && !terminated);
+        }
+        const pathfinder::replay_buffer &replay = agent.replay();
+        REQUIRE(replay.size() == 6);
+        for (std::size_t i = 0; i < 6; ++i) {
+            INFO("transition " << i);
+            const std::size_t s = replay.slot(i);
+            CHECK(replay.observation(s)[0] == static_cast<float>(i));
+            CHECK(replay.reward(s) == returns[i]);
+            CHECK(replay.steps(s) == steps[i]);
+            CHECK(replay.next_observation(s)[0] == ends[i]);
+            CHECK(replay.terminated(s) == (terminated && i == 5));
+        }
+    }
 }
 
 TEST_CASE("dqn: the n-step targets' fixed points in closed form (n = 3, gamma 0.5)") {
@@ -643,14 +695,15 @@ TEST_CASE("dqn: n = 3 is deterministic (seeds 4 and 5) and stores every step by 
     CHECK(!a.same_parameters(one)); // the n-step targets do change the training
 }
 
-TEST_CASE("dqn: acting, storing and learning allocate nothing after warm-up, n = 1 and n = 3") {
-    for (const std::uint32_t n : {1u, 3u}) {
+TEST_CASE("dqn: acting, storing and learning allocate nothing after warm-up, n = 1 and 3") {
+    for (const std::uint32_t n : {1u, 3u, 4u}) {
         INFO("n_step " << n);
         pathfinder::multi_map_config env_config = small_env();
         env_config.layout = pathfinder::observation_layout::visits;
         pathfinder::multi_map_environment env{tiny_maps(), env_config};
         pathfinder::dqn_config config = small_config(2);
-        config.n_step = n;
+        config.n_step = n == 4 ? 3 : n;
+        config.n_step_cut = n == 4; // 4: n = 3 with the cut (a forward pass per step)
         config.learning_starts = 50;
         config.loop_penalty = 0.1f;
         pathfinder::dqn_agent agent{env.observation_width(), config};
