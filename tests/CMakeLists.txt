@@ -9,12 +9,16 @@ target_compile_options(pathfinder_catch_main PRIVATE $<$<CXX_COMPILER_ID:GNU,Cla
 target_link_libraries(pathfinder_catch_main PUBLIC Catch2::Catch2)
 target_include_directories(pathfinder_catch_main PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/support")
 
+# Every test program (not the example programs some tests run): what the sanitize preset builds.
+add_custom_target(pathfinder_unit_tests)
+
 # pathfinder_add_test(NAME SOURCES file... [LIBRARIES target...] [LABELS label...] [RUNS_LONG])
 # Builds one test program and registers each of its Catch2 test cases with ctest. RUNS_LONG:
 # its tests need optimised code (PATHFINDER_QUICK_TEST_FLAGS are not applied).
 function(pathfinder_add_test name)
   cmake_parse_arguments(arg "RUNS_LONG" "" "SOURCES;LIBRARIES;LABELS" ${ARGN})
   add_executable(${name} ${arg_SOURCES})
+  add_dependencies(pathfinder_unit_tests ${name})
   if(NOT arg_RUNS_LONG)
     pathfinder_quick_test_build(${name})
   endif()

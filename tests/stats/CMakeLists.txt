@@ -20,6 +20,7 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_link_libraries(stats_no_exceptions PRIVATE pathfinder::pathfinder pathfinder_dev_flags)
   # -O0: a compile and behaviour check, not a speed test (8 s of compilation instead of 31 s at -O2).
   target_compile_options(stats_no_exceptions PRIVATE -fno-exceptions -fno-rtti -O0)
+  add_dependencies(pathfinder_unit_tests stats_no_exceptions)
   add_test(NAME stats_no_exceptions COMMAND stats_no_exceptions)
   set_tests_properties(stats_no_exceptions PROPERTIES LABELS stats
     PASS_REGULAR_EXPRESSION "grid, search and stats work without exceptions")
@@ -41,7 +42,7 @@ function(pathfinder_stats_cli_tests)
   function(stats_cli_ok name regex)
     string(MAKE_C_IDENTIFIER "stats_cli_${name}" test)
     add_test(NAME ${test} COMMAND $<TARGET_FILE:pathfinder_stats> ${ARGN})
-    set_tests_properties(${test} PROPERTIES LABELS stats PASS_REGULAR_EXPRESSION "${regex}")
+    set_tests_properties(${test} PROPERTIES LABELS "stats;program" PASS_REGULAR_EXPRESSION "${regex}")
   endfunction()
 
   # stats_cli_fails(NAME STDERR_REGEX ARG...): the program exits with 2 and prints a matching
@@ -53,7 +54,7 @@ function(pathfinder_stats_cli_tests)
     add_test(NAME ${test}
       COMMAND ${CMAKE_COMMAND} "-DPROGRAM=$<TARGET_FILE:pathfinder_stats>" "-DARGS=${joined}"
               -DEXPECT_CODE=2 "-DEXPECT_STDERR=${regex}" -DEXPECT_EMPTY_STDOUT=ON -P "${run_cli}")
-    set_tests_properties(${test} PROPERTIES LABELS stats)
+    set_tests_properties(${test} PROPERTIES LABELS "stats;program")
   endfunction()
 
   # The study's three differences (-7, -3, -1): W = 27/28, p = 0.636887.
