@@ -519,6 +519,20 @@ template<typename Cell>
     return static_cast<double>(ok) / static_cast<double>(rollouts.size());
 }
 
+/// Mean excess over the optimum of the successful rollouts: the mean of (steps - optimal_steps)
+/// / optimal_steps over those that reached the goal (the BFS optimum, which is A*'s step count
+/// on 4-connected maps); 0 when none succeeded. Rollouts with optimal_steps <= 0 are skipped.
+[[nodiscard]] inline double mean_excess(const std::vector<dqn_rollout> &rollouts) noexcept {
+    std::size_t ok = 0;
+    double sum = 0.0;
+    for (const auto &r : rollouts) {
+        if (!r.success || r.optimal_steps <= 0) { continue; }
+        ++ok;
+        sum += (static_cast<double>(r.steps) - r.optimal_steps) / r.optimal_steps;
+    }
+    return ok == 0 ? 0.0 : sum / static_cast<double>(ok);
+}
+
 } // namespace pathfinder
 
 #endif

@@ -97,6 +97,8 @@ struct curriculum_stage;
 struct curriculum_config;
 struct curriculum_evaluation;
 struct curriculum_result;
+struct checkpoint_rule;
+enum class checkpoint_selection : std::uint8_t;
 
 } // namespace pathfinder
 

@@ -5,7 +5,9 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "pathfinder/grid/ascii_map.hpp"
@@ -301,13 +303,25 @@ TEST_CASE("dqn: saved weights load back into an agent, a wrong-shape file is ref
     std::filesystem::remove(path);
 }
 
-TEST_CASE("curriculum: promotion on validation success, equal step budget without it") {
+namespace {
+
+/// Two curriculum stages on the tiny maps: "easy" (map 0, 20 validation tasks, seed 1), "hard"
+/// (maps 1 and 2, `hard_tasks` validation tasks, seed 2), each validated on its training maps.
+std::pair<pathfinder::curriculum_stage, pathfinder::curriculum_stage>
+tiny_stages(std::size_t hard_tasks) {
     const auto maps = tiny_maps();
     pathfinder::curriculum_stage easy{"easy", 5, 0.0, 0.0, {maps[0]}, {maps[0]}, {}};
     easy.validation = pathfinder::draw_tasks(easy.validation_maps, 20, 2, 1);
     pathfinder::curriculum_stage hard{"hard", 5, 0.2, 0.2, {maps[1], maps[2]}, {maps[1], maps[2]},
                                       {}};
-    hard.validation = pathfinder::draw_tasks(hard.validation_maps, 20, 2, 2);
+    hard.validation = pathfinder::draw_tasks(hard.validation_maps, hard_tasks, 2, 2);
+    return {easy, hard};
+}
+
+} // namespace
+
+TEST_CASE("curriculum: promotion on validation success, equal step budget without it") {
+    const auto [easy, hard] = tiny_stages(20);
     pathfinder::curriculum_config config;
     config.total_steps = 6000;
     config.evaluation_period = 1000;
@@ -734,4 +748,140 @@ TEST_CASE("dqn: acting, storing and learning allocate nothing after warm-up, n =
         CHECK(allocation_count() == before);
         CHECK(agent.updates() == 551);
     }
+}
+
+namespace {
+
+/// The checkpoint rule written out directly: the qualifying validations (success >= min) on
+/// `stage`; the lowest excess among them, the latest of equals; else the highest success, the
+/// latest of equals; curve.size() when no validation is on `stage`.
+std::size_t brute_force_pick(const std::vector<pathfinder::curriculum_evaluation> &curve,
+                             std::size_t stage, double min_success) {
+    std::vector<std::size_t> on_stage, qualified;
+    for (std::size_t i = 0; i < curve.size(); ++i) {
+        if (curve[i].stage != stage) { continue; }
+        on_stage.push_back(i);
+        if (curve[i].success >= min_success) { qualified.push_back(i); }
+    }
+    if (on_stage.empty()) { return curve.size(); }
+    const bool by_excess = !qualified.empty();
+    const std::vector<std::size_t> &pool = by_excess ? qualified : on_stage;
+    double best_value = by_excess ? 1e300 : -1.0;
+    for (const std::size_t i : pool) {
+        const double v = by_excess ? curve[i].mean_excess : curve[i].success;
+        best_value = by_excess ? std::min(best_value, v) : std::max(best_value, v);
+    }
+    std::size_t pick = curve.size();
+    for (const std::size_t i : pool) {
+        if ((by_excess ? curve[i].mean_excess : curve[i].success) == best_value) { pick = i; }
+    }
+    return pick;
+}
+
+pathfinder::curriculum_evaluation validation(std::size_t stage, double success, double excess) {
+    pathfinder::curriculum_evaluation e;
+    e.stage = stage;
+    e.success = success;
+    e.mean_excess = excess;
+    return e;
+}
+
+} // namespace
+
+TEST_CASE("dqn: mean_excess averages (steps - optimum) / optimum over the successes") {
+    // Hand arithmetic: successes 12 of 10 (0.2) and 9 of 9 (0); the failure (100 of 5) and the
+    // rollout of optimum 0 are left out: (0.2 + 0) / 2 = 0.1.
+    const std::vector<pathfinder::dqn_rollout> rollouts{
+        {true, 12, 10}, {false, 100, 5}, {true, 9, 9}, {true, 3, 0}};
+    CHECK(pathfinder::mean_excess(rollouts) == Approx(0.1));
+    CHECK(pathfinder::mean_excess({{false, 4, 2}}) == 0.0);
+    CHECK(pathfinder::mean_excess({}) == 0.0);
+}
+
+TEST_CASE("checkpoint rule: select_checkpoint agrees with a brute-force pick") {
+    using pathfinder::select_checkpoint;
+    const pathfinder::checkpoint_rule rule{0.95};
+    // Hand-made: stage 0 is ignored even though its excess is lowest; of the qualifying stage-1
+    // validations (2, 4, 5) the lowest excess is 0.08, at 4 and 5: the later, 5.
+    const std::vector<pathfinder::curriculum_evaluation> curve{
+        validation(0, 1.0, 0.0),   validation(1, 0.90, 0.01), validation(1, 0.95, 0.12),
+        validation(1, 0.99, 0.30), validation(1, 0.96, 0.08), validation(1, 0.97, 0.08),
+        validation(1, 0.94, 0.02)};
+    CHECK(select_checkpoint(curve, 1, rule) == std::optional<std::size_t>{5});
+    CHECK(brute_force_pick(curve, 1, 0.95) == 5);
+    // None qualifies: the highest success (0.94 at 1 and 3), the later.
+    const std::vector<pathfinder::curriculum_evaluation> low{
+        validation(1, 0.90, 0.01), validation(1, 0.94, 0.20), validation(1, 0.80, 0.00),
+        validation(1, 0.94, 0.30), validation(1, 0.93, 0.05)};
+    CHECK(select_checkpoint(low, 1, rule) == std::optional<std::size_t>{3});
+    CHECK(!select_checkpoint(low, 2, rule).has_value()); // nothing on stage 2
+    // Random lists (fixed seed 17) on a coarse grid of values, so ties are common.
+    pathfinder::rng generator{17};
+    for (int trial = 0; trial < 2000; ++trial) {
+        const std::size_t n = 1 + generator.uniform_below(12);
+        std::vector<pathfinder::curriculum_evaluation> list;
+        for (std::size_t i = 0; i < n; ++i) {
+            list.push_back(validation(generator.uniform_below(3),
+                                      0.85 + 0.05 * generator.uniform_below(4),
+                                      0.02 * generator.uniform_below(5)));
+        }
+        const double min_success = 0.85 + 0.05 * generator.uniform_below(4);
+        for (std::size_t stage = 0; stage < 3; ++stage) {
+            const auto pick =
+                select_checkpoint(list, stage, pathfinder::checkpoint_rule{min_success});
+            CHECK(pick.value_or(list.size()) == brute_force_pick(list, stage, min_success));
+        }
+    }
+}
+
+TEST_CASE("curriculum: selection best keeps the chosen checkpoint's weights bit for bit") {
+    const auto [easy, hard] = tiny_stages(40);
+    const std::vector<pathfinder::curriculum_stage> stages{easy, hard};
+    pathfinder::curriculum_config config;
+    config.total_steps = 8000;
+    config.evaluation_period = 500;
+    config.promotion_threshold = 0.0; // promote at the first validation
+    config.environment = small_env();
+    config.seed = 3;
+    config.selection = pathfinder::checkpoint_selection::best;
+    config.rule.min_success = 0.9;
+    auto train = [&](const pathfinder::curriculum_config &c, pathfinder::dqn_agent &agent) {
+        return pathfinder::train_curriculum(agent, stages, c);
+    };
+    pathfinder::dqn_agent agent{79, small_config(1)}; // fixed seeds 1 and 3
+    const auto best = train(config, agent);
+    REQUIRE(best.selected.has_value());
+    const std::size_t chosen = *best.selected;
+    INFO("chosen validation " << chosen << " of " << best.curve.size() << ", step "
+                              << best.curve[chosen].step);
+    CHECK(chosen == brute_force_pick(best.curve, 1, 0.9));
+    CHECK(best.curve[chosen].stage == 1);
+    // The test means something only when the pick is neither the last nor the first validation.
+    REQUIRE(chosen + 1 < best.curve.size());
+    REQUIRE(chosen > 1);
+    CHECK(!best.selected_network.same_parameters(agent.network()));
+    // A run stopped at the chosen step ends with exactly the selected weights.
+    pathfinder::curriculum_config stop = config;
+    stop.selection = pathfinder::checkpoint_selection::last;
+    stop.total_steps = best.curve[chosen].step;
+    pathfinder::dqn_agent stopped{79, small_config(1)};
+    const auto short_run = train(stop, stopped);
+    CHECK(!short_run.selected.has_value());
+    CHECK(short_run.selected_network.parameters() == 0);
+    CHECK(stopped.network().same_parameters(best.selected_network));
+    // Selection changes nothing else: a `last` run to the end has the same curve and weights.
+    stop.total_steps = config.total_steps;
+    pathfinder::dqn_agent plain{79, small_config(1)};
+    const auto last = train(stop, plain);
+    CHECK(plain.network().same_parameters(agent.network()));
+    REQUIRE(last.curve.size() == best.curve.size());
+    for (std::size_t i = 0; i < last.curve.size(); ++i) {
+        CHECK(last.curve[i].success == best.curve[i].success);
+        CHECK(last.curve[i].mean_excess == best.curve[i].mean_excess);
+    }
+    // Same seed, same selection.
+    pathfinder::dqn_agent again{79, small_config(1)};
+    const auto repeat = train(config, again);
+    CHECK(repeat.selected == best.selected);
+    CHECK(repeat.selected_network.same_parameters(best.selected_network));
 }
