@@ -12,6 +12,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <unistd.h>
@@ -217,6 +218,12 @@ struct train_options {
     std::size_t train_maps{200};
     std::size_t validation_maps{20};
     std::size_t validation_episodes{100};
+    std::size_t target_validation_maps{0};     // 0: validation_maps
+    std::size_t target_validation_episodes{0}; // 0: validation_episodes
+    std::string select{"last"};
+    double select_min_success{pf::checkpoint_rule{}.min_success};
+    std::vector<std::uint64_t> unseen_map_seeds{1000, 2000};
+    std::size_t unseen_maps{50};
     std::uint64_t seed{1};
     double minutes{10.0};
     double cpu_minutes{0.0}; // 0: no CPU-time budget
@@ -252,6 +259,30 @@ struct train_options {
             ->capture_default_str();
         app.add_option("--validation-episodes", validation_episodes,
                        "greedy episodes per validation")
+            ->capture_default_str();
+        app.add_option("--target-validation-maps", target_validation_maps,
+                       "validation maps of the target (last) stage, which --select best ranks "
+                       "(0: --validation-maps)")
+            ->capture_default_str();
+        app.add_option("--target-validation-episodes", target_validation_episodes,
+                       "greedy episodes per validation on the target stage (0: "
+                       "--validation-episodes)")
+            ->capture_default_str();
+        app.add_option("--select", select,
+                       "weights.txt holds: last (the last step's weights) or best (the "
+                       "checkpoint of lowest target-stage validation excess among those of "
+                       "validation success >= --select-min-success, else of highest success, "
+                       "ties to the later; the last go to weights_last.txt)")
+            ->capture_default_str();
+        app.add_option("--select-min-success", select_min_success,
+                       "validation success a checkpoint needs to be ranked on excess (--select "
+                       "best)")
+            ->capture_default_str();
+        app.add_option("--unseen-map-seeds", unseen_map_seeds,
+                       "map seeds of the unseen sets (--unseen-maps maps each) the target "
+                       "validation maps are checked against (counts in train.json)")
+            ->capture_default_str();
+        app.add_option("--unseen-maps", unseen_maps, "maps per unseen set checked")
             ->capture_default_str();
         app.add_option("--seed", seed,
                        "agent seed (network, exploration, minibatches, episode draws)")
@@ -313,6 +344,14 @@ struct train_options {
         if (train_maps < 1) { throw usage_error{"--train-maps: must be at least 1"}; }
         if (validation_maps < 1 || validation_episodes < 1) {
             throw usage_error{"--validation-maps/--validation-episodes: must be at least 1"};
+        }
+        if (target_validation_maps == 0) { target_validation_maps = validation_maps; }
+        if (target_validation_episodes == 0) { target_validation_episodes = validation_episodes; }
+        if (select != "last" && select != "best") {
+            throw usage_error{"--select: expected last or best, got '" + select + "'"};
+        }
+        if (!(select_min_success > 0.0 && select_min_success <= 1.0)) {
+            throw usage_error{"--select-min-success: must be in (0, 1]"};
         }
         if (!(minutes > 0.0) || !std::isfinite(minutes)) {
             throw usage_error{"--minutes: must be positive"};
@@ -412,8 +451,8 @@ std::vector<pf::curriculum_stage> make_stages(const train_options &o, bool curri
                                     pf::derive_seed(o.maps.map_seed, 102)));
     }
     stages.push_back(make_stage(curriculum ? "3" : "target", n, d.lo, d.hi, o.train_maps,
-                                o.validation_maps, o.validation_episodes, o.maps.min_distance,
-                                o.maps.map_seed));
+                                o.target_validation_maps, o.target_validation_episodes,
+                                o.maps.min_distance, o.maps.map_seed));
     return stages;
 }
 
@@ -422,8 +461,42 @@ struct curve_row {
     double seconds{0.0};
 };
 
+/// Target-stage validation maps equal to a map of another set (each pair counted once).
+struct validation_overlap {
+    std::size_t training{0};                                     ///< Any stage's training maps.
+    std::vector<std::pair<std::uint64_t, std::size_t>> unseen{}; ///< (map seed, count).
+};
+
+std::size_t count_equal(const std::vector<pf::grid> &a, const std::vector<pf::grid> &b) {
+    std::size_t n = 0;
+    for (const auto &x : a) {
+        for (const auto &y : b) {
+            n += x == y ? 1 : 0;
+        }
+    }
+    return n;
+}
+
+validation_overlap count_overlaps(const train_options &o,
+                                  const std::vector<pf::curriculum_stage> &stages) {
+    validation_overlap overlap;
+    const auto &validation = stages.back().validation_maps;
+    for (const auto &stage : stages) {
+        overlap.training += count_equal(validation, stage.train_maps);
+    }
+    const density_range d = parse_density(o.maps.density);
+    for (const std::uint64_t seed : o.unseen_map_seeds) {
+        overlap.unseen.emplace_back(
+            seed,
+            count_equal(validation, make_map_set(o.maps.size, d.lo, d.hi, o.unseen_maps, seed)));
+    }
+    return overlap;
+}
+
 struct training_run {
-    std::unique_ptr<pf::dqn_agent> agent;
+    std::unique_ptr<pf::dqn_agent> agent; // with --select best: the selected weights
+    std::unique_ptr<pf::mlp> last;        // with --select best: the last step's weights
+    validation_overlap overlap;
     pf::curriculum_result result;
     std::vector<curve_row> curve;
     std::vector<pf::curriculum_stage> stages;
@@ -444,6 +517,10 @@ training_run train(const train_options &o, bool curriculum) {
     config.promotion_threshold = o.threshold;
     config.environment = env;
     config.seed = pf::derive_seed(o.seed, 7);
+    config.selection =
+        o.select == "best" ? pf::checkpoint_selection::best : pf::checkpoint_selection::last;
+    config.rule.min_success = o.select_min_success;
+    run.overlap = count_overlaps(o, run.stages);
     const bool show = o.progress && isatty(STDERR_FILENO) != 0;
     const auto start = steady::now();
     const std::clock_t cpu_start = std::clock();
@@ -475,16 +552,21 @@ training_run train(const train_options &o, bool curriculum) {
     if (show) { std::fprintf(stderr, "\n"); }
     run.seconds = seconds_since(start);
     run.cpu_seconds = cpu_seconds_since(cpu_start);
+    if (run.result.selected) {
+        run.last = std::make_unique<pf::mlp>(run.agent->network());
+        run.agent->set_network(run.result.selected_network);
+    }
     return run;
 }
 
 std::string curve_csv(const training_run &run) {
-    std::string text = "step,stage,validation_success,training_success,promoted,seconds\n";
+    std::string text = "step,stage,validation_success,training_success,promoted,seconds,"
+                       "validation_mean_excess\n";
     for (const auto &row : run.curve) {
-        text += fmt::format("{},{},{:.4f},{:.4f},{},{:.2f}\n", row.evaluation.step,
+        text += fmt::format("{},{},{:.4f},{:.4f},{},{:.2f},{:.5f}\n", row.evaluation.step,
                             row.evaluation.stage + 1, row.evaluation.success,
                             row.evaluation.training_success, row.evaluation.promoted ? 1 : 0,
-                            row.seconds);
+                            row.seconds, row.evaluation.mean_excess);
     }
     return text;
 }
@@ -501,6 +583,34 @@ json training_json(const train_options &o, const training_run &run, bool curricu
     j["final_stage"] = run.result.final_stage + 1;
     j["promotions"] = run.result.promotions;
     j["final_validation_success"] = run.curve.empty() ? 0.0 : run.curve.back().evaluation.success;
+    json selection;
+    selection["mode"] = o.select;
+    if (o.select == "best") {
+        selection["rule"] =
+            fmt::format("among the target-stage validations, the lowest validation mean excess "
+                        "over the optimum among those with validation success >= {}; if none "
+                        "qualifies, the highest validation success; ties: the later",
+                        o.select_min_success);
+        selection["min_success"] = o.select_min_success;
+    }
+    if (run.result.selected) {
+        const pf::curriculum_evaluation &e = run.result.curve[*run.result.selected];
+        selection["step"] = e.step;
+        selection["stage"] = e.stage + 1;
+        selection["validation_success"] = e.success;
+        selection["validation_mean_excess"] = e.mean_excess;
+    } else if (o.select == "best") {
+        selection["step"] = nullptr; // never validated on the target stage: the last weights
+    }
+    selection["validation_maps"] = run.stages.back().validation_maps.size();
+    selection["validation_episodes"] = run.stages.back().validation.size();
+    j["selection"] = selection;
+    json overlap;
+    overlap["training"] = run.overlap.training;
+    for (const auto &[seed, n] : run.overlap.unseen) {
+        overlap["map_seed_" + std::to_string(seed)] = n;
+    }
+    j["validation_maps_also_in"] = overlap;
     const auto memory = run.agent->memory();
     j["memory_bytes"] = {{"weights", memory.weights},
                          {"optimiser", memory.optimiser},
@@ -509,6 +619,13 @@ json training_json(const train_options &o, const training_run &run, bool curricu
     j["settings"] = {{"size", o.maps.size},
                      {"density", o.maps.density},
                      {"train_maps", o.train_maps},
+                     {"validation_maps", o.validation_maps},
+                     {"validation_episodes", o.validation_episodes},
+                     {"target_validation_maps", o.target_validation_maps},
+                     {"target_validation_episodes", o.target_validation_episodes},
+                     {"eval_period", o.eval_period},
+                     {"select", o.select},
+                     {"select_min_success", o.select_min_success},
                      {"map_seed", o.maps.map_seed},
                      {"seed", o.seed},
                      {"steps", o.steps},
@@ -742,6 +859,7 @@ int run_train(train_options &o) {
     const std::filesystem::path dir{o.out};
     try {
         run.agent->save(dir / "weights.txt");
+        if (run.last) { run.last->save(dir / "weights_last.txt"); }
     } catch (const std::exception &e) { throw usage_error{e.what()}; }
     write_text(dir / "curve.csv", curve_csv(run));
     const json j = training_json(o, run, o.curriculum);
@@ -754,6 +872,12 @@ int run_train(train_options &o) {
     fmt::print("final validation success {:.3f} (stage {} of {})\n",
                j["final_validation_success"].get<double>(), run.result.final_stage + 1,
                run.stages.size());
+    if (run.result.selected) {
+        const pf::curriculum_evaluation &e = run.result.curve[*run.result.selected];
+        fmt::print("selected the checkpoint of step {} (validation success {:.3f}, mean excess "
+                   "{:.2f} %); the last step's weights are in weights_last.txt\n",
+                   e.step, e.success, 100 * e.mean_excess);
+    }
     fmt::print("wrote {}, {}, {}\n", (dir / "weights.txt").string(), (dir / "curve.csv").string(),
                (dir / "train.json").string());
     return 0;

@@ -48,6 +48,7 @@ if(TARGET pathfinder_dqn)
       "same_map_seed|experiment --map-seed 4 --test-map-seed 4|--test-map-seed: must differ from --map-seed"
       "loop_penalty_needs_visits|train --out ${out}2 --loop-penalty 1|--loop-penalty: needs --observation visits"
       "observation|train --out ${out}2 --observation trail|--observation: expected standard or visits, got 'trail'"
+      "select|train --out ${out}2 --select first|--select: expected last or best, got 'first'"
       "n_step|train --out ${out}2 --n-step 0|--n-step: must be in \\[1, 255\\], got 0"
       "n_step_cut|train --out ${out}2 --n-step-cut|--n-step-cut: needs --n-step of at least 2")
     string(REGEX MATCH "^([^|]*)[|]([^|]*)[|](.*)$" _ "${case}")
@@ -59,4 +60,10 @@ if(TARGET pathfinder_dqn)
         -P ${run_expect})
     set_tests_properties("pathfinder_dqn: ${name} exits 2" PROPERTIES LABELS "rl;dqn;program")
   endforeach()
+  # Checkpoint selection: weights.txt is the selected checkpoint, weights_last.txt the last.
+  add_test(NAME "pathfinder_dqn: train select best" COMMAND ${dqn} train --size 8 --density 0.1,0.2
+    --train-maps 5 --map-seed 1 --seed 1 --steps 3000 --eval-period 500 --window 3 --hidden 16 --minutes 5
+    --select best --select-min-success 0.5 --out ${out}s)
+  set_tests_properties("pathfinder_dqn: train select best" PROPERTIES LABELS "rl;dqn;program"
+    PASS_REGULAR_EXPRESSION "selected the checkpoint of step [0-9]+ \\(validation success [0-9.]+, mean excess [0-9.]+ %\\)")
 endif()
