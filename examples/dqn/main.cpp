@@ -249,6 +249,7 @@ struct train_options {
     double loop_penalty{0.0};
     bool plain_dqn{false};
     bool progress{false};
+    bool save_checkpoints{false};
 
     void add(CLI::App &app, bool with_out) {
         maps.add(app);
@@ -303,6 +304,10 @@ struct train_options {
         if (with_out) {
             app.add_option("--out", out, "output directory (weights.txt, curve.csv, train.json)")
                 ->required();
+            app.add_flag("--save-checkpoints", save_checkpoints,
+                         "also write the weights of every target-stage validation to "
+                         "OUT/checkpoints/step_N.txt (for analysis; the writing counts in the "
+                         "time budgets)");
         }
         app.add_flag("--curriculum", curriculum, "train through smaller, sparser stages first");
         app.add_option("--threshold", threshold,
@@ -505,6 +510,8 @@ struct training_run {
     bool out_of_time{false};
 };
 
+void make_directory(const std::string &dir); // below, with the other file helpers
+
 training_run train(const train_options &o, bool curriculum) {
     training_run run;
     run.stages = make_stages(o, curriculum);
@@ -530,6 +537,13 @@ training_run train(const train_options &o, bool curriculum) {
         *run.agent, run.stages, config, [&](const pf::curriculum_evaluation &e) {
             const double t = seconds_since(start);
             run.curve.push_back(curve_row{e, t});
+            if (o.save_checkpoints && e.stage + 1 == run.stages.size()) {
+                const std::filesystem::path dir = std::filesystem::path{o.out} / "checkpoints";
+                make_directory(dir.string());
+                try {
+                    run.agent->save(dir / ("step_" + std::to_string(e.step) + ".txt"));
+                } catch (const std::exception &error) { throw usage_error{error.what()}; }
+            }
             if (show) {
                 std::fprintf(
                     stderr,
