@@ -2537,6 +2537,8 @@ struct curriculum_stage;
 struct curriculum_config;
 struct curriculum_evaluation;
 struct curriculum_result;
+struct checkpoint_rule;
+enum class checkpoint_selection : std::uint8_t;
 
 } // namespace pathfinder
 
@@ -6390,6 +6392,20 @@ template<typename Cell>
     return static_cast<double>(ok) / static_cast<double>(rollouts.size());
 }
 
+/// Mean excess over the optimum of the successful rollouts: the mean of (steps - optimal_steps)
+/// / optimal_steps over those that reached the goal (the BFS optimum, which is A*'s step count
+/// on 4-connected maps); 0 when none succeeded. Rollouts with optimal_steps <= 0 are skipped.
+[[nodiscard]] inline double mean_excess(const std::vector<dqn_rollout> &rollouts) noexcept {
+    std::size_t ok = 0;
+    double sum = 0.0;
+    for (const auto &r : rollouts) {
+        if (!r.success || r.optimal_steps <= 0) { continue; }
+        ++ok;
+        sum += (static_cast<double>(r.steps) - r.optimal_steps) / r.optimal_steps;
+    }
+    return ok == 0 ? 0.0 : sum / static_cast<double>(ok);
+}
+
 } // namespace pathfinder
 
 #endif
@@ -6403,6 +6419,7 @@ template<typename Cell>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -6430,6 +6447,20 @@ struct curriculum_stage {
         validation{}; ///< Fixed greedy validation episodes on validation_maps.
 };
 
+/// Which weights train_curriculum hands back besides the agent's last ones.
+enum class checkpoint_selection : std::uint8_t {
+    last, ///< None: the trained agent is the agent as training ends.
+    best  ///< Also the best validated checkpoint of the last stage, by checkpoint_rule.
+};
+
+/// The model-selection rule over the validations of the last stage (checkpoint_selection::best):
+/// a checkpoint *qualifies* when its validation success is >= min_success; the best is the
+/// qualifying one of lowest validation mean excess over the optimum, and when none qualifies,
+/// the one of highest validation success; ties go to the later checkpoint.
+struct checkpoint_rule {
+    double min_success{0.95}; ///< Success a checkpoint needs to be ranked on excess, in (0, 1].
+};
+
 /// How train_curriculum runs.
 struct curriculum_config {
     std::uint64_t total_steps{100000};      ///< Environment steps over all stages.
@@ -6437,6 +6468,8 @@ struct curriculum_config {
     double promotion_threshold{0.9};        ///< Greedy validation success that promotes, in [0, 1].
     multi_map_config environment{}; ///< Rewards, step cap, window and min distance of every stage.
     std::uint64_t seed{0};          ///< Seed of the episode draws (the trainer's world generator).
+    checkpoint_selection selection{checkpoint_selection::last}; ///< Keep the best checkpoint?
+    checkpoint_rule rule{}; ///< The rule that ranks checkpoints (selection best).
 };
 
 /// One validation during training: the learning curve.
@@ -6444,6 +6477,8 @@ struct curriculum_evaluation {
     std::uint64_t step{0}; ///< Environment steps so far.
     std::size_t stage{0};  ///< Stage being trained.
     double success{0.0};   ///< Greedy success on the stage's validation episodes.
+    /// Mean excess over the BFS optimum of the successful validation episodes (mean_excess).
+    double mean_excess{0.0};
     double training_success{
         0.0};             ///< Success of the training episodes since the previous validation.
     bool promoted{false}; ///< This validation promoted to the next stage.
@@ -6455,7 +6490,37 @@ struct curriculum_result {
     std::vector<std::uint64_t> promotions{};    ///< Step of each promotion (stage i -> i + 1).
     std::size_t final_stage{0};                 ///< Stage trained last.
     std::vector<dqn_episode> episodes{};        ///< Every training episode.
+    /// Selection best: the index in `curve` of the selected checkpoint, empty when training
+    /// never validated on the last stage (then only the last weights exist).
+    std::optional<std::size_t> selected{};
+    /// Selection best: the online weights at the selected checkpoint (empty network otherwise).
+    mlp selected_network{};
 };
+
+/// True when `candidate`, validated after `incumbent` on the same stage, is at least as good
+/// under `rule` (see checkpoint_rule), so it replaces the incumbent: ties go to the later one.
+[[nodiscard]] inline bool at_least_as_good(const curriculum_evaluation &candidate,
+                                           const curriculum_evaluation &incumbent,
+                                           const checkpoint_rule &rule) noexcept {
+    const bool candidate_ok = candidate.success >= rule.min_success;
+    const bool incumbent_ok = incumbent.success >= rule.min_success;
+    if (candidate_ok != incumbent_ok) { return candidate_ok; }
+    if (candidate_ok) { return candidate.mean_excess <= incumbent.mean_excess; }
+    return candidate.success >= incumbent.success;
+}
+
+/// Index of the best validation of `curve` on `stage` under `rule` (the one train_curriculum
+/// keeps when `stage` is the last), empty when none was on `stage`.
+[[nodiscard]] inline std::optional<std::size_t>
+select_checkpoint(const std::vector<curriculum_evaluation> &curve, std::size_t stage,
+                  const checkpoint_rule &rule) noexcept {
+    std::optional<std::size_t> best;
+    for (std::size_t i = 0; i < curve.size(); ++i) {
+        if (curve[i].stage != stage) { continue; }
+        if (!best || at_least_as_good(curve[i], curve[*best], rule)) { best = i; }
+    }
+    return best;
+}
 
 /// Trains `agent` through the stages in order for config.total_steps environment steps: every
 /// config.evaluation_period steps the agent is rolled out greedily on the current stage's
@@ -6463,13 +6528,20 @@ struct curriculum_result {
 /// stage (the last stage trains for the rest of the budget). A run without curriculum is the
 /// same call with the last stage alone and the same total_steps. `progress`, when set, is
 /// called after each validation; returning false stops training there (a wall-clock budget).
-/// Precondition: at least one stage with training maps.
+/// Each validation records greedy success and mean excess over the optimum. With
+/// config.selection best, the online weights of the best validation on the last stage under
+/// config.rule are copied into result.selected_network (allocated once, before training), so
+/// the agent ends with the last weights and the result holds the selected ones; selection
+/// changes nothing else (the same seed trains the same agent either way).
+/// Precondition: at least one stage with training maps; config.rule.min_success in (0, 1].
 inline curriculum_result
 train_curriculum(dqn_agent &agent, const std::vector<curriculum_stage> &stages,
                  const curriculum_config &config,
                  const std::function<bool(const curriculum_evaluation &)> &progress = {}) {
     PATHFINDER_ASSERT(!stages.empty(), "a curriculum needs a stage");
     PATHFINDER_ASSERT(config.evaluation_period >= 1, "the evaluation period must be at least 1");
+    PATHFINDER_ASSERT(config.rule.min_success > 0.0 && config.rule.min_success <= 1.0,
+                      "checkpoint_rule::min_success must be in (0, 1]");
     std::vector<multi_map_environment> train_envs, validation_envs;
     for (const auto &stage : stages) {
         train_envs.emplace_back(stage.train_maps, config.environment);
@@ -6478,6 +6550,9 @@ train_curriculum(dqn_agent &agent, const std::vector<curriculum_stage> &stages,
                                      config.environment);
     }
     curriculum_result result;
+    const bool keep_best = config.selection == checkpoint_selection::best;
+    if (keep_best) { result.selected_network = agent.network(); } // the one allocation
+    const std::size_t last_stage = stages.size() - 1;
     std::size_t stage = 0;
     dqn_trainer trainer{agent, train_envs[0], config.seed};
     std::uint64_t done = 0;
@@ -6498,8 +6573,16 @@ train_curriculum(dqn_agent &agent, const std::vector<curriculum_stage> &stages,
         evaluation.stage = stage;
         evaluation.training_success =
             fresh == 0 ? 0.0 : static_cast<double>(ok) / static_cast<double>(fresh);
-        evaluation.success =
-            success_rate(evaluate_dqn(agent, validation_envs[stage], stages[stage].validation));
+        const std::vector<dqn_rollout> rollouts =
+            evaluate_dqn(agent, validation_envs[stage], stages[stage].validation);
+        evaluation.success = success_rate(rollouts);
+        evaluation.mean_excess = mean_excess(rollouts);
+        if (keep_best && stage == last_stage &&
+            (!result.selected ||
+             at_least_as_good(evaluation, result.curve[*result.selected], config.rule))) {
+            result.selected = result.curve.size();
+            result.selected_network.copy_parameters(agent.network());
+        }
         if (stage + 1 < stages.size() && evaluation.success >= config.promotion_threshold) {
             evaluation.promoted = true;
             ++stage;
