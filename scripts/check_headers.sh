@@ -20,9 +20,11 @@ check_alone() {
     'printf "#include \"%s\"\n#include \"%s\"\n" "$1" "$1" | '"$compiler"' -std=c++17 -fsyntax-only -Wall -Wextra -Wpedantic '"$*"' -isystem /usr/include/eigen3 -x c++ - >/dev/null 2>&1 || echo "$1"' _ {}
 }
 
-# Standard-library-only modules: checked by the engine-flags pass below.
-std_only='^include/pathfinder/(config|core|grid|search|schedule)(/|\.hpp$)'
-mapfile -t public < <(find include/pathfinder -name '*.hpp' | grep -Ev "$std_only" | sort)
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+# The standard-library-only headers are checked by the engine-flags pass below (its list).
+cmake -DCOMPILER=none -DSOURCE_DIR="$PWD" -DLIST_HEADERS="$work/std_only.txt" -P tests/packaging/engine_flags.cmake
+mapfile -t public < <(find include/pathfinder -name '*.hpp' | grep -vxF -f "$work/std_only.txt" | sort)
 mapfile -t study < <(find examples/study/src -name '*.hpp' | sort)
 echo "check_headers: ${#public[@]} public headers with third-party dependencies and ${#study[@]} study-application headers, each alone, with $compiler -fsyntax-only"
 failures=$( { printf '%s\n' "${public[@]}" | check_alone -I. -Iinclude;
@@ -38,8 +40,6 @@ fi
 echo "check_headers: all $(( ${#public[@]} + ${#study[@]} )) compile alone"
 
 # The standard-library-only headers under the engine flags, one at a time, both compilers side by side.
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
 status=0
 pids=()
 for engine_compiler in g++ clang++; do

@@ -1014,12 +1014,7 @@ int run_experiment(experiment_options &o) {
     const auto maps = make_map_set(o.train.maps.size, d.lo, d.hi, o.test_maps, o.test_map_seed);
     const auto train_maps =
         make_map_set(o.train.maps.size, d.lo, d.hi, o.train.train_maps, o.train.maps.map_seed);
-    std::size_t overlap = 0;
-    for (const auto &m : maps) {
-        for (const auto &t : train_maps) {
-            overlap += m == t ? 1 : 0;
-        }
-    }
+    const std::size_t overlap = count_equal(maps, train_maps);
     const std::size_t episodes = o.episodes == 0 ? 4 * o.test_maps : o.episodes;
     const auto tasks = pf::draw_tasks(maps, episodes, o.train.maps.min_distance,
                                       pf::derive_seed(o.test_map_seed, 0xE7A1));

@@ -11,6 +11,8 @@
 # scripts/check_headers.sh; ctest runs the three units above, which see the same warnings).
 #
 #   cmake -DCOMPILER=clang++ -DSOURCE_DIR=<checkout> [-DSINGLE_DIR=<dir>] [-DPER_HEADER=ON [-DWORK_DIR=<dir>]] -P tests/packaging/engine_flags.cmake
+#   cmake -DCOMPILER=none -DSOURCE_DIR=<checkout> -DLIST_HEADERS=<file> -P tests/packaging/engine_flags.cmake
+#     (writes the list of standard-library-only headers into <file> and checks nothing)
 #
 # (WORK_DIR holds the one-line unit of the per-header pass; default: the current directory.)
 #
@@ -26,6 +28,28 @@ if(NOT DEFINED SINGLE_DIR)
   set(SINGLE_DIR "${SOURCE_DIR}/single_include/pathfinder")
 endif()
 
+# The standard-library-only headers: the one list of them (scripts/check_headers.sh reads it).
+set(include "${SOURCE_DIR}/include")
+set(headers "")
+foreach(module IN ITEMS config core grid search schedule)
+  file(GLOB module_headers "${include}/pathfinder/${module}/*.hpp")
+  list(SORT module_headers)
+  list(APPEND headers ${module_headers})
+  if(EXISTS "${include}/pathfinder/${module}.hpp")
+    list(APPEND headers "${include}/pathfinder/${module}.hpp")
+  endif()
+endforeach()
+if(DEFINED LIST_HEADERS)
+  # Only write that list, one path a line relative to SOURCE_DIR, into the file LIST_HEADERS.
+  set(text "")
+  foreach(header IN LISTS headers)
+    file(RELATIVE_PATH shown "${SOURCE_DIR}" "${header}")
+    string(APPEND text "${shown}\n")
+  endforeach()
+  file(WRITE "${LIST_HEADERS}" "${text}")
+  return()
+endif()
+
 set(names "${COMPILER}")
 foreach(version RANGE 20 12 -1)
   list(APPEND names "${COMPILER}-${version}")
@@ -38,16 +62,6 @@ endif()
 
 set(flags -std=c++17 -Wall -Wextra -Wpedantic -Wshadow -Wconversion -fno-exceptions -fno-rtti
   -Werror -fsyntax-only)
-set(include "${SOURCE_DIR}/include")
-set(headers "")
-foreach(module IN ITEMS config core grid search schedule)
-  file(GLOB module_headers "${include}/pathfinder/${module}/*.hpp")
-  list(SORT module_headers)
-  list(APPEND headers ${module_headers})
-  if(EXISTS "${include}/pathfinder/${module}.hpp")
-    list(APPEND headers "${include}/pathfinder/${module}.hpp")
-  endif()
-endforeach()
 
 set(failures "")
 set(checked 0)
