@@ -16,7 +16,7 @@
 namespace pathfinder::experiment {
 
 std::vector<quality_row> solution_quality(const study_data &d, const std::vector<const run_spec *> &runs) {
-    constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+    constexpr double undefined = std::numeric_limits<double>::quiet_NaN();
     const study_settings &s = d.settings;
     std::vector<quality_row> rows;
     for (std::size_t k = 0; k < s.reward_models.size(); ++k) {
@@ -55,7 +55,7 @@ std::vector<quality_row> solution_quality(const study_data &d, const std::vector
                 nonempty.push_back(std::move(c));
             }
             q.excess_maps = nonempty.size();
-            q.excess = q.excess_low = q.excess_high = nan;
+            q.excess = q.excess_low = q.excess_high = undefined;
             if (!nonempty.empty()) {
                 stats::cluster_bootstrap_options options;
                 options.seed = derive_seed(derive_seed(s.root_seed, 0xb007u), rows.size());
