@@ -7,6 +7,9 @@ include(Catch)
 add_library(pathfinder_catch_main OBJECT support/catch_main.cpp)
 target_compile_options(pathfinder_catch_main PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-O0 -g0>)
 target_link_libraries(pathfinder_catch_main PUBLIC Catch2::Catch2)
+# The tests' C++17 too: Catch2 v2 defines its std::string_view printer only under C++17, and
+# clang++ 14 defaults to C++14 (g++ 12 to C++17).
+target_compile_features(pathfinder_catch_main PUBLIC cxx_std_17)
 target_include_directories(pathfinder_catch_main PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/support")
 
 # Every test program (not the example programs some tests run): what the sanitize preset builds.
@@ -33,11 +36,18 @@ function(pathfinder_add_test name)
     # elsewhere (tests/self_contained, one unit a module; scripts/check_headers.sh in CI).
     set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 16)
   endif()
+  # ctest starts the tests of a RUNS_LONG program first (a higher COST), so a fresh run, which
+  # has no timings of earlier runs yet, does not end on one long test with a core idle.
+  set(cost 0)
+  if(arg_RUNS_LONG)
+    set(cost 10)
+  endif()
   catch_discover_tests(${name}
     TEST_PREFIX "${name}: "
     EXTRA_ARGS --order rand --rng-seed 20261212
     PROPERTIES LABELS "${arg_LABELS}"
-               ENVIRONMENT "PATHFINDER_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+               ENVIRONMENT "PATHFINDER_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+               COST ${cost})
 endfunction()
 
 pathfinder_add_subdirectories()
