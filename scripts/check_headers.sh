@@ -1,18 +1,20 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
-# CI's per-header checks, one unit a header, -fsyntax-only:
+# CI's per-header checks, one unit a header, -fsyntax-only, with clang++ (the test build is g++'s,
+# so each compiler sees every header; both use libstdc++, so what a header forgets to include
+# fails under either):
 #   1. every standard-library-only header (config, core, grid, search, schedule) compiles alone,
 #      included twice for its guard, without a warning under an engine's flags (-Wconversion
-#      -fno-exceptions -fno-rtti ...), with g++ and clang++ (tests/packaging/engine_flags.cmake
-#      -DPER_HEADER=ON; ctest checks the same headers together);
+#      -fno-exceptions -fno-rtti ...) (tests/packaging/engine_flags.cmake -DPER_HEADER=ON; ctest
+#      checks the same headers together, with g++ and clang++);
 #   2. every other public header (include/pathfinder) and every header of the study application
-#      (examples/study/src) compiles alone, included twice, with g++ -Wall -Wextra -Wpedantic.
+#      (examples/study/src) compiles alone, included twice, with -Wall -Wextra -Wpedantic.
 # The test build checks one unit a module instead (tests/self_contained).
-# Usage: scripts/check_headers.sh   ($JOBS units at a time, default 2; $CXX, default g++)
+# Usage: scripts/check_headers.sh   ($JOBS units at a time, default 2; $CXX, default clang++)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=${JOBS:-2}
-compiler=${CXX:-g++}
+compiler=${CXX:-clang++}
 
 # Compiles each header named on stdin alone with the given include directories; prints failures.
 check_alone() {
@@ -26,6 +28,9 @@ trap 'rm -rf "$work"' EXIT
 cmake -DCOMPILER=none -DSOURCE_DIR="$PWD" -DLIST_HEADERS="$work/std_only.txt" -P tests/packaging/engine_flags.cmake
 mapfile -t public < <(find include/pathfinder -name '*.hpp' | grep -vxF -f "$work/std_only.txt" | sort)
 mapfile -t study < <(find examples/study/src -name '*.hpp' | sort)
+# The standard-library-only headers under the engine flags, one at a time, beside the rest.
+cmake -DCOMPILER="$compiler" -DSOURCE_DIR="$PWD" -DPER_HEADER=ON -DWORK_DIR="$work" -P tests/packaging/engine_flags.cmake &
+engine_pass=$!
 echo "check_headers: ${#public[@]} public headers with third-party dependencies and ${#study[@]} study-application headers, each alone, with $compiler -fsyntax-only"
 failures=$( { printf '%s\n' "${public[@]}" | check_alone -I. -Iinclude;
               printf '%s\n' "${study[@]}" | check_alone -I. -Iinclude -Iexamples/study/src; } )
@@ -33,18 +38,11 @@ if [ -n "$failures" ]; then
   echo "check_headers: these do not compile alone:"; echo "$failures"
   for header in $failures; do
     printf '#include "%s"\n' "$header" | "$compiler" -std=c++17 -fsyntax-only -I. -Iinclude -Iexamples/study/src \
-      -isystem /usr/include/eigen3 -x c++ - 2>&1 | head -20
+      -isystem /usr/include/eigen3 -x c++ - 2>&1 | head -20 || true
   done
+  wait "$engine_pass" || true
   exit 1
 fi
 echo "check_headers: all $(( ${#public[@]} + ${#study[@]} )) compile alone"
+wait "$engine_pass"
 
-# The standard-library-only headers under the engine flags, one at a time, both compilers side by side.
-status=0
-pids=()
-for engine_compiler in g++ clang++; do
-  cmake -DCOMPILER="$engine_compiler" -DSOURCE_DIR="$PWD" -DPER_HEADER=ON -DWORK_DIR="$work" -P tests/packaging/engine_flags.cmake &
-  pids+=($!)
-done
-for pid in "${pids[@]}"; do wait "$pid" || status=1; done
-exit "$status"

@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
-# Builds the libFuzzer program of the text readers, fuzz_all, which holds every target (the
-# `fuzz` preset: clang++, libFuzzer, ASan and UBSan; Debian packages clang and
-# libfuzzer-14-dev), and runs each target ($PATHFINDER_FUZZ_TARGET) for SECONDS seconds
-# (default 60, or $FUZZ_SECONDS) from its seed corpus in tests/fuzz/corpus/<target>/. New
-# inputs go to build/fuzz/corpus/<target>/ (the source tree is never written), crashes to
-# build/fuzz/artifacts/; $FUZZ_JOBS sets the build jobs. The random seed is fixed ($FUZZ_SEED,
+# Builds the libFuzzer program of the text readers, fuzz_all, which holds every target (build
+# preset `fuzz` in the `sanitize` tree, build/sanitize: clang++, libFuzzer, ASan and UBSan;
+# Debian packages clang and libfuzzer-14-dev; after the sanitize workflow only fuzz_all's entry
+# and the study-file reader are left to compile), and runs each target ($PATHFINDER_FUZZ_TARGET)
+# for SECONDS seconds (default 60, or $FUZZ_SECONDS) from its seed corpus in
+# tests/fuzz/corpus/<target>/. New inputs go to build/fuzz/corpus/<target>/ (the source tree is
+# never written), crashes to build/fuzz/artifacts/; $FUZZ_JOBS sets the build jobs. The random seed is fixed ($FUZZ_SEED,
 # default 1), so a CI run explores the same inputs as a local run of the same length. Prints the executions of each target;
 # exits 1 when any target fails.
 #
@@ -20,13 +21,17 @@ if ! [[ "$seconds" =~ ^[0-9]+$ ]] || [[ "$seconds" -lt 1 ]]; then
   exit 2
 fi
 
-configure=(--preset fuzz)
-if command -v ccache >/dev/null 2>&1; then configure+=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache); fi
-cmake "${configure[@]}" >/dev/null
+# Configures the sanitize tree only when it is not there yet (after CI's sanitize workflow it is,
+# and reconfiguring with other settings would rebuild it).
+if [[ ! -f build/sanitize/CMakeCache.txt ]]; then
+  configure=(--preset sanitize)
+  if command -v ccache >/dev/null 2>&1; then configure+=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache); fi
+  cmake "${configure[@]}" >/dev/null
+fi
 cmake --build --preset fuzz ${FUZZ_JOBS:+-j "$FUZZ_JOBS"}
 
 build=build/fuzz
-bin_dir="$build/tests/fuzz"
+bin_dir=build/sanitize/tests/fuzz
 if [[ $# -gt 0 ]]; then
   targets=("$@")
 else

@@ -3,9 +3,9 @@
 # program, twice:
 #  - always, as fuzz_replay (replay_main.cpp): an ordinary ctest test per target replays its
 #    seed corpus (corpus/<target>/), under whatever compiler builds the tests;
-#  - with -DPATHFINDER_FUZZ=ON (the `fuzz` preset, clang only), as the libFuzzer program fuzz_all
-#    under ASan and UBSan, fuzzing the target named by $PATHFINDER_FUZZ_TARGET; scripts/fuzz.sh
-#    builds it and runs each target.
+#  - with -DPATHFINDER_FUZZ=ON (the `sanitize` preset: clang, ASan and UBSan), as the libFuzzer
+#    program fuzz_all, fuzzing the target named by $PATHFINDER_FUZZ_TARGET; scripts/fuzz.sh
+#    builds it (build preset `fuzz`) and runs each target.
 option(PATHFINDER_FUZZ "Build the libFuzzer targets (clang: -fsanitize=fuzzer,address,undefined)" OFF)
 
 set(pathfinder_fuzz_targets ascii_map movingai_map scenario map_file read_numbers q_table)
@@ -19,38 +19,51 @@ else()
   message(STATUS "pathfinder: the study-file fuzz target is not built (needs toml++, nlohmann/json and Eigen)")
 endif()
 
-# Extra sources and libraries of a target.
-function(pathfinder_fuzz_extras executable target)
-  target_compile_definitions(${executable} PRIVATE PATHFINDER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  if(target STREQUAL "study_file")
-    set(reader "${PROJECT_SOURCE_DIR}/examples/study/src/study_file.cpp")
-    target_sources(${executable} PRIVATE "${reader}")
-    set_source_files_properties("${reader}" PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
-    target_include_directories(${executable} PRIVATE "${PROJECT_SOURCE_DIR}/examples/study/src")
-    target_link_libraries(${executable} PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
-  endif()
-endfunction()
-
-# One program holds every target (each registers itself by name: fuzz_registry.hpp), so a build
-# compiles the targets' shared headers once.
+# The targets' bodies, compiled once into an object library that both programs link:
+#  - fuzz_replay (replay_main.cpp) in every test build;
+#  - with PATHFINDER_FUZZ, fuzz_all (libfuzzer_entry.cpp), linked with -fsanitize=fuzzer. The
+#    bodies then carry libFuzzer's coverage instrumentation (-fsanitize=fuzzer-no-link), which
+#    fuzz_replay's link resolves through the sanitizer runtime, so one compile serves both.
 set(pathfinder_fuzz_sources "")
 foreach(target IN LISTS pathfinder_fuzz_targets)
   list(APPEND pathfinder_fuzz_sources ${target}.cpp)
 endforeach()
-add_executable(fuzz_replay replay_main.cpp ${pathfinder_fuzz_sources})
-target_link_libraries(fuzz_replay PRIVATE pathfinder::pathfinder pathfinder_dev_flags)
+add_library(pathfinder_fuzz_bodies OBJECT ${pathfinder_fuzz_sources})
+target_link_libraries(pathfinder_fuzz_bodies PUBLIC pathfinder::pathfinder pathfinder_dev_flags)
+target_compile_definitions(pathfinder_fuzz_bodies PRIVATE PATHFINDER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+if(PATHFINDER_UNITY_TESTS OR PATHFINDER_FUZZ)
+  set_target_properties(pathfinder_fuzz_bodies PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 16)
+endif()
+if("study_file" IN_LIST pathfinder_fuzz_targets)
+  # The study-file body needs the reader's headers; its code is linked below, per program.
+  target_include_directories(pathfinder_fuzz_bodies PRIVATE "${PROJECT_SOURCE_DIR}/examples/study/src")
+  target_link_libraries(pathfinder_fuzz_bodies PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
+endif()
+if(PATHFINDER_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "PATHFINDER_FUZZ needs clang (libFuzzer); this is ${CMAKE_CXX_COMPILER_ID}")
+  endif()
+  if(NOT PATHFINDER_SANITIZE)
+    message(FATAL_ERROR "PATHFINDER_FUZZ needs PATHFINDER_SANITIZE (the fuzzer runs under ASan and UBSan)")
+  endif()
+  # Optimised even where the test programs are not: the fuzzer's speed is its reach.
+  target_compile_options(pathfinder_fuzz_bodies PRIVATE -fsanitize=fuzzer-no-link)
+else()
+  pathfinder_quick_test_build(pathfinder_fuzz_bodies)
+endif()
+
+add_executable(fuzz_replay replay_main.cpp)
+target_link_libraries(fuzz_replay PRIVATE pathfinder_fuzz_bodies)
 pathfinder_quick_test_build(fuzz_replay)
 add_dependencies(pathfinder_unit_tests fuzz_replay)
-if(PATHFINDER_UNITY_TESTS)
-  set_target_properties(fuzz_replay PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 16)
-endif()
 if("study_file" IN_LIST pathfinder_fuzz_targets)
   if(TARGET pathfinder_study_app)
     # The tests' build has the study application already: link its reader, do not recompile it.
-    target_compile_definitions(fuzz_replay PRIVATE PATHFINDER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     target_link_libraries(fuzz_replay PRIVATE pathfinder_study_app)
   else()
-    pathfinder_fuzz_extras(fuzz_replay study_file)
+    target_sources(fuzz_replay PRIVATE "${PROJECT_SOURCE_DIR}/examples/study/src/study_file.cpp")
+    target_include_directories(fuzz_replay PRIVATE "${PROJECT_SOURCE_DIR}/examples/study/src")
+    target_link_libraries(fuzz_replay PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
   endif()
 endif()
 foreach(target IN LISTS pathfinder_fuzz_targets)
@@ -61,18 +74,18 @@ foreach(target IN LISTS pathfinder_fuzz_targets)
 endforeach()
 
 if(PATHFINDER_FUZZ)
-  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
-    message(FATAL_ERROR "PATHFINDER_FUZZ needs clang (libFuzzer); this is ${CMAKE_CXX_COMPILER_ID}")
-  endif()
-  add_executable(fuzz_all libfuzzer_entry.cpp ${pathfinder_fuzz_sources})
-  target_link_libraries(fuzz_all PRIVATE pathfinder::pathfinder pathfinder_dev_flags)
+  add_executable(fuzz_all libfuzzer_entry.cpp)
+  target_link_libraries(fuzz_all PRIVATE pathfinder_fuzz_bodies)
   if("study_file" IN_LIST pathfinder_fuzz_targets)
-    pathfinder_fuzz_extras(fuzz_all study_file)
+    # The reader compiled again with coverage instrumentation (the study application's copy has
+    # none, so libFuzzer would be blind inside it).
+    set(reader "${PROJECT_SOURCE_DIR}/examples/study/src/study_file.cpp")
+    target_sources(fuzz_all PRIVATE "${reader}")
+    target_include_directories(fuzz_all PRIVATE "${PROJECT_SOURCE_DIR}/examples/study/src")
+    target_link_libraries(fuzz_all PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
+    set_source_files_properties("${reader}" TARGET_DIRECTORY fuzz_all PROPERTIES COMPILE_OPTIONS -fsanitize=fuzzer-no-link)
   endif()
-  set_target_properties(fuzz_all PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 16)
-  target_compile_options(fuzz_all PRIVATE -fsanitize=fuzzer,address,undefined
-    -fno-sanitize-recover=all -fno-omit-frame-pointer)
-  target_link_options(fuzz_all PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_options(fuzz_all PRIVATE -fsanitize=fuzzer)
   add_custom_target(pathfinder_fuzz DEPENDS fuzz_all)
   # Names of the targets, one a line, for scripts/fuzz.sh.
   string(REPLACE ";" "\n" pathfinder_fuzz_target_lines "${pathfinder_fuzz_targets}")
