@@ -17,6 +17,10 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
       # GCC's -Wmaybe-uninitialized gives false positives inside libstdc++ (std::regex,
       # std::function) once ASan instruments the code; GCC's manual warns of this.
       target_compile_options(pathfinder_dev_flags INTERFACE -Wno-maybe-uninitialized)
+    else()
+      # UBSan checks pathfinder's functions, not the third-party headers' (ubsan_ignore.txt).
+      target_compile_options(pathfinder_dev_flags INTERFACE
+        "-fsanitize-ignorelist=${CMAKE_CURRENT_LIST_DIR}/ubsan_ignore.txt")
     endif()
   endif()
   if(NOT PATHFINDER_HOT_INLINE)

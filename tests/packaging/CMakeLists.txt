@@ -38,7 +38,7 @@ foreach(compiler IN ITEMS g++ clang++)
     COMMAND ${CMAKE_COMMAND} -DCOMPILER=${compiler} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DSINGLE_DIR=${fresh_dir}
       -P ${CMAKE_CURRENT_SOURCE_DIR}/engine_flags.cmake)
   set_tests_properties("engine flags: ${compiler}" PROPERTIES FIXTURES_REQUIRED single_fresh LABELS packaging
-    SKIP_REGULAR_EXPRESSION "SKIPPED:")
+    SKIP_REGULAR_EXPRESSION "SKIPPED:" COST 10)
 endforeach()
 
 # That every header compiles on its own is checked one unit a module in the test build
@@ -49,17 +49,18 @@ endforeach()
 set(consumer_dir "${PROJECT_SOURCE_DIR}/tests/consumers")
 set(prefix "${CMAKE_CURRENT_BINARY_DIR}/install-prefix")
 add_test(NAME "consumer: install" COMMAND ${CMAKE_COMMAND} --install ${PROJECT_BINARY_DIR} --prefix ${prefix})
-set_tests_properties("consumer: install" PROPERTIES FIXTURES_SETUP installed LABELS "packaging;consumer")
+set_tests_properties("consumer: install" PROPERTIES FIXTURES_SETUP installed LABELS "packaging;consumer" COST 30)
 add_test(NAME "consumer: find_package"
   COMMAND ${CMAKE_CTEST_COMMAND} --build-and-test ${consumer_dir}/find_package ${CMAKE_CURRENT_BINARY_DIR}/find_package
     --build-generator ${CMAKE_GENERATOR} --build-options -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG=-O0
     --test-command consumer)
-set_tests_properties("consumer: find_package" PROPERTIES FIXTURES_REQUIRED installed LABELS "packaging;consumer")
+# COST: the longest tests start first in a fresh ctest run (no timings of earlier runs yet).
+set_tests_properties("consumer: find_package" PROPERTIES FIXTURES_REQUIRED installed LABELS "packaging;consumer" COST 30)
 add_test(NAME "consumer: add_subdirectory"
   COMMAND ${CMAKE_CTEST_COMMAND} --build-and-test ${consumer_dir}/add_subdirectory ${CMAKE_CURRENT_BINARY_DIR}/add_subdirectory
     --build-generator ${CMAKE_GENERATOR} --build-options -DPATHFINDER_SOURCE_DIR=${PROJECT_SOURCE_DIR} -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG=-O0
     --test-command consumer)
-set_tests_properties("consumer: add_subdirectory" PROPERTIES LABELS "packaging;consumer")
+set_tests_properties("consumer: add_subdirectory" PROPERTIES LABELS "packaging;consumer" COST 30)
 add_test(NAME "consumer: single header"
   COMMAND ${CMAKE_CTEST_COMMAND} --build-and-test ${consumer_dir}/single_header ${CMAKE_CURRENT_BINARY_DIR}/single_header
     --build-generator ${CMAKE_GENERATOR} --build-options -DPATHFINDER_SINGLE_INCLUDE_DIR=${single_dir} -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG=-O0

@@ -3,7 +3,8 @@
 // and JPS+, and every fifth problem by Dijkstra (A* with the zero heuristic: the same search
 // loop, which expands most of the map on every long problem, so all of them cost 46 s of the
 // test run for no path the other three do not already check); one test case per algorithm,
-// so ctest times them apart.
+// so ctest times them apart. $PATHFINDER_MOVINGAI_STRIDE thins every case further (the sanitize
+// preset's 10).
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -42,6 +43,7 @@ void solve_every_scenario(algorithm which, std::size_t stride = 1) {
         WARN("SKIPPED: MovingAI sample not found (set PATHFINDER_MOVINGAI_DIR); no scenario checked");
         return;
     }
+    stride *= test::movingai_stride();
     const auto files = scenario_files(dir);
     REQUIRE_FALSE(files.empty());
     std::size_t solved = 0;

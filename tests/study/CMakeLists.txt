@@ -25,7 +25,8 @@ function(pathfinder_study_cli_tests)
     add_test(NAME "pathfinder_study: ${check}"
       COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:pathfinder_study> -DCHECK=${check}
         "-DWORK=${work}/${check}" "-DDATA=${dir}/data" -P "${dir}/check_study.cmake")
-    set_tests_properties("pathfinder_study: ${check}" PROPERTIES LABELS "study;program")
+    # COST: these run whole studies, so a fresh ctest run starts them early.
+    set_tests_properties("pathfinder_study: ${check}" PROPERTIES LABELS "study;program" COST 20)
   endforeach()
 
   # Two SIGINTs 50 ms apart, then --resume: the same files as an uninterrupted study (#13).

@@ -4,6 +4,7 @@
 #ifndef PATHFINDER_TESTS_SUPPORT_TEST_PATHS_HPP
 #define PATHFINDER_TESTS_SUPPORT_TEST_PATHS_HPP
 
+#include <cstddef>
 #include <cstdlib>
 #include <filesystem>
 #include <string>
@@ -29,6 +30,23 @@ inline std::filesystem::path movingai_dir() {
     }
     const std::filesystem::path dir = PATHFINDER_MOVINGAI_DIR_DEFAULT;
     return std::filesystem::is_directory(dir, ec) ? dir : std::filesystem::path{};
+}
+
+/// Every how many problems of a MovingAI scenario the ground-truth tests solve on top of their
+/// own stride: $PATHFINDER_MOVINGAI_STRIDE (a positive integer), else 1. The sanitize preset sets
+/// 10: under ASan + UBSan the searches run about 5x slower, and every map is still loaded and
+/// searched; the test preset solves every problem.
+inline std::size_t movingai_stride() {
+    const char *env = std::getenv("PATHFINDER_MOVINGAI_STRIDE");
+    if (env == nullptr || *env == 0) { return 1; }
+    char *end = nullptr;
+    const unsigned long long value = std::strtoull(env, &end, 10);
+    if (*env < '0' || *env > '9' || *end != 0 || value == 0 || value > 1000000) {
+        FAIL("PATHFINDER_MOVINGAI_STRIDE=" << env << " is not a positive integer (at most 1000000)");
+    }
+    WARN("PATHFINDER_MOVINGAI_STRIDE=" << value << ": solving every " << value
+                                        << "th of the problems this test would solve");
+    return static_cast<std::size_t>(value);
 }
 
 } // namespace pathfinder::test
