@@ -26,12 +26,17 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 # The standard-library-only headers are checked by the engine-flags pass below (its list).
 cmake -DCOMPILER=none -DSOURCE_DIR="$PWD" -DLIST_HEADERS="$work/std_only.txt" -P tests/packaging/engine_flags.cmake
-mapfile -t public < <(find include/pathfinder -name '*.hpp' | grep -vxF -f "$work/std_only.txt" | sort)
-mapfile -t study < <(find examples/study/src -name '*.hpp' | sort)
+# A header of #include lines alone (an umbrella such as pathfinder.hpp) is self-contained when
+# each header it includes is, so it is not compiled again (tests/self_contained includes every
+# umbrella in the test build). Comment and blank lines do not count as content.
+has_content() { [ -n "$(sed -e 's://.*$::' "$1" | grep -v -e '^[[:space:]]*#' -e '^[[:space:]]*$')" ]; }
+with_content() { while read -r header; do if has_content "$header"; then echo "$header"; fi; done; }
+mapfile -t public < <(find include/pathfinder -name '*.hpp' | grep -vxF -f "$work/std_only.txt" | with_content | sort)
+mapfile -t study < <(find examples/study/src -name '*.hpp' | with_content | sort)
 # The standard-library-only headers under the engine flags, one at a time, beside the rest.
 cmake -DCOMPILER="$compiler" -DSOURCE_DIR="$PWD" -DPER_HEADER=ON -DWORK_DIR="$work" -P tests/packaging/engine_flags.cmake &
 engine_pass=$!
-echo "check_headers: ${#public[@]} public headers with third-party dependencies and ${#study[@]} study-application headers, each alone, with $compiler -fsyntax-only"
+echo "check_headers: ${#public[@]} public headers with third-party dependencies and ${#study[@]} study-application headers (umbrellas of includes alone skipped), each alone, with $compiler -fsyntax-only"
 failures=$( { printf '%s\n' "${public[@]}" | check_alone -I. -Iinclude;
               printf '%s\n' "${study[@]}" | check_alone -I. -Iinclude -Iexamples/study/src; } )
 if [ -n "$failures" ]; then
