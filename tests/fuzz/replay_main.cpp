@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Replays a corpus through a fuzz target without libFuzzer, so the targets run as ordinary
-// tests under any compiler. One program holds every target (built with PATHFINDER_FUZZ_REPLAY):
+// tests under any compiler. One program holds every target (each registers itself by name:
+// fuzz_registry.hpp):
 //   fuzz_replay TARGET FILE_OR_DIR...
 // feeds each file, or each file of a directory (recursively, in sorted order), to TARGET.
 #include <algorithm>
