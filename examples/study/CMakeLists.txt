@@ -17,12 +17,13 @@ if(PATHFINDER_UNITY_TESTS)
   set_target_properties(pathfinder_study_app PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 10)
 endif()
 # The study application keeps the build type's optimisation, since the program's tests run whole
-# studies; a build that runs only the unit tests may lower it (the sanitize preset: -O0, which
-# compiles the library in 36 s of CPU instead of 87 s, and test_study runs as fast).
-set(PATHFINDER_STUDY_APP_FLAGS "" CACHE STRING
-  "Compile flags appended for the study application library (the sanitize preset: -O0)")
-separate_arguments(pathfinder_study_app_flags NATIVE_COMMAND "${PATHFINDER_STUDY_APP_FLAGS}")
-target_compile_options(pathfinder_study_app PRIVATE ${pathfinder_study_app_flags})
+# studies; a build that runs only the unit tests may give it PATHFINDER_QUICK_TEST_FLAGS too (the
+# sanitize preset: -O0 compiles the library in 36 s of CPU instead of 87 s, and test_study runs
+# as fast).
+option(PATHFINDER_QUICK_STUDY_APP "Compile the study application with PATHFINDER_QUICK_TEST_FLAGS" OFF)
+if(PATHFINDER_QUICK_STUDY_APP)
+  pathfinder_quick_test_build(pathfinder_study_app)
+endif()
 
 # pathfinder_study: the paper's whole experiment in one command (see docs/study.md).
 pathfinder_add_program(pathfinder_study SOURCES main.cpp LIBRARIES pathfinder_study_app)

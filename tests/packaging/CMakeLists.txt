@@ -48,13 +48,13 @@ endforeach()
 # query checks that the package works; -O3 only made each build 60 % longer).
 set(consumer_dir "${PROJECT_SOURCE_DIR}/tests/consumers")
 set(prefix "${CMAKE_CURRENT_BINARY_DIR}/install-prefix")
+# COST: the longest tests start first in a fresh ctest run (no timings of earlier runs yet).
 add_test(NAME "consumer: install" COMMAND ${CMAKE_COMMAND} --install ${PROJECT_BINARY_DIR} --prefix ${prefix})
 set_tests_properties("consumer: install" PROPERTIES FIXTURES_SETUP installed LABELS "packaging;consumer" COST 30)
 add_test(NAME "consumer: find_package"
   COMMAND ${CMAKE_CTEST_COMMAND} --build-and-test ${consumer_dir}/find_package ${CMAKE_CURRENT_BINARY_DIR}/find_package
     --build-generator ${CMAKE_GENERATOR} --build-options -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG=-O0
     --test-command consumer)
-# COST: the longest tests start first in a fresh ctest run (no timings of earlier runs yet).
 set_tests_properties("consumer: find_package" PROPERTIES FIXTURES_REQUIRED installed LABELS "packaging;consumer" COST 30)
 add_test(NAME "consumer: add_subdirectory"
   COMMAND ${CMAKE_CTEST_COMMAND} --build-and-test ${consumer_dir}/add_subdirectory ${CMAKE_CURRENT_BINARY_DIR}/add_subdirectory

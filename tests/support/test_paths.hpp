@@ -5,11 +5,14 @@
 #define PATHFINDER_TESTS_SUPPORT_TEST_PATHS_HPP
 
 #include <cstddef>
+#include <cstdint>
 #include <cstdlib>
 #include <filesystem>
+#include <optional>
 #include <string>
 
 #include "catch.hpp"
+#include "pathfinder/grid/text_reader.hpp"
 
 namespace pathfinder::test {
 
@@ -39,14 +42,13 @@ inline std::filesystem::path movingai_dir() {
 inline std::size_t movingai_stride() {
     const char *env = std::getenv("PATHFINDER_MOVINGAI_STRIDE");
     if (env == nullptr || *env == 0) { return 1; }
-    char *end = nullptr;
-    const unsigned long long value = std::strtoull(env, &end, 10);
-    if (*env < '0' || *env > '9' || *end != 0 || value == 0 || value > 1000000) {
+    const std::optional<std::int64_t> value = detail::parse_integer(env);
+    if (!value || *value < 1 || *value > 1000000) {
         FAIL("PATHFINDER_MOVINGAI_STRIDE=" << env << " is not a positive integer (at most 1000000)");
     }
-    WARN("PATHFINDER_MOVINGAI_STRIDE=" << value << ": solving every " << value
+    WARN("PATHFINDER_MOVINGAI_STRIDE=" << *value << ": solving every " << *value
                                         << "th of the problems this test would solve");
-    return static_cast<std::size_t>(value);
+    return static_cast<std::size_t>(*value);
 }
 
 } // namespace pathfinder::test
