@@ -133,6 +133,7 @@ struct map_options {
     double step_reward{pf::multi_map_config{}.rewards.step};
     double bump_penalty{pf::multi_map_config{}.rewards.bump_extra};
     double shaping{0.1};
+    std::string shaping_potential{"manhattan"};
     double gamma{0.99}; // set from the agent's --gamma, for the shaping term
 
     void add(CLI::App &app) {
@@ -155,7 +156,12 @@ struct map_options {
             ->capture_default_str();
         app.add_option(
                "--shaping", shaping,
-               "potential-based shaping weight on the Manhattan distance to the goal (0: off)")
+               "potential-based shaping weight on the distance to the goal (0: off)")
+            ->capture_default_str();
+        app.add_option("--shaping-potential", shaping_potential,
+                       "the shaping's distance: manhattan (ignores walls) or bfs (steps round the "
+                       "walls; known to the environment while training, never observed by the "
+                       "agent)")
             ->capture_default_str();
     }
     void check() {
@@ -168,6 +174,10 @@ struct map_options {
         if (max_steps == 0) { max_steps = 10u * static_cast<std::uint32_t>(size); }
         if (!(shaping >= 0.0 && shaping <= 100.0)) {
             throw usage_error{"--shaping: must be in [0, 100]"};
+        }
+        if (shaping_potential != "manhattan" && shaping_potential != "bfs") {
+            throw usage_error{"--shaping-potential: expected manhattan or bfs, got '" +
+                              shaping_potential + "'"};
         }
         for (const double r : {goal_reward, step_reward, bump_penalty, step_reward + bump_penalty}) {
             if (!std::isfinite(r) || std::abs(r) > pf::max_reward_magnitude) {
@@ -190,6 +200,8 @@ struct map_options {
         config.rewards.bump_extra = bump_penalty;
         config.shaping = shaping;
         config.shaping_gamma = gamma;
+        config.potential = shaping_potential == "bfs" ? pf::shaping_potential::distance
+                                                      : pf::shaping_potential::manhattan;
         return config;
     }
 };
@@ -665,7 +677,8 @@ json training_json(const train_options &o, const training_run &run, bool curricu
                      {"goal_reward", o.maps.goal_reward},
                      {"step_reward", o.maps.step_reward},
                      {"bump_reward", o.maps.step_reward + o.maps.bump_penalty},
-                     {"shaping", o.maps.shaping}};
+                     {"shaping", o.maps.shaping},
+                     {"shaping_potential", o.maps.shaping_potential}};
     return j;
 }
 

@@ -29,6 +29,15 @@ struct episode_task {
         0}; ///< BFS distance from start to goal (the optimal episode length).
 };
 
+/// The potential of multi_map_config's shaping term: what "distance to the goal" means.
+enum class shaping_potential : std::uint8_t {
+    manhattan, ///< |s - goal|_1, which ignores walls (no map knowledge).
+    /// BFS steps to the goal on the episode's map (walls included), computed once per episode.
+    /// Privileged information for training only: the agent never observes it, so a policy
+    /// trained with it still acts from its observation alone.
+    distance,
+};
+
 /// Settings of a multi_map_environment.
 struct multi_map_config {
     /// Rewards: hazards always terminate here. The defaults are for the DQN: goal +1, step
@@ -41,11 +50,13 @@ struct multi_map_config {
     /// plane (4 k^2 + 4; see build_visit_plane).
     observation_layout layout{observation_layout::standard};
     /// Potential-based shaping (Ng, Harada and Russell 1999) with the potential
-    /// phi(s) = -shaping * |s - goal|_1: every move adds shaping_gamma * phi(s') - phi(s) to its
-    /// reward (about +shaping towards the goal, -shaping away from it). With shaping_gamma equal
-    /// to the agent's discount the optimal policies are unchanged. 0 switches it off.
+    /// phi(s) = -shaping * d(s, goal), d as `potential` says: every move adds
+    /// shaping_gamma * phi(s') - phi(s) to its reward (about +shaping towards the goal, -shaping
+    /// away from it). With shaping_gamma equal to the agent's discount the optimal policies are
+    /// unchanged. 0 switches it off.
     double shaping{0.0};
     double shaping_gamma{0.99}; ///< The discount the shaping term uses (set it to the agent's).
+    shaping_potential potential{shaping_potential::manhattan}; ///< d of the shaping term.
 };
 
 namespace detail {
@@ -138,6 +149,10 @@ class basic_multi_map_environment {
             cells = std::max(cells, static_cast<std::size_t>(m.size()));
         }
         visits_.assign(cells, 0);
+        if (config_.shaping != 0.0 && config_.potential == shaping_potential::distance) {
+            goal_steps_.assign(cells, unreachable_steps);
+            frontier_.assign(cells, 0);
+        }
         PATHFINDER_ASSERT(config_.max_steps >= 1, "max_steps must be at least 1");
         PATHFINDER_ASSERT(config_.window >= 1 && config_.window % 2 == 1, "the window must be odd");
     }
@@ -220,12 +235,8 @@ class basic_multi_map_environment {
             }
         }
         if (config_.shaping != 0.0) {
-            auto distance = [&](point p) {
-                return static_cast<double>(std::abs(p.x - task_.goal.x) +
-                                           std::abs(p.y - task_.goal.y));
-            };
-            result.reward +=
-                config_.shaping * (distance(before) - config_.shaping_gamma * distance(agent_));
+            result.reward += config_.shaping * (goal_distance(before) -
+                                                config_.shaping_gamma * goal_distance(agent_));
         }
         result.state = static_cast<std::uint32_t>(m.id(agent_));
         std::uint8_t &count = visits_[result.state];
@@ -235,13 +246,26 @@ class basic_multi_map_environment {
     }
 
   private:
-    /// Puts the agent on the task's start with a fresh trail (the start visited once).
+    /// Puts the agent on the task's start with a fresh trail (the start visited once), and
+    /// with the distance potential, fills the steps to the goal.
     void begin_episode() noexcept {
         agent_ = task_.start;
         steps_ = 0;
         std::fill(visits_.begin(), visits_.begin() + static_cast<std::ptrdiff_t>(map().size()),
                   std::uint8_t{0});
         visits_[static_cast<std::size_t>(map().id(agent_))] = 1;
+        if (!goal_steps_.empty()) {
+            fill_bfs_distances(map(), task_.goal, goal_steps_.data(), frontier_.data());
+        }
+    }
+
+    /// d(p, goal) of the shaping potential. Every cell the agent stands on is connected to the
+    /// goal (draw_pair and the task's BFS length guarantee it), so the BFS field is finite there.
+    [[nodiscard]] double goal_distance(point p) const noexcept {
+        if (goal_steps_.empty()) {
+            return static_cast<double>(std::abs(p.x - task_.goal.x) + std::abs(p.y - task_.goal.y));
+        }
+        return static_cast<double>(goal_steps_[static_cast<std::size_t>(map().id(p))]);
     }
 
     std::vector<grid_type> maps_;
@@ -250,6 +274,8 @@ class basic_multi_map_environment {
     point agent_{};
     std::uint32_t steps_{0};
     std::vector<std::uint8_t> visits_{};
+    std::vector<std::int32_t> goal_steps_{}; ///< BFS steps to the goal (distance potential only).
+    std::vector<cell_id> frontier_{};        ///< fill_bfs_distances's queue.
 };
 
 /// The multi-map environment over one-byte grids.

@@ -22,10 +22,11 @@ if(TARGET pathfinder_dqn)
     --density 0.1,0.2 --test-maps 5 --map-seed 9 --json)
   set_tests_properties("pathfinder_dqn: eval json" PROPERTIES LABELS "rl;dqn;program" FIXTURES_REQUIRED dqn_weights
     PASS_REGULAR_EXPRESSION "^\\{\"success_rate\":[0-9.e-]+,\"mean_excess\":[0-9.e-]+,\"episodes\":20,\"astar_success_rate\":1\\.0,")
-  # The visits layout with loop breaking: eval reads the layout from the weights' input width.
+  # The visits layout with loop breaking (and the BFS shaping potential): eval reads the layout
+  # from the weights' input width.
   add_test(NAME "pathfinder_dqn: train visits" COMMAND ${dqn} train --size 8 --density 0.1,0.2 --train-maps 5
     --map-seed 1 --seed 1 --steps 2000 --eval-period 1000 --window 3 --hidden 16 --minutes 5
-    --observation visits --loop-penalty 0.5 --out ${out}v)
+    --observation visits --loop-penalty 0.5 --shaping-potential bfs --out ${out}v)
   set_tests_properties("pathfinder_dqn: train visits" PROPERTIES LABELS "rl;dqn;program" FIXTURES_SETUP dqn_visit_weights
     PASS_REGULAR_EXPRESSION "trained 2000 environment steps, 1001 updates")
   add_test(NAME "pathfinder_dqn: eval visits json" COMMAND ${dqn} eval --weights ${out}v/weights.txt --size 8
@@ -50,7 +51,8 @@ if(TARGET pathfinder_dqn)
       "observation|train --out ${out}2 --observation trail|--observation: expected standard or visits, got 'trail'"
       "select|train --out ${out}2 --select first|--select: expected last or best, got 'first'"
       "n_step|train --out ${out}2 --n-step 0|--n-step: must be in \\[1, 255\\], got 0"
-      "n_step_cut|train --out ${out}2 --n-step-cut|--n-step-cut: needs --n-step of at least 2")
+      "n_step_cut|train --out ${out}2 --n-step-cut|--n-step-cut: needs --n-step of at least 2"
+      "shaping_potential|train --out ${out}2 --shaping-potential euclid|--shaping-potential: expected manhattan or bfs, got 'euclid'")
     string(REGEX MATCH "^([^|]*)[|]([^|]*)[|](.*)$" _ "${case}")
     set(name "${CMAKE_MATCH_1}")
     set(expected "${CMAKE_MATCH_3}")

@@ -217,6 +217,69 @@ TEST_CASE("multi-map environment: potential-based shaping adds gamma phi(s') - p
     CHECK(env.step(pathfinder::action::right).reward == Approx(config.rewards.goal + 0.5));
 }
 
+TEST_CASE("multi-map environment: the distance potential counts steps around walls") {
+    // A wall between start (0, 0) and goal (2, 0): Manhattan distance 2, BFS distance 6, round
+    // the wall's bottom end. Hand-counted BFS steps to the goal, map on the left:
+    //   . # .     6 # 0
+    //   . # .     5 # 1
+    //   . . .     4 3 2
+    pathfinder::multi_map_config config;
+    config.shaping = 0.5;
+    config.shaping_gamma = 0.9;
+    config.potential = pathfinder::shaping_potential::distance;
+    pathfinder::multi_map_environment env{{pathfinder::parse_ascii_map(".#.\n.#.\n...\n").map},
+                                          config};
+    env.reset(pathfinder::episode_task{0, {0, 0}, {2, 0}, 6});
+    // Right into the wall, 6 -> 6: 0.5 (6 - 0.9 * 6) = 0.3 on top of the bump.
+    CHECK(env.step(pathfinder::action::right).reward == Approx(config.rewards.bump() + 0.3));
+    // Down, 6 -> 5: 0.5 (6 - 4.5) = 0.75 (Manhattan would call it a step away: 2 -> 3).
+    CHECK(env.step(pathfinder::action::down).reward == Approx(config.rewards.step + 0.75));
+    // Up again, 5 -> 6: 0.5 (5 - 5.4) = -0.2.
+    CHECK(env.step(pathfinder::action::up).reward == Approx(config.rewards.step - 0.2));
+    // A new episode with the same goal, from (0, 2): right, 4 -> 3.
+    env.reset(pathfinder::episode_task{0, {0, 2}, {2, 0}, 4});
+    CHECK(env.step(pathfinder::action::right).reward ==
+          Approx(config.rewards.step + 0.5 * (4 - 2.7)));
+    // Another goal, (0, 0): the field is refilled. From (2, 0), down is 6 -> 5.
+    env.reset(pathfinder::episode_task{0, {2, 0}, {0, 0}, 6});
+    CHECK(env.step(pathfinder::action::down).reward ==
+          Approx(config.rewards.step + 0.5 * (6 - 4.5)));
+}
+
+TEST_CASE("fill_bfs_distances matches a brute-force relaxation and allocates nothing") {
+    // Oracle: Bellman-Ford style relaxation to a fixed point over every cell (fixed map).
+    const pathfinder::grid map =
+        pathfinder::parse_ascii_map("..#....\n.##.##.\n...#...\n#.....#\n..#.#..\n").map;
+    std::vector<std::int32_t> field(map.size());
+    std::vector<pathfinder::cell_id> frontier(map.size());
+    const pathfinder::point source{0, 0};
+    const std::size_t before = allocation_count();
+    pathfinder::fill_bfs_distances(map, source, field.data(), frontier.data());
+    CHECK(allocation_count() == before);
+    const std::int32_t far = 1 << 20;
+    std::vector<std::int32_t> oracle(map.size(), far);
+    oracle[map.id(source)] = 0;
+    for (bool changed = true; changed;) {
+        changed = false;
+        for (pathfinder::cell_id i = 0; i < map.size(); ++i) {
+            const pathfinder::point p = map.position(i);
+            if (!map.passable(p)) { continue; }
+            for (const pathfinder::point q :
+                 {pathfinder::point{p.x + 1, p.y}, pathfinder::point{p.x - 1, p.y},
+                  pathfinder::point{p.x, p.y + 1}, pathfinder::point{p.x, p.y - 1}}) {
+                if (map.passable(q) && oracle[map.id(q)] + 1 < oracle[i]) {
+                    oracle[i] = oracle[map.id(q)] + 1;
+                    changed = true;
+                }
+            }
+        }
+    }
+    for (pathfinder::cell_id i = 0; i < map.size(); ++i) {
+        const std::int32_t expected = oracle[i] == far ? pathfinder::unreachable_steps : oracle[i];
+        CHECK(field[i] == expected);
+    }
+}
+
 TEST_CASE("dqn: terminated transitions do not bootstrap, truncated ones do") {
     // One transition repeated: the fixed point of the update is the closed-form Q.
     for (const bool terminated : {true, false}) {
@@ -442,12 +505,12 @@ TEST_CASE("dqn: n-step transitions of hand-made episodes, at termination and tru
             const float o[2] = {static_cast<float>(t), 0.0f};
             const float next[2] = {static_cast<float>(t + 1), 0.0f};
             const bool end = t == 4;
-            CHECK(agent.observe(o, static_cast<std::uint32_t>(t % 4),
-                                static_cast<float>(1 << t), next, end && terminated,
-                                end && !terminated) == -1.0f);
+            CHECK(agent.observe(o, static_cast<std::uint32_t>(t % 4), static_cast<float>(1 << t),
+                                next, end && terminated, end && !terminated) == -1.0f);
             // Held back until its three rewards are known: 1, 2, then 2 while the episode runs.
             CHECK(agent.pending() == (end ? 0u : std::min<std::size_t>(t + 1, 2)));
-            CHECK(agent.replay().size() == (end ? 5u : (t >= 2 ? static_cast<std::size_t>(t - 1) : 0u)));
+            CHECK(agent.replay().size() ==
+                  (end ? 5u : (t >= 2 ? static_cast<std::size_t>(t - 1) : 0u)));
         }
         const float returns[5] = {3.0f, 6.0f, 12.0f, 16.0f, 16.0f};
         const std::uint32_t steps[5] = {3, 3, 3, 2, 1};
