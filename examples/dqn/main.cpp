@@ -219,9 +219,9 @@ void check_loop_penalty(double penalty, const map_options &maps) {
     if (!(penalty >= 0.0 && penalty <= 1000.0)) {
         throw usage_error{"--loop-penalty: must be in [0, 1000]"};
     }
-    if (penalty > 0.0 && (maps.layout != pf::observation_layout::visits || maps.window < 3)) {
-        throw usage_error{"--loop-penalty: needs --observation visits and a window of at least 3 "
-                          "(the weights must have 4 k^2 + 4 inputs, k >= 3)"};
+    if (penalty > 0.0 && (!pf::has_visit_plane(maps.layout) || maps.window < 3)) {
+        throw usage_error{"--loop-penalty: needs --observation visits or foveated and a window of "
+                          "at least 3 (the weights must have 4 k^2 + 4 or 5 k^2 + 4 inputs, k >= 3)"};
     }
 }
 
@@ -305,8 +305,9 @@ struct train_options {
                        "CPU-time budget of the process (0: none; the first budget reached stops)")
             ->capture_default_str();
         app.add_option("--observation", observation,
-                       "observation layout: standard (3 k^2 + 4 floats) or visits (plus the "
-                       "agent's trail, 4 k^2 + 4)")
+                       "observation layout: standard (3 k^2 + 4 floats), visits (plus the "
+                       "agent's trail, 4 k^2 + 4) or foveated (plus a coarse wall plane of 3 x 3 "
+                       "blocks, 5 k^2 + 4)")
             ->capture_default_str();
         app.add_option("--steps", steps,
                        "environment-step budget (training stops at the first budget reached)")
@@ -380,9 +381,11 @@ struct train_options {
             maps.layout = pf::observation_layout::standard;
         } else if (observation == "visits") {
             maps.layout = pf::observation_layout::visits;
+        } else if (observation == "foveated") {
+            maps.layout = pf::observation_layout::foveated;
         } else {
-            throw usage_error{"--observation: expected standard or visits, got '" + observation +
-                              "'"};
+            throw usage_error{"--observation: expected standard, visits or foveated, got '" +
+                              observation + "'"};
         }
         if (steps < 1) { throw usage_error{"--steps: must be at least 1"}; }
         if (eval_period < 1) { throw usage_error{"--eval-period: must be at least 1"}; }
@@ -839,7 +842,8 @@ std::unique_ptr<pf::dqn_agent> load_agent(const std::string &path, map_options &
     const pf::mlp &net = loaded.value();
     window = 0;
     for (std::int32_t k = 1; k <= 63; k += 2) {
-        for (const auto l : {pf::observation_layout::standard, pf::observation_layout::visits}) {
+        for (const auto l : {pf::observation_layout::standard, pf::observation_layout::visits,
+                             pf::observation_layout::foveated}) {
             if (pf::observation_size(k, l) == net.inputs()) {
                 window = k;
                 layout = l;
@@ -848,8 +852,8 @@ std::unique_ptr<pf::dqn_agent> load_agent(const std::string &path, map_options &
     }
     if (window == 0 || net.outputs() != pf::action::count) {
         throw usage_error{path + ": a network of sizes " + pf::mlp::shape_text(net.sizes()) +
-                          " is not a grid Q-network (needs 3 k^2 + 4 or 4 k^2 + 4 inputs for an "
-                          "odd k, and 4 outputs)"};
+                          " is not a grid Q-network (needs 3 k^2 + 4, 4 k^2 + 4 or 5 k^2 + 4 "
+                          "inputs for an odd k, and 4 outputs)"};
     }
     check_loop_penalty(loop_penalty, maps);
     pf::dqn_config config;

@@ -4605,25 +4605,41 @@ namespace pathfinder {
 inline constexpr std::int32_t default_observation_window = 9;
 
 /// Which channels an observation has. The layout is not stored in a weight file: the network's
-/// input width tells the two apart (3 k^2 + 4 and 4 k^2 + 4 are never equal for k >= 1).
+/// input width tells them apart (3 k^2 + 4, 4 k^2 + 4 and 5 k^2 + 4 differ for all k >= 1:
+/// 3 k^2 = 4 m^2, 3 k^2 = 5 m^2 and 4 k^2 = 5 m^2 have no positive integer solutions).
 enum class observation_layout : std::uint8_t {
     standard, ///< Wall, hazard and goal planes, then the goal offset and direction: 3 k^2 + 4.
     /// The standard layout followed by a visit plane, the agent's own trail this episode:
     /// 4 k^2 + 4 floats (see build_visit_plane).
     visits,
+    /// The visits layout followed by a coarse wall plane, k x k blocks of
+    /// coarse_block x coarse_block cells around the agent (see build_coarse_wall_plane): a
+    /// peripheral view three times as wide as the window, for 5 k^2 + 4 floats.
+    foveated,
 };
+
+/// Side, in cells, of a block of the coarse wall plane.
+inline constexpr std::int32_t coarse_block = 3;
 
 /// Number of floats in a standard observation with a k x k window: 3 k^2 + 4.
 [[nodiscard]] constexpr std::size_t observation_size(std::int32_t window) noexcept {
     return 3u * static_cast<std::size_t>(window) * static_cast<std::size_t>(window) + 4u;
 }
 
-/// Number of floats in an observation of `layout` with a k x k window: 3 k^2 + 4 (standard) or
-/// 4 k^2 + 4 (visits).
+/// Number of floats in an observation of `layout` with a k x k window: 3 k^2 + 4 (standard),
+/// 4 k^2 + 4 (visits) or 5 k^2 + 4 (foveated).
 [[nodiscard]] constexpr std::size_t observation_size(std::int32_t window,
                                                      observation_layout layout) noexcept {
     const std::size_t plane = static_cast<std::size_t>(window) * static_cast<std::size_t>(window);
-    return observation_size(window) + (layout == observation_layout::visits ? plane : 0u);
+    const std::size_t extra_planes = layout == observation_layout::foveated ? 2u
+                                     : layout == observation_layout::visits ? 1u
+                                                                            : 0u;
+    return observation_size(window) + extra_planes * plane;
+}
+
+/// True when observations of `layout` carry the visit plane at [3 k^2 + 4, 4 k^2 + 4).
+[[nodiscard]] constexpr bool has_visit_plane(observation_layout layout) noexcept {
+    return layout != observation_layout::standard;
 }
 
 /// Visit count at which the visit plane saturates: a cell visited n times reads
@@ -4711,18 +4727,53 @@ void build_visit_plane(const basic_grid<Cell> &map, point agent, std::int32_t wi
     }
 }
 
+/// Fills `out` (window^2 floats, the caller's buffer; nothing is allocated) with the coarse wall
+/// plane around `agent`: with b = coarse_block, block index c = (J + r) * k + (I + r) for
+/// I, J in [-r, r] covers the b x b cells (x, y) with x - agent.x in [b I - b / 2, b I + b / 2]
+/// and y - agent.y likewise (block (0, 0) is the agent's 3 x 3 neighbourhood), and holds the
+/// fraction of them that are blocked or off the map. Preconditions: window odd and >= 1; agent
+/// on the map.
+template<typename Cell>
+void build_coarse_wall_plane(const basic_grid<Cell> &map, point agent, std::int32_t window,
+                             float *out) noexcept {
+    PATHFINDER_ASSERT(window >= 1 && window % 2 == 1, "the observation window must be odd");
+    PATHFINDER_ASSERT(map.contains(agent), "the agent must be on the map");
+    const std::int32_t r = (window - 1) / 2;
+    constexpr std::int32_t half = coarse_block / 2;
+    constexpr float per_cell = 1.0f / static_cast<float>(coarse_block * coarse_block);
+    std::size_t c = 0;
+    for (std::int32_t block_y = -r; block_y <= r; ++block_y) {
+        const std::int32_t y0 = agent.y + coarse_block * block_y - half;
+        for (std::int32_t block_x = -r; block_x <= r; ++block_x, ++c) {
+            const std::int32_t x0 = agent.x + coarse_block * block_x - half;
+            std::int32_t walls = 0;
+            for (std::int32_t y = y0; y < y0 + coarse_block; ++y) {
+                for (std::int32_t x = x0; x < x0 + coarse_block; ++x) {
+                    walls += map.passable(x, y) ? 0 : 1; // off the map is not passable
+                }
+            }
+            out[c] = static_cast<float>(walls) * per_cell;
+        }
+    }
+}
+
 /// Fills `out` (observation_size(window, layout) floats; nothing is allocated) with the
-/// observation of `layout`: build_observation's 3 k^2 + 4 floats and, for
-/// observation_layout::visits, build_visit_plane's k^2 floats after them, at
-/// [3 k^2 + 4, 4 k^2 + 4). `visits` (one count per cell id) is read only for the visits layout
-/// and may be null for the standard one.
+/// observation of `layout`: build_observation's 3 k^2 + 4 floats; for the visits and foveated
+/// layouts build_visit_plane's k^2 floats after them, at [3 k^2 + 4, 4 k^2 + 4); for the
+/// foveated layout build_coarse_wall_plane's k^2 floats at [4 k^2 + 4, 5 k^2 + 4). `visits`
+/// (one count per cell id) is read only by the layouts with a visit plane and may be null for
+/// the standard one.
 template<typename Cell>
 void build_observation(const basic_grid<Cell> &map, point agent, point goal, std::int32_t window,
                        observation_layout layout, const std::uint8_t *visits, float *out) noexcept {
     build_observation(map, agent, goal, window, out);
-    if (layout == observation_layout::visits) {
+    if (has_visit_plane(layout)) {
         PATHFINDER_ASSERT(visits != nullptr, "the visits layout needs the visit counts");
         build_visit_plane(map, agent, window, visits, out + observation_size(window));
+    }
+    if (layout == observation_layout::foveated) {
+        build_coarse_wall_plane(map, agent, window,
+                                out + observation_size(window, observation_layout::visits));
     }
 }
 
@@ -5494,6 +5545,8 @@ class replay_buffer {
 #ifndef PATHFINDER_SEARCH_DISTANCE_FIELD_HPP
 #define PATHFINDER_SEARCH_DISTANCE_FIELD_HPP
 
+#include <algorithm>
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <limits>
@@ -5546,20 +5599,20 @@ namespace pathfinder {
 /// Marks an unreachable cell in a step-count field.
 inline constexpr std::int32_t unreachable_steps = -1;
 
-/// Fewest 4-connected unit steps from `source` to every cell, ignoring cell costs (the optimal
-/// step count of the learning environment); unreachable_steps where no path exists. Indexed by
-/// dense id y * width + x. A blocked or off-map source gives a field of unreachable_steps.
+/// bfs_distances into caller storage: writes the field into `steps` (map.size() entries) and
+/// uses `frontier` (map.size() entries) as the queue, so it allocates nothing. For callers that
+/// recompute a field often, such as an environment's distance-to-goal potential.
 template<typename Cell>
-[[nodiscard]] std::vector<std::int32_t> bfs_distances(const basic_grid<Cell> &map, point source) {
-    std::vector<std::int32_t> steps(map.size(), unreachable_steps);
-    if (!map.passable(source)) { return steps; }
-    std::vector<cell_id> frontier;
-    frontier.reserve(map.size());
+void fill_bfs_distances(const basic_grid<Cell> &map, point source, std::int32_t *steps,
+                        cell_id *frontier) noexcept {
+    std::fill(steps, steps + map.size(), unreachable_steps);
+    if (!map.passable(source)) { return; }
+    std::size_t tail = 0;
     steps[map.id(source)] = 0;
-    frontier.push_back(map.id(source));
+    frontier[tail++] = map.id(source);
     constexpr std::int32_t dx[4] = {0, 1, 0, -1};
     constexpr std::int32_t dy[4] = {-1, 0, 1, 0};
-    for (std::size_t head = 0; head < frontier.size(); ++head) {
+    for (std::size_t head = 0; head < tail; ++head) {
         const cell_id current = frontier[head];
         const point p = map.position(current);
         for (int direction = 0; direction < 4; ++direction) {
@@ -5569,9 +5622,19 @@ template<typename Cell>
             const cell_id next = map.id(nx, ny);
             if (steps[next] != unreachable_steps) { continue; }
             steps[next] = steps[current] + 1;
-            frontier.push_back(next);
+            frontier[tail++] = next;
         }
     }
+}
+
+/// Fewest 4-connected unit steps from `source` to every cell, ignoring cell costs (the optimal
+/// step count of the learning environment); unreachable_steps where no path exists. Indexed by
+/// dense id y * width + x. A blocked or off-map source gives a field of unreachable_steps.
+template<typename Cell>
+[[nodiscard]] std::vector<std::int32_t> bfs_distances(const basic_grid<Cell> &map, point source) {
+    std::vector<std::int32_t> steps(map.size());
+    std::vector<cell_id> frontier(map.size());
+    fill_bfs_distances(map, source, steps.data(), frontier.data());
     return steps;
 }
 
@@ -5640,6 +5703,15 @@ struct episode_task {
         0}; ///< BFS distance from start to goal (the optimal episode length).
 };
 
+/// The potential of multi_map_config's shaping term: what "distance to the goal" means.
+enum class shaping_potential : std::uint8_t {
+    manhattan, ///< |s - goal|_1, which ignores walls (no map knowledge).
+    /// BFS steps to the goal on the episode's map (walls included), computed once per episode.
+    /// Privileged information for training only: the agent never observes it, so a policy
+    /// trained with it still acts from its observation alone.
+    distance,
+};
+
 /// Settings of a multi_map_environment.
 struct multi_map_config {
     /// Rewards: hazards always terminate here. The defaults are for the DQN: goal +1, step
@@ -5648,15 +5720,18 @@ struct multi_map_config {
     std::uint32_t max_steps{200}; ///< Step cap: an episode that reaches it is truncated.
     std::int32_t min_distance{1}; ///< Fewest steps between a drawn start and goal.
     std::int32_t window{default_observation_window}; ///< Side k of the observation window.
-    /// Channels of the observations: standard (3 k^2 + 4 floats) or with the agent's visit
-    /// plane (4 k^2 + 4; see build_visit_plane).
+    /// Channels of the observations: standard (3 k^2 + 4 floats), with the agent's visit plane
+    /// (4 k^2 + 4; see build_visit_plane), or with that and a coarse wall plane (foveated,
+    /// 5 k^2 + 4; see build_coarse_wall_plane).
     observation_layout layout{observation_layout::standard};
     /// Potential-based shaping (Ng, Harada and Russell 1999) with the potential
-    /// phi(s) = -shaping * |s - goal|_1: every move adds shaping_gamma * phi(s') - phi(s) to its
-    /// reward (about +shaping towards the goal, -shaping away from it). With shaping_gamma equal
-    /// to the agent's discount the optimal policies are unchanged. 0 switches it off.
+    /// phi(s) = -shaping * d(s, goal), d as `potential` says: every move adds
+    /// shaping_gamma * phi(s') - phi(s) to its reward (about +shaping towards the goal, -shaping
+    /// away from it). With shaping_gamma equal to the agent's discount the optimal policies are
+    /// unchanged. 0 switches it off.
     double shaping{0.0};
     double shaping_gamma{0.99}; ///< The discount the shaping term uses (set it to the agent's).
+    shaping_potential potential{shaping_potential::manhattan}; ///< d of the shaping term.
 };
 
 namespace detail {
@@ -5749,6 +5824,10 @@ class basic_multi_map_environment {
             cells = std::max(cells, static_cast<std::size_t>(m.size()));
         }
         visits_.assign(cells, 0);
+        if (config_.shaping != 0.0 && config_.potential == shaping_potential::distance) {
+            goal_steps_.assign(cells, unreachable_steps);
+            frontier_.assign(cells, 0);
+        }
         PATHFINDER_ASSERT(config_.max_steps >= 1, "max_steps must be at least 1");
         PATHFINDER_ASSERT(config_.window >= 1 && config_.window % 2 == 1, "the window must be odd");
     }
@@ -5831,12 +5910,8 @@ class basic_multi_map_environment {
             }
         }
         if (config_.shaping != 0.0) {
-            auto distance = [&](point p) {
-                return static_cast<double>(std::abs(p.x - task_.goal.x) +
-                                           std::abs(p.y - task_.goal.y));
-            };
-            result.reward +=
-                config_.shaping * (distance(before) - config_.shaping_gamma * distance(agent_));
+            result.reward += config_.shaping * (goal_distance(before) -
+                                                config_.shaping_gamma * goal_distance(agent_));
         }
         result.state = static_cast<std::uint32_t>(m.id(agent_));
         std::uint8_t &count = visits_[result.state];
@@ -5846,13 +5921,26 @@ class basic_multi_map_environment {
     }
 
   private:
-    /// Puts the agent on the task's start with a fresh trail (the start visited once).
+    /// Puts the agent on the task's start with a fresh trail (the start visited once), and
+    /// with the distance potential, fills the steps to the goal.
     void begin_episode() noexcept {
         agent_ = task_.start;
         steps_ = 0;
         std::fill(visits_.begin(), visits_.begin() + static_cast<std::ptrdiff_t>(map().size()),
                   std::uint8_t{0});
         visits_[static_cast<std::size_t>(map().id(agent_))] = 1;
+        if (!goal_steps_.empty()) {
+            fill_bfs_distances(map(), task_.goal, goal_steps_.data(), frontier_.data());
+        }
+    }
+
+    /// d(p, goal) of the shaping potential. Every cell the agent stands on is connected to the
+    /// goal (draw_pair and the task's BFS length guarantee it), so the BFS field is finite there.
+    [[nodiscard]] double goal_distance(point p) const noexcept {
+        if (goal_steps_.empty()) {
+            return static_cast<double>(std::abs(p.x - task_.goal.x) + std::abs(p.y - task_.goal.y));
+        }
+        return static_cast<double>(goal_steps_[static_cast<std::size_t>(map().id(p))]);
     }
 
     std::vector<grid_type> maps_;
@@ -5861,6 +5949,8 @@ class basic_multi_map_environment {
     point agent_{};
     std::uint32_t steps_{0};
     std::vector<std::uint8_t> visits_{};
+    std::vector<std::int32_t> goal_steps_{}; ///< BFS steps to the goal (distance potential only).
+    std::vector<cell_id> frontier_{};        ///< fill_bfs_distances's queue.
 };
 
 /// The multi-map environment over one-byte grids.
@@ -5930,7 +6020,7 @@ struct dqn_config {
     /// Exploration rate as a function of the environment step (epsilon-greedy).
     schedule epsilon{linear_schedule{1.0, 0.05, 50000}};
     /// Loop breaking, a part of the agent's policy (0: off, the plain argmax of Q). For
-    /// observations of the visits layout (4 k^2 + 4 floats, k >= 3) the greedy action maximises
+    /// observations with a visit plane (the visits or foveated layout, k >= 3) the greedy action maximises
     /// Q(o, a) - loop_penalty * v(a), where v(a) is the visit plane's value (see visit_value) of
     /// the cell action a leads to, the agent's own cell when a wall or the map's edge is in the
     /// way. So a move back onto a well-trodden cell must be worth that much more than another:
@@ -6007,12 +6097,13 @@ class dqn_agent {
             PATHFINDER_ASSERT(config_.loop_penalty > 0.0f, "loop_penalty must be >= 0");
             std::int32_t window = 0;
             for (std::int32_t k = 3; k <= 255 && window == 0; k += 2) {
-                if (observation_size(k, observation_layout::visits) == observation_width) {
+                if (observation_size(k, observation_layout::visits) == observation_width ||
+                    observation_size(k, observation_layout::foveated) == observation_width) {
                     window = k;
                 }
             }
             PATHFINDER_ASSERT(window != 0,
-                              "loop_penalty needs observations of the visits layout, k >= 3");
+                              "loop_penalty needs observations with a visit plane, k >= 3");
             const auto k = static_cast<std::size_t>(window);
             const std::size_t centre = (k / 2) * k + k / 2;
             const std::size_t neighbour[actions] = {centre - k, centre + 1, centre + k, centre - 1};

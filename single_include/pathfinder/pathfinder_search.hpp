@@ -3223,6 +3223,8 @@ template<typename Cell>
 #ifndef PATHFINDER_SEARCH_DISTANCE_FIELD_HPP
 #define PATHFINDER_SEARCH_DISTANCE_FIELD_HPP
 
+#include <algorithm>
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <limits>
@@ -3239,20 +3241,20 @@ namespace pathfinder {
 /// Marks an unreachable cell in a step-count field.
 inline constexpr std::int32_t unreachable_steps = -1;
 
-/// Fewest 4-connected unit steps from `source` to every cell, ignoring cell costs (the optimal
-/// step count of the learning environment); unreachable_steps where no path exists. Indexed by
-/// dense id y * width + x. A blocked or off-map source gives a field of unreachable_steps.
+/// bfs_distances into caller storage: writes the field into `steps` (map.size() entries) and
+/// uses `frontier` (map.size() entries) as the queue, so it allocates nothing. For callers that
+/// recompute a field often, such as an environment's distance-to-goal potential.
 template<typename Cell>
-[[nodiscard]] std::vector<std::int32_t> bfs_distances(const basic_grid<Cell> &map, point source) {
-    std::vector<std::int32_t> steps(map.size(), unreachable_steps);
-    if (!map.passable(source)) { return steps; }
-    std::vector<cell_id> frontier;
-    frontier.reserve(map.size());
+void fill_bfs_distances(const basic_grid<Cell> &map, point source, std::int32_t *steps,
+                        cell_id *frontier) noexcept {
+    std::fill(steps, steps + map.size(), unreachable_steps);
+    if (!map.passable(source)) { return; }
+    std::size_t tail = 0;
     steps[map.id(source)] = 0;
-    frontier.push_back(map.id(source));
+    frontier[tail++] = map.id(source);
     constexpr std::int32_t dx[4] = {0, 1, 0, -1};
     constexpr std::int32_t dy[4] = {-1, 0, 1, 0};
-    for (std::size_t head = 0; head < frontier.size(); ++head) {
+    for (std::size_t head = 0; head < tail; ++head) {
         const cell_id current = frontier[head];
         const point p = map.position(current);
         for (int direction = 0; direction < 4; ++direction) {
@@ -3262,9 +3264,19 @@ template<typename Cell>
             const cell_id next = map.id(nx, ny);
             if (steps[next] != unreachable_steps) { continue; }
             steps[next] = steps[current] + 1;
-            frontier.push_back(next);
+            frontier[tail++] = next;
         }
     }
+}
+
+/// Fewest 4-connected unit steps from `source` to every cell, ignoring cell costs (the optimal
+/// step count of the learning environment); unreachable_steps where no path exists. Indexed by
+/// dense id y * width + x. A blocked or off-map source gives a field of unreachable_steps.
+template<typename Cell>
+[[nodiscard]] std::vector<std::int32_t> bfs_distances(const basic_grid<Cell> &map, point source) {
+    std::vector<std::int32_t> steps(map.size());
+    std::vector<cell_id> frontier(map.size());
+    fill_bfs_distances(map, source, steps.data(), frontier.data());
     return steps;
 }
 

@@ -57,7 +57,7 @@ struct dqn_config {
     /// Exploration rate as a function of the environment step (epsilon-greedy).
     schedule epsilon{linear_schedule{1.0, 0.05, 50000}};
     /// Loop breaking, a part of the agent's policy (0: off, the plain argmax of Q). For
-    /// observations of the visits layout (4 k^2 + 4 floats, k >= 3) the greedy action maximises
+    /// observations with a visit plane (the visits or foveated layout, k >= 3) the greedy action maximises
     /// Q(o, a) - loop_penalty * v(a), where v(a) is the visit plane's value (see visit_value) of
     /// the cell action a leads to, the agent's own cell when a wall or the map's edge is in the
     /// way. So a move back onto a well-trodden cell must be worth that much more than another:
@@ -134,12 +134,13 @@ class dqn_agent {
             PATHFINDER_ASSERT(config_.loop_penalty > 0.0f, "loop_penalty must be >= 0");
             std::int32_t window = 0;
             for (std::int32_t k = 3; k <= 255 && window == 0; k += 2) {
-                if (observation_size(k, observation_layout::visits) == observation_width) {
+                if (observation_size(k, observation_layout::visits) == observation_width ||
+                    observation_size(k, observation_layout::foveated) == observation_width) {
                     window = k;
                 }
             }
             PATHFINDER_ASSERT(window != 0,
-                              "loop_penalty needs observations of the visits layout, k >= 3");
+                              "loop_penalty needs observations with a visit plane, k >= 3");
             const auto k = static_cast<std::size_t>(window);
             const std::size_t centre = (k / 2) * k + k / 2;
             const std::size_t neighbour[actions] = {centre - k, centre + 1, centre + k, centre - 1};

@@ -46,8 +46,9 @@ struct multi_map_config {
     std::uint32_t max_steps{200}; ///< Step cap: an episode that reaches it is truncated.
     std::int32_t min_distance{1}; ///< Fewest steps between a drawn start and goal.
     std::int32_t window{default_observation_window}; ///< Side k of the observation window.
-    /// Channels of the observations: standard (3 k^2 + 4 floats) or with the agent's visit
-    /// plane (4 k^2 + 4; see build_visit_plane).
+    /// Channels of the observations: standard (3 k^2 + 4 floats), with the agent's visit plane
+    /// (4 k^2 + 4; see build_visit_plane), or with that and a coarse wall plane (foveated,
+    /// 5 k^2 + 4; see build_coarse_wall_plane).
     observation_layout layout{observation_layout::standard};
     /// Potential-based shaping (Ng, Harada and Russell 1999) with the potential
     /// phi(s) = -shaping * d(s, goal), d as `potential` says: every move adds

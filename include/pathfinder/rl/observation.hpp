@@ -16,25 +16,41 @@ namespace pathfinder {
 inline constexpr std::int32_t default_observation_window = 9;
 
 /// Which channels an observation has. The layout is not stored in a weight file: the network's
-/// input width tells the two apart (3 k^2 + 4 and 4 k^2 + 4 are never equal for k >= 1).
+/// input width tells them apart (3 k^2 + 4, 4 k^2 + 4 and 5 k^2 + 4 differ for all k >= 1:
+/// 3 k^2 = 4 m^2, 3 k^2 = 5 m^2 and 4 k^2 = 5 m^2 have no positive integer solutions).
 enum class observation_layout : std::uint8_t {
     standard, ///< Wall, hazard and goal planes, then the goal offset and direction: 3 k^2 + 4.
     /// The standard layout followed by a visit plane, the agent's own trail this episode:
     /// 4 k^2 + 4 floats (see build_visit_plane).
     visits,
+    /// The visits layout followed by a coarse wall plane, k x k blocks of
+    /// coarse_block x coarse_block cells around the agent (see build_coarse_wall_plane): a
+    /// peripheral view three times as wide as the window, for 5 k^2 + 4 floats.
+    foveated,
 };
+
+/// Side, in cells, of a block of the coarse wall plane.
+inline constexpr std::int32_t coarse_block = 3;
 
 /// Number of floats in a standard observation with a k x k window: 3 k^2 + 4.
 [[nodiscard]] constexpr std::size_t observation_size(std::int32_t window) noexcept {
     return 3u * static_cast<std::size_t>(window) * static_cast<std::size_t>(window) + 4u;
 }
 
-/// Number of floats in an observation of `layout` with a k x k window: 3 k^2 + 4 (standard) or
-/// 4 k^2 + 4 (visits).
+/// Number of floats in an observation of `layout` with a k x k window: 3 k^2 + 4 (standard),
+/// 4 k^2 + 4 (visits) or 5 k^2 + 4 (foveated).
 [[nodiscard]] constexpr std::size_t observation_size(std::int32_t window,
                                                      observation_layout layout) noexcept {
     const std::size_t plane = static_cast<std::size_t>(window) * static_cast<std::size_t>(window);
-    return observation_size(window) + (layout == observation_layout::visits ? plane : 0u);
+    const std::size_t extra_planes = layout == observation_layout::foveated ? 2u
+                                     : layout == observation_layout::visits ? 1u
+                                                                            : 0u;
+    return observation_size(window) + extra_planes * plane;
+}
+
+/// True when observations of `layout` carry the visit plane at [3 k^2 + 4, 4 k^2 + 4).
+[[nodiscard]] constexpr bool has_visit_plane(observation_layout layout) noexcept {
+    return layout != observation_layout::standard;
 }
 
 /// Visit count at which the visit plane saturates: a cell visited n times reads
@@ -122,18 +138,53 @@ void build_visit_plane(const basic_grid<Cell> &map, point agent, std::int32_t wi
     }
 }
 
+/// Fills `out` (window^2 floats, the caller's buffer; nothing is allocated) with the coarse wall
+/// plane around `agent`: with b = coarse_block, block index c = (J + r) * k + (I + r) for
+/// I, J in [-r, r] covers the b x b cells (x, y) with x - agent.x in [b I - b / 2, b I + b / 2]
+/// and y - agent.y likewise (block (0, 0) is the agent's 3 x 3 neighbourhood), and holds the
+/// fraction of them that are blocked or off the map. Preconditions: window odd and >= 1; agent
+/// on the map.
+template<typename Cell>
+void build_coarse_wall_plane(const basic_grid<Cell> &map, point agent, std::int32_t window,
+                             float *out) noexcept {
+    PATHFINDER_ASSERT(window >= 1 && window % 2 == 1, "the observation window must be odd");
+    PATHFINDER_ASSERT(map.contains(agent), "the agent must be on the map");
+    const std::int32_t r = (window - 1) / 2;
+    constexpr std::int32_t half = coarse_block / 2;
+    constexpr float per_cell = 1.0f / static_cast<float>(coarse_block * coarse_block);
+    std::size_t c = 0;
+    for (std::int32_t block_y = -r; block_y <= r; ++block_y) {
+        const std::int32_t y0 = agent.y + coarse_block * block_y - half;
+        for (std::int32_t block_x = -r; block_x <= r; ++block_x, ++c) {
+            const std::int32_t x0 = agent.x + coarse_block * block_x - half;
+            std::int32_t walls = 0;
+            for (std::int32_t y = y0; y < y0 + coarse_block; ++y) {
+                for (std::int32_t x = x0; x < x0 + coarse_block; ++x) {
+                    walls += map.passable(x, y) ? 0 : 1; // off the map is not passable
+                }
+            }
+            out[c] = static_cast<float>(walls) * per_cell;
+        }
+    }
+}
+
 /// Fills `out` (observation_size(window, layout) floats; nothing is allocated) with the
-/// observation of `layout`: build_observation's 3 k^2 + 4 floats and, for
-/// observation_layout::visits, build_visit_plane's k^2 floats after them, at
-/// [3 k^2 + 4, 4 k^2 + 4). `visits` (one count per cell id) is read only for the visits layout
-/// and may be null for the standard one.
+/// observation of `layout`: build_observation's 3 k^2 + 4 floats; for the visits and foveated
+/// layouts build_visit_plane's k^2 floats after them, at [3 k^2 + 4, 4 k^2 + 4); for the
+/// foveated layout build_coarse_wall_plane's k^2 floats at [4 k^2 + 4, 5 k^2 + 4). `visits`
+/// (one count per cell id) is read only by the layouts with a visit plane and may be null for
+/// the standard one.
 template<typename Cell>
 void build_observation(const basic_grid<Cell> &map, point agent, point goal, std::int32_t window,
                        observation_layout layout, const std::uint8_t *visits, float *out) noexcept {
     build_observation(map, agent, goal, window, out);
-    if (layout == observation_layout::visits) {
+    if (has_visit_plane(layout)) {
         PATHFINDER_ASSERT(visits != nullptr, "the visits layout needs the visit counts");
         build_visit_plane(map, agent, window, visits, out + observation_size(window));
+    }
+    if (layout == observation_layout::foveated) {
+        build_coarse_wall_plane(map, agent, window,
+                                out + observation_size(window, observation_layout::visits));
     }
 }
 

@@ -48,7 +48,7 @@ if(TARGET pathfinder_dqn)
       "not_a_q_network|eval --weights ${CMAKE_CURRENT_BINARY_DIR}/not_a_q_network.txt|not_a_q_network\\.txt: a network of sizes 2-1 is not a grid Q-network"
       "same_map_seed|experiment --map-seed 4 --test-map-seed 4|--test-map-seed: must differ from --map-seed"
       "loop_penalty_needs_visits|train --out ${out}2 --loop-penalty 1|--loop-penalty: needs --observation visits"
-      "observation|train --out ${out}2 --observation trail|--observation: expected standard or visits, got 'trail'"
+      "observation|train --out ${out}2 --observation trail|--observation: expected standard, visits or foveated, got 'trail'"
       "select|train --out ${out}2 --select first|--select: expected last or best, got 'first'"
       "n_step|train --out ${out}2 --n-step 0|--n-step: must be in \\[1, 255\\], got 0"
       "n_step_cut|train --out ${out}2 --n-step-cut|--n-step-cut: needs --n-step of at least 2"

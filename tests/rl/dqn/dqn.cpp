@@ -442,6 +442,12 @@ TEST_CASE("dqn: loop breaking takes Q less the penalty times the visit value of 
     pathfinder::dqn_config config = small_config(6);
     config.loop_penalty = 1000.0f;
     CHECK(pathfinder::dqn_agent{40, config}.greedy(obs.data()) == 2);
+    // The foveated layout (49 floats for k = 3) keeps the visit plane at [31, 40): the coarse
+    // plane after it is never read by the rule. Left is the least visited cell again.
+    obs[3] = 0.0f;
+    std::vector<float> foveated(obs);
+    foveated.resize(49, 1.0f);
+    CHECK(pathfinder::dqn_agent{49, config}.greedy(foveated.data()) == 3);
 }
 
 TEST_CASE("dqn: loop breaking gets an untrained greedy agent out of its loops (fixed seed 11)") {

@@ -132,10 +132,16 @@ TEST_CASE("observation: the visits layout is 4 k^2 + 4 and never collides with t
     CHECK(pathfinder::observation_size(3, observation_layout::visits) == 40);
     // 3 k^2 + 4 = 4 m^2 + 4 has no solution (sqrt(3 / 4) is irrational): checked for every odd
     // window up to 63, so a weight file's input width names its layout.
+    // Likewise 3 k^2 = 5 m^2 and 4 k^2 = 5 m^2 for the foveated layout (5 k^2 + 4).
+    CHECK(pathfinder::observation_size(9, observation_layout::foveated) == 409);
     for (int k = 1; k <= 63; k += 2) {
         for (int m = 1; m <= 63; m += 2) {
             CHECK(pathfinder::observation_size(k, observation_layout::standard) !=
                   pathfinder::observation_size(m, observation_layout::visits));
+            CHECK(pathfinder::observation_size(k, observation_layout::standard) !=
+                  pathfinder::observation_size(m, observation_layout::foveated));
+            CHECK(pathfinder::observation_size(k, observation_layout::visits) !=
+                  pathfinder::observation_size(m, observation_layout::foveated));
         }
     }
     CHECK(pathfinder::visit_value(0) == 0.0f);
@@ -187,4 +193,67 @@ TEST_CASE("observation: the standard layout through the layout overload ignores 
     pathfinder::build_observation(map.map, pathfinder::point{3, 2}, *map.goal, 3, b.data());
     CHECK(a == b);
     CHECK(a.back() == -7.0f);
+}
+
+TEST_CASE("observation: coarse wall plane block by block on a hand-drawn map, off-map as wall") {
+    // Agent at (3, 3), k = 3: nine blocks of 3 x 3 cells covering x, y in [-1, 7]. Wall counts
+    // per block counted by hand (off-map cells count as walls):
+    //   (-1,-1): 3 off + (0,0) . (1,0) . + (0,1) . (1,1) # + 2 off = 6   (0,-1): 5   (1,-1): 6
+    //   (-1, 0): 4                                                       (0, 0): 2   (1, 0): 4
+    //   (-1, 1): 7                                                       (0, 1): 6   (1, 1): 8
+    const auto map = pathfinder::parse_ascii_map("..#....\n"
+                                                 ".##..#.\n"
+                                                 ".....#.\n"
+                                                 "#......\n"
+                                                 "..##...\n"
+                                                 ".....#.\n")
+                         .map;
+    std::vector<float> plane(10, -7.0f); // one past the end: a sentinel
+    pathfinder::build_coarse_wall_plane(map, pathfinder::point{3, 3}, 3, plane.data());
+    const int walls[9] = {6, 5, 6, 4, 2, 4, 7, 6, 8};
+    for (int c = 0; c < 9; ++c) {
+        CHECK(plane[static_cast<std::size_t>(c)] == Approx(walls[c] / 9.0));
+    }
+    CHECK(plane[9] == -7.0f);
+    // Independently, for a 5 x 5 plane at every agent cell: each cell of the 15 x 15 neighbourhood
+    // is assigned to its block by floor division and counted once.
+    const int k = 5, r = 2;
+    std::vector<float> wide(25);
+    for (std::int32_t ay = 0; ay < map.height(); ++ay) {
+        for (std::int32_t ax = 0; ax < map.width(); ++ax) {
+            if (!map.passable(ax, ay)) { continue; }
+            pathfinder::build_coarse_wall_plane(map, pathfinder::point{ax, ay}, k, wide.data());
+            std::vector<int> counts(25, 0);
+            for (std::int32_t dy = -3 * r - 1; dy <= 3 * r + 1; ++dy) {
+                for (std::int32_t dx = -3 * r - 1; dx <= 3 * r + 1; ++dx) {
+                    const int block_x = (dx + 3 * r + 1) / 3, block_y = (dy + 3 * r + 1) / 3;
+                    counts[static_cast<std::size_t>(block_y * k + block_x)] +=
+                        map.passable(ax + dx, ay + dy) ? 0 : 1;
+                }
+            }
+            for (std::size_t c = 0; c < 25; ++c) {
+                CHECK(wide[c] == Approx(counts[c] / 9.0));
+            }
+        }
+    }
+}
+
+TEST_CASE("observation: the foveated layout is the visits layout, then the coarse wall plane") {
+    const auto map = pathfinder::parse_ascii_map(hand_map);
+    const auto counts = counts_from({"102000", "358100", "010000", "000000", "000000"});
+    const int k = 3;
+    using pathfinder::observation_layout;
+    std::vector<float> foveated(pathfinder::observation_size(k, observation_layout::foveated) + 1,
+                                -7.0f);
+    std::vector<float> visits(pathfinder::observation_size(k, observation_layout::visits));
+    std::vector<float> coarse(9);
+    const pathfinder::point agent{1, 1};
+    pathfinder::build_observation(map.map, agent, *map.goal, k, observation_layout::foveated,
+                                  counts.data(), foveated.data());
+    pathfinder::build_observation(map.map, agent, *map.goal, k, observation_layout::visits,
+                                  counts.data(), visits.data());
+    pathfinder::build_coarse_wall_plane(map.map, agent, k, coarse.data());
+    CHECK(std::vector<float>(foveated.begin(), foveated.begin() + 40) == visits);
+    CHECK(std::vector<float>(foveated.begin() + 40, foveated.begin() + 49) == coarse);
+    CHECK(foveated[49] == -7.0f);
 }
