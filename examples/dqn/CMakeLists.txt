@@ -9,7 +9,9 @@ if(NOT TARGET Eigen3::Eigen OR NOT TARGET fmt::fmt OR NOT TARGET Boost::headers 
 endif()
 pathfinder_add_program(pathfinder_dqn SOURCES main.cpp LIBRARIES CLI11::CLI11 nlohmann_json::nlohmann_json QUICK_IN_TESTS)
 # Eigen's kernels use the vector units of the build machine (AVX2/AVX-512, FMA): the program is
-# for this machine, and the same build still gives the same weights for the same seed.
+# for this machine, and the same build still gives the same weights for the same seed. The test
+# preset turns it off: there the program only runs brief smoke tests at -O0, and -march=native
+# made its compile take 50 % longer (27.6 s instead of 18.6 s).
 include(CheckCXXCompilerFlag)
 check_cxx_compiler_flag(-march=native PATHFINDER_HAS_MARCH_NATIVE)
 option(PATHFINDER_DQN_NATIVE "Build pathfinder_dqn and bench_dqn with -march=native" ON)

@@ -18,6 +18,11 @@ struct astar_result;
 struct policy_snapshot;
 struct run_options;
 struct study_data;
+struct study_summary;
+struct study_findings;
+struct figure_file;
+struct robustness_row;
+struct adaptation_row;
 
 } // namespace pathfinder::experiment
 

@@ -8,7 +8,10 @@
 
 #include <fmt/core.h>
 
+#include "adaptation.hpp"
 #include "figures.hpp"
+#include "findings.hpp"
+#include "robustness.hpp"
 #include "pathfinder/stats/proportion.hpp"
 #include "svg/line_chart.hpp"
 

@@ -11,11 +11,7 @@
 #include <filesystem>
 #include <vector>
 
-#include "adaptation.hpp"
-#include "findings.hpp"
 #include "fwd.hpp"
-#include "report.hpp"
-#include "robustness.hpp"
 
 namespace pathfinder::experiment {
 
@@ -26,7 +22,7 @@ namespace pathfinder::experiment {
 std::vector<figure_file> write_question_figures(const std::filesystem::path &out_dir,
                                                 const study_data &d, const study_findings &f,
                                                 const std::vector<robustness_row> &robust,
-                                                const std::vector<adaptation_row> &adapted = {});
+                                                const std::vector<adaptation_row> &adapted);
 
 } // namespace pathfinder::experiment
 

@@ -1,7 +1,45 @@
 // SPDX-License-Identifier: MIT
 #include "report.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <iterator>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "pathfinder/config/version.hpp"
+#include "aggregate.hpp"
+#include "results_file.hpp"
+#include "summary.hpp"
+#include "tables.hpp"
+
 namespace pathfinder::experiment {
+
+namespace detail {
+
+std::string json(std::string_view text) {
+    return nlohmann::json(std::string{text}).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+}
+
+template<typename T, typename Show>
+[[nodiscard]] std::string json_list(const std::vector<T> &items, Show show) {
+    std::string out = "[";
+    for (std::size_t i = 0; i < items.size(); ++i) { out += (i ? ", " : "") + show(items[i]); }
+    return out + "]";
+}
+
+[[nodiscard]] const comparison *find_comparison(const std::vector<comparison> &rows, std::string_view scope,
+                                                std::string_view learner, std::string_view map = "all") {
+    for (const auto &c : rows) {
+        if (c.scope == scope && c.learner == learner && c.map == map) { return &c; }
+    }
+    return nullptr;
+}
+
+} // namespace detail
 
 std::string manifest_json(const study_data &d, const run_info &info) {
     const study_settings &s = d.settings;

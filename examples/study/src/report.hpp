@@ -2,25 +2,12 @@
 #ifndef PATHFINDER_EXPERIMENT_REPORT_HPP
 #define PATHFINDER_EXPERIMENT_REPORT_HPP
 
-#include <algorithm>
-#include <cmath>
-#include <cstddef>
-#include <cstdint>
-#include <iterator>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
-#include <fmt/format.h>
-
-#include "pathfinder/config/version.hpp"
-#include <nlohmann/json.hpp>
-#include "aggregate.hpp"
 #include "fwd.hpp"
-#include "results_file.hpp"
-#include "summary.hpp"
-#include "tables.hpp"
 
 namespace pathfinder::experiment {
 
@@ -54,24 +41,7 @@ inline constexpr double d = 1.20;               ///< Cohen's d (reported unsigne
 namespace detail {
 
 /// `text` as a JSON string literal; invalid UTF-8 becomes U+FFFD rather than invalid JSON.
-[[nodiscard]] inline std::string json(std::string_view text) {
-    return nlohmann::json(std::string{text}).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
-}
-
-template<typename T, typename Show>
-[[nodiscard]] std::string json_list(const std::vector<T> &items, Show show) {
-    std::string out = "[";
-    for (std::size_t i = 0; i < items.size(); ++i) { out += (i ? ", " : "") + show(items[i]); }
-    return out + "]";
-}
-
-[[nodiscard]] inline const comparison *find_comparison(const std::vector<comparison> &rows, std::string_view scope,
-                                                       std::string_view learner, std::string_view map = "all") {
-    for (const auto &c : rows) {
-        if (c.scope == scope && c.learner == learner && c.map == map) { return &c; }
-    }
-    return nullptr;
-}
+[[nodiscard]] std::string json(std::string_view text);
 
 } // namespace detail
 
