@@ -3,8 +3,13 @@
 // known optimum, so "it links" also means "it works".
 #include <cstdio>
 
-#ifdef PATHFINDER_CONSUMER_SINGLE_HEADER
+#if defined(PATHFINDER_CONSUMER_SINGLE_HEADER)
 #include "pathfinder_search.hpp"
+#elif defined(PATHFINDER_CONSUMER_ENGINE)
+// An engine vendoring the source tree takes the standard-library-only modules it uses.
+#include <pathfinder/config/version.hpp>
+#include <pathfinder/grid.hpp>
+#include <pathfinder/search.hpp>
 #else
 #include <pathfinder/pathfinder.hpp>
 #endif

@@ -24,10 +24,17 @@ function(pathfinder_study_cli_tests)
   foreach(check IN ITEMS files threads shards resume study_file)
     add_test(NAME "pathfinder_study: ${check}"
       COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:pathfinder_study> -DCHECK=${check}
-        "-DWORK=${work}/${check}" "-DDATA=${dir}/data" -P "${dir}/check_study.cmake")
+        "-DWORK=${work}/${check}" "-DDATA=${dir}/data" "-DREFERENCE=${work}/files/out"
+        -P "${dir}/check_study.cmake")
     # COST: these run whole studies, so a fresh ctest run starts them early.
     set_tests_properties("pathfinder_study: ${check}" PROPERTIES LABELS "study;program" COST 20)
   endforeach()
+  # The files check's output is the reference the thread, shard and resume checks compare with.
+  # (study_quick_figures: the SVG layout check below reads its figures.)
+  set_tests_properties("pathfinder_study: files" PROPERTIES FIXTURES_SETUP "study_reference;study_quick_figures"
+    COST 40)
+  set_tests_properties("pathfinder_study: threads" "pathfinder_study: shards" "pathfinder_study: resume"
+    PROPERTIES FIXTURES_REQUIRED study_reference)
 
   # Two SIGINTs 50 ms apart, then --resume: the same files as an uninterrupted study (#13).
   find_program(PATHFINDER_BASH bash)
@@ -79,7 +86,6 @@ pathfinder_study_cli_tests()
 
 # Every SVG the quick study writes keeps its text on the canvas and off other text (docs/figures.md).
 if(TARGET pathfinder_study)
-  set_tests_properties("pathfinder_study: files" PROPERTIES FIXTURES_SETUP study_quick_figures)
   add_test(NAME "study figures: the layout of every SVG of pathfinder_study --quick" COMMAND test_study "[files]")
   set_tests_properties("study figures: the layout of every SVG of pathfinder_study --quick" PROPERTIES
     ENVIRONMENT "PATHFINDER_CHECK_FIGURES=${CMAKE_CURRENT_BINARY_DIR}/study_e2e/files/out/figures"

@@ -1,6 +1,10 @@
 # SPDX-License-Identifier: MIT
 # End-to-end checks of pathfinder_study in --quick mode, run by ctest:
-#   cmake -DPROGRAM=pathfinder_study -DCHECK=files|threads|shards|resume|study_file -DWORK=dir -DDATA=dir -P check_study.cmake
+#   cmake -DPROGRAM=pathfinder_study -DCHECK=files|threads|shards|resume|study_file -DWORK=dir -DDATA=dir
+#         [-DREFERENCE=dir] -P check_study.cmake
+# `files` runs the --quick study with 2 threads into WORK/out and checks what it wrote; threads,
+# shards and resume compare their runs with that output (REFERENCE, a ctest fixture), so the
+# reference study runs once rather than once a check.
 # Every run passes --no-timing, which writes 0 in the wall-clock columns (train_ms), so that the
 # outputs of two runs can be compared byte for byte; manifest.json (threads, wall time, command)
 # is the one file that is allowed to differ.
@@ -44,6 +48,9 @@ endfunction()
 
 file(REMOVE_RECURSE "${WORK}")
 file(MAKE_DIRECTORY "${WORK}")
+if(CHECK MATCHES "^(threads|shards|resume)$" AND NOT IS_DIRECTORY "${REFERENCE}")
+  message(FATAL_ERROR "CHECK=${CHECK} needs -DREFERENCE, the output of CHECK=files")
+endif()
 
 if(CHECK STREQUAL "files")
   study("${WORK}/out" 0 --quick --threads 2)
@@ -126,10 +133,8 @@ if(CHECK STREQUAL "files")
   endforeach()
 elseif(CHECK STREQUAL "threads")
   study("${WORK}/one" 0 --quick --threads 1)
-  study("${WORK}/two" 0 --quick --threads 2)
-  same_outputs("${WORK}/one" "${WORK}/two")
+  same_outputs("${WORK}/one" "${REFERENCE}")
 elseif(CHECK STREQUAL "shards")
-  study("${WORK}/single" 0 --quick --threads 2)
   foreach(k 1 2 3)
     study("${WORK}/shard${k}" 0 --quick --threads 1 --shard ${k}/3)
   endforeach()
@@ -138,7 +143,7 @@ elseif(CHECK STREQUAL "shards")
   if(NOT code EQUAL 0)
     message(FATAL_ERROR "merge failed (${code}):\n${stdout}\n${stderr}")
   endif()
-  same_outputs("${WORK}/single" "${WORK}/merged")
+  same_outputs("${REFERENCE}" "${WORK}/merged")
   # Two shards are not the whole study: merge refuses.
   execute_process(COMMAND ${PROGRAM} merge --out "${WORK}/incomplete" "${WORK}/shard1" "${WORK}/shard2"
     RESULT_VARIABLE code ERROR_VARIABLE stderr)
@@ -146,7 +151,8 @@ elseif(CHECK STREQUAL "shards")
     message(FATAL_ERROR "merge of two of three shards: exit ${code}\n${stderr}")
   endif()
 elseif(CHECK STREQUAL "resume")
-  study("${WORK}/full" 0 --quick --threads 2)
+  # A copy of the reference, for the refusal below to be tried on.
+  file(COPY "${REFERENCE}/" DESTINATION "${WORK}/full")
   # A partial run: stopped after 17 runs as an interrupted one would be (exit 3), then resumed.
   study("${WORK}/partial" 3 --quick --threads 1 --max-runs 17)
   file(STRINGS "${WORK}/partial/runs.csv" lines)
