@@ -210,8 +210,9 @@ struct map_options {
 void add_loop_penalty(CLI::App &app, double &penalty, const std::string &default_text = "") {
     CLI::Option *option = app.add_option(
         "--loop-penalty", penalty,
-        "loop breaking, part of the policy (visits observations only): greedy maximises Q minus "
-        "this times the visit value of the cell each action leads to (0: off)" + default_text);
+        "loop breaking, part of the policy (visits or foveated observations): greedy maximises Q "
+        "minus this times the visit value of the cell each action leads to (0: off)" +
+            default_text);
     if (default_text.empty()) { option->capture_default_str(); }
 }
 
