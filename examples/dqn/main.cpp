@@ -831,8 +831,8 @@ std::string rows_csv(const std::vector<eval_row> &rows) {
 }
 
 /// The agent a weight file describes, with `loop_penalty`: window and layout (set in `maps`) from
-/// the input width (3 k^2 + 4 standard, 4 k^2 + 4 with the visit plane), hidden sizes from the
-/// file. Exits 2 (usage_error) when the file is unreadable or not a Q-network, or the penalty
+/// the input width (3 k^2 + 4 standard, 4 k^2 + 4 with the visit plane, 5 k^2 + 4 foveated),
+/// hidden sizes from the file. Exits 2 (usage_error) when the file is unreadable or not a Q-network, or the penalty
 /// does not fit its layout.
 std::unique_ptr<pf::dqn_agent> load_agent(const std::string &path, map_options &maps,
                                           double loop_penalty) {

@@ -5865,7 +5865,8 @@ class basic_multi_map_environment {
         }
         begin_episode();
     }
-    /// Starts the episode `task` (a fixed evaluation episode). Precondition: its cells passable.
+    /// Starts the episode `task` (a fixed evaluation episode). Preconditions: its cells passable;
+    /// with shaping_potential::distance, the start connected to the goal.
     void reset(const episode_task &task) noexcept {
         PATHFINDER_ASSERT(task.map < maps_.size(), "task map out of range");
         task_ = task;
@@ -5931,6 +5932,8 @@ class basic_multi_map_environment {
         visits_[static_cast<std::size_t>(map().id(agent_))] = 1;
         if (!goal_steps_.empty()) {
             fill_bfs_distances(map(), task_.goal, goal_steps_.data(), frontier_.data());
+            PATHFINDER_ASSERT(goal_steps_[static_cast<std::size_t>(map().id(agent_))] >= 0,
+                              "the distance potential needs a start connected to the goal");
         }
     }
 
