@@ -831,27 +831,18 @@ std::string rows_csv(const std::vector<eval_row> &rows) {
 }
 
 /// The agent a weight file describes, with `loop_penalty`: window and layout (set in `maps`) from
-/// the input width (3 k^2 + 4 standard, 4 k^2 + 4 with the visit plane, 5 k^2 + 4 foveated),
-/// hidden sizes from the file. Exits 2 (usage_error) when the file is unreadable or not a Q-network, or the penalty
-/// does not fit its layout.
+/// the input width (observation_shape_of), hidden sizes from the file. Exits 2 (usage_error)
+/// when the file is unreadable or not a Q-network, or the penalty does not fit its layout.
 std::unique_ptr<pf::dqn_agent> load_agent(const std::string &path, map_options &maps,
                                           double loop_penalty) {
-    std::int32_t &window = maps.window;
-    pf::observation_layout &layout = maps.layout;
     auto loaded = pf::mlp::try_load(path);
     if (!loaded) { throw usage_error{loaded.error().to_string()}; }
     const pf::mlp &net = loaded.value();
-    window = 0;
-    for (std::int32_t k = 1; k <= 63; k += 2) {
-        for (const auto l : {pf::observation_layout::standard, pf::observation_layout::visits,
-                             pf::observation_layout::foveated}) {
-            if (pf::observation_size(k, l) == net.inputs()) {
-                window = k;
-                layout = l;
-            }
-        }
-    }
-    if (window == 0 || net.outputs() != pf::action::count) {
+    const pf::observation_shape shape = pf::observation_shape_of(net.inputs());
+    maps.window = shape.window;
+    maps.layout = shape.layout;
+    // 63: the largest --window train accepts.
+    if (shape.window == 0 || shape.window > 63 || net.outputs() != pf::action::count) {
         throw usage_error{path + ": a network of sizes " + pf::mlp::shape_text(net.sizes()) +
                           " is not a grid Q-network (needs 3 k^2 + 4, 4 k^2 + 4 or 5 k^2 + 4 "
                           "inputs for an odd k, and 4 outputs)"};

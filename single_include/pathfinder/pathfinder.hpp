@@ -4594,6 +4594,7 @@ adaptation_result adapt(Learner &learner, const basic_environment<Cell> &changed
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <initializer_list>
 
 // (../config/config.hpp: already included)
 // (../core/point.hpp: already included)
@@ -4635,6 +4636,24 @@ inline constexpr std::int32_t coarse_block = 3;
                                      : layout == observation_layout::visits ? 1u
                                                                             : 0u;
     return observation_size(window) + extra_planes * plane;
+}
+
+/// The window and layout of an observation: what a network's input width says about it.
+struct observation_shape {
+    std::int32_t window{0}; ///< Side k of the window; 0 when no layout has the width.
+    observation_layout layout{observation_layout::standard}; ///< The layout of that width.
+};
+
+/// The inverse of observation_size: the odd window k in [1, 255] and the layout whose
+/// observations are `width` floats wide (unique, see observation_layout), or window 0.
+[[nodiscard]] constexpr observation_shape observation_shape_of(std::size_t width) noexcept {
+    for (std::int32_t k = 1; k <= 255; k += 2) {
+        for (const observation_layout layout :
+             {observation_layout::standard, observation_layout::visits, observation_layout::foveated}) {
+            if (observation_size(k, layout) == width) { return {k, layout}; }
+        }
+    }
+    return {};
 }
 
 /// True when observations of `layout` carry the visit plane at [3 k^2 + 4, 4 k^2 + 4).
@@ -6023,11 +6042,12 @@ struct dqn_config {
     /// Exploration rate as a function of the environment step (epsilon-greedy).
     schedule epsilon{linear_schedule{1.0, 0.05, 50000}};
     /// Loop breaking, a part of the agent's policy (0: off, the plain argmax of Q). For
-    /// observations with a visit plane (the visits or foveated layout, k >= 3) the greedy action maximises
-    /// Q(o, a) - loop_penalty * v(a), where v(a) is the visit plane's value (see visit_value) of
-    /// the cell action a leads to, the agent's own cell when a wall or the map's edge is in the
-    /// way. So a move back onto a well-trodden cell must be worth that much more than another:
-    /// a policy that would loop sees its loop's cells grow dearer until it leaves. The same rule
+    /// observations with a visit plane (the visits or foveated layout, k >= 3) the greedy action
+    /// maximises Q(o, a) - loop_penalty * v(a), where v(a) is the visit plane's value (see
+    /// visit_value) of the cell action a leads to, the agent's own cell when a wall or the map's
+    /// edge is in the way. So a move back onto a well-trodden cell must be worth that much more
+    /// than another: a policy that would loop sees its loop's cells grow dearer until it leaves.
+    /// The same rule
     /// is used wherever the agent acts greedily (greedy(), the greedy part of act(), hence
     /// evaluate_dqn); the learning targets are unchanged (max or Double-DQN over Q alone).
     float loop_penalty{0.0f};
@@ -6098,23 +6118,17 @@ class dqn_agent {
         output_.resize(actions);
         if (config_.loop_penalty != 0.0f) {
             PATHFINDER_ASSERT(config_.loop_penalty > 0.0f, "loop_penalty must be >= 0");
-            std::int32_t window = 0;
-            for (std::int32_t k = 3; k <= 255 && window == 0; k += 2) {
-                if (observation_size(k, observation_layout::visits) == observation_width ||
-                    observation_size(k, observation_layout::foveated) == observation_width) {
-                    window = k;
-                }
-            }
-            PATHFINDER_ASSERT(window != 0,
+            const observation_shape shape = observation_shape_of(observation_width);
+            PATHFINDER_ASSERT(shape.window >= 3 && has_visit_plane(shape.layout),
                               "loop_penalty needs observations with a visit plane, k >= 3");
-            const auto k = static_cast<std::size_t>(window);
+            const auto k = static_cast<std::size_t>(shape.window);
             const std::size_t centre = (k / 2) * k + k / 2;
             const std::size_t neighbour[actions] = {centre - k, centre + 1, centre + k, centre - 1};
             for (std::uint32_t a = 0; a < actions; ++a) {
                 neighbour_[a] = neighbour[a];
             }
             centre_ = centre;
-            visit_plane_ = observation_size(window);
+            visit_plane_ = observation_size(shape.window);
         }
     }
 

@@ -57,11 +57,12 @@ struct dqn_config {
     /// Exploration rate as a function of the environment step (epsilon-greedy).
     schedule epsilon{linear_schedule{1.0, 0.05, 50000}};
     /// Loop breaking, a part of the agent's policy (0: off, the plain argmax of Q). For
-    /// observations with a visit plane (the visits or foveated layout, k >= 3) the greedy action maximises
-    /// Q(o, a) - loop_penalty * v(a), where v(a) is the visit plane's value (see visit_value) of
-    /// the cell action a leads to, the agent's own cell when a wall or the map's edge is in the
-    /// way. So a move back onto a well-trodden cell must be worth that much more than another:
-    /// a policy that would loop sees its loop's cells grow dearer until it leaves. The same rule
+    /// observations with a visit plane (the visits or foveated layout, k >= 3) the greedy action
+    /// maximises Q(o, a) - loop_penalty * v(a), where v(a) is the visit plane's value (see
+    /// visit_value) of the cell action a leads to, the agent's own cell when a wall or the map's
+    /// edge is in the way. So a move back onto a well-trodden cell must be worth that much more
+    /// than another: a policy that would loop sees its loop's cells grow dearer until it leaves.
+    /// The same rule
     /// is used wherever the agent acts greedily (greedy(), the greedy part of act(), hence
     /// evaluate_dqn); the learning targets are unchanged (max or Double-DQN over Q alone).
     float loop_penalty{0.0f};
@@ -132,23 +133,17 @@ class dqn_agent {
         output_.resize(actions);
         if (config_.loop_penalty != 0.0f) {
             PATHFINDER_ASSERT(config_.loop_penalty > 0.0f, "loop_penalty must be >= 0");
-            std::int32_t window = 0;
-            for (std::int32_t k = 3; k <= 255 && window == 0; k += 2) {
-                if (observation_size(k, observation_layout::visits) == observation_width ||
-                    observation_size(k, observation_layout::foveated) == observation_width) {
-                    window = k;
-                }
-            }
-            PATHFINDER_ASSERT(window != 0,
+            const observation_shape shape = observation_shape_of(observation_width);
+            PATHFINDER_ASSERT(shape.window >= 3 && has_visit_plane(shape.layout),
                               "loop_penalty needs observations with a visit plane, k >= 3");
-            const auto k = static_cast<std::size_t>(window);
+            const auto k = static_cast<std::size_t>(shape.window);
             const std::size_t centre = (k / 2) * k + k / 2;
             const std::size_t neighbour[actions] = {centre - k, centre + 1, centre + k, centre - 1};
             for (std::uint32_t a = 0; a < actions; ++a) {
                 neighbour_[a] = neighbour[a];
             }
             centre_ = centre;
-            visit_plane_ = observation_size(window);
+            visit_plane_ = observation_size(shape.window);
         }
     }
 

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <initializer_list>
 
 #include "../config/config.hpp"
 #include "../core/point.hpp"
@@ -46,6 +47,24 @@ inline constexpr std::int32_t coarse_block = 3;
                                      : layout == observation_layout::visits ? 1u
                                                                             : 0u;
     return observation_size(window) + extra_planes * plane;
+}
+
+/// The window and layout of an observation: what a network's input width says about it.
+struct observation_shape {
+    std::int32_t window{0}; ///< Side k of the window; 0 when no layout has the width.
+    observation_layout layout{observation_layout::standard}; ///< The layout of that width.
+};
+
+/// The inverse of observation_size: the odd window k in [1, 255] and the layout whose
+/// observations are `width` floats wide (unique, see observation_layout), or window 0.
+[[nodiscard]] constexpr observation_shape observation_shape_of(std::size_t width) noexcept {
+    for (std::int32_t k = 1; k <= 255; k += 2) {
+        for (const observation_layout layout :
+             {observation_layout::standard, observation_layout::visits, observation_layout::foveated}) {
+            if (observation_size(k, layout) == width) { return {k, layout}; }
+        }
+    }
+    return {};
 }
 
 /// True when observations of `layout` carry the visit plane at [3 k^2 + 4, 4 k^2 + 4).

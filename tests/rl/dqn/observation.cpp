@@ -144,6 +144,23 @@ TEST_CASE("observation: the visits layout is 4 k^2 + 4 and never collides with t
                   pathfinder::observation_size(m, observation_layout::foveated));
         }
     }
+    // observation_shape_of inverts observation_size for every odd window and layout, and names
+    // no shape for widths of none (checked below 3 * 65^2 + 4, the narrowest width of a window
+    // over 63).
+    std::vector<int> hits(pathfinder::observation_size(63, observation_layout::foveated) + 1, 0);
+    for (int k = 1; k <= 63; k += 2) {
+        for (const auto layout : {observation_layout::standard, observation_layout::visits,
+                                  observation_layout::foveated}) {
+            const std::size_t width = pathfinder::observation_size(k, layout);
+            ++hits[width];
+            const auto shape = pathfinder::observation_shape_of(width);
+            CHECK(shape.window == k);
+            CHECK(shape.layout == layout);
+        }
+    }
+    for (std::size_t width = 0; width < pathfinder::observation_size(65); ++width) {
+        if (hits[width] == 0) { CHECK(pathfinder::observation_shape_of(width).window == 0); }
+    }
     CHECK(pathfinder::visit_value(0) == 0.0f);
     CHECK(pathfinder::visit_value(1) == 0.25f);
     CHECK(pathfinder::visit_value(3) == 0.75f);
