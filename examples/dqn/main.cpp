@@ -257,6 +257,7 @@ struct train_options {
     std::uint32_t n_step{1};
     bool n_step_cut{false};
     double tau{0.0};
+    double policy_average{0.0};
     std::uint64_t epsilon_steps{0}; // 0: steps / 3
     double epsilon_floor{0.05};
     double loop_penalty{0.0};
@@ -342,6 +343,10 @@ struct train_options {
             ->capture_default_str();
         app.add_option("--tau", tau, "Polyak rate (> 0 replaces hard updates)")
             ->capture_default_str();
+        app.add_option("--policy-average", policy_average,
+                       "act with and save an exponential moving average of the online weights "
+                       "of this decay per update, e.g. 0.9999 (0: off, the online weights)")
+            ->capture_default_str();
         app.add_option("--n-step", n_step,
                        "n-step returns: targets sum n discounted rewards, then bootstrap with "
                        "gamma^n (1: one-step)")
@@ -404,6 +409,9 @@ struct train_options {
             throw usage_error{"--train-period/--target-period: must be at least 1"};
         }
         if (!(tau >= 0.0 && tau <= 1.0)) { throw usage_error{"--tau: must be in [0, 1]"}; }
+        if (!(policy_average >= 0.0 && policy_average < 1.0)) {
+            throw usage_error{"--policy-average: must be in [0, 1)"};
+        }
         if (n_step < 1 || n_step > pf::replay_buffer::max_steps) {
             throw usage_error{"--n-step: must be in [1, 255], got " + std::to_string(n_step)};
         }
@@ -427,6 +435,7 @@ struct train_options {
         config.train_period = train_period;
         config.target_period = target_period;
         config.tau = tau;
+        config.policy_average_decay = policy_average;
         config.n_step = n_step;
         config.n_step_cut = n_step_cut;
         config.double_q = !plain_dqn;
@@ -583,7 +592,7 @@ training_run train(const train_options &o, bool curriculum) {
     run.seconds = seconds_since(start);
     run.cpu_seconds = cpu_seconds_since(cpu_start);
     if (run.result.selected) {
-        run.last = std::make_unique<pf::mlp>(run.agent->network());
+        run.last = std::make_unique<pf::mlp>(run.agent->policy_network());
         run.agent->set_network(run.result.selected_network);
     }
     return run;
@@ -670,6 +679,7 @@ json training_json(const train_options &o, const training_run &run, bool curricu
                      {"replay", o.replay},
                      {"target_period", o.target_period},
                      {"tau", o.tau},
+                     {"policy_average", o.policy_average},
                      {"n_step", o.n_step},
                      {"n_step_cut", o.n_step_cut},
                      {"epsilon_steps", o.epsilon_steps},

@@ -138,7 +138,7 @@ train_curriculum(dqn_agent &agent, const std::vector<curriculum_stage> &stages,
     }
     curriculum_result result;
     const bool keep_best = config.selection == checkpoint_selection::best;
-    if (keep_best) { result.selected_network = agent.network(); } // the one allocation
+    if (keep_best) { result.selected_network = agent.policy_network(); } // the one allocation
     const std::size_t last_stage = stages.size() - 1;
     std::size_t stage = 0;
     dqn_trainer trainer{agent, train_envs[0], config.seed};
@@ -168,7 +168,7 @@ train_curriculum(dqn_agent &agent, const std::vector<curriculum_stage> &stages,
             (!result.selected ||
              at_least_as_good(evaluation, result.curve[*result.selected], config.rule))) {
             result.selected = result.curve.size();
-            result.selected_network.copy_parameters(agent.network());
+            result.selected_network.copy_parameters(agent.policy_network());
         }
         if (stage + 1 < stages.size() && evaluation.success >= config.promotion_threshold) {
             evaluation.promoted = true;

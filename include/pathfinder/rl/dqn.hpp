@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <vector>
 
 #include <Eigen/Core>
@@ -66,6 +67,17 @@ struct dqn_config {
     /// is used wherever the agent acts greedily (greedy(), the greedy part of act(), hence
     /// evaluate_dqn); the learning targets are unchanged (max or Double-DQN over Q alone).
     float loop_penalty{0.0f};
+    /// Weight averaging of the policy (0: off). When in (0, 1), the agent keeps a third network,
+    /// an exponential moving average of the online weights, updated after every gradient update
+    /// as avg = d avg + (1 - d) online with d = min(policy_average_decay, (1 + u) / (10 + u)) at
+    /// the u-th update (u from 0; the ramp keeps the average from lingering on the initial
+    /// weights, as in TensorFlow's ExponentialMovingAverage). That average is then the agent's
+    /// policy: greedy(), act()'s greedy part, q_values(), policy_network() and save() use it;
+    /// learning (targets, Double-DQN argmax, gradients) uses the online and target networks as
+    /// without it. Why: the greedy policy of one snapshot of a DQN changes in many states from
+    /// one update to the next (policy churn); an average over the last ~1 / (1 - d) updates
+    /// removes most of that noise at the cost of one blend per update.
+    double policy_average_decay{0.0};
     /// Root seed: the network is initialised from derive_seed(seed, 0), exploration draws from
     /// rng(derive_seed(seed, 1)), minibatches from rng(derive_seed(seed, 2)).
     std::uint64_t seed{0};
@@ -73,7 +85,7 @@ struct dqn_config {
 
 /// Bytes a DQN agent holds, by part.
 struct dqn_memory {
-    std::size_t weights{0};   ///< Online and target parameters.
+    std::size_t weights{0};   ///< Online, target and (when kept) averaged parameters.
     std::size_t optimiser{0}; ///< Adam's moment estimates.
     std::size_t replay{0};    ///< Replay buffer storage.
     std::size_t workspace{0}; ///< Gradients and the pass buffers.
@@ -108,6 +120,9 @@ class dqn_agent {
         PATHFINDER_ASSERT(config_.train_period >= 1, "train_period must be at least 1");
         PATHFINDER_ASSERT(config_.n_step >= 1 && config_.n_step <= replay_buffer::max_steps,
                           "n_step must be in [1, 255]");
+        PATHFINDER_ASSERT(config_.policy_average_decay >= 0.0 && config_.policy_average_decay < 1.0,
+                          "policy_average_decay must be in [0, 1)");
+        if (config_.policy_average_decay > 0.0) { averaged_.emplace(online_); }
         discounts_.resize(config_.n_step + 1);
         double power = 1.0;
         for (std::uint32_t k = 0; k <= config_.n_step; ++k) {
@@ -155,6 +170,15 @@ class dqn_agent {
     [[nodiscard]] const mlp &network() const noexcept { return online_; }
     /// The target network.
     [[nodiscard]] const mlp &target_network() const noexcept { return target_; }
+    /// Whether the policy is the weight average (dqn_config::policy_average_decay > 0).
+    [[nodiscard]] bool averages_policy() const noexcept {
+        return averaged_.has_value();
+    }
+    /// The network the agent acts with and saves: the weight average when averages_policy(),
+    /// else the online network.
+    [[nodiscard]] const mlp &policy_network() const noexcept {
+        return averaged_ ? *averaged_ : online_;
+    }
     /// The replay buffer.
     [[nodiscard]] const replay_buffer &replay() const noexcept { return replay_; }
     /// Environment steps seen (transitions remembered).
@@ -172,14 +196,16 @@ class dqn_agent {
              last_next_observation_.capacity()) * sizeof(float) +
             ring_actions_.capacity() * sizeof(std::uint32_t) +
             ring_greedy_.capacity() * sizeof(std::uint8_t);
-        return dqn_memory{online_.parameter_bytes() + target_.parameter_bytes(), optimiser_.bytes(),
+        const std::size_t average = averaged_ ? averaged_->parameter_bytes() : 0;
+        return dqn_memory{online_.parameter_bytes() + target_.parameter_bytes() + average,
+                          optimiser_.bytes(),
                           replay_.bytes() + ring,
                           online_.workspace_bytes() + target_.workspace_bytes()};
     }
 
-    /// Q-values of one observation into `q` (4 floats), from the online network.
+    /// Q-values of one observation into `q` (4 floats), from policy_network().
     void q_values(const float *observation, float *q) const {
-        online_.predict(observation, q, scratch_);
+        policy_network().predict(observation, q, scratch_);
     }
     /// The greedy action: the first action of largest Q (deterministic), less the loop penalty
     /// when config().loop_penalty > 0 (see dqn_config::loop_penalty).
@@ -304,18 +330,26 @@ class dqn_agent {
         } else if (updates_ % config_.target_period == 0) {
             target_.copy_parameters(online_);
         }
+        if (averages_policy()) {
+            // Ramped decay: the average of the first updates is not mostly the initial weights.
+            const double u = static_cast<double>(updates_ - 1);
+            const double decay = std::min(config_.policy_average_decay, (1.0 + u) / (10.0 + u));
+            averaged_->blend_parameters(online_, static_cast<float>(1.0 - decay));
+        }
         return loss;
     }
 
-    /// Saves the online network (mlp text format).
-    void save(const std::filesystem::path &path) const { online_.save(path); }
-    /// Replaces both networks by `net`. Precondition: same sizes as network().
+    /// Saves policy_network() (mlp text format).
+    void save(const std::filesystem::path &path) const { policy_network().save(path); }
+    /// Replaces the online, target and averaged networks by `net`. Precondition: same sizes as
+    /// network().
     void set_network(const mlp &net) {
         PATHFINDER_ASSERT(net.sizes() == online_.sizes(), "network of the wrong shape");
         online_.copy_parameters(net);
         target_.copy_parameters(net);
+        if (averaged_) { averaged_->copy_parameters(net); }
     }
-    /// Loads the online (and target) network from `path`; throws parse_error naming the file,
+    /// Loads the online (target and averaged) network from `path`; throws parse_error naming the file,
     /// the line and the reason, e.g. a network of another shape.
     void load(const std::filesystem::path &path) { set_network(mlp::load(path, online_.sizes())); }
 
@@ -330,7 +364,7 @@ class dqn_agent {
     }
     /// 1 when `action` is the first action of largest online Q at `observation`, else 0.
     [[nodiscard]] std::uint8_t is_argmax(const float *observation, std::uint32_t action) const {
-        q_values(observation, output_.data());
+        online_.predict(observation, output_.data(), scratch_);
         return first_max() == action ? 1 : 0;
     }
 
@@ -364,6 +398,7 @@ class dqn_agent {
     dqn_config config_;
     mlp online_;
     mlp target_;
+    std::optional<mlp> averaged_{}; ///< The policy's weight average (policy_average_decay > 0).
     adam optimiser_;
     replay_buffer replay_;
     rng explore_;

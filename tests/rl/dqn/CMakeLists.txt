@@ -63,7 +63,8 @@ if(TARGET pathfinder_dqn)
       "select|train --out ${out}2 --select first|--select: expected last or best, got 'first'"
       "n_step|train --out ${out}2 --n-step 0|--n-step: must be in \\[1, 255\\], got 0"
       "n_step_cut|train --out ${out}2 --n-step-cut|--n-step-cut: needs --n-step of at least 2"
-      "shaping_potential|train --out ${out}2 --shaping-potential euclid|--shaping-potential: expected manhattan or bfs, got 'euclid'")
+      "shaping_potential|train --out ${out}2 --shaping-potential euclid|--shaping-potential: expected manhattan or bfs, got 'euclid'"
+      "policy_average|train --out ${out}2 --policy-average 1|--policy-average: must be in \\[0, 1\\)")
     string(REGEX MATCH "^([^|]*)[|]([^|]*)[|](.*)$" _ "${case}")
     set(name "${CMAKE_MATCH_1}")
     set(expected "${CMAKE_MATCH_3}")

@@ -753,6 +753,87 @@ TEST_CASE("dqn: with n_step = 1 each update is the one-step Double-DQN update, b
     }
 }
 
+TEST_CASE("dqn: the policy average follows its ramped recursion, and the agent acts with it") {
+    // The oracle: the documented recursion avg_u = d_u avg_{u-1} + (1 - d_u) online_u with
+    // d_u = min(decay, (1 + u) / (10 + u)) for the u-th update (u from 0), run here in double on
+    // snapshots of the online weights after each update. Fixed seeds 7 (agent) and 12 (data).
+    pathfinder::dqn_config config = small_config(7);
+    config.learning_starts = 1u << 30; // updates only by learn() below
+    config.policy_average_decay = 0.8; // reached by the ramp at u = 32: both branches are used
+    constexpr std::size_t width = 6, count = 40;
+    pathfinder::dqn_agent agent{width, config};
+    pathfinder::dqn_config plain = config;
+    plain.policy_average_decay = 0.0;
+    const pathfinder::dqn_agent without{width, plain};
+    REQUIRE(agent.averages_policy());
+    REQUIRE(!without.averages_policy());
+    CHECK(&without.policy_network() == &without.network());
+    const std::size_t net_bytes = agent.network().parameter_bytes();
+    CHECK(agent.memory().weights == 3 * net_bytes);
+    CHECK(without.memory().weights == 2 * net_bytes);
+    pathfinder::rng draw{12};
+    std::vector<float> o(width), o_next(width);
+    for (std::size_t i = 0; i < count; ++i) {
+        for (std::size_t j = 0; j < width; ++j) {
+            o[j] = static_cast<float>(draw.uniform01() * 2.0 - 1.0);
+            o_next[j] = static_cast<float>(draw.uniform01() * 2.0 - 1.0);
+        }
+        (void)agent.observe(o.data(), draw.uniform_below(4),
+                            static_cast<float>(draw.uniform01() - 0.5), o_next.data(), i % 5 == 4);
+    }
+    auto flatten = [](const pathfinder::mlp &net) {
+        std::vector<double> all;
+        for (std::size_t l = 0; l < net.layers(); ++l) {
+            const auto &w = net.weight(l);
+            const auto &b = net.bias(l);
+            all.insert(all.end(), w.data(), w.data() + w.size());
+            all.insert(all.end(), b.data(), b.data() + b.size());
+        }
+        return all;
+    };
+    std::vector<double> expected = flatten(agent.network()); // the initial weights
+    CHECK(flatten(agent.policy_network()) == expected);
+    for (int u = 0; u < 40; ++u) {
+        (void)agent.learn();
+        const double d = std::min(0.8, (1.0 + u) / (10.0 + u));
+        const std::vector<double> online = flatten(agent.network());
+        for (std::size_t i = 0; i < expected.size(); ++i) {
+            expected[i] = d * expected[i] + (1.0 - d) * online[i];
+        }
+    }
+    const std::vector<double> averaged = flatten(agent.policy_network());
+    double worst = 0.0;
+    for (std::size_t i = 0; i < expected.size(); ++i) {
+        worst = std::max(worst, std::abs(averaged[i] - expected[i]) / (1e-3 + std::abs(expected[i])));
+    }
+    CHECK(worst < 1e-4); // float rounding of 40 blends
+    REQUIRE(!agent.policy_network().same_parameters(agent.network()));
+    // q_values and greedy read the average, not the online network.
+    std::vector<pathfinder::mlp::vector> scratch;
+    std::size_t differing = 0;
+    for (int trial = 0; trial < 50; ++trial) {
+        for (std::size_t j = 0; j < width; ++j) {
+            o[j] = static_cast<float>(draw.uniform01() * 2.0 - 1.0);
+        }
+        float q[4], q_avg[4], q_online[4];
+        agent.q_values(o.data(), q);
+        agent.policy_network().predict(o.data(), q_avg, scratch);
+        agent.network().predict(o.data(), q_online, scratch);
+        CHECK(std::equal(q, q + 4, q_avg));
+        differing += std::equal(q, q + 4, q_online) ? 0 : 1;
+        CHECK(agent.greedy(o.data()) == static_cast<std::uint32_t>(std::max_element(q_avg, q_avg + 4) - q_avg));
+    }
+    CHECK(differing == 50);
+    // save() writes the average; loading it sets every network of another agent to it.
+    const auto path = std::filesystem::temp_directory_path() / "pathfinder_test_dqn_average.txt";
+    agent.save(path);
+    pathfinder::dqn_agent loaded{width, config};
+    loaded.load(path);
+    CHECK(loaded.policy_network().same_parameters(agent.policy_network()));
+    CHECK(loaded.network().same_parameters(agent.policy_network()));
+    std::filesystem::remove(path);
+}
+
 TEST_CASE("dqn: n = 3 is deterministic (seeds 4 and 5) and stores every step by episode ends") {
     const auto maps = tiny_maps();
     auto train = [&](std::uint64_t seed, std::uint32_t n) {
