@@ -2,6 +2,7 @@
 // pathfinder_dqn: trains a deep Q-network on a set of generated maps, evaluates it greedily on
 // unseen maps against A*, and runs the generalisation experiment (A*, DQN with and without
 // curriculum, tabular Q-learning per map). See docs/dqn.md.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -9,6 +10,7 @@
 #include <ctime>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -922,6 +924,8 @@ struct eval_options {
     std::size_t test_maps{50};
     std::size_t episodes{0}; // 0: 4 per map
     std::string csv{};
+    std::string paths{};
+    std::size_t path_count{10};
     bool json_out{false};
     double loop_penalty{0.0};
     bool loop_penalty_given{false}; // false: from the train.json next to the weights, else 0
@@ -956,6 +960,90 @@ double trained_loop_penalty(const std::string &weights, bool &found) {
     return value->get<double>();
 }
 
+/// The `count` worst episodes of `rows` (failures first, then the largest excess over A*; ties
+/// in episode order), each replayed greedily and drawn as text, so a reader sees where the agent
+/// went: '#' wall, 'S' start, 'G' goal, 1-9 the times the agent stood on a cell ('+' for more),
+/// 'o' a cell of A*'s path the agent never entered, '.' any other cell.
+std::string worst_paths_text(const pf::dqn_agent &agent, const std::vector<pf::grid> &maps,
+                             const std::vector<pf::episode_task> &tasks,
+                             const std::vector<eval_row> &rows,
+                             const pf::multi_map_config &env_config, std::size_t count) {
+    auto badness = [&](std::size_t i) {
+        if (!rows[i].success) { return std::numeric_limits<double>::infinity(); }
+        return rows[i].optimal > 0
+                   ? (static_cast<double>(rows[i].steps) - rows[i].optimal) / rows[i].optimal
+                   : 0.0;
+    };
+    std::vector<std::size_t> order(rows.size());
+    for (std::size_t i = 0; i < order.size(); ++i) {
+        order[i] = i;
+    }
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t a, std::size_t b) { return badness(a) > badness(b); });
+    order.resize(std::min(count, order.size()));
+    pf::multi_map_environment env{maps, env_config};
+    std::vector<float> observation(agent.observation_width());
+    pf::search_options options;
+    options.moves.connectivity = pf::connectivity::four;
+    std::string text;
+    for (const std::size_t i : order) {
+        const pf::episode_task &task = tasks[i];
+        const pf::grid &map = maps[task.map];
+        const auto w = static_cast<std::size_t>(map.width());
+        std::vector<std::uint32_t> stood(w * static_cast<std::size_t>(map.height()), 0);
+        env.reset(task);
+        ++stood[static_cast<std::size_t>(task.start.y) * w + static_cast<std::size_t>(task.start.x)];
+        std::uint32_t steps = 0;
+        for (;;) {
+            env.observe(observation.data());
+            const pf::step_result r = env.step(agent.greedy(observation.data()));
+            ++steps;
+            const pf::point p = env.position();
+            ++stood[static_cast<std::size_t>(p.y) * w + static_cast<std::size_t>(p.x)];
+            if (r.done()) { break; }
+        }
+        if (steps != rows[i].steps) {
+            throw std::logic_error{"a replayed greedy episode differs from its evaluation"};
+        }
+        pf::astar searcher{map, options};
+        const pf::search_result &found = searcher.find_path(task.start, task.goal);
+        std::vector<bool> optimal(stood.size(), false);
+        for (const pf::point p : found.path) {
+            optimal[static_cast<std::size_t>(p.y) * w + static_cast<std::size_t>(p.x)] = true;
+        }
+        text += fmt::format("episode {}: map {}, start ({}, {}), goal ({}, {}), A* {} steps, ", i,
+                            task.map, task.start.x, task.start.y, task.goal.x, task.goal.y,
+                            rows[i].optimal);
+        text += rows[i].success
+                    ? fmt::format("DQN {} steps (excess {:.1f} %)\n", steps, 100.0 * badness(i))
+                    : fmt::format("DQN failed after {} steps\n", steps);
+        for (std::int32_t y = 0; y < map.height(); ++y) {
+            for (std::int32_t x = 0; x < map.width(); ++x) {
+                const std::size_t c = static_cast<std::size_t>(y) * w + static_cast<std::size_t>(x);
+                const pf::point p{x, y};
+                char glyph = '.';
+                if (!map.passable(p)) {
+                    glyph = '#';
+                } else if (p == task.start) {
+                    glyph = 'S';
+                } else if (p == task.goal) {
+                    glyph = 'G';
+                } else if (stood[c] > 9) {
+                    glyph = '+';
+                } else if (stood[c] > 0) {
+                    glyph = static_cast<char>('0' + stood[c]);
+                } else if (optimal[c]) {
+                    glyph = 'o';
+                }
+                text += glyph;
+            }
+            text += '\n';
+        }
+        text += '\n';
+    }
+    return text;
+}
+
 int run_eval(eval_options &o) {
     bool from_training = false;
     if (!o.loop_penalty_given) { o.loop_penalty = trained_loop_penalty(o.weights, from_training); }
@@ -972,6 +1060,10 @@ int run_eval(eval_options &o) {
     const double ms = 1000.0 * seconds_since(start);
     const eval_summary s = summarise(rows, maps.size());
     if (!o.csv.empty()) { write_text(o.csv, rows_csv(rows)); }
+    if (!o.paths.empty()) {
+        write_text(o.paths,
+                   worst_paths_text(*agent, maps, tasks, rows, o.maps.environment(), o.path_count));
+    }
     if (!o.json_out) {
         fmt::print("unseen maps {} ({}x{}, density {}), episodes {}\n", maps.size(), o.maps.size,
                    o.maps.size, o.maps.density, s.episodes);
@@ -1153,6 +1245,11 @@ int main(int argc, char **argv) {
     eval_cmd->add_option("--episodes", eval_o.episodes, "episodes (0: 4 per map)")
         ->capture_default_str();
     eval_cmd->add_option("--csv", eval_o.csv, "per-episode CSV file");
+    eval_cmd->add_option("--paths", eval_o.paths,
+                         "text file drawing the worst episodes' paths (failures, then the "
+                         "largest excess) next to A*'s");
+    eval_cmd->add_option("--path-count", eval_o.path_count, "episodes drawn by --paths")
+        ->capture_default_str();
     eval_cmd->add_flag("--json", eval_o.json_out, "print only the JSON summary line");
     add_loop_penalty(*eval_cmd, eval_o.loop_penalty,
                      "; default: settings.loop_penalty of the train.json next to --weights, 0 "

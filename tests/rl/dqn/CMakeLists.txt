@@ -37,7 +37,7 @@ if(TARGET pathfinder_dqn)
   # The foveated layout: eval infers it from the 5 k^2 + 4 inputs (49 for k = 3).
   add_test(NAME "pathfinder_dqn: train foveated" COMMAND ${dqn} train --size 8 --density 0.1,0.2 --train-maps 5
     --map-seed 1 --seed 1 --steps 2000 --eval-period 1000 --window 3 --hidden 16 --minutes 5
-    --observation foveated --loop-penalty 0.5 --out ${out}f)
+    --observation foveated --loop-penalty 0.5 --policy-average 0.99 --out ${out}f)
   set_tests_properties("pathfinder_dqn: train foveated" PROPERTIES LABELS "rl;dqn;program" FIXTURES_SETUP dqn_foveated_weights
     PASS_REGULAR_EXPRESSION "trained 2000 environment steps, 1001 updates")
   add_test(NAME "pathfinder_dqn: eval foveated json" COMMAND ${dqn} eval --weights ${out}f/weights.txt --size 8
@@ -45,6 +45,11 @@ if(TARGET pathfinder_dqn)
   set_tests_properties("pathfinder_dqn: eval foveated json" PROPERTIES LABELS "rl;dqn;program"
     FIXTURES_REQUIRED dqn_foveated_weights
     PASS_REGULAR_EXPRESSION "^\\{\"success_rate\":[0-9.e-]+,\"mean_excess\":[0-9.e-]+,\"episodes\":20,\"astar_success_rate\":1\\.0,")
+  # --paths draws the worst episodes; the replay inside checks it matches the evaluation.
+  add_test(NAME "pathfinder_dqn: eval paths" COMMAND ${CMAKE_COMMAND} -DPROGRAM=${dqn}
+    "-DARGS=eval;--weights;${out}v/weights.txt;--size;8;--density;0.1,0.2;--test-maps;5;--map-seed;9;--json;--paths;${out}/paths.txt;--path-count;3"
+    -DPATHS=${out}/paths.txt -DCOUNT=3 -DSIZE=8 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_paths.cmake)
+  set_tests_properties("pathfinder_dqn: eval paths" PROPERTIES LABELS "rl;dqn;program" FIXTURES_REQUIRED dqn_visit_weights)
   add_test(NAME "pathfinder_dqn: eval penalty from train.json" COMMAND ${dqn} eval --weights ${out}v/weights.txt
     --size 8 --density 0.1,0.2 --test-maps 5 --map-seed 9)
   set_tests_properties("pathfinder_dqn: eval penalty from train.json" PROPERTIES LABELS "rl;dqn;program"
