@@ -260,6 +260,8 @@ struct train_options {
     bool n_step_cut{false};
     double tau{0.0};
     double policy_average{0.0};
+    double priority{0.0};      // 0: uniform replay
+    double priority_beta{0.4}; // annealed linearly to 1 over --steps
     std::uint64_t epsilon_steps{0}; // 0: steps / 3
     double epsilon_floor{0.05};
     double loop_penalty{0.0};
@@ -349,6 +351,14 @@ struct train_options {
                        "act with and save an exponential moving average of the online weights "
                        "of this decay per update, e.g. 0.9999 (0: off, the online weights)")
             ->capture_default_str();
+        app.add_option("--priority", priority,
+                       "prioritised replay: draw transitions in proportion to (|TD error| + "
+                       "1e-6)^A (0: uniform replay)")
+            ->capture_default_str();
+        app.add_option("--priority-beta", priority_beta,
+                       "with --priority: the initial importance-sampling exponent, annealed "
+                       "linearly to 1 over --steps environment steps")
+            ->capture_default_str();
         app.add_option("--n-step", n_step,
                        "n-step returns: targets sum n discounted rewards, then bootstrap with "
                        "gamma^n (1: one-step)")
@@ -414,6 +424,12 @@ struct train_options {
         if (!(policy_average >= 0.0 && policy_average < 1.0)) {
             throw usage_error{"--policy-average: must be in [0, 1)"};
         }
+        if (!(priority >= 0.0 && priority <= 1.0)) {
+            throw usage_error{"--priority: must be in [0, 1]"};
+        }
+        if (!(priority_beta > 0.0 && priority_beta <= 1.0)) {
+            throw usage_error{"--priority-beta: must be in (0, 1]"};
+        }
         if (n_step < 1 || n_step > pf::replay_buffer::max_steps) {
             throw usage_error{"--n-step: must be in [1, 255], got " + std::to_string(n_step)};
         }
@@ -438,6 +454,8 @@ struct train_options {
         config.target_period = target_period;
         config.tau = tau;
         config.policy_average_decay = policy_average;
+        config.priority_exponent = priority;
+        config.importance_exponent = pf::linear_schedule{priority_beta, 1.0, steps};
         config.n_step = n_step;
         config.n_step_cut = n_step_cut;
         config.double_q = !plain_dqn;
@@ -682,6 +700,8 @@ json training_json(const train_options &o, const training_run &run, bool curricu
                      {"target_period", o.target_period},
                      {"tau", o.tau},
                      {"policy_average", o.policy_average},
+                     {"priority", o.priority},
+                     {"priority_beta", o.priority_beta},
                      {"n_step", o.n_step},
                      {"n_step_cut", o.n_step_cut},
                      {"epsilon_steps", o.epsilon_steps},

@@ -4,8 +4,8 @@
 
 /// The rl module: the grid-world environment, the Q-table, the four tabular learners, the
 /// trainer, value iteration and the reward check, policy execution under slip, the adaptation
-/// protocol, and the deep Q-network (observation, MLP, replay, DQN, multi-map environment,
-/// curriculum); needs Eigen. rl/planner_policies.hpp (A* baselines, includes search/) is not
+/// protocol, and the deep Q-network (observation, MLP, replay and its priorities' sum tree, DQN,
+/// multi-map environment, curriculum); needs Eigen. rl/planner_policies.hpp (A* baselines, includes search/) is not
 /// included here.
 #include "rl/fwd.hpp"
 #include "rl/environment.hpp"
@@ -23,6 +23,7 @@
 #include "rl/observation.hpp"
 #include "rl/mlp.hpp"
 #include "rl/replay_buffer.hpp"
+#include "rl/sum_tree.hpp"
 #include "rl/multi_map_environment.hpp"
 #include "rl/dqn.hpp"
 #include "rl/curriculum.hpp"

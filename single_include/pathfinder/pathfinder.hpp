@@ -2434,8 +2434,8 @@ struct loaded_map {
 
 /// The rl module: the grid-world environment, the Q-table, the four tabular learners, the
 /// trainer, value iteration and the reward check, policy execution under slip, the adaptation
-/// protocol, and the deep Q-network (observation, MLP, replay, DQN, multi-map environment,
-/// curriculum); needs Eigen. rl/planner_policies.hpp (A* baselines, includes search/) is not
+/// protocol, and the deep Q-network (observation, MLP, replay and its priorities' sum tree, DQN,
+/// multi-map environment, curriculum); needs Eigen. rl/planner_policies.hpp (A* baselines, includes search/) is not
 /// included here.
 // ---- begin pathfinder/rl/fwd.hpp ----
 // SPDX-License-Identifier: MIT
@@ -2523,6 +2523,7 @@ using adam = basic_adam<float>;
 struct adam_config;
 
 class replay_buffer;
+class sum_tree;
 struct dqn_config;
 struct dqn_memory;
 class dqn_agent;
@@ -5298,6 +5299,13 @@ class basic_mlp {
     std::vector<matrix> delta_{}; // dLoss/dz per layer
 };
 
+/// The Huber function h(e) = e^2 / 2 for |e| <= delta, delta (|e| - delta / 2) otherwise.
+template<typename Scalar>
+[[nodiscard]] Scalar huber(Scalar error, Scalar delta) noexcept {
+    const Scalar a = std::abs(error);
+    return a <= delta ? Scalar{0.5} * error * error : delta * (a - Scalar{0.5} * delta);
+}
+
 /// Huber loss (torch.nn.SmoothL1Loss with beta = delta, times delta; i.e. HuberLoss) averaged
 /// over all entries: L = mean(h(p - t)) with h(e) = e^2 / 2 for |e| <= delta and
 /// delta (|e| - delta / 2) otherwise. Writes dL/dp into `gradient` (resized to p's shape) and
@@ -5315,14 +5323,8 @@ typename DerivedP::Scalar huber_loss(const Eigen::MatrixBase<DerivedP> &predicti
     for (Eigen::Index c = 0; c < prediction.cols(); ++c) {
         for (Eigen::Index r = 0; r < prediction.rows(); ++r) {
             const Scalar e = prediction(r, c) - target(r, c);
-            const Scalar a = std::abs(e);
-            if (a <= delta) {
-                loss += Scalar{0.5} * e * e;
-                gradient(r, c) = e / n;
-            } else {
-                loss += delta * (a - Scalar{0.5} * delta);
-                gradient(r, c) = (e > 0 ? delta : -delta) / n;
-            }
+            loss += huber(e, delta);
+            gradient(r, c) = (std::abs(e) <= delta ? e : (e > 0 ? delta : -delta)) / n;
         }
     }
     return loss / n;
@@ -5493,6 +5495,11 @@ class replay_buffer {
         pushed_ = 0;
     }
 
+    /// Slot the last push wrote (the newest transition). Precondition: !empty().
+    [[nodiscard]] std::size_t last_slot() const noexcept {
+        PATHFINDER_ASSERT(size_ > 0, "an empty replay buffer has no last slot");
+        return (next_ == 0 ? capacity_ : next_) - 1;
+    }
     /// Slot of the i-th oldest transition, i < size().
     [[nodiscard]] std::size_t slot(std::size_t i) const noexcept {
         const std::size_t oldest = size_ < capacity_ ? 0 : next_;
@@ -5543,6 +5550,114 @@ class replay_buffer {
 
 #endif
 // ---- end pathfinder/rl/replay_buffer.hpp ----
+// ---- begin pathfinder/rl/sum_tree.hpp ----
+// SPDX-License-Identifier: MIT
+#ifndef PATHFINDER_RL_SUM_TREE_HPP
+#define PATHFINDER_RL_SUM_TREE_HPP
+
+#include <cstddef>
+#include <limits>
+#include <vector>
+
+// (../config/config.hpp: already included)
+// (../core/random.hpp: already included)
+// (fwd.hpp: already included)
+
+namespace pathfinder {
+
+/// A binary sum tree over `capacity` non-negative double priorities (its leaves), for
+/// proportional prioritised replay (Schaul et al. 2016): set() and find() cost O(log capacity),
+/// total() O(1). Leaf i covers the half-open range [c_i, c_i + p_i) of the prefix line, c_i the
+/// sum of the leaves before it, so a prefix drawn uniformly from [0, total()) finds leaf i with
+/// probability p_i / total(). The storage, a complete binary tree of 2 m doubles for m the
+/// capacity rounded up to a power of two, is allocated once at construction; every leaf starts
+/// at 0.
+class sum_tree {
+  public:
+    /// Room for `capacity` priorities, all 0. Precondition: capacity >= 1.
+    explicit sum_tree(std::size_t capacity) : capacity_{capacity} {
+        PATHFINDER_ASSERT(capacity >= 1, "the sum tree needs room for one priority");
+        while (leaves_ < capacity) {
+            leaves_ *= 2;
+        }
+        nodes_.assign(2 * leaves_, 0.0);
+    }
+
+    /// Number of priorities.
+    [[nodiscard]] std::size_t capacity() const noexcept { return capacity_; }
+    /// Bytes of the storage (allocated at construction).
+    [[nodiscard]] std::size_t bytes() const noexcept { return nodes_.capacity() * sizeof(double); }
+    /// Sum of all priorities (the root; summed pairwise up the tree, not left to right).
+    [[nodiscard]] double total() const noexcept { return nodes_[1]; }
+    /// Largest priority ever set since construction (0 before the first set), including ones
+    /// since overwritten by smaller values: a running maximum, which costs nothing per set.
+    [[nodiscard]] double max_priority() const noexcept { return max_priority_; }
+
+    /// Priority of leaf `i`, i < capacity().
+    [[nodiscard]] double get(std::size_t i) const noexcept {
+        PATHFINDER_ASSERT(i < capacity_, "sum tree leaf out of range");
+        return nodes_[leaves_ + i];
+    }
+    /// Sets leaf `i` (i < capacity()) to `priority` (finite, >= 0) and recomputes the sums above
+    /// it. Allocates nothing.
+    void set(std::size_t i, double priority) noexcept {
+        PATHFINDER_ASSERT(i < capacity_, "sum tree leaf out of range");
+        PATHFINDER_ASSERT(priority >= 0.0 && priority <= std::numeric_limits<double>::max(),
+                          "a priority must be finite and non-negative");
+        std::size_t node = leaves_ + i;
+        nodes_[node] = priority;
+        // Each sum is recomputed from its two children rather than shifted by the change, so
+        // no rounding drift accumulates over many sets.
+        while (node > 1) {
+            node /= 2;
+            nodes_[node] = nodes_[2 * node] + nodes_[2 * node + 1];
+        }
+        if (priority > max_priority_) { max_priority_ = priority; }
+    }
+
+    /// The leaf whose range [c_i, c_i + p_i) contains `prefix`; never a leaf of priority 0. A
+    /// prefix below 0 finds the first non-zero leaf, one at or above total() (which rounding
+    /// can give) the last non-zero leaf. Precondition: total() > 0.
+    [[nodiscard]] std::size_t find(double prefix) const noexcept {
+        PATHFINDER_ASSERT(total() > 0.0, "finding in a sum tree of total 0");
+        std::size_t node = 1;
+        while (node < leaves_) {
+            const double left = nodes_[2 * node];
+            const double right = nodes_[2 * node + 1];
+            // Right when the prefix is past the left subtree and there is something there; so a
+            // zero subtree is never entered (this node's sum is positive, hence one child is).
+            if (right > 0.0 && !(prefix < left)) {
+                prefix -= left;
+                node = 2 * node + 1;
+            } else {
+                node = 2 * node;
+            }
+        }
+        return node - leaves_;
+    }
+
+    /// Draws `count` leaves in proportion to their priorities into `leaves`, stratified:
+    /// [0, total()) is cut into `count` equal segments and one prefix is drawn uniformly in
+    /// each, prefix_j = (j + u_j) total() / count with u_j = generator.uniform01(), j in order.
+    /// Allocates nothing. Precondition: total() > 0.
+    void sample(std::size_t count, rng &generator, std::size_t *leaves) const noexcept {
+        const double segment = total() / static_cast<double>(count);
+        for (std::size_t j = 0; j < count; ++j) {
+            leaves[j] = find((static_cast<double>(j) + generator.uniform01()) * segment);
+        }
+    }
+
+  private:
+    std::size_t capacity_{0};
+    std::size_t leaves_{1};      ///< capacity_ rounded up to a power of two.
+    std::vector<double> nodes_{}; ///< nodes_[1] the root, node k's children 2k and 2k + 1.
+    double max_priority_{0.0};
+};
+
+} // namespace pathfinder
+
+#endif
+// ---- end pathfinder/rl/sum_tree.hpp ----
 // ---- begin pathfinder/rl/multi_map_environment.hpp ----
 // SPDX-License-Identifier: MIT
 #ifndef PATHFINDER_RL_MULTI_MAP_ENVIRONMENT_HPP
@@ -5988,6 +6103,7 @@ using multi_map_environment = basic_multi_map_environment<>;
 #define PATHFINDER_RL_DQN_HPP
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
@@ -6005,6 +6121,7 @@ using multi_map_environment = basic_multi_map_environment<>;
 // (multi_map_environment.hpp: already included)
 // (observation.hpp: already included)
 // (replay_buffer.hpp: already included)
+// (sum_tree.hpp: already included)
 
 namespace pathfinder {
 
@@ -6063,6 +6180,22 @@ struct dqn_config {
     /// one update to the next (policy churn); an average over the last ~1 / (1 - d) updates
     /// removes most of that noise at the cost of one blend per update.
     double policy_average_decay{0.0};
+    /// Proportional prioritised replay (Schaul et al. 2016), the priority exponent alpha in
+    /// [0, 1]; 0: off, minibatches uniform over the replay buffer exactly as without it. When
+    /// > 0, transition i is drawn with probability P(i) = p_i / sum_j p_j, where p_i =
+    /// (|delta_i| + priority_offset)^alpha for delta_i the TD error y - Q(o, a) of its last
+    /// update, and a newly stored transition gets the largest p ever given (at least 1, so 1
+    /// before any update) so it is replayed soon. Minibatches are stratified (see
+    /// sum_tree::sample) and each sample's loss is weighted by the importance weight
+    /// w = (N P(i))^-beta divided by the minibatch's largest w, N = replay().size(), which
+    /// corrects the bias of the non-uniform draw fully at beta = 1. Why: transitions whose targets the network
+    /// does not yet fit (large |delta|, e.g. the rare goal rewards) are replayed more often.
+    double priority_exponent{0.0};
+    /// With prioritised replay: the importance-sampling exponent beta (in [0, 1]) as a function
+    /// of the environment step, as epsilon; by default annealed linearly from 0.4 to 1.
+    schedule importance_exponent{linear_schedule{0.4, 1.0, 1000000}};
+    /// With prioritised replay: added to |delta| so that no transition gets priority 0 (> 0).
+    double priority_offset{1e-6};
     /// Root seed: the network is initialised from derive_seed(seed, 0), exploration draws from
     /// rng(derive_seed(seed, 1)), minibatches from rng(derive_seed(seed, 2)).
     std::uint64_t seed{0};
@@ -6072,7 +6205,7 @@ struct dqn_config {
 struct dqn_memory {
     std::size_t weights{0};   ///< Online, target and (when kept) averaged parameters.
     std::size_t optimiser{0}; ///< Adam's moment estimates.
-    std::size_t replay{0};    ///< Replay buffer storage.
+    std::size_t replay{0};    ///< Replay buffer storage (and its priorities when prioritised).
     std::size_t workspace{0}; ///< Gradients and the pass buffers.
 
     /// All parts together.
@@ -6087,7 +6220,8 @@ struct dqn_memory {
 /// and Double-DQN targets y = r + gamma Q_target(s', argmax_a Q_online(s', a)) (plain DQN:
 /// max_a Q_target(s', a)); transitions that terminated have y = r, truncated ones bootstrap.
 /// With dqn_config::n_step = n > 1 the stored transitions are n-step ones:
-/// y = R + gamma^k Q_target(o_{t+k}, a*) with R the discounted sum of k <= n rewards.
+/// y = R + gamma^k Q_target(o_{t+k}, a*) with R the discounted sum of k <= n rewards. With
+/// dqn_config::priority_exponent > 0 the replay is prioritised (a sum_tree over its slots).
 /// Single-threaded and deterministic: same seed, same build, the same weights bit for bit.
 class dqn_agent {
   public:
@@ -6108,6 +6242,13 @@ class dqn_agent {
         PATHFINDER_ASSERT(config_.policy_average_decay >= 0.0 && config_.policy_average_decay < 1.0,
                           "policy_average_decay must be in [0, 1)");
         if (config_.policy_average_decay > 0.0) { averaged_.emplace(online_); }
+        PATHFINDER_ASSERT(config_.priority_exponent >= 0.0 && config_.priority_exponent <= 1.0,
+                          "priority_exponent must be in [0, 1]");
+        PATHFINDER_ASSERT(config_.priority_offset > 0.0, "priority_offset must be > 0");
+        if (config_.priority_exponent > 0.0) {
+            priorities_.emplace(config_.replay_capacity);
+            importance_weights_.resize(config_.batch_size);
+        }
         discounts_.resize(config_.n_step + 1);
         double power = 1.0;
         for (std::uint32_t k = 0; k <= config_.n_step; ++k) {
@@ -6166,6 +6307,18 @@ class dqn_agent {
     }
     /// The replay buffer.
     [[nodiscard]] const replay_buffer &replay() const noexcept { return replay_; }
+    /// Whether the replay is prioritised (dqn_config::priority_exponent > 0).
+    [[nodiscard]] bool prioritised() const noexcept { return priorities_.has_value(); }
+    /// The replay's priorities p = (|delta| + priority_offset)^alpha, leaf i for the transition
+    /// in replay slot i (0 for slots not yet written). Precondition: prioritised().
+    [[nodiscard]] const sum_tree &priorities() const noexcept {
+        PATHFINDER_ASSERT(prioritised(), "the replay is not prioritised");
+        return *priorities_;
+    }
+    /// Importance-sampling exponent beta at the current environment step.
+    [[nodiscard]] double importance_exponent() const noexcept {
+        return config_.importance_exponent(env_steps_);
+    }
     /// Environment steps seen (transitions remembered).
     [[nodiscard]] std::uint64_t environment_steps() const noexcept { return env_steps_; }
     /// Gradient updates made.
@@ -6182,9 +6335,10 @@ class dqn_agent {
             ring_actions_.capacity() * sizeof(std::uint32_t) +
             ring_greedy_.capacity() * sizeof(std::uint8_t);
         const std::size_t average = averaged_ ? averaged_->parameter_bytes() : 0;
+        const std::size_t priorities = priorities_ ? priorities_->bytes() : 0;
         return dqn_memory{online_.parameter_bytes() + target_.parameter_bytes() + average,
                           optimiser_.bytes(),
-                          replay_.bytes() + ring,
+                          replay_.bytes() + ring + priorities,
                           online_.workspace_bytes() + target_.workspace_bytes()};
     }
 
@@ -6227,6 +6381,7 @@ class dqn_agent {
                   const float *next_observation, bool terminated, bool truncated = false) {
         if (config_.n_step == 1) {
             replay_.push(observation, action, reward, next_observation, terminated);
+            prioritise_newest();
         } else {
             const std::size_t w = observation_width();
             const std::size_t slot = (ring_head_ + ring_count_) % config_.n_step;
@@ -6261,12 +6416,21 @@ class dqn_agent {
         }
     }
 
-    /// One gradient update on a minibatch drawn uniformly from the replay buffer; returns the
-    /// Huber loss before the update. Precondition: the buffer is not empty. Allocates nothing
-    /// after the first call.
+    /// One gradient update on a minibatch drawn uniformly from the replay buffer (batch_size
+    /// draws of sampler rng::uniform_below(size)); returns the Huber loss before the update.
+    /// Prioritised (see dqn_config::priority_exponent): the minibatch is drawn by
+    /// sum_tree::sample from the same sampler, the loss is sum_b w_b h(Q_b - y_b) / batch_size
+    /// and each sample's gradient is scaled by w_b (w in double, rounded to float), and then
+    /// each drawn slot's priority is set from this update's TD error, computed before the step
+    /// (a slot drawn twice keeps the later draw's). Precondition: the buffer is not empty.
+    /// Allocates nothing after the first call.
     float learn() {
         const std::size_t n = config_.batch_size;
-        replay_.sample(n, sampler_, slots_.data());
+        if (priorities_) {
+            priorities_->sample(n, sampler_, slots_.data());
+        } else {
+            replay_.sample(n, sampler_, slots_.data());
+        }
         const auto w = static_cast<Eigen::Index>(observation_width());
         for (std::size_t b = 0; b < n; ++b) {
             const auto col = static_cast<Eigen::Index>(b);
@@ -6300,7 +6464,8 @@ class dqn_agent {
             const auto col = static_cast<Eigen::Index>(b);
             chosen_(0, col) = q(static_cast<Eigen::Index>(replay_.action(slots_[b])), col);
         }
-        const float loss = huber_loss(chosen_, targets_, config_.huber_delta, chosen_grad_);
+        float loss = huber_loss(chosen_, targets_, config_.huber_delta, chosen_grad_);
+        if (priorities_) { loss = weigh_and_reprioritise(); }
         grad_.setZero();
         for (std::size_t b = 0; b < n; ++b) {
             const auto col = static_cast<Eigen::Index>(b);
@@ -6339,6 +6504,44 @@ class dqn_agent {
     void load(const std::filesystem::path &path) { set_network(mlp::load(path, online_.sizes())); }
 
   private:
+    /// Prioritised replay: gives the transition the last push stored the largest priority ever
+    /// set, at least 1 (a running maximum, see sum_tree::max_priority).
+    void prioritise_newest() noexcept {
+        if (priorities_) {
+            priorities_->set(replay_.last_slot(), std::max(1.0, priorities_->max_priority()));
+        }
+    }
+
+    /// Prioritised replay, after the loss of the minibatch in slots_: scales each sample's
+    /// gradient in chosen_grad_ by its importance weight w_b = (N P(b))^-beta / max_b' w_b',
+    /// sets each drawn slot's priority to (|y_b - Q_b| + offset)^alpha (in minibatch order, so
+    /// a slot drawn twice keeps the later one) and returns the weighted loss.
+    float weigh_and_reprioritise() noexcept {
+        const std::size_t n = config_.batch_size;
+        const double total = priorities_->total();
+        const auto size = static_cast<double>(replay_.size());
+        const double beta = importance_exponent();
+        double largest = 0.0;
+        for (std::size_t b = 0; b < n; ++b) {
+            const double probability = priorities_->get(slots_[b]) / total;
+            importance_weights_[b] = std::pow(size * probability, -beta);
+            largest = std::max(largest, importance_weights_[b]);
+        }
+        float loss = 0.0f;
+        for (std::size_t b = 0; b < n; ++b) {
+            const auto col = static_cast<Eigen::Index>(b);
+            const auto weight = static_cast<float>(importance_weights_[b] / largest);
+            const float error = chosen_(0, col) - targets_(0, col);
+            loss += weight * huber(error, config_.huber_delta);
+            chosen_grad_(0, col) *= weight;
+            priorities_->set(slots_[b],
+                             std::pow(static_cast<double>(std::abs(error)) +
+                                          config_.priority_offset,
+                                      config_.priority_exponent));
+        }
+        return loss / static_cast<float>(n);
+    }
+
     /// The first action of largest value in output_.
     [[nodiscard]] std::uint32_t first_max() const noexcept {
         std::uint32_t best = 0;
@@ -6376,6 +6579,7 @@ class dqn_agent {
         replay_.push(ring_observations_.data() + ring_head_ * w, ring_actions_[ring_head_],
                      static_cast<float>(ret), end, whole && terminated,
                      static_cast<std::uint32_t>(k));
+        prioritise_newest();
         ring_head_ = ring_head_ + 1 == n ? 0 : ring_head_ + 1;
         --ring_count_;
     }
@@ -6384,6 +6588,8 @@ class dqn_agent {
     mlp online_;
     mlp target_;
     std::optional<mlp> averaged_{}; ///< The policy's weight average (policy_average_decay > 0).
+    std::optional<sum_tree> priorities_{}; ///< Replay priorities (priority_exponent > 0).
+    std::vector<double> importance_weights_{}; ///< Unnormalised w_b (prioritised replay).
     adam optimiser_;
     replay_buffer replay_;
     rng explore_;

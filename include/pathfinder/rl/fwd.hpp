@@ -83,6 +83,7 @@ using adam = basic_adam<float>;
 struct adam_config;
 
 class replay_buffer;
+class sum_tree;
 struct dqn_config;
 struct dqn_memory;
 class dqn_agent;

@@ -495,6 +495,13 @@ class basic_mlp {
     std::vector<matrix> delta_{}; // dLoss/dz per layer
 };
 
+/// The Huber function h(e) = e^2 / 2 for |e| <= delta, delta (|e| - delta / 2) otherwise.
+template<typename Scalar>
+[[nodiscard]] Scalar huber(Scalar error, Scalar delta) noexcept {
+    const Scalar a = std::abs(error);
+    return a <= delta ? Scalar{0.5} * error * error : delta * (a - Scalar{0.5} * delta);
+}
+
 /// Huber loss (torch.nn.SmoothL1Loss with beta = delta, times delta; i.e. HuberLoss) averaged
 /// over all entries: L = mean(h(p - t)) with h(e) = e^2 / 2 for |e| <= delta and
 /// delta (|e| - delta / 2) otherwise. Writes dL/dp into `gradient` (resized to p's shape) and
@@ -512,14 +519,8 @@ typename DerivedP::Scalar huber_loss(const Eigen::MatrixBase<DerivedP> &predicti
     for (Eigen::Index c = 0; c < prediction.cols(); ++c) {
         for (Eigen::Index r = 0; r < prediction.rows(); ++r) {
             const Scalar e = prediction(r, c) - target(r, c);
-            const Scalar a = std::abs(e);
-            if (a <= delta) {
-                loss += Scalar{0.5} * e * e;
-                gradient(r, c) = e / n;
-            } else {
-                loss += delta * (a - Scalar{0.5} * delta);
-                gradient(r, c) = (e > 0 ? delta : -delta) / n;
-            }
+            loss += huber(e, delta);
+            gradient(r, c) = (std::abs(e) <= delta ? e : (e > 0 ? delta : -delta)) / n;
         }
     }
     return loss / n;

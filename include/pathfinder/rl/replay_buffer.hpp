@@ -77,6 +77,11 @@ class replay_buffer {
         pushed_ = 0;
     }
 
+    /// Slot the last push wrote (the newest transition). Precondition: !empty().
+    [[nodiscard]] std::size_t last_slot() const noexcept {
+        PATHFINDER_ASSERT(size_ > 0, "an empty replay buffer has no last slot");
+        return (next_ == 0 ? capacity_ : next_) - 1;
+    }
     /// Slot of the i-th oldest transition, i < size().
     [[nodiscard]] std::size_t slot(std::size_t i) const noexcept {
         const std::size_t oldest = size_ < capacity_ ? 0 : next_;

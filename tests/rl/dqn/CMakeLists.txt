@@ -5,7 +5,7 @@ if(NOT TARGET Eigen3::Eigen)
   return()
 endif()
 pathfinder_add_test(test_dqn
-  SOURCES observation.cpp mlp.cpp dqn.cpp allocations.cpp
+  SOURCES observation.cpp mlp.cpp dqn.cpp sum_tree.cpp allocations.cpp
   LABELS rl dqn RUNS_LONG)
 # The counting operator new stays in its own translation unit (see the file), unity build or not.
 set_source_files_properties(allocations.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
@@ -45,6 +45,16 @@ if(TARGET pathfinder_dqn)
   set_tests_properties("pathfinder_dqn: eval foveated json" PROPERTIES LABELS "rl;dqn;program"
     FIXTURES_REQUIRED dqn_foveated_weights
     PASS_REGULAR_EXPRESSION "^\\{\"success_rate\":[0-9.e-]+,\"mean_excess\":[0-9.e-]+,\"episodes\":20,\"astar_success_rate\":1\\.0,")
+  # Prioritised replay, with the settings recorded in train.json.
+  add_test(NAME "pathfinder_dqn: train prioritised" COMMAND ${dqn} train --size 8 --density 0.1,0.2 --train-maps 5
+    --map-seed 1 --seed 1 --steps 2000 --eval-period 1000 --window 3 --hidden 16 --minutes 5
+    --priority 0.6 --priority-beta 0.5 --out ${out}p)
+  set_tests_properties("pathfinder_dqn: train prioritised" PROPERTIES LABELS "rl;dqn;program" FIXTURES_SETUP dqn_prioritised
+    PASS_REGULAR_EXPRESSION "trained 2000 environment steps, 1001 updates")
+  add_test(NAME "pathfinder_dqn: train prioritised settings" COMMAND ${CMAKE_COMMAND} -DFILE=${out}p/train.json
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/check_priority_settings.cmake)
+  set_tests_properties("pathfinder_dqn: train prioritised settings" PROPERTIES LABELS "rl;dqn;program"
+    FIXTURES_REQUIRED dqn_prioritised)
   # --paths draws the worst episodes; the replay inside checks it matches the evaluation.
   add_test(NAME "pathfinder_dqn: eval paths" COMMAND ${CMAKE_COMMAND} -DPROGRAM=${dqn}
     "-DARGS=eval;--weights;${out}v/weights.txt;--size;8;--density;0.1,0.2;--test-maps;5;--map-seed;9;--json;--paths;${out}/paths.txt;--path-count;3"
@@ -69,7 +79,10 @@ if(TARGET pathfinder_dqn)
       "n_step|train --out ${out}2 --n-step 0|--n-step: must be in \\[1, 255\\], got 0"
       "n_step_cut|train --out ${out}2 --n-step-cut|--n-step-cut: needs --n-step of at least 2"
       "shaping_potential|train --out ${out}2 --shaping-potential euclid|--shaping-potential: expected manhattan or bfs, got 'euclid'"
-      "policy_average|train --out ${out}2 --policy-average 1|--policy-average: must be in \\[0, 1\\)")
+      "policy_average|train --out ${out}2 --policy-average 1|--policy-average: must be in \\[0, 1\\)"
+      "priority|train --out ${out}2 --priority 2|--priority: must be in \\[0, 1\\]"
+      "priority_nan|train --out ${out}2 --priority nan|--priority: must be in \\[0, 1\\]"
+      "priority_beta|train --out ${out}2 --priority 0.6 --priority-beta 0|--priority-beta: must be in \\(0, 1\\]")
     string(REGEX MATCH "^([^|]*)[|]([^|]*)[|](.*)$" _ "${case}")
     set(name "${CMAKE_MATCH_1}")
     set(expected "${CMAKE_MATCH_3}")

@@ -87,6 +87,17 @@ TEST_CASE("replay buffer: a ring that overwrites the oldest transition") {
     CHECK(buffer.bytes() == 3 * 2 * 4 * 2 + 3 + 3 * 4 + 3 + 3);
 }
 
+TEST_CASE("replay buffer: last_slot is the slot the last push wrote, also when it wraps") {
+    pathfinder::replay_buffer buffer{3, 1};
+    for (int i = 0; i < 7; ++i) {
+        const float o[1] = {static_cast<float>(i)};
+        buffer.push(o, 0, static_cast<float>(i), o, false);
+        CHECK(buffer.last_slot() == static_cast<std::size_t>(i % 3));
+        CHECK(buffer.last_slot() == buffer.slot(buffer.size() - 1)); // the newest
+        CHECK(buffer.reward(buffer.last_slot()) == static_cast<float>(i));
+    }
+}
+
 TEST_CASE("multi-map environment: drawn pairs are connected, far enough apart, with BFS optimum") {
     const auto maps = tiny_maps();
     const auto tasks = pathfinder::draw_tasks(maps, 200, 4, 7); // fixed seed 7
@@ -753,6 +764,190 @@ TEST_CASE("dqn: with n_step = 1 each update is the one-step Double-DQN update, b
     }
 }
 
+namespace {
+
+/// One transition kept by a test, apart from the agent's replay copy of it.
+struct kept_transition {
+    std::vector<float> observation, next_observation;
+    std::uint32_t action{0};
+    float reward{0.0f};
+    bool terminated{false};
+};
+
+/// `count` transitions of `width` random floats in [-1, 1), random actions, rewards uniform in
+/// [-reward_scale / 2, reward_scale / 2) and every fifth one terminated, drawn from rng(seed).
+std::vector<kept_transition> random_transitions(std::size_t count, std::size_t width,
+                                                float reward_scale, std::uint64_t seed) {
+    pathfinder::rng draw{seed};
+    auto uniform = [&] { return static_cast<float>(draw.uniform01() * 2.0 - 1.0); };
+    std::vector<kept_transition> kept(count);
+    for (std::size_t i = 0; i < count; ++i) {
+        kept[i].observation.resize(width);
+        kept[i].next_observation.resize(width);
+        std::generate(kept[i].observation.begin(), kept[i].observation.end(), uniform);
+        std::generate(kept[i].next_observation.begin(), kept[i].next_observation.end(), uniform);
+        kept[i].action = draw.uniform_below(4);
+        kept[i].reward = reward_scale * static_cast<float>(draw.uniform01() - 0.5);
+        kept[i].terminated = i % 5 == 4;
+    }
+    return kept;
+}
+
+} // namespace
+
+TEST_CASE("dqn: a prioritised update is the weighted Double-DQN update on stratified draws, bit for bit") {
+    // The oracle: priorities kept in a plain vector, with new transitions at the largest priority
+    // ever set (at least 1); stratified draws (b + u_b) total / batch from the documented sampler
+    // rng(derive_seed(seed, 2)), u_b = uniform01(), found by a left-to-right scan; importance
+    // weights w_b = (N p_b / total)^-beta / max_b' w_b'; the Double-DQN target, the Huber
+    // gradient times w_b, the loss sum_b w_b h(e_b) / batch; then each drawn slot's priority
+    // (|e_b| + offset)^alpha in draw order. The oracle sums the priorities left to right, the tree
+    // pairwise, so the totals can differ in the last bits: for these seeds no draw lands within
+    // that of a boundary and no weight rounds to another float. Rewards in [-5, 5) make TD errors
+    // past the Huber threshold and priorities above 1. Fixed seeds 7 (agent) and 12 (transitions).
+    using pathfinder::mlp;
+    pathfinder::dqn_config config = small_config(7);
+    config.learning_starts = 1u << 30; // updates only by learn() below
+    config.target_period = 3;
+    config.priority_exponent = 0.6;
+    config.importance_exponent = pathfinder::linear_schedule{0.4, 1.0, 100};
+    constexpr std::size_t width = 6, count = 40;
+    pathfinder::dqn_agent agent{width, config};
+    REQUIRE(agent.prioritised());
+    const std::vector<kept_transition> kept = random_transitions(count + 1, width, 10.0f, 12);
+    for (std::size_t i = 0; i < count; ++i) {
+        (void)agent.observe(kept[i].observation.data(), kept[i].action, kept[i].reward,
+                            kept[i].next_observation.data(), kept[i].terminated);
+    }
+    std::vector<double> priorities(count, 1.0); // before any update: all at 1
+    double largest_set = 1.0;
+    for (std::size_t i = 0; i < config.replay_capacity; ++i) {
+        CHECK(agent.priorities().get(i) == (i < count ? 1.0 : 0.0));
+    }
+    const double beta = config.importance_exponent(count); // 40 environment steps
+    CHECK(agent.importance_exponent() == beta);
+    mlp online{width, config.hidden, 4, pathfinder::derive_seed(config.seed, 0)};
+    mlp target = online;
+    pathfinder::adam optimiser{online, config.optimiser};
+    pathfinder::rng sampler{pathfinder::derive_seed(config.seed, 2)};
+    const std::size_t batch = config.batch_size;
+    const auto columns = static_cast<Eigen::Index>(batch);
+    const auto rows = static_cast<Eigen::Index>(width);
+    mlp::matrix x(rows, columns), x_next(rows, columns), y(1, columns), q_chosen(1, columns),
+        dchosen, grad(4, columns);
+    std::vector<std::size_t> drawn(batch);
+    std::vector<double> weights(batch);
+    const float delta = config.huber_delta;
+    for (int update = 1; update <= 8; ++update) {
+        double total = 0.0;
+        for (const double p : priorities) {
+            total += p;
+        }
+        for (std::size_t b = 0; b < batch; ++b) {
+            const double prefix = (static_cast<double>(b) + sampler.uniform01()) *
+                                  (total / static_cast<double>(batch));
+            double before = 0.0;
+            drawn[b] = count - 1; // past the total by rounding: the last
+            for (std::size_t i = 0; i < count; ++i) {
+                if (prefix < before + priorities[i]) {
+                    drawn[b] = i;
+                    break;
+                }
+                before += priorities[i];
+            }
+            const auto col = static_cast<Eigen::Index>(b);
+            x.col(col) = Eigen::Map<const Eigen::VectorXf>{kept[drawn[b]].observation.data(), rows};
+            x_next.col(col) =
+                Eigen::Map<const Eigen::VectorXf>{kept[drawn[b]].next_observation.data(), rows};
+        }
+        double heaviest = 0.0;
+        for (std::size_t b = 0; b < batch; ++b) {
+            weights[b] = std::pow(static_cast<double>(count) * (priorities[drawn[b]] / total), -beta);
+            heaviest = std::max(heaviest, weights[b]);
+        }
+        const mlp::matrix q_online_next = online.forward(x_next);
+        const mlp::matrix &q_target_next = target.forward(x_next);
+        for (std::size_t b = 0; b < batch; ++b) {
+            const auto col = static_cast<Eigen::Index>(b);
+            Eigen::Index argmax = 0;
+            q_online_next.col(col).maxCoeff(&argmax);
+            const kept_transition &t = kept[drawn[b]];
+            y(0, col) = t.reward + static_cast<float>(config.gamma) *
+                                       (t.terminated ? 0.0f : q_target_next(argmax, col));
+        }
+        const mlp::matrix &q = online.forward(x);
+        for (std::size_t b = 0; b < batch; ++b) {
+            const auto col = static_cast<Eigen::Index>(b);
+            q_chosen(0, col) = q(kept[drawn[b]].action, col);
+        }
+        (void)pathfinder::huber_loss(q_chosen, y, delta, dchosen);
+        float loss = 0.0f;
+        grad.setZero();
+        for (std::size_t b = 0; b < batch; ++b) {
+            const auto col = static_cast<Eigen::Index>(b);
+            const auto weight = static_cast<float>(weights[b] / heaviest);
+            const float e = q_chosen(0, col) - y(0, col);
+            const float a = std::abs(e);
+            loss += weight * (a <= delta ? 0.5f * e * e : delta * (a - 0.5f * delta));
+            grad(kept[drawn[b]].action, col) = dchosen(0, col) * weight;
+            priorities[drawn[b]] = std::pow(static_cast<double>(a) + config.priority_offset,
+                                            config.priority_exponent);
+            largest_set = std::max(largest_set, priorities[drawn[b]]);
+        }
+        online.backward(grad);
+        online.clip_gradients(config.max_gradient_norm);
+        optimiser.step(online);
+        if (update % 3 == 0) { target.copy_parameters(online); }
+        INFO("update " << update);
+        CHECK(agent.learn() == loss / static_cast<float>(batch));
+        CHECK(agent.network().same_parameters(online));
+        CHECK(agent.target_network().same_parameters(target));
+        double total_after = 0.0;
+        for (std::size_t i = 0; i < count; ++i) {
+            CHECK(agent.priorities().get(i) == priorities[i]);
+            total_after += priorities[i];
+        }
+        CHECK(agent.priorities().total() == Approx(total_after).epsilon(1e-12));
+    }
+    // A new transition gets the largest priority ever set; here a TD priority above 1.
+    REQUIRE(largest_set > 1.0);
+    (void)agent.observe(kept[count].observation.data(), kept[count].action, kept[count].reward,
+                        kept[count].next_observation.data(), kept[count].terminated);
+    CHECK(agent.priorities().get(count) == largest_set);
+}
+
+TEST_CASE("dqn: prioritised replay is deterministic (seeds 4 and 5), stores every step, counts its bytes") {
+    const auto maps = tiny_maps();
+    auto train = [&](std::uint64_t seed, double alpha) {
+        pathfinder::multi_map_environment env{maps, small_env()};
+        pathfinder::dqn_config config = small_config(seed);
+        config.priority_exponent = alpha;
+        config.importance_exponent = pathfinder::linear_schedule{0.4, 1.0, 1500};
+        pathfinder::dqn_agent agent{env.observation_width(), config};
+        pathfinder::dqn_trainer trainer{agent, env, seed};
+        trainer.run(1500);
+        CHECK(agent.prioritised() == (alpha > 0.0));
+        if (agent.prioritised()) {
+            // Every stored transition has a positive priority, every unwritten slot 0.
+            std::size_t positive = 0;
+            for (std::size_t i = 0; i < agent.replay().capacity(); ++i) {
+                positive += agent.priorities().get(i) > 0.0 ? 1 : 0;
+            }
+            CHECK(positive == agent.replay().size());
+            CHECK(agent.memory().replay ==
+                  agent.replay().bytes() + agent.priorities().bytes());
+        } else {
+            CHECK(agent.memory().replay == agent.replay().bytes());
+        }
+        return agent.network();
+    };
+    const pathfinder::mlp a = train(4, 0.6), b = train(4, 0.6), c = train(5, 0.6),
+                          uniform = train(4, 0.0);
+    CHECK(a.same_parameters(b));
+    CHECK(!a.same_parameters(c));
+    CHECK(!a.same_parameters(uniform)); // the prioritised draws do change the training
+}
+
 TEST_CASE("dqn: the policy average follows its ramped recursion, and the agent acts with it") {
     // The oracle: the documented recursion avg_u = d_u avg_{u-1} + (1 - d_u) online_u with
     // d_u = min(decay, (1 + u) / (10 + u)) for the u-th update (u from 0), run here in double on
@@ -860,14 +1055,17 @@ TEST_CASE("dqn: n = 3 is deterministic (seeds 4 and 5) and stores every step by 
 }
 
 TEST_CASE("dqn: acting, storing and learning allocate nothing after warm-up, n = 1 and 3") {
-    for (const std::uint32_t n : {1u, 3u, 4u}) {
+    // 4: n = 3 with the cut (a forward pass per step); 5 and 6: n = 1 and 3 with prioritised
+    // replay (the sum tree's sets and draws, the importance weights).
+    for (const std::uint32_t n : {1u, 3u, 4u, 5u, 6u}) {
         INFO("n_step " << n);
         pathfinder::multi_map_config env_config = small_env();
         env_config.layout = pathfinder::observation_layout::visits;
         pathfinder::multi_map_environment env{tiny_maps(), env_config};
         pathfinder::dqn_config config = small_config(2);
-        config.n_step = n == 4 ? 3 : n;
-        config.n_step_cut = n == 4; // 4: n = 3 with the cut (a forward pass per step)
+        config.n_step = n == 1 || n == 5 ? 1 : 3;
+        config.n_step_cut = n == 4;
+        config.priority_exponent = n >= 5 ? 0.6 : 0.0;
         config.learning_starts = 50;
         config.loop_penalty = 0.1f;
         pathfinder::dqn_agent agent{env.observation_width(), config};
