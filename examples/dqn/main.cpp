@@ -1065,6 +1065,7 @@ std::string worst_paths_text(const pf::dqn_agent &agent, const std::vector<pf::g
 }
 
 int run_eval(eval_options &o) {
+    if (o.path_count < 1) { throw usage_error{"--path-count: must be at least 1"}; }
     bool from_training = false;
     if (!o.loop_penalty_given) { o.loop_penalty = trained_loop_penalty(o.weights, from_training); }
     const auto agent = load_agent(o.weights, o.maps, o.loop_penalty);

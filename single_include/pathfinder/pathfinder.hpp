@@ -5555,6 +5555,7 @@ class replay_buffer {
 #ifndef PATHFINDER_RL_SUM_TREE_HPP
 #define PATHFINDER_RL_SUM_TREE_HPP
 
+#include <algorithm>
 #include <cstddef>
 #include <limits>
 #include <vector>
@@ -5620,6 +5621,8 @@ class sum_tree {
     /// can give) the last non-zero leaf. Precondition: total() > 0.
     [[nodiscard]] std::size_t find(double prefix) const noexcept {
         PATHFINDER_ASSERT(total() > 0.0, "finding in a sum tree of total 0");
+        // A negative prefix is treated as 0, which the walk below sends past empty subtrees.
+        prefix = std::max(prefix, 0.0);
         std::size_t node = 1;
         while (node < leaves_) {
             const double left = nodes_[2 * node];
@@ -5649,7 +5652,7 @@ class sum_tree {
 
   private:
     std::size_t capacity_{0};
-    std::size_t leaves_{1};      ///< capacity_ rounded up to a power of two.
+    std::size_t leaves_{1};       ///< capacity_ rounded up to a power of two.
     std::vector<double> nodes_{}; ///< nodes_[1] the root, node k's children 2k and 2k + 1.
     double max_priority_{0.0};
 };
@@ -6155,6 +6158,8 @@ struct dqn_config {
     /// so R sums only rewards of the greedy policy the targets evaluate: the transition from t
     /// spans k = 1 + the number of steps t + 1, t + 2, ... (fewer than n, within the episode)
     /// whose actions were that argmax, and ends at o_{t+k}. Costs one forward pass per step.
+    /// With policy_average_decay > 0 the test is still the online network's argmax, so a greedy
+    /// step of the averaged policy that the online network would not take also ends a return.
     /// Off (false): the plain n-step return of the behaviour policy.
     bool n_step_cut{false};
     /// Exploration rate as a function of the environment step (epsilon-greedy).
@@ -6188,8 +6193,9 @@ struct dqn_config {
     /// before any update) so it is replayed soon. Minibatches are stratified (see
     /// sum_tree::sample) and each sample's loss is weighted by the importance weight
     /// w = (N P(i))^-beta divided by the minibatch's largest w, N = replay().size(), which
-    /// corrects the bias of the non-uniform draw fully at beta = 1. Why: transitions whose targets the network
-    /// does not yet fit (large |delta|, e.g. the rare goal rewards) are replayed more often.
+    /// corrects the bias of the non-uniform draw fully at beta = 1. Why: transitions whose targets
+    /// the network does not yet fit (large |delta|, e.g. the rare goal rewards) are replayed more
+    /// often.
     double priority_exponent{0.0};
     /// With prioritised replay: the importance-sampling exponent beta (in [0, 1]) as a function
     /// of the environment step, as epsilon; by default annealed linearly from 0.4 to 1.
@@ -6297,9 +6303,7 @@ class dqn_agent {
     /// The target network.
     [[nodiscard]] const mlp &target_network() const noexcept { return target_; }
     /// Whether the policy is the weight average (dqn_config::policy_average_decay > 0).
-    [[nodiscard]] bool averages_policy() const noexcept {
-        return averaged_.has_value();
-    }
+    [[nodiscard]] bool averages_policy() const noexcept { return averaged_.has_value(); }
     /// The network the agent acts with and saves: the weight average when averages_policy(),
     /// else the online network.
     [[nodiscard]] const mlp &policy_network() const noexcept {
@@ -6329,16 +6333,15 @@ class dqn_agent {
     [[nodiscard]] std::size_t pending() const noexcept { return ring_count_; }
     /// Bytes held, by part; the n-step ring counts as replay storage.
     [[nodiscard]] dqn_memory memory() const noexcept {
-        const std::size_t ring =
-            (ring_observations_.capacity() + ring_rewards_.capacity() +
-             last_next_observation_.capacity()) * sizeof(float) +
-            ring_actions_.capacity() * sizeof(std::uint32_t) +
-            ring_greedy_.capacity() * sizeof(std::uint8_t);
+        const std::size_t ring = (ring_observations_.capacity() + ring_rewards_.capacity() +
+                                  last_next_observation_.capacity()) *
+                                     sizeof(float) +
+                                 ring_actions_.capacity() * sizeof(std::uint32_t) +
+                                 ring_greedy_.capacity() * sizeof(std::uint8_t);
         const std::size_t average = averaged_ ? averaged_->parameter_bytes() : 0;
         const std::size_t priorities = priorities_ ? priorities_->bytes() : 0;
         return dqn_memory{online_.parameter_bytes() + target_.parameter_bytes() + average,
-                          optimiser_.bytes(),
-                          replay_.bytes() + ring + priorities,
+                          optimiser_.bytes(), replay_.bytes() + ring + priorities,
                           online_.workspace_bytes() + target_.workspace_bytes()};
     }
 
@@ -6499,8 +6502,8 @@ class dqn_agent {
         target_.copy_parameters(net);
         if (averaged_) { averaged_->copy_parameters(net); }
     }
-    /// Loads the online (target and averaged) network from `path`; throws parse_error naming the file,
-    /// the line and the reason, e.g. a network of another shape.
+    /// Loads the online (target and averaged) network from `path`; throws parse_error naming the
+    /// file, the line and the reason, e.g. a network of another shape.
     void load(const std::filesystem::path &path) { set_network(mlp::load(path, online_.sizes())); }
 
   private:
@@ -6534,10 +6537,9 @@ class dqn_agent {
             const float error = chosen_(0, col) - targets_(0, col);
             loss += weight * huber(error, config_.huber_delta);
             chosen_grad_(0, col) *= weight;
-            priorities_->set(slots_[b],
-                             std::pow(static_cast<double>(std::abs(error)) +
-                                          config_.priority_offset,
-                                      config_.priority_exponent));
+            priorities_->set(
+                slots_[b], std::pow(static_cast<double>(std::abs(error)) + config_.priority_offset,
+                                    config_.priority_exponent));
         }
         return loss / static_cast<float>(n);
     }
@@ -6588,7 +6590,7 @@ class dqn_agent {
     mlp online_;
     mlp target_;
     std::optional<mlp> averaged_{}; ///< The policy's weight average (policy_average_decay > 0).
-    std::optional<sum_tree> priorities_{}; ///< Replay priorities (priority_exponent > 0).
+    std::optional<sum_tree> priorities_{};     ///< Replay priorities (priority_exponent > 0).
     std::vector<double> importance_weights_{}; ///< Unnormalised w_b (prioritised replay).
     adam optimiser_;
     replay_buffer replay_;
@@ -6842,7 +6844,8 @@ struct curriculum_result {
     /// Selection best: the index in `curve` of the selected checkpoint, empty when training
     /// never validated on the last stage (then only the last weights exist).
     std::optional<std::size_t> selected{};
-    /// Selection best: the online weights at the selected checkpoint (empty network otherwise).
+    /// Selection best: the agent's policy_network() at the selected checkpoint (empty network
+    /// otherwise).
     mlp selected_network{};
 };
 
@@ -6878,8 +6881,8 @@ select_checkpoint(const std::vector<curriculum_evaluation> &curve, std::size_t s
 /// same call with the last stage alone and the same total_steps. `progress`, when set, is
 /// called after each validation; returning false stops training there (a wall-clock budget).
 /// Each validation records greedy success and mean excess over the optimum. With
-/// config.selection best, the online weights of the best validation on the last stage under
-/// config.rule are copied into result.selected_network (allocated once, before training), so
+/// config.selection best, the policy_network() weights of the best validation on the last stage
+/// under config.rule are copied into result.selected_network (allocated once, before training), so
 /// the agent ends with the last weights and the result holds the selected ones; selection
 /// changes nothing else (the same seed trains the same agent either way).
 /// Precondition: at least one stage with training maps; config.rule.min_success in (0, 1].

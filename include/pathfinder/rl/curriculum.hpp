@@ -80,7 +80,8 @@ struct curriculum_result {
     /// Selection best: the index in `curve` of the selected checkpoint, empty when training
     /// never validated on the last stage (then only the last weights exist).
     std::optional<std::size_t> selected{};
-    /// Selection best: the online weights at the selected checkpoint (empty network otherwise).
+    /// Selection best: the agent's policy_network() at the selected checkpoint (empty network
+    /// otherwise).
     mlp selected_network{};
 };
 
@@ -116,8 +117,8 @@ select_checkpoint(const std::vector<curriculum_evaluation> &curve, std::size_t s
 /// same call with the last stage alone and the same total_steps. `progress`, when set, is
 /// called after each validation; returning false stops training there (a wall-clock budget).
 /// Each validation records greedy success and mean excess over the optimum. With
-/// config.selection best, the online weights of the best validation on the last stage under
-/// config.rule are copied into result.selected_network (allocated once, before training), so
+/// config.selection best, the policy_network() weights of the best validation on the last stage
+/// under config.rule are copied into result.selected_network (allocated once, before training), so
 /// the agent ends with the last weights and the result holds the selected ones; selection
 /// changes nothing else (the same seed trains the same agent either way).
 /// Precondition: at least one stage with training maps; config.rule.min_success in (0, 1].

@@ -55,6 +55,8 @@ struct dqn_config {
     /// so R sums only rewards of the greedy policy the targets evaluate: the transition from t
     /// spans k = 1 + the number of steps t + 1, t + 2, ... (fewer than n, within the episode)
     /// whose actions were that argmax, and ends at o_{t+k}. Costs one forward pass per step.
+    /// With policy_average_decay > 0 the test is still the online network's argmax, so a greedy
+    /// step of the averaged policy that the online network would not take also ends a return.
     /// Off (false): the plain n-step return of the behaviour policy.
     bool n_step_cut{false};
     /// Exploration rate as a function of the environment step (epsilon-greedy).
@@ -88,8 +90,9 @@ struct dqn_config {
     /// before any update) so it is replayed soon. Minibatches are stratified (see
     /// sum_tree::sample) and each sample's loss is weighted by the importance weight
     /// w = (N P(i))^-beta divided by the minibatch's largest w, N = replay().size(), which
-    /// corrects the bias of the non-uniform draw fully at beta = 1. Why: transitions whose targets the network
-    /// does not yet fit (large |delta|, e.g. the rare goal rewards) are replayed more often.
+    /// corrects the bias of the non-uniform draw fully at beta = 1. Why: transitions whose targets
+    /// the network does not yet fit (large |delta|, e.g. the rare goal rewards) are replayed more
+    /// often.
     double priority_exponent{0.0};
     /// With prioritised replay: the importance-sampling exponent beta (in [0, 1]) as a function
     /// of the environment step, as epsilon; by default annealed linearly from 0.4 to 1.
@@ -197,9 +200,7 @@ class dqn_agent {
     /// The target network.
     [[nodiscard]] const mlp &target_network() const noexcept { return target_; }
     /// Whether the policy is the weight average (dqn_config::policy_average_decay > 0).
-    [[nodiscard]] bool averages_policy() const noexcept {
-        return averaged_.has_value();
-    }
+    [[nodiscard]] bool averages_policy() const noexcept { return averaged_.has_value(); }
     /// The network the agent acts with and saves: the weight average when averages_policy(),
     /// else the online network.
     [[nodiscard]] const mlp &policy_network() const noexcept {
@@ -229,16 +230,15 @@ class dqn_agent {
     [[nodiscard]] std::size_t pending() const noexcept { return ring_count_; }
     /// Bytes held, by part; the n-step ring counts as replay storage.
     [[nodiscard]] dqn_memory memory() const noexcept {
-        const std::size_t ring =
-            (ring_observations_.capacity() + ring_rewards_.capacity() +
-             last_next_observation_.capacity()) * sizeof(float) +
-            ring_actions_.capacity() * sizeof(std::uint32_t) +
-            ring_greedy_.capacity() * sizeof(std::uint8_t);
+        const std::size_t ring = (ring_observations_.capacity() + ring_rewards_.capacity() +
+                                  last_next_observation_.capacity()) *
+                                     sizeof(float) +
+                                 ring_actions_.capacity() * sizeof(std::uint32_t) +
+                                 ring_greedy_.capacity() * sizeof(std::uint8_t);
         const std::size_t average = averaged_ ? averaged_->parameter_bytes() : 0;
         const std::size_t priorities = priorities_ ? priorities_->bytes() : 0;
         return dqn_memory{online_.parameter_bytes() + target_.parameter_bytes() + average,
-                          optimiser_.bytes(),
-                          replay_.bytes() + ring + priorities,
+                          optimiser_.bytes(), replay_.bytes() + ring + priorities,
                           online_.workspace_bytes() + target_.workspace_bytes()};
     }
 
@@ -399,8 +399,8 @@ class dqn_agent {
         target_.copy_parameters(net);
         if (averaged_) { averaged_->copy_parameters(net); }
     }
-    /// Loads the online (target and averaged) network from `path`; throws parse_error naming the file,
-    /// the line and the reason, e.g. a network of another shape.
+    /// Loads the online (target and averaged) network from `path`; throws parse_error naming the
+    /// file, the line and the reason, e.g. a network of another shape.
     void load(const std::filesystem::path &path) { set_network(mlp::load(path, online_.sizes())); }
 
   private:
@@ -434,10 +434,9 @@ class dqn_agent {
             const float error = chosen_(0, col) - targets_(0, col);
             loss += weight * huber(error, config_.huber_delta);
             chosen_grad_(0, col) *= weight;
-            priorities_->set(slots_[b],
-                             std::pow(static_cast<double>(std::abs(error)) +
-                                          config_.priority_offset,
-                                      config_.priority_exponent));
+            priorities_->set(
+                slots_[b], std::pow(static_cast<double>(std::abs(error)) + config_.priority_offset,
+                                    config_.priority_exponent));
         }
         return loss / static_cast<float>(n);
     }
@@ -488,7 +487,7 @@ class dqn_agent {
     mlp online_;
     mlp target_;
     std::optional<mlp> averaged_{}; ///< The policy's weight average (policy_average_decay > 0).
-    std::optional<sum_tree> priorities_{}; ///< Replay priorities (priority_exponent > 0).
+    std::optional<sum_tree> priorities_{};     ///< Replay priorities (priority_exponent > 0).
     std::vector<double> importance_weights_{}; ///< Unnormalised w_b (prioritised replay).
     adam optimiser_;
     replay_buffer replay_;

@@ -2,6 +2,7 @@
 #ifndef PATHFINDER_RL_SUM_TREE_HPP
 #define PATHFINDER_RL_SUM_TREE_HPP
 
+#include <algorithm>
 #include <cstddef>
 #include <limits>
 #include <vector>
@@ -67,6 +68,8 @@ class sum_tree {
     /// can give) the last non-zero leaf. Precondition: total() > 0.
     [[nodiscard]] std::size_t find(double prefix) const noexcept {
         PATHFINDER_ASSERT(total() > 0.0, "finding in a sum tree of total 0");
+        // A negative prefix is treated as 0, which the walk below sends past empty subtrees.
+        prefix = std::max(prefix, 0.0);
         std::size_t node = 1;
         while (node < leaves_) {
             const double left = nodes_[2 * node];
@@ -96,7 +99,7 @@ class sum_tree {
 
   private:
     std::size_t capacity_{0};
-    std::size_t leaves_{1};      ///< capacity_ rounded up to a power of two.
+    std::size_t leaves_{1};       ///< capacity_ rounded up to a power of two.
     std::vector<double> nodes_{}; ///< nodes_[1] the root, node k's children 2k and 2k + 1.
     double max_priority_{0.0};
 };

@@ -80,6 +80,9 @@ if(TARGET pathfinder_dqn)
       "n_step_cut|train --out ${out}2 --n-step-cut|--n-step-cut: needs --n-step of at least 2"
       "shaping_potential|train --out ${out}2 --shaping-potential euclid|--shaping-potential: expected manhattan or bfs, got 'euclid'"
       "policy_average|train --out ${out}2 --policy-average 1|--policy-average: must be in \\[0, 1\\)"
+      "policy_average_nan|train --out ${out}2 --policy-average nan|--policy-average: must be in \\[0, 1\\)"
+      "priority_beta_nan|train --out ${out}2 --priority 0.6 --priority-beta nan|--priority-beta: must be in \\(0, 1\\]"
+      "path_count|eval --weights ${out}/nope.txt --paths ${out}/p.txt --path-count 0|--path-count: must be at least 1"
       "priority|train --out ${out}2 --priority 2|--priority: must be in \\[0, 1\\]"
       "priority_nan|train --out ${out}2 --priority nan|--priority: must be in \\[0, 1\\]"
       "priority_beta|train --out ${out}2 --priority 0.6 --priority-beta 0|--priority-beta: must be in \\(0, 1\\]")

@@ -795,7 +795,8 @@ std::vector<kept_transition> random_transitions(std::size_t count, std::size_t w
 
 } // namespace
 
-TEST_CASE("dqn: a prioritised update is the weighted Double-DQN update on stratified draws, bit for bit") {
+TEST_CASE("dqn: a prioritised update is the weighted Double-DQN update on stratified draws, bit "
+          "for bit") {
     // The oracle: priorities kept in a plain vector, with new transitions at the largest priority
     // ever set (at least 1); stratified draws (b + u_b) total / batch from the documented sampler
     // rng(derive_seed(seed, 2)), u_b = uniform01(), found by a left-to-right scan; importance
@@ -862,7 +863,8 @@ TEST_CASE("dqn: a prioritised update is the weighted Double-DQN update on strati
         }
         double heaviest = 0.0;
         for (std::size_t b = 0; b < batch; ++b) {
-            weights[b] = std::pow(static_cast<double>(count) * (priorities[drawn[b]] / total), -beta);
+            weights[b] =
+                std::pow(static_cast<double>(count) * (priorities[drawn[b]] / total), -beta);
             heaviest = std::max(heaviest, weights[b]);
         }
         const mlp::matrix q_online_next = online.forward(x_next);
@@ -890,8 +892,8 @@ TEST_CASE("dqn: a prioritised update is the weighted Double-DQN update on strati
             const float a = std::abs(e);
             loss += weight * (a <= delta ? 0.5f * e * e : delta * (a - 0.5f * delta));
             grad(kept[drawn[b]].action, col) = dchosen(0, col) * weight;
-            priorities[drawn[b]] = std::pow(static_cast<double>(a) + config.priority_offset,
-                                            config.priority_exponent);
+            priorities[drawn[b]] =
+                std::pow(static_cast<double>(a) + config.priority_offset, config.priority_exponent);
             largest_set = std::max(largest_set, priorities[drawn[b]]);
         }
         online.backward(grad);
@@ -916,7 +918,8 @@ TEST_CASE("dqn: a prioritised update is the weighted Double-DQN update on strati
     CHECK(agent.priorities().get(count) == largest_set);
 }
 
-TEST_CASE("dqn: prioritised replay is deterministic (seeds 4 and 5), stores every step, counts its bytes") {
+TEST_CASE("dqn: prioritised replay is deterministic (seeds 4 and 5), stores every step, counts its "
+          "bytes") {
     const auto maps = tiny_maps();
     auto train = [&](std::uint64_t seed, double alpha) {
         pathfinder::multi_map_environment env{maps, small_env()};
@@ -934,8 +937,7 @@ TEST_CASE("dqn: prioritised replay is deterministic (seeds 4 and 5), stores ever
                 positive += agent.priorities().get(i) > 0.0 ? 1 : 0;
             }
             CHECK(positive == agent.replay().size());
-            CHECK(agent.memory().replay ==
-                  agent.replay().bytes() + agent.priorities().bytes());
+            CHECK(agent.memory().replay == agent.replay().bytes() + agent.priorities().bytes());
         } else {
             CHECK(agent.memory().replay == agent.replay().bytes());
         }
@@ -954,7 +956,8 @@ TEST_CASE("dqn: the policy average follows its ramped recursion, and the agent a
     // snapshots of the online weights after each update. Fixed seeds 7 (agent) and 12 (data).
     pathfinder::dqn_config config = small_config(7);
     config.learning_starts = 1u << 30; // updates only by learn() below
-    config.policy_average_decay = 0.8; // reached by the ramp at u = 32: both branches are used
+    config.policy_average_decay =
+        0.8; // the ramp (1 + u) / (10 + u) passes it at u = 35: both branches are used
     constexpr std::size_t width = 6, count = 40;
     pathfinder::dqn_agent agent{width, config};
     pathfinder::dqn_config plain = config;
@@ -999,7 +1002,8 @@ TEST_CASE("dqn: the policy average follows its ramped recursion, and the agent a
     const std::vector<double> averaged = flatten(agent.policy_network());
     double worst = 0.0;
     for (std::size_t i = 0; i < expected.size(); ++i) {
-        worst = std::max(worst, std::abs(averaged[i] - expected[i]) / (1e-3 + std::abs(expected[i])));
+        worst =
+            std::max(worst, std::abs(averaged[i] - expected[i]) / (1e-3 + std::abs(expected[i])));
     }
     CHECK(worst < 1e-4); // float rounding of 40 blends
     REQUIRE(!agent.policy_network().same_parameters(agent.network()));
@@ -1016,7 +1020,8 @@ TEST_CASE("dqn: the policy average follows its ramped recursion, and the agent a
         agent.network().predict(o.data(), q_online, scratch);
         CHECK(std::equal(q, q + 4, q_avg));
         differing += std::equal(q, q + 4, q_online) ? 0 : 1;
-        CHECK(agent.greedy(o.data()) == static_cast<std::uint32_t>(std::max_element(q_avg, q_avg + 4) - q_avg));
+        CHECK(agent.greedy(o.data()) ==
+              static_cast<std::uint32_t>(std::max_element(q_avg, q_avg + 4) - q_avg));
     }
     CHECK(differing == 50);
     // save() writes the average; loading it sets every network of another agent to it.

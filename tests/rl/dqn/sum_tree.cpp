@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
-// The sum tree of prioritised replay against brute-force sums and scans, and its draws' frequencies.
+// The sum tree of prioritised replay against brute-force sums and scans, and its draws'
+// frequencies.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -30,8 +31,8 @@ std::size_t scan_for_prefix(const std::vector<double> &priorities, double prefix
 
 TEST_CASE("sum tree: total and find agree with a brute-force sum and scan (fixed seed 21)") {
     pathfinder::rng draw{21};
-    for (const std::size_t capacity : {std::size_t{1}, std::size_t{5}, std::size_t{64},
-                                       std::size_t{100}}) {
+    for (const std::size_t capacity :
+         {std::size_t{1}, std::size_t{5}, std::size_t{64}, std::size_t{100}}) {
         for (const bool dyadic : {true, false}) {
             // Dyadic priorities (k / 8, k < 16) sum exactly in any order, so even the range
             // boundaries must agree; general ones only up to rounding, so their prefixes are drawn
@@ -50,7 +51,8 @@ TEST_CASE("sum tree: total and find agree with a brute-force sum and scan (fixed
                 priorities[i] = p;
                 largest = std::max(largest, p);
             }
-            if (std::all_of(priorities.begin(), priorities.end(), [](double p) { return p == 0.0; })) {
+            if (std::all_of(priorities.begin(), priorities.end(),
+                            [](double p) { return p == 0.0; })) {
                 tree.set(0, 1.0);
                 priorities[0] = 1.0;
                 largest = std::max(largest, 1.0);
@@ -88,6 +90,22 @@ TEST_CASE("sum tree: total and find agree with a brute-force sum and scan (fixed
             }
         }
     }
+}
+
+TEST_CASE(
+    "sum tree: leading and trailing zero leaves are skipped at both ends of the prefix line") {
+    // Leaves {0, 0, 1, 0, 2, 0} (a total of 3): the scan's answers, worked out by hand.
+    pathfinder::sum_tree tree{6};
+    tree.set(2, 1.0);
+    tree.set(4, 2.0);
+    CHECK(tree.total() == 3.0);
+    CHECK(tree.find(-1.0) == 2); // below the line: the first non-zero leaf
+    CHECK(tree.find(0.0) == 2);
+    CHECK(tree.find(0.999) == 2);
+    CHECK(tree.find(1.0) == 4);
+    CHECK(tree.find(2.999) == 4);
+    CHECK(tree.find(3.0) == 4); // at or past the total: the last non-zero leaf
+    CHECK(tree.find(10.0) == 4);
 }
 
 TEST_CASE("sum tree: stratified draws follow priority / total, one per segment (fixed seed 8)") {
