@@ -6212,7 +6212,8 @@ struct dqn_memory {
     std::size_t weights{0};   ///< Online, target and (when kept) averaged parameters.
     std::size_t optimiser{0}; ///< Adam's moment estimates.
     std::size_t replay{0};    ///< Replay buffer storage (and its priorities when prioritised).
-    std::size_t workspace{0}; ///< Gradients and the pass buffers.
+    std::size_t workspace{
+        0}; ///< Gradients, the pass buffers (and the importance weights when prioritised).
 
     /// All parts together.
     [[nodiscard]] constexpr std::size_t total() const noexcept {
@@ -6342,7 +6343,8 @@ class dqn_agent {
         const std::size_t priorities = priorities_ ? priorities_->bytes() : 0;
         return dqn_memory{online_.parameter_bytes() + target_.parameter_bytes() + average,
                           optimiser_.bytes(), replay_.bytes() + ring + priorities,
-                          online_.workspace_bytes() + target_.workspace_bytes()};
+                          online_.workspace_bytes() + target_.workspace_bytes() +
+                              importance_weights_.capacity() * sizeof(double)};
     }
 
     /// Q-values of one observation into `q` (4 floats), from policy_network().

@@ -1059,18 +1059,20 @@ TEST_CASE("dqn: n = 3 is deterministic (seeds 4 and 5) and stores every step by 
     CHECK(!a.same_parameters(one)); // the n-step targets do change the training
 }
 
-TEST_CASE("dqn: acting, storing and learning allocate nothing after warm-up, n = 1 and 3") {
-    // 4: n = 3 with the cut (a forward pass per step); 5 and 6: n = 1 and 3 with prioritised
-    // replay (the sum tree's sets and draws, the importance weights).
-    for (const std::uint32_t n : {1u, 3u, 4u, 5u, 6u}) {
-        INFO("n_step " << n);
+TEST_CASE("dqn: acting, storing and learning allocate nothing after warm-up, in every variant") {
+    // Variants 1 and 3: n = 1 and 3; 4: n = 3 with the cut (a forward pass per step); 5 and 6:
+    // n = 1 and 3 with prioritised replay (the sum tree's sets and draws, the importance
+    // weights); 7: n = 1 with weight averaging (a blend per update, acting on the average).
+    for (const std::uint32_t n : {1u, 3u, 4u, 5u, 6u, 7u}) {
+        INFO("variant " << n);
         pathfinder::multi_map_config env_config = small_env();
         env_config.layout = pathfinder::observation_layout::visits;
         pathfinder::multi_map_environment env{tiny_maps(), env_config};
         pathfinder::dqn_config config = small_config(2);
-        config.n_step = n == 1 || n == 5 ? 1 : 3;
+        config.n_step = n == 1 || n == 5 || n == 7 ? 1 : 3;
         config.n_step_cut = n == 4;
-        config.priority_exponent = n >= 5 ? 0.6 : 0.0;
+        config.priority_exponent = n == 5 || n == 6 ? 0.6 : 0.0;
+        config.policy_average_decay = n == 7 ? 0.99 : 0.0;
         config.learning_starts = 50;
         config.loop_penalty = 0.1f;
         pathfinder::dqn_agent agent{env.observation_width(), config};
