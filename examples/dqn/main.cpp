@@ -26,6 +26,7 @@
 
 #include "pathfinder/core/atomic_file.hpp"
 #include "pathfinder/core/random.hpp"
+#include "pathfinder/grid/ascii_map.hpp"
 #include "pathfinder/grid/generate.hpp"
 #include "pathfinder/rl/curriculum.hpp"
 #include "pathfinder/rl/dqn.hpp"
@@ -728,6 +729,11 @@ struct eval_row {
     std::int32_t optimal{0};
     bool success{false};
     std::uint32_t steps{0};
+
+    /// (steps - optimal) / optimal: the excess over A* of a successful episode.
+    [[nodiscard]] double excess() const noexcept {
+        return (static_cast<double>(steps) - optimal) / optimal;
+    }
 };
 
 /// Greedy rollouts of `agent` on `tasks` and A* on each.
@@ -810,10 +816,10 @@ eval_summary summarise(const std::vector<eval_row> &rows, std::size_t map_count)
             ++ok;
             const double e = static_cast<double>(r.steps) - r.optimal;
             excess_steps += e;
-            excess += e / r.optimal;
+            excess += r.excess();
             steps += r.steps;
             map_ok[r.map] += 1;
-            map_excess[r.map] += e / r.optimal;
+            map_excess[r.map] += r.excess();
         }
     }
     const double n = std::max<double>(1, static_cast<double>(rows.size()));
@@ -982,17 +988,16 @@ double trained_loop_penalty(const std::string &weights, bool &found) {
 
 /// The `count` worst episodes of `rows` (failures first, then the largest excess over A*; ties
 /// in episode order), each replayed greedily and drawn as text, so a reader sees where the agent
-/// went: '#' wall, 'S' start, 'G' goal, 1-9 the times the agent stood on a cell ('+' for more),
-/// 'o' a cell of A*'s path the agent never entered, '.' any other cell.
+/// went: render_ascii's map ('#' wall, 'S' start, 'G' goal, '.' a free cell) with 1-9 the times
+/// the agent stood on a cell ('+' for more) and 'o' a cell of A*'s path the agent never entered.
+/// The generated maps have unit costs, so a digit is always a count.
 std::string worst_paths_text(const pf::dqn_agent &agent, const std::vector<pf::grid> &maps,
                              const std::vector<pf::episode_task> &tasks,
                              const std::vector<eval_row> &rows,
                              const pf::multi_map_config &env_config, std::size_t count) {
     auto badness = [&](std::size_t i) {
         if (!rows[i].success) { return std::numeric_limits<double>::infinity(); }
-        return rows[i].optimal > 0
-                   ? (static_cast<double>(rows[i].steps) - rows[i].optimal) / rows[i].optimal
-                   : 0.0;
+        return rows[i].optimal > 0 ? rows[i].excess() : 0.0;
     };
     std::vector<std::size_t> order(rows.size());
     for (std::size_t i = 0; i < order.size(); ++i) {
@@ -1009,27 +1014,32 @@ std::string worst_paths_text(const pf::dqn_agent &agent, const std::vector<pf::g
     for (const std::size_t i : order) {
         const pf::episode_task &task = tasks[i];
         const pf::grid &map = maps[task.map];
-        const auto w = static_cast<std::size_t>(map.width());
-        std::vector<std::uint32_t> stood(w * static_cast<std::size_t>(map.height()), 0);
+        pf::astar searcher{map, options};
+        std::string drawing = pf::render_ascii(map, searcher.find_path(task.start, task.goal).path,
+                                               task.start, task.goal);
+        std::replace(drawing.begin(), drawing.end(), '*', 'o'); // cells entered are redrawn below
+        // Visit counts by the drawing's own index (rows of width + 1 characters).
+        const auto row = static_cast<std::size_t>(map.width()) + 1;
+        auto at = [&](pf::point p) {
+            return static_cast<std::size_t>(p.y) * row + static_cast<std::size_t>(p.x);
+        };
+        std::vector<std::uint32_t> stood(drawing.size(), 0);
         env.reset(task);
-        ++stood[static_cast<std::size_t>(task.start.y) * w + static_cast<std::size_t>(task.start.x)];
+        ++stood[at(task.start)];
         std::uint32_t steps = 0;
         for (;;) {
             env.observe(observation.data());
             const pf::step_result r = env.step(agent.greedy(observation.data()));
             ++steps;
-            const pf::point p = env.position();
-            ++stood[static_cast<std::size_t>(p.y) * w + static_cast<std::size_t>(p.x)];
+            ++stood[at(env.position())];
             if (r.done()) { break; }
         }
         if (steps != rows[i].steps) {
             throw std::logic_error{"a replayed greedy episode differs from its evaluation"};
         }
-        pf::astar searcher{map, options};
-        const pf::search_result &found = searcher.find_path(task.start, task.goal);
-        std::vector<bool> optimal(stood.size(), false);
-        for (const pf::point p : found.path) {
-            optimal[static_cast<std::size_t>(p.y) * w + static_cast<std::size_t>(p.x)] = true;
+        for (std::size_t c = 0; c < drawing.size(); ++c) {
+            if (stood[c] == 0 || drawing[c] == 'S' || drawing[c] == 'G') { continue; }
+            drawing[c] = stood[c] > 9 ? '+' : static_cast<char>('0' + stood[c]);
         }
         text += fmt::format("episode {}: map {}, start ({}, {}), goal ({}, {}), A* {} steps, ", i,
                             task.map, task.start.x, task.start.y, task.goal.x, task.goal.y,
@@ -1037,28 +1047,7 @@ std::string worst_paths_text(const pf::dqn_agent &agent, const std::vector<pf::g
         text += rows[i].success
                     ? fmt::format("DQN {} steps (excess {:.1f} %)\n", steps, 100.0 * badness(i))
                     : fmt::format("DQN failed after {} steps\n", steps);
-        for (std::int32_t y = 0; y < map.height(); ++y) {
-            for (std::int32_t x = 0; x < map.width(); ++x) {
-                const std::size_t c = static_cast<std::size_t>(y) * w + static_cast<std::size_t>(x);
-                const pf::point p{x, y};
-                char glyph = '.';
-                if (!map.passable(p)) {
-                    glyph = '#';
-                } else if (p == task.start) {
-                    glyph = 'S';
-                } else if (p == task.goal) {
-                    glyph = 'G';
-                } else if (stood[c] > 9) {
-                    glyph = '+';
-                } else if (stood[c] > 0) {
-                    glyph = static_cast<char>('0' + stood[c]);
-                } else if (optimal[c]) {
-                    glyph = 'o';
-                }
-                text += glyph;
-            }
-            text += '\n';
-        }
+        text += drawing;
         text += '\n';
     }
     return text;

@@ -4650,7 +4650,8 @@ struct observation_shape {
 [[nodiscard]] constexpr observation_shape observation_shape_of(std::size_t width) noexcept {
     for (std::int32_t k = 1; k <= 255; k += 2) {
         for (const observation_layout layout :
-             {observation_layout::standard, observation_layout::visits, observation_layout::foveated}) {
+             {observation_layout::standard, observation_layout::visits,
+              observation_layout::foveated}) {
             if (observation_size(k, layout) == width) { return {k, layout}; }
         }
     }
@@ -6170,9 +6171,9 @@ struct dqn_config {
     /// visit_value) of the cell action a leads to, the agent's own cell when a wall or the map's
     /// edge is in the way. So a move back onto a well-trodden cell must be worth that much more
     /// than another: a policy that would loop sees its loop's cells grow dearer until it leaves.
-    /// The same rule
-    /// is used wherever the agent acts greedily (greedy(), the greedy part of act(), hence
-    /// evaluate_dqn); the learning targets are unchanged (max or Double-DQN over Q alone).
+    /// The same rule is used wherever the agent acts greedily (greedy(), the greedy part of
+    /// act(), hence evaluate_dqn); the learning targets are unchanged (max or Double-DQN over Q
+    /// alone).
     float loop_penalty{0.0f};
     /// Weight averaging of the policy (0: off). When in (0, 1), the agent keeps a third network,
     /// an exponential moving average of the online weights, updated after every gradient update
@@ -6212,8 +6213,8 @@ struct dqn_memory {
     std::size_t weights{0};   ///< Online, target and (when kept) averaged parameters.
     std::size_t optimiser{0}; ///< Adam's moment estimates.
     std::size_t replay{0};    ///< Replay buffer storage (and its priorities when prioritised).
-    std::size_t workspace{
-        0}; ///< Gradients, the pass buffers (and the importance weights when prioritised).
+    /// Gradients, the pass buffers (and the importance weights when prioritised).
+    std::size_t workspace{0};
 
     /// All parts together.
     [[nodiscard]] constexpr std::size_t total() const noexcept {

@@ -60,7 +60,8 @@ struct observation_shape {
 [[nodiscard]] constexpr observation_shape observation_shape_of(std::size_t width) noexcept {
     for (std::int32_t k = 1; k <= 255; k += 2) {
         for (const observation_layout layout :
-             {observation_layout::standard, observation_layout::visits, observation_layout::foveated}) {
+             {observation_layout::standard, observation_layout::visits,
+              observation_layout::foveated}) {
             if (observation_size(k, layout) == width) { return {k, layout}; }
         }
     }
