@@ -154,12 +154,12 @@ struct map_options {
         app.add_option("--step-reward", step_reward, "reward of an ordinary move")
             ->capture_default_str();
         app.add_option("--bump-penalty", bump_penalty,
-                       "extra reward of a move into a wall or off the map, on top of the step reward (a bump is "
+                       "extra reward of a move into a wall or off the map, on top of the step "
+                       "reward (a bump is "
                        "a step that did not move)")
             ->capture_default_str();
-        app.add_option(
-               "--shaping", shaping,
-               "potential-based shaping weight on the distance to the goal (0: off)")
+        app.add_option("--shaping", shaping,
+                       "potential-based shaping weight on the distance to the goal (0: off)")
             ->capture_default_str();
         app.add_option("--shaping-potential", shaping_potential,
                        "the shaping's distance: manhattan (ignores walls) or bfs (steps round the "
@@ -182,7 +182,8 @@ struct map_options {
             throw usage_error{"--shaping-potential: expected manhattan or bfs, got '" +
                               shaping_potential + "'"};
         }
-        for (const double r : {goal_reward, step_reward, bump_penalty, step_reward + bump_penalty}) {
+        for (const double r :
+             {goal_reward, step_reward, bump_penalty, step_reward + bump_penalty}) {
             if (!std::isfinite(r) || std::abs(r) > pf::max_reward_magnitude) {
                 throw usage_error{"--goal-reward/--step-reward/--bump-penalty: must be finite, at "
                                   "most 1e6 in magnitude"};
@@ -213,7 +214,8 @@ struct map_options {
 void add_loop_penalty(CLI::App &app, double &penalty, const std::string &default_text = "") {
     CLI::Option *option = app.add_option(
         "--loop-penalty", penalty,
-        "loop breaking, part of the policy (visits or foveated observations): greedy maximises Q "
+        "loop breaking, part of the policy (visits, foveated or planned observations): greedy "
+        "maximises Q "
         "minus this times the visit value of the cell each action leads to (0: off)" +
             default_text);
     if (default_text.empty()) { option->capture_default_str(); }
@@ -224,8 +226,9 @@ void check_loop_penalty(double penalty, const map_options &maps) {
         throw usage_error{"--loop-penalty: must be in [0, 1000]"};
     }
     if (penalty > 0.0 && (!pf::has_visit_plane(maps.layout) || maps.window < 3)) {
-        throw usage_error{"--loop-penalty: needs --observation visits or foveated and a window of "
-                          "at least 3 (the weights must have 4 k^2 + 4 or 5 k^2 + 4 inputs, k >= 3)"};
+        throw usage_error{"--loop-penalty: needs --observation visits, foveated or planned and a "
+                          "window of at least 3 (the weights must have 4 k^2 + 4, 5 k^2 + 4 or "
+                          "4 k^2 + 8 inputs, k >= 3)"};
     }
 }
 
@@ -261,8 +264,8 @@ struct train_options {
     bool n_step_cut{false};
     double tau{0.0};
     double policy_average{0.0};
-    double priority{0.0};      // 0: uniform replay
-    double priority_beta{0.4}; // annealed linearly to 1 over --steps
+    double priority{0.0};           // 0: uniform replay
+    double priority_beta{0.4};      // annealed linearly to 1 over --steps
     std::uint64_t epsilon_steps{0}; // 0: steps / 3
     double epsilon_floor{0.05};
     double loop_penalty{0.0};
@@ -313,8 +316,9 @@ struct train_options {
             ->capture_default_str();
         app.add_option("--observation", observation,
                        "observation layout: standard (3 k^2 + 4 floats), visits (plus the "
-                       "agent's trail, 4 k^2 + 4) or foveated (plus a coarse wall plane of 3 x 3 "
-                       "blocks, 5 k^2 + 4)")
+                       "agent's trail, 4 k^2 + 4), foveated (plus a coarse wall plane of 3 x 3 "
+                       "blocks, 5 k^2 + 4) or planned (visits plus four plan values from value "
+                       "iteration over the window, 4 k^2 + 8; k >= 3)")
             ->capture_default_str();
         app.add_option("--steps", steps,
                        "environment-step budget (training stops at the first budget reached)")
@@ -402,9 +406,15 @@ struct train_options {
             maps.layout = pf::observation_layout::visits;
         } else if (observation == "foveated") {
             maps.layout = pf::observation_layout::foveated;
+        } else if (observation == "planned") {
+            maps.layout = pf::observation_layout::planned;
         } else {
-            throw usage_error{"--observation: expected standard, visits or foveated, got '" +
-                              observation + "'"};
+            throw usage_error{
+                "--observation: expected standard, visits, foveated or planned, got '" +
+                observation + "'"};
+        }
+        if (maps.layout == pf::observation_layout::planned && maps.window < 3) {
+            throw usage_error{"--observation planned: needs a window of at least 3"};
         }
         if (steps < 1) { throw usage_error{"--steps: must be at least 1"}; }
         if (eval_period < 1) { throw usage_error{"--eval-period: must be at least 1"}; }
@@ -880,10 +890,11 @@ std::unique_ptr<pf::dqn_agent> load_agent(const std::string &path, map_options &
     maps.window = shape.window;
     maps.layout = shape.layout;
     // 63: the largest --window train accepts.
-    if (shape.window == 0 || shape.window > 63 || net.outputs() != pf::action::count) {
+    if (shape.window == 0 || shape.window > 63 || net.outputs() != pf::action::count ||
+        (shape.layout == pf::observation_layout::planned && shape.window < 3)) {
         throw usage_error{path + ": a network of sizes " + pf::mlp::shape_text(net.sizes()) +
-                          " is not a grid Q-network (needs 3 k^2 + 4, 4 k^2 + 4 or 5 k^2 + 4 "
-                          "inputs for an odd k, and 4 outputs)"};
+                          " is not a grid Q-network (needs 3 k^2 + 4, 4 k^2 + 4, 5 k^2 + 4 or "
+                          "4 k^2 + 8 inputs for an odd k, k >= 3 for the last, and 4 outputs)"};
     }
     check_loop_penalty(loop_penalty, maps);
     pf::dqn_config config;
@@ -955,6 +966,8 @@ struct eval_options {
     bool json_out{false};
     double loop_penalty{0.0};
     bool loop_penalty_given{false}; // false: from the train.json next to the weights, else 0
+    bool plan_only{false};          // the plan-following rule instead of a network
+    bool window_given{false};       // --window (only with --plan-only)
 };
 
 /// The loop penalty the weights were trained with: settings.loop_penalty of the train.json in
@@ -1053,11 +1066,52 @@ std::string worst_paths_text(const pf::dqn_agent &agent, const std::vector<pf::g
     return text;
 }
 
+/// The plan-following rule as an agent (eval --plan-only): a network whose four outputs are the
+/// planned layout's plan values (relu(v + 1) - 1 = v, as v >= -1), so greedy() takes the first
+/// move of largest plan value less the loop penalty: value iteration over the view with no
+/// learning, the baseline the DQN's plan values are measured against. Window from `maps`.
+std::unique_ptr<pf::dqn_agent> plan_following_agent(map_options &maps, double loop_penalty) {
+    if (maps.window < 3 || maps.window % 2 == 0 || maps.window > 63) {
+        throw usage_error{"--plan-only: needs an odd --window in [3, 63], got " +
+                          std::to_string(maps.window)};
+    }
+    maps.layout = pf::observation_layout::planned;
+    check_loop_penalty(loop_penalty, maps);
+    const std::size_t inputs = pf::observation_size(maps.window, maps.layout);
+    const std::size_t first_value =
+        pf::observation_size(maps.window, pf::observation_layout::visits);
+    pf::mlp net{inputs, {pf::action::count}, pf::action::count, 0};
+    net.weight(0).setZero();
+    net.weight(1).setIdentity();
+    for (std::uint32_t a = 0; a < pf::action::count; ++a) {
+        net.weight(0)(a, static_cast<Eigen::Index>(first_value + a)) = 1.0f;
+    }
+    net.bias(0).setConstant(1.0f);
+    net.bias(1).setConstant(-1.0f);
+    pf::dqn_config config;
+    config.hidden = {pf::action::count};
+    config.replay_capacity = 1;
+    config.loop_penalty = static_cast<float>(loop_penalty);
+    auto agent = std::make_unique<pf::dqn_agent>(inputs, config);
+    agent->set_network(net);
+    return agent;
+}
+
 int run_eval(eval_options &o) {
     if (o.path_count < 1) { throw usage_error{"--path-count: must be at least 1"}; }
+    if (o.plan_only == !o.weights.empty()) {
+        throw usage_error{"eval: give exactly one of --weights FILE and --plan-only"};
+    }
+    if (o.window_given && !o.plan_only) {
+        throw usage_error{"--window: only with --plan-only (a network's window is its input "
+                          "width's)"};
+    }
     bool from_training = false;
-    if (!o.loop_penalty_given) { o.loop_penalty = trained_loop_penalty(o.weights, from_training); }
-    const auto agent = load_agent(o.weights, o.maps, o.loop_penalty);
+    if (!o.loop_penalty_given && !o.plan_only) {
+        o.loop_penalty = trained_loop_penalty(o.weights, from_training);
+    }
+    const auto agent = o.plan_only ? plan_following_agent(o.maps, o.loop_penalty)
+                                   : load_agent(o.weights, o.maps, o.loop_penalty);
     o.maps.check();
     if (o.test_maps < 1) { throw usage_error{"--test-maps: must be at least 1"}; }
     const density_range d = parse_density(o.maps.density);
@@ -1080,8 +1134,9 @@ int run_eval(eval_options &o) {
         fmt::print("loop penalty        {}{}\n", o.loop_penalty,
                    from_training ? " (from train.json)" : "");
         fmt::print("A* success          {:.3f}\n", s.astar_success_rate);
-        fmt::print("DQN greedy success  {:.3f}  (95% CI over maps {:.3f} +- {:.3f})\n",
-                   s.success_rate, s.success_over_maps.mean, s.success_over_maps.half);
+        fmt::print("{} greedy success  {:.3f}  (95% CI over maps {:.3f} +- {:.3f})\n",
+                   o.plan_only ? "plan" : "DQN ", s.success_rate, s.success_over_maps.mean,
+                   s.success_over_maps.half);
         fmt::print("mean excess over A* {:.2f} % ({:.2f} steps) on successful episodes\n",
                    100 * s.mean_excess, s.mean_excess_steps);
         fmt::print("wall time           {:.1f} ms\n", ms);
@@ -1249,7 +1304,15 @@ int main(int argc, char **argv) {
     eval_options eval_o;
     CLI::App *eval_cmd = app.add_subcommand("eval", "greedy evaluation on unseen maps against A*");
     eval_o.maps.add(*eval_cmd);
-    eval_cmd->add_option("--weights", eval_o.weights, "weight file written by train")->required();
+    eval_cmd->add_option("--weights", eval_o.weights, "weight file written by train");
+    eval_cmd->add_flag("--plan-only", eval_o.plan_only,
+                       "instead of --weights: follow the planned layout's plan values (value "
+                       "iteration over the --window view, no network), less --loop-penalty");
+    eval_cmd
+        ->add_option("--window", eval_o.maps.window,
+                     "with --plan-only: the view's side k (odd; a network's comes from its "
+                     "input width)")
+        ->capture_default_str();
     eval_cmd->add_option("--test-maps", eval_o.test_maps, "unseen maps to evaluate on")
         ->capture_default_str();
     eval_cmd->add_option("--episodes", eval_o.episodes, "episodes (0: 4 per map)")
@@ -1296,6 +1359,7 @@ int main(int argc, char **argv) {
         if (train_cmd->parsed()) { return run_train(train_o); }
         if (eval_cmd->parsed()) {
             eval_o.loop_penalty_given = eval_cmd->get_option("--loop-penalty")->count() > 0;
+            eval_o.window_given = eval_cmd->get_option("--window")->count() > 0;
             return run_eval(eval_o);
         }
         return run_experiment(exp_o);

@@ -4592,7 +4592,9 @@ adaptation_result adapt(Learner &learner, const basic_environment<Cell> &changed
 #ifndef PATHFINDER_RL_OBSERVATION_HPP
 #define PATHFINDER_RL_OBSERVATION_HPP
 
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <cstddef>
 #include <cstdint>
 #include <initializer_list>
@@ -4607,8 +4609,10 @@ namespace pathfinder {
 inline constexpr std::int32_t default_observation_window = 9;
 
 /// Which channels an observation has. The layout is not stored in a weight file: the network's
-/// input width tells them apart (3 k^2 + 4, 4 k^2 + 4 and 5 k^2 + 4 differ for all k >= 1:
-/// 3 k^2 = 4 m^2, 3 k^2 = 5 m^2 and 4 k^2 = 5 m^2 have no positive integer solutions).
+/// input width tells them apart (3 k^2 + 4, 4 k^2 + 4, 5 k^2 + 4 and 4 k^2 + 8 differ for all
+/// odd k, m >= 1: 3 k^2 = 4 m^2, 3 k^2 = 5 m^2 and 4 k^2 = 5 m^2 have no positive integer
+/// solutions, 4 k^2 + 4 = 3 m^2 none modulo 3, 4 k^2 + 4 = 4 m^2 none, and 4 k^2 + 4 = 5 m^2
+/// needs k^2 - 5 n^2 = -1 with m = 2 n, whose solutions all have k even).
 enum class observation_layout : std::uint8_t {
     standard, ///< Wall, hazard and goal planes, then the goal offset and direction: 3 k^2 + 4.
     /// The standard layout followed by a visit plane, the agent's own trail this episode:
@@ -4618,6 +4622,10 @@ enum class observation_layout : std::uint8_t {
     /// coarse_block x coarse_block cells around the agent (see build_coarse_wall_plane): a
     /// peripheral view three times as wide as the window, for 5 k^2 + 4 floats.
     foveated,
+    /// The visits layout followed by four plan values, one per action (see build_plan_values):
+    /// how much the move shortens a value-iteration estimate of the steps to the goal over the
+    /// cells the window shows, for 4 k^2 + 8 floats. Needs k >= 3.
+    planned,
 };
 
 /// Side, in cells, of a block of the coarse wall plane.
@@ -4629,14 +4637,15 @@ inline constexpr std::int32_t coarse_block = 3;
 }
 
 /// Number of floats in an observation of `layout` with a k x k window: 3 k^2 + 4 (standard),
-/// 4 k^2 + 4 (visits) or 5 k^2 + 4 (foveated).
+/// 4 k^2 + 4 (visits), 5 k^2 + 4 (foveated) or 4 k^2 + 8 (planned).
 [[nodiscard]] constexpr std::size_t observation_size(std::int32_t window,
                                                      observation_layout layout) noexcept {
     const std::size_t plane = static_cast<std::size_t>(window) * static_cast<std::size_t>(window);
-    const std::size_t extra_planes = layout == observation_layout::foveated ? 2u
-                                     : layout == observation_layout::visits ? 1u
-                                                                            : 0u;
-    return observation_size(window) + extra_planes * plane;
+    const std::size_t extra_planes = layout == observation_layout::foveated   ? 2u
+                                     : layout == observation_layout::standard ? 0u
+                                                                              : 1u;
+    const std::size_t plan_values = layout == observation_layout::planned ? 4u : 0u;
+    return observation_size(window) + extra_planes * plane + plan_values;
 }
 
 /// The window and layout of an observation: what a network's input width says about it.
@@ -4651,7 +4660,7 @@ struct observation_shape {
     for (std::int32_t k = 1; k <= 255; k += 2) {
         for (const observation_layout layout :
              {observation_layout::standard, observation_layout::visits,
-              observation_layout::foveated}) {
+              observation_layout::foveated, observation_layout::planned}) {
             if (observation_size(k, layout) == width) { return {k, layout}; }
         }
     }
@@ -4778,19 +4787,123 @@ void build_coarse_wall_plane(const basic_grid<Cell> &map, point agent, std::int3
     }
 }
 
+/// Plan value of a move into a blocked cell (a bump): that of a move away from the goal, below
+/// any move that makes progress (the wall plane tells the two apart).
+inline constexpr float blocked_plan_value = -1.0f;
+
+/// Lower bound of the values build_plan_values leaves in its scratch for the cells without an
+/// estimate (outside P, or reaching neither the goal nor an exit).
+inline constexpr float no_plan_estimate = 1.0e30f;
+
+/// Fills `out` (4 floats, one per action: 0 up, 1 right, 2 down, 3 left) with the plan values of
+/// an agent on `agent` heading for `goal`, using `scratch` (window^2 floats of the caller's;
+/// nothing is allocated). Over the window's cells (the k x k cells around the agent, as in
+/// build_observation), with P the cells on the map, passable and not hazards, the estimate of
+/// the steps to the goal from c in P is
+///
+///     h(c) = min( d(c, goal) if the goal is in the window,
+///                 min over exits b of d(c, b) + |b.x - goal.x| + |b.y - goal.y| ),
+///
+/// d the steps through P inside the window, and the exits the cells of P on the window's edge
+/// next to a cell of the map outside it (where the view ends, not the map). So h is the
+/// shortest path when the goal is in view and the way there stays in view, otherwise the best
+/// way out of the view plus the Manhattan distance beyond it, as if the unseen cells were free;
+/// it never exceeds the true distance (a path to the goal either stays in view or leaves it
+/// through an exit). This is value iteration over what the agent sees: the planning step an MLP
+/// does not learn from a picture of its surroundings (see docs/dqn.md). The value of action a,
+/// moving to the neighbour n, is h(agent) - h(n), which is -1, 0 or 1 (1: the move makes
+/// progress), when n is in P and reaches the goal or an exit; blocked_plan_value when n is
+/// blocked, a hazard, off the map or reaches neither (which happens only when the goal is not
+/// reachable from the agent). When the goal is reachable some move has value 1. On return
+/// `scratch` holds h(c) at build_observation's cell index c, and at least no_plan_estimate for
+/// the cells without an estimate. Everything here is a function of the observation's planes and
+/// goal offset: nothing beyond the window is read except whether a cell is on the map.
+/// Preconditions: window odd and >= 3; agent on the map.
+template<typename Cell>
+void build_plan_values(const basic_grid<Cell> &map, point agent, point goal, std::int32_t window,
+                       float *scratch, float *out) noexcept {
+    PATHFINDER_ASSERT(window >= 3 && window % 2 == 1, "plan values need an odd window >= 3");
+    PATHFINDER_ASSERT(map.contains(agent), "the agent must be on the map");
+    const std::int32_t r = (window - 1) / 2;
+    const auto k = static_cast<std::size_t>(window);
+    // Cells outside P hold `blocked` and never relax; cells of P start at `unreached` (both far
+    // above any estimate, which stays below 2^24 and so is exact in float).
+    constexpr float blocked = 3.0e38f;
+    constexpr float unreached = no_plan_estimate;
+    const bool hazards = map.has_hazards();
+    std::size_t c = 0;
+    for (std::int32_t j = -r; j <= r; ++j) {
+        const std::int32_t y = agent.y + j;
+        for (std::int32_t i = -r; i <= r; ++i, ++c) {
+            const std::int32_t x = agent.x + i;
+            if (!map.contains(x, y) || !map.passable(x, y) || (hazards && map.hazard(x, y))) {
+                scratch[c] = blocked;
+                continue;
+            }
+            const bool exit = (j == -r && map.contains(x, y - 1)) ||
+                              (j == r && map.contains(x, y + 1)) ||
+                              (i == -r && map.contains(x - 1, y)) ||
+                              (i == r && map.contains(x + 1, y));
+            scratch[c] = x == goal.x && y == goal.y ? 0.0f
+                         : exit ? static_cast<float>(std::abs(goal.x - x) + std::abs(goal.y - y))
+                                : unreached;
+        }
+    }
+    // Gauss-Seidel sweeps, forwards then backwards, until nothing changes: each relaxes h(c)
+    // against its four neighbours. From these upper bounds the values only fall, to the least
+    // fixed point, which is the minimum above (unreached + 1 rounds back to unreached).
+    const std::size_t cells = k * k;
+    const auto relax = [&](std::size_t cell) noexcept -> bool {
+        if (scratch[cell] == blocked) { return false; }
+        const std::size_t column = cell % k;
+        float best = scratch[cell];
+        if (cell >= k) { best = std::min(best, scratch[cell - k] + 1.0f); }
+        if (cell + k < cells) { best = std::min(best, scratch[cell + k] + 1.0f); }
+        if (column > 0) { best = std::min(best, scratch[cell - 1] + 1.0f); }
+        if (column + 1 < k) { best = std::min(best, scratch[cell + 1] + 1.0f); }
+        if (best < scratch[cell]) {
+            scratch[cell] = best;
+            return true;
+        }
+        return false;
+    };
+    for (bool changed = true; changed;) {
+        changed = false;
+        for (std::size_t cell = 0; cell < cells; ++cell) {
+            changed = relax(cell) || changed;
+        }
+        for (std::size_t cell = cells; cell-- > 0;) {
+            changed = relax(cell) || changed;
+        }
+    }
+    const std::size_t centre = static_cast<std::size_t>(r) * k + static_cast<std::size_t>(r);
+    const std::size_t neighbour[4] = {centre - k, centre + 1, centre + k, centre - 1};
+    for (std::size_t a = 0; a < 4; ++a) {
+        const float h = scratch[neighbour[a]];
+        out[a] = h >= unreached ? blocked_plan_value : scratch[centre] - h;
+    }
+}
+
 /// Fills `out` (observation_size(window, layout) floats; nothing is allocated) with the
 /// observation of `layout`: build_observation's 3 k^2 + 4 floats; for the visits and foveated
 /// layouts build_visit_plane's k^2 floats after them, at [3 k^2 + 4, 4 k^2 + 4); for the
-/// foveated layout build_coarse_wall_plane's k^2 floats at [4 k^2 + 4, 5 k^2 + 4). `visits`
-/// (one count per cell id) is read only by the layouts with a visit plane and may be null for
-/// the standard one.
+/// foveated layout build_coarse_wall_plane's k^2 floats at [4 k^2 + 4, 5 k^2 + 4); for the
+/// planned layout build_plan_values's 4 floats at [4 k^2 + 4, 4 k^2 + 8). `visits` (one count
+/// per cell id) is read only by the layouts with a visit plane and may be null for the standard
+/// one.
 template<typename Cell>
 void build_observation(const basic_grid<Cell> &map, point agent, point goal, std::int32_t window,
                        observation_layout layout, const std::uint8_t *visits, float *out) noexcept {
     build_observation(map, agent, goal, window, out);
+    float *visit_plane = out + observation_size(window);
+    if (layout == observation_layout::planned) {
+        // The visit plane's floats are the scratch, before the visit plane overwrites them.
+        build_plan_values(map, agent, goal, window, visit_plane,
+                          out + observation_size(window, observation_layout::visits));
+    }
     if (has_visit_plane(layout)) {
         PATHFINDER_ASSERT(visits != nullptr, "the visits layout needs the visit counts");
-        build_visit_plane(map, agent, window, visits, out + observation_size(window));
+        build_visit_plane(map, agent, window, visits, visit_plane);
     }
     if (layout == observation_layout::foveated) {
         build_coarse_wall_plane(map, agent, window,

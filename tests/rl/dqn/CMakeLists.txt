@@ -45,6 +45,23 @@ if(TARGET pathfinder_dqn)
   set_tests_properties("pathfinder_dqn: eval foveated json" PROPERTIES LABELS "rl;dqn;program"
     FIXTURES_REQUIRED dqn_foveated_weights
     PASS_REGULAR_EXPRESSION "^\\{\"success_rate\":[0-9.e-]+,\"mean_excess\":[0-9.e-]+,\"episodes\":20,\"astar_success_rate\":1\\.0,")
+  # The planned layout: eval infers it from the 4 k^2 + 8 inputs (44 for k = 3).
+  add_test(NAME "pathfinder_dqn: train planned" COMMAND ${dqn} train --size 8 --density 0.1,0.2 --train-maps 5
+    --map-seed 1 --seed 1 --steps 2000 --eval-period 1000 --window 3 --hidden 16 --minutes 5
+    --observation planned --loop-penalty 0.05 --out ${out}n)
+  set_tests_properties("pathfinder_dqn: train planned" PROPERTIES LABELS "rl;dqn;program" FIXTURES_SETUP dqn_planned_weights
+    PASS_REGULAR_EXPRESSION "trained 2000 environment steps, 1001 updates")
+  add_test(NAME "pathfinder_dqn: eval planned json" COMMAND ${dqn} eval --weights ${out}n/weights.txt --size 8
+    --density 0.1,0.2 --test-maps 5 --map-seed 9 --json)
+  set_tests_properties("pathfinder_dqn: eval planned json" PROPERTIES LABELS "rl;dqn;program"
+    FIXTURES_REQUIRED dqn_planned_weights
+    PASS_REGULAR_EXPRESSION "^\\{\"success_rate\":[0-9.e-]+,\"mean_excess\":[0-9.e-]+,\"episodes\":20,\"astar_success_rate\":1\\.0,")
+  # The plan-following rule with a window that covers the whole 8 x 8 map from every cell (17):
+  # no exits, so the plan values follow BFS distances and every episode is A*'s length.
+  add_test(NAME "pathfinder_dqn: eval plan-only whole-map view is optimal" COMMAND ${dqn} eval --plan-only
+    --window 17 --size 8 --density 0.1,0.2 --test-maps 5 --map-seed 9 --json)
+  set_tests_properties("pathfinder_dqn: eval plan-only whole-map view is optimal" PROPERTIES LABELS "rl;dqn;program"
+    PASS_REGULAR_EXPRESSION "^\\{\"success_rate\":1\\.0,\"mean_excess\":0\\.0,\"episodes\":20,\"astar_success_rate\":1\\.0,")
   # Prioritised replay, with the settings recorded in train.json.
   add_test(NAME "pathfinder_dqn: train prioritised" COMMAND ${dqn} train --size 8 --density 0.1,0.2 --train-maps 5
     --map-seed 1 --seed 1 --steps 2000 --eval-period 1000 --window 3 --hidden 16 --minutes 5
@@ -74,7 +91,12 @@ if(TARGET pathfinder_dqn)
       "not_a_q_network|eval --weights ${CMAKE_CURRENT_BINARY_DIR}/not_a_q_network.txt|not_a_q_network\\.txt: a network of sizes 2-1 is not a grid Q-network"
       "same_map_seed|experiment --map-seed 4 --test-map-seed 4|--test-map-seed: must differ from --map-seed"
       "loop_penalty_needs_visits|train --out ${out}2 --loop-penalty 1|--loop-penalty: needs --observation visits"
-      "observation|train --out ${out}2 --observation trail|--observation: expected standard, visits or foveated, got 'trail'"
+      "observation|train --out ${out}2 --observation trail|--observation: expected standard, visits, foveated or planned, got 'trail'"
+      "planned_window|train --out ${out}2 --observation planned --window 1|--observation planned: needs a window of at least 3"
+      "plan_only_window|eval --plan-only --window 1|--plan-only: needs an odd --window in \\[3, 63\\], got 1"
+      "plan_only_and_weights|eval --plan-only --weights ${out}/nope.txt|eval: give exactly one of --weights FILE and --plan-only"
+      "no_weights|eval --size 8|eval: give exactly one of --weights FILE and --plan-only"
+      "window_with_weights|eval --weights ${out}/nope.txt --window 5|--window: only with --plan-only"
       "select|train --out ${out}2 --select first|--select: expected last or best, got 'first'"
       "n_step|train --out ${out}2 --n-step 0|--n-step: must be in \\[1, 255\\], got 0"
       "n_step_cut|train --out ${out}2 --n-step-cut|--n-step-cut: needs --n-step of at least 2"

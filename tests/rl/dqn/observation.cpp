@@ -1,11 +1,16 @@
 // SPDX-License-Identifier: MIT
-// The egocentric observation, checked cell by cell on a hand-drawn map.
+// The egocentric observation, checked cell by cell on hand-drawn maps; its plan values also
+// against a brute-force search.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cstdint>
+#include <cstdlib>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "pathfinder/core/random.hpp"
 #include "pathfinder/grid/ascii_map.hpp"
 #include "pathfinder/rl/observation.hpp"
 
@@ -150,7 +155,7 @@ TEST_CASE("observation: the visits layout is 4 k^2 + 4 and never collides with t
     std::vector<int> hits(pathfinder::observation_size(63, observation_layout::foveated) + 1, 0);
     for (int k = 1; k <= 63; k += 2) {
         for (const auto layout : {observation_layout::standard, observation_layout::visits,
-                                  observation_layout::foveated}) {
+                                  observation_layout::foveated, observation_layout::planned}) {
             const std::size_t width = pathfinder::observation_size(k, layout);
             ++hits[width];
             const auto shape = pathfinder::observation_shape_of(width);
@@ -273,4 +278,227 @@ TEST_CASE("observation: the foveated layout is the visits layout, then the coars
     CHECK(std::vector<float>(foveated.begin(), foveated.begin() + 40) == visits);
     CHECK(std::vector<float>(foveated.begin() + 40, foveated.begin() + 49) == coarse);
     CHECK(foveated[49] == -7.0f);
+}
+
+namespace {
+
+/// Oracle for build_plan_values, straight from its definition: a BFS inside the window from
+/// every cell c of P, then the minimum over the goal and the exits it reaches. Returns h per
+/// window cell (-1 where there is no estimate).
+template<typename Map>
+std::vector<int> plan_oracle(const Map &map, pathfinder::point agent, pathfinder::point goal,
+                             int k) {
+    const int r = (k - 1) / 2;
+    const auto in_plan = [&](int x, int y) {
+        return x >= agent.x - r && x <= agent.x + r && y >= agent.y - r && y <= agent.y + r &&
+               map.contains(x, y) && map.passable(x, y) && !map.hazard(x, y);
+    };
+    std::vector<int> h(static_cast<std::size_t>(k * k), -1);
+    for (int cj = 0; cj < k; ++cj) {
+        for (int ci = 0; ci < k; ++ci) {
+            const int cx = agent.x - r + ci;
+            const int cy = agent.y - r + cj;
+            if (!in_plan(cx, cy)) { continue; }
+            std::vector<int> d(static_cast<std::size_t>(k * k), -1);
+            std::vector<std::pair<int, int>> queue{{cx, cy}};
+            d[static_cast<std::size_t>(cj * k + ci)] = 0;
+            int best = -1;
+            for (std::size_t head = 0; head < queue.size(); ++head) {
+                const auto [x, y] = queue[head];
+                const int i = x - agent.x + r;
+                const int j = y - agent.y + r;
+                const int steps = d[static_cast<std::size_t>(j * k + i)];
+                const bool exit =
+                    (j == 0 && map.contains(x, y - 1)) || (j == k - 1 && map.contains(x, y + 1)) ||
+                    (i == 0 && map.contains(x - 1, y)) || (i == k - 1 && map.contains(x + 1, y));
+                int via = -1;
+                if (x == goal.x && y == goal.y) { via = steps; }
+                if (exit) {
+                    const int manhattan = std::abs(goal.x - x) + std::abs(goal.y - y);
+                    via = via < 0 ? steps + manhattan : std::min(via, steps + manhattan);
+                }
+                if (via >= 0 && (best < 0 || via < best)) { best = via; }
+                const int moves[4][2] = {{0, -1}, {1, 0}, {0, 1}, {-1, 0}};
+                for (const auto &m : moves) {
+                    const int nx = x + m[0];
+                    const int ny = y + m[1];
+                    if (!in_plan(nx, ny)) { continue; }
+                    auto &dn =
+                        d[static_cast<std::size_t>((ny - agent.y + r) * k + nx - agent.x + r)];
+                    if (dn < 0) {
+                        dn = steps + 1;
+                        queue.emplace_back(nx, ny);
+                    }
+                }
+            }
+            h[static_cast<std::size_t>(cj * k + ci)] = best;
+        }
+    }
+    return h;
+}
+
+/// Checks build_plan_values's scratch cell by cell against `expected` (-1: no estimate).
+template<std::size_t N>
+void check_estimates(const std::vector<float> &scratch, const float (&expected)[N]) {
+    REQUIRE(scratch.size() == N);
+    for (std::size_t c = 0; c < N; ++c) {
+        INFO("cell " << c);
+        if (expected[c] < 0) {
+            CHECK(scratch[c] >= pathfinder::no_plan_estimate);
+        } else {
+            CHECK(scratch[c] == expected[c]);
+        }
+    }
+}
+
+} // namespace
+
+TEST_CASE("observation: plan values on a hand-drawn map, goal in view behind a wall") {
+    // 7 x 5; the agent at (3, 2), window 5 (x 1-5, all five rows): the rows above and below
+    // the map are off it, so only the left column (x 1) and the right one (x 5) are exits.
+    constexpr const char *text = ".......\n"
+                                 ".#.#.#.\n"
+                                 ".#...#.\n"
+                                 ".###.#.\n"
+                                 "....G..\n";
+    const auto map = pathfinder::parse_ascii_map(text);
+    const pathfinder::point agent{3, 2};
+    std::vector<float> scratch(25);
+    float values[4];
+    pathfinder::build_plan_values(map.map, agent, *map.goal, 5, scratch.data(), values);
+    // By hand: 0 on the goal (4, 4), the exits (1, 0), (1, 4), (5, 0), (5, 4) start at their
+    // Manhattan distances 7, 3, 5, 1, and every other cell is one more than its best neighbour:
+    // the agent's 3 goes right, down the x = 4 column.
+    const float expected[25] = {7,  6,  5,  4, 5,  //
+                                -1, 5,  -1, 3, -1, //
+                                -1, 4,  3,  2, -1, //
+                                -1, -1, -1, 1, -1, //
+                                3,  2,  1,  0, 1};
+    check_estimates(scratch, expected);
+    // Up and down are walls, left leads away (4 > 3), right makes progress.
+    CHECK(values[0] == pathfinder::blocked_plan_value);
+    CHECK(values[1] == 1.0f);
+    CHECK(values[2] == pathfinder::blocked_plan_value);
+    CHECK(values[3] == -1.0f);
+}
+
+TEST_CASE("observation: plan values on a hand-drawn map, goal out of view, a pocket towards it") {
+    // 9 x 9, agent at (4, 4), window 3: the goal (4, 8) is straight down, and the cell below
+    // the agent leads into a pocket whose bottom wall (4, 6) is just out of view. Exits of the
+    // 3 x 3 view: its edge cells with a map cell beyond.
+    constexpr const char *text = ".........\n"
+                                 ".........\n"
+                                 ".........\n"
+                                 ".........\n"
+                                 "...#.....\n"
+                                 "...#.#...\n"
+                                 "....#....\n"
+                                 ".........\n"
+                                 "....G....\n";
+    const auto map = pathfinder::parse_ascii_map(text);
+    std::vector<float> scratch(9);
+    float values[4];
+    pathfinder::build_plan_values(map.map, {4, 4}, *map.goal, 3, scratch.data(), values);
+    // View x 3-5, y 3-5. Every passable cell but the centre and (4, 5) is on the edge, an exit
+    // with its Manhattan distance: (3, 3) 6, (4, 3) 5, (5, 3) 6, (5, 4) 5; (3, 4), (3, 5) and
+    // (5, 5) are walls. (4, 5) is on the bottom edge: an exit too (the map goes on below), with
+    // distance 3, so the plan walks into the pocket: it cannot see the wall at (4, 6).
+    const float expected[9] = {6,  5, 6, //
+                               -1, 4, 5, //
+                               -1, 3, -1};
+    check_estimates(scratch, expected);
+    CHECK(values[0] == -1.0f);                          // up: 5, away
+    CHECK(values[1] == -1.0f);                          // right: 5, away
+    CHECK(values[2] == 1.0f);                           // down: 3, what the view allows
+    CHECK(values[3] == pathfinder::blocked_plan_value); // left: wall
+}
+
+TEST_CASE("observation: plan values equal a brute-force search on random maps (fixed seed)") {
+    // Fixed seed 20261216: 300 random 11 x 9 maps, 30 % walls, some hazards, random agent and
+    // goal (the goal may be off the agent's component: then no move has an estimate), windows
+    // 3, 5, 9 and 25 (wider than the map).
+    pathfinder::rng generator{20261216};
+    int progress_moves = 0;
+    for (int trial = 0; trial < 300; ++trial) {
+        pathfinder::grid map(11, 9);
+        for (int y = 0; y < 9; ++y) {
+            for (int x = 0; x < 11; ++x) {
+                if (generator.bernoulli(0.3)) {
+                    map.set_blocked(x, y);
+                } else if (generator.bernoulli(0.05)) {
+                    map.set_hazard(x, y);
+                }
+            }
+        }
+        pathfinder::point agent{static_cast<int>(generator.uniform_below(11)),
+                                static_cast<int>(generator.uniform_below(9))};
+        map.set_blocked(agent.x, agent.y, false);
+        map.set_hazard(agent.x, agent.y, false);
+        const pathfinder::point goal{static_cast<int>(generator.uniform_below(11)),
+                                     static_cast<int>(generator.uniform_below(9))};
+        map.set_blocked(goal.x, goal.y, false);
+        map.set_hazard(goal.x, goal.y, false);
+        const int windows[4] = {3, 5, 9, 25};
+        const int k = windows[trial % 4];
+        const std::vector<int> oracle = plan_oracle(map, agent, goal, k);
+        std::vector<float> scratch(static_cast<std::size_t>(k * k));
+        float values[4];
+        pathfinder::build_plan_values(map, agent, goal, k, scratch.data(), values);
+        INFO("trial " << trial << ", window " << k);
+        for (std::size_t c = 0; c < oracle.size(); ++c) {
+            if (oracle[c] < 0) {
+                CHECK(scratch[c] >= pathfinder::no_plan_estimate);
+            } else {
+                CHECK(scratch[c] == static_cast<float>(oracle[c]));
+            }
+        }
+        const std::size_t centre = static_cast<std::size_t>((k / 2) * k + k / 2);
+        const std::size_t neighbour[4] = {centre - static_cast<std::size_t>(k), centre + 1,
+                                          centre + static_cast<std::size_t>(k), centre - 1};
+        bool some_progress = false;
+        for (int a = 0; a < 4; ++a) {
+            const int hn = oracle[neighbour[a]];
+            const int ha = oracle[centre];
+            const float expected =
+                hn < 0 || ha < 0 ? pathfinder::blocked_plan_value : static_cast<float>(ha - hn);
+            CHECK(values[a] == expected);
+            some_progress = some_progress || values[a] == 1.0f;
+        }
+        // Some move makes progress exactly when the agent has an estimate and is not the goal.
+        CHECK(some_progress == (oracle[centre] > 0));
+        progress_moves += some_progress ? 1 : 0;
+    }
+    CHECK(progress_moves > 150); // the maps are not degenerate
+}
+
+TEST_CASE("observation: the planned layout is the visits layout, then the four plan values") {
+    using pathfinder::observation_layout;
+    CHECK(pathfinder::observation_size(9, observation_layout::planned) == 332);
+    for (int k = 1; k <= 63; k += 2) {
+        for (int m = 1; m <= 63; m += 2) {
+            for (const auto other : {observation_layout::standard, observation_layout::visits,
+                                     observation_layout::foveated}) {
+                CHECK(pathfinder::observation_size(k, observation_layout::planned) !=
+                      pathfinder::observation_size(m, other));
+            }
+        }
+    } // (observation_shape_of inverts it: checked with the other layouts above)
+    const auto map = pathfinder::parse_ascii_map(hand_map);
+    const auto counts = counts_from({"102000", "358100", "010000", "000000", "000000"});
+    const int k = 3;
+    std::vector<float> planned(pathfinder::observation_size(k, observation_layout::planned) + 1,
+                               -7.0f);
+    std::vector<float> visits(pathfinder::observation_size(k, observation_layout::visits));
+    std::vector<float> scratch(9);
+    float values[4];
+    const pathfinder::point agent{1, 1};
+    pathfinder::build_observation(map.map, agent, *map.goal, k, observation_layout::planned,
+                                  counts.data(), planned.data());
+    pathfinder::build_observation(map.map, agent, *map.goal, k, observation_layout::visits,
+                                  counts.data(), visits.data());
+    pathfinder::build_plan_values(map.map, agent, *map.goal, k, scratch.data(), values);
+    CHECK(std::vector<float>(planned.begin(), planned.begin() + 40) == visits);
+    CHECK(std::vector<float>(planned.begin() + 40, planned.begin() + 44) ==
+          std::vector<float>(values, values + 4));
+    CHECK(planned[44] == -7.0f);
 }
