@@ -6,7 +6,7 @@
 //   - DQN updates/s: dqn_agent::learn (minibatch from the replay buffer, Double-DQN targets with
 //     the target network, the supervised step, target update), batch 64;
 //   - environment steps/s including the observation (9 x 9 window) on 20 x 20 maps with 15-25 %
-//     walls, random actions, resets included;
+//     walls, random actions, resets included; also with the planned layout (plan values);
 //   - bytes of weights (online + target), Adam state and the replay buffer (50000 transitions).
 // One thread (Eigen is not parallelised here; the peer calls torch.set_num_threads(1)).
 // Usage: bench_dqn [--seconds S] [--no-peer]
@@ -155,6 +155,19 @@ int main(int argc, char **argv) {
             }
         },
         seconds);
+    // The planned layout (visit plane and value iteration over the view), random actions too.
+    multi_map_config planned;
+    planned.layout = observation_layout::planned;
+    multi_map_environment planned_env{maps(50), planned};
+    std::vector<float> planned_obs(planned_env.observation_width());
+    planned_env.reset(world);
+    const rate planned_steps = per_second(
+        [&] {
+            const step_result r = planned_env.step(policy.uniform_below(4));
+            if (r.done()) { planned_env.reset(world); }
+            planned_env.observe(planned_obs.data());
+        },
+        seconds);
     // Same loop again, now also storing each transition (what training does besides updates).
     const rate env_steps_stored = per_second(
         [&] {
@@ -184,6 +197,7 @@ int main(int argc, char **argv) {
     row("DQN updates/s (replay sample, Double-DQN targets, update)", dqn_updates);
     row("environment steps/s incl. 9x9 observation", env_steps);
     row("environment steps/s incl. observation and replay push", env_steps_stored);
+    row("environment steps/s incl. planned 9x9 observation", planned_steps);
     std::printf("memory bytes: weights (online + target) %zu, Adam %zu, replay (%zu transitions) "
                 "%zu, workspace %zu\n",
                 memory.weights, memory.optimiser, agent.replay().capacity(), memory.replay,

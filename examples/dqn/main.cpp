@@ -1239,6 +1239,17 @@ int run_experiment(experiment_options &o) {
             run.agent->save(std::filesystem::path{o.out} / (key + "_weights.txt"));
         }
     }
+    // With the planned layout, the plan values alone (no network) are the baseline the DQN has
+    // to beat: what its learning adds to the value iteration it is given.
+    if (o.train.maps.layout == pf::observation_layout::planned) {
+        map_options view = o.train.maps;
+        const auto rule = plan_following_agent(view, o.train.loop_penalty);
+        const auto start = steady::now();
+        const auto rows = evaluate(*rule, maps, tasks, env);
+        const eval_summary s = summarise(rows, maps.size());
+        report["plan_rule"] = summary_json(s, 1000.0 * seconds_since(start));
+        line("plan rule (greedy plan values, no network)", "none (no learning)", s);
+    }
     // Tabular Q-learning trains per task from nothing.
     const std::size_t n_tab = std::min(o.tabular_tasks, tasks.size());
     std::vector<double> tab_episodes;

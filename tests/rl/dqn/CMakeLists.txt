@@ -62,6 +62,12 @@ if(TARGET pathfinder_dqn)
     --window 17 --size 8 --density 0.1,0.2 --test-maps 5 --map-seed 9 --json)
   set_tests_properties("pathfinder_dqn: eval plan-only whole-map view is optimal" PROPERTIES LABELS "rl;dqn;program"
     PASS_REGULAR_EXPRESSION "^\\{\"success_rate\":1\\.0,\"mean_excess\":0\\.0,\"episodes\":20,\"astar_success_rate\":1\\.0,")
+  # The generalisation experiment, small: with the planned layout it also reports the plan rule.
+  add_test(NAME "pathfinder_dqn: experiment planned" COMMAND ${dqn} experiment --size 8 --density 0.1,0.2
+    --train-maps 5 --map-seed 1 --seed 1 --steps 1000 --eval-period 500 --window 3 --hidden 16 --minutes 5
+    --observation planned --test-maps 3 --episodes 6 --tabular-tasks 2 --tabular-cap 50)
+  set_tests_properties("pathfinder_dqn: experiment planned" PROPERTIES LABELS "rl;dqn;program"
+    PASS_REGULAR_EXPRESSION "[|] plan rule [(]greedy plan values, no network[)] [|] none [(]no learning[)] [|] [0-9.]+ [|]")
   # Prioritised replay, with the settings recorded in train.json.
   add_test(NAME "pathfinder_dqn: train prioritised" COMMAND ${dqn} train --size 8 --density 0.1,0.2 --train-maps 5
     --map-seed 1 --seed 1 --steps 2000 --eval-period 1000 --window 3 --hidden 16 --minutes 5
