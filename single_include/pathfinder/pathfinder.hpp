@@ -4594,9 +4594,9 @@ adaptation_result adapt(Learner &learner, const basic_environment<Cell> &changed
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <cstddef>
 #include <cstdint>
+#include <cstdlib>
 #include <initializer_list>
 
 // (../config/config.hpp: already included)
@@ -4840,10 +4840,9 @@ void build_plan_values(const basic_grid<Cell> &map, point agent, point goal, std
                 scratch[c] = blocked;
                 continue;
             }
-            const bool exit = (j == -r && map.contains(x, y - 1)) ||
-                              (j == r && map.contains(x, y + 1)) ||
-                              (i == -r && map.contains(x - 1, y)) ||
-                              (i == r && map.contains(x + 1, y));
+            const bool exit =
+                (j == -r && map.contains(x, y - 1)) || (j == r && map.contains(x, y + 1)) ||
+                (i == -r && map.contains(x - 1, y)) || (i == r && map.contains(x + 1, y));
             scratch[c] = x == goal.x && y == goal.y ? 0.0f
                          : exit ? static_cast<float>(std::abs(goal.x - x) + std::abs(goal.y - y))
                                 : unreached;
