@@ -187,9 +187,10 @@ TEST_CASE("multi-map environment: the episode trail counts every step's cell, re
     }
 }
 
-TEST_CASE("multi-map environment: steps and observations allocate nothing, in both layouts") {
+TEST_CASE("multi-map environment: steps and observations allocate nothing, in every layout") {
     for (const auto layout :
-         {pathfinder::observation_layout::standard, pathfinder::observation_layout::visits}) {
+         {pathfinder::observation_layout::standard, pathfinder::observation_layout::visits,
+          pathfinder::observation_layout::foveated, pathfinder::observation_layout::planned}) {
         pathfinder::multi_map_config config;
         config.layout = layout;
         pathfinder::multi_map_environment env{tiny_maps(), config};
