@@ -1134,9 +1134,9 @@ int run_eval(eval_options &o) {
         fmt::print("loop penalty        {}{}\n", o.loop_penalty,
                    from_training ? " (from train.json)" : "");
         fmt::print("A* success          {:.3f}\n", s.astar_success_rate);
-        fmt::print("{} greedy success  {:.3f}  (95% CI over maps {:.3f} +- {:.3f})\n",
-                   o.plan_only ? "plan" : "DQN ", s.success_rate, s.success_over_maps.mean,
-                   s.success_over_maps.half);
+        fmt::print("{:<20}{:.3f}  (95% CI over maps {:.3f} +- {:.3f})\n",
+                   o.plan_only ? "plan greedy success" : "DQN greedy success", s.success_rate,
+                   s.success_over_maps.mean, s.success_over_maps.half);
         fmt::print("mean excess over A* {:.2f} % ({:.2f} steps) on successful episodes\n",
                    100 * s.mean_excess, s.mean_excess_steps);
         fmt::print("wall time           {:.1f} ms\n", ms);

@@ -47,8 +47,9 @@ struct multi_map_config {
     std::int32_t min_distance{1}; ///< Fewest steps between a drawn start and goal.
     std::int32_t window{default_observation_window}; ///< Side k of the observation window.
     /// Channels of the observations: standard (3 k^2 + 4 floats), with the agent's visit plane
-    /// (4 k^2 + 4; see build_visit_plane), or with that and a coarse wall plane (foveated,
-    /// 5 k^2 + 4; see build_coarse_wall_plane).
+    /// (4 k^2 + 4; see build_visit_plane), with that and a coarse wall plane (foveated,
+    /// 5 k^2 + 4; see build_coarse_wall_plane), or with the visit plane and four plan values
+    /// (planned, 4 k^2 + 8, k >= 3; see build_plan_values).
     observation_layout layout{observation_layout::standard};
     /// Potential-based shaping (Ng, Harada and Russell 1999) with the potential
     /// phi(s) = -shaping * d(s, goal), d as `potential` says: every move adds
@@ -141,7 +142,8 @@ class basic_multi_map_environment {
     using grid_type = basic_grid<Cell>;
 
     /// An environment over `maps` (copied). Preconditions: at least one map with two connected
-    /// passable cells; config.max_steps >= 1; config.window odd.
+    /// passable cells; config.max_steps >= 1; config.window odd (and >= 3 for the planned
+    /// layout).
     basic_multi_map_environment(std::vector<grid_type> maps, multi_map_config config = {})
         : maps_{std::move(maps)}, config_{config} {
         PATHFINDER_ASSERT(!maps_.empty(), "the map set is empty");
@@ -156,6 +158,8 @@ class basic_multi_map_environment {
         }
         PATHFINDER_ASSERT(config_.max_steps >= 1, "max_steps must be at least 1");
         PATHFINDER_ASSERT(config_.window >= 1 && config_.window % 2 == 1, "the window must be odd");
+        PATHFINDER_ASSERT(config_.layout != observation_layout::planned || config_.window >= 3,
+                          "the planned layout needs a window of at least 3");
     }
 
     /// The map set.

@@ -33,7 +33,7 @@ enum class observation_layout : std::uint8_t {
     /// peripheral view three times as wide as the window, for 5 k^2 + 4 floats.
     foveated,
     /// The visits layout followed by four plan values, one per action (see build_plan_values):
-    /// how much the move shortens a value-iteration estimate of the steps to the goal over the
+    /// whether the move shortens a value-iteration estimate of the steps to the goal over the
     /// cells the window shows, for 4 k^2 + 8 floats. Needs k >= 3.
     planned,
 };
@@ -208,32 +208,37 @@ inline constexpr float no_plan_estimate = 1.0e30f;
 /// Fills `out` (4 floats, one per action: 0 up, 1 right, 2 down, 3 left) with the plan values of
 /// an agent on `agent` heading for `goal`, using `scratch` (window^2 floats of the caller's;
 /// nothing is allocated). Over the window's cells (the k x k cells around the agent, as in
-/// build_observation), with P the cells on the map, passable and not hazards, the estimate of
-/// the steps to the goal from c in P is
+/// build_observation), with P the agent's own cell and the cells on the map that are passable
+/// and not hazards (the goal counts even when it is marked a hazard: entering it ends the
+/// episode as a success), the estimate of the steps to the goal from c in P is
 ///
 ///     h(c) = min( d(c, goal) if the goal is in the window,
 ///                 min over exits b of d(c, b) + |b.x - goal.x| + |b.y - goal.y| ),
 ///
 /// d the steps through P inside the window, and the exits the cells of P on the window's edge
-/// next to a cell of the map outside it (where the view ends, not the map). So h is the
-/// shortest path when the goal is in view and the way there stays in view, otherwise the best
-/// way out of the view plus the Manhattan distance beyond it, as if the unseen cells were free;
-/// it never exceeds the true distance (a path to the goal either stays in view or leaves it
-/// through an exit). This is value iteration over what the agent sees: the planning step an MLP
-/// does not learn from a picture of its surroundings (see docs/dqn.md). The value of action a,
-/// moving to the neighbour n, is h(agent) - h(n), which is -1, 0 or 1 (1: the move makes
-/// progress), when n is in P and reaches the goal or an exit; blocked_plan_value when n is
-/// blocked, a hazard, off the map or reaches neither (which happens only when the goal is not
-/// reachable from the agent). When the goal is reachable some move has value 1. On return
-/// `scratch` holds h(c) at build_observation's cell index c, and at least no_plan_estimate for
-/// the cells without an estimate. Everything here is a function of the observation's planes and
-/// goal offset: nothing beyond the window is read except whether a cell is on the map.
-/// Preconditions: window odd and >= 3; agent on the map.
+/// next to a cell of the map outside it (where the view ends, not the map). So h is the best
+/// of the way to the goal inside the view and the best way out of the view plus the Manhattan
+/// distance beyond it, as if the unseen cells were free; it never exceeds the true distance
+/// through non-hazard cells (such a path either stays in view or leaves it through an exit).
+/// This is value iteration over what the agent sees: the planning step an MLP does not learn
+/// from a picture of its surroundings (see docs/dqn.md). The value of action a, moving to the
+/// neighbour n, is h(agent) - h(n) when n is in P and reaches the goal or an exit: 1 (the move
+/// makes progress) or -1, never 0, because every h(c) has the parity of c's Manhattan distance
+/// to the goal. It is blocked_plan_value when n is blocked, a hazard, off the map or reaches
+/// neither (which happens only when the goal cannot be reached from the agent through P). When
+/// it can, some move has value 1. On return `scratch` holds h(c) at build_observation's cell
+/// index c, and at least no_plan_estimate for the cells without an estimate. The inputs are the
+/// view, the goal's offset in cells and which cells just beyond the view's edge are on the map:
+/// nothing else beyond the window is read. Preconditions: window odd and >= 3; agent on the map.
 template<typename Cell>
 void build_plan_values(const basic_grid<Cell> &map, point agent, point goal, std::int32_t window,
                        float *scratch, float *out) noexcept {
     PATHFINDER_ASSERT(window >= 3 && window % 2 == 1, "plan values need an odd window >= 3");
     PATHFINDER_ASSERT(map.contains(agent), "the agent must be on the map");
+    if (window < 3) { // no neighbour in view: nothing to plan (and no index to read out of range)
+        std::fill(out, out + 4, blocked_plan_value);
+        return;
+    }
     const std::int32_t r = (window - 1) / 2;
     const auto k = static_cast<std::size_t>(window);
     // Cells outside P hold `blocked` and never relax; cells of P start at `unreached` (both far
@@ -246,16 +251,20 @@ void build_plan_values(const basic_grid<Cell> &map, point agent, point goal, std
         const std::int32_t y = agent.y + j;
         for (std::int32_t i = -r; i <= r; ++i, ++c) {
             const std::int32_t x = agent.x + i;
-            if (!map.contains(x, y) || !map.passable(x, y) || (hazards && map.hazard(x, y))) {
+            const bool is_goal = x == goal.x && y == goal.y;
+            const bool in_plan =
+                (i == 0 && j == 0) || (map.contains(x, y) && map.passable(x, y) &&
+                                       (is_goal || !(hazards && map.hazard(x, y))));
+            if (!in_plan) {
                 scratch[c] = blocked;
                 continue;
             }
             const bool exit =
                 (j == -r && map.contains(x, y - 1)) || (j == r && map.contains(x, y + 1)) ||
                 (i == -r && map.contains(x - 1, y)) || (i == r && map.contains(x + 1, y));
-            scratch[c] = x == goal.x && y == goal.y ? 0.0f
-                         : exit ? static_cast<float>(std::abs(goal.x - x) + std::abs(goal.y - y))
-                                : unreached;
+            scratch[c] = is_goal ? 0.0f
+                         : exit  ? static_cast<float>(std::abs(goal.x - x) + std::abs(goal.y - y))
+                                 : unreached;
         }
     }
     // Gauss-Seidel sweeps, forwards then backwards, until nothing changes: each relaxes h(c)

@@ -290,8 +290,11 @@ std::vector<int> plan_oracle(const Map &map, pathfinder::point agent, pathfinder
                              int k) {
     const int r = (k - 1) / 2;
     const auto in_plan = [&](int x, int y) {
+        const bool own = x == agent.x && y == agent.y;
+        const bool is_goal = x == goal.x && y == goal.y;
         return x >= agent.x - r && x <= agent.x + r && y >= agent.y - r && y <= agent.y + r &&
-               map.contains(x, y) && map.passable(x, y) && !map.hazard(x, y);
+               (own ||
+                (map.contains(x, y) && map.passable(x, y) && (is_goal || !map.hazard(x, y))));
     };
     std::vector<int> h(static_cast<std::size_t>(k * k), -1);
     for (int cj = 0; cj < k; ++cj) {
@@ -399,10 +402,10 @@ TEST_CASE("observation: plan values on a hand-drawn map, goal out of view, a poc
     std::vector<float> scratch(9);
     float values[4];
     pathfinder::build_plan_values(map.map, {4, 4}, *map.goal, 3, scratch.data(), values);
-    // View x 3-5, y 3-5. Every passable cell but the centre and (4, 5) is on the edge, an exit
-    // with its Manhattan distance: (3, 3) 6, (4, 3) 5, (5, 3) 6, (5, 4) 5; (3, 4), (3, 5) and
-    // (5, 5) are walls. (4, 5) is on the bottom edge: an exit too (the map goes on below), with
-    // distance 3, so the plan walks into the pocket: it cannot see the wall at (4, 6).
+    // View x 3-5, y 3-5. Every passable cell but the centre is on the edge, an exit with its
+    // Manhattan distance: (3, 3) 6, (4, 3) 5, (5, 3) 6, (5, 4) 5 and (4, 5) 3 (the map goes on
+    // below it); (3, 4), (3, 5) and (5, 5) are walls. So the plan walks into the pocket: it
+    // cannot see the wall at (4, 6).
     const float expected[9] = {6,  5, 6, //
                                -1, 4, 5, //
                                -1, 3, -1};
@@ -413,10 +416,35 @@ TEST_CASE("observation: plan values on a hand-drawn map, goal out of view, a poc
     CHECK(values[3] == pathfinder::blocked_plan_value); // left: wall
 }
 
+TEST_CASE("observation: plan values with the agent or the goal on a hazard") {
+    // 5 x 3, window 3. Hazards are outside P, except the agent's own cell (an episode may start
+    // on one) and the goal (entering it is a success).
+    constexpr const char *text = "..X..\n"
+                                 ".XXG.\n"
+                                 ".....\n";
+    const auto map = pathfinder::parse_ascii_map(text);
+    std::vector<float> scratch(9);
+    float values[4];
+    // The agent on the hazard (2, 1), the goal (3, 1) marked a hazard next to it: one step right.
+    auto hazard_map = map.map;
+    hazard_map.set_hazard(3, 1);
+    pathfinder::build_plan_values(hazard_map, {2, 1}, {3, 1}, 3, scratch.data(), values);
+    // Exits: the left column (1, 0) 3 and (1, 2) 3, the right one (3, 0) 1 and (3, 2) 1 (the
+    // map has no rows above or below); (2, 0) and (1, 1) are hazards.
+    const float expected[9] = {3,  -1, 1, //
+                               -1, 1,  0, //
+                               3,  2,  1};
+    check_estimates(scratch, expected);
+    CHECK(values[0] == pathfinder::blocked_plan_value); // up: the hazard (2, 0)
+    CHECK(values[1] == 1.0f);                           // right: the goal
+    CHECK(values[2] == -1.0f);                          // down: 2, away
+    CHECK(values[3] == pathfinder::blocked_plan_value); // left: the hazard (1, 1)
+}
+
 TEST_CASE("observation: plan values equal a brute-force search on random maps (fixed seed)") {
-    // Fixed seed 20261216: 300 random 11 x 9 maps, 30 % walls, some hazards, random agent and
-    // goal (the goal may be off the agent's component: then no move has an estimate), windows
-    // 3, 5, 9 and 25 (wider than the map).
+    // Fixed seed 20261216: 300 random 11 x 9 maps, 30 % walls, some hazards (the agent's and
+    // the goal's cells among them), random agent and goal (the goal may be off the agent's
+    // component: then no move has an estimate), windows 3, 5, 9 and 25 (wider than the map).
     pathfinder::rng generator{20261216};
     int progress_moves = 0;
     for (int trial = 0; trial < 300; ++trial) {
@@ -433,11 +461,9 @@ TEST_CASE("observation: plan values equal a brute-force search on random maps (f
         pathfinder::point agent{static_cast<int>(generator.uniform_below(11)),
                                 static_cast<int>(generator.uniform_below(9))};
         map.set_blocked(agent.x, agent.y, false);
-        map.set_hazard(agent.x, agent.y, false);
         const pathfinder::point goal{static_cast<int>(generator.uniform_below(11)),
                                      static_cast<int>(generator.uniform_below(9))};
         map.set_blocked(goal.x, goal.y, false);
-        map.set_hazard(goal.x, goal.y, false);
         const int windows[4] = {3, 5, 9, 25};
         const int k = windows[trial % 4];
         const std::vector<int> oracle = plan_oracle(map, agent, goal, k);
