@@ -1003,11 +1003,13 @@ double trained_loop_penalty(const std::string &weights, bool &found) {
 /// in episode order), each replayed greedily and drawn as text, so a reader sees where the agent
 /// went: render_ascii's map ('#' wall, 'S' start, 'G' goal, '.' a free cell) with 1-9 the times
 /// the agent stood on a cell ('+' for more) and 'o' a cell of A*'s path the agent never entered.
-/// The generated maps have unit costs, so a digit is always a count.
+/// The generated maps have unit costs, so a digit is always a count. `who` names the policy in
+/// each episode's header ("DQN", or "plan" for --plan-only).
 std::string worst_paths_text(const pf::dqn_agent &agent, const std::vector<pf::grid> &maps,
                              const std::vector<pf::episode_task> &tasks,
                              const std::vector<eval_row> &rows,
-                             const pf::multi_map_config &env_config, std::size_t count) {
+                             const pf::multi_map_config &env_config, std::size_t count,
+                             const char *who) {
     auto badness = [&](std::size_t i) {
         if (!rows[i].success) { return std::numeric_limits<double>::infinity(); }
         return rows[i].optimal > 0 ? rows[i].excess() : 0.0;
@@ -1058,8 +1060,8 @@ std::string worst_paths_text(const pf::dqn_agent &agent, const std::vector<pf::g
                             task.map, task.start.x, task.start.y, task.goal.x, task.goal.y,
                             rows[i].optimal);
         text += rows[i].success
-                    ? fmt::format("DQN {} steps (excess {:.1f} %)\n", steps, 100.0 * badness(i))
-                    : fmt::format("DQN failed after {} steps\n", steps);
+                    ? fmt::format("{} {} steps (excess {:.1f} %)\n", who, steps, 100.0 * badness(i))
+                    : fmt::format("{} failed after {} steps\n", who, steps);
         text += drawing;
         text += '\n';
     }
@@ -1125,8 +1127,8 @@ int run_eval(eval_options &o) {
     const eval_summary s = summarise(rows, maps.size());
     if (!o.csv.empty()) { write_text(o.csv, rows_csv(rows)); }
     if (!o.paths.empty()) {
-        write_text(o.paths,
-                   worst_paths_text(*agent, maps, tasks, rows, o.maps.environment(), o.path_count));
+        write_text(o.paths, worst_paths_text(*agent, maps, tasks, rows, o.maps.environment(),
+                                             o.path_count, o.plan_only ? "plan" : "DQN"));
     }
     if (!o.json_out) {
         fmt::print("unseen maps {} ({}x{}, density {}), episodes {}\n", maps.size(), o.maps.size,
