@@ -155,8 +155,7 @@ struct map_options {
             ->capture_default_str();
         app.add_option("--bump-penalty", bump_penalty,
                        "extra reward of a move into a wall or off the map, on top of the step "
-                       "reward (a bump is "
-                       "a step that did not move)")
+                       "reward (a bump is a step that did not move)")
             ->capture_default_str();
         app.add_option("--shaping", shaping,
                        "potential-based shaping weight on the distance to the goal (0: off)")
@@ -215,8 +214,7 @@ void add_loop_penalty(CLI::App &app, double &penalty, const std::string &default
     CLI::Option *option = app.add_option(
         "--loop-penalty", penalty,
         "loop breaking, part of the policy (visits, foveated or planned observations): greedy "
-        "maximises Q "
-        "minus this times the visit value of the cell each action leads to (0: off)" +
+        "maximises Q minus this times the visit value of the cell each action leads to (0: off)" +
             default_text);
     if (default_text.empty()) { option->capture_default_str(); }
 }
@@ -878,6 +876,18 @@ std::string rows_csv(const std::vector<eval_row> &rows) {
     return text;
 }
 
+/// An agent that only acts (a one-transition replay buffer) with the network `net` and the
+/// loop penalty `loop_penalty`: what eval and the plan rule run.
+std::unique_ptr<pf::dqn_agent> acting_agent(const pf::mlp &net, double loop_penalty) {
+    pf::dqn_config config;
+    config.hidden.assign(net.sizes().begin() + 1, net.sizes().end() - 1);
+    config.replay_capacity = 1;
+    config.loop_penalty = static_cast<float>(loop_penalty);
+    auto agent = std::make_unique<pf::dqn_agent>(net.inputs(), config);
+    agent->set_network(net);
+    return agent;
+}
+
 /// The agent a weight file describes, with `loop_penalty`: window and layout (set in `maps`) from
 /// the input width (observation_shape_of), hidden sizes from the file. Exits 2 (usage_error)
 /// when the file is unreadable or not a Q-network, or the penalty does not fit its layout.
@@ -897,13 +907,7 @@ std::unique_ptr<pf::dqn_agent> load_agent(const std::string &path, map_options &
                           "4 k^2 + 8 inputs for an odd k, k >= 3 for the last, and 4 outputs)"};
     }
     check_loop_penalty(loop_penalty, maps);
-    pf::dqn_config config;
-    config.hidden.assign(net.sizes().begin() + 1, net.sizes().end() - 1);
-    config.replay_capacity = 1;
-    config.loop_penalty = static_cast<float>(loop_penalty);
-    auto agent = std::make_unique<pf::dqn_agent>(net.inputs(), config);
-    agent->set_network(net);
-    return agent;
+    return acting_agent(net, loop_penalty);
 }
 
 void write_text(const std::filesystem::path &path, const std::string &text) {
@@ -1090,13 +1094,7 @@ std::unique_ptr<pf::dqn_agent> plan_following_agent(map_options &maps, double lo
     }
     net.bias(0).setConstant(1.0f);
     net.bias(1).setConstant(-1.0f);
-    pf::dqn_config config;
-    config.hidden = {pf::action::count};
-    config.replay_capacity = 1;
-    config.loop_penalty = static_cast<float>(loop_penalty);
-    auto agent = std::make_unique<pf::dqn_agent>(inputs, config);
-    agent->set_network(net);
-    return agent;
+    return acting_agent(net, loop_penalty);
 }
 
 int run_eval(eval_options &o) {
