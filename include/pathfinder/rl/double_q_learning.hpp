@@ -2,7 +2,6 @@
 #ifndef PATHFINDER_RL_DOUBLE_Q_LEARNING_HPP
 #define PATHFINDER_RL_DOUBLE_Q_LEARNING_HPP
 
-#include <cmath>
 #include <cstddef>
 #include <cstdint>
 
@@ -39,10 +38,7 @@ class basic_double_q_learning : public detail::tabular_learner<Scalar> {
         const table_type &other = update_a ? table_b_ : this->table_;
         Scalar target = r;
         if (!terminated) { target += this->gamma_ * other(s1, self.greedy(s1, rng_)); }
-        Scalar &q = self(s, a);
-        q += this->alpha_ * (target - q);
-        PATHFINDER_ASSERT(std::isfinite(static_cast<double>(q)),
-                          "a Q-value became non-finite: the rewards or gamma are out of range");
+        this->move_toward(self, s, a, target);
     }
 
     /// Greedy action of A + B in s, ties broken uniformly at random by `generator`.

@@ -2,7 +2,6 @@
 #ifndef PATHFINDER_RL_EXPECTED_SARSA_HPP
 #define PATHFINDER_RL_EXPECTED_SARSA_HPP
 
-#include <cmath>
 #include <cstddef>
 #include <cstdint>
 
@@ -38,10 +37,7 @@ class basic_expected_sarsa : public detail::tabular_learner<Scalar> {
                 bool terminated) noexcept {
         Scalar target = r;
         if (!terminated) { target += this->gamma_ * policy_->expected_value(this->table_.row(s1)); }
-        Scalar &q = this->table_(s, a);
-        q += this->alpha_ * (target - q);
-        PATHFINDER_ASSERT(std::isfinite(static_cast<double>(q)),
-                          "a Q-value became non-finite: the rewards or gamma are out of range");
+        this->move_toward(this->table_, s, a, target);
     }
 
   private:

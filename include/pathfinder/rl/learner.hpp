@@ -2,6 +2,7 @@
 #ifndef PATHFINDER_RL_LEARNER_HPP
 #define PATHFINDER_RL_LEARNER_HPP
 
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 
@@ -80,6 +81,16 @@ class tabular_learner {
     void set_gamma(double gamma) noexcept { gamma_ = static_cast<Scalar>(gamma); }
 
   protected:
+    /// The update every tabular learner shares: Q(s, a) += alpha * (target - Q(s, a)) in `table`
+    /// (the learner's own, or Double Q-learning's second table).
+    void move_toward(table_type &table, std::uint32_t s, std::uint32_t a,
+                     Scalar target) const noexcept {
+        Scalar &q = table(s, a);
+        q += alpha_ * (target - q);
+        PATHFINDER_ASSERT(std::isfinite(static_cast<double>(q)),
+                          "a Q-value became non-finite: the rewards or gamma are out of range");
+    }
+
     table_type table_; // NOLINT: shared with the derived learners
     Scalar alpha_;     // NOLINT
     Scalar gamma_;     // NOLINT

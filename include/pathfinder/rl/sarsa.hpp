@@ -2,7 +2,6 @@
 #ifndef PATHFINDER_RL_SARSA_HPP
 #define PATHFINDER_RL_SARSA_HPP
 
-#include <cmath>
 #include <cstddef>
 #include <cstdint>
 
@@ -28,10 +27,7 @@ class basic_sarsa : public detail::tabular_learner<Scalar> {
     void update(std::uint32_t s, std::uint32_t a, Scalar r, std::uint32_t s1, std::uint32_t a1,
                 bool terminated) noexcept {
         const Scalar target = terminated ? r : r + this->gamma_ * this->table_(s1, a1);
-        Scalar &q = this->table_(s, a);
-        q += this->alpha_ * (target - q);
-        PATHFINDER_ASSERT(std::isfinite(static_cast<double>(q)),
-                          "a Q-value became non-finite: the rewards or gamma are out of range");
+        this->move_toward(this->table_, s, a, target);
     }
 };
 

@@ -114,14 +114,10 @@ struct incremental_entry {
     [[nodiscard]] static PATHFINDER_HOT_INLINE incremental_entry make(double k1, double k2,
                                                                       bool overconsistent,
                                                                       std::uint32_t id) noexcept {
-        std::uint64_t k1_bits = 0;
-        const auto k2_float = static_cast<float>(k2);
-        std::uint32_t k2_bits = 0;
-        std::memcpy(&k1_bits, &k1, sizeof k1_bits);
-        std::memcpy(&k2_bits, &k2_float, sizeof k2_bits);
         const std::uint64_t lo = (static_cast<std::uint64_t>(overconsistent) << 63) |
-                                 (static_cast<std::uint64_t>(~k2_bits & 0x7FFFFFFFu) << 32) | id;
-        return incremental_entry{lo, k1_bits};
+                                 (static_cast<std::uint64_t>(~float_bits(k2) & 0x7FFFFFFFu) << 32) |
+                                 id;
+        return incremental_entry{lo, double_bits(k1)};
     }
     /// The first key.
     [[nodiscard]] double k1() const noexcept {
