@@ -4162,6 +4162,7 @@ class schedule {
 #ifndef PATHFINDER_RL_LEARNER_HPP
 #define PATHFINDER_RL_LEARNER_HPP
 
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 
@@ -4240,6 +4241,16 @@ class tabular_learner {
     void set_gamma(double gamma) noexcept { gamma_ = static_cast<Scalar>(gamma); }
 
   protected:
+    /// The update every tabular learner shares: Q(s, a) += alpha * (target - Q(s, a)) in `table`
+    /// (the learner's own, or Double Q-learning's second table).
+    void move_toward(table_type &table, std::uint32_t s, std::uint32_t a,
+                     Scalar target) const noexcept {
+        Scalar &q = table(s, a);
+        q += alpha_ * (target - q);
+        PATHFINDER_ASSERT(std::isfinite(static_cast<double>(q)),
+                          "a Q-value became non-finite: the rewards or gamma are out of range");
+    }
+
     table_type table_; // NOLINT: shared with the derived learners
     Scalar alpha_;     // NOLINT
     Scalar gamma_;     // NOLINT
@@ -5827,7 +5838,6 @@ train_curriculum(Behaviour &behaviour, const Greedy &greedy, Learner &learner,
 #ifndef PATHFINDER_RL_DOUBLE_Q_LEARNING_HPP
 #define PATHFINDER_RL_DOUBLE_Q_LEARNING_HPP
 
-#include <cmath>
 #include <cstddef>
 #include <cstdint>
 
@@ -5864,10 +5874,7 @@ class basic_double_q_learning : public detail::tabular_learner<Scalar> {
         const table_type &other = update_a ? table_b_ : this->table_;
         Scalar target = r;
         if (!terminated) { target += this->gamma_ * other(s1, self.greedy(s1, rng_)); }
-        Scalar &q = self(s, a);
-        q += this->alpha_ * (target - q);
-        PATHFINDER_ASSERT(std::isfinite(static_cast<double>(q)),
-                          "a Q-value became non-finite: the rewards or gamma are out of range");
+        this->move_toward(self, s, a, target);
     }
 
     /// Greedy action of A + B in s, ties broken uniformly at random by `generator`.
@@ -7601,7 +7608,6 @@ using lookahead_policy = loop_breaking_q_policy<lookahead_rule>;
 #ifndef PATHFINDER_RL_EXPECTED_SARSA_HPP
 #define PATHFINDER_RL_EXPECTED_SARSA_HPP
 
-#include <cmath>
 #include <cstddef>
 #include <cstdint>
 
@@ -7637,10 +7643,7 @@ class basic_expected_sarsa : public detail::tabular_learner<Scalar> {
                 bool terminated) noexcept {
         Scalar target = r;
         if (!terminated) { target += this->gamma_ * policy_->expected_value(this->table_.row(s1)); }
-        Scalar &q = this->table_(s, a);
-        q += this->alpha_ * (target - q);
-        PATHFINDER_ASSERT(std::isfinite(static_cast<double>(q)),
-                          "a Q-value became non-finite: the rewards or gamma are out of range");
+        this->move_toward(this->table_, s, a, target);
     }
 
   private:
@@ -7769,6 +7772,21 @@ static_assert(search_state_bytes_per_cell == 16, "search state must stay at 16 b
     return orth + sqrt2 * diag;
 }
 
+/// The bit pattern of `value`, from which the queue keys are built: for a non-negative double it
+/// orders like the value.
+[[nodiscard]] PATHFINDER_HOT_INLINE std::uint64_t double_bits(double value) noexcept {
+    std::uint64_t bits = 0;
+    std::memcpy(&bits, &value, sizeof bits);
+    return bits;
+}
+/// The bit pattern of `value` rounded to a float (the tie-breaking part of a key).
+[[nodiscard]] PATHFINDER_HOT_INLINE std::uint32_t float_bits(double value) noexcept {
+    const auto rounded = static_cast<float>(value);
+    std::uint32_t bits = 0;
+    std::memcpy(&bits, &rounded, sizeof bits);
+    return bits;
+}
+
 /// Open-list entry: one 128-bit key, compared as two unsigned integers. `hi` holds the bits of
 /// f (a non-negative double, whose bit pattern orders like its value); `lo` holds, from the top,
 /// the inverted bits of g as a float (so a larger g sorts first among equal f: deeper nodes
@@ -7785,15 +7803,10 @@ struct open_entry {
     /// The key of a node with estimate `f` and cost so far `g` at (x, y).
     [[nodiscard]] static PATHFINDER_HOT_INLINE open_entry make(double f, double g, std::int32_t x,
                                                                std::int32_t y) noexcept {
-        std::uint64_t f_bits = 0;
-        const auto g_float = static_cast<float>(g);
-        std::uint32_t g_bits = 0;
-        std::memcpy(&f_bits, &f, sizeof f_bits);
-        std::memcpy(&g_bits, &g_float, sizeof g_bits);
-        const std::uint64_t lo = (static_cast<std::uint64_t>(~g_bits) << 32) |
+        const std::uint64_t lo = (static_cast<std::uint64_t>(~float_bits(g)) << 32) |
                                  (static_cast<std::uint64_t>(static_cast<std::uint16_t>(y)) << 16) |
                                  static_cast<std::uint16_t>(x);
-        return open_entry{lo, f_bits};
+        return open_entry{lo, double_bits(f)};
     }
     /// Column of the node.
     [[nodiscard]] std::int32_t x() const noexcept {
@@ -9227,7 +9240,6 @@ class replanning_policy {
 #ifndef PATHFINDER_RL_Q_LEARNING_HPP
 #define PATHFINDER_RL_Q_LEARNING_HPP
 
-#include <cmath>
 #include <cstddef>
 #include <cstdint>
 
@@ -9251,10 +9263,7 @@ class basic_q_learning : public detail::tabular_learner<Scalar> {
     void update(std::uint32_t s, std::uint32_t a, Scalar r, std::uint32_t s1,
                 bool terminated) noexcept {
         const Scalar target = terminated ? r : r + this->gamma_ * this->table_.max(s1);
-        Scalar &q = this->table_(s, a);
-        q += this->alpha_ * (target - q);
-        PATHFINDER_ASSERT(std::isfinite(static_cast<double>(q)),
-                          "a Q-value became non-finite: the rewards or gamma are out of range");
+        this->move_toward(this->table_, s, a, target);
     }
 };
 
@@ -9269,7 +9278,6 @@ class basic_q_learning : public detail::tabular_learner<Scalar> {
 #ifndef PATHFINDER_RL_SARSA_HPP
 #define PATHFINDER_RL_SARSA_HPP
 
-#include <cmath>
 #include <cstddef>
 #include <cstdint>
 
@@ -9295,10 +9303,7 @@ class basic_sarsa : public detail::tabular_learner<Scalar> {
     void update(std::uint32_t s, std::uint32_t a, Scalar r, std::uint32_t s1, std::uint32_t a1,
                 bool terminated) noexcept {
         const Scalar target = terminated ? r : r + this->gamma_ * this->table_(s1, a1);
-        Scalar &q = this->table_(s, a);
-        q += this->alpha_ * (target - q);
-        PATHFINDER_ASSERT(std::isfinite(static_cast<double>(q)),
-                          "a Q-value became non-finite: the rewards or gamma are out of range");
+        this->move_toward(this->table_, s, a, target);
     }
 };
 
@@ -9480,14 +9485,10 @@ struct incremental_entry {
     [[nodiscard]] static PATHFINDER_HOT_INLINE incremental_entry make(double k1, double k2,
                                                                       bool overconsistent,
                                                                       std::uint32_t id) noexcept {
-        std::uint64_t k1_bits = 0;
-        const auto k2_float = static_cast<float>(k2);
-        std::uint32_t k2_bits = 0;
-        std::memcpy(&k1_bits, &k1, sizeof k1_bits);
-        std::memcpy(&k2_bits, &k2_float, sizeof k2_bits);
         const std::uint64_t lo = (static_cast<std::uint64_t>(overconsistent) << 63) |
-                                 (static_cast<std::uint64_t>(~k2_bits & 0x7FFFFFFFu) << 32) | id;
-        return incremental_entry{lo, k1_bits};
+                                 (static_cast<std::uint64_t>(~float_bits(k2) & 0x7FFFFFFFu) << 32) |
+                                 id;
+        return incremental_entry{lo, double_bits(k1)};
     }
     /// The first key.
     [[nodiscard]] double k1() const noexcept {

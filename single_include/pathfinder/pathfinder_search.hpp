@@ -2914,6 +2914,21 @@ static_assert(search_state_bytes_per_cell == 16, "search state must stay at 16 b
     return orth + sqrt2 * diag;
 }
 
+/// The bit pattern of `value`, from which the queue keys are built: for a non-negative double it
+/// orders like the value.
+[[nodiscard]] PATHFINDER_HOT_INLINE std::uint64_t double_bits(double value) noexcept {
+    std::uint64_t bits = 0;
+    std::memcpy(&bits, &value, sizeof bits);
+    return bits;
+}
+/// The bit pattern of `value` rounded to a float (the tie-breaking part of a key).
+[[nodiscard]] PATHFINDER_HOT_INLINE std::uint32_t float_bits(double value) noexcept {
+    const auto rounded = static_cast<float>(value);
+    std::uint32_t bits = 0;
+    std::memcpy(&bits, &rounded, sizeof bits);
+    return bits;
+}
+
 /// Open-list entry: one 128-bit key, compared as two unsigned integers. `hi` holds the bits of
 /// f (a non-negative double, whose bit pattern orders like its value); `lo` holds, from the top,
 /// the inverted bits of g as a float (so a larger g sorts first among equal f: deeper nodes
@@ -2930,15 +2945,10 @@ struct open_entry {
     /// The key of a node with estimate `f` and cost so far `g` at (x, y).
     [[nodiscard]] static PATHFINDER_HOT_INLINE open_entry make(double f, double g, std::int32_t x,
                                                                std::int32_t y) noexcept {
-        std::uint64_t f_bits = 0;
-        const auto g_float = static_cast<float>(g);
-        std::uint32_t g_bits = 0;
-        std::memcpy(&f_bits, &f, sizeof f_bits);
-        std::memcpy(&g_bits, &g_float, sizeof g_bits);
-        const std::uint64_t lo = (static_cast<std::uint64_t>(~g_bits) << 32) |
+        const std::uint64_t lo = (static_cast<std::uint64_t>(~float_bits(g)) << 32) |
                                  (static_cast<std::uint64_t>(static_cast<std::uint16_t>(y)) << 16) |
                                  static_cast<std::uint16_t>(x);
-        return open_entry{lo, f_bits};
+        return open_entry{lo, double_bits(f)};
     }
     /// Column of the node.
     [[nodiscard]] std::int32_t x() const noexcept {
@@ -4009,14 +4019,10 @@ struct incremental_entry {
     [[nodiscard]] static PATHFINDER_HOT_INLINE incremental_entry make(double k1, double k2,
                                                                       bool overconsistent,
                                                                       std::uint32_t id) noexcept {
-        std::uint64_t k1_bits = 0;
-        const auto k2_float = static_cast<float>(k2);
-        std::uint32_t k2_bits = 0;
-        std::memcpy(&k1_bits, &k1, sizeof k1_bits);
-        std::memcpy(&k2_bits, &k2_float, sizeof k2_bits);
         const std::uint64_t lo = (static_cast<std::uint64_t>(overconsistent) << 63) |
-                                 (static_cast<std::uint64_t>(~k2_bits & 0x7FFFFFFFu) << 32) | id;
-        return incremental_entry{lo, k1_bits};
+                                 (static_cast<std::uint64_t>(~float_bits(k2) & 0x7FFFFFFFu) << 32) |
+                                 id;
+        return incremental_entry{lo, double_bits(k1)};
     }
     /// The first key.
     [[nodiscard]] double k1() const noexcept {
