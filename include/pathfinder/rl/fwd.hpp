@@ -102,6 +102,33 @@ struct dqn_rollout;
 template<typename Behaviour, typename Learner, typename Cell>
 class dqn_training_loop;
 
+enum class obstacle_motion : std::uint8_t;
+struct moving_obstacles_config;
+template<typename Cell = std::uint8_t>
+class basic_moving_obstacles;
+class obstacle_timeline;
+enum class collision_mode : std::uint8_t;
+struct dynamic_environment_config;
+struct dynamic_step_result;
+template<typename Cell = std::uint8_t>
+class basic_dynamic_environment;
+struct hindsight_result;
+enum class global_planner : std::uint8_t;
+struct hybrid_config;
+struct hybrid_stats;
+template<typename Cell>
+class local_situation;
+template<typename Cell, typename Local>
+class basic_hybrid_agent;
+struct decision_time_summary;
+struct dynamic_episode_result;
+template<typename Cell = std::uint8_t>
+class basic_astar_local_policy;
+struct q_local_learning;
+class q_local_policy;
+struct q_local_training;
+struct q_local_training_result;
+
 struct curriculum_stage;
 struct curriculum_config;
 struct curriculum_evaluation;
