@@ -206,3 +206,44 @@ TEST_CASE("greedy evaluation reports truncation at the step cap", "[rl][trainer]
     CHECK(greedy.steps == 25);
     CHECK(greedy.path.size() == 26);
 }
+
+TEST_CASE("count_visits: the counters add up to the episodes and steps, the goal's to the "
+          "successes, walls and a walled-in cell stay at 0, and training is unchanged (fixed seed)",
+          "[rl][trainer][visits]") {
+    // The cell at (2, 2) is walled in: no episode can be there.
+    constexpr std::string_view pocket_map = "S....\n"
+                                            ".###.\n"
+                                            ".#.#.\n"
+                                            ".###G\n";
+    const environment env = test::make_environment(pocket_map, test::success_config());
+    train_config training;
+    training.episodes = 300;
+    training.seed = 11;
+    training.greedy_stop = greedy_stopping{0, 0};
+    q_learning plain{env.states()};
+    const train_result without = train(plain, env, training);
+    CHECK(without.visits.empty());
+
+    training.count_visits = true;
+    q_learning counted{env.states()};
+    const train_result with = train(counted, env, training);
+    REQUIRE(with.visits.size() == env.states());
+    CHECK(counted.table() == plain.table()); // counting draws nothing and changes nothing
+    std::uint64_t total = 0;
+    for (const std::uint64_t v : with.visits) {
+        total += v;
+    }
+    CHECK(total == with.episodes_trained + with.training_steps);
+    std::uint64_t successes = 0;
+    for (const episode_record &e : with.episodes) {
+        successes += e.success ? 1 : 0;
+    }
+    REQUIRE(successes > 0);
+    // The goal is terminal: entered once by every successful episode and by no other.
+    CHECK(with.visits[env.goal_state()] == successes);
+    CHECK(with.visits[env.start_state()] >= with.episodes_trained);
+    for (std::uint32_t s = 0; s < env.states(); ++s) {
+        if (!env.passable(s)) { CHECK(with.visits[s] == 0); }
+    }
+    CHECK(with.visits[2 * 5 + 2] == 0);
+}

@@ -123,6 +123,10 @@ struct train_config {
     /// greedy path first became optimal; negative: unknown, not recorded.
     std::int32_t optimal_steps{-1};
     bool record_episodes{true}; ///< Keep one episode_record per episode.
+    /// Count the agent's visits per state in train_result::visits (where exploration went: a
+    /// state never visited has its initial Q values). Off by default: it costs a vector of
+    /// env.states() counters and one increment a step.
+    bool count_visits{false};
     /// Called after every training episode with its record, whether or not it is kept: a
     /// caller that only aggregates (a learning curve in blocks) turns record_episodes off and
     /// keeps memory independent of the episodes trained. May be empty.
@@ -173,6 +177,11 @@ struct train_result {
     /// Episodes to the first greedy check whose path had config.optimal_steps steps, censored at
     /// episodes_trained (always censored when optimal_steps is unknown). Resolution: K episodes.
     censored_count to_optimal{};
+    /// With config.count_visits, one counter per state (env.states()): the times a training
+    /// episode was in the state, counting the start of each episode and the state each step ends
+    /// in (a bump counts its cell again), so the counters sum to episodes_trained +
+    /// training_steps. The greedy checks are not counted. Empty otherwise.
+    std::vector<std::uint64_t> visits{};
 };
 
 /// One greedy rollout (epsilon = 0) under the environment's step cap.
@@ -198,12 +207,15 @@ struct episode_summary {
 /// The training inner loop: one episode of epsilon-greedy behaviour with `learner` updates.
 /// Everything it touches is the Q-table, the transition table and two generators: no
 /// allocation, no virtual call, epsilon fixed for the episode. `Slippery` false skips the slip
-/// draw altogether (the caller checks that the slip is 0).
+/// draw altogether (the caller checks that the slip is 0). `visits`, when not null, counts the
+/// states the episode is in (train_result::visits).
 template<bool Slippery, typename Learner, typename Cell>
 episode_summary run_episode(Learner &learner, const basic_environment<Cell> &env,
-                            const epsilon_greedy &policy, rng &agent, rng &world) noexcept {
+                            const epsilon_greedy &policy, rng &agent, rng &world,
+                            std::uint64_t *visits = nullptr) noexcept {
     using scalar = typename Learner::scalar_type;
     std::uint32_t s = env.start_state();
+    if (visits != nullptr) { ++visits[s]; }
     if (env.terminal(s)) { return {0.0, 0, s == env.goal_state(), false}; }
     const auto choose = [&learner, &agent, &policy](std::uint32_t state) noexcept {
         return policy.choose(learner, state, agent);
@@ -227,6 +239,7 @@ episode_summary run_episode(Learner &learner, const basic_environment<Cell> &env
             learner.update(s, a, r, t.next, t.terminal);
         }
         s = t.next;
+        if (visits != nullptr) { ++visits[s]; }
         if (t.terminal) { return {episode_return, steps, t.outcome == step_outcome::goal, false}; }
         if (steps >= cap) { return {episode_return, steps, false, true}; }
     }
@@ -298,14 +311,17 @@ train_result train(Learner &learner, const basic_environment<Cell> &env, const t
             static_cast<std::size_t>(std::min<std::uint64_t>(config.episodes, 1u << 20)));
     }
     std::vector<double> returns;
+    if (config.count_visits) { result.visits.assign(env.states(), 0); }
+    std::uint64_t *const visits = config.count_visits ? result.visits.data() : nullptr;
     std::uint32_t stable = 0;
     for (std::uint64_t episode = 0; episode < config.episodes; ++episode) {
         const double eps = epsilon(episode);
         behaviour.set_epsilon(eps);
         if (config.alpha) { learner.set_alpha((*config.alpha)(episode)); }
         const detail::episode_summary summary =
-            env.slip() > 0.0 ? detail::run_episode<true>(learner, env, behaviour, agent, world)
-                             : detail::run_episode<false>(learner, env, behaviour, agent, world);
+            env.slip() > 0.0
+                ? detail::run_episode<true>(learner, env, behaviour, agent, world, visits)
+                : detail::run_episode<false>(learner, env, behaviour, agent, world, visits);
         result.training_steps += summary.steps;
         ++result.episodes_trained;
         if (config.record_episodes || config.on_episode) {
