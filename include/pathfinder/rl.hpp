@@ -14,6 +14,7 @@
 #include "rl/double_q_learning.hpp"
 #include "rl/dqn.hpp"
 #include "rl/dynamic_environment.hpp"
+#include "rl/dynamic_episodes.hpp"
 #include "rl/environment.hpp"
 #include "rl/expected_sarsa.hpp"
 #include "rl/fwd.hpp"

@@ -145,3 +145,42 @@ TEST_CASE("Hybrid agent: seeded episodes reproduce, collisions are the replayed 
         }
     }
 }
+
+TEST_CASE("Hybrid agent: the trained Q-learning local policy reaches the goal on held-out maps "
+          "and collides less than the A* local policy",
+          "[dynamic]") {
+    // Trained on generated 24 x 24 maps (seed 3); evaluated on 30 x 30 maps of other seeds with
+    // 25 random walkers (fixed seeds 1..16): what the paper's claim needs of it, learned once
+    // and carried to unseen maps.
+    q_local_policy learned{3};
+    q_local_training training;
+    training.episodes = 2000;
+    training.seed = 3;
+    (void)train_q_local_policy(learned, training);
+    std::uint32_t q_success = 0, a_success = 0, q_collisions = 0, a_collisions = 0;
+    for (std::uint64_t seed = 1; seed <= 16; ++seed) {
+        const grid map = hybrid_map(500 + seed);
+        moving_obstacles_config motion;
+        motion.count = 25;
+        motion.seed = seed;
+        dynamic_environment_config world;
+        world.max_steps = 400;
+        dynamic_environment env{
+            map, {0, 0}, {29, 29}, moving_obstacles{map, motion, {{0, 0}, {29, 29}}}, world};
+        basic_hybrid_agent<std::uint8_t, q_local_policy> q_agent{map, learned, hybrid_config{}};
+        const dynamic_episode_result q = run_dynamic_episode(env, q_agent);
+        check_episode(env, q);
+        astar_local_policy local{256};
+        basic_hybrid_agent<std::uint8_t, astar_local_policy> a_agent{map, local, hybrid_config{}};
+        const dynamic_episode_result a = run_dynamic_episode(env, a_agent);
+        q_success += q.success ? 1 : 0;
+        a_success += a.success ? 1 : 0;
+        q_collisions += q.collisions;
+        a_collisions += a.collisions;
+    }
+    INFO("Q-learning: " << q_success << " successes, " << q_collisions
+                        << " collisions; A*: " << a_success << ", " << a_collisions);
+    REQUIRE(q_success >= 15);
+    REQUIRE(a_success >= 15);
+    REQUIRE(q_collisions < a_collisions);
+}

@@ -46,7 +46,7 @@ int manhattan(point a, point b) { return std::abs(a.x - b.x) + std::abs(a.y - b.
 
 } // namespace
 
-TEST_CASE("Moving obstacles: same seed, same motion; never in a wall; one cell a step at most",
+TEST_CASE("Moving obstacles: same seed, same motion; never in a wall, one cell a step at most",
           "[dynamic]") {
     for (const obstacle_motion motion : {obstacle_motion::random_walk, obstacle_motion::patrol}) {
         for (std::uint64_t seed = 1; seed <= 5; ++seed) { // fixed seeds

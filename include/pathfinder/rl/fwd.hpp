@@ -128,6 +128,10 @@ struct q_local_learning;
 class q_local_policy;
 struct q_local_training;
 struct q_local_training_result;
+enum class dynamic_agent_kind : std::uint8_t;
+struct dynamic_task;
+struct dynamic_set_summary;
+class dynamic_set_accumulator;
 
 struct curriculum_stage;
 struct curriculum_config;

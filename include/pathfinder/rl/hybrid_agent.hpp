@@ -57,14 +57,14 @@ struct hybrid_config {
     std::int32_t sensor_radius{0};
     /// The local target is the path cell `lookahead` cells past the furthest path cell reached
     /// (the goal at the end). At least 1.
-    std::int32_t lookahead{3};
+    std::int32_t lookahead{2};
     /// The stuck rule: when the furthest path cell reached has not advanced for this many
     /// decisions, the agent plans globally again from where it stands. At least 1.
     std::uint32_t stuck_steps{8};
     /// Most global-search expansions in one decision; a longer (re)plan goes on over the next
     /// decisions while the agent follows the old plan. 0: a plan always finishes in the decision
     /// that needs it. The first plan is made in begin(), whole.
-    std::uint64_t slice_expansions{1024};
+    std::uint64_t slice_expansions{512};
 };
 
 /// What a hybrid agent did in an episode.

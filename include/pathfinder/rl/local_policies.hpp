@@ -188,7 +188,7 @@ class q_local_policy {
     template<typename Cell>
     std::uint32_t decide(const local_situation<Cell> &s) noexcept {
         const std::uint32_t state = state_of(s);
-        if (learning_ && has_previous_) { update(state, false); }
+        if (learning_ && has_previous_) { update(state); }
         std::uint32_t action;
         if (learning_ && generator_.bernoulli(epsilon_)) {
             action = generator_.uniform_below(dynamic_action::count);
@@ -204,8 +204,12 @@ class q_local_policy {
     }
 
     /// While learning: the outcome of the step that followed the last decision (its reward is
-    /// computed from it); a terminating step is learned from at once, without bootstrap (a
-    /// truncated episode's last step is not learned from).
+    /// computed from it and learned from at the next decision). The last step of an episode is
+    /// not learned from: following waypoints is a task that goes on past any one goal, and
+    /// treating the goal as terminal (no bootstrap) left the values of the states before it
+    /// small and their order noise: with random start-goal pairs on the 24 x 24 training maps
+    /// the greedy action of a "target straight down, wall on the left" state was the bump into
+    /// the wall (Q 3.160 against 3.157 for moving down).
     void feedback(const dynamic_step_result &step) noexcept {
         if (!learning_ || !has_previous_) { return; }
         const point t = previous_target_;
@@ -214,7 +218,6 @@ class q_local_policy {
         const std::int32_t after = std::abs(step.agent.x - t.x) + std::abs(step.agent.y - t.y);
         previous_reward_ =
             static_cast<double>(before - after) + (step.collided ? params_.collision_penalty : 0.0);
-        if (step.terminated) { update(0, true); }
         if (step.done()) { has_previous_ = false; }
     }
 
@@ -254,17 +257,13 @@ class q_local_policy {
         return n == 1 ? ties[0] : ties[generator_.uniform_below(n)];
     }
 
-    void update(std::uint32_t next_state, bool terminal) noexcept {
-        double target = previous_reward_;
-        if (!terminal) {
-            const double *row =
-                &table_[static_cast<std::size_t>(next_state) * dynamic_action::count];
-            double best = row[0];
-            for (std::uint32_t a = 1; a < dynamic_action::count; ++a) {
-                best = row[a] > best ? row[a] : best;
-            }
-            target += params_.gamma * best;
+    void update(std::uint32_t next_state) noexcept {
+        const double *row = &table_[static_cast<std::size_t>(next_state) * dynamic_action::count];
+        double best = row[0];
+        for (std::uint32_t a = 1; a < dynamic_action::count; ++a) {
+            best = row[a] > best ? row[a] : best;
         }
+        const double target = previous_reward_ + params_.gamma * best;
         double &q = table_[static_cast<std::size_t>(previous_state_) * dynamic_action::count +
                            previous_action_];
         q += params_.alpha * (target - q);
@@ -296,7 +295,7 @@ struct q_local_training {
     double density{0.2};          ///< Their wall density (random_obstacle_map).
     std::uint32_t obstacles{12};  ///< K per episode; random walkers and patrollers alternate.
     std::uint32_t max_steps{400}; ///< Step cap per episode.
-    std::int32_t lookahead{3};    ///< The hybrid agent's lookahead while training.
+    std::int32_t lookahead{2};    ///< The hybrid agent's lookahead while training.
     /// Root seed: map m from derive_seed(seed, m); episode e's start, goal and obstacles from
     /// derive_seed(seed, 1000000 + e). Keep it apart from the seeds of the evaluation episodes.
     std::uint64_t seed{0};
@@ -333,10 +332,10 @@ inline q_local_training_result train_q_local_policy(q_local_policy &policy,
             if (steps[c] >= 0) { reachable[m].push_back(maps[m].position(c)); }
         }
     }
-    const schedule epsilon =
-        training.epsilon
-            ? *training.epsilon
-            : schedule{exponential_schedule::halving_at_midpoint(1.0, training.episodes)};
+    // The default schedule is kept as its own type: copying an optional schedule's variant out
+    // makes g++ -O2 warn of a maybe-uninitialised member.
+    const exponential_schedule halving =
+        exponential_schedule::halving_at_midpoint(1.0, training.episodes);
     hybrid_config config;
     config.lookahead = training.lookahead;
     config.slice_expansions = 0;
@@ -359,7 +358,8 @@ inline q_local_training_result train_q_local_policy(q_local_policy &policy,
         motion.seed = draw();
         basic_dynamic_environment<std::uint8_t> env{
             map, start, goal, moving_obstacles{map, motion, {start, goal}}, world};
-        policy.set_learning(true, epsilon(e), training.params);
+        policy.set_learning(true, training.epsilon ? (*training.epsilon)(e) : halving(e),
+                            training.params);
         basic_hybrid_agent<std::uint8_t, q_local_policy> agent{map, policy, config};
         agent.begin(start, goal);
         while (!env.done()) {
