@@ -8,6 +8,11 @@ if(NOT TARGET Eigen3::Eigen OR NOT TARGET fmt::fmt OR NOT TARGET Boost::headers 
   return()
 endif()
 pathfinder_add_program(pathfinder_dqn SOURCES main.cpp src/train.cpp src/eval.cpp src/experiment.cpp LIBRARIES CLI11::CLI11 nlohmann_json::nlohmann_json QUICK_IN_TESTS)
+# Its four units each parse Eigen, CLI11, fmt and nlohmann/json (12-20 s of compile each at -O0):
+# one unit in test builds.
+if(PATHFINDER_UNITY_TESTS)
+  set_target_properties(pathfinder_dqn PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 4)
+endif()
 # Eigen's kernels use the vector units of the build machine (AVX2/AVX-512, FMA): the program is
 # for this machine, and the same build still gives the same weights for the same seed. The test
 # preset turns it off: there the program only runs brief smoke tests at -O0, and -march=native
