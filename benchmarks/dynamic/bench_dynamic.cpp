@@ -8,7 +8,7 @@
 //
 //   bench_dynamic [--dir DIR] [--episodes N] [--obstacles K] [--motion random-walk|patrol|both]
 //                 [--sensor R] [--min-steps S] [--max-steps S] [--slice E] [--lookahead L]
-//                 [--train-episodes N] [--seed N] [--markdown FILE]
+//                 [--train-episodes N] [--seed N] [--repeats R] [--markdown FILE]
 //
 // The map: DIR/random512/random512-10-0.map (DIR: $PATHFINDER_MOVINGAI_DIR, else the configured
 // PATHFINDER_MOVINGAI_DIR), else a generated 512 x 512 map with 10 % walls (seed 2026). The
@@ -17,7 +17,8 @@
 // with `both` (the default). The Q-learning local policy is trained first on generated 24 x 24
 // maps (train_q_local_policy, its own seed 1): none of the evaluation's maps or episodes. The
 // agents run one episode after another, alternating, so a load on the shared machine falls on
-// all alike.
+// all alike; each runs every episode R times (default 3) and a decision's time is the least of
+// its R runs (the walks are identical), so preemption on a loaded machine does not count.
 #include <algorithm>
 #include <chrono>
 #include <cstdint>
@@ -25,6 +26,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "../search/movingai_sample.hpp"
@@ -56,7 +58,7 @@ bool parse_count(const char *text, std::uint64_t &out) {
 int main(int argc, char **argv) {
     std::filesystem::path dir = pf::bench::default_movingai_dir();
     std::uint64_t episodes = 20, obstacles = 400, sensor = 0, min_steps = 400, max_steps = 4000,
-                  slice = 512, lookahead = 2, train_episodes = 4000, seed = 2026;
+                  slice = 512, lookahead = 2, train_episodes = 4000, seed = 2026, repeats = 3;
     std::string motion = "both", markdown;
     for (int i = 1; i < argc; ++i) {
         const std::string arg = argv[i];
@@ -70,6 +72,7 @@ int main(int argc, char **argv) {
                                : arg == "--lookahead"      ? &lookahead
                                : arg == "--train-episodes" ? &train_episodes
                                : arg == "--seed"           ? &seed
+                               : arg == "--repeats"        ? &repeats
                                                            : nullptr;
         if (count != nullptr && has_value) {
             if (!parse_count(argv[++i], *count)) {
@@ -94,7 +97,8 @@ int main(int argc, char **argv) {
         }
     }
     if (max_steps == 0 || max_steps > 1000000 || lookahead == 0 || lookahead > 1000 ||
-        episodes == 0 || obstacles > 1000000 || sensor > 1000 || min_steps > 1000000) {
+        episodes == 0 || repeats == 0 || repeats > 100 || obstacles > 1000000 || sensor > 1000 ||
+        min_steps > 1000000) {
         std::fprintf(stderr, "bench_dynamic: a count out of range\n");
         return 2;
     }
@@ -158,10 +162,35 @@ int main(int argc, char **argv) {
         pf::dynamic_environment env = pf::task_environment(map, task, world);
         const pf::hindsight_result optimum = pf::hindsight_optimum(env);
         optimum_steps += static_cast<double>(optimum.steps);
+        // Each agent runs the episode `repeats` times, the agents in turn; the walks are the
+        // same every time (checked), so decision i is the same work in each run, and its time
+        // is the least of the runs: what the decision costs, without the preemptions of a
+        // shared machine (which the first runs of this benchmark, at load 10, showed as an
+        // 8 ms p99 of the peer).
+        pf::dynamic_episode_result best[3];
+        for (std::uint64_t rep = 0; rep < repeats; ++rep) {
+            for (int k = 0; k < 3; ++k) {
+                pf::dynamic_episode_result r =
+                    pf::run_dynamic_agent(env, kinds[k], agent, &learned);
+                if (rep == 0) {
+                    best[k] = std::move(r);
+                    continue;
+                }
+                if (r.walk != best[k].walk) {
+                    std::fprintf(stderr, "bench_dynamic: %s walked differently on a rerun\n",
+                                 names[k]);
+                    return 1;
+                }
+                for (std::size_t i = 0; i < r.decision_micros.size(); ++i) {
+                    best[k].decision_micros[i] =
+                        std::min(best[k].decision_micros[i], r.decision_micros[i]);
+                }
+                best[k].agent.first_plan_micros =
+                    std::min(best[k].agent.first_plan_micros, r.agent.first_plan_micros);
+            }
+        }
         for (int k = 0; k < 3; ++k) {
-            const pf::dynamic_episode_result r =
-                pf::run_dynamic_agent(env, kinds[k], agent, &learned);
-            sets[k].add(r, optimum);
+            sets[k].add(best[k], optimum);
         }
     }
 
