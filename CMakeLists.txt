@@ -25,7 +25,7 @@ option(PATHFINDER_INSTALL "Generate the install target" ${PROJECT_IS_TOP_LEVEL})
 option(PATHFINDER_BUILD_PYTHON "Build the Python module (pybind11, numpy; python/install.sh installs it); the test preset turns it on" OFF)
 option(PATHFINDER_WARNINGS_AS_ERRORS "Build tests and examples with -Werror" OFF)
 option(PATHFINDER_SANITIZE "Build tests and examples with AddressSanitizer and UBSan" OFF)
-option(PATHFINDER_UNITY_TESTS "Compile each test program and the study application as a few unity translation units (faster clean builds, same results)" OFF)
+option(PATHFINDER_UNITY_TESTS "Compile each test program, the study application, pathfinder_dqn and the Python module as a few unity translation units (faster clean builds, same results)" OFF)
 option(PATHFINDER_HOT_INLINE "Force-inline the search's hot path in tests and programs (off: faster builds, same results)" ON)
 set(PATHFINDER_MOVINGAI_DIR "${PROJECT_SOURCE_DIR}/../shared/data/movingai" CACHE PATH
   "MovingAI maps and scenarios for the ground-truth tests (skipped when absent)")

@@ -50,11 +50,19 @@ pybind11_add_module(pathfinder_python MODULE
   src/module.cpp src/grid.cpp src/search.cpp src/incremental.cpp src/rl.cpp src/vector_env.cpp src/stats.cpp)
 target_link_libraries(pathfinder_python PRIVATE pathfinder::pathfinder)
 target_compile_features(pathfinder_python PRIVATE cxx_std_17)
-# Always optimised, also in the Debug-based test preset: the benchmark measures this build's speed
-# against the C++ one. Preconditions stay checked (src/common.hpp routes PATHFINDER_ASSERT to an
-# exception), whatever NDEBUG says.
+# Optimised also in the Debug-based test preset, whose pytest suite steps environments and runs
+# batches; -O2 where the figures of record come from (python/install.sh builds Release), -O1 in
+# the test preset (the same results; about half the compile time). Preconditions stay checked
+# (src/common.hpp routes PATHFINDER_ASSERT to an exception), whatever NDEBUG says.
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  target_compile_options(pathfinder_python PRIVATE -O2 -Wall -Wextra -Wshadow -ffp-contract=off)
+  if(PATHFINDER_UNITY_TESTS)
+    set(python_optimisation -O1)
+    # The seven units each parse pybind11, numpy's headers and the library: two units instead.
+    set_target_properties(pathfinder_python PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 4)
+  else()
+    set(python_optimisation -O2)
+  endif()
+  target_compile_options(pathfinder_python PRIVATE ${python_optimisation} -Wall -Wextra -Wshadow -ffp-contract=off)
   if(PATHFINDER_WARNINGS_AS_ERRORS)
     target_compile_options(pathfinder_python PRIVATE -Werror)
   endif()
