@@ -298,6 +298,8 @@ struct train_options {
     double epsilon_floor{0.05};
     double loop_penalty{0.05};
     bool plain_dqn{false};
+    std::int32_t conv_filters{0}; // 0: no convolutional front
+    std::int32_t conv_kernel{3};
     bool progress{false};
     bool save_checkpoints{false};
     cli::memory_budget budget{};
@@ -371,6 +373,13 @@ struct train_options {
             ->capture_default_str();
         app.add_option("--epsilon-floor", epsilon_floor, "final epsilon")->capture_default_str();
         cli::once(app.add_flag("--plain-dqn", plain_dqn, "max target instead of Double DQN"));
+        app.add_option("--conv-filters", conv_filters,
+                       "filters of a convolutional front over the observation's planes (0: "
+                       "none, the MLP sees the observation)")
+            ->capture_default_str();
+        app.add_option("--conv-kernel", conv_kernel,
+                       "kernel side of the convolutional front (odd, at most the window)")
+            ->capture_default_str();
         add_loop_penalty(app, loop_penalty);
         cli::once(app.add_flag("--progress", progress, "progress on stderr when it is a terminal"));
         cli::add_memory_budget(app, budget);
@@ -418,6 +427,13 @@ struct train_options {
             throw usage_error{"--train-period/--target-period: must be at least 1"};
         }
         if (!(tau >= 0.0 && tau <= 1.0)) { throw usage_error{"--tau: must be in [0, 1]"}; }
+        if (conv_filters != 0 &&
+            !pf::conv_front::valid(maps.encoder(), conv_kernel, conv_filters)) {
+            throw usage_error{fmt::format(
+                "--conv-filters {} --conv-kernel {}: expected filters in [1, {}] and an odd "
+                "kernel in [1, {}] no wider than --window {}",
+                conv_filters, conv_kernel, pf::max_conv_filters, pf::max_conv_kernel, maps.window)};
+        }
         if (!(epsilon_floor >= 0.0 && epsilon_floor <= 1.0)) {
             throw usage_error{"--epsilon-floor: must be in [0, 1]"};
         }
@@ -430,8 +446,8 @@ struct train_options {
     /// allocates), the networks with Adam's state and the pass buffers, and the map sets.
     void check_budget(bool with_curriculum) const {
         const pf::observation_encoder encoder = maps.encoder();
-        const pf::dqn_cost cost =
-            pf::estimate_dqn_cost(encoder, parse_hidden(hidden), learner_config());
+        const pf::dqn_cost cost = pf::estimate_dqn_cost(
+            encoder, parse_hidden(hidden), learner_config(), conv_kernel, conv_filters);
         budget.check(
             fmt::format("--replay {} (at --window {}, {} a transition)", replay, maps.window,
                         pf::bytes_text(
@@ -459,6 +475,8 @@ struct train_options {
         config.hidden = parse_hidden(hidden);
         config.optimiser.learning_rate = learning_rate;
         config.seed = pf::derive_seed(seed, 0);
+        config.conv_filters = conv_filters;
+        config.conv_kernel = conv_kernel;
         return config;
     }
     /// The learner's settings (minibatches from derive_seed(--seed, 2)).
@@ -669,6 +687,7 @@ inline json training_json(const train_options &o, const training_run &run, bool 
     j["promotions"] = run.result.promotions;
     j["final_validation_success"] = run.curve.empty() ? 0.0 : run.curve.back().evaluation.success;
     j["encoder"] = run.network->encoder().tag();
+    j["network"] = run.network->tag().text();
     json overlap;
     overlap["training"] = run.overlap.training;
     for (const auto &[seed, n] : run.overlap.unseen) {
@@ -677,7 +696,7 @@ inline json training_json(const train_options &o, const training_run &run, bool 
     j["validation_maps_also_in"] = overlap;
     j["memory_bytes"] = {
         {"weights", run.network->parameter_bytes()},
-        {"optimiser", run.network->optimiser().bytes()},
+        {"optimiser", run.network->optimiser_bytes()},
         {"replay", run.learner->replay().bytes()},
         {"workspace", run.network->workspace_bytes() + run.learner->workspace_bytes()}};
     j["settings"] = {{"size", o.maps.size},
@@ -705,6 +724,8 @@ inline json training_json(const train_options &o, const training_run &run, bool 
                      {"epsilon_floor", o.epsilon_floor},
                      {"loop_penalty", o.loop_penalty},
                      {"double_dqn", !o.plain_dqn},
+                     {"conv_filters", o.conv_filters},
+                     {"conv_kernel", o.conv_kernel},
                      {"min_distance", o.maps.min_distance},
                      {"max_steps", o.maps.max_steps},
                      {"goal_reward", o.maps.goal_reward},
@@ -934,7 +955,7 @@ inline std::unique_ptr<pf::q_network> load_network(const std::string &path,
     const pf::mlp_read_limits limits{budget.bytes, 4, " (raise it with --max-memory)"};
     auto loaded = pf::try_load_q_network(path, std::nullopt, limits);
     if (!loaded) { throw usage_error{loaded.error().to_string()}; }
-    return std::make_unique<pf::q_network>(loaded.value().first, loaded.value().second);
+    return loaded.value().make();
 }
 
 /// Writes `text` to `path` atomically; a failure (a full disk, an unwritable directory) throws

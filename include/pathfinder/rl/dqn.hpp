@@ -4,9 +4,11 @@
 
 /// The deep Q-network as small parts (rl/dqn/), which one training loop is templated on:
 /// the observation encoder (named in the weights file), the Q-network (MLP, Adam, target
-/// network), the uniform replay buffer, the Double-DQN learner, the policies over any Q source
+/// network, optionally behind a convolutional front over the observation's planes), the uniform
+/// replay buffer, the Double-DQN learner, the policies over any Q source
 /// (greedy, loop breaking, epsilon-greedy) and the lookahead rule, and the training loop with
 /// its greedy evaluation. See docs/dqn.md.
+#include "dqn/conv_front.hpp"
 #include "dqn/double_dqn.hpp"
 #include "dqn/encoder.hpp"
 #include "dqn/epsilon_greedy_q_policy.hpp"

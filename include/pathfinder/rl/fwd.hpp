@@ -86,7 +86,13 @@ struct adam_config;
 class replay_buffer;
 class observation_encoder;
 struct q_network_config;
+struct q_network_tag;
 class q_network;
+struct q_network_weights;
+template<typename Scalar>
+class basic_conv_front;
+/// The float convolutional front the DQN uses.
+using conv_front = basic_conv_front<float>;
 struct double_dqn_config;
 class double_dqn;
 struct dqn_cost;

@@ -288,6 +288,7 @@ class basic_mlp {
         for (const auto &m : delta_) {
             n += static_cast<std::size_t>(m.size());
         }
+        n += static_cast<std::size_t>(input_grad_.size());
         return n * sizeof(Scalar);
     }
 
@@ -355,9 +356,10 @@ class basic_mlp {
     }
 
     /// Backward pass after `forward`: `grad_output` is dLoss/d(outputs) (outputs x B, same B);
-    /// overwrites the parameter gradients.
+    /// overwrites the parameter gradients, and with `input_gradient` also input_gradient() (for
+    /// a layer in front of the network, such as a conv_front).
     template<typename Derived>
-    void backward(const Eigen::MatrixBase<Derived> &grad_output) {
+    void backward(const Eigen::MatrixBase<Derived> &grad_output, bool input_gradient = false) {
         const std::size_t last = layers() - 1;
         PATHFINDER_ASSERT(grad_output.rows() == z_[last].rows() &&
                               grad_output.cols() == z_[last].cols(),
@@ -367,10 +369,24 @@ class basic_mlp {
         for (std::size_t l = last + 1; l-- > 0;) {
             weight_grads_[l].noalias() = delta_[l] * a_[l].transpose();
             bias_grads_[l].noalias() = delta_[l].rowwise().sum();
-            if (l == 0) { break; }
+            if (l == 0) {
+                if (input_gradient) { input_grad_.noalias() = weights_[0].transpose() * delta_[0]; }
+                break;
+            }
             delta_[l - 1].resize(weights_[l].cols(), delta_[l].cols());
             delta_[l - 1].noalias() = weights_[l].transpose() * delta_[l];
             delta_[l - 1].array() *= (z_[l - 1].array() > Scalar{0}).template cast<Scalar>();
+        }
+    }
+
+    /// dLoss/d(inputs) (inputs x B) from the last backward pass asked for it.
+    [[nodiscard]] const matrix &input_gradient() const noexcept { return input_grad_; }
+
+    /// Multiplies every parameter gradient by `scale` (a clip over several networks).
+    void scale_gradients(Scalar scale) noexcept {
+        for (std::size_t l = 0; l < layers(); ++l) {
+            weight_grads_[l] *= scale;
+            bias_grads_[l] *= scale;
         }
     }
 
@@ -389,11 +405,7 @@ class basic_mlp {
     Scalar clip_gradients(Scalar max_norm) noexcept {
         const Scalar norm = gradient_norm();
         if (max_norm > Scalar{0} && norm > max_norm) {
-            const Scalar scale = max_norm / (norm + static_cast<Scalar>(1e-6));
-            for (std::size_t l = 0; l < layers(); ++l) {
-                weight_grads_[l] *= scale;
-                bias_grads_[l] *= scale;
-            }
+            scale_gradients(max_norm / (norm + static_cast<Scalar>(1e-6)));
         }
         return norm;
     }
@@ -801,6 +813,7 @@ class basic_mlp {
     std::vector<matrix> z_{};     // pre-activations per layer
     std::vector<matrix> a_{};     // inputs of each layer (a_[0] = x)
     std::vector<matrix> delta_{}; // dLoss/dz per layer
+    matrix input_grad_{};         // dLoss/d(inputs), when backward was asked for it
 };
 
 /// The Huber function h(e) = e^2 / 2 for |e| <= delta, delta (|e| - delta / 2) otherwise.

@@ -5,7 +5,7 @@ if(NOT TARGET Eigen3::Eigen)
   return()
 endif()
 pathfinder_add_test(test_dqn
-  SOURCES observation.cpp mlp.cpp dqn.cpp allocations.cpp
+  SOURCES observation.cpp mlp.cpp dqn.cpp conv_front.cpp allocations.cpp
   LABELS rl dqn RUNS_LONG)
 # The counting operator new stays in its own translation unit (see the file), unity build or not.
 set_source_files_properties(allocations.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
@@ -33,6 +33,21 @@ if(TARGET pathfinder_dqn)
     --density 0.1,0.2 --test-maps 5 --map-seed 9 --loop-penalty 0.5 --json)
   set_tests_properties("pathfinder_dqn: eval visits json" PROPERTIES LABELS "rl;dqn;program" FIXTURES_REQUIRED dqn_visit_weights
     PASS_REGULAR_EXPRESSION "^\\{\"success_rate\":[0-9.e-]+,\"mean_excess\":([0-9.e-]+|null),\"episodes\":20,\"astar_success_rate\":1\\.0,")
+  # A convolutional front over the visits encoder's planes: eval reads the front from the header.
+  add_test(NAME "pathfinder_dqn: train conv" COMMAND ${dqn} train --size 8 --density 0.1,0.2 --train-maps 5
+    --map-seed 1 --seed 1 --steps 2000 --eval-period 1000 --window 3 --hidden 16 --minutes 5
+    --observation visits --conv-filters 2 --out ${out}c)
+  set_tests_properties("pathfinder_dqn: train conv" PROPERTIES LABELS "rl;dqn;program" FIXTURES_SETUP dqn_conv_weights
+    PASS_REGULAR_EXPRESSION "trained 2000 environment steps, 1001 updates")
+  add_test(NAME "pathfinder_dqn: eval conv json" COMMAND ${dqn} eval --weights ${out}c/weights.txt --size 8
+    --density 0.1,0.2 --test-maps 5 --map-seed 9 --json)
+  set_tests_properties("pathfinder_dqn: eval conv json" PROPERTIES LABELS "rl;dqn;program" FIXTURES_REQUIRED dqn_conv_weights
+    PASS_REGULAR_EXPRESSION "^\\{\"success_rate\":[0-9.e-]+,\"mean_excess\":([0-9.e-]+|null),\"episodes\":20,\"astar_success_rate\":1\\.0,.*\"encoder\":\"visits 3\"")
+  add_test(NAME "pathfinder_dqn: a conv front wider than the window is refused"
+    COMMAND ${CMAKE_COMMAND} -DPROGRAM=${dqn}
+      "-DARGS=train^--size^8^--train-maps^5^--window^3^--observation^visits^--conv-filters^2^--conv-kernel^5^--out^${out}cw"
+      -DEXPECT_CODE=2 "-DEXPECT_STDERR=--conv-filters 2 --conv-kernel 5: expected filters in \\[1, 256\\] and an odd kernel in \\[1, 9\\] no wider than --window 3"
+      -P ${run_expect})
   # The lookahead encoder (the default), named in the weights file.
   add_test(NAME "pathfinder_dqn: train lookahead" COMMAND ${dqn} train --size 8 --density 0.1,0.2 --train-maps 5
     --map-seed 1 --seed 1 --steps 2000 --eval-period 1000 --window 3 --hidden 16 --minutes 5

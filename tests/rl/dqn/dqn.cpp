@@ -381,8 +381,8 @@ TEST_CASE("dqn: the encoder's name and window round-trip through the weights fil
             in.close();
             const auto loaded = pf::try_load_q_network(path);
             REQUIRE(loaded.has_value());
-            CHECK(loaded.value().first == encoder);
-            CHECK(loaded.value().second.same_parameters(network.online()));
+            CHECK(loaded.value().tag.encoder == encoder);
+            CHECK(loaded.value().head.same_parameters(network.online()));
             CHECK(pf::try_load_q_network(path, encoder).has_value());
         }
     }
@@ -700,24 +700,31 @@ TEST_CASE("dqn: estimate_dqn_cost bounds what the parts hold, before they are bu
     config.batch_size = 32;
     config.replay_capacity = 500;
     config.learning_starts = 40;
-    const pf::dqn_cost cost = pf::estimate_dqn_cost(encoder, net_config.hidden, config);
-    pf::q_network network{encoder, net_config};
-    pf::double_dqn learner{network, config};
-    // Training steps grow the pass buffers to the batch size: still within the estimate.
-    std::vector<float> o(encoder.width(), 0.5f), next(encoder.width(), 0.25f);
-    for (std::uint32_t i = 0; i < 100; ++i) {
-        (void)learner.observe(o.data(), i % 4, -0.1f, next.data(), i % 7 == 0);
+    // Without a front, and with a convolutional front of 3 filters of 3 x 3.
+    for (const std::int32_t filters : {0, 3}) {
+        net_config.conv_filters = filters;
+        net_config.conv_kernel = 3;
+        const pf::dqn_cost cost =
+            pf::estimate_dqn_cost(encoder, net_config.hidden, config, 3, filters);
+        pf::q_network network{encoder, net_config};
+        pf::double_dqn learner{network, config};
+        // Training steps grow the pass buffers to the batch size: still within the estimate.
+        std::vector<float> o(encoder.width(), 0.5f), next(encoder.width(), 0.25f);
+        for (std::uint32_t i = 0; i < 100; ++i) {
+            (void)learner.observe(o.data(), i % 4, -0.1f, next.data(), i % 7 == 0);
+        }
+        REQUIRE(learner.updates() > 0);
+        const double replay = static_cast<double>(learner.replay().bytes());
+        const double held =
+            static_cast<double>(network.parameter_bytes() + network.optimiser_bytes() +
+                                network.workspace_bytes() + learner.workspace_bytes()) +
+            replay;
+        INFO("conv filters " << filters);
+        CHECK(replay <= cost.replay);
+        CHECK(replay >= 0.9 * cost.replay);
+        CHECK(held <= cost.total());
+        CHECK(held >= 0.5 * cost.total());
     }
-    REQUIRE(learner.updates() > 0);
-    const double replay = static_cast<double>(learner.replay().bytes());
-    const double held =
-        static_cast<double>(network.parameter_bytes() + network.optimiser().bytes() +
-                            network.workspace_bytes() + learner.workspace_bytes()) +
-        replay;
-    CHECK(replay <= cost.replay);
-    CHECK(replay >= 0.9 * cost.replay);
-    CHECK(held <= cost.total());
-    CHECK(held >= 0.5 * cost.total());
     // The replay cost of the issue's reproducer, computed without overflow or allocation.
     pf::double_dqn_config huge;
     huge.replay_capacity = 30000000;

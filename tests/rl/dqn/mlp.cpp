@@ -13,21 +13,11 @@
 #include "pathfinder/core/random.hpp"
 #include "pathfinder/rl/mlp.hpp"
 
+#include "random_batch.hpp"
+
 namespace {
 
 using dmlp = pathfinder::basic_mlp<double>;
-
-/// A fixed batch: inputs x B uniform in [-1, 1] from rng(seed).
-dmlp::matrix random_batch(Eigen::Index rows, Eigen::Index cols, std::uint64_t seed) {
-    pathfinder::rng random{seed};
-    dmlp::matrix m(rows, cols);
-    for (Eigen::Index c = 0; c < cols; ++c) {
-        for (Eigen::Index r = 0; r < rows; ++r) {
-            m(r, c) = 2.0 * random.uniform01() - 1.0;
-        }
-    }
-    return m;
-}
 
 double loss_of(dmlp &net, const dmlp::matrix &x, const dmlp::matrix &target, double delta) {
     dmlp::matrix grad;
@@ -61,8 +51,8 @@ TEST_CASE("mlp: backward pass matches central finite differences for every layer
     // Fixed seeds 11, 12, 13. Three weight layers (two ReLU hidden layers, a linear output);
     // targets spread so that some errors fall on each side of the Huber threshold.
     dmlp net{{5, 7, 6, 3}, 11};
-    const dmlp::matrix x = random_batch(5, 4, 12);
-    const dmlp::matrix target = 3.0 * random_batch(3, 4, 13);
+    const dmlp::matrix x = pathfinder::test::random_batch(5, 4, 12);
+    const dmlp::matrix target = 3.0 * pathfinder::test::random_batch(3, 4, 13);
     const double delta = 1.0;
     dmlp::matrix grad_out;
     const dmlp::matrix out = net.forward(x);

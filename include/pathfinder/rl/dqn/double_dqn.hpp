@@ -165,22 +165,32 @@ struct dqn_cost {
     }
 };
 
-/// The cost of a q_network of `hidden` sizes over `encoder` with a double_dqn of `config`.
+/// The cost of a q_network of `hidden` sizes over `encoder` with a double_dqn of `config`; with
+/// conv_filters > 0, of one with a convolutional front of that many filters of side
+/// conv_kernel (q_network_config::conv_filters).
 [[nodiscard]] inline dqn_cost estimate_dqn_cost(const observation_encoder &encoder,
                                                 const std::vector<std::size_t> &hidden,
-                                                const double_dqn_config &config) noexcept {
-    std::vector<std::size_t> sizes{encoder.width()};
+                                                const double_dqn_config &config,
+                                                std::int32_t conv_kernel = 0,
+                                                std::int32_t conv_filters = 0) {
+    const bool front = conv_filters > 0;
+    std::vector<std::size_t> sizes{front ? conv_front::outputs_for(encoder, conv_filters)
+                                         : encoder.width()};
     sizes.insert(sizes.end(), hidden.begin(), hidden.end());
     sizes.push_back(q_network::actions);
     const double f = sizeof(float);
-    const double net = mlp::bytes_for(sizes); // parameters and gradients
+    const double kernel = front ? mlp::bytes_for({conv_front::patch_size(encoder, conv_kernel),
+                                                  static_cast<std::size_t>(conv_filters)})
+                                : 0.0;
+    const double net = mlp::bytes_for(sizes) + kernel; // parameters and gradients
     const double width = static_cast<double>(encoder.width());
     dqn_cost cost;
     cost.networks = 2.0 * net;
     cost.optimiser = net;
     cost.replay = replay_buffer::bytes_for(static_cast<double>(config.replay_capacity), width);
     // The passes keep z, a and delta of every layer for a batch, in the online and the target
-    // network, plus the minibatch's observations, targets and indices.
+    // network, plus the minibatch's observations, targets and indices; a front adds its
+    // buffers in both networks and the head's input gradient.
     double units = 0.0;
     for (const std::size_t n : sizes) {
         units += static_cast<double>(n);
@@ -188,6 +198,11 @@ struct dqn_cost {
     const double batch = static_cast<double>(config.batch_size);
     cost.workspace = (2.0 * 3.0 * units + 2.0 * width + 4.0 * q_network::actions) * batch * f +
                      batch * 3.0 * sizeof(std::size_t);
+    if (front) {
+        cost.workspace +=
+            2.0 * conv_front::workspace_bytes_for(encoder, conv_kernel, conv_filters, batch) +
+            static_cast<double>(sizes[0]) * batch * f;
+    }
     return cost;
 }
 
