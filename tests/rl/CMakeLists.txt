@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: MIT
 pathfinder_add_test(test_rl
   SOURCES all_headers.cpp crash_course.cpp environment.cpp q_table.cpp learners.cpp trainer.cpp value_iteration.cpp
-    rewards.cpp greedy_stop.cpp robustness.cpp adaptation.cpp optimum.cpp
+    rewards.cpp greedy_stop.cpp robustness.cpp adaptation.cpp optimum.cpp observation.cpp
   LABELS rl)
 
 # Smoke tests of the pathfinder_qlearn program (examples/ is added before tests/, so the target

@@ -52,41 +52,112 @@ struct multi_map_config {
 
 namespace detail {
 
-/// Draws a start and a goal on `map`: the start uniform over the passable cells, the goal
-/// uniform over the cells at BFS distance >= min_distance from it. Up to 64 starts are tried;
-/// then the farthest reachable pair seen is used. Returns false when the map has fewer than
-/// two connected passable cells.
-template<typename Cell>
-bool draw_pair(const basic_grid<Cell> &map, std::int32_t min_distance, rng &generator,
-               episode_task &task) {
-    std::vector<cell_id> free;
-    for (cell_id i = 0; i < map.size(); ++i) {
-        if (map.passable(i)) { free.push_back(i); }
+/// draw_pair's working storage: a BFS field and its queue over a map's padded layout (see
+/// basic_grid::padded_index), sized once for the largest map so a draw allocates nothing.
+struct pair_draw_scratch {
+    std::vector<std::int32_t> steps;     ///< BFS steps by padded index, -1 where unreached.
+    std::vector<std::uint32_t> frontier; ///< The BFS queue, padded indices.
+
+    /// Room for maps of up to `padded_cells` padded cells.
+    void reserve(std::size_t padded_cells) {
+        steps.resize(std::max(steps.size(), padded_cells));
+        frontier.resize(std::max(frontier.size(), padded_cells));
     }
-    if (free.size() < 2) { return false; }
-    std::vector<cell_id> candidates;
-    episode_task best{task.map, {}, {}, 0};
-    for (int attempt = 0; attempt < 64; ++attempt) {
-        const point start =
-            map.position(free[generator.uniform_below(static_cast<std::uint32_t>(free.size()))]);
-        const std::vector<std::int32_t> steps = bfs_distances(map, start);
-        candidates.clear();
-        for (cell_id i = 0; i < map.size(); ++i) {
-            if (steps[i] >= min_distance && steps[i] > 0) { candidates.push_back(i); }
-            if (steps[i] > best.optimal_steps) {
-                best = episode_task{task.map, start, map.position(i), steps[i]};
+};
+
+/// The `n`-th passable cell of `map` in cell-id order. Precondition: n < the passable count.
+template<typename Cell>
+[[nodiscard]] point nth_passable(const basic_grid<Cell> &map, std::uint32_t n) noexcept {
+    for (std::int32_t y = 0; y < map.height(); ++y) {
+        const Cell *row = map.padded_data() + map.padded_index(0, y);
+        for (std::int32_t x = 0; x < map.width(); ++x) {
+            if (row[x] != basic_grid<Cell>::blocked && n-- == 0) { return {x, y}; }
+        }
+    }
+    PATHFINDER_ASSERT(false, "nth_passable: n is not below the passable count");
+    return {};
+}
+
+/// 4-connected BFS steps from the passable `source` into scratch.steps by padded index (the
+/// distances bfs_distances gives): the padded layout's blocked border stands in for bounds
+/// checks. Precondition: scratch reserved for map.padded_size().
+template<typename Cell>
+void padded_bfs_steps(const basic_grid<Cell> &map, point source,
+                      pair_draw_scratch &scratch) noexcept {
+    std::int32_t *steps = scratch.steps.data();
+    std::uint32_t *frontier = scratch.frontier.data();
+    std::fill(steps, steps + map.padded_size(), std::int32_t{-1});
+    const Cell *cells = map.padded_data();
+    const auto stride = static_cast<std::uint32_t>(map.padded_width());
+    const auto origin = static_cast<std::uint32_t>(map.padded_index(source.x, source.y));
+    steps[origin] = 0;
+    frontier[0] = origin;
+    std::size_t tail = 1;
+    for (std::size_t head = 0; head < tail; ++head) {
+        const std::uint32_t current = frontier[head];
+        const std::int32_t next_steps = steps[current] + 1;
+        const std::uint32_t neighbours[4] = {current - stride, current + 1, current + stride,
+                                             current - 1};
+        for (const std::uint32_t next : neighbours) {
+            if (cells[next] != basic_grid<Cell>::blocked && steps[next] < 0) {
+                steps[next] = next_steps;
+                frontier[tail++] = next;
             }
         }
-        if (!candidates.empty()) {
-            const cell_id goal =
-                candidates[generator.uniform_below(static_cast<std::uint32_t>(candidates.size()))];
-            task = episode_task{task.map, start, map.position(goal), steps[goal]};
-            return true;
+    }
+}
+
+/// Draws a start and a goal on `map`: the start uniform over the passable cells, the goal
+/// uniform over the cells at BFS distance >= min_distance from it (each in cell-id order). Up
+/// to 64 starts are tried; then the farthest reachable pair seen is used. Returns false when
+/// the map has fewer than two connected passable cells. `passable` is map.passable_count();
+/// `scratch` must be reserved for map.padded_size(); nothing is allocated.
+template<typename Cell>
+bool draw_pair(const basic_grid<Cell> &map, std::int32_t min_distance, rng &generator,
+               episode_task &task, std::size_t passable, pair_draw_scratch &scratch) noexcept {
+    if (passable < 2) { return false; }
+    episode_task best{task.map, {}, {}, 0};
+    const std::int32_t *steps = scratch.steps.data();
+    // Cell (x, y)'s steps, or -1: rows of the padded field, read in cell-id order.
+    const auto row_of = [&](std::int32_t y) noexcept { return steps + map.padded_index(0, y); };
+    for (int attempt = 0; attempt < 64; ++attempt) {
+        const point start =
+            nth_passable(map, generator.uniform_below(static_cast<std::uint32_t>(passable)));
+        padded_bfs_steps(map, start, scratch);
+        std::uint32_t candidates = 0;
+        for (std::int32_t y = 0; y < map.height(); ++y) {
+            const std::int32_t *row = row_of(y);
+            for (std::int32_t x = 0; x < map.width(); ++x) {
+                candidates += row[x] >= min_distance && row[x] > 0 ? 1u : 0u;
+                if (row[x] > best.optimal_steps) {
+                    best = episode_task{task.map, start, point{x, y}, row[x]};
+                }
+            }
+        }
+        if (candidates == 0) { continue; }
+        std::uint32_t pick = generator.uniform_below(candidates);
+        for (std::int32_t y = 0; y < map.height(); ++y) {
+            const std::int32_t *row = row_of(y);
+            for (std::int32_t x = 0; x < map.width(); ++x) {
+                if (row[x] >= min_distance && row[x] > 0 && pick-- == 0) {
+                    task = episode_task{task.map, start, point{x, y}, row[x]};
+                    return true;
+                }
+            }
         }
     }
     if (best.optimal_steps == 0) { return false; }
     task = best;
     return true;
+}
+
+/// draw_pair with storage of its own (for one-off draws).
+template<typename Cell>
+bool draw_pair(const basic_grid<Cell> &map, std::int32_t min_distance, rng &generator,
+               episode_task &task) {
+    pair_draw_scratch scratch;
+    scratch.reserve(map.padded_size());
+    return draw_pair(map, min_distance, generator, task, map.passable_count(), scratch);
 }
 
 } // namespace detail
@@ -101,11 +172,18 @@ template<typename Cell>
                                                    std::uint64_t seed) {
     rng generator{seed};
     std::vector<episode_task> tasks;
+    std::vector<std::size_t> passable;
+    detail::pair_draw_scratch scratch;
+    for (const basic_grid<Cell> &map : maps) {
+        passable.push_back(map.passable_count());
+        scratch.reserve(map.padded_size());
+    }
     std::size_t failures = 0;
     while (tasks.size() < count && failures < 64 * count + 64) {
         episode_task task;
         task.map = generator.uniform_below(static_cast<std::uint32_t>(maps.size()));
-        if (detail::draw_pair(maps[task.map], min_distance, generator, task)) {
+        if (detail::draw_pair(maps[task.map], min_distance, generator, task, passable[task.map],
+                              scratch)) {
             tasks.push_back(task);
         } else {
             ++failures;
@@ -122,8 +200,10 @@ template<typename Cell>
 /// reaching max_steps otherwise truncates (step_result::terminated vs truncated, as in
 /// basic_environment). Observations are build_observation's layout (config.layout). The
 /// environment keeps the episode's trail, a visit count per cell (the start counts once, every
-/// step adds one to the cell it ends on, saturating at 255), in storage sized once at
-/// construction for the largest map, so steps and observations allocate nothing.
+/// step adds one to the cell it ends on, saturating at 255), and the working storage of the
+/// resets' draws (a BFS field and queue, 8 bytes a cell) and the current map's wall_image (4
+/// bytes a cell of the map padded by the window's radius), all sized once at construction for
+/// the largest map, so steps, observations and resets allocate nothing.
 template<typename Cell>
 class basic_multi_map_environment {
   public:
@@ -137,9 +217,16 @@ class basic_multi_map_environment {
         : maps_{std::move(maps)}, config_{config} {
         PATHFINDER_ASSERT(!maps_.empty(), "the map set is empty");
         std::size_t cells = 0;
+        std::int32_t width = 0;
+        std::int32_t height = 0;
         for (const grid_type &m : maps_) {
             cells = std::max(cells, static_cast<std::size_t>(m.size()));
+            width = std::max(width, m.width());
+            height = std::max(height, m.height());
+            passable_.push_back(m.passable_count());
+            scratch_.reserve(m.padded_size());
         }
+        walls_.reserve(width, height, (config_.window - 1) / 2);
         visits_.assign(cells, 0);
         PATHFINDER_ASSERT(config_.max_steps >= 1, "max_steps must be at least 1");
         PATHFINDER_ASSERT(config_.window >= 1 && config_.window % 2 == 1, "the window must be odd");
@@ -172,11 +259,12 @@ class basic_multi_map_environment {
     [[nodiscard]] const std::uint8_t *visit_counts() const noexcept { return visits_.data(); }
 
     /// Starts an episode on a map drawn from `generator` with a start and goal drawn as in
-    /// draw_tasks. Maps without a valid pair are redrawn.
-    void reset(rng &generator) {
+    /// draw_tasks. Maps without a valid pair are redrawn. Allocates nothing.
+    void reset(rng &generator) noexcept {
         for (;;) {
             task_.map = generator.uniform_below(static_cast<std::uint32_t>(maps_.size()));
-            if (detail::draw_pair(maps_[task_.map], config_.min_distance, generator, task_)) {
+            if (detail::draw_pair(maps_[task_.map], config_.min_distance, generator, task_,
+                                  passable_[task_.map], scratch_)) {
                 break;
             }
         }
@@ -191,8 +279,8 @@ class basic_multi_map_environment {
 
     /// Writes the current observation into `out` (observation_width() floats). Allocates nothing.
     void observe(float *out) const noexcept {
-        build_observation(map(), agent_, task_.goal, config_.window, config_.layout, visits_.data(),
-                          out);
+        build_observation(map(), walls_, agent_, task_.goal, config_.window, config_.layout,
+                          visits_.data(), out);
     }
 
     /// Takes `a` (0 up, 1 right, 2 down, 3 left). Allocates nothing.
@@ -240,6 +328,10 @@ class basic_multi_map_environment {
   private:
     /// Puts the agent on the task's start with a fresh trail (the start visited once).
     void begin_episode() noexcept {
+        if (walls_of_ != task_.map) { // within the room reserved at construction
+            walls_.assign(map(), (config_.window - 1) / 2);
+            walls_of_ = task_.map;
+        }
         agent_ = task_.start;
         steps_ = 0;
         std::fill(visits_.begin(), visits_.begin() + static_cast<std::ptrdiff_t>(map().size()),
@@ -258,6 +350,10 @@ class basic_multi_map_environment {
     point agent_{};
     std::uint32_t steps_{0};
     std::vector<std::uint8_t> visits_{};
+    std::vector<std::size_t> passable_{}; // passable cells of each map, for draw_pair
+    detail::pair_draw_scratch scratch_{}; // draw_pair's BFS, sized for the largest map
+    wall_image walls_{};                  // the current map's wall plane, for observe
+    std::size_t walls_of_{static_cast<std::size_t>(-1)}; // the map walls_ shows
 };
 
 /// The multi-map environment over one-byte grids.

@@ -7,6 +7,8 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
+#include <cstring>
+#include <vector>
 
 #include "../config/config.hpp"
 #include "../core/point.hpp"
@@ -63,6 +65,95 @@ inline constexpr std::uint32_t visit_saturation = 4;
            static_cast<float>(visit_saturation);
 }
 
+namespace detail {
+
+/// The columns of a window of radius r around `agent` that lie on the map: window column i
+/// (0-based, i in [0, 2 r]) is map column left + i, on the map for i in [first, last).
+struct window_columns {
+    std::int32_t left;  ///< Map column of window column 0 (may be negative).
+    std::int32_t first; ///< First window column on the map.
+    std::int32_t last;  ///< One past the last window column on the map.
+};
+
+/// window_columns of the window of radius r around `agent`. Precondition: agent on the map (so
+/// first <= r < last).
+template<typename Cell>
+[[nodiscard]] window_columns window_columns_on(const basic_grid<Cell> &map, point agent,
+                                               std::int32_t r) noexcept {
+    const std::int32_t left = agent.x - r;
+    return {left, std::max(0, -left), std::min(2 * r + 1, map.width() - left)};
+}
+
+} // namespace detail
+
+namespace detail {
+
+/// The wall plane of build_observation (the first k^2 floats of `out`), row by row over the
+/// window's columns that are on the map, [first, last); the rest of a row is off the map.
+template<typename Cell>
+void fill_wall_plane(const basic_grid<Cell> &map, point agent, std::int32_t window,
+                     float *out) noexcept {
+    const std::int32_t r = (window - 1) / 2;
+    const auto k = static_cast<std::size_t>(window);
+    constexpr float wall_of[2] = {0.0f, 1.0f}; // a load, not a branch the agent's moves upset
+    const window_columns columns = window_columns_on(map, agent, r);
+    for (std::int32_t j = 0; j < window; ++j) {
+        const std::int32_t y = agent.y - r + j;
+        float *row = out + static_cast<std::size_t>(j) * k;
+        if (y < 0 || y >= map.height()) {
+            std::fill(row, row + k, 1.0f);
+            continue;
+        }
+        std::fill(row, row + columns.first, 1.0f);
+        const Cell *cells = map.padded_data() + map.padded_index(columns.left + columns.first, y);
+        float *on_map = row + columns.first;
+        const auto count = static_cast<std::size_t>(columns.last - columns.first);
+        for (std::size_t i = 0; i < count; ++i) {
+            on_map[i] = wall_of[cells[i] == basic_grid<Cell>::blocked];
+        }
+        std::fill(row + columns.last, row + k, 1.0f);
+    }
+}
+
+/// Everything of build_observation after the wall plane: the hazard and goal planes (zero but
+/// for a few cells, so cleared whole and then marked) and the goal offset and direction.
+template<typename Cell>
+void fill_hazard_goal_and_tail(const basic_grid<Cell> &map, point agent, point goal,
+                               std::int32_t window, float *out) noexcept {
+    const std::int32_t r = (window - 1) / 2;
+    const auto k = static_cast<std::size_t>(window);
+    const std::size_t plane = k * k;
+    float *hazard = out + plane;
+    float *goal_plane = out + 2 * plane;
+    std::fill(hazard, hazard + 2 * plane, 0.0f);
+    const window_columns columns = window_columns_on(map, agent, r);
+    if (map.has_hazards()) {
+        for (std::int32_t j = 0; j < window; ++j) {
+            const std::int32_t y = agent.y - r + j;
+            if (y < 0 || y >= map.height()) { continue; }
+            float *row = hazard + static_cast<std::size_t>(j) * k;
+            for (std::int32_t i = columns.first; i < columns.last; ++i) {
+                row[i] = map.hazard(columns.left + i, y) ? 1.0f : 0.0f;
+            }
+        }
+    }
+    const std::int32_t goal_i = goal.x - columns.left;
+    const std::int32_t goal_j = goal.y - (agent.y - r);
+    if (goal_i >= 0 && goal_i < window && goal_j >= 0 && goal_j < window) {
+        goal_plane[static_cast<std::size_t>(goal_j) * k + static_cast<std::size_t>(goal_i)] = 1.0f;
+    }
+    const auto dx = static_cast<float>(goal.x - agent.x);
+    const auto dy = static_cast<float>(goal.y - agent.y);
+    float *tail = out + 3 * plane;
+    tail[0] = dx / static_cast<float>(map.width());
+    tail[1] = dy / static_cast<float>(map.height());
+    const float length = std::sqrt(dx * dx + dy * dy);
+    tail[2] = length > 0.0f ? dx / length : 0.0f;
+    tail[3] = length > 0.0f ? dy / length : 0.0f;
+}
+
+} // namespace detail
+
 /// Fills `out` (observation_size(window) floats, the caller's buffer; nothing is allocated)
 /// with the egocentric observation of an agent on `agent` heading for `goal` on `map`.
 ///
@@ -87,31 +178,90 @@ void build_observation(const basic_grid<Cell> &map, point agent, point goal, std
                        float *out) noexcept {
     PATHFINDER_ASSERT(window >= 1 && window % 2 == 1, "the observation window must be odd");
     PATHFINDER_ASSERT(map.contains(agent), "the agent must be on the map");
-    const std::int32_t r = (window - 1) / 2;
-    const std::size_t plane = static_cast<std::size_t>(window) * static_cast<std::size_t>(window);
-    float *wall = out;
-    float *hazard = out + plane;
-    float *goal_plane = out + 2 * plane;
-    const bool hazards = map.has_hazards();
-    std::size_t c = 0;
-    for (std::int32_t j = -r; j <= r; ++j) {
-        const std::int32_t y = agent.y + j;
-        for (std::int32_t i = -r; i <= r; ++i, ++c) {
-            const std::int32_t x = agent.x + i;
-            const bool on_map = map.contains(x, y);
-            wall[c] = on_map && map.passable(x, y) ? 0.0f : 1.0f;
-            hazard[c] = hazards && on_map && map.hazard(x, y) ? 1.0f : 0.0f;
-            goal_plane[c] = x == goal.x && y == goal.y ? 1.0f : 0.0f;
+    detail::fill_wall_plane(map, agent, window, out);
+    detail::fill_hazard_goal_and_tail(map, agent, goal, window, out);
+}
+
+/// A map's wall plane laid out for copying: the wall value (1 blocked, 0 passable) of every cell
+/// of the map and of an r-cell band of off-map cells around it (1), row-major, so the k floats
+/// of a k x k window's row (k = 2 r + 1) are one contiguous run. An environment that observes
+/// the same map many times builds one per map it switches to (see basic_multi_map_environment)
+/// and hands it to build_observation, whose wall rows then are copies instead of cell tests; the
+/// observation is the same, float for float.
+class wall_image {
+  public:
+    /// An empty image (assign before use).
+    wall_image() = default;
+
+    /// Room for maps of up to `width` x `height` cells and windows of radius `radius`, so that
+    /// later assigns within it allocate nothing.
+    void reserve(std::int32_t width, std::int32_t height, std::int32_t radius) {
+        values_.reserve(static_cast<std::size_t>(width + 2 * radius) *
+                        static_cast<std::size_t>(height + 2 * radius));
+    }
+
+    /// Rebuilds the image for `map` and windows of radius `radius` (>= 0). Allocates only beyond
+    /// what reserve or an earlier assign made room for.
+    template<typename Cell>
+    void assign(const basic_grid<Cell> &map, std::int32_t radius) {
+        PATHFINDER_ASSERT(radius >= 0, "the radius must not be negative");
+        radius_ = radius;
+        width_ = map.width();
+        height_ = map.height();
+        stride_ = static_cast<std::size_t>(width_ + 2 * radius);
+        values_.assign(stride_ * static_cast<std::size_t>(height_ + 2 * radius), 1.0f);
+        for (std::int32_t y = 0; y < height_; ++y) {
+            float *row = values_.data() + index(0, y);
+            const Cell *cells = map.padded_data() + map.padded_index(0, y);
+            for (std::int32_t x = 0; x < width_; ++x) {
+                row[x] = cells[x] == basic_grid<Cell>::blocked ? 1.0f : 0.0f;
+            }
         }
     }
-    const auto dx = static_cast<float>(goal.x - agent.x);
-    const auto dy = static_cast<float>(goal.y - agent.y);
-    float *tail = out + 3 * plane;
-    tail[0] = dx / static_cast<float>(map.width());
-    tail[1] = dy / static_cast<float>(map.height());
-    const float length = std::sqrt(dx * dx + dy * dy);
-    tail[2] = length > 0.0f ? dx / length : 0.0f;
-    tail[3] = length > 0.0f ? dy / length : 0.0f;
+
+    /// The radius the image was built for.
+    [[nodiscard]] std::int32_t radius() const noexcept { return radius_; }
+    /// True when the image is of a map of `map`'s size built for windows of radius `radius`.
+    template<typename Cell>
+    [[nodiscard]] bool fits(const basic_grid<Cell> &map, std::int32_t radius) const noexcept {
+        return radius == radius_ && map.width() == width_ && map.height() == height_ &&
+               !values_.empty();
+    }
+    /// The wall value of (x, y) and those after it on its row: valid for -radius <= x, y and
+    /// x < width + radius, y < height + radius.
+    [[nodiscard]] const float *at(std::int32_t x, std::int32_t y) const noexcept {
+        return values_.data() + index(x, y);
+    }
+
+  private:
+    [[nodiscard]] std::size_t index(std::int32_t x, std::int32_t y) const noexcept {
+        return static_cast<std::size_t>(y + radius_) * stride_ +
+               static_cast<std::size_t>(x + radius_);
+    }
+
+    std::vector<float> values_{};
+    std::size_t stride_{0};
+    std::int32_t radius_{0};
+    std::int32_t width_{0};
+    std::int32_t height_{0};
+};
+
+/// build_observation with the wall plane copied from `walls`, an image of `map` built for this
+/// window's radius (window - 1) / 2: the same floats, faster when observing one map often.
+/// Preconditions: as build_observation; walls.fits(map, (window - 1) / 2).
+template<typename Cell>
+void build_observation(const basic_grid<Cell> &map, const wall_image &walls, point agent,
+                       point goal, std::int32_t window, float *out) noexcept {
+    PATHFINDER_ASSERT(window >= 1 && window % 2 == 1, "the observation window must be odd");
+    PATHFINDER_ASSERT(map.contains(agent), "the agent must be on the map");
+    const std::int32_t r = (window - 1) / 2;
+    PATHFINDER_ASSERT(walls.fits(map, r), "the wall image is not of this map and window");
+    const auto k = static_cast<std::size_t>(window);
+    for (std::int32_t j = 0; j < window; ++j) {
+        std::memcpy(out + static_cast<std::size_t>(j) * k, walls.at(agent.x - r, agent.y - r + j),
+                    k * sizeof(float));
+    }
+    detail::fill_hazard_goal_and_tail(map, agent, goal, window, out);
 }
 
 /// Fills `out` (window^2 floats, the caller's buffer; nothing is allocated) with the visit plane
@@ -127,12 +277,18 @@ void build_visit_plane(const basic_grid<Cell> &map, point agent, std::int32_t wi
     PATHFINDER_ASSERT(window >= 1 && window % 2 == 1, "the observation window must be odd");
     PATHFINDER_ASSERT(map.contains(agent), "the agent must be on the map");
     const std::int32_t r = (window - 1) / 2;
-    std::size_t c = 0;
-    for (std::int32_t j = -r; j <= r; ++j) {
-        const std::int32_t y = agent.y + j;
-        for (std::int32_t i = -r; i <= r; ++i, ++c) {
-            const std::int32_t x = agent.x + i;
-            out[c] = map.contains(x, y) ? visit_value(visits[map.id(x, y)]) : 0.0f;
+    const auto k = static_cast<std::size_t>(window);
+    const detail::window_columns columns = detail::window_columns_on(map, agent, r);
+    std::fill(out, out + k * k, 0.0f);
+    for (std::int32_t j = 0; j < window; ++j) {
+        const std::int32_t y = agent.y - r + j;
+        if (y < 0 || y >= map.height()) { continue; }
+        float *row = out + static_cast<std::size_t>(j) * k;
+        const std::uint8_t *counts = visits + map.id(columns.left + columns.first, y);
+        float *on_map = row + columns.first;
+        const auto count = static_cast<std::size_t>(columns.last - columns.first);
+        for (std::size_t i = 0; i < count; ++i) {
+            on_map[i] = visit_value(counts[i]);
         }
     }
 }
@@ -242,16 +398,14 @@ void build_lookahead_values(const basic_grid<Cell> &map, point agent, point goal
     }
 }
 
-/// Fills `out` (observation_size(window, layout) floats; nothing is allocated) with the
-/// observation of `layout`: build_observation's 3 k^2 + 4 floats; for the visits and lookahead
-/// layouts build_visit_plane's k^2 floats after them, at [3 k^2 + 4, 4 k^2 + 4); for the
-/// lookahead layout build_lookahead_values's 4 floats at [4 k^2 + 4, 4 k^2 + 8). `visits` (one
-/// count per cell id) is read only by the layouts with a visit plane and may be null for the
-/// standard one.
+namespace detail {
+
+/// The channels of `layout` after the standard 3 k^2 + 4 floats of `out`: the visit plane and
+/// the lookahead values (see the layout overload of build_observation).
 template<typename Cell>
-void build_observation(const basic_grid<Cell> &map, point agent, point goal, std::int32_t window,
-                       observation_layout layout, const std::uint8_t *visits, float *out) noexcept {
-    build_observation(map, agent, goal, window, out);
+void fill_layout_channels(const basic_grid<Cell> &map, point agent, point goal, std::int32_t window,
+                          observation_layout layout, const std::uint8_t *visits,
+                          float *out) noexcept {
     float *visit_plane = out + observation_size(window);
     if (layout == observation_layout::lookahead) {
         // The visit plane's floats are the scratch, before the visit plane overwrites them.
@@ -262,6 +416,32 @@ void build_observation(const basic_grid<Cell> &map, point agent, point goal, std
         PATHFINDER_ASSERT(visits != nullptr, "the visits layout needs the visit counts");
         build_visit_plane(map, agent, window, visits, visit_plane);
     }
+}
+
+} // namespace detail
+
+/// Fills `out` (observation_size(window, layout) floats; nothing is allocated) with the
+/// observation of `layout`: build_observation's 3 k^2 + 4 floats; for the visits and lookahead
+/// layouts build_visit_plane's k^2 floats after them, at [3 k^2 + 4, 4 k^2 + 4); for the
+/// lookahead layout build_lookahead_values's 4 floats at [4 k^2 + 4, 4 k^2 + 8). `visits` (one
+/// count per cell id) is read only by the layouts with a visit plane and may be null for the
+/// standard one.
+template<typename Cell>
+void build_observation(const basic_grid<Cell> &map, point agent, point goal, std::int32_t window,
+                       observation_layout layout, const std::uint8_t *visits, float *out) noexcept {
+    build_observation(map, agent, goal, window, out);
+    detail::fill_layout_channels(map, agent, goal, window, layout, visits, out);
+}
+
+/// The observation of `layout` (as the overload without `walls`) with the wall plane copied
+/// from `walls`: the same floats. Preconditions: as that overload; walls.fits(map, (window - 1)
+/// / 2).
+template<typename Cell>
+void build_observation(const basic_grid<Cell> &map, const wall_image &walls, point agent,
+                       point goal, std::int32_t window, observation_layout layout,
+                       const std::uint8_t *visits, float *out) noexcept {
+    build_observation(map, walls, agent, goal, window, out);
+    detail::fill_layout_channels(map, agent, goal, window, layout, visits, out);
 }
 
 } // namespace pathfinder
