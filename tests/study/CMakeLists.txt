@@ -7,7 +7,7 @@ if(NOT TARGET pathfinder_study_app)
 endif()
 
 pathfinder_add_test(test_study
-  SOURCES all_headers.cpp study_file.cpp runs.cpp runner.cpp maps.cpp svg.cpp xml_check.cpp
+  SOURCES all_headers.cpp study_file.cpp runs.cpp runner.cpp maps.cpp svg.cpp xml_check.cpp report_tex.cpp
   LIBRARIES pathfinder_study_app
   LABELS study)
 target_compile_definitions(test_study PRIVATE PATHFINDER_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/figures")
@@ -132,6 +132,16 @@ if(TARGET pathfinder_study)
         "${CMAKE_CURRENT_BINARY_DIR}/rendered_self_test")
     set_tests_properties("study figures: the rendered check finds text off the canvas and a clipped marker"
       PROPERTIES LABELS "study" SKIP_RETURN_CODE 77)
+    # report.tex compiled with pdflatex, its figures converted with rsvg-convert: no undefined
+    # reference, no overfull box, every figure in the PDF; skipped, visibly, where pdflatex or
+    # rsvg-convert is not installed.
+    add_test(NAME "study report: report.tex of pathfinder_study --quick compiles with pdflatex"
+      COMMAND ${PATHFINDER_BASH} "${CMAKE_CURRENT_SOURCE_DIR}/report_pdf.sh"
+        "${CMAKE_CURRENT_BINARY_DIR}/study_e2e/files/out" "${CMAKE_CURRENT_BINARY_DIR}/report_pdf"
+        $<TARGET_FILE:test_study> "${PROJECT_SOURCE_DIR}")
+    set_tests_properties("study report: report.tex of pathfinder_study --quick compiles with pdflatex"
+      PROPERTIES FIXTURES_REQUIRED study_quick_figures LABELS "study;program" SKIP_RETURN_CODE 77
+      TIMEOUT 300)
   endif()
 endif()
 

@@ -195,6 +195,17 @@ if [ ${#svgs[@]} -eq 0 ]; then
   echo "FAILED: no SVG files in $dir"
   exit 1
 fi
+# Every kind of figure the study writes is among them, the paper's Fig. 2 and Fig. 3
+# counterparts first (a kind that disappears would otherwise pass unchecked).
+for kind in paper_fig2_learning_curves paper_fig3_steps curve_return_ curve_steps_ \
+  success_vs_episodes steps_box_ q_heatmap_ paths_ convergence_ sample_complexity_ \
+  robustness_success robustness_steps adaptation; do
+  found=("$dir/$kind"*.svg)
+  if [ ${#found[@]} -eq 0 ]; then
+    echo "FAILED: no figure $kind*.svg in $dir"
+    exit 1
+  fi
+done
 python3 "$checker" "$dir" "$work" "$margin" "$pad" prepare
 for svg in "${svgs[@]}"; do
   name=$(basename "$svg" .svg)

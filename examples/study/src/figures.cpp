@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "figures.hpp"
 
+#include "paper_figures.hpp"
+
 #include <stdexcept>
 
 namespace pathfinder::study {
@@ -236,11 +238,72 @@ std::string success_figure(const study_data &d, const study_summary &sum,
 
 } // namespace
 
+// The box plots of greedy steps on `maps` after `budget` episodes: a panel per reward model, a
+// box per map (and learner) over its successful runs (seeds and the other settings pooled),
+// "successes/runs" under its name (with `drop` removed from the name), A*'s optimum as a dashed
+// mark across it; appends the .dat rows (panel, group, steps, astar_steps). The caller titles it.
+svg::box_panels detail::steps_boxes(const study_data &d, const study_summary &sum,
+                                    const std::vector<std::size_t> &maps, std::uint64_t budget,
+                                    const std::string &drop,
+                                    std::vector<std::vector<double>> &rows) {
+    const study_settings &s = d.settings;
+    svg::box_panels fig;
+    for (std::size_t w = 0; w < s.reward_models.size(); ++w) {
+        svg::box_plot plot;
+        plot.title = fmt::format("({}) {} rewards", static_cast<char>('a' + w % 26),
+                                 s.reward_models[w].name);
+        plot.y_label = "greedy steps";
+        plot.reference_label = "A* optimum of the map";
+        for (const std::size_t m : maps) {
+            std::string name = d.maps[m].name;
+            if (const auto at = drop.empty() ? std::string::npos : name.find(drop);
+                at != std::string::npos) {
+                name.erase(at, drop.size());
+            }
+            for (std::size_t l = 0; l < s.algorithms.size(); ++l) {
+                svg::box_group box;
+                box.reference = static_cast<double>(d.astar[m].steps);
+                std::size_t runs = 0;
+                for (const config_group &c : sum.configs) {
+                    const run_spec &r = *c.first;
+                    if (r.map == m && r.learner == s.algorithms[l] && r.rewards == w &&
+                        r.episodes == budget) {
+                        box.values.insert(box.values.end(), c.g.steps.begin(), c.g.steps.end());
+                        runs += c.g.runs;
+                    }
+                }
+                // The box's success share stands under its name: a path length means little
+                // without how often there was a path.
+                box.label =
+                    (s.algorithms.size() > 1 ? std::string{to_string(s.algorithms[l])} + " " + name
+                                             : name) +
+                    fmt::format(" {}/{}", box.values.size(), runs);
+                for (const double v : box.values) {
+                    rows.push_back({static_cast<double>(w), static_cast<double>(plot.groups.size()),
+                                    v, box.reference});
+                }
+                plot.groups.push_back(std::move(box));
+            }
+        }
+        fig.panels.push_back(std::move(plot));
+    }
+    const auto boxes = maps.size() * s.algorithms.size();
+    fig.panel_width = std::max(720, 80 * static_cast<int>(boxes) + 90);
+    fig.panel_height = 340;
+    fig.caption = "Each box: the greedy steps of the runs that reached the goal, over seeds and "
+                  "the other settings of that reward model (alpha, gamma, epsilon0, q_init); "
+                  "under its map, the runs that reached the goal of all its runs. The axis is "
+                  "scaled to the whiskers; values beyond it are counted at the edge (their "
+                  "values are in the .dat file).";
+    return fig;
+}
+
 std::vector<figure_file> write_figures(const std::filesystem::path &out_dir, const study_data &d,
                                        const study_summary &sum) {
     const std::filesystem::path dir = out_dir / "figures";
     std::filesystem::create_directories(dir);
-    std::vector<figure_file> files;
+    // The paper's Fig. 2 and Fig. 3 counterparts first: the report's list starts with them.
+    std::vector<figure_file> files = write_paper_figures(out_dir, d, sum);
     const study_settings &s = d.settings;
 
     // Learning curves for the two largest budgets.
@@ -295,63 +358,16 @@ std::vector<figure_file> write_figures(const std::filesystem::path &out_dir, con
     const std::uint64_t largest =
         s.episodes.empty() ? 0 : *std::max_element(s.episodes.begin(), s.episodes.end());
     for (const std::string &size : sizes) {
-        svg::box_panels fig;
+        std::vector<std::size_t> maps;
+        for (std::size_t m = 0; m < d.maps.size(); ++m) {
+            if (size_of(d.maps[m]) == size) { maps.push_back(m); }
+        }
+        std::vector<std::vector<double>> rows;
+        // The title names the size: random_10x10_03 is labelled random_03.
+        svg::box_panels fig = detail::steps_boxes(d, sum, maps, largest, "_" + size, rows);
         fig.title = fmt::format("Greedy path length on the {} maps after {} episodes: the "
                                 "successful runs of each map against A*'s optimum",
                                 size, largest);
-        std::vector<std::vector<double>> rows;
-        std::size_t maps_here = 0;
-        for (const study_map &m : d.maps) {
-            maps_here += size_of(m) == size ? 1 : 0;
-        }
-        for (std::size_t w = 0; w < s.reward_models.size(); ++w) {
-            svg::box_plot plot;
-            plot.title = fmt::format("({}) {} rewards", static_cast<char>('a' + w % 26),
-                                     s.reward_models[w].name);
-            plot.y_label = "greedy steps";
-            plot.reference_label = "A* optimum of the map";
-            for (std::size_t m = 0; m < d.maps.size(); ++m) {
-                if (size_of(d.maps[m]) != size) { continue; }
-                // The title names the size: random_10x10_03 is labelled random_03.
-                std::string name = d.maps[m].name;
-                if (const auto at = name.find("_" + size); at != std::string::npos) {
-                    name.erase(at, size.size() + 1);
-                }
-                for (std::size_t l = 0; l < s.algorithms.size(); ++l) {
-                    svg::box_group box;
-                    box.reference = static_cast<double>(d.astar[m].steps);
-                    std::size_t runs = 0;
-                    for (const config_group &c : sum.configs) {
-                        const run_spec &r = *c.first;
-                        if (r.map == m && r.learner == s.algorithms[l] && r.rewards == w &&
-                            r.episodes == largest) {
-                            box.values.insert(box.values.end(), c.g.steps.begin(), c.g.steps.end());
-                            runs += c.g.runs;
-                        }
-                    }
-                    // The box's success share stands under its name: a path length means
-                    // little without how often there was a path.
-                    box.label = (s.algorithms.size() > 1
-                                     ? std::string{to_string(s.algorithms[l])} + " " + name
-                                     : name) +
-                                fmt::format(" {}/{}", box.values.size(), runs);
-                    for (const double v : box.values) {
-                        rows.push_back({static_cast<double>(w),
-                                        static_cast<double>(plot.groups.size()), v, box.reference});
-                    }
-                    plot.groups.push_back(std::move(box));
-                }
-            }
-            fig.panels.push_back(std::move(plot));
-        }
-        const auto boxes = maps_here * s.algorithms.size();
-        fig.panel_width = std::max(720, 80 * static_cast<int>(boxes) + 90);
-        fig.panel_height = 340;
-        fig.caption = "Each box: the greedy steps of the runs that reached the goal, over seeds "
-                      "and the other settings of that reward model (alpha, gamma, epsilon0, "
-                      "q_init); under its map, the runs that reached the goal of all its runs. "
-                      "The axis is scaled to the whiskers; values beyond it are counted at the "
-                      "edge (their values are in the .dat file).";
         const std::string stem = "steps_box_" + size;
         detail::write_figure(dir, stem, svg::render(fig),
                              {"panel", "group", "steps", "astar_steps"}, rows);

@@ -58,6 +58,15 @@ inline constexpr std::size_t config_axes = 6;
     return out;
 }
 
+/// The box plots of greedy steps on `maps` after `budget` episodes: a panel per reward model, a
+/// box per map (and learner) over its successful runs (seeds and the other settings pooled),
+/// "successes/runs" under its name (with `drop` removed from the name), A*'s optimum as a dashed
+/// mark across it; appends the .dat rows (panel, group, steps, astar_steps). The caller titles it.
+[[nodiscard]] svg::box_panels steps_boxes(const study_data &d, const study_summary &sum,
+                                          const std::vector<std::size_t> &maps,
+                                          std::uint64_t budget, const std::string &drop,
+                                          std::vector<std::vector<double>> &rows);
+
 /// The whole configuration of `r`: every axis (as in a figure's title).
 [[nodiscard]] inline std::string config_label(const study_settings &s, const run_spec &r) {
     return join_parts(config_parts(s, r), std::vector<bool>(config_axes, true));
