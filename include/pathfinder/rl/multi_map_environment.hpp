@@ -71,7 +71,10 @@ template<typename Cell>
     for (std::int32_t y = 0; y < map.height(); ++y) {
         const Cell *row = map.padded_data() + map.padded_index(0, y);
         for (std::int32_t x = 0; x < map.width(); ++x) {
-            if (row[x] != basic_grid<Cell>::blocked && n-- == 0) { return {x, y}; }
+            // Branch-free but for the one exit: walls are too irregular to predict.
+            const bool open = row[x] != basic_grid<Cell>::blocked;
+            if (open & (n == 0)) { return {x, y}; }
+            n -= static_cast<std::uint32_t>(open);
         }
     }
     PATHFINDER_ASSERT(false, "nth_passable: n is not below the passable count");
@@ -99,10 +102,12 @@ void padded_bfs_steps(const basic_grid<Cell> &map, point source,
         const std::uint32_t neighbours[4] = {current - stride, current + 1, current + stride,
                                              current - 1};
         for (const std::uint32_t next : neighbours) {
-            if (cells[next] != basic_grid<Cell>::blocked && steps[next] < 0) {
-                steps[next] = next_steps;
-                frontier[tail++] = next;
-            }
+            // Branch-free (a select and a conditional count): which neighbours are new is as
+            // irregular as the walls, and mispredicted branches were most of a draw's time.
+            const bool fresh = (cells[next] != basic_grid<Cell>::blocked) & (steps[next] < 0);
+            steps[next] = fresh ? next_steps : steps[next];
+            frontier[tail] = next;
+            tail += static_cast<std::size_t>(fresh);
         }
     }
 }
@@ -128,7 +133,7 @@ bool draw_pair(const basic_grid<Cell> &map, std::int32_t min_distance, rng &gene
         for (std::int32_t y = 0; y < map.height(); ++y) {
             const std::int32_t *row = row_of(y);
             for (std::int32_t x = 0; x < map.width(); ++x) {
-                candidates += row[x] >= min_distance && row[x] > 0 ? 1u : 0u;
+                candidates += static_cast<std::uint32_t>((row[x] >= min_distance) & (row[x] > 0));
                 if (row[x] > best.optimal_steps) {
                     best = episode_task{task.map, start, point{x, y}, row[x]};
                 }
@@ -139,10 +144,12 @@ bool draw_pair(const basic_grid<Cell> &map, std::int32_t min_distance, rng &gene
         for (std::int32_t y = 0; y < map.height(); ++y) {
             const std::int32_t *row = row_of(y);
             for (std::int32_t x = 0; x < map.width(); ++x) {
-                if (row[x] >= min_distance && row[x] > 0 && pick-- == 0) {
+                const bool candidate = (row[x] >= min_distance) & (row[x] > 0);
+                if (candidate & (pick == 0)) {
                     task = episode_task{task.map, start, point{x, y}, row[x]};
                     return true;
                 }
+                pick -= static_cast<std::uint32_t>(candidate);
             }
         }
     }
