@@ -264,6 +264,9 @@ inline void check_loop_penalty(double penalty) {
     }
 }
 
+/// The recipe of record's loop penalty (train's default, and eval --lookahead-only's).
+inline constexpr double recipe_loop_penalty = 0.05;
+
 struct train_options {
     map_options maps;
     std::size_t train_maps{200};
@@ -296,7 +299,7 @@ struct train_options {
     double tau{0.0};
     std::uint64_t epsilon_steps{80000}; // 0: steps / 3
     double epsilon_floor{0.05};
-    double loop_penalty{0.05};
+    double loop_penalty{recipe_loop_penalty};
     bool plain_dqn{false};
     std::int32_t conv_filters{0}; // 0: no convolutional front
     std::int32_t conv_kernel{3};

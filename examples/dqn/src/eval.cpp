@@ -259,8 +259,7 @@ int run_eval(eval_options &o) {
         set.penalty_from_record = true;
     }
     if (!o.loop_penalty_given && o.lookahead_only) {
-        o.loop_penalty =
-            train_options{}.loop_penalty; // the recipe's, as the networks it is set against
+        o.loop_penalty = recipe_loop_penalty; // the recipe's, as the networks it is set against
     }
     // The map settings default to the training's, so the unseen maps are drawn alike.
     if (record && record->maps) {
