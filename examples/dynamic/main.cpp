@@ -2,18 +2,36 @@
 // pathfinder_dynamic: runs an agent through a map with K moving obstacles over a set of seeded
 // episodes (#25) and prints success, collisions, steps over the hindsight optimum (space-time A*
 // knowing every future obstacle cell) and the decision time per step.
+#include <chrono>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <functional>
 #include <optional>
+#include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
+
+#if defined(_WIN32)
+#include <io.h>
+#define PATHFINDER_ISATTY _isatty
+#define PATHFINDER_FILENO _fileno
+#else
+#include <unistd.h>
+#define PATHFINDER_ISATTY isatty
+#define PATHFINDER_FILENO fileno
+#endif
 
 #include <fmt/core.h>
 #include <nlohmann/json.hpp>
 
 #include "cli.hpp"
+#include "pathfinder/core/atomic_file.hpp"
 #include "pathfinder/grid/map_file.hpp"
 #include "pathfinder/rl/dynamic_episodes.hpp"
+#include "question5.hpp"
 
 namespace {
 
@@ -29,7 +47,17 @@ constexpr const char *description =
     "global path and a tabular Q-learning local policy over an egocentric state, trained first "
     "on generated maps), replanning-astar (A* to the goal every step with the obstacles' cells "
     "blocked). Without --start/--goal the map's S and G are used, or, when it has none, every "
-    "episode draws its own pair at least --min-steps apart. Actions: four moves and waiting.";
+    "episode draws its own pair at least --min-steps apart. Actions: four moves and waiting. "
+    "`pathfinder_dynamic study` runs question 5 of the study (see its --help).";
+
+constexpr const char *study_description =
+    "Question 5 of the study, \"Dynamic obstacles and partial observation\": repeated A*, D* "
+    "Lite, A* replanning every step, the hybrid agent with the A* and with the tabular "
+    "Q-learning local policy, and the paper's per-map tabular Q-learning, on the same episodes "
+    "(generated 20 x 20 and 32 x 32 maps and three MovingAI maps; no, few and many random "
+    "walkers; sensor unlimited and radius 3). Writes report.md (with the verdict on the "
+    "paper's claim that learning becomes indispensable), dynamic.csv, success.svg, "
+    "collisions.svg and manifest.json into --out, atomically.";
 
 struct settings {
     std::string map_file;
@@ -258,9 +286,88 @@ int run(const settings &s) {
     return 0;
 }
 
+/// "[#####.....] 120/4752 episodes, 3 s left" on one terminal line.
+void draw_progress(std::size_t done, std::size_t total, double elapsed) {
+    constexpr std::size_t width = 30;
+    const double fraction =
+        total == 0 ? 1.0 : static_cast<double>(done) / static_cast<double>(total);
+    std::string bar(static_cast<std::size_t>(fraction * width), '#');
+    bar.resize(width, '.');
+    const double left =
+        done == 0 ? 0.0 : elapsed / static_cast<double>(done) * static_cast<double>(total - done);
+    fmt::print("\r[{}] {}/{} episodes, {} left   ", bar, done, total,
+               done == 0 ? std::string{"--"} : fmt::format("{:.0f} s", left));
+    std::fflush(stdout);
+}
+
+int study_main(int argc, char **argv) {
+    CLI::App app{study_description, "pathfinder_dynamic study"};
+    cli::configure(app);
+    question5::settings s;
+    std::string out{"results/question5"};
+    std::uint64_t threads = 1;
+    app.add_option("--out", out, "output directory")->capture_default_str();
+    cli::once(app.add_flag("--quick", s.quick,
+                           "a smoke run: one generated map a size, two "
+                           "episodes a cell (a few seconds)"));
+    app.add_option("--threads", threads, "worker threads (the files do not depend on it)")
+        ->check(cli::count_in(1, 256))
+        ->capture_default_str();
+    app.add_option("--seed", s.seed, "root seed")->capture_default_str();
+    cli::once(app.add_flag("--no-timing", s.no_timing,
+                           "blank the decision times, so the files repeat exactly"));
+    app.add_option("--movingai", s.movingai,
+                   "MovingAI directory (dao/arena.map, dao/den312d.map, gppc-maze/maze-100-1.map; "
+                   "default: $PATHFINDER_MOVINGAI_DIR, else skipped)");
+    return cli::run(app, argc, argv, [&]() {
+        if (s.movingai.empty()) {
+            if (const char *dir = std::getenv("PATHFINDER_MOVINGAI_DIR")) { s.movingai = dir; }
+        } else if (!std::filesystem::is_directory(s.movingai)) {
+            throw cli::usage_error{"--movingai: '" + cli::clip(s.movingai) +
+                                   "' is not a directory"};
+        }
+        s.threads = static_cast<std::size_t>(threads);
+        s.command = "pathfinder_dynamic study";
+        for (int i = 1; i < argc; ++i) {
+            s.command += std::string{" "} + argv[i];
+        }
+        std::error_code ec;
+        std::filesystem::create_directories(out, ec);
+        if (ec) {
+            throw std::runtime_error{"--out: cannot create '" + cli::clip(out) + "' (" +
+                                     ec.message() + ")"};
+        }
+        const auto started = std::chrono::steady_clock::now();
+        std::function<void(std::size_t, std::size_t)> progress;
+        const bool terminal = PATHFINDER_ISATTY(PATHFINDER_FILENO(stdout)) != 0;
+        if (terminal) {
+            progress = [started](std::size_t done, std::size_t total) {
+                draw_progress(
+                    done, total,
+                    std::chrono::duration<double>(std::chrono::steady_clock::now() - started)
+                        .count());
+            };
+        }
+        const std::vector<question5::output_file> files = question5::run(s, progress);
+        if (terminal) { fmt::print("\n"); }
+        for (const question5::output_file &f : files) {
+            const std::string error =
+                try_write_file_atomically(std::filesystem::path{out} / f.name, f.contents);
+            if (!error.empty()) { throw std::runtime_error{error}; }
+        }
+        fmt::print(
+            "question 5: wrote {} files into {} ({:.1f} s)\n", files.size(), out,
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
+        return 0;
+    });
+}
+
 } // namespace
 
 int main(int argc, char **argv) {
+    if (argc >= 2 && std::string_view{argv[1]} == "study") {
+        return study_main(argc - 1, argv + 1);
+    }
     CLI::App app{description, "pathfinder_dynamic"};
     cli::configure(app);
     settings s;
