@@ -172,7 +172,7 @@ if [ "$dir" = --self-test ]; then
   printf '%s\n%s\n<g clip-path="url(#c)"><circle cx="80" cy="40" r="4"/></g>\n</svg>\n' "$head" "$frame" \
     > "$work/figures/clipped.svg"
   set +e
-  out=$(bash "$0" "$work/figures" "$work/run")
+  out=$(RENDER_CHECK_ANY_FIGURES=1 bash "$0" "$work/figures" "$work/run")
   code=$?
   set -e
   echo "$out"
@@ -196,10 +196,12 @@ if [ ${#svgs[@]} -eq 0 ]; then
   exit 1
 fi
 # Every kind of figure the study writes is among them, the paper's Fig. 2 and Fig. 3
-# counterparts first (a kind that disappears would otherwise pass unchecked).
+# counterparts first (a kind that disappears would otherwise pass unchecked); the self-test's
+# hand-made figures are not a study's (RENDER_CHECK_ANY_FIGURES=1).
 for kind in paper_fig2_learning_curves paper_fig3_steps curve_return_ curve_steps_ \
   success_vs_episodes steps_box_ q_heatmap_ paths_ convergence_ sample_complexity_ \
   robustness_success robustness_steps adaptation; do
+  [ "${RENDER_CHECK_ANY_FIGURES:-0}" = 1 ] && break
   found=("$dir/$kind"*.svg)
   if [ ${#found[@]} -eq 0 ]; then
     echo "FAILED: no figure $kind*.svg in $dir"

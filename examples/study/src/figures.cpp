@@ -98,6 +98,9 @@ std::string curve_figure(const study_data &d, const study_summary &sum, std::siz
         svg::line_chart chart;
         chart.x_label = "episode";
         chart.x_end = static_cast<double>(trained);
+        // Bands in every panel: a panel whose curve stopped after a few blocks would otherwise
+        // get error bars beside a panel with bands.
+        chart.intervals = svg::interval_style::band;
         const std::string &model =
             d.settings.reward_models[configs[grouping.groups[p].front()]->first->rewards].name;
         chart.y_label = steps ? "steps" : "return (" + model + " rewards)";

@@ -204,7 +204,8 @@ key_layout(const std::vector<key_entry> &entries, double x0, double width) {
 }
 
 /// The vertical axis of boxes `boxes` with references from `groups`: their whiskers and the
-/// references with a 6 % margin, grown to nice ticks. Outliers and means do not set it.
+/// references with a 6 % margin, grown to nice ticks, and 2 % beyond the ticks at both ends.
+/// Outliers and means do not set it.
 [[nodiscard]] inline axis_scale box_axis(const std::vector<box_summary> &boxes,
                                          const std::vector<box_group> &groups, bool &any) {
     double lo = HUGE_VAL, hi = -HUGE_VAL;
@@ -221,7 +222,13 @@ key_layout(const std::vector<key_entry> &entries, double x0, double width) {
     any = lo <= hi;
     if (!any) { return nice_scale(0, 1); }
     const double pad = std::max((hi - lo) * 0.06, std::abs(hi) * 1e-3);
-    return nice_scale(lo - pad, hi + pad);
+    axis_scale scale = nice_scale(lo - pad, hi + pad);
+    // 2 % of room beyond the nice ends (the ticks stay), so that an outlier or a mean on a tick
+    // at the end is drawn inside the frame, not on it.
+    const double room = (scale.high - scale.low) * 0.02;
+    scale.low -= room;
+    scale.high += room;
+    return scale;
 }
 
 /// A triangle pointing up (`up`) or down with its tip at (x, y), `s` pixels tall.
@@ -331,7 +338,13 @@ inline boxes_drawn draw_boxes(std::string &out, const box_plot &plot, double x0,
                  "stroke-dasharray=\"5 3\"");
         }
         if (b.count == 0) {
-            text(out, x, area.top + area.height / 2, fit_text("no data", 12, slot - 2),
+            // Mid-height, unless the reference mark runs there: then clear of it.
+            double y = area.top + area.height / 2;
+            if (std::isfinite(plot.groups[i].reference) && !beyond(plot.groups[i].reference)) {
+                const double ry = area.map_y(plot.groups[i].reference);
+                if (std::abs(ry - y) < 18) { y = ry - 18 > area.top + 14 ? ry - 10 : ry + 22; }
+            }
+            text(out, x, y, fit_text("no data", 12, slot - 2),
                  "class=\"no-data\" fill=\"#666666\" text-anchor=\"middle\"");
             continue;
         }
