@@ -708,9 +708,8 @@ std::vector<output_file> run(const settings &s,
             hardest.diff.collisions.low, hardest.diff.collisions.high,
             hardest.diff.collisions.high < 0.0
                 ? "The learned local policy collides less (its interval lies below 0) but reaches "
-                  "no more goals: a trade-off the planners' answer could make too (a planner "
-                  "that waits more), not a capability only learning has. On this evidence "
-                  "learning is not indispensable."
+                  "no more goals: a trade-off, not a capability only learning has. On this "
+                  "evidence learning is not indispensable."
                 : "The planners' answer is as good on both counts: learning is not "
                   "indispensable here.");
     } else {
