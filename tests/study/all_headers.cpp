@@ -6,10 +6,12 @@
 #include "fwd.hpp"
 #include "report.hpp"
 #include "results_file.hpp"
+#include "run_kinds.hpp"
 #include "runner.hpp"
 #include "runs.hpp"
 #include "settings.hpp"
 #include "study.hpp"
+#include "study_data.hpp"
 #include "study_file.hpp"
 #include "tables.hpp"
 

@@ -66,9 +66,16 @@ TEST_CASE("runner: 1 and 3 threads give the same results, and successful paths a
           three.runs.size());
     CHECK(runs_csv(one) == runs_csv(three));
     CHECK(curves_by_run_csv(one) == curves_by_run_csv(three));
-    std::size_t successes = 0;
-    for (const auto &x : one.results) {
+    for (std::size_t f = 0; f < run_file_count; ++f) {
+        CHECK(run_file_text(one, static_cast<run_file>(f)) ==
+              run_file_text(three, static_cast<run_file>(f)));
+    }
+    std::size_t successes = 0, main_runs = 0;
+    for (const run_spec &r : one.runs) {
+        const run_result &x = one.results[r.index];
         REQUIRE(x.done);
+        if (r.kind != run_kind::main) { continue; }
+        ++main_runs;
         if (x.success) {
             ++successes;
             CHECK(x.deviation() >= 0);
@@ -79,12 +86,12 @@ TEST_CASE("runner: 1 and 3 threads give the same results, and successful paths a
         }
         CHECK(episodes == x.episodes_trained);
     }
-    CHECK(successes > one.runs.size() / 2);
+    CHECK(successes > main_runs / 2);
 }
 
 TEST_CASE("runner: a run is reproduced exactly by itself", "[study]") {
     const study_data d = small_study();
-    const run_spec &r = d.runs[d.runs.size() - 1];
+    const run_spec &r = d.runs[d.count(run_kind::main) - 1]; // the last main run
     const environment env{d.maps[1].cells, d.maps[1].start, d.maps[1].goal,
                           study_environment(d.settings, r.rewards)};
     const run_result a = execute_run(d.settings, r, env, d.maps[1].optimal_steps());
@@ -96,6 +103,108 @@ TEST_CASE("runner: a run is reproduced exactly by itself", "[study]") {
     // The last run is double-q, not the first algorithm: it keeps no snapshot.
     CHECK(r.learner == algorithm::double_q);
     CHECK(a.snapshot.empty());
+}
+
+TEST_CASE("runner: a sensitivity run is its main run trained on to the budget (fixed seeds)",
+          "[study][plan]") {
+    study_data d = small_study();
+    run_options o;
+    o.threads = 2;
+    REQUIRE(run_runs(d.settings, d.maps, d.runs, all_of(d), d.results, o) == d.runs.size());
+    // The same runs trained by a study whose settings turn the stopping rules off: an
+    // independent way to the counterfactual the sensitivity kind computes.
+    study_settings unstopped = d.settings;
+    unstopped.early_stop.window = 0;
+    unstopped.greedy_stop.patience = 0;
+    std::size_t pairs = 0, stopped = 0;
+    for (const run_spec &full : d.runs) {
+        if (full.kind != run_kind::sensitivity) { continue; }
+        const run_result &y = d.results[full.index];
+        const auto main = std::find_if(d.runs.begin(), d.runs.end(), [&](const run_spec &r) {
+            return r.kind == run_kind::main &&
+                   main_key(d.settings, r) == main_key(d.settings, full);
+        });
+        REQUIRE(main != d.runs.end());
+        const run_result &x = d.results[main->index];
+        ++pairs;
+        CHECK(y.episodes_trained == full.episodes);
+        CHECK_FALSE(y.stopped_early);
+        CHECK(y.curve.empty());
+        CHECK(y.checks.empty());
+        CHECK(y.snapshot.empty());
+        stopped += x.stopped_early ? 1 : 0;
+        // Up to the main run's stop both train the same episodes: a greedy success or optimum
+        // the main run saw, the sensitivity run saw at the same check.
+        if (!x.to_success.censored) { CHECK(y.to_success.episodes == x.to_success.episodes); }
+        if (!x.to_optimal.censored) { CHECK(y.to_optimal.episodes == x.to_optimal.episodes); }
+        run_spec as_main = full;
+        as_main.kind = run_kind::main;
+        const study_map &m = d.maps[full.map];
+        const environment env{m.cells, m.start, m.goal, study_environment(unstopped, full.rewards)};
+        const run_result z = execute_run(unstopped, as_main, env, m.optimal_steps());
+        CHECK(z.success == y.success);
+        CHECK(z.steps == y.steps);
+        CHECK(z.training_steps == y.training_steps);
+        CHECK(z.to_optimal.episodes == y.to_optimal.episodes);
+    }
+    // quick.toml: 2 maps x 2 learners x 2 reward presets x 2 gammas x 4 seeds at the largest
+    // budget.
+    CHECK(pairs == 2 * 2 * 2 * 2 * 4);
+    CHECK(stopped > 0); // the plateau rule stops some, so the pairs can differ
+    // The findings pair them per size and reward model, then over all sizes.
+    const study_summary sum = summarise_study(d);
+    REQUIRE_FALSE(sum.findings.stop_rule.empty());
+    std::size_t all_pairs = 0;
+    for (const stop_rule_row &r : sum.findings.stop_rule) {
+        CHECK(r.stopped_longer + r.stopped_failed <= r.stopped);
+        CHECK(r.found_on <= r.stopped_longer);
+        if (r.size == "all") { all_pairs += r.pairs; }
+    }
+    CHECK(all_pairs == pairs);
+}
+
+TEST_CASE("runner: the run files of every kind read back to the same texts; a bad protocol row "
+          "is refused with its file and line",
+          "[study][plan]") {
+    study_data d = small_study();
+    run_options o;
+    o.threads = 2;
+    REQUIRE(run_runs(d.settings, d.maps, d.runs, all_of(d), d.results, o) == d.runs.size());
+    const auto dir = std::filesystem::temp_directory_path() / "pathfinder_test_study_kinds";
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+    write_run_files(dir, d);
+    study_data back = small_study();
+    CHECK(read_run_files(dir, back).loaded == d.runs.size());
+    for (std::size_t f = 0; f < run_file_count; ++f) {
+        INFO(run_file_names[f]);
+        CHECK(run_file_text(back, static_cast<run_file>(f)) ==
+              run_file_text(d, static_cast<run_file>(f)));
+    }
+    CHECK(summarise_study(back).robustness.size() == summarise_study(d).robustness.size());
+    // More successes than executions in the first robustness row.
+    std::string text = read_file(dir / "robustness_by_run.csv");
+    const std::size_t row = text.find('\n') + 1;
+    std::size_t at = row;
+    for (int comma = 0; comma < 5; ++comma) {
+        at = text.find(',', at) + 1;
+    }
+    text.replace(at, text.find(',', at) - at, "101");
+    {
+        std::ofstream out{dir / "robustness_by_run.csv", std::ios::binary | std::ios::trunc};
+        out << text;
+    }
+    study_data bad = small_study();
+    try {
+        (void)read_run_files(dir, bad);
+        FAIL("a robustness row with 101 successes of 100 was accepted");
+    } catch (const parse_error &e) {
+        const std::string message = e.what();
+        INFO(message);
+        CHECK(message.find("robustness_by_run.csv:2") != std::string::npos);
+        CHECK(message.find("successes") != std::string::npos);
+    }
+    std::filesystem::remove_all(dir);
 }
 
 TEST_CASE("runner: the stop flag and max_runs stop taking runs", "[study]") {
@@ -241,8 +350,11 @@ TEST_CASE("robustness: the slip baselines as the study runs them", "[study]") {
               std::string{PATHFINDER_SOURCE_DIR} + "/data/maps/detour_10x10_00.txt"};
     s.episodes = {3000};
     s.seeds = 1;
-    const study_data d = prepare_study(s, false);
-    const std::vector<robustness_row> rows = run_robustness(d);
+    study_data d = prepare_study(s, false);
+    run_options o;
+    o.threads = 2;
+    REQUIRE(run_runs(d.settings, d.maps, d.runs, all_of(d), d.results, o) == d.runs.size());
+    const std::vector<robustness_row> rows = summarise_study(d).robustness;
     REQUIRE(rows.size() == 2 * 3 * 4);
     const auto find = [&](std::size_t map, double slip,
                           std::size_t policy) -> const robustness_row & {
@@ -286,8 +398,11 @@ TEST_CASE("adaptation: the protocol as the study runs it", "[study]") {
               std::string{PATHFINDER_SOURCE_DIR} + "/data/maps/study_15x15.txt"};
     s.episodes = {3000};
     s.seeds = 1;
-    const study_data d = prepare_study(s, false);
-    const std::vector<adaptation_row> rows = run_adaptation(d);
+    study_data d = prepare_study(s, false);
+    run_options o;
+    o.threads = 2;
+    REQUIRE(run_runs(d.settings, d.maps, d.runs, all_of(d), d.results, o) == d.runs.size());
+    const std::vector<adaptation_row> rows = summarise_study(d).adaptation;
     REQUIRE(rows.size() == 4);
     for (const adaptation_row &r : rows) {
         INFO(d.maps[r.map].name << " " << adaptation_changes[r.change]);
@@ -373,8 +488,8 @@ TEST_CASE("summary: configurations are grouped by identity, not by run order", "
         CHECK(c.g.runs == d.settings.seeds);
         runs += c.runs.size();
     }
-    CHECK(runs == d.runs.size());
-    CHECK(a.configs.size() == d.runs.size() / d.settings.seeds);
+    CHECK(runs == d.count(run_kind::main));
+    CHECK(a.configs.size() == d.count(run_kind::main) / d.settings.seeds);
 
     // The same runs in another order (a fixed-seed Fisher-Yates shuffle): the same summary.
     study_data shuffled = d;
@@ -426,6 +541,7 @@ TEST_CASE("summary: the best run of a map follows its rule", "[study]") {
         const auto rate = [&](const run_spec &c) {
             double n = 0, ok = 0;
             for (const run_spec &r : d.runs) {
+                if (r.kind != run_kind::main) { continue; } // the main runs' tables
                 if (same_config(r, c)) {
                     n += 1;
                     ok += d.results[r.index].success ? 1 : 0;
@@ -434,6 +550,7 @@ TEST_CASE("summary: the best run of a map follows its rule", "[study]") {
             return ok / n;
         };
         for (const run_spec &r : d.runs) {
+            if (r.kind != run_kind::main) { continue; } // the main runs' tables
             if (r.map == m && r.learner == best->learner) { CHECK(rate(r) <= rate(*best)); }
             if (same_config(r, *best) && d.results[r.index].success) {
                 CHECK(d.results[best->index].success);
@@ -447,6 +564,7 @@ TEST_CASE("runner: a run's snapshot is the library's greedy picture of it", "[st
     const study_data d = finished_study();
     std::size_t kept = 0;
     for (const run_spec &r : d.runs) {
+        if (r.kind != run_kind::main) { continue; } // the main runs' tables
         const run_result &x = d.results[r.index];
         if (r.learner != d.settings.algorithms.front()) {
             CHECK(x.snapshot.empty());
@@ -459,6 +577,18 @@ TEST_CASE("runner: a run's snapshot is the library's greedy picture of it", "[st
         REQUIRE(snap.arrows.size() == cells.size());
         REQUIRE(snap.path.size() == x.steps + 1); // the greedy rollout, start included
         CHECK(snap.path.front() == d.maps[r.map].start);
+        // The training visits: one counter per cell, none on a wall, summing to the episodes
+        // plus the steps trained (each episode's start, then each step's end cell).
+        REQUIRE(snap.visits.size() == cells.size());
+        std::uint64_t visits = 0;
+        for (std::size_t i = 0; i < cells.size(); ++i) {
+            visits += snap.visits[i];
+            if (!cells.passable(cells.position(static_cast<cell_id>(i)))) {
+                CHECK(snap.visits[i] == 0);
+            }
+        }
+        CHECK(visits == x.episodes_trained + x.training_steps);
+        CHECK(snap.visits[cells.id(d.maps[r.map].start)] >= x.episodes_trained);
         CHECK((snap.path.back() == d.maps[r.map].goal) == x.success);
         for (std::size_t i = 0; i < cells.size(); ++i) {
             const point p = cells.position(static_cast<cell_id>(i));
@@ -472,7 +602,7 @@ TEST_CASE("runner: a run's snapshot is the library's greedy picture of it", "[st
         const int expected = b.y < a.y ? 0 : b.x > a.x ? 1 : b.y > a.y ? 2 : b.x < a.x ? 3 : -1;
         if (expected >= 0) { CHECK(snap.arrows[cells.id(a)] == expected); }
     }
-    CHECK(kept == d.runs.size() / 2);
+    CHECK(kept == d.count(run_kind::main) / 2);
 }
 
 TEST_CASE("runner: snapshots written to the files and the journal read back to the same figures",
@@ -501,10 +631,7 @@ TEST_CASE("runner: snapshots written to the files and the journal read back to t
     {
         run_journal journal{out};
         for (const run_spec &r : d.runs) {
-            REQUIRE(journal
-                        .append(r.index, curve_rows(d, r), check_rows(d, r), snapshot_row(d, r),
-                                run_row(d, r))
-                        .empty());
+            REQUIRE(journal.append(r.index, run_rows(d, r)).empty());
         }
     }
     study_data from_journal = small_study();
@@ -515,8 +642,9 @@ TEST_CASE("runner: snapshots written to the files and the journal read back to t
     std::string text = read_file(dir / "snapshots_by_run.csv");
     const auto second_line = text.find('\n') + 1;
     const auto row_end =
-        text.find('\n', second_line); // the row: ...,max_q,greedy_action,greedy_path
-    const auto path_comma = text.rfind(',', row_end);
+        text.find('\n', second_line); // the row: ...,max_q,greedy_action,greedy_path,visits
+    const auto visits_comma = text.rfind(',', row_end);
+    const auto path_comma = text.rfind(',', visits_comma - 1);
     const auto action_comma = text.rfind(',', path_comma - 1);
     text[action_comma + 1] = 'x';
     write_file_atomically(dir / "snapshots_by_run.csv", text);
@@ -565,6 +693,7 @@ TEST_CASE("summary: success against the budget per reward model, map family and 
         // Brute force over the runs.
         std::size_t n = 0, k = 0;
         for (const run_spec &r : d.runs) {
+            if (r.kind != run_kind::main) { continue; } // the main runs' tables
             if (r.learner == p.learner && r.rewards == p.rewards && r.episodes == p.episodes &&
                 map_family_of(d.maps[r.map].name) == p.family &&
                 size_name(d.maps[r.map]) == p.size) {
@@ -587,7 +716,7 @@ TEST_CASE("summary: success against the budget per reward model, map family and 
         CHECK(p.success.low == Approx(k == 0 ? 0.0 : centre - half).margin(1e-12));
         CHECK(p.success.high == Approx(k == n ? 1.0 : centre + half).margin(1e-12));
     }
-    CHECK(covered == d.runs.size()); // every run in exactly one point
+    CHECK(covered == d.count(run_kind::main)); // every main run in exactly one point
 }
 
 TEST_CASE("summary: a configuration's most_episodes is the most any of its runs trained",
@@ -598,6 +727,7 @@ TEST_CASE("summary: a configuration's most_episodes is the most any of its runs 
     for (const config_group &c : sum.configs) {
         std::uint64_t most = 0;
         for (const run_spec &r : d.runs) {
+            if (r.kind != run_kind::main) { continue; } // the main runs' tables
             if (run_key(d.settings, r).substr(0, run_key(d.settings, r).rfind(',')) ==
                 run_key(d.settings, *c.first).substr(0, run_key(d.settings, *c.first).rfind(','))) {
                 most = std::max(most, d.results[r.index].episodes_trained);
@@ -787,17 +917,25 @@ TEST_CASE("journal: a journal file cut at every byte reads back only whole, cons
     const study_data d = finished_study();
     const auto out = std::filesystem::temp_directory_path() / "pathfinder_test_journal_cuts";
     std::filesystem::remove_all(out);
-    // Six runs, the first and second algorithm's (with and without a snapshot).
-    const std::vector<std::size_t> journaled{
-        0, 1, 2, d.runs.size() - 3, d.runs.size() - 2, d.runs.size() - 1};
+    // Runs of every kind: main runs of the first and second algorithm (with and without a
+    // snapshot), a sensitivity, two robustness (the learned policy's and a planner's) and an
+    // adaptation run.
+    std::vector<std::size_t> journaled{0, 1, 2};
+    const std::size_t main_runs = d.count(run_kind::main);
+    for (const std::size_t i : {main_runs - 2, main_runs - 1}) {
+        journaled.push_back(i);
+    }
+    for (const run_kind k : {run_kind::sensitivity, run_kind::robustness, run_kind::adaptation}) {
+        const auto first = std::find_if(d.runs.begin(), d.runs.end(),
+                                        [k](const run_spec &r) { return r.kind == k; });
+        REQUIRE(first != d.runs.end());
+        journaled.push_back(first->index);
+        if (k == run_kind::robustness) { journaled.push_back(first->index + 1); }
+    }
     {
         run_journal journal{out};
         for (const std::size_t i : journaled) {
-            const run_spec &r = d.runs[i];
-            REQUIRE(journal
-                        .append(i, curve_rows(d, r), check_rows(d, r), snapshot_row(d, r),
-                                run_row(d, r))
-                        .empty());
+            REQUIRE(journal.append(i, run_rows(d, d.runs[i])).empty());
         }
     }
     study_data empty = d;
@@ -811,7 +949,11 @@ TEST_CASE("journal: a journal file cut at every byte reads back only whole, cons
         CHECK(got.redone == 0);
     }
     const auto rows_of = [](const study_data &s, const run_spec &r) {
-        return curve_rows(s, r) + check_rows(s, r) + snapshot_row(s, r) + run_row(s, r);
+        std::string all;
+        for (const std::string &rows : run_rows(s, r)) {
+            all += rows;
+        }
+        return all;
     };
     const auto dir = out / journal_directory;
     // Where each run's pieces end in each file, from the commit records (an independent reading
@@ -819,22 +961,31 @@ TEST_CASE("journal: a journal file cut at every byte reads back only whole, cons
     // each commit record's line ends: a cut at `at` keeps exactly the runs whose piece in the cut
     // file ends by `at`.
     const std::string commits = read_file(dir / "commits.csv");
-    std::vector<std::array<std::uint64_t, 5>> ends; // commits.csv, runs, curves, checks, snapshots
+    // ends[run]: commits.csv, then each run file in run_file order (the record's offset + length).
+    std::vector<std::array<std::uint64_t, 1 + run_file_count>> ends;
     for (std::size_t begin = commits.find('\n') + 1; begin < commits.size();) {
         const std::size_t end = commits.find('\n', begin);
         std::vector<std::uint64_t> f;
         std::stringstream row{commits.substr(begin, end - begin)};
-        for (std::string cell; std::getline(row, cell, ',') && f.size() < 9;) {
+        for (std::string cell; std::getline(row, cell, ',') && f.size() < 1 + 2 * run_file_count;) {
             f.push_back(std::stoull(cell));
         }
-        REQUIRE(f.size() == 9);
-        ends.push_back({end + 1, f[7] + f[8], f[1] + f[2], f[3] + f[4], f[5] + f[6]});
+        REQUIRE(f.size() == 1 + 2 * run_file_count);
+        std::array<std::uint64_t, 1 + run_file_count> e{};
+        e[0] = end + 1;
+        for (std::size_t i = 0; i < run_file_count; ++i) {
+            e[1 + i] = f[1 + 2 * i] + f[2 + 2 * i];
+        }
+        ends.push_back(e);
         begin = end + 1;
     }
     REQUIRE(ends.size() == journaled.size());
     std::size_t cuts = 0, file_index = 0;
-    for (const char *name : {"commits.csv", "runs.csv", "curves_by_run.csv", "checks_by_run.csv",
-                             "snapshots_by_run.csv"}) {
+    std::vector<std::string> names{"commits.csv"};
+    for (const char *name : run_file_names) {
+        names.emplace_back(name);
+    }
+    for (const std::string &name : names) {
         const std::string text = read_file(dir / name);
         const std::size_t which = file_index++;
         for (std::size_t at = 0; at <= text.size(); ++at) {
@@ -847,6 +998,7 @@ TEST_CASE("journal: a journal file cut at every byte reads back only whole, cons
             ++cuts;
             // Every run read back is the run as it was written, row for row; the others are redone.
             for (const run_spec &r : d.runs) {
+                if (r.kind != run_kind::main) { continue; } // the main runs' tables
                 if (back.results[r.index].done) { REQUIRE(rows_of(back, r) == rows_of(d, r)); }
             }
             REQUIRE(got.loaded + got.redone <= journaled.size());
@@ -935,6 +1087,7 @@ TEST_CASE("report: Table II beside the paper's, per budget, on every map and the
     for (const budget_point &p : sum.table2) {
         std::size_t runs = 0, successes = 0;
         for (const run_spec &r : d.runs) {
+            if (r.kind != run_kind::main) { continue; } // the main runs' tables
             const bool in_scope = p.family == "all" || map_family_of(d.maps[r.map].name) == "paper";
             if (r.learner == p.learner && r.rewards == p.rewards && r.episodes == p.episodes &&
                 in_scope) {

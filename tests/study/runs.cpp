@@ -129,6 +129,70 @@ TEST_CASE("runs: shards are disjoint, cover every run, and are the same each tim
     }
 }
 
+TEST_CASE("plan: one enumeration of every kind, budgets sorted, keys distinct, shards across "
+          "kinds",
+          "[study][plan]") {
+    study_settings s = paper_study();
+    s.seeds = 2;
+    s.episodes = {2000, 500, 5000, 1000}; // out of order: the plan sorts its budgets
+    const study_plan plan = make_plan(s);
+    CHECK(plan.budgets == std::vector<std::uint64_t>{500, 1000, 2000, 5000});
+    CHECK(plan.largest_budget == 5000);
+    // Counted from the axes (3 maps, 2 x 2 x 2 configurations, 2 seeds), not from the code.
+    const std::size_t main_runs = 3 * 1 * 1 * 1 * 2 * 2 * 2 * 4 * 2;
+    CHECK(plan.count(run_kind::main) == main_runs);
+    CHECK(plan.count(run_kind::sensitivity) == main_runs / 4);
+    CHECK(plan.count(run_kind::robustness) == 3 * 3 * 4);
+    CHECK(plan.count(run_kind::adaptation) == 3 * 2);
+    REQUIRE(plan.runs.size() == main_runs + main_runs / 4 + 36 + 6);
+    // The main runs are enumerate_runs', first and unchanged; index = position; keys distinct.
+    const auto main = enumerate_runs(s);
+    REQUIRE(main.size() == main_runs);
+    std::set<std::string> keys;
+    for (std::size_t i = 0; i < plan.runs.size(); ++i) {
+        const run_spec &r = plan.runs[i];
+        CHECK(r.index == i);
+        CHECK(keys.insert(run_key(s, r)).second);
+        if (i < main_runs) {
+            CHECK(r.kind == run_kind::main);
+            CHECK(run_key(s, r) == run_key(s, main[i]));
+        }
+    }
+    // Each sensitivity run is a main run of the largest budget with the same key and seed.
+    for (const run_spec &r : plan.runs) {
+        if (r.kind != run_kind::sensitivity) { continue; }
+        CHECK(r.episodes == 5000);
+        CHECK(keys.count(main_key(s, r)) == 1);
+        CHECK(run_key(s, r) == "sensitivity:" + main_key(s, r));
+        CHECK(r.seed == run_seed(s.root_seed, r.seed_index));
+    }
+    // The protocol runs train the first configuration for the largest budget.
+    for (const run_spec &r : plan.runs) {
+        if (r.kind != run_kind::robustness && r.kind != run_kind::adaptation) { continue; }
+        CHECK(r.episodes == 5000);
+        CHECK(r.alpha == 0.05);
+        CHECK(r.gamma == 0.9);
+        CHECK(r.epsilon0 == 0.3);
+    }
+    // Each shard of 4 holds runs of every kind.
+    for (std::uint64_t k = 1; k <= 4; ++k) {
+        std::set<run_kind> kinds;
+        for (const run_spec &r : select_shard(plan.runs, shard{k, 4})) {
+            kinds.insert(r.kind);
+        }
+        CHECK(kinds.size() == 4);
+    }
+    // No stopping rule, or budget_sensitivity off: no sensitivity runs (they would repeat the
+    // main runs, or train a budget too large to train in full).
+    study_settings no_stop = s;
+    no_stop.greedy_stop = greedy_stopping{50, 0};
+    CHECK(make_plan(no_stop).count(run_kind::sensitivity) == 0);
+    study_settings off = s;
+    off.budget_sensitivity = false;
+    CHECK(make_plan(off).count(run_kind::sensitivity) == 0);
+    CHECK(make_plan(off).count(run_kind::robustness) == 36);
+}
+
 TEST_CASE("runs: parse_shard", "[study]") {
     CHECK(parse_shard("1/1")->whole());
     CHECK(parse_shard("2/3")->index == 2);

@@ -17,89 +17,71 @@
 
 namespace pathfinder::study {
 
-std::vector<adaptation_row> run_adaptation(const study_data &d) {
-    const study_settings &s = d.settings;
-    std::vector<adaptation_row> rows;
-    if (s.episodes.empty() || s.alphas.empty() || s.gammas.empty() || s.epsilons.empty()) {
-        return rows;
-    }
-    const std::uint64_t budget = *std::max_element(s.episodes.begin(), s.episodes.end());
+adaptation_row run_adaptation_case(const study_settings &s, const run_spec &r,
+                                   const study_map &map) {
     environment_config c;
     c.rewards = rewards_of(reward_preset::cost);
     c.max_steps = s.max_steps;
-    for (std::size_t m = 0; m < d.maps.size(); ++m) {
-        const study_map &map = d.maps[m];
-        const environment env{map.cells, map.start, map.goal, c};
-        const std::uint64_t seed = derive_seed(derive_seed(s.root_seed, 0xada7u), m);
-        q_learning trained{env.states(), learner_params{s.alphas.front(), s.gammas.front(), 0.0}};
-        train_config config;
-        config.episodes = budget;
-        config.epsilon = epsilon_schedule(s.decay, s.epsilons.front(), budget);
-        config.seed = seed;
-        config.greedy_stop = s.greedy_stop;
-        const std::int32_t old_optimum =
-            environment_optimum(map.cells, map.start, map.goal, c.rewards, s.gammas.front()).steps;
-        config.optimal_steps = old_optimum;
-        config.record_episodes = false;
-        const train_result first = train(trained, env, config);
-        // The protocol's environment (the cost preset) and its reference: the changes are looked
-        // for on the planning map (hazards blocked), where the optimum lies.
-        const grid planned = planning_map(map.cells, map.start, map.goal, c.rewards);
-        for (std::size_t k = 0; k < std::size(adaptation_changes); ++k) {
-            adaptation_row row;
-            row.map = m;
-            row.change = k;
-            row.trained = first.episodes_trained;
-            const map_change change = k == 0 ? find_blocking_cell(planned, map.start, map.goal)
-                                             : find_shortcut_cell(planned, map.start, map.goal);
-            row.found = change.found;
-            row.old_optimum = old_optimum;
-            if (!change.found) {
-                rows.push_back(row);
-                continue;
-            }
-            row.cell = change.cell;
-            grid changed = map.cells;
-            changed.set_blocked(change.cell.x, change.cell.y, k == 0);
-            // A shortcut through a hazard cell (blocked on the planning map) removes the hazard.
-            if (k == 1 && changed.hazard(change.cell)) {
-                changed.set_hazard(change.cell.x, change.cell.y, false);
-            }
-            const environment_optimum_result new_optimum =
-                environment_optimum(changed, map.start, map.goal, c.rewards, s.gammas.front());
-            row.new_optimum = new_optimum.steps;
-            const grid changed_plan = planning_map(changed, map.start, map.goal, c.rewards);
-            search_options options;
-            options.moves.connectivity = connectivity::four;
-            astar searcher{changed_plan, options};
-            const int repeats = d.timing ? 200 : 1;
-            const auto t0 = std::chrono::steady_clock::now();
-            search_result found;
-            for (int i = 0; i < repeats; ++i) {
-                found = searcher.find_path(map.start, map.goal);
-            }
-            row.astar_us = d.timing ? std::chrono::duration<double, std::micro>(
-                                          std::chrono::steady_clock::now() - t0)
-                                              .count() /
-                                          repeats
-                                    : 0.0;
-            row.astar_steps =
-                found.path.empty() ? 0u : static_cast<std::uint32_t>(found.path.size() - 1);
-            const environment changed_env{changed, map.start, map.goal, c};
-            q_learning learner = trained; // each change starts from the same trained table
-            train_config tune = config;
-            tune.epsilon = constant_schedule{0.1};
-            tune.seed = derive_seed(seed, 10 + k);
-            const adaptation_result a = adapt(learner, changed_env, tune, new_optimum.steps);
-            row.before_success = a.before.success;
-            row.before_steps = a.before.steps;
-            row.to_success = a.fine_tune.to_success;
-            row.to_optimal = a.fine_tune.to_optimal;
-            row.fine_tuned = a.fine_tune.episodes_trained;
-            rows.push_back(row);
-        }
+    const environment env{map.cells, map.start, map.goal, c};
+    q_learning trained{env.states(), learner_params{r.alpha, r.gamma, 0.0}};
+    train_config config;
+    config.episodes = r.episodes;
+    config.epsilon = epsilon_schedule(s.decay, r.epsilon0, r.episodes);
+    config.seed = r.seed;
+    config.greedy_stop = s.greedy_stop;
+    const std::int32_t old_optimum =
+        environment_optimum(map.cells, map.start, map.goal, c.rewards, r.gamma).steps;
+    config.optimal_steps = old_optimum;
+    config.record_episodes = false;
+    const train_result first = train(trained, env, config);
+    // The protocol's environment (the cost preset) and its reference: the changes are looked
+    // for on the planning map (hazards blocked), where the optimum lies.
+    const grid planned = planning_map(map.cells, map.start, map.goal, c.rewards);
+    const std::size_t k = r.change;
+    adaptation_row row;
+    row.map = r.map;
+    row.change = k;
+    row.trained = first.episodes_trained;
+    const map_change change = k == 0 ? find_blocking_cell(planned, map.start, map.goal)
+                                     : find_shortcut_cell(planned, map.start, map.goal);
+    row.found = change.found;
+    row.old_optimum = old_optimum;
+    if (!change.found) { return row; }
+    row.cell = change.cell;
+    grid changed = map.cells;
+    changed.set_blocked(change.cell.x, change.cell.y, k == 0);
+    // A shortcut through a hazard cell (blocked on the planning map) removes the hazard.
+    if (k == 1 && changed.hazard(change.cell)) {
+        changed.set_hazard(change.cell.x, change.cell.y, false);
     }
-    return rows;
+    const environment_optimum_result new_optimum =
+        environment_optimum(changed, map.start, map.goal, c.rewards, r.gamma);
+    row.new_optimum = new_optimum.steps;
+    const grid changed_plan = planning_map(changed, map.start, map.goal, c.rewards);
+    search_options options;
+    options.moves.connectivity = connectivity::four;
+    astar searcher{changed_plan, options};
+    constexpr int repeats = 200;
+    const auto t0 = std::chrono::steady_clock::now();
+    search_result found;
+    for (int i = 0; i < repeats; ++i) {
+        found = searcher.find_path(map.start, map.goal);
+    }
+    row.astar_us =
+        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count() /
+        repeats;
+    row.astar_steps = found.path.empty() ? 0u : static_cast<std::uint32_t>(found.path.size() - 1);
+    const environment changed_env{changed, map.start, map.goal, c};
+    train_config tune = config;
+    tune.epsilon = constant_schedule{0.1};
+    tune.seed = derive_seed(r.seed, 10 + k);
+    const adaptation_result a = adapt(trained, changed_env, tune, new_optimum.steps);
+    row.before_success = a.before.success;
+    row.before_steps = a.before.steps;
+    row.to_success = a.fine_tune.to_success;
+    row.to_optimal = a.fine_tune.to_optimal;
+    row.fine_tuned = a.fine_tune.episodes_trained;
+    return row;
 }
 
 std::string adaptation_csv(const study_data &d, const std::vector<adaptation_row> &rows) {

@@ -17,7 +17,7 @@
 #include "pathfinder/stats/descriptive.hpp"
 #include "pathfinder/stats/proportion.hpp"
 #include "pathfinder/stats/t_test.hpp"
-#include "results_file.hpp"
+#include "study_data.hpp"
 
 namespace pathfinder::study {
 

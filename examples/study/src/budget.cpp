@@ -16,7 +16,7 @@ namespace {
 constexpr double run_row_text = 400.0;
 constexpr double curve_row_text = 160.0;
 constexpr double check_row_text = 120.0;
-constexpr double snapshot_cell_text = 26.0; // a max_q number, an action, a separator
+constexpr double snapshot_cell_text = 34.0; // a max_q number, an action, a visit count, separators
 constexpr double path_cell_text = 11.0;
 
 } // namespace
@@ -51,7 +51,8 @@ study_cost estimate_study_cost(const study_settings &s, const std::vector<study_
                 if (a == 0) { // captures_snapshot: the first algorithm's runs
                     snapshots +=
                         n * cells *
-                        (static_cast<double>(sizeof(double) + sizeof(int)) + snapshot_cell_text);
+                        (static_cast<double>(sizeof(double) + sizeof(int) + sizeof(std::uint64_t)) +
+                         snapshot_cell_text);
                     paths += n * path_cells * (static_cast<double>(sizeof(point)) + path_cell_text);
                 }
             }
@@ -61,6 +62,26 @@ study_cost estimate_study_cost(const study_settings &s, const std::vector<study_
         s.episodes.empty()
             ? 0.0
             : static_cast<double>(*std::max_element(s.episodes.begin(), s.episodes.end()));
+    // The other kinds of the plan: a sensitivity run per main run of the largest budget (its row
+    // only: no curve, check or snapshot is kept, but while it trains a worker holds its checks,
+    // one every greedy_stop.every episodes of the whole budget), and the robustness (map x slip
+    // x policy) and adaptation (map x change) runs, a row each.
+    const double sensitivity = s.budget_sensitivity && stops_early(s)
+                                   ? static_cast<double>(maps.size()) *
+                                         static_cast<double>(s.algorithms.size()) * per_budget
+                                   : 0.0;
+    const double protocol =
+        static_cast<double>(maps.size()) *
+        static_cast<double>(std::size(robustness_slips) * std::size(robustness_policies) +
+                            std::size(adaptation_changes));
+    runs += sensitivity + protocol;
+    fixed += (sensitivity + protocol) *
+             (static_cast<double>(sizeof(run_spec) + sizeof(run_result)) + run_row_text);
+    if (sensitivity > 0.0 && s.greedy_stop.checks()) {
+        checks += static_cast<double>(std::max(1u, threads)) *
+                  (largest_budget / static_cast<double>(s.greedy_stop.every)) *
+                  static_cast<double>(sizeof(greedy_check));
+    }
     // A worker's Q-table (two for Double Q-learning) and, with the plateau rule, its last returns
     // (the trainer keeps at most 4 W of them, whatever the budget).
     const double tables =

@@ -27,7 +27,9 @@ struct study_cost {
 /// enumerated: for each run its spec and result, at most curve_points curve blocks, one greedy
 /// check every greedy_stop.every episodes of its budget (the worst case: no early stop), the
 /// policy snapshot of the first algorithm's runs (max_q and an action per cell, a greedy path of
-/// up to max_steps + 1 cells), and the text of their rows in the output files; plus, for each of
+/// up to max_steps + 1 cells, a visit count per cell), and the text of their rows in the output
+/// files; the sensitivity, robustness and adaptation runs (a result and a row each, and for each
+/// worker the greedy checks of a sensitivity run's whole budget); plus, for each of
 /// `threads` workers, the Q-table being trained and, with the plateau rule on, one return per
 /// episode of the largest budget. Per-episode data beyond that is summed into the curve blocks
 /// as the episodes run, so it costs nothing here.

@@ -65,6 +65,17 @@ void write_or_explain(const std::filesystem::path &journal, Write write) {
     }
 }
 
+/// The plan's runs by kind, for the first line: "1320 main, 330 sensitivity, ...".
+std::string plan_text(const study_data &d) {
+    std::string text;
+    for (const run_kind k : run_kinds) {
+        const std::size_t n = d.count(k);
+        if (n == 0) { continue; }
+        text += (text.empty() ? "" : ", ") + std::to_string(n) + ' ' + std::string{to_string(k)};
+    }
+    return text + " in the plan";
+}
+
 } // namespace
 
 std::string to_string(shard part) {
@@ -125,7 +136,8 @@ int run_study_command(const study_command &c, const command_context &context) {
         ++in_slice;
         if (!d.results[r.index].done) { todo.push_back(r.index); }
     }
-    fmt::print("pathfinder_study: {} runs{}{}, {} thread{}, output in {}\n", in_slice,
+    fmt::print("pathfinder_study: {} runs ({}){}{}, {} thread{}, output in {}\n", in_slice,
+               plan_text(d),
                c.part.whole()
                    ? std::string{}
                    : " (shard " + to_string(c.part) + " of " + std::to_string(d.runs.size()) + ")",
@@ -149,10 +161,7 @@ int run_study_command(const study_command &c, const command_context &context) {
     run_journal journal{c.out};
     run_options run;
     run.threads = c.threads;
-    run.on_finished = [&](const run_spec &r) {
-        return journal.append(r.index, curve_rows(d, r), check_rows(d, r), snapshot_row(d, r),
-                              run_row(d, r));
-    };
+    run.on_finished = [&](const run_spec &r) { return journal.append(r.index, run_rows(d, r)); };
     run.stop = context.stop;
     run.max_runs = c.max_runs;
     if (context.progress) {

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <unordered_map>
 
 #include <fmt/core.h>
 
@@ -97,6 +98,75 @@ const greedy_check *check_at(const run_result &x, std::uint64_t episode) {
         found = &c;
     }
     return found;
+}
+
+/// The stop rule's rows (study_findings::stop_rule): per size, then all sizes, and reward
+/// model, the main runs of the largest budget paired with their sensitivity runs.
+std::vector<stop_rule_row> stop_rule_rows(const study_data &d) {
+    std::unordered_map<std::string, std::size_t> main_of; // main_key -> main run index
+    for (const run_spec &r : d.runs) {
+        if (r.kind == run_kind::main && r.episodes == d.largest_budget) {
+            main_of.emplace(main_key(d.settings, r), r.index);
+        }
+    }
+    std::vector<std::string> sizes = sizes_in_order(d);
+    sizes.emplace_back("all");
+    std::vector<stop_rule_row> rows;
+    for (const std::string &size : sizes) {
+        for (std::size_t k = 0; k < d.settings.reward_models.size(); ++k) {
+            stop_rule_row row;
+            row.size = size;
+            row.rewards = k;
+            row.episodes = d.largest_budget;
+            double early_excess = 0.0, full_excess = 0.0, trained = 0.0;
+            for (const run_spec &full : d.runs) {
+                if (full.kind != run_kind::sensitivity || full.rewards != k ||
+                    (size != "all" && size_of(d.maps[full.map]) != size)) {
+                    continue;
+                }
+                const auto it = main_of.find(main_key(d.settings, full));
+                if (it == main_of.end()) { continue; }
+                const run_result &x = d.results[it->second], &y = d.results[full.index];
+                if (!x.done || !y.done) { continue; }
+                const auto optimal = static_cast<std::uint32_t>(x.optimal_steps);
+                const bool x_optimal = x.success && x.steps == optimal;
+                const bool y_optimal = y.success && y.steps == optimal;
+                ++row.pairs;
+                trained += static_cast<double>(x.episodes_trained);
+                row.early_success += x.success ? 1 : 0;
+                row.early_optimal += x_optimal ? 1 : 0;
+                row.full_success += y.success ? 1 : 0;
+                row.full_optimal += y_optimal ? 1 : 0;
+                if (x.success) { early_excess += static_cast<double>(x.steps) / optimal - 1.0; }
+                if (y.success) { full_excess += static_cast<double>(y.steps) / optimal - 1.0; }
+                if (!x.stopped_early) { continue; }
+                ++row.stopped;
+                row.stopped_failed += x.success ? 0 : 1;
+                row.lost_on += x_optimal && !y_optimal ? 1 : 0;
+                if (x.success && !x_optimal) {
+                    ++row.stopped_longer;
+                    row.found_on += y_optimal ? 1 : 0;
+                }
+            }
+            if (row.pairs == 0) { continue; }
+            const auto rate = [](std::size_t hits, std::size_t n) {
+                if (n > 0) { return stats::wilson_interval(hits, n); }
+                stats::proportion_interval none;
+                none.estimate = none.low = none.high = nan;
+                return none;
+            };
+            row.false_stop = rate(row.stopped_longer, row.stopped);
+            row.found_on_rate = rate(row.found_on, row.stopped_longer);
+            row.early_excess = row.early_success == 0
+                                   ? nan
+                                   : early_excess / static_cast<double>(row.early_success);
+            row.full_excess =
+                row.full_success == 0 ? nan : full_excess / static_cast<double>(row.full_success);
+            row.early_episodes = trained / static_cast<double>(row.pairs);
+            rows.push_back(std::move(row));
+        }
+    }
+    return rows;
 }
 
 } // namespace
@@ -268,6 +338,7 @@ study_findings compute_findings(const study_data &d, const std::vector<const run
         }
         f.contrasts.push_back(c);
     }
+    f.stop_rule = stop_rule_rows(d);
     return f;
 }
 
@@ -298,6 +369,32 @@ std::string sample_complexity_csv(const study_data &d, const study_findings &f) 
     return out;
 }
 
+std::string early_stopping_csv(const study_data &d, const study_findings &f) {
+    std::string out =
+        "size,rewards,episodes,pairs,stopped,stopped_longer,stopped_failed,false_stop_rate,false_"
+        "stop_low,false_stop_high,found_on,found_on_rate,found_on_low,found_on_high,lost_on,early_"
+        "success_rate,early_success_low,early_success_high,early_optimal_rate,early_optimal_low,"
+        "early_optimal_high,early_excess_mean,early_episodes_mean,full_success_rate,full_success_"
+        "low,full_success_high,full_optimal_rate,full_optimal_low,full_optimal_high,full_excess_"
+        "mean,full_episodes\n";
+    const auto interval = [](const stats::proportion_interval &p) {
+        return detail::cell(p.estimate) + ',' + detail::cell(p.low) + ',' + detail::cell(p.high);
+    };
+    for (const stop_rule_row &r : f.stop_rule) {
+        out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", r.size,
+                           d.settings.reward_models[r.rewards].name, r.episodes, r.pairs, r.stopped,
+                           r.stopped_longer, r.stopped_failed, interval(r.false_stop), r.found_on,
+                           interval(r.found_on_rate), r.lost_on,
+                           interval(stats::wilson_interval(r.early_success, r.pairs)),
+                           interval(stats::wilson_interval(r.early_optimal, r.pairs)),
+                           detail::cell(r.early_excess) + ',' + detail::cell(r.early_episodes),
+                           interval(stats::wilson_interval(r.full_success, r.pairs)),
+                           interval(stats::wilson_interval(r.full_optimal, r.pairs)),
+                           detail::cell(r.full_excess) + ',' + std::to_string(r.episodes));
+    }
+    return out;
+}
+
 std::string coverage_csv(const study_data &d, const study_findings &f) {
     std::string out = "size,rewards,episodes,maps,runs,coverage_mean,coverage_low,coverage_high,"
                       "excess_mean,excess_low,"
@@ -321,6 +418,70 @@ std::string convergence_csv(const study_data &d, const study_findings &f) {
                            cells(r.excess));
     }
     return out;
+}
+
+namespace {
+
+/// "p [l, h]" of a proportion in percent, "-" without trials.
+std::string percent(const stats::proportion_interval &p) {
+    if (p.trials == 0 || std::isnan(p.estimate)) { return "-"; }
+    return fmt::format("{:.1f} [{:.1f}, {:.1f}]", 100.0 * p.estimate, 100.0 * p.low,
+                       100.0 * p.high);
+}
+
+} // namespace
+
+std::string stop_rule_md(const study_data &d, const study_findings &f) {
+    if (f.stop_rule.empty()) { return {}; }
+    const auto &models = d.settings.reward_models;
+    std::string o = fmt::format(
+        "**The stop rule against training to the end.** Every run of the largest budget ({} "
+        "episodes) is trained a second time with no stopping rule (the sensitivity runs of the "
+        "plan: the same map, configuration and seed, so the two follow the same episodes up to "
+        "the first one's stop). A false stop is a run stopped early on a greedy path that reaches "
+        "the goal but is longer than the optimum; the next column says how often the run trained "
+        "to the end ended on an optimal path instead, the one after how often a stop on an optimal "
+        "path was lost by training on. Rates with Wilson 95 % intervals, runs as trials; excess: "
+        "mean of steps / optimum - 1 over the successful runs "
+        "([early_stopping.csv](early_stopping.csv)).\n\n",
+        d.largest_budget);
+    o += "| size | rewards | runs | stopped early | false stops % [Wilson] | of those, optimal "
+         "when trained on % [Wilson] | optimal stops lost | optimal %: stopped / trained on | "
+         "success %: stopped / trained on | excess %: stopped / trained on | episodes: stopped / "
+         "trained on |\n";
+    o += "|---|---|---:|---:|---|---|---:|---|---|---|---|\n";
+    const auto excess = [](double v) {
+        return std::isnan(v) ? std::string{"-"} : fmt::format("{:.2f}", 100.0 * v);
+    };
+    for (const stop_rule_row &r : f.stop_rule) {
+        const auto pct = [&r](std::size_t k) {
+            return 100.0 * static_cast<double>(k) / static_cast<double>(r.pairs);
+        };
+        o += fmt::format(
+            "| {} | {} | {} | {} | {} ({} of {}) | {} ({} of {}) | {} | {:.1f} / {:.1f} | {:.1f} "
+            "/ {:.1f} | {} / {} | {:.0f} / {} |\n",
+            r.size, models[r.rewards].name, r.pairs, r.stopped, percent(r.false_stop),
+            r.stopped_longer, r.stopped, percent(r.found_on_rate), r.found_on, r.stopped_longer,
+            r.lost_on, pct(r.early_optimal), pct(r.full_optimal), pct(r.early_success),
+            pct(r.full_success), excess(r.early_excess), excess(r.full_excess), r.early_episodes,
+            r.episodes);
+    }
+    o += "\n";
+    for (const stop_rule_row &r : f.stop_rule) {
+        if (r.size != "all" || r.stopped == 0) { continue; }
+        o += fmt::format(
+            "- `{}`: {} of {} runs stopped early, {} of them on a longer path (false-stop rate "
+            "{} %); training on to {} episodes found the optimum for {} of those {}, and lost it "
+            "for {} runs stopped on an optimal path. Trained to the end, {:.1f} % of the runs end "
+            "optimal against {:.1f} % with the stop rule, for {:.0f} times the episodes.\n",
+            models[r.rewards].name, r.stopped, r.pairs, r.stopped_longer, percent(r.false_stop),
+            r.episodes, r.found_on, r.stopped_longer, r.lost_on,
+            100.0 * static_cast<double>(r.full_optimal) / static_cast<double>(r.pairs),
+            100.0 * static_cast<double>(r.early_optimal) / static_cast<double>(r.pairs),
+            static_cast<double>(r.episodes) / r.early_episodes);
+    }
+    o += "\n";
+    return o;
 }
 
 std::string findings_md(const study_data &d, const study_findings &f) {
@@ -390,6 +551,7 @@ std::string findings_md(const study_data &d, const study_findings &f) {
         o += "\n";
     }
     if (!d.settings.episodes.empty()) { o += "\n"; }
+    o += stop_rule_md(d, f);
     o += "## Coverage\n\n";
     o += "The paper attributes the learned policy's failures to noisy values in rarely visited "
          "areas. Coverage is the "

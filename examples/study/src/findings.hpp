@@ -16,7 +16,7 @@
 #include "fwd.hpp"
 #include "pathfinder/stats/proportion.hpp"
 #include "pathfinder/stats/survival.hpp"
-#include "results_file.hpp"
+#include "study_data.hpp"
 
 namespace pathfinder::study {
 
@@ -96,6 +96,35 @@ struct budget_contrast {
     double high_excess{0.0};
 };
 
+/// The stop rule at the largest budget for one map size (or "all") and reward model: each main
+/// run (the study's stopping rules) paired with its sensitivity run (the same map, configuration
+/// and seed trained to the budget, which follows the same episodes up to the main run's stop),
+/// so "would training on have found the optimum" is answered run by run (early_stopping.csv).
+struct stop_rule_row {
+    std::string size;              ///< "WxH", or "all".
+    std::size_t rewards{0};        ///< Index into study_settings::reward_models.
+    std::uint64_t episodes{0};     ///< The largest budget.
+    std::size_t pairs{0};          ///< Main runs whose sensitivity run has a result too.
+    std::size_t stopped{0};        ///< Of which stopped early.
+    std::size_t stopped_longer{0}; ///< Stopped on a greedy path to the goal longer than optimal.
+    std::size_t stopped_failed{0}; ///< Stopped on a greedy policy that misses the goal.
+    /// stopped_longer / stopped with its Wilson 95 % interval: the rule's false-stop rate.
+    stats::proportion_interval false_stop{};
+    /// Of the false stops, the runs whose sensitivity run ends optimal: training on found it.
+    std::size_t found_on{0};
+    stats::proportion_interval found_on_rate{}; ///< found_on / stopped_longer, Wilson 95 %.
+    /// Stopped on an optimal path whose sensitivity run ends longer or failing: what training
+    /// on would have lost.
+    std::size_t lost_on{0};
+    std::size_t early_success{0}; ///< Main runs (stopping on) whose greedy policy succeeds.
+    std::size_t early_optimal{0}; ///< ... and is optimal.
+    std::size_t full_success{0};  ///< Sensitivity runs whose greedy policy succeeds.
+    std::size_t full_optimal{0};  ///< ... and is optimal.
+    double early_excess{0.0};     ///< Mean steps / optimum - 1 of the successful main runs.
+    double full_excess{0.0};      ///< The same of the successful sensitivity runs.
+    double early_episodes{0.0};   ///< Mean episodes the main runs trained.
+};
+
 /// Everything the study's new outputs say, computed once from the results.
 struct study_findings {
     std::vector<complexity_row> complexity{}; ///< Size x rewards x budget, in settings order.
@@ -103,6 +132,9 @@ struct study_findings {
     /// Per group, by check episode, up to the first check by which every run had stopped.
     std::vector<convergence_row> convergence{};
     std::vector<budget_contrast> contrasts{}; ///< Per reward model with runs at both budgets.
+    /// Per map size (then "all") and reward model with pairs: the stop rule at the largest
+    /// budget; empty without sensitivity runs.
+    std::vector<stop_rule_row> stop_rule{};
 };
 
 /// over_maps of per-map values; NaN entries (maps without a defined value) are left out.
@@ -128,6 +160,11 @@ struct study_findings {
 /// The report's sections on convergence and sample complexity, solution quality and coverage
 /// (Markdown), each number from `f`.
 [[nodiscard]] std::string findings_md(const study_data &d, const study_findings &f);
+/// early_stopping.csv: the stop_rule rows (see docs/study.md for the columns).
+[[nodiscard]] std::string early_stopping_csv(const study_data &d, const study_findings &f);
+/// The budget section's paragraph and table on the stop rule (from study_findings::stop_rule;
+/// empty without sensitivity runs), part of findings_md.
+[[nodiscard]] std::string stop_rule_md(const study_data &d, const study_findings &f);
 /// The LaTeX table of sample complexity (table_sample_complexity.tex).
 [[nodiscard]] std::string sample_complexity_tex(const study_data &d, const study_findings &f);
 

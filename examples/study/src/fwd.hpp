@@ -8,8 +8,10 @@ namespace pathfinder::study {
 
 enum class algorithm : std::uint8_t;
 enum class epsilon_decay : std::uint8_t;
+enum class run_kind : std::uint8_t;
 struct study_settings;
 struct run_spec;
+struct study_plan;
 struct shard;
 struct study_map;
 struct curve_block;
@@ -23,6 +25,7 @@ struct study_findings;
 struct figure_file;
 struct robustness_row;
 struct adaptation_row;
+struct stop_rule_row;
 
 } // namespace pathfinder::study
 

@@ -16,22 +16,15 @@ namespace pathfinder::study {
 
 namespace {
 
-constexpr const char *file_names[] = {"curves_by_run.csv", "checks_by_run.csv",
-                                      "snapshots_by_run.csv", "runs.csv", "commits.csv"};
+/// The journal's files: the run files, then commits.csv.
+constexpr std::size_t journal_files = run_file_count + 1;
+
+const char *file_name(std::size_t file) {
+    return file < run_file_count ? run_file_names[file] : "commits.csv";
+}
 
 std::string_view header_of(std::size_t file) {
-    switch (file) {
-    case 0:
-        return curves_by_run_header;
-    case 1:
-        return checks_by_run_header;
-    case 2:
-        return snapshots_by_run_header;
-    case 3:
-        return runs_csv_header;
-    default:
-        return journal_commits_header;
-    }
+    return file < run_file_count ? run_file_headers[file] : journal_commits_header;
 }
 
 /// How many bytes of `text` are whole lines: a line cut short by a kill does not count.
@@ -93,7 +86,7 @@ run_journal::run_journal(const std::filesystem::path &out_dir) : dir_{out_dir / 
     }
     try {
         for (std::size_t i = 0; i < file_count; ++i) {
-            files_[i] = open_for_append(dir_ / file_names[i], header_of(i), sizes_[i]);
+            files_[i] = open_for_append(dir_ / file_name(i), header_of(i), sizes_[i]);
         }
     } catch (...) {
         close_locked();
@@ -144,29 +137,27 @@ void run_journal::close_locked() noexcept {
     }
 }
 
-std::string run_journal::append(std::size_t run, const std::string &curve_rows,
-                                const std::string &check_rows, const std::string &snapshot_rows,
-                                const std::string &run_row) {
+std::string run_journal::append(std::size_t run,
+                                const std::array<std::string, run_file_count> &rows) {
     const std::lock_guard<std::mutex> lock{mutex_};
     if (!failure_.empty()) { return failure_; }
     const auto put = [this](std::size_t file, const std::string &text) {
         errno = 0;
         if (std::fwrite(text.data(), 1, text.size(), files_[file]) != text.size() ||
             std::fflush(files_[file]) != 0) {
-            failure_ = (dir_ / file_names[file]).string() + ": cannot write the journal (" +
+            failure_ = (dir_ / file_name(file)).string() + ": cannot write the journal (" +
                        pathfinder::system_reason(errno != 0 ? errno : EIO) + ")";
             return false;
         }
         sizes_[file] += text.size();
         return true;
     };
-    const std::string *pieces[] = {&curve_rows, &check_rows, &snapshot_rows, &run_row};
     std::string commit = std::to_string(run);
     std::uint64_t hash = fnv1a(commit + "\n");
-    for (std::size_t i = 0; i < 4; ++i) {
-        fmt::format_to(std::back_inserter(commit), ",{},{}", sizes_[i], pieces[i]->size());
-        hash = fnv1a(*pieces[i], hash);
-        if (!put(i, *pieces[i])) { return failure_; }
+    for (std::size_t i = 0; i < run_file_count; ++i) {
+        fmt::format_to(std::back_inserter(commit), ",{},{}", sizes_[i], rows[i].size());
+        hash = fnv1a(rows[i], hash);
+        if (!rows[i].empty() && !put(i, rows[i])) { return failure_; }
     }
     fmt::format_to(std::back_inserter(commit), ",{:016x}\n", hash);
     dirty_ = true;
@@ -195,11 +186,11 @@ journal_summary read_journal(const std::filesystem::path &out_dir, study_data &d
     journal_summary summary;
     std::error_code ec;
     if (!std::filesystem::is_directory(dir, ec)) { return summary; }
-    std::string texts[5];
-    std::string_view views[5];
-    for (std::size_t i = 0; i < 5; ++i) {
-        if (!std::filesystem::exists(dir / file_names[i], ec)) { continue; }
-        auto read = pathfinder::read_file_capped(dir / file_names[i], max_bytes, "journal file");
+    std::string texts[journal_files];
+    std::string_view views[journal_files];
+    for (std::size_t i = 0; i < journal_files; ++i) {
+        if (!std::filesystem::exists(dir / file_name(i), ec)) { continue; }
+        auto read = pathfinder::read_file_capped(dir / file_name(i), max_bytes, "journal file");
         if (!read) { throw parse_error{read.error()}; }
         texts[i] = std::move(read.value());
         views[i] = usable(texts[i], header_of(i));
@@ -210,26 +201,24 @@ journal_summary read_journal(const std::filesystem::path &out_dir, study_data &d
         index.emplace(run_key(d.settings, r), r.index);
     }
 
-    // Every run the journal holds a trace of: a row in a data file or a commit record.
+    // Every run the journal holds a trace of: a row in a run file or a commit record.
     std::unordered_set<std::size_t> traced;
-    for (std::size_t i = 0; i < 4; ++i) {
+    for (std::size_t i = 0; i < run_file_count; ++i) {
         const std::string_view text = views[i];
         for (std::size_t begin = text.find('\n');
              begin != std::string_view::npos && begin + 1 < text.size();) {
             const std::size_t end = text.find('\n', begin + 1);
             const auto f = detail::csv_fields(text.substr(begin + 1, end - begin - 1));
-            if (f.size() > 10) {
-                const auto it = index.find(detail::join_key(
-                    f, i == 3 ? detail::runs_key_columns : detail::curves_key_columns));
-                if (it != index.end()) { traced.insert(it->second); }
-            }
+            const auto it = index.find(detail::row_key(static_cast<run_file>(i), f));
+            if (it != index.end()) { traced.insert(it->second); }
             begin = end;
         }
     }
     // The commit records whose pieces are all there and match their checksum; the last one of
     // a run wins (a run recorded twice holds the same rows twice).
-    std::unordered_map<std::size_t, std::array<std::string_view, 4>> committed;
-    const std::string_view commits = views[4];
+    using pieces_of_run = std::array<std::string_view, run_file_count>;
+    std::unordered_map<std::size_t, pieces_of_run> committed;
+    const std::string_view commits = views[run_file_count];
     for (std::size_t begin = commits.find('\n');
          begin != std::string_view::npos && begin + 1 < commits.size();) {
         const std::size_t end = commits.find('\n', begin + 1);
@@ -239,10 +228,10 @@ journal_summary read_journal(const std::filesystem::path &out_dir, study_data &d
         const auto run = pathfinder::parse_count(f[0]);
         if (!run || *run >= d.runs.size()) { continue; }
         traced.insert(static_cast<std::size_t>(*run));
-        std::array<std::string_view, 4> pieces{};
+        pieces_of_run pieces{};
         std::uint64_t hash = fnv1a(std::string{f[0]} + "\n");
         bool whole = true;
-        for (std::size_t i = 0; i < 4 && whole; ++i) {
+        for (std::size_t i = 0; i < run_file_count && whole; ++i) {
             const auto at = pathfinder::parse_count(f[1 + 2 * i]);
             const auto bytes = pathfinder::parse_count(f[2 + 2 * i]);
             whole = at && bytes && *at <= views[i].size() && *bytes <= views[i].size() - *at &&
@@ -253,34 +242,34 @@ journal_summary read_journal(const std::filesystem::path &out_dir, study_data &d
                 hash = fnv1a(pieces[i], hash);
             }
         }
-        if (!whole || f[9] != fmt::format("{:016x}", hash) || pieces[3].empty()) { continue; }
+        const run_spec &spec = d.runs[*run];
+        if (!whole || f[journal_commits_columns - 1] != fmt::format("{:016x}", hash) ||
+            pieces[primary_file(spec.kind)].empty()) {
+            continue;
+        }
         // Every row of the pieces must be the run's own.
-        const std::string key = run_key(d.settings, d.runs[*run]);
+        const std::string key = run_key(d.settings, spec);
         bool own = true;
-        for (std::size_t i = 0; i < 4 && own; ++i) {
+        for (std::size_t i = 0; i < run_file_count && own; ++i) {
             for (std::size_t b = 0; b < pieces[i].size() && own;) {
                 const std::size_t e = pieces[i].find('\n', b);
-                const auto row = detail::csv_fields(pieces[i].substr(b, e - b));
-                own = row.size() > 10 &&
-                      detail::join_key(row, i == 3 ? detail::runs_key_columns
-                                                   : detail::curves_key_columns) == key;
+                own = detail::row_key(static_cast<run_file>(i),
+                                      detail::csv_fields(pieces[i].substr(b, e - b))) == key;
                 b = e + 1;
             }
         }
         if (own) { committed[static_cast<std::size_t>(*run)] = pieces; }
     }
     run_texts found;
-    found.curves = std::string{curves_by_run_header};
-    found.checks = std::string{checks_by_run_header};
-    found.snapshots = std::string{snapshots_by_run_header};
-    found.runs = std::string{runs_csv_header};
+    for (std::size_t i = 0; i < run_file_count; ++i) {
+        found.of(static_cast<run_file>(i)) = std::string{run_file_headers[i]};
+    }
     for (std::size_t run = 0; run < d.runs.size(); ++run) {
         const auto it = committed.find(run);
         if (it == committed.end() || d.results[run].done) { continue; }
-        found.curves += it->second[0];
-        found.checks += it->second[1];
-        found.snapshots += it->second[2];
-        found.runs += it->second[3];
+        for (std::size_t i = 0; i < run_file_count; ++i) {
+            found.of(static_cast<run_file>(i)) += it->second[i];
+        }
     }
     const std::vector<bool> before = [&]() {
         std::vector<bool> done(d.results.size());

@@ -7,6 +7,7 @@
 #ifndef PATHFINDER_STUDY_JOURNAL_HPP
 #define PATHFINDER_STUDY_JOURNAL_HPP
 
+#include <array>
 #include <chrono>
 #include <condition_variable>
 #include <cstdint>
@@ -21,22 +22,25 @@
 
 namespace pathfinder::study {
 
-/// Name of the journal's directory inside a study's output directory. It holds runs.csv,
-/// curves_by_run.csv, checks_by_run.csv and snapshots_by_run.csv in the formats of the files of
-/// the same names, appended run by run, and commits.csv: one commit record per run, written
-/// after its rows (see journal_commits_header).
+/// Name of the journal's directory inside a study's output directory. It holds the run files
+/// (run_file_names: runs.csv, curves_by_run.csv, checks_by_run.csv, snapshots_by_run.csv,
+/// sensitivity_by_run.csv, robustness_by_run.csv, adaptation_by_run.csv) in the formats of the
+/// files of the same names, appended run by run, whatever the run's kind, and commits.csv: one
+/// commit record per run, written after its rows (see journal_commits_header).
 inline constexpr const char *journal_directory = "journal";
 
 /// Header of the journal's commits.csv. A record names a run (its index), the byte offset and
-/// length of its rows in each of the four files, and the FNV-1a 64-bit checksum (16 hex digits)
-/// of the run index, a newline and those four pieces of text in that order. A run counts as done
-/// only with a record whose pieces are all there and match the checksum.
+/// length of its rows in each run file, in run_file order, and the FNV-1a 64-bit checksum (16 hex
+/// digits) of the run index, a newline and those pieces of text in that order. A run counts as
+/// done only with a record whose pieces are all there and match the checksum, and whose
+/// kind's primary file (primary_file) holds its row.
 inline constexpr std::string_view journal_commits_header =
     "run,curves_at,curves_bytes,checks_at,checks_bytes,snapshots_at,snapshots_bytes,runs_at,runs_"
-    "bytes,checksum\n";
+    "bytes,sensitivity_at,sensitivity_bytes,robustness_at,robustness_bytes,adaptation_at,"
+    "adaptation_bytes,checksum\n";
 
 /// Columns of commits.csv.
-inline constexpr std::size_t journal_commits_columns = 10;
+inline constexpr std::size_t journal_commits_columns = 2 + 2 * run_file_count;
 
 /// The FNV-1a 64-bit hash of `text`, continuing from `hash`.
 [[nodiscard]] constexpr std::uint64_t fnv1a(std::string_view text,
@@ -65,13 +69,11 @@ class run_journal {
     /// Syncs and closes the files.
     ~run_journal();
 
-    /// Appends one finished run `run` (its curves_by_run.csv, checks_by_run.csv and
-    /// snapshots_by_run.csv rows and its runs.csv row), then its commit record. Returns an empty
-    /// string, or a message naming the file and the system's reason (a full disk); after a
-    /// failure every later append fails too.
-    [[nodiscard]] std::string append(std::size_t run, const std::string &curve_rows,
-                                     const std::string &check_rows,
-                                     const std::string &snapshot_rows, const std::string &run_row);
+    /// Appends one finished run `run`: its rows in each run file (run_rows), then its commit
+    /// record. Returns an empty string, or a message naming the file and the system's reason (a
+    /// full disk); after a failure every later append fails too.
+    [[nodiscard]] std::string append(std::size_t run,
+                                     const std::array<std::string, run_file_count> &rows);
 
     /// Closes the journal and deletes it (once the final files hold everything).
     void remove();
@@ -80,7 +82,9 @@ class run_journal {
     [[nodiscard]] const std::filesystem::path &directory() const noexcept { return dir_; }
 
   private:
-    enum file_index : std::size_t { curves, checks, snapshots, runs, commits, file_count };
+    /// The run files, then commits.csv.
+    static constexpr std::size_t commits = run_file_count;
+    static constexpr std::size_t file_count = run_file_count + 1;
     void sync_locked() noexcept;
     void close_locked() noexcept;
 

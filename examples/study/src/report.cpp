@@ -205,7 +205,7 @@ std::string report_md(const study_data &d, const study_summary &sum,
          detail::join(s.epsilons, shortest_text) + "} x episodes {" +
          detail::join(s.episodes, [](std::uint64_t e) { return std::to_string(e); }) + "}; " +
          std::to_string(s.seeds) + " seeds per configuration (root seed " +
-         std::to_string(s.root_seed) + "); " + std::to_string(d.runs.size()) + " runs.\n";
+         std::to_string(s.root_seed) + "); " + std::to_string(d.count(run_kind::main)) + " runs.\n";
     o += "- Epsilon: " + std::string{to_string(s.decay)} +
          (s.decay == epsilon_decay::exponential
               ? " decay, epsilon0 exp(-kappa t) with kappa = ln 2 / (episodes / 2)"

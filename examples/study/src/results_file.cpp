@@ -46,6 +46,20 @@ policy_snapshot parse_snapshot(const std::vector<std::string_view> &f, const gri
         if (space == std::string_view::npos) { break; }
         rest.remove_prefix(space + 1);
     }
+    for (std::string_view rest = f[14];;) {
+        const auto space = rest.find(' ');
+        snap.visits.push_back(csv_count(rest.substr(0, space), file, line));
+        if (space == std::string_view::npos) { break; }
+        rest.remove_prefix(space + 1);
+    }
+    if (snap.visits.size() != n) {
+        throw fail(fmt::format("visits: expected {} counts, got {}", n, snap.visits.size()));
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+        if (snap.visits[i] != 0 && !cells.passable(cells.position(static_cast<cell_id>(i)))) {
+            throw fail(fmt::format("visits: blocked cell {} was visited", i));
+        }
+    }
     return snap;
 }
 
@@ -53,14 +67,30 @@ policy_snapshot parse_snapshot(const std::vector<std::string_view> &f, const gri
 
 namespace {
 
-/// `header`, then the rows `rows(d, r)` of every run with a result, in enumeration order.
+/// `header`, then the rows `rows(d, r)` of every run of kind `kind` with a result, in plan
+/// order.
 std::string by_run_csv(const study_data &d, std::string_view header,
-                       std::string (*rows)(const study_data &, const run_spec &)) {
+                       std::string (*rows)(const study_data &, const run_spec &),
+                       run_kind kind = run_kind::main) {
     std::string out{header};
     for (const run_spec &r : d.runs) {
-        if (d.results[r.index].done) { out += rows(d, r); }
+        if (r.kind == kind && d.results[r.index].done) { out += rows(d, r); }
     }
     return out;
+}
+
+/// True when two records of a run agree (a run in two shards, or twice in one journal).
+bool same_result(const run_result &a, const run_result &b) {
+    const robustness_row &p = a.robustness, &q = b.robustness;
+    const adaptation_row &u = a.adaptation, &v = b.adaptation;
+    const bool same_steps =
+        p.mean_steps == q.mean_steps || (std::isnan(p.mean_steps) && std::isnan(q.mean_steps));
+    return a.success == b.success && a.steps == b.steps &&
+           a.episodes_trained == b.episodes_trained && a.curve.size() == b.curve.size() &&
+           a.snapshot == b.snapshot && p.successes == q.successes && same_steps &&
+           p.mean_discounted == q.mean_discounted && p.trained == q.trained && u.found == v.found &&
+           u.before_steps == v.before_steps && u.fine_tuned == v.fine_tuned &&
+           u.to_optimal.episodes == v.to_optimal.episodes;
 }
 
 } // namespace
@@ -94,9 +124,71 @@ std::string runs_csv(const study_data &d) {
                        d.timing ? a.time_ms : 0.0);
     }
     for (const run_spec &r : d.runs) {
-        if (d.results[r.index].done) { out += run_row(d, r); }
+        if (r.kind == run_kind::main && d.results[r.index].done) { out += run_row(d, r); }
     }
     return out;
+}
+
+std::string sensitivity_row(const study_data &d, const run_spec &r) { return run_row(d, r); }
+
+std::string robustness_run_row(const study_data &d, const run_spec &r) {
+    const robustness_row &x = d.results[r.index].robustness;
+    return fmt::format("{},{},{},{},{},{},{},{},{},{}\n", r.index, d.maps[r.map].name,
+                       detail::shortest(robustness_slips[r.slip]), robustness_policies[r.policy],
+                       x.runs, x.successes,
+                       std::isnan(x.mean_steps) ? std::string{} : detail::shortest(x.mean_steps),
+                       detail::shortest(x.mean_discounted), x.trained, x.optimal_steps);
+}
+
+std::string adaptation_run_row(const study_data &d, const run_spec &r) {
+    const adaptation_row &x = d.results[r.index].adaptation;
+    return fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", r.index,
+                       d.maps[r.map].name, adaptation_changes[r.change], x.found ? 1 : 0, x.cell.x,
+                       x.cell.y, x.old_optimum, x.new_optimum, x.astar_steps,
+                       detail::shortest(d.timing ? x.astar_us : 0.0), x.trained,
+                       x.before_success ? 1 : 0, x.before_steps, x.to_success.episodes,
+                       x.to_success.censored ? 1 : 0, x.to_optimal.episodes,
+                       x.to_optimal.censored ? 1 : 0, x.fine_tuned);
+}
+
+std::array<std::string, run_file_count> run_rows(const study_data &d, const run_spec &r) {
+    std::array<std::string, run_file_count> rows{};
+    switch (r.kind) {
+    case run_kind::sensitivity:
+        rows[sensitivity_run_file] = sensitivity_row(d, r);
+        break;
+    case run_kind::robustness:
+        rows[robustness_run_file] = robustness_run_row(d, r);
+        break;
+    case run_kind::adaptation:
+        rows[adaptation_run_file] = adaptation_run_row(d, r);
+        break;
+    default:
+        rows[curves_run_file] = curve_rows(d, r);
+        rows[checks_run_file] = check_rows(d, r);
+        rows[snapshots_run_file] = snapshot_row(d, r);
+        rows[runs_run_file] = run_row(d, r);
+    }
+    return rows;
+}
+
+std::string run_file_text(const study_data &d, run_file file) {
+    switch (file) {
+    case curves_run_file:
+        return curves_by_run_csv(d);
+    case checks_run_file:
+        return checks_by_run_csv(d);
+    case snapshots_run_file:
+        return snapshots_by_run_csv(d);
+    case sensitivity_run_file:
+        return by_run_csv(d, sensitivity_by_run_header, sensitivity_row, run_kind::sensitivity);
+    case robustness_run_file:
+        return by_run_csv(d, robustness_by_run_header, robustness_run_row, run_kind::robustness);
+    case adaptation_run_file:
+        return by_run_csv(d, adaptation_by_run_header, adaptation_run_row, run_kind::adaptation);
+    default:
+        return runs_csv(d);
+    }
 }
 
 std::string curve_rows(const study_data &d, const run_spec &r) {
@@ -155,6 +247,11 @@ std::string snapshot_row(const study_data &d, const run_spec &r) {
         if (k > 0) { out += ' '; }
         out += std::to_string(cells.id(snap.path[k]));
     }
+    out += ',';
+    for (std::size_t i = 0; i < snap.visits.size(); ++i) {
+        if (i > 0) { out += ' '; }
+        out += std::to_string(snap.visits[i]);
+    }
     out += '\n';
     return out;
 }
@@ -164,22 +261,26 @@ std::string snapshots_by_run_csv(const study_data &d) {
 }
 
 void write_run_files(const std::filesystem::path &dir, const study_data &d) {
-    write_file_atomically(dir / "curves_by_run.csv", curves_by_run_csv(d));
-    write_file_atomically(dir / "checks_by_run.csv", checks_by_run_csv(d));
-    write_file_atomically(dir / "snapshots_by_run.csv", snapshots_by_run_csv(d));
-    write_file_atomically(dir / "runs.csv", runs_csv(d));
+    // runs.csv last: a directory with a runs.csv holds the other files too.
+    for (const run_file f :
+         {curves_run_file, checks_run_file, snapshots_run_file, sensitivity_run_file,
+          robustness_run_file, adaptation_run_file, runs_run_file}) {
+        write_file_atomically(dir / run_file_names[f], run_file_text(d, f));
+    }
 }
 
 read_summary read_run_files(const std::filesystem::path &dir, study_data &d,
                             std::uint64_t max_bytes) {
     run_texts texts;
-    std::string *targets[] = {&texts.runs, &texts.curves, &texts.checks, &texts.snapshots};
-    const char *names[] = {"runs.csv", "curves_by_run.csv", "checks_by_run.csv",
-                           "snapshots_by_run.csv"};
-    for (std::size_t i = 0; i < 4; ++i) {
-        auto read = pathfinder::read_file_capped(dir / names[i], max_bytes, "study output file");
+    for (std::size_t i = 0; i < run_file_count; ++i) {
+        const auto f = static_cast<run_file>(i);
+        const bool optional = i >= sensitivity_run_file;
+        std::error_code ec;
+        if (optional && !std::filesystem::exists(dir / run_file_names[f], ec)) { continue; }
+        auto read =
+            pathfinder::read_file_capped(dir / run_file_names[f], max_bytes, "study output file");
         if (!read) { throw parse_error{read.error()}; }
-        *targets[i] = std::move(read.value());
+        texts.of(f) = std::move(read.value());
     }
     return read_run_texts(texts, dir, d);
 }
@@ -225,85 +326,226 @@ read_summary read_run_texts(const run_texts &texts, const std::filesystem::path 
         }
         return v;
     };
+    // runs.csv and sensitivity_by_run.csv share their columns; a sensitivity run's key is its
+    // main run's with the kind in front (run_key), and it trained its whole budget.
+    const auto read_runs_rows = [&](const std::string &text, std::string_view header,
+                                    const std::string &rows_file, const std::string &prefix) {
+        detail::for_each_csv_row(
+            text, header, rows_file, [&](std::size_t line, const std::vector<std::string_view> &f) {
+                if (f.size() != runs_csv_columns) {
+                    throw parse_error{
+                        parse_failure{rows_file, line, 0,
+                                      "expected " + std::to_string(runs_csv_columns) + " columns"}};
+                }
+                if (prefix.empty() && f[2] == "astar") { return; }
+                const std::string key = prefix + detail::join_key(f, detail::runs_key_columns);
+                const auto it = index.find(key);
+                if (it == index.end()) {
+                    ++summary.foreign;
+                    return;
+                }
+                const run_spec &r = d.runs[it->second];
+                guarded(r.index, [&]() {
+                    const auto fail = [&](const std::string &what) {
+                        return parse_error{parse_failure{rows_file, line, 0, what}};
+                    };
+                    if (detail::csv_count(f[0], rows_file, line) != r.index) {
+                        throw fail(fmt::format("run: expected {}", r.index));
+                    }
+                    run_result x;
+                    x.done = true;
+                    x.success = flag(f[11], rows_file, line, "success");
+                    x.steps = static_cast<std::uint32_t>(
+                        at_most(detail::csv_count(f[12], rows_file, line), s.max_steps, rows_file,
+                                line, "steps"));
+                    const std::int32_t optimal = d.maps[r.map].optimal_steps();
+                    if (detail::csv_count(f[13], rows_file, line) !=
+                        static_cast<std::uint64_t>(optimal)) {
+                        throw fail(fmt::format("optimal_steps: expected {} (the map's)", optimal));
+                    }
+                    x.optimal_steps = optimal;
+                    if (f[14] != (x.success ? std::to_string(x.deviation()) : std::string{})) {
+                        throw fail("deviation: does not match steps - optimal_steps");
+                    }
+                    x.episodes_trained = at_most(detail::csv_count(f[15], rows_file, line),
+                                                 r.episodes, rows_file, line, "episodes_trained");
+                    if (x.episodes_trained == 0) {
+                        throw fail("episodes_trained: a run trains at least one episode");
+                    }
+                    x.stopped_early = flag(f[16], rows_file, line, "stopped_early");
+                    x.reason =
+                        f[17] == "plateau"         ? stop_reason::plateau
+                        : f[17] == "greedy_stable" ? stop_reason::greedy_stable
+                        : f[17] == "budget"
+                            ? stop_reason::budget
+                            : throw fail("stop_reason: expected budget, plateau or greedy_stable");
+                    if (x.stopped_early != (x.reason != stop_reason::budget) ||
+                        (x.reason == stop_reason::budget && x.episodes_trained != r.episodes)) {
+                        throw fail("stopped_early, stop_reason and episodes_trained disagree");
+                    }
+                    x.training_steps =
+                        at_most(detail::csv_count(f[18], rows_file, line),
+                                x.episodes_trained * static_cast<std::uint64_t>(s.max_steps),
+                                rows_file, line, "training_steps");
+                    x.greedy_return = detail::csv_number(f[19], rows_file, line);
+                    const auto censored = [&](std::size_t at, const char *name) {
+                        const censored_count c{at_most(detail::csv_count(f[at], rows_file, line),
+                                                       x.episodes_trained, rows_file, line, name),
+                                               flag(f[at + 1], rows_file, line, name)};
+                        if (c.censored && c.episodes != x.episodes_trained) {
+                            throw fail(std::string{name} + ": censored below episodes_trained");
+                        }
+                        return c;
+                    };
+                    x.to_success = censored(20, "to_success");
+                    x.to_optimal = censored(22, "to_optimal");
+                    x.coverage = detail::csv_number(f[24], rows_file, line);
+                    if (!(x.coverage >= 0.0 && x.coverage <= 1.0)) {
+                        throw fail("coverage: outside [0, 1]");
+                    }
+                    x.coverage_excess = detail::csv_number(f[25], rows_file, line);
+                    if (!(x.coverage_excess >= 0.0)) { throw fail("coverage_excess: below 0"); }
+                    x.train_ms = detail::csv_number(f[27], rows_file, line);
+                    if (!(x.train_ms >= 0.0)) { throw fail("train_ms: below 0"); }
+                    if (r.kind == run_kind::sensitivity && x.stopped_early) {
+                        throw fail("a sensitivity run trains its whole budget");
+                    }
+                    fresh[r.index] = std::move(x);
+                });
+            });
+    };
+    read_runs_rows(texts.runs, runs_csv_header, runs_file, "");
+    read_runs_rows(texts.sensitivity, sensitivity_by_run_header,
+                   (dir / run_file_names[sensitivity_run_file]).string(), "sensitivity:");
+    // The protocol runs' rows: the key (kind, map and the protocol's columns), the run index,
+    // then each value range-checked.
+    const auto protocol_row = [&](const std::vector<std::string_view> &f, std::size_t columns,
+                                  run_file file_kind, const std::string &file,
+                                  std::size_t line) -> const run_spec * {
+        if (f.size() != columns) {
+            throw parse_error{
+                parse_failure{file, line, 0, "expected " + std::to_string(columns) + " columns"}};
+        }
+        const auto it = index.find(detail::row_key(file_kind, f));
+        if (it == index.end()) {
+            ++summary.foreign;
+            return nullptr;
+        }
+        return &d.runs[it->second];
+    };
+    const auto integer_in = [](std::string_view field, std::int64_t low, std::int64_t high,
+                               const std::string &file, std::size_t line, const char *name) {
+        const auto v = pathfinder::parse_integer(field);
+        if (!v || *v < low || *v > high) {
+            throw parse_error{parse_failure{file, line, 0,
+                                            fmt::format("{}: {} is not an integer in [{}, {}]",
+                                                        name, quote_token(field), low, high)}};
+        }
+        return *v;
+    };
+    const std::string robustness_file = (dir / run_file_names[robustness_run_file]).string();
     detail::for_each_csv_row(
-        texts.runs, runs_csv_header, runs_file,
+        texts.robustness, robustness_by_run_header, robustness_file,
         [&](std::size_t line, const std::vector<std::string_view> &f) {
-            if (f.size() != runs_csv_columns) {
-                throw parse_error{
-                    parse_failure{runs_file, line, 0,
-                                  "expected " + std::to_string(runs_csv_columns) + " columns"}};
-            }
-            if (f[2] == "astar") { return; }
-            const std::string key = detail::join_key(f, detail::runs_key_columns);
-            const auto it = index.find(key);
-            if (it == index.end()) {
-                ++summary.foreign;
-                return;
-            }
-            const run_spec &r = d.runs[it->second];
+            const run_spec *found = protocol_row(f, 10, robustness_run_file, robustness_file, line);
+            if (found == nullptr) { return; }
+            const run_spec &r = *found;
             guarded(r.index, [&]() {
-                const auto fail = [&](const std::string &what) {
-                    return parse_error{parse_failure{runs_file, line, 0, what}};
-                };
-                if (detail::csv_count(f[0], runs_file, line) != r.index) {
-                    throw fail(fmt::format("run: expected {}", r.index));
+                const std::string &file = robustness_file;
+                if (detail::csv_count(f[0], file, line) != r.index) {
+                    throw parse_error{
+                        parse_failure{file, line, 0, fmt::format("run: expected {}", r.index)}};
                 }
-                run_result x;
-                x.done = true;
-                x.success = flag(f[11], runs_file, line, "success");
-                x.steps =
-                    static_cast<std::uint32_t>(at_most(detail::csv_count(f[12], runs_file, line),
-                                                       s.max_steps, runs_file, line, "steps"));
-                const std::int32_t optimal = d.maps[r.map].optimal_steps();
-                if (detail::csv_count(f[13], runs_file, line) !=
-                    static_cast<std::uint64_t>(optimal)) {
-                    throw fail(fmt::format("optimal_steps: expected {} (the map's)", optimal));
+                const auto cells = static_cast<std::int64_t>(d.maps[r.map].cells.size());
+                robustness_row x;
+                x.map = r.map;
+                x.slip = robustness_slips[r.slip];
+                x.policy = r.policy;
+                x.runs = static_cast<std::uint32_t>(integer_in(
+                    f[4], robustness_executions, robustness_executions, file, line, "executions"));
+                x.successes = static_cast<std::uint32_t>(
+                    integer_in(f[5], 0, x.runs, file, line, "successes"));
+                x.mean_steps = f[6].empty() ? std::numeric_limits<double>::quiet_NaN()
+                                            : detail::csv_number(f[6], file, line);
+                if (f[6].empty() != (x.successes == 0) ||
+                    !(f[6].empty() || (x.mean_steps >= 1.0 && x.mean_steps <= s.max_steps))) {
+                    throw parse_error{parse_failure{
+                        file, line, 0,
+                        "mean_steps_success: expected the mean steps of the successes (empty "
+                        "without one)"}};
                 }
-                x.optimal_steps = optimal;
-                if (f[14] != (x.success ? std::to_string(x.deviation()) : std::string{})) {
-                    throw fail("deviation: does not match steps - optimal_steps");
+                x.mean_discounted = detail::csv_number(f[7], file, line);
+                x.trained = at_most(detail::csv_count(f[8], file, line), r.episodes, file, line,
+                                    "episodes_trained");
+                if ((x.trained == 0) != (r.policy != 0)) {
+                    throw parse_error{parse_failure{
+                        file, line, 0, "episodes_trained: only the learned policy trains"}};
                 }
-                x.episodes_trained = at_most(detail::csv_count(f[15], runs_file, line), r.episodes,
-                                             runs_file, line, "episodes_trained");
-                if (x.episodes_trained == 0) {
-                    throw fail("episodes_trained: a run trains at least one episode");
+                x.optimal_steps = static_cast<std::int32_t>(
+                    integer_in(f[9], -1, cells, file, line, "optimal_steps"));
+                fresh[r.index].done = true;
+                fresh[r.index].robustness = x;
+            });
+        });
+    const std::string adaptation_file = (dir / run_file_names[adaptation_run_file]).string();
+    detail::for_each_csv_row(
+        texts.adaptation, adaptation_by_run_header, adaptation_file,
+        [&](std::size_t line, const std::vector<std::string_view> &f) {
+            const run_spec *found = protocol_row(f, 18, adaptation_run_file, adaptation_file, line);
+            if (found == nullptr) { return; }
+            const run_spec &r = *found;
+            guarded(r.index, [&]() {
+                const std::string &file = adaptation_file;
+                if (detail::csv_count(f[0], file, line) != r.index) {
+                    throw parse_error{
+                        parse_failure{file, line, 0, fmt::format("run: expected {}", r.index)}};
                 }
-                x.stopped_early = flag(f[16], runs_file, line, "stopped_early");
-                x.reason =
-                    f[17] == "plateau"         ? stop_reason::plateau
-                    : f[17] == "greedy_stable" ? stop_reason::greedy_stable
-                    : f[17] == "budget"
-                        ? stop_reason::budget
-                        : throw fail("stop_reason: expected budget, plateau or greedy_stable");
-                if (x.stopped_early != (x.reason != stop_reason::budget) ||
-                    (x.reason == stop_reason::budget && x.episodes_trained != r.episodes)) {
-                    throw fail("stopped_early, stop_reason and episodes_trained disagree");
+                const grid &cells = d.maps[r.map].cells;
+                const auto n = static_cast<std::int64_t>(cells.size());
+                adaptation_row x;
+                x.map = r.map;
+                x.change = r.change;
+                x.found = flag(f[3], file, line, "found");
+                x.cell.x = static_cast<std::int32_t>(
+                    integer_in(f[4], 0, cells.width() - 1, file, line, "cell_x"));
+                x.cell.y = static_cast<std::int32_t>(
+                    integer_in(f[5], 0, cells.height() - 1, file, line, "cell_y"));
+                x.old_optimum =
+                    static_cast<std::int32_t>(integer_in(f[6], -1, n, file, line, "old_optimum"));
+                x.new_optimum =
+                    static_cast<std::int32_t>(integer_in(f[7], -1, n, file, line, "new_optimum"));
+                x.astar_steps =
+                    static_cast<std::uint32_t>(integer_in(f[8], 0, n, file, line, "astar_steps"));
+                x.astar_us = detail::csv_number(f[9], file, line);
+                if (!(x.astar_us >= 0.0)) {
+                    throw parse_error{parse_failure{file, line, 0, "astar_us: below 0"}};
                 }
-                x.training_steps =
-                    at_most(detail::csv_count(f[18], runs_file, line),
-                            x.episodes_trained * static_cast<std::uint64_t>(s.max_steps), runs_file,
-                            line, "training_steps");
-                x.greedy_return = detail::csv_number(f[19], runs_file, line);
+                x.trained = at_most(detail::csv_count(f[10], file, line), r.episodes, file, line,
+                                    "episodes_trained");
+                if (x.trained == 0) {
+                    throw parse_error{parse_failure{
+                        file, line, 0, "episodes_trained: a run trains at least one episode"}};
+                }
+                x.before_success = flag(f[11], file, line, "before_success");
+                x.before_steps = static_cast<std::uint32_t>(at_most(
+                    detail::csv_count(f[12], file, line), s.max_steps, file, line, "before_steps"));
+                x.fine_tuned = at_most(detail::csv_count(f[17], file, line), r.episodes, file, line,
+                                       "fine_tune_episodes");
                 const auto censored = [&](std::size_t at, const char *name) {
-                    const censored_count c{at_most(detail::csv_count(f[at], runs_file, line),
-                                                   x.episodes_trained, runs_file, line, name),
-                                           flag(f[at + 1], runs_file, line, name)};
-                    if (c.censored && c.episodes != x.episodes_trained) {
-                        throw fail(std::string{name} + ": censored below episodes_trained");
+                    const censored_count c{at_most(detail::csv_count(f[at], file, line),
+                                                   x.fine_tuned, file, line, name),
+                                           flag(f[at + 1], file, line, name)};
+                    if (c.censored && c.episodes != x.fine_tuned) {
+                        throw parse_error{parse_failure{file, line, 0,
+                                                        std::string{name} +
+                                                            ": censored below fine_tune_episodes"}};
                     }
                     return c;
                 };
-                x.to_success = censored(20, "to_success");
-                x.to_optimal = censored(22, "to_optimal");
-                x.coverage = detail::csv_number(f[24], runs_file, line);
-                if (!(x.coverage >= 0.0 && x.coverage <= 1.0)) {
-                    throw fail("coverage: outside [0, 1]");
-                }
-                x.coverage_excess = detail::csv_number(f[25], runs_file, line);
-                if (!(x.coverage_excess >= 0.0)) { throw fail("coverage_excess: below 0"); }
-                x.train_ms = detail::csv_number(f[27], runs_file, line);
-                if (!(x.train_ms >= 0.0)) { throw fail("train_ms: below 0"); }
-                fresh[r.index] = std::move(x);
+                x.to_success = censored(13, "to_success");
+                x.to_optimal = censored(15, "to_optimal");
+                fresh[r.index].done = true;
+                fresh[r.index].adaptation = x;
             });
         });
     // The rows of a run's curves, checks or snapshot whose run has a runs.csv row.
@@ -375,7 +617,7 @@ read_summary read_run_texts(const run_texts &texts, const std::filesystem::path 
         });
     const std::string snapshots_file = (dir / "snapshots_by_run.csv").string();
     for_each_run_row(
-        texts.snapshots, snapshots_by_run_header, 14, snapshots_file,
+        texts.snapshots, snapshots_by_run_header, 15, snapshots_file,
         [&](std::size_t run, std::size_t line, const std::vector<std::string_view> &f) {
             // A snapshot recorded again (a run run twice) replaces the earlier one.
             policy_snapshot snap =
@@ -391,7 +633,8 @@ read_summary read_run_texts(const run_texts &texts, const std::filesystem::path 
     // block; it has every greedy check; the first algorithm's runs have a snapshot.
     for (std::size_t i = 0; i < fresh.size(); ++i) {
         run_result &x = fresh[i];
-        if (!x.done || !bad[i].empty()) { continue; }
+        // Only a main run has curves, checks and a snapshot (the protocol kinds have one row).
+        if (!x.done || !bad[i].empty() || d.runs[i].kind != run_kind::main) { continue; }
         const run_spec &r = d.runs[i];
         const std::uint64_t size = curve_block_size(r.episodes, s.curve_points);
         std::uint64_t total = 0;
@@ -424,10 +667,7 @@ read_summary read_run_texts(const run_texts &texts, const std::filesystem::path 
             continue;
         }
         run_result &old = d.results[i];
-        if (old.done &&
-            (old.success != fresh[i].success || old.steps != fresh[i].steps ||
-             old.episodes_trained != fresh[i].episodes_trained ||
-             old.curve.size() != fresh[i].curve.size() || old.snapshot != fresh[i].snapshot)) {
+        if (old.done && !same_result(old, fresh[i])) {
             throw parse_error{parse_failure{runs_file, 0, 0,
                                             "run " + run_key(s, d.runs[i]) +
                                                 " is recorded twice with different results"}};

@@ -2,6 +2,7 @@
 #ifndef PATHFINDER_STUDY_RESULTS_FILE_HPP
 #define PATHFINDER_STUDY_RESULTS_FILE_HPP
 
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -21,28 +22,9 @@
 #include "runner.hpp"
 #include "runs.hpp"
 #include "settings.hpp"
+#include "study_data.hpp"
 
 namespace pathfinder::study {
-
-/// Everything a study output holds before the reports are made from it: the settings, the maps,
-/// A* per map, every run of the enumeration and the results of those that were run.
-struct study_data {
-    study_settings settings{};         ///< The resolved settings.
-    std::vector<study_map> maps{};     ///< Loaded maps, in settings order.
-    std::vector<astar_result> astar{}; ///< A* per map.
-    std::vector<run_spec> runs{};      ///< The full enumeration.
-    std::vector<run_result> results{}; ///< By run index; done == false for runs not run.
-    bool timing{true};                 ///< False: train_ms and A* times are written as 0.
-
-    /// Number of runs with a result.
-    [[nodiscard]] std::size_t done() const noexcept {
-        std::size_t n = 0;
-        for (const auto &r : results) {
-            n += r.done ? 1 : 0;
-        }
-        return n;
-    }
-};
 
 /// Header of runs.csv.
 inline constexpr std::string_view runs_csv_header =
@@ -68,7 +50,61 @@ inline constexpr std::string_view checks_by_run_header =
 /// Header of snapshots_by_run.csv.
 inline constexpr std::string_view snapshots_by_run_header =
     "map,algorithm,rewards,q_init,alpha,gamma,epsilon0,episodes,seed,width,height,max_q,greedy_"
-    "action,greedy_path\n";
+    "action,greedy_path,visits\n";
+
+/// Header of sensitivity_by_run.csv: runs.csv's columns, one row per sensitivity run (the
+/// largest budget trained to its end), `run` its index in the plan.
+inline constexpr std::string_view sensitivity_by_run_header = runs_csv_header;
+
+/// Header of robustness_by_run.csv: one row per robustness run (map x slip x policy), the
+/// numbers robustness.csv is made from, each written so that it reads back exactly.
+inline constexpr std::string_view robustness_by_run_header =
+    "run,map,slip,policy,executions,successes,mean_steps_success,mean_discounted_return,episodes_"
+    "trained,optimal_steps\n";
+
+/// Header of adaptation_by_run.csv: one row per adaptation run (map x change), the numbers
+/// adaptation.csv is made from.
+inline constexpr std::string_view adaptation_by_run_header =
+    "run,map,change,found,cell_x,cell_y,old_optimum,new_optimum,astar_steps,astar_us,episodes_"
+    "trained,before_success,before_steps,to_success,to_success_censored,to_optimal,to_optimal_"
+    "censored,fine_tune_episodes\n";
+
+/// The run files: every run's rows go to some of them (a main run to the first four, each other
+/// kind to its own), in this order in the journal and its commit records.
+enum run_file : std::size_t {
+    curves_run_file,      ///< curves_by_run.csv (main runs).
+    checks_run_file,      ///< checks_by_run.csv (main runs).
+    snapshots_run_file,   ///< snapshots_by_run.csv (the first algorithm's main runs).
+    runs_run_file,        ///< runs.csv (main runs).
+    sensitivity_run_file, ///< sensitivity_by_run.csv.
+    robustness_run_file,  ///< robustness_by_run.csv.
+    adaptation_run_file,  ///< adaptation_by_run.csv.
+    run_file_count
+};
+
+/// The run files' names, by run_file.
+inline constexpr const char *run_file_names[run_file_count] = {
+    "curves_by_run.csv",      "checks_by_run.csv",     "snapshots_by_run.csv", "runs.csv",
+    "sensitivity_by_run.csv", "robustness_by_run.csv", "adaptation_by_run.csv"};
+
+/// The run files' headers, by run_file.
+inline constexpr std::string_view run_file_headers[run_file_count] = {
+    curves_by_run_header,      checks_by_run_header,     snapshots_by_run_header, runs_csv_header,
+    sensitivity_by_run_header, robustness_by_run_header, adaptation_by_run_header};
+
+/// The file that holds the one row every run of kind `k` has (runs.csv for a main run): a run
+/// counts as recorded only with it.
+[[nodiscard]] constexpr run_file primary_file(run_kind k) noexcept {
+    return k == run_kind::sensitivity  ? sensitivity_run_file
+           : k == run_kind::robustness ? robustness_run_file
+           : k == run_kind::adaptation ? adaptation_run_file
+                                       : runs_run_file;
+}
+
+/// The rows of run `r` (which must have a result) in each run file, empty where its kind writes
+/// none: what the journal appends when the run finishes.
+[[nodiscard]] std::array<std::string, run_file_count> run_rows(const study_data &d,
+                                                               const run_spec &r);
 
 /// The runs.csv row of run `r` (which must have a result), newline included.
 [[nodiscard]] std::string run_row(const study_data &d, const run_spec &r);
@@ -83,13 +119,28 @@ inline constexpr std::string_view snapshots_by_run_header =
 /// no policy_snapshot. max_q: width x height numbers separated by spaces, row-major, each the
 /// shortest text that reads back to the same double, `-` for a blocked cell; greedy_action: one
 /// character per cell, `0`-`3` (up, right, down, left) or `-` for none; greedy_path: the cell
-/// ids (y * width + x) of the greedy rollout, separated by spaces.
+/// ids (y * width + x) of the greedy rollout, separated by spaces; visits: width x height
+/// counts separated by spaces, the training visits of each cell (train_result::visits).
 [[nodiscard]] std::string snapshot_row(const study_data &d, const run_spec &r);
 
+/// The sensitivity_by_run.csv row of sensitivity run `r` (which must have a result).
+[[nodiscard]] std::string sensitivity_row(const study_data &d, const run_spec &r);
+
+/// The robustness_by_run.csv row of robustness run `r` (which must have a result).
+[[nodiscard]] std::string robustness_run_row(const study_data &d, const run_spec &r);
+
+/// The adaptation_by_run.csv row of adaptation run `r` (which must have a result); astar_us is
+/// 0 when d.timing is off.
+[[nodiscard]] std::string adaptation_run_row(const study_data &d, const run_spec &r);
+
 /// runs.csv: one row per map with algorithm = astar (steps, expansions, mean search time in
-/// train_ms), then one row per run that has a result, in run-index order. deviation is empty
-/// for a failed run (steps is then the step cap).
+/// train_ms), then one row per main run that has a result, in run-index order. deviation is
+/// empty for a failed run (steps is then the step cap).
 [[nodiscard]] std::string runs_csv(const study_data &d);
+
+/// The text of run file `file` for the runs of `d` with a result, in run-index order (runs.csv
+/// with its A* rows first).
+[[nodiscard]] std::string run_file_text(const study_data &d, run_file file);
 
 /// curves_by_run.csv: the learning-curve blocks of every run with a result (the raw material
 /// of curves.csv, kept so that --resume and merge can rebuild the curves without rerunning).
@@ -110,8 +161,9 @@ inline constexpr std::string_view snapshots_by_run_header =
                                              : "budget";
 }
 
-/// Writes runs.csv, curves_by_run.csv, checks_by_run.csv and snapshots_by_run.csv into `dir`,
-/// atomically.
+/// Writes every run file (run_file_names: runs.csv, curves_by_run.csv, checks_by_run.csv,
+/// snapshots_by_run.csv, sensitivity_by_run.csv, robustness_by_run.csv, adaptation_by_run.csv)
+/// into `dir`, atomically.
 void write_run_files(const std::filesystem::path &dir, const study_data &d);
 
 namespace detail {
@@ -189,6 +241,26 @@ inline constexpr std::size_t runs_key_columns[9] = {1, 2, 3, 4, 5, 6, 7, 8, 10};
 /// Where the key columns are in curves_by_run.csv and checks_by_run.csv.
 inline constexpr std::size_t curves_key_columns[9] = {0, 1, 2, 3, 4, 5, 6, 7, 8};
 
+/// The run key (run_key) a row of run file `file` with fields `f` names, or an empty string
+/// when the row has too few fields to name one.
+[[nodiscard]] inline std::string row_key(run_file file, const std::vector<std::string_view> &f) {
+    switch (file) {
+    case runs_run_file:
+        return f.size() > 10 ? join_key(f, runs_key_columns) : std::string{};
+    case sensitivity_run_file:
+        return f.size() > 10 ? "sensitivity:" + join_key(f, runs_key_columns) : std::string{};
+    case robustness_run_file:
+        return f.size() > 3 ? "robustness:" + std::string{f[1]} + ',' + std::string{f[2]} + ',' +
+                                  std::string{f[3]}
+                            : std::string{};
+    case adaptation_run_file:
+        return f.size() > 2 ? "adaptation:" + std::string{f[1]} + ',' + std::string{f[2]}
+                            : std::string{};
+    default:
+        return f.size() > 10 ? join_key(f, curves_key_columns) : std::string{};
+    }
+}
+
 /// The policy_snapshot of a snapshots_by_run.csv row's fields `f` on `cells`; throws
 /// parse_error naming `file` and `line` for a size that does not match the map, a token that is
 /// not a number, an action that is not 0-3 or -, or a path cell outside the map.
@@ -205,24 +277,52 @@ struct read_summary {
     std::size_t dropped{0}; ///< Runs left out for a problem in their rows (drop_bad_runs only).
 };
 
-/// Reads runs.csv, curves_by_run.csv, checks_by_run.csv and snapshots_by_run.csv from `dir`
-/// into d.results, matching rows to runs by
-/// their key columns (map, algorithm, alpha, gamma, epsilon0, episodes, seed). A run found
-/// twice with different numbers is an error (two shards that disagree); the same row twice is
-/// fine. Every value is range-checked against the study (steps within max_steps, the map's
-/// optimum, episodes within the run's budget, curve blocks and greedy checks that add up to the
-/// episodes trained, a snapshot exactly for the first algorithm's runs...). Throws parse_error
-/// naming file and line for a malformed file or a value out of range, and for a file larger
-/// than `max_bytes`.
+/// Reads the run files (run_file_names) from `dir` into d.results, matching rows to runs by their
+/// key (run_key: for main runs the columns map, algorithm, rewards, q_init, alpha, gamma,
+/// epsilon0, episodes, seed). A run file of the other kinds that is missing counts as empty (its
+/// runs are then run again). A run found twice with different numbers is an error (two shards
+/// that disagree); the same row twice is fine. Every value is range-checked against the study
+/// (steps within max_steps, the map's optimum, episodes within the run's budget, curve blocks and
+/// greedy checks that add up to the episodes trained, a snapshot exactly for the first
+/// algorithm's runs, executions and successes of a robustness run...). Throws parse_error naming
+/// file and line for a malformed file or a value out of range, and for a file larger than
+/// `max_bytes`.
 read_summary read_run_files(const std::filesystem::path &dir, study_data &d,
                             std::uint64_t max_bytes = std::uint64_t{1} << 30);
 
-/// The texts of a study's four run files.
+/// The texts of a study's run files.
 struct run_texts {
-    std::string runs{};      ///< runs.csv.
-    std::string curves{};    ///< curves_by_run.csv.
-    std::string checks{};    ///< checks_by_run.csv.
-    std::string snapshots{}; ///< snapshots_by_run.csv.
+    std::string runs{};        ///< runs.csv.
+    std::string curves{};      ///< curves_by_run.csv.
+    std::string checks{};      ///< checks_by_run.csv.
+    std::string snapshots{};   ///< snapshots_by_run.csv.
+    std::string sensitivity{}; ///< sensitivity_by_run.csv.
+    std::string robustness{};  ///< robustness_by_run.csv.
+    std::string adaptation{};  ///< adaptation_by_run.csv.
+
+    /// The text of run file `f`.
+    [[nodiscard]] std::string &of(run_file f) noexcept {
+        switch (f) {
+        case curves_run_file:
+            return curves;
+        case checks_run_file:
+            return checks;
+        case snapshots_run_file:
+            return snapshots;
+        case sensitivity_run_file:
+            return sensitivity;
+        case robustness_run_file:
+            return robustness;
+        case adaptation_run_file:
+            return adaptation;
+        default:
+            return runs;
+        }
+    }
+    /// The text of run file `f`.
+    [[nodiscard]] const std::string &of(run_file f) const noexcept {
+        return const_cast<run_texts &>(*this).of(f);
+    }
 };
 
 /// read_run_files on texts already read; `dir` names the files in errors. A run's curve blocks

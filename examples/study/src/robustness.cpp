@@ -41,62 +41,54 @@ robustness_row row_of(std::size_t map, double slip, std::size_t policy, const ex
 
 } // namespace
 
-std::vector<robustness_row> run_robustness(const study_data &d) {
-    const study_settings &s = d.settings;
-    std::vector<robustness_row> rows;
-    if (s.episodes.empty() || s.alphas.empty() || s.gammas.empty() || s.epsilons.empty()) {
-        return rows;
+robustness_row run_robustness_case(const study_settings &s, const run_spec &r,
+                                   const study_map &map) {
+    const double gamma = r.gamma;
+    // The reference of the robustness environment (the cost preset: terrain off, hazards
+    // terminate).
+    const environment_optimum_result optimum =
+        environment_optimum(map.cells, map.start, map.goal, rewards_of(reward_preset::cost), gamma);
+    environment_config c;
+    c.rewards = rewards_of(reward_preset::cost);
+    c.slip = robustness_slips[r.slip];
+    c.max_steps = s.max_steps;
+    const environment env{map.cells, map.start, map.goal, c};
+    execution_config run;
+    run.runs = robustness_executions;
+    run.seed = derive_seed(r.seed, 7);
+    run.gamma = gamma;
+    switch (r.policy) {
+    case 0: {
+        q_learning learner{env.states(), learner_params{r.alpha, gamma, 0.0}};
+        train_config config;
+        config.episodes = r.episodes;
+        config.epsilon = epsilon_schedule(s.decay, r.epsilon0, r.episodes);
+        config.seed = r.seed;
+        config.greedy_stop = s.greedy_stop;
+        config.optimal_steps = optimum.steps;
+        config.record_episodes = false;
+        const train_result trained = train(learner, env, config);
+        const table_policy<double> learned{learner.table()};
+        return row_of(r.map, c.slip, 0, execute_policy(learned, env, run), trained.episodes_trained,
+                      optimum.steps);
     }
-    const std::uint64_t budget = *std::max_element(s.episodes.begin(), s.episodes.end());
-    const double alpha = s.alphas.front(), gamma = s.gammas.front(), epsilon0 = s.epsilons.front();
-    for (std::size_t m = 0; m < d.maps.size(); ++m) {
-        const study_map &map = d.maps[m];
-        // The reference of the robustness environment (the cost preset: terrain off, hazards
-        // terminate).
-        const environment_optimum_result optimum = environment_optimum(
-            map.cells, map.start, map.goal, rewards_of(reward_preset::cost), gamma);
-        for (std::size_t k = 0; k < std::size(robustness_slips); ++k) {
-            const double slip = robustness_slips[k];
-            environment_config c;
-            c.rewards = rewards_of(reward_preset::cost);
-            c.slip = slip;
-            c.max_steps = s.max_steps;
-            const environment env{map.cells, map.start, map.goal, c};
-            const std::uint64_t seed =
-                derive_seed(derive_seed(derive_seed(s.root_seed, 0x51197u), m), k);
-            q_learning learner{env.states(), learner_params{alpha, gamma, 0.0}};
-            train_config config;
-            config.episodes = budget;
-            config.epsilon = epsilon_schedule(s.decay, epsilon0, budget);
-            config.seed = seed;
-            config.greedy_stop = s.greedy_stop;
-            config.optimal_steps = optimum.steps;
-            config.record_episodes = false;
-            const train_result trained = train(learner, env, config);
-            execution_config run;
-            run.runs = robustness_executions;
-            run.seed = derive_seed(seed, 7);
-            run.gamma = gamma;
-            const table_policy<double> learned{learner.table()};
-            rows.push_back(row_of(m, slip, 0, execute_policy(learned, env, run),
-                                  trained.episodes_trained, optimum.steps));
-            rows.push_back(
-                row_of(m, slip, 1,
-                       execute_policy(open_loop_policy{map.cells, map.start, map.goal, c.rewards},
-                                      env, run),
-                       0, optimum.steps));
-            rows.push_back(row_of(
-                m, slip, 2,
-                execute_policy(replanning_policy<>{map.cells, map.start, map.goal, c.rewards}, env,
-                               run),
-                0, optimum.steps));
-            const value_iteration_result vi =
-                value_iteration(env, value_iteration_config{gamma, 1e-10, 100000});
-            rows.push_back(row_of(m, slip, 3, execute_policy(table_policy<double>{vi.q}, env, run),
-                                  0, optimum.steps));
-        }
+    case 1:
+        return row_of(
+            r.map, c.slip, 1,
+            execute_policy(open_loop_policy{map.cells, map.start, map.goal, c.rewards}, env, run),
+            0, optimum.steps);
+    case 2:
+        return row_of(r.map, c.slip, 2,
+                      execute_policy(replanning_policy<>{map.cells, map.start, map.goal, c.rewards},
+                                     env, run),
+                      0, optimum.steps);
+    default: {
+        const value_iteration_result vi =
+            value_iteration(env, value_iteration_config{gamma, 1e-10, 100000});
+        return row_of(r.map, c.slip, 3, execute_policy(table_policy<double>{vi.q}, env, run), 0,
+                      optimum.steps);
     }
-    return rows;
+    }
 }
 
 robustness_pool pool_robustness(const study_data & /*d*/, const std::vector<robustness_row> &rows,
@@ -148,10 +140,7 @@ std::string robustness_md(const study_data &d, const std::vector<robustness_row>
         "interval; steps: mean over "
         "maps of the per-map mean steps of successful executions, relative to the A* optimum "
         "([robustness.csv](robustness.csv)).\n\n",
-        robustness_executions,
-        d.settings.episodes.empty()
-            ? 0
-            : *std::max_element(d.settings.episodes.begin(), d.settings.episodes.end()));
+        robustness_executions, d.largest_budget);
     o += "| slip | policy | maps | success % (Wilson) | success % over maps | steps / optimum over "
          "maps |\n"
          "|---:|---|---:|---|---|---|\n";

@@ -7,7 +7,8 @@
 // execute_policy, common random numbers across policies): the learned policy trained under that
 // slip (Q-learning, the `cost` preset, the study's largest budget, alpha, gamma and epsilon0 of
 // the first configuration, greedy early stopping), A* open loop (its planned actions replayed), A*
-// replanning after every deviation, and value iteration's optimum of the slippery MDP.
+// replanning after every deviation, and value iteration's optimum of the slippery MDP. Each map x
+// slip x policy is a run of the study plan (run_kind::robustness), executed with the others.
 
 #include <cstddef>
 #include <cstdint>
@@ -15,38 +16,19 @@
 #include <vector>
 
 #include "fwd.hpp"
-#include "results_file.hpp"
+#include "run_kinds.hpp"
+#include "study_data.hpp"
 
 namespace pathfinder::study {
 
-/// The slip probabilities the robustness protocol uses.
-inline constexpr double robustness_slips[] = {0.0, 0.1, 0.2};
-
-/// Executions per policy, map and slip (R).
-inline constexpr std::uint32_t robustness_executions = 100;
-
-/// The executed policies, in output order.
-inline constexpr const char *robustness_policies[] = {"learned", "astar_open_loop",
-                                                      "astar_replanning", "vi_optimum"};
-
-/// R executions of one policy on one map under one slip.
-struct robustness_row {
-    std::size_t map{0};          ///< Index into study_data::maps.
-    double slip{0.0};            ///< p.
-    std::size_t policy{0};       ///< Index into robustness_policies.
-    std::uint32_t runs{0};       ///< R.
-    std::uint32_t successes{0};  ///< Executions that reached the goal.
-    double mean_steps{0.0};      ///< Mean steps of the successful executions (NaN when none).
-    double mean_discounted{0.0}; ///< Mean discounted return (gamma of the first configuration).
-    std::uint64_t trained{0};    ///< Episodes the learned policy trained (0 for the others).
-    /// The optimum of the protocol's environment (environment_optimum under the cost preset:
-    /// hazards impassable, terrain off); -1 when none.
-    std::int32_t optimal_steps{0};
-};
-
-/// Runs the protocol on every map of `d` (deterministic: seeds derived from the root seed, the
-/// map index and the slip index; no dependence on threads or run order).
-[[nodiscard]] std::vector<robustness_row> run_robustness(const study_data &d);
+/// Runs robustness run `r` (run_kind::robustness) on `map`: for the learned policy, Q-learning
+/// trained under the run's slip (the `cost` preset, r.alpha, r.gamma, r.epsilon0, r.episodes,
+/// greedy early stopping against the protocol's optimum, seed r.seed) and then executed; for the
+/// planners and the VI optimum, the execution alone. The executions draw from
+/// derive_seed(r.seed, 7), the same for the four policies of a map and slip (common random
+/// numbers). Deterministic: nothing but the run's own seed is drawn from.
+[[nodiscard]] robustness_row run_robustness_case(const study_settings &s, const run_spec &r,
+                                                 const study_map &map);
 
 /// The rows of one slip and policy pooled over the maps: runs and successes summed (for a
 /// Wilson interval), and per map its success rate and its mean successful steps over the

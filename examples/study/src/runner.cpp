@@ -3,6 +3,9 @@
 
 #include <stdexcept>
 
+#include "adaptation.hpp"
+#include "robustness.hpp"
+
 #include "pathfinder/rl/double_q_learning.hpp"
 #include "pathfinder/rl/expected_sarsa.hpp"
 #include "pathfinder/rl/q_learning.hpp"
@@ -28,24 +31,30 @@ run_result train_and_evaluate(const study_settings &s, const run_spec &r, const 
     config.episodes = r.episodes;
     config.epsilon = epsilon_schedule(s.decay, r.epsilon0, r.episodes);
     config.seed = r.seed;
-    config.early_stop = s.early_stop;
-    config.greedy_stop = s.greedy_stop;
+    const bool main = r.kind == run_kind::main;
+    // A sensitivity run trains to its budget: no plateau rule, greedy checks without a stop.
+    config.early_stop = main ? s.early_stop : early_stopping{0, s.early_stop.tolerance, 0};
+    config.greedy_stop = main ? s.greedy_stop : greedy_stopping{s.greedy_stop.every, 0};
     config.optimal_steps = optimal;
+    const bool snapshot = captures_snapshot(s, r);
+    config.count_visits = snapshot;
     // The learning curve is summed into its blocks as the episodes run, so a run keeps at most
     // curve_points blocks however many episodes it trains (no record per episode).
     run_result out;
     const std::uint64_t block = curve_block_size(r.episodes, s.curve_points);
     std::uint64_t episode = 0;
     config.record_episodes = false;
-    config.on_episode = [&out, &episode, block](const episode_record &rec) {
-        const auto b = static_cast<std::size_t>(episode++ / block);
-        if (b >= out.curve.size()) { out.curve.resize(b + 1); }
-        curve_block &c = out.curve[b];
-        ++c.episodes;
-        c.successes += rec.success ? 1 : 0;
-        c.steps += rec.steps;
-        c.returns += rec.episode_return;
-    };
+    if (main) {
+        config.on_episode = [&out, &episode, block](const episode_record &rec) {
+            const auto b = static_cast<std::size_t>(episode++ / block);
+            if (b >= out.curve.size()) { out.curve.resize(b + 1); }
+            curve_block &c = out.curve[b];
+            ++c.episodes;
+            c.successes += rec.success ? 1 : 0;
+            c.steps += rec.steps;
+            c.returns += rec.episode_return;
+        };
+    }
     const auto t0 = std::chrono::steady_clock::now();
     const train_result trained = train(learner, env, config, behaviour);
     out.train_ms =
@@ -60,13 +69,13 @@ run_result train_and_evaluate(const study_settings &s, const run_spec &r, const 
     out.reason = trained.reason;
     out.to_success = trained.to_success;
     out.to_optimal = trained.to_optimal;
-    out.checks = trained.checks;
+    if (main) { out.checks = trained.checks; }
     const coverage_result covered = greedy_coverage(learner, env, r.seed);
     out.coverage = covered.fraction;
     out.coverage_excess = covered.mean_excess;
     out.training_steps = trained.training_steps;
     out.greedy_return = greedy.episode_return;
-    if (captures_snapshot(s, r)) {
+    if (snapshot) {
         const auto table = learner.table();
         policy_snapshot &snap = out.snapshot;
         snap.max_q.assign(env.states(), std::numeric_limits<double>::quiet_NaN());
@@ -80,6 +89,7 @@ run_result train_and_evaluate(const study_settings &s, const run_spec &r, const 
             snap.arrows[st] = static_cast<int>(learner.greedy(st, ties));
         }
         snap.path = greedy.path;
+        snap.visits = trained.visits;
     }
     return out;
 }
@@ -95,7 +105,18 @@ environment_config study_environment(const study_settings &s, std::size_t reward
 }
 
 bool captures_snapshot(const study_settings &s, const run_spec &r) noexcept {
-    return !s.algorithms.empty() && r.learner == s.algorithms.front();
+    return r.kind == run_kind::main && !s.algorithms.empty() && r.learner == s.algorithms.front();
+}
+
+run_result execute_protocol_run(const study_settings &s, const run_spec &r, const study_map &map) {
+    run_result out;
+    out.done = true;
+    if (r.kind == run_kind::robustness) {
+        out.robustness = run_robustness_case(s, r, map);
+    } else {
+        out.adaptation = run_adaptation_case(s, r, map);
+    }
+    return out;
 }
 
 run_result execute_run(const study_settings &s, const run_spec &r, const environment &env,
@@ -181,8 +202,10 @@ std::size_t run_runs(const study_settings &s, const std::vector<study_map> &maps
             if (i >= limit) { return; }
             const run_spec &r = runs[todo[i]];
             try {
-                results[r.index] = execute_run(s, r, envs[r.map * models + r.rewards],
-                                               maps[r.map].optimal_steps());
+                const bool trained = r.kind == run_kind::main || r.kind == run_kind::sensitivity;
+                results[r.index] = trained ? execute_run(s, r, envs[r.map * models + r.rewards],
+                                                         maps[r.map].optimal_steps())
+                                           : execute_protocol_run(s, r, maps[r.map]);
                 if (options.on_finished) {
                     const std::string error = options.on_finished(r);
                     if (!error.empty()) { throw std::runtime_error{error}; }

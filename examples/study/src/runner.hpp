@@ -33,7 +33,8 @@ struct curve_block {
 };
 
 /// A trained agent's greedy picture, captured when its run ends (for the figures, so nothing is
-/// retrained to draw them): max_a Q per cell, the greedy action per cell and the greedy path.
+/// retrained to draw them): max_a Q per cell, the greedy action per cell, the greedy path and
+/// how often training visited each cell.
 struct policy_snapshot {
     std::vector<double> max_q{}; ///< Per cell (y * width + x); NaN on blocked cells.
     /// Per cell: the first action of a greedy rollout from the cell, by the learner's own rule
@@ -41,13 +42,17 @@ struct policy_snapshot {
     /// greedy_coverage); 0 up, 1 right, 2 down, 3 left; -1 on blocked and terminal cells.
     std::vector<int> arrows{};
     std::vector<point> path{}; ///< The greedy rollout from the start (the run's evaluation).
+    /// Per cell: the training visits (train_result::visits; 0 on cells never explored, whose
+    /// Q values are still q_init).
+    std::vector<std::uint64_t> visits{};
 
     /// True when nothing was captured.
     [[nodiscard]] bool empty() const noexcept { return max_q.empty(); }
     /// Same cells, the same values (NaN equal to NaN), the same arrows and path.
     [[nodiscard]] friend bool operator==(const policy_snapshot &a,
                                          const policy_snapshot &b) noexcept {
-        if (a.max_q.size() != b.max_q.size() || a.arrows != b.arrows || a.path != b.path) {
+        if (a.max_q.size() != b.max_q.size() || a.arrows != b.arrows || a.path != b.path ||
+            a.visits != b.visits) {
             return false;
         }
         for (std::size_t i = 0; i < a.max_q.size(); ++i) {
@@ -94,6 +99,10 @@ struct run_result {
     /// The trained policy's picture: runs of the study's first algorithm only (see
     /// captures_snapshot), empty for the others.
     policy_snapshot snapshot{};
+    /// What a robustness run found (that kind only).
+    robustness_row robustness{};
+    /// What an adaptation run found (that kind only).
+    adaptation_row adaptation{};
 
     /// steps - optimal_steps (meaningful on success only).
     [[nodiscard]] std::int64_t deviation() const noexcept {
@@ -126,7 +135,7 @@ struct astar_result {
 /// model and gamma, and saying why (value iteration's verdict) for the first that does not.
 void check_rewards(const study_settings &s, const std::vector<study_map> &maps);
 
-/// True when the runs of `r`'s learner keep a policy_snapshot: the study's first algorithm, the
+/// True when run `r` keeps a policy_snapshot: the main runs of the study's first algorithm, the
 /// one whose best run per map the figures draw.
 [[nodiscard]] bool captures_snapshot(const study_settings &s, const run_spec &r) noexcept;
 
@@ -137,8 +146,17 @@ void check_rewards(const study_settings &s, const std::vector<study_map> &maps);
 /// generator but its own, so the result depends on the run alone; the coverage of the final
 /// greedy policy is measured with the same seed. When captures_snapshot(s, r), the result
 /// also holds the trained policy's picture.
+/// A sensitivity run is trained the same way without a stopping rule (the plateau rule off, the
+/// greedy checks kept with patience 0, so they still say when the greedy path first became
+/// optimal) and keeps no curve, check or snapshot (only its runs.csv-shaped row is recorded).
 [[nodiscard]] run_result execute_run(const study_settings &s, const run_spec &r,
                                      const environment &env, std::int32_t optimal);
+
+/// Runs one robustness or adaptation run `r` on `map` (see robustness.hpp, adaptation.hpp):
+/// deterministic, the run's seed alone drives it; A*'s time of an adaptation run is measured
+/// over 200 searches (written as 0 under --no-timing).
+[[nodiscard]] run_result execute_protocol_run(const study_settings &s, const run_spec &r,
+                                              const study_map &map);
 
 /// A* (4-connected, Manhattan heuristic) on the map's planning map (study_map::planning: hazards
 /// blocked, unit costs unless terrain is on) from its start to its goal; the time is the mean over
@@ -161,9 +179,9 @@ struct run_options {
     std::function<std::string(const run_spec &)> on_finished{};
 };
 
-/// Runs `todo` (indices into `runs`) on a pool of threads and stores each result in
-/// results[run.index], so the results do not depend on the thread count or on the order in
-/// which runs finish. Workers take the next run from an atomic counter and stop taking runs when
+/// Runs `todo` (indices into `runs`, runs of any kind) on a pool of threads and stores each result
+/// in results[run.index], so the results do not depend on the thread count or on the order in which
+/// runs finish. Workers take the next run from an atomic counter and stop taking runs when
 /// *options.stop becomes true or options.max_runs have been started; runs already started are
 /// finished. Returns the number of runs finished. An exception in a run is rethrown here.
 std::size_t run_runs(const study_settings &s, const std::vector<study_map> &maps,

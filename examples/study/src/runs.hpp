@@ -17,14 +17,19 @@
 #include "pathfinder/grid/grid.hpp"
 #include "pathfinder/grid/map_file.hpp"
 #include "pathfinder/rl/optimum.hpp"
+#include "run_kinds.hpp"
 #include "settings.hpp"
 #include "study_file.hpp"
 
 namespace pathfinder::study {
 
-/// One training run of the study: a map, a learner, one configuration and one seed.
+/// One run of the study plan. A main or sensitivity run is a map, a learner, one configuration
+/// and one seed; a robustness run a map, a slip and a policy; an adaptation run a map and a
+/// change (their learner, alpha, gamma, epsilon0, episodes and seed are the ones the protocol
+/// trains with: see make_plan).
 struct run_spec {
-    std::size_t index{0};                     ///< Position in the full enumeration (0-based).
+    std::size_t index{0};                     ///< Position in the plan (0-based).
+    run_kind kind{run_kind::main};            ///< What the run does.
     std::size_t map{0};                       ///< Index into study_settings::maps.
     algorithm learner{algorithm::q_learning}; ///< The learner.
     std::size_t rewards{0};                   ///< Index into study_settings::reward_models.
@@ -35,6 +40,9 @@ struct run_spec {
     std::uint64_t episodes{500};              ///< Training budget.
     std::uint64_t seed_index{0};              ///< 0 .. seeds - 1.
     std::uint64_t seed{0};                    ///< derive_seed(root_seed, seed_index).
+    std::size_t slip{0};                      ///< Robustness runs: index into robustness_slips.
+    std::size_t policy{0};                    ///< Robustness runs: index into robustness_policies.
+    std::size_t change{0};                    ///< Adaptation runs: index into adaptation_changes.
 };
 
 /// The seed of seed index `i`: derive_seed(root_seed, i). It depends on nothing else, so every
@@ -45,10 +53,45 @@ struct run_spec {
     return derive_seed(root_seed, seed_index);
 }
 
-/// Every run of the study, in its one fixed order: map x algorithm x rewards x q_init x alpha x
-/// gamma x epsilon0 x episodes x seed, the seed varying fastest, each axis in the order the
-/// settings list it. run.index is the position in this list.
+/// The study plan, built once from the settings: the budgets and every run of every kind.
+struct study_plan {
+    /// The training budgets, sorted and without repeats (whatever order a study file gives).
+    std::vector<std::uint64_t> budgets{};
+    /// The largest budget (0 without budgets): what the sensitivity, robustness and adaptation
+    /// runs train for.
+    std::uint64_t largest_budget{0};
+    /// Every run, run.index its position: the main runs first (map x algorithm x rewards x
+    /// q_init x alpha x gamma x epsilon0 x budget x seed, the seed varying fastest, each axis in
+    /// the settings' order), then the sensitivity runs (the main runs of the largest budget, in
+    /// the same order; none when no stopping rule is on or budget_sensitivity is off), the
+    /// robustness runs (map x slip x policy) and the adaptation runs (map x change).
+    std::vector<run_spec> runs{};
+
+    /// The number of runs of kind `k`.
+    [[nodiscard]] std::size_t count(run_kind k) const noexcept {
+        std::size_t n = 0;
+        for (const run_spec &r : runs) {
+            n += r.kind == k ? 1 : 0;
+        }
+        return n;
+    }
+};
+
+/// The plan of a study (see study_plan). The protocol runs train Q-learning under the `cost`
+/// preset with alpha, gamma and epsilon0 of the first configuration for the largest budget,
+/// robustness seeded derive_seed(derive_seed(derive_seed(root_seed, 0x51197), map), slip index),
+/// adaptation derive_seed(derive_seed(root_seed, 0xada7), map); a sensitivity run has the seed of
+/// its main run.
+[[nodiscard]] study_plan make_plan(const study_settings &s);
+
+/// The main runs of the study (make_plan's first runs), in plan order.
 [[nodiscard]] std::vector<run_spec> enumerate_runs(const study_settings &s);
+
+/// True when the settings stop runs early (the greedy rule with a patience, or the plateau
+/// rule), and so when sensitivity runs can differ from the main runs of the largest budget.
+[[nodiscard]] constexpr bool stops_early(const study_settings &s) noexcept {
+    return s.greedy_stop.stops() || s.early_stop.enabled();
+}
 
 /// A slice of a study: the K-th (1-based) of N. Run i belongs to slice (i mod N) + 1, so the
 /// slices are disjoint, cover every run, and each gets a similar mix of maps and budgets.
@@ -97,8 +140,14 @@ struct study_map {
 /// the only model), and every model's hazards are impassable.
 [[nodiscard]] std::vector<study_map> load_study_maps(const study_settings &s);
 
-/// The key that identifies a run in runs.csv (resume, merge): map, algorithm, rewards, q_init,
-/// alpha, gamma, epsilon0, episodes and seed, as written in the file.
+/// The key of a main run's row in runs.csv: map, algorithm, rewards, q_init, alpha, gamma,
+/// epsilon0, episodes and seed, as written in the file.
+[[nodiscard]] std::string main_key(const study_settings &s, const run_spec &r);
+
+/// The key that identifies a run of any kind in the run files (resume, merge): main_key for a
+/// main run; for the other kinds the kind's name, a colon and its key columns as written in its
+/// file (sensitivity: main_key; robustness: map, slip, policy; adaptation: map, change), so the
+/// keys of all kinds are distinct.
 [[nodiscard]] std::string run_key(const study_settings &s, const run_spec &r);
 
 } // namespace pathfinder::study

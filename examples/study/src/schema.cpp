@@ -631,6 +631,27 @@ std::vector<study_key> make_schema() {
     keys.push_back(number_key("stats_alpha", &study_settings::stats_alpha,
                               bounds{0.0, true, 1.0, true},
                               "level at which Shapiro-Wilk rejects normality", "0.01"));
+    keys.push_back(study_key{
+        "budget_sensitivity",
+        "boolean",
+        {},
+        "train every run of the largest budget once more to its end without early stopping, to "
+        "measure the stop rule's false stops (early_stopping.csv); false for a budget too large "
+        "to train in full",
+        "false",
+        "`true`",
+        [](key_reader &r, const toml::node &v, study_settings &s) {
+            if (!v.is_boolean()) {
+                r.fail_at(v, r.key() + ": " + key_reader::shown(v) + " is not true or false");
+            }
+            s.budget_sensitivity = v.value<bool>().value_or(true);
+        },
+        // Written only when off, so a default study's study.toml stays as it was.
+        [](const study_settings &s) -> std::optional<std::string> {
+            if (s.budget_sensitivity) { return std::nullopt; }
+            return std::string{"false"};
+        },
+        [](const study_settings &s) { return nlohmann::ordered_json(s.budget_sensitivity); }});
     return keys;
 }
 

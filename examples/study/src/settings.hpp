@@ -158,6 +158,10 @@ struct study_settings {
     std::uint32_t curve_points{50};
     /// Level at which Shapiro-Wilk rejects normality in the paired comparisons.
     double stats_alpha{0.05};
+    /// Train every main run of the largest budget once more to its end, without a stopping rule
+    /// (the plan's sensitivity runs), to measure what the stop rule gives up (early_stopping.csv).
+    /// Off for a budget too large to train in full.
+    bool budget_sensitivity{true};
 };
 
 /// The maps the default study uses, under `data_root` (the repository root), as absolute paths:

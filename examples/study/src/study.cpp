@@ -17,8 +17,11 @@ study_data prepare_study(const study_settings &settings, bool timing,
     if (before_runs) { before_runs(d.maps); } // the memory budget, before the runs are enumerated
     for (const auto &m : d.maps) {
         d.astar.push_back(run_astar(m, timing ? 200 : 1));
-    } // untimed: one search
-    d.runs = enumerate_runs(settings);
+    }                                      // untimed: one search
+    study_plan plan = make_plan(settings); // the one plan: budgets and every run of every kind
+    d.budgets = std::move(plan.budgets);
+    d.largest_budget = plan.largest_budget;
+    d.runs = std::move(plan.runs);
     d.results.assign(d.runs.size(), run_result{});
     return d;
 }
@@ -26,8 +29,9 @@ study_data prepare_study(const study_settings &settings, bool timing,
 namespace {
 
 /// The output files a study writes itself, before the figures.
-constexpr const char *run_files[] = {"curves_by_run.csv", "checks_by_run.csv",
-                                     "snapshots_by_run.csv", "runs.csv", "study.toml"};
+constexpr const char *run_files[] = {
+    "curves_by_run.csv",      "checks_by_run.csv",     "snapshots_by_run.csv",  "runs.csv",
+    "sensitivity_by_run.csv", "robustness_by_run.csv", "adaptation_by_run.csv", "study.toml"};
 
 /// The "files" of the manifest.json in `dir` (empty when there is none, or it lists none).
 std::vector<std::string> listed_files(const std::filesystem::path &dir) {
@@ -100,10 +104,11 @@ void write_study_outputs(const std::filesystem::path &dir, const study_data &d,
     put("table_sample_complexity.tex", sample_complexity_tex(d, found));
     put("sensitivity.csv", sensitivity_csv(d, sum.quality));
     put("table_sensitivity.tex", sensitivity_tex(d, sum.quality));
-    const std::vector<robustness_row> robust = run_robustness(d);
+    if (!found.stop_rule.empty()) { put("early_stopping.csv", early_stopping_csv(d, found)); }
+    const std::vector<robustness_row> &robust = sum.robustness;
     put("robustness.csv", robustness_csv(d, robust));
     put("table_robustness.tex", robustness_tex(robust));
-    const std::vector<adaptation_row> adapted = run_adaptation(d);
+    const std::vector<adaptation_row> &adapted = sum.adaptation;
     put("adaptation.csv", adaptation_csv(d, adapted));
     put("table_adaptation.tex", adaptation_tex(adapted));
     put("summary.csv", summary_csv(sum));

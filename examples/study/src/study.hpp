@@ -19,6 +19,7 @@
 #include "report.hpp"
 #include "results_file.hpp"
 #include "robustness.hpp"
+#include "run_kinds.hpp"
 #include "runner.hpp"
 #include "runs.hpp"
 #include "settings.hpp"
@@ -36,14 +37,13 @@ namespace pathfinder::study {
 prepare_study(const study_settings &settings, bool timing = true,
               const std::function<void(const std::vector<study_map> &)> &before_runs = {});
 
-/// The files of a shard (or of an interrupted run): runs.csv, curves_by_run.csv,
-/// checks_by_run.csv, snapshots_by_run.csv, study.toml and manifest.json, enough for `merge` and
-/// `--resume`.
+/// The files of a shard (or of an interrupted run): the run files (run_file_names), study.toml
+/// and manifest.json, enough for `merge` and `--resume`.
 void write_partial_outputs(const std::filesystem::path &dir, const study_data &d,
                            const run_info &info);
 
 /// Every output of a study into `dir`, each file written atomically, from one study_summary:
-/// runs.csv, curves_by_run.csv, checks_by_run.csv, snapshots_by_run.csv, study.toml, curves.csv,
+/// the run files (run_file_names), study.toml, early_stopping.csv, curves.csv,
 /// summary.csv, success_by_config.csv, table_summary.tex, stats.csv, stats.md, figures/*.svg
 /// with *.dat, report.md and, last, manifest.json. Apart from manifest.json (threads, wall time,
 /// command) and the timing columns of runs.csv, the files depend only on the results, so they are

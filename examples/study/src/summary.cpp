@@ -32,6 +32,7 @@ std::vector<config_group> group_configs(const study_data &d) {
     std::map<config_key, std::size_t> slot;
     std::vector<config_group> groups;
     for (const run_spec &r : d.runs) {
+        if (r.kind != run_kind::main) { continue; }
         const auto found = slot.emplace(config_key_of(r), groups.size());
         if (found.second) { groups.emplace_back(); }
         groups[found.first->second].runs.push_back(&r);
@@ -207,9 +208,7 @@ const run_spec *best_run(const study_data &d, const std::vector<config_group> &c
 /// (ascending), with Wilson intervals.
 std::vector<budget_point> by_budget(const study_data &d,
                                     const std::vector<const run_spec *> &by_index) {
-    std::vector<std::uint64_t> budgets = d.settings.episodes;
-    std::sort(budgets.begin(), budgets.end());
-    budgets.erase(std::unique(budgets.begin(), budgets.end()), budgets.end());
+    const std::vector<std::uint64_t> &budgets = d.budgets;
     const auto size_of = [](const study_map &m) {
         return fmt::format("{}x{}", m.cells.width(), m.cells.height());
     };
@@ -254,9 +253,7 @@ std::vector<budget_point> by_budget(const study_data &d,
 /// and budget, over every other axis, with Wilson intervals.
 std::vector<budget_point> table2_points(const study_data &d,
                                         const std::vector<const run_spec *> &by_index) {
-    std::vector<std::uint64_t> budgets = d.settings.episodes;
-    std::sort(budgets.begin(), budgets.end());
-    budgets.erase(std::unique(budgets.begin(), budgets.end()), budgets.end());
+    const std::vector<std::uint64_t> &budgets = d.budgets;
     const bool has_paper_maps = std::any_of(d.maps.begin(), d.maps.end(), [](const study_map &m) {
         return map_family_of(m.name) == "paper";
     });
@@ -290,7 +287,21 @@ study_summary summarise_study(const study_data &d) {
     study_summary s;
     s.learners = d.settings.algorithms.size();
     for (const run_spec &r : d.runs) {
-        if (d.results[r.index].done) { s.by_index.push_back(&r); }
+        if (!d.results[r.index].done) { continue; }
+        switch (r.kind) {
+        case run_kind::main:
+            s.by_index.push_back(&r);
+            break;
+        case run_kind::robustness:
+            s.robustness.push_back(d.results[r.index].robustness);
+            break;
+        case run_kind::adaptation:
+            s.adaptation.push_back(d.results[r.index].adaptation);
+            if (!d.timing) { s.adaptation.back().astar_us = 0.0; }
+            break;
+        default: // the sensitivity runs enter the findings' stop-rule rows
+            break;
+        }
     }
     std::sort(s.by_index.begin(), s.by_index.end(),
               [](const run_spec *a, const run_spec *b) { return a->index < b->index; });

@@ -14,7 +14,8 @@
 #include "fwd.hpp"
 #include "pathfinder/stats/proportion.hpp"
 #include "quality.hpp"
-#include "results_file.hpp"
+#include "run_kinds.hpp"
+#include "study_data.hpp"
 
 namespace pathfinder::study {
 
@@ -91,8 +92,12 @@ struct study_summary {
     /// seed): per learner, reward model and budget, over every map (family "all") and over the
     /// paper-like maps alone (family "paper", when the study has them); size is "all".
     std::vector<budget_point> table2{};
-    group_summary all{};                ///< Every run with a result.
-    study_findings findings{};          ///< Convergence, sample complexity, coverage.
+    group_summary all{};       ///< Every run with a result.
+    study_findings findings{}; ///< Convergence, sample complexity, coverage, stop rule.
+    /// What the robustness runs found, in plan order (map x slip x policy).
+    std::vector<robustness_row> robustness{};
+    /// What the adaptation runs found, in plan order (map x change); astar_us 0 without timing.
+    std::vector<adaptation_row> adaptation{};
     std::vector<quality_row> quality{}; ///< Solution quality and sensitivity.
     std::size_t learners{0}; ///< Learners of the settings (Table I has 1 + learners rows a map).
 
@@ -114,8 +119,10 @@ struct study_summary {
 ///   deviation from A* (a configuration without successes counts as infinitely far), then the
 ///   first in enumeration order; of it, the successful seed with the fewest steps (the smallest
 ///   seed index on ties), or its first seed when none succeeded;
-/// - success against the budget (with Wilson intervals), the findings and solution quality.
-/// Nothing depends on the order of d.runs: pooled groups add their runs in run-index order.
+/// - success against the budget (with Wilson intervals), the findings and solution quality;
+/// - the rows of the robustness and adaptation runs.
+/// Only main runs enter the groups and tables; the other kinds have their own members. Nothing
+/// depends on the order of d.runs: pooled groups add their runs in run-index order.
 [[nodiscard]] study_summary summarise_study(const study_data &d);
 
 } // namespace pathfinder::study
