@@ -67,6 +67,8 @@ class vector_env {
         info_["success"] = success_;
         info_["episode_return"] = episode_return_;
         info_["episode_steps"] = episode_steps_;
+        // The same objects every step (the arrays are reused), so one tuple serves every step.
+        step_result_ = py::make_tuple(obs_, reward_, terminated_, truncated_, info_);
     }
 
     [[nodiscard]] std::size_t num_envs() const noexcept { return envs_.size(); }
@@ -110,21 +112,28 @@ class vector_env {
         if (!started_) {
             throw std::runtime_error("VectorEnv.step: call reset() before the first step");
         }
-        py::array actions =
-            py::isinstance<py::array>(actions_obj)
-                ? py::reinterpret_borrow<py::array>(actions_obj)
-                : py::array(py::module_::import("numpy").attr("asarray")(actions_obj));
-        const char kind = actions.dtype().kind();
-        if (kind != 'i' && kind != 'u') {
-            type_error("VectorEnv.step: actions must be integers 0..3, got dtype " +
-                       dtype_name(actions));
+        using int64_array = py::array_t<std::int64_t, py::array::c_style>;
+        py::array a; // int64 and contiguous: the common case (numpy's default integers), no copy
+        if (py::isinstance<int64_array>(actions_obj)) {
+            a = py::reinterpret_borrow<py::array>(actions_obj);
+        } else {
+            py::array actions =
+                py::isinstance<py::array>(actions_obj)
+                    ? py::reinterpret_borrow<py::array>(actions_obj)
+                    : py::array(py::module_::import("numpy").attr("asarray")(actions_obj));
+            const char kind = actions.dtype().kind();
+            if (kind != 'i' && kind != 'u') {
+                type_error("VectorEnv.step: actions must be integers 0..3, got dtype " +
+                           dtype_name(actions));
+            }
+            a = py::array_t<std::int64_t, py::array::forcecast | py::array::c_style>::ensure(
+                actions);
         }
-        if (actions.ndim() != 1 || static_cast<std::size_t>(actions.shape(0)) != envs_.size()) {
+        if (a.ndim() != 1 || static_cast<std::size_t>(a.shape(0)) != envs_.size()) {
             value_error("VectorEnv.step: actions must have shape (" + std::to_string(envs_.size()) +
                         ",), one per environment");
         }
-        const auto a = py::array_t<std::int64_t, py::array::forcecast>::ensure(actions);
-        const std::int64_t *act = a.data();
+        const auto *act = static_cast<const std::int64_t *>(a.data());
         for (std::size_t i = 0; i < envs_.size(); ++i) {
             if (act[i] < 0 || act[i] > 3) {
                 value_error("VectorEnv.step: actions[" + std::to_string(i) + "] is " +
@@ -162,7 +171,7 @@ class vector_env {
             }
             env.observe(row);
         }
-        return py::make_tuple(obs_, reward_, terminated_, truncated_, info_);
+        return step_result_;
     }
 
     /// The current tasks: (n, 6) int32 rows of map, start x, y, goal x, y, optimal steps.
@@ -243,6 +252,7 @@ class vector_env {
     py::array_t<bool> terminated_, truncated_, done_, success_;
     py::array_t<std::int32_t> episode_steps_;
     py::dict info_;
+    py::tuple step_result_;
 };
 
 } // namespace

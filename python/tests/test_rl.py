@@ -188,6 +188,26 @@ def test_vector_env_is_deterministic_under_a_seed():
     assert not all(np.array_equal(x, y) for x, y in zip(a, c))
 
 
+def test_vector_env_takes_actions_of_any_integer_dtype_and_layout():
+    """int64 C-contiguous actions are read in place; a strided view, other integer dtypes and a
+    list are converted first: the same steps either way."""
+    rng = np.random.default_rng(2)  # fixed actions
+    plan = rng.integers(0, 4, size=(50, 6))
+    forms = [lambda a: a, lambda a: np.repeat(a, 2)[::2], lambda a: a.astype(np.uint8),
+             lambda a: a.astype(np.int32), lambda a: a.tolist()]
+    traces = []
+    for form in forms:
+        env = pf.VectorEnv(6, side=8, count=2, seed=4)
+        env.reset(seed=4)
+        trace = []
+        for actions in plan:
+            obs, reward, _, _, _ = env.step(form(actions))
+            trace += [obs.copy(), reward.copy()]
+        traces.append(trace)
+    for trace in traces[1:]:
+        assert all(np.array_equal(x, y) for x, y in zip(traces[0], trace))
+
+
 def test_vector_env_fixed_tasks_and_spaces():
     env = pf.VectorEnv(4, side=8, count=3)
     tasks = env.draw_tasks(4, seed=3)
