@@ -97,7 +97,8 @@ class VectorEnv:
         self._env = _ext._VectorEnv(n, maps, window=window, layout=layout, max_steps=max_steps,
                                     min_distance=min_distance, rewards=rewards, shaping=shaping,
                                     shaping_gamma=shaping_gamma, seed=seed)
-        self.step = self._env.step  # the C++ method itself: one call less a step (see step)
+        if type(self).step is VectorEnv.step:  # not overridden: one Python call less a step
+            self.step = self._env.step
         self.num_envs = self._env.num_envs
         self.window, self.layout = window, layout
         (self.single_observation_space, self.single_action_space, self.observation_space,
