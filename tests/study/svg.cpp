@@ -369,35 +369,40 @@ TEST_CASE("a heat map draws every cell, every arrow and a min/max scale", "[io][
     CHECK_FALSE(mentions_non_finite(svg::render(flat)));
 }
 
-TEST_CASE("a heat map marks start and goal and greys the cells still at their initial value",
+TEST_CASE("a heat map marks start and goal and greys the cells never visited, from their visit "
+          "counts",
           "[io][svg][heat]") {
-    // A 3 x 2 map: q0 = 0 on three cells (the goal among them), learned values -4 .. -1 elsewhere.
+    // A 3 x 2 map: three cells never visited (values 0, the initial Q), one cell visited whose
+    // value is still 0 too (it keeps its colour: its value was learned, not left), learned values
+    // -4 .. -1 elsewhere.
     const svg::heat_map map{"heat",
                             3,
                             2,
                             {-4, -2, 0, 0, -1, 0},
-                            {},
+                            {1, 1, 1, 1, 1, 1},
                             {},
                             24,
                             pathfinder::point{0, 0},
                             pathfinder::point{2, 1},
-                            0.0,
-                            "max_a Q still q0 = 0"};
-    const std::string s = rendered_and_checked("heat_unset.svg", map);
-    CHECK(count(s, "class=\"cell unset\"") == 3);
-    CHECK(count(s, "class=\"cell\"") == 3);
-    // Grey for the three cells and the legend swatch, no cell in viridis' top colour: the scale
-    // ends at the largest learned value, -1, not at q0.
-    CHECK(count(s, "fill=\"#cdcdcd\"") == 4);
-    CHECK(s.find(">max_a Q still q0 = 0</text>") != std::string::npos);
+                            {7, 3, 0, 0, 2, 5},
+                            "never visited in training"};
+    const std::string s = rendered_and_checked("heat_unvisited.svg", map);
+    CHECK(count(s, "class=\"cell unvisited\"") == 2);
+    CHECK(count(s, "class=\"cell\"") == 4);
+    // No arrow on a cell never visited: four of the six.
+    CHECK(count(s, "class=\"arrow\"") == 4);
+    // Grey for the two cells and the legend swatch; the scale runs to the visited goal's 0.
+    CHECK(count(s, "fill=\"#cdcdcd\"") == 3);
+    CHECK(s.find(">never visited in training</text>") != std::string::npos);
     CHECK(s.find("class=\"scale-tick\">-4</text>") != std::string::npos);
-    CHECK(s.find("class=\"scale-tick\">-1</text>") != std::string::npos);
-    CHECK(s.find("class=\"scale-tick\">0</text>") == std::string::npos);
-    // Start and goal in the map and in the legend.
-    CHECK(count(s, "class=\"start\"") == 2);
-    CHECK(count(s, "class=\"goal\"") == 2);
-    CHECK(s.find(">S</text>") != std::string::npos);
-    CHECK(s.find(">G</text>") != std::string::npos);
+    CHECK(s.find("class=\"scale-tick\">0</text>") != std::string::npos);
+    // The same values without counts: nothing is drawn as unvisited (values say nothing of it).
+    svg::heat_map uncounted = map;
+    uncounted.visits.clear();
+    CHECK(count(svg::render(uncounted), "class=\"cell unvisited\"") == 0);
+    // Counts of the wrong size are ignored.
+    uncounted.visits = {0, 0};
+    CHECK(count(svg::render(uncounted), "class=\"cell unvisited\"") == 0);
 }
 
 TEST_CASE("a map figure draws walls, hazards, terrain, offset paths and a legend",

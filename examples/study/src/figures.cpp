@@ -403,11 +403,10 @@ std::vector<figure_file> write_figures(const std::filesystem::path &out_dir, con
         heat.value_label = "max_a Q(s, a)";
         heat.start = map.start;
         heat.goal = map.goal;
-        // Cells whose best action still has its initial value (an untried action, or nothing
-        // learned there yet) would otherwise take the colour of a learned value q0 (often the
-        // goal's colour): grey, outside the scale.
-        heat.unset_value = r->q_init;
-        heat.unset_label = "max_a Q still q0 = " + detail::shortest(r->q_init);
+        // Cells the run never visited in training keep q0 (often the goal's colour): grey,
+        // outside the scale, from the run's visit counts.
+        heat.visits = snap.visits;
+        heat.unvisited_label = "never visited in training";
         std::vector<std::vector<double>> rows;
         for (std::int32_t y = 0; y < map.cells.height(); ++y) {
             for (std::int32_t x = 0; x < map.cells.width(); ++x) {
@@ -415,11 +414,12 @@ std::vector<figure_file> write_figures(const std::filesystem::path &out_dir, con
                     static_cast<std::size_t>(y) * static_cast<std::size_t>(map.cells.width()) +
                     static_cast<std::size_t>(x);
                 rows.push_back({static_cast<double>(x), static_cast<double>(y), snap.max_q[id],
-                                static_cast<double>(snap.arrows[id])});
+                                static_cast<double>(snap.arrows[id]),
+                                static_cast<double>(snap.visits[id])});
             }
         }
         detail::write_figure(dir, "q_heatmap_" + map.name, svg::render(heat),
-                             {"x", "y", "max_q", "greedy_action"}, rows);
+                             {"x", "y", "max_q", "greedy_action", "visits"}, rows);
         files.push_back(
             {"figures/q_heatmap_" + map.name + ".svg",
              fmt::format("max_a Q per cell with greedy arrows on {} ({})", map.name, what)});

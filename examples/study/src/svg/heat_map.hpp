@@ -19,7 +19,8 @@
 namespace pathfinder::study::svg {
 
 /// A heat map over grid cells (say max_a Q per cell) with optional arrows (the greedy action),
-/// in the viridis colour map with a colour-scale legend.
+/// in the viridis colour map with a colour-scale legend; cells the agent never visited (from real
+/// visit counts, not from their values) are drawn apart, outside the scale and without an arrow.
 struct heat_map {
     std::string title;          ///< Figure title (also the SVG <title>).
     std::int32_t width{0};      ///< Columns.
@@ -30,10 +31,12 @@ struct heat_map {
     int cell_size{24};          ///< Pixels a cell (values < 1 mean 24).
     std::optional<point> start{}; ///< Start cell, marked "S".
     std::optional<point> goal{};  ///< Goal cell, marked "G".
-    /// Cells whose value is exactly this (say the initial Q value, where learning never
-    /// changed it) are drawn in a neutral grey, outside the colour scale; NaN: none.
-    double unset_value{std::nan("")};
-    std::string unset_label{"unchanged"}; ///< Legend text of those cells.
+    /// Empty, or one count per cell (say the training visits, train_result::visits): a finite
+    /// cell with 0 visits is drawn in a neutral grey, outside the colour scale (its value never
+    /// was learned, so it would otherwise take the colour of the initial value), and its arrow is
+    /// left out. Counts of the wrong size are ignored.
+    std::vector<std::uint64_t> visits{};
+    std::string unvisited_label{"never visited"}; ///< Legend text of those cells.
 };
 
 namespace detail {
@@ -41,8 +44,8 @@ namespace detail {
 /// Colour of blocked cells in heat maps and maps.
 inline constexpr rgb blocked_colour{38, 38, 38};
 
-/// Colour of cells whose value is heat_map::unset_value: a neutral grey, not in viridis.
-inline constexpr rgb unset_colour{205, 205, 205};
+/// Colour of the cells heat_map::visits counts as never visited: a neutral grey, not in viridis.
+inline constexpr rgb unvisited_colour{205, 205, 205};
 
 /// The start (a white disc with "S") or goal (a black square with "G") mark centred at (x, y)
 /// in a cell `size` pixels wide; the letter only when the cell is at least 10 pixels.
@@ -104,13 +107,16 @@ inline void arrow_direction(int a, double &dx, double &dy) noexcept {
     std::string out;
     const double left = 16;
     if (!valid) { return no_data_document(map.title); }
-    const bool has_unset = std::isfinite(map.unset_value);
-    const auto unset = [&](double v) { return has_unset && v == map.unset_value; };
+    const bool counted = map.visits.size() == map.values.size();
+    const auto unvisited = [&](std::size_t i) {
+        return counted && map.visits[i] == 0 && std::isfinite(map.values[i]);
+    };
     double lo = HUGE_VAL, hi = -HUGE_VAL;
-    bool any_unset = false;
-    for (const double v : map.values) {
-        if (unset(v)) {
-            any_unset = true;
+    bool any_unvisited = false;
+    for (std::size_t i = 0; i < map.values.size(); ++i) {
+        const double v = map.values[i];
+        if (unvisited(i)) {
+            any_unvisited = true;
         } else if (std::isfinite(v)) {
             lo = std::min(lo, v);
             hi = std::max(hi, v);
@@ -127,10 +133,10 @@ inline void arrow_direction(int a, double &dx, double &dy) noexcept {
     }
     const double map_w = cs * map.width, map_h = cs * map.height;
     const double bar_h = std::max(120.0, std::min(map_h, 240.0));
-    // Legend rows under the bar: blocked, then the unset cells, start and goal when drawn.
-    // (kind, text): 0 blocked, 1 unset, 2 start, 3 goal.
+    // Legend rows under the bar: blocked, then the unvisited cells, start and goal when drawn.
+    // (kind, text): 0 blocked, 1 unvisited, 2 start, 3 goal.
     std::vector<std::pair<int, std::string>> rows{{0, "blocked"}};
-    if (any_unset) { rows.emplace_back(1, map.unset_label); }
+    if (any_unvisited) { rows.emplace_back(1, map.unvisited_label); }
     if (map.start) { rows.emplace_back(2, "start"); }
     if (map.goal) { rows.emplace_back(3, "goal"); }
     double legend_text = std::max(tick_w, text_width(map.value_label, 12) - 22);
@@ -157,13 +163,14 @@ inline void arrow_direction(int a, double &dx, double &dy) noexcept {
                 static_cast<std::size_t>(y) * static_cast<std::size_t>(map.width) +
                 static_cast<std::size_t>(x);
             const double v = map.values[i];
-            const rgb colour = unset(v)            ? unset_colour
+            const bool never = unvisited(i);
+            const rgb colour = never               ? unvisited_colour
                                : !std::isfinite(v) ? blocked_colour
                                                    : viridis(fraction(v));
             rect(out, left + x * cs, top + y * cs, cs, cs,
-                 std::string{"class=\""} + (unset(v) ? "cell unset" : "cell") + "\" fill=\"" +
+                 std::string{"class=\""} + (never ? "cell unvisited" : "cell") + "\" fill=\"" +
                      hex(colour) + "\"");
-            if (arrows && map.arrows[i] >= 0 && map.arrows[i] <= 3) {
+            if (arrows && !never && map.arrows[i] >= 0 && map.arrows[i] <= 3) {
                 double dx = 0, dy = 0;
                 arrow_direction(map.arrows[i], dx, dy);
                 arrow_out += "<path class=\"arrow\" d=\"" +
@@ -223,7 +230,7 @@ inline void arrow_direction(int a, double &dx, double &dy) noexcept {
             start_goal_mark(out, kind == 2, bx + 8, ry + 6, 14);
         } else {
             rect(out, bx, ry, 16, 12,
-                 "fill=\"" + hex(kind == 0 ? blocked_colour : unset_colour) +
+                 "fill=\"" + hex(kind == 0 ? blocked_colour : unvisited_colour) +
                      "\" stroke=\"#000000\" stroke-width=\"0.5\"");
         }
         text(out, bx + 22, ry + 10, label);
