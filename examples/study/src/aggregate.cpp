@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "aggregate.hpp"
 
+#include <fmt/core.h>
+
 namespace pathfinder::study {
 
 mean_interval bootstrap95(const std::vector<double> &values) {
