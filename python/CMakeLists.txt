@@ -96,6 +96,7 @@ if(PATHFINDER_BUILD_TESTS)
     list(APPEND test_environment "PATHFINDER_ASTAR_PROGRAM=$<TARGET_FILE:pathfinder_astar>")
   endif()
   file(GLOB test_files CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/tests/test_*.py")
+  list(REMOVE_ITEM test_files "${CMAKE_CURRENT_SOURCE_DIR}/tests/test_examples.py") # below
   foreach(test_file IN LISTS test_files)
     get_filename_component(test_name "${test_file}" NAME_WE)
     string(REGEX REPLACE "^test_" "" test_name "${test_name}")
@@ -104,16 +105,16 @@ if(PATHFINDER_BUILD_TESTS)
       WORKING_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}/tests")
     set_tests_properties(python.${test_name} PROPERTIES LABELS python ENVIRONMENT "${test_environment}")
   endforeach()
-  # The examples, briefly: shown as skipped when matplotlib or torch is absent (neither is in
-  # scripts/install-deps.sh: python3-torch is large; scripts/benchmarks.sh installs it).
-  file(GLOB example_files CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/examples/python/*.py")
-  foreach(example IN LISTS example_files)
-    get_filename_component(example_name "${example}" NAME_WE)
-    add_test(NAME python.example.${example_name}
-      COMMAND "${Python3_EXECUTABLE}" "${example}" --quick
-      WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
-    set_tests_properties(python.example.${example_name} PROPERTIES LABELS "python;program"
-      ENVIRONMENT "${test_environment};MPLBACKEND=Agg" SKIP_REGULAR_EXPRESSION "^SKIPPED")
+  # The examples (tests/test_examples.py), one case each: shortest_path.py's PNG and SVG checked,
+  # dqn_vector_env.py --short held to its tabular baseline. Shown as skipped where matplotlib or
+  # torch is absent (scripts/install-deps.sh ci installs both).
+  foreach(example IN ITEMS shortest_path dqn_vector_env)
+    add_test(NAME python.example.${example}
+      COMMAND "${Python3_EXECUTABLE}" -m pytest -q -rs -p no:cacheprovider
+        "${CMAKE_CURRENT_SOURCE_DIR}/tests/test_examples.py" -k "test_${example}"
+      WORKING_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}/tests")
+    set_tests_properties(python.example.${example} PROPERTIES LABELS "python;program"
+      ENVIRONMENT "${test_environment}" SKIP_REGULAR_EXPRESSION "SKIPPED")
   endforeach()
   # The benchmark script, smoke-run for a second, as the C++ benchmarks are.
   if(EXISTS "${PROJECT_SOURCE_DIR}/benchmarks/python/bench_python.py")

@@ -12,8 +12,11 @@ packages=(g++ make cmake libeigen3-dev libboost-dev libfmt-dev catch2 libbenchma
   pybind11-dev python3-pybind11 python3-dev python3-numpy python3-pytest python3-scipy python3-networkx)
 # `install-deps.sh ci` adds what CI's extra stages use: clang-format (the format test), clang (the engine-flags and per-header
 # checks, the sanitize preset), its sanitizer runtimes (only recommended by clang, and this
-# script installs no recommendations) and libFuzzer (the fuzz stage).
-if [ "${1:-}" = ci ]; then packages+=(clang clang-format libclang-rt-14-dev libfuzzer-14-dev librsvg2-bin); fi
+# script installs no recommendations) and libFuzzer (the fuzz stage); and matplotlib and PyTorch,
+# which the Python examples' tests need (python/tests/test_examples.py; skipped without them).
+if [ "${1:-}" = ci ]; then
+  packages+=(clang clang-format libclang-rt-14-dev libfuzzer-14-dev librsvg2-bin python3-matplotlib python3-torch)
+fi
 
 if ! command -v dpkg-query >/dev/null 2>&1; then
   echo "install-deps: not a Debian-based system; install these yourself: ${packages[*]}" >&2

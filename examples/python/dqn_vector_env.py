@@ -2,16 +2,17 @@
 """A PyTorch DQN trained on pathfinder.VectorEnv, held to the tabular baseline: the success of
 Q-learning trained on each evaluation task alone. Exit 1 if the DQN falls short of it.
 
-    PYTHONPATH=build/test/python /usr/bin/python3 examples/python/dqn_vector_env.py
+    PYTHONPATH=build/test/python /usr/bin/python3 examples/python/dqn_vector_env.py [--short]
+--short is CI's run (python/tests/test_examples.py): smaller maps and network, the same check.
 """
 import argparse, copy, sys
 import numpy as np
 import pathfinder as pf
 
 p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-p.add_argument("--steps", type=int, default=10000, help="vector steps of training")
+p.add_argument("--steps", type=int, help="vector steps of training (15000; 8000 with --short)")
 p.add_argument("--layout", default="visits", help="observation: standard or visits (+ trail)")
-p.add_argument("--quick", action="store_true", help="a short run that checks nothing (tests)")
+p.add_argument("--short", action="store_true", help="4 maps of 5 x 5, 16 envs, 64 hidden units")
 p.add_argument("--seed", type=int, default=0)
 args = p.parse_args()
 try:
@@ -20,13 +21,15 @@ except ImportError:
     sys.exit(print("SKIPPED: PyTorch is not installed (Debian: apt-get install python3-torch)"))
 torch.manual_seed(args.seed)
 torch.set_num_threads(1)
-steps = 200 if args.quick else args.steps
-N, TASKS, MAX_STEPS, GAMMA = 32, 64, 40, 0.95
-env = pf.VectorEnv(N, side=6, count=8, map_seed=args.seed, max_steps=MAX_STEPS, seed=args.seed,
+SIDE, MAPS, N, HIDDEN, BATCH, WARMUP = (5, 4, 16, 64, 64, 500) if args.short else \
+    (6, 8, 32, 256, 256, 2000)
+steps = args.steps or (8000 if args.short else 15000)
+TASKS, MAX_STEPS, GAMMA = 64, 40, 0.95
+env = pf.VectorEnv(N, side=SIDE, count=MAPS, map_seed=args.seed, max_steps=MAX_STEPS, seed=args.seed,
                    layout=args.layout, shaping=0.1, shaping_gamma=GAMMA)  # potential-based
 width = env.single_observation_space.shape[0]
-net = torch.nn.Sequential(torch.nn.Linear(width, 256), torch.nn.ReLU(),
-                          torch.nn.Linear(256, 256), torch.nn.ReLU(), torch.nn.Linear(256, 4))
+net = torch.nn.Sequential(torch.nn.Linear(width, HIDDEN), torch.nn.ReLU(),
+                          torch.nn.Linear(HIDDEN, HIDDEN), torch.nn.ReLU(), torch.nn.Linear(HIDDEN, 4))
 target = copy.deepcopy(net)
 optimiser = torch.optim.Adam(net.parameters(), lr=5e-4)
 capacity = 100_000  # replay buffer: observations are copied out of the env's reused buffers
@@ -49,8 +52,8 @@ for t in range(steps):
     buf_obs[rows], buf_next[rows], buf_act[rows] = before, nxt, actions
     buf_rew[rows], buf_done[rows] = reward, terminated  # truncation bootstraps
     at, size = (at + N) % capacity, min(capacity, size + N)
-    if size >= 2000:
-        i = rng.integers(0, size, 256)
+    if size >= WARMUP:
+        i = rng.integers(0, size, BATCH)
         o, o1 = torch.from_numpy(buf_obs[i]), torch.from_numpy(buf_next[i])
         with torch.no_grad():  # double DQN target
             a1 = net(o1).argmax(1, keepdim=True)
@@ -82,10 +85,10 @@ maps, tabular = env.maps, []
 for m, sx, sy, gx, gy, _ in tasks.tolist():
     task_env = pf.Environment(maps[m], (sx, sy), (gx, gy), max_steps=MAX_STEPS)
     learner = pf.QLearning(task_env.states, alpha=0.5)
-    pf.train(learner, task_env, episodes=50 if args.quick else 500, seed=args.seed)
+    pf.train(learner, task_env, episodes=500, seed=args.seed)
     tabular.append(pf.evaluate(learner, task_env)["success"])
 baseline = float(np.mean(tabular))
 print("greedy success on %d fixed tasks: DQN %.3f (%d vector steps x %d envs), tabular "
       "Q-learning per task %.3f" % (TASKS, dqn, steps, N, baseline))
-if not args.quick and dqn < baseline:
+if dqn < baseline:
     sys.exit("the DQN falls short of the tabular baseline")

@@ -22,7 +22,6 @@ def main():
     parser.add_argument("--start", type=int, nargs=2, metavar=("X", "Y"))
     parser.add_argument("--goal", type=int, nargs=2, metavar=("X", "Y"))
     parser.add_argument("--out", default="shortest_path.png", help="the picture to write")
-    parser.add_argument("--quick", action="store_true", help="(the tests' run; same output)")
     args = parser.parse_args()
     try:
         import matplotlib
