@@ -8,7 +8,8 @@
    the same weights), with scipy.sparse.csgraph.dijkstra (one source per query) reported too;
 4. VectorEnv with 64 environments and the standard observation, on one core, vs pure-numpy
    environments with the same rules written here: batched over the 64 environments, and one
-   environment at a time (Gymnasium's SyncVectorEnv way).
+   environment at a time (Gymnasium's SyncVectorEnv way), each checked to build pathfinder's
+   observations first.
 
 Run: PYTHONPATH=<build>/python /usr/bin/python3 benchmarks/python/bench_python.py
 (scripts/benchmarks.sh does, on the release build). --smoke runs everything for a moment.
@@ -268,32 +269,73 @@ def numpy_observation(maps, m, agent, goal, k):
 
 
 class NumpySingleEnv:
-    """One environment, stepped one at a time (as SyncVectorEnv steps Gymnasium envs)."""
+    """One environment, stepped one at a time (as SyncVectorEnv steps Gymnasium envs), written
+    as a numpy user would: the agent's state in Python scalars, each map's wall plane padded by
+    r once (so a window row is a slice), one preallocated observation filled in place."""
 
     def __init__(self, maps, window, max_steps, seed):
         self.maps, self.k, self.max_steps = maps, window, max_steps
         self.rng = np.random.default_rng(seed)
+        self.walls = [(~padded).astype(np.float32) for padded in maps.padded]
+        self.free = [f.tolist() for f in maps.free]  # Python lists: fast scalar lookups
+        self.obs = np.zeros(3 * window * window + 4, np.float32)
+        self.moves = MOVES.tolist()
+
+    def _observe(self):
+        k, kk, r, obs = self.k, self.k * self.k, self.maps.r, self.obs
+        x, y = self.agent
+        obs[:kk] = self.walls[self.m][y:y + k, x:x + k].ravel()  # hazard plane stays 0
+        obs[2 * kk:3 * kk] = 0.0
+        gx, gy = self.goal[0] - x + r, self.goal[1] - y + r
+        if 0 <= gx < k and 0 <= gy < k:
+            obs[2 * kk + gy * k + gx] = 1.0
+        h, w = len(self.free[self.m]), len(self.free[self.m][0])
+        dx, dy = self.goal[0] - x, self.goal[1] - y
+        length = math.sqrt(dx * dx + dy * dy)
+        obs[3 * kk:] = (dx / w, dy / h, dx / length if length else 0.0,
+                        dy / length if length else 0.0)
+        return obs
 
     def reset(self):
         self.m, self.agent, self.goal = self.maps.draw(self.rng)
         self.steps = 0
-        return numpy_observation(self.maps, self.m, self.agent, self.goal, self.k)
+        return self._observe()
 
     def step(self, action):
         self.steps += 1
-        x, y = self.agent[0] + MOVES[action][0], self.agent[1] + MOVES[action][1]
-        free = self.maps.free[self.m]
-        h, w = free.shape
+        dx, dy = self.moves[action]
+        x, y = self.agent[0] + dx, self.agent[1] + dy
+        free = self.free[self.m]
         terminated = False
-        if 0 <= x < w and 0 <= y < h and free[y, x]:
-            self.agent = (int(x), int(y))
+        if 0 <= y < len(free) and 0 <= x < len(free[0]) and free[y][x]:
+            self.agent = (x, y)
             terminated = self.agent == self.goal
             reward = GOAL if terminated else STEP
         else:
             reward = BUMP
         truncated = not terminated and self.steps >= self.max_steps
-        obs = numpy_observation(self.maps, self.m, self.agent, self.goal, self.k)
-        return obs, reward, terminated, truncated
+        return self._observe(), reward, terminated, truncated
+
+
+def check_numpy_observations(env, maps, window, steps=500):
+    """The numpy environments' observations are pathfinder.observation's on the states they
+    visit (the direction floats to 1e-6: numpy rounds them from float64, the library in
+    float32), so the peers do the same work."""
+    single = NumpySingleEnv(maps, window, 200, seed=1)
+    batched = NumpyBatchedEnv(1, maps, window, 200, seed=1)
+    single.reset()
+    batched.reset()
+    for a in np.random.default_rng(1).integers(0, 4, steps).tolist():
+        obs, _, terminated, truncated = single.step(a)
+        batched_obs = batched.step(np.array([a]))[0][0]  # autoreset: the next episode's
+        for got, m, agent, goal in ((obs, single.m, single.agent, single.goal),
+                                    (batched_obs, batched.m[0], batched.agent[0],
+                                     batched.goal[0])):
+            want = pf.observation(env.maps[int(m)], tuple(int(v) for v in agent),
+                                  tuple(int(v) for v in goal), window=window)
+            np.testing.assert_allclose(got, want, rtol=1e-6, atol=0)
+        if terminated or truncated:
+            single.reset()
 
 
 class NumpySyncVectorEnv:
@@ -318,12 +360,14 @@ class NumpySyncVectorEnv:
 
 
 class NumpyBatchedEnv:
-    """All n environments as arrays: one numpy expression per rule for the whole batch."""
+    """All n environments as arrays: one numpy expression per rule for the whole batch, into one
+    preallocated observation array (reused, as VectorEnv's is)."""
 
     def __init__(self, n, maps, window, max_steps, seed):
         self.maps, self.n, self.k, self.max_steps = maps, n, window, max_steps
         self.rng = np.random.default_rng(seed)
-        self.stack = np.stack(maps.padded)  # the sample's maps are all one size
+        # The maps' wall planes as floats, padded by r (the sample's maps are all one size).
+        self.walls = (~np.stack(maps.padded)).astype(np.float32)
         self.free = np.stack(maps.free)
         self.h, self.w = self.free.shape[1:]
         self.m = np.zeros(n, np.int64)
@@ -332,6 +376,7 @@ class NumpyBatchedEnv:
         self.steps = np.zeros(n, np.int64)
         off = np.arange(window)
         self.oy, self.ox = np.meshgrid(off, off, indexing="ij")
+        self.obs = np.zeros((n, 3 * window * window + 4), np.float32)  # filled in place
 
     def _reset(self, which):
         for i in np.nonzero(which)[0]:
@@ -342,18 +387,18 @@ class NumpyBatchedEnv:
         k, r = self.k, self.maps.r
         ys = self.agent[:, 1, None, None] + self.oy
         xs = self.agent[:, 0, None, None] + self.ox
-        walls = ~self.stack[self.m[:, None, None], ys, xs]
+        kk, obs = k * k, self.obs
+        obs[:, :kk] = self.walls[self.m[:, None, None], ys, xs].reshape(self.n, kk)
         gx = self.goal[:, 0, None, None] - self.agent[:, 0, None, None] + r
         gy = self.goal[:, 1, None, None] - self.agent[:, 1, None, None] + r
         goal_plane = (self.ox == gx) & (self.oy == gy)
         d = (self.goal - self.agent).astype(np.float32)
         length = np.sqrt((d * d).sum(axis=1))
         safe = np.where(length > 0, length, 1)
-        tail = np.concatenate([d / np.array([self.w, self.h], np.float32),
-                               d / safe[:, None] * (length > 0)[:, None]], axis=1)
-        return np.concatenate([walls.reshape(self.n, -1).astype(np.float32),
-                               np.zeros((self.n, k * k), np.float32),
-                               goal_plane.reshape(self.n, -1).astype(np.float32), tail], axis=1)
+        obs[:, 2 * kk:3 * kk] = goal_plane.reshape(self.n, kk)  # the hazard plane stays 0
+        obs[:, 3 * kk:3 * kk + 2] = d / np.array([self.w, self.h], np.float32)
+        obs[:, 3 * kk + 2:] = d / safe[:, None] * (length > 0)[:, None]
+        return obs
 
     def reset(self):
         self._reset(np.ones(self.n, bool))
@@ -384,30 +429,38 @@ def bench_vector_env(rounds, steps):
     n, window, max_steps = 64, 9, 200
     env = pf.VectorEnv(n, side=10, count=10, max_steps=max_steps, seed=0)
     maps = NumpyMaps(env.maps, window)
+    check_numpy_observations(env, maps, window)
     batched = NumpyBatchedEnv(n, maps, window, max_steps, seed=0)
     sync = NumpySyncVectorEnv(n, maps, window, max_steps, seed=0)
     actions = np.random.default_rng(0).integers(0, 4, size=(steps, n))
 
     def run(e, count):
+        """(steps per second of wall time, of this thread's CPU time): on a loaded machine
+        the second is what one core does while it runs this process."""
         e.reset() if not isinstance(e, pf.VectorEnv) else e.reset(seed=0)
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.thread_time()
         for a in actions[:count]:
             e.step(a)
-        return count * n / (time.perf_counter() - t0)
+        wall, cpu = time.perf_counter() - t0, time.thread_time() - c0
+        return count * n / wall, count * n / max(cpu, 1e-9)
 
-    ours, fast, slow = [], [], []
-    for _ in range(rounds):
-        ours.append(run(env, steps))
-        fast.append(run(batched, max(1, steps // 10)))
-        slow.append(run(sync, max(1, steps // 100)))
-    ours, fast, slow = max(ours), max(fast), max(slow)
+    rates = {"ours": [], "fast": [], "slow": []}
+    for _ in range(rounds):  # alternating rounds
+        rates["ours"].append(run(env, steps))
+        rates["fast"].append(run(batched, max(1, steps // 10)))
+        rates["slow"].append(run(sync, max(1, steps // 20)))
     print("VectorEnv, %d environments, 10 x 10 maps, standard %d x %d observation (%d floats), "
           "random actions, %s:" % (n, window, window, env.single_observation_space.shape[0], pinned))
-    print("  pathfinder VectorEnv       %12.0f steps/s  (target >= 500,000)" % ours)
-    print("  numpy, batched             %12.0f steps/s  -> pathfinder %.1fx" % (fast, ours / fast))
-    print("  numpy, one env at a time   %12.0f steps/s  -> pathfinder %.1fx  (target >= 50x)"
-          % (slow, ours / slow))
-    return ours, ours / fast, ours / slow
+    results = []
+    for clock, column in (("wall time", 0), ("CPU time", 1)):
+        ours, fast, slow = (max(r[column] for r in rates[key]) for key in ("ours", "fast", "slow"))
+        print("  by %s (best of %d rounds):" % (clock, rounds))
+        print("    pathfinder VectorEnv     %12.0f steps/s  (target >= 500,000)" % ours)
+        print("    numpy, batched           %12.0f steps/s  -> pathfinder %.1fx" % (fast, ours / fast))
+        print("    numpy, one env at a time %12.0f steps/s  -> pathfinder %.1fx  (target >= 50x)"
+              % (slow, ours / slow))
+        results.append((ours, ours / fast, ours / slow))
+    return results
 
 
 def main():
