@@ -2989,8 +2989,9 @@ class prefixed_buffer : public std::streambuf {
 /// trainer, value iteration and the reward check, the optimum of the environment as configured,
 /// policy execution under slip and the A* baselines, evaluation and fine-tuning after a map
 /// change, and the deep Q-network (observation, MLP, the DQN parts of rl/dqn/, multi-map
-/// environment, curriculum); needs Eigen. rl builds on grid, schedule and search (docs/rl.md,
-/// "Layering").
+/// environment, curriculum), and the dynamic worlds (moving obstacles, the hindsight optimum,
+/// the hybrid agent and its local policies); needs Eigen. rl builds on grid, schedule and search
+/// (docs/rl.md, "Layering").
 // ---- begin pathfinder/rl/adaptation.hpp ----
 // SPDX-License-Identifier: MIT
 #ifndef PATHFINDER_RL_ADAPTATION_HPP
@@ -3101,7 +3102,13 @@ struct adam_config;
 class replay_buffer;
 class observation_encoder;
 struct q_network_config;
+struct q_network_tag;
 class q_network;
+struct q_network_weights;
+template<typename Scalar>
+class basic_conv_front;
+/// The float convolutional front the DQN uses.
+using conv_front = basic_conv_front<float>;
 struct double_dqn_config;
 class double_dqn;
 struct dqn_cost;
@@ -3116,6 +3123,37 @@ struct dqn_episode;
 struct dqn_rollout;
 template<typename Behaviour, typename Learner, typename Cell>
 class dqn_training_loop;
+
+enum class obstacle_motion : std::uint8_t;
+struct moving_obstacles_config;
+template<typename Cell = std::uint8_t>
+class basic_moving_obstacles;
+class obstacle_timeline;
+enum class collision_mode : std::uint8_t;
+struct dynamic_environment_config;
+struct dynamic_step_result;
+template<typename Cell = std::uint8_t>
+class basic_dynamic_environment;
+struct hindsight_result;
+enum class global_planner : std::uint8_t;
+struct hybrid_config;
+struct hybrid_stats;
+template<typename Cell>
+class local_situation;
+template<typename Cell, typename Local>
+class basic_hybrid_agent;
+struct decision_time_summary;
+struct dynamic_episode_result;
+template<typename Cell = std::uint8_t>
+class basic_astar_local_policy;
+struct q_local_learning;
+class q_local_policy;
+struct q_local_training;
+struct q_local_training_result;
+enum class dynamic_agent_kind : std::uint8_t;
+struct dynamic_task;
+struct dynamic_set_summary;
+class dynamic_set_accumulator;
 
 struct curriculum_stage;
 struct curriculum_config;
@@ -4367,6 +4405,10 @@ struct train_config {
     /// greedy path first became optimal; negative: unknown, not recorded.
     std::int32_t optimal_steps{-1};
     bool record_episodes{true}; ///< Keep one episode_record per episode.
+    /// Count the agent's visits per state in train_result::visits (where exploration went: a
+    /// state never visited has its initial Q values). Off by default: it costs a vector of
+    /// env.states() counters and one increment a step.
+    bool count_visits{false};
     /// Called after every training episode with its record, whether or not it is kept: a
     /// caller that only aggregates (a learning curve in blocks) turns record_episodes off and
     /// keeps memory independent of the episodes trained. May be empty.
@@ -4417,6 +4459,11 @@ struct train_result {
     /// Episodes to the first greedy check whose path had config.optimal_steps steps, censored at
     /// episodes_trained (always censored when optimal_steps is unknown). Resolution: K episodes.
     censored_count to_optimal{};
+    /// With config.count_visits, one counter per state (env.states()): the times a training
+    /// episode was in the state, counting the start of each episode and the state each step ends
+    /// in (a bump counts its cell again), so the counters sum to episodes_trained +
+    /// training_steps. The greedy checks are not counted. Empty otherwise.
+    std::vector<std::uint64_t> visits{};
 };
 
 /// One greedy rollout (epsilon = 0) under the environment's step cap.
@@ -4442,12 +4489,15 @@ struct episode_summary {
 /// The training inner loop: one episode of epsilon-greedy behaviour with `learner` updates.
 /// Everything it touches is the Q-table, the transition table and two generators: no
 /// allocation, no virtual call, epsilon fixed for the episode. `Slippery` false skips the slip
-/// draw altogether (the caller checks that the slip is 0).
+/// draw altogether (the caller checks that the slip is 0). `visits`, when not null, counts the
+/// states the episode is in (train_result::visits).
 template<bool Slippery, typename Learner, typename Cell>
 episode_summary run_episode(Learner &learner, const basic_environment<Cell> &env,
-                            const epsilon_greedy &policy, rng &agent, rng &world) noexcept {
+                            const epsilon_greedy &policy, rng &agent, rng &world,
+                            std::uint64_t *visits = nullptr) noexcept {
     using scalar = typename Learner::scalar_type;
     std::uint32_t s = env.start_state();
+    if (visits != nullptr) { ++visits[s]; }
     if (env.terminal(s)) { return {0.0, 0, s == env.goal_state(), false}; }
     const auto choose = [&learner, &agent, &policy](std::uint32_t state) noexcept {
         return policy.choose(learner, state, agent);
@@ -4471,6 +4521,7 @@ episode_summary run_episode(Learner &learner, const basic_environment<Cell> &env
             learner.update(s, a, r, t.next, t.terminal);
         }
         s = t.next;
+        if (visits != nullptr) { ++visits[s]; }
         if (t.terminal) { return {episode_return, steps, t.outcome == step_outcome::goal, false}; }
         if (steps >= cap) { return {episode_return, steps, false, true}; }
     }
@@ -4542,14 +4593,17 @@ train_result train(Learner &learner, const basic_environment<Cell> &env, const t
             static_cast<std::size_t>(std::min<std::uint64_t>(config.episodes, 1u << 20)));
     }
     std::vector<double> returns;
+    if (config.count_visits) { result.visits.assign(env.states(), 0); }
+    std::uint64_t *const visits = config.count_visits ? result.visits.data() : nullptr;
     std::uint32_t stable = 0;
     for (std::uint64_t episode = 0; episode < config.episodes; ++episode) {
         const double eps = epsilon(episode);
         behaviour.set_epsilon(eps);
         if (config.alpha) { learner.set_alpha((*config.alpha)(episode)); }
         const detail::episode_summary summary =
-            env.slip() > 0.0 ? detail::run_episode<true>(learner, env, behaviour, agent, world)
-                             : detail::run_episode<false>(learner, env, behaviour, agent, world);
+            env.slip() > 0.0
+                ? detail::run_episode<true>(learner, env, behaviour, agent, world, visits)
+                : detail::run_episode<false>(learner, env, behaviour, agent, world, visits);
         result.training_steps += summary.steps;
         ++result.episodes_trained;
         if (config.record_episodes || config.on_episode) {
@@ -4923,6 +4977,8 @@ template<typename Cell>
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
+#include <cstring>
+#include <vector>
 
 // (../config/config.hpp: already included)
 // (../core/point.hpp: already included)
@@ -4979,6 +5035,95 @@ inline constexpr std::uint32_t visit_saturation = 4;
            static_cast<float>(visit_saturation);
 }
 
+namespace detail {
+
+/// The columns of a window of radius r around `agent` that lie on the map: window column i
+/// (0-based, i in [0, 2 r]) is map column left + i, on the map for i in [first, last).
+struct window_columns {
+    std::int32_t left;  ///< Map column of window column 0 (may be negative).
+    std::int32_t first; ///< First window column on the map.
+    std::int32_t last;  ///< One past the last window column on the map.
+};
+
+/// window_columns of the window of radius r around `agent`. Precondition: agent on the map (so
+/// first <= r < last).
+template<typename Cell>
+[[nodiscard]] window_columns window_columns_on(const basic_grid<Cell> &map, point agent,
+                                               std::int32_t r) noexcept {
+    const std::int32_t left = agent.x - r;
+    return {left, std::max(0, -left), std::min(2 * r + 1, map.width() - left)};
+}
+
+} // namespace detail
+
+namespace detail {
+
+/// The wall plane of build_observation (the first k^2 floats of `out`), row by row over the
+/// window's columns that are on the map, [first, last); the rest of a row is off the map.
+template<typename Cell>
+void fill_wall_plane(const basic_grid<Cell> &map, point agent, std::int32_t window,
+                     float *out) noexcept {
+    const std::int32_t r = (window - 1) / 2;
+    const auto k = static_cast<std::size_t>(window);
+    constexpr float wall_of[2] = {0.0f, 1.0f}; // a load, not a branch the agent's moves upset
+    const window_columns columns = window_columns_on(map, agent, r);
+    for (std::int32_t j = 0; j < window; ++j) {
+        const std::int32_t y = agent.y - r + j;
+        float *row = out + static_cast<std::size_t>(j) * k;
+        if (y < 0 || y >= map.height()) {
+            std::fill(row, row + k, 1.0f);
+            continue;
+        }
+        std::fill(row, row + columns.first, 1.0f);
+        const Cell *cells = map.padded_data() + map.padded_index(columns.left + columns.first, y);
+        float *on_map = row + columns.first;
+        const auto count = static_cast<std::size_t>(columns.last - columns.first);
+        for (std::size_t i = 0; i < count; ++i) {
+            on_map[i] = wall_of[cells[i] == basic_grid<Cell>::blocked];
+        }
+        std::fill(row + columns.last, row + k, 1.0f);
+    }
+}
+
+/// Everything of build_observation after the wall plane: the hazard and goal planes (zero but
+/// for a few cells, so cleared whole and then marked) and the goal offset and direction.
+template<typename Cell>
+void fill_hazard_goal_and_tail(const basic_grid<Cell> &map, point agent, point goal,
+                               std::int32_t window, float *out) noexcept {
+    const std::int32_t r = (window - 1) / 2;
+    const auto k = static_cast<std::size_t>(window);
+    const std::size_t plane = k * k;
+    float *hazard = out + plane;
+    float *goal_plane = out + 2 * plane;
+    std::fill(hazard, hazard + 2 * plane, 0.0f);
+    const window_columns columns = window_columns_on(map, agent, r);
+    if (map.has_hazards()) {
+        for (std::int32_t j = 0; j < window; ++j) {
+            const std::int32_t y = agent.y - r + j;
+            if (y < 0 || y >= map.height()) { continue; }
+            float *row = hazard + static_cast<std::size_t>(j) * k;
+            for (std::int32_t i = columns.first; i < columns.last; ++i) {
+                row[i] = map.hazard(columns.left + i, y) ? 1.0f : 0.0f;
+            }
+        }
+    }
+    const std::int32_t goal_i = goal.x - columns.left;
+    const std::int32_t goal_j = goal.y - (agent.y - r);
+    if (goal_i >= 0 && goal_i < window && goal_j >= 0 && goal_j < window) {
+        goal_plane[static_cast<std::size_t>(goal_j) * k + static_cast<std::size_t>(goal_i)] = 1.0f;
+    }
+    const auto dx = static_cast<float>(goal.x - agent.x);
+    const auto dy = static_cast<float>(goal.y - agent.y);
+    float *tail = out + 3 * plane;
+    tail[0] = dx / static_cast<float>(map.width());
+    tail[1] = dy / static_cast<float>(map.height());
+    const float length = std::sqrt(dx * dx + dy * dy);
+    tail[2] = length > 0.0f ? dx / length : 0.0f;
+    tail[3] = length > 0.0f ? dy / length : 0.0f;
+}
+
+} // namespace detail
+
 /// Fills `out` (observation_size(window) floats, the caller's buffer; nothing is allocated)
 /// with the egocentric observation of an agent on `agent` heading for `goal` on `map`.
 ///
@@ -5003,31 +5148,90 @@ void build_observation(const basic_grid<Cell> &map, point agent, point goal, std
                        float *out) noexcept {
     PATHFINDER_ASSERT(window >= 1 && window % 2 == 1, "the observation window must be odd");
     PATHFINDER_ASSERT(map.contains(agent), "the agent must be on the map");
-    const std::int32_t r = (window - 1) / 2;
-    const std::size_t plane = static_cast<std::size_t>(window) * static_cast<std::size_t>(window);
-    float *wall = out;
-    float *hazard = out + plane;
-    float *goal_plane = out + 2 * plane;
-    const bool hazards = map.has_hazards();
-    std::size_t c = 0;
-    for (std::int32_t j = -r; j <= r; ++j) {
-        const std::int32_t y = agent.y + j;
-        for (std::int32_t i = -r; i <= r; ++i, ++c) {
-            const std::int32_t x = agent.x + i;
-            const bool on_map = map.contains(x, y);
-            wall[c] = on_map && map.passable(x, y) ? 0.0f : 1.0f;
-            hazard[c] = hazards && on_map && map.hazard(x, y) ? 1.0f : 0.0f;
-            goal_plane[c] = x == goal.x && y == goal.y ? 1.0f : 0.0f;
+    detail::fill_wall_plane(map, agent, window, out);
+    detail::fill_hazard_goal_and_tail(map, agent, goal, window, out);
+}
+
+/// A map's wall plane laid out for copying: the wall value (1 blocked, 0 passable) of every cell
+/// of the map and of an r-cell band of off-map cells around it (1), row-major, so the k floats
+/// of a k x k window's row (k = 2 r + 1) are one contiguous run. An environment that observes
+/// the same map many times builds one per map it switches to (see basic_multi_map_environment)
+/// and hands it to build_observation, whose wall rows then are copies instead of cell tests; the
+/// observation is the same, float for float.
+class wall_image {
+  public:
+    /// An empty image (assign before use).
+    wall_image() = default;
+
+    /// Room for maps of up to `width` x `height` cells and windows of radius `radius`, so that
+    /// later assigns within it allocate nothing.
+    void reserve(std::int32_t width, std::int32_t height, std::int32_t radius) {
+        values_.reserve(static_cast<std::size_t>(width + 2 * radius) *
+                        static_cast<std::size_t>(height + 2 * radius));
+    }
+
+    /// Rebuilds the image for `map` and windows of radius `radius` (>= 0). Allocates only beyond
+    /// what reserve or an earlier assign made room for.
+    template<typename Cell>
+    void assign(const basic_grid<Cell> &map, std::int32_t radius) {
+        PATHFINDER_ASSERT(radius >= 0, "the radius must not be negative");
+        radius_ = radius;
+        width_ = map.width();
+        height_ = map.height();
+        stride_ = static_cast<std::size_t>(width_ + 2 * radius);
+        values_.assign(stride_ * static_cast<std::size_t>(height_ + 2 * radius), 1.0f);
+        for (std::int32_t y = 0; y < height_; ++y) {
+            float *row = values_.data() + index(0, y);
+            const Cell *cells = map.padded_data() + map.padded_index(0, y);
+            for (std::int32_t x = 0; x < width_; ++x) {
+                row[x] = cells[x] == basic_grid<Cell>::blocked ? 1.0f : 0.0f;
+            }
         }
     }
-    const auto dx = static_cast<float>(goal.x - agent.x);
-    const auto dy = static_cast<float>(goal.y - agent.y);
-    float *tail = out + 3 * plane;
-    tail[0] = dx / static_cast<float>(map.width());
-    tail[1] = dy / static_cast<float>(map.height());
-    const float length = std::sqrt(dx * dx + dy * dy);
-    tail[2] = length > 0.0f ? dx / length : 0.0f;
-    tail[3] = length > 0.0f ? dy / length : 0.0f;
+
+    /// The radius the image was built for.
+    [[nodiscard]] std::int32_t radius() const noexcept { return radius_; }
+    /// True when the image is of a map of `map`'s size built for windows of radius `radius`.
+    template<typename Cell>
+    [[nodiscard]] bool fits(const basic_grid<Cell> &map, std::int32_t radius) const noexcept {
+        return radius == radius_ && map.width() == width_ && map.height() == height_ &&
+               !values_.empty();
+    }
+    /// The wall value of (x, y) and those after it on its row: valid for -radius <= x, y and
+    /// x < width + radius, y < height + radius.
+    [[nodiscard]] const float *at(std::int32_t x, std::int32_t y) const noexcept {
+        return values_.data() + index(x, y);
+    }
+
+  private:
+    [[nodiscard]] std::size_t index(std::int32_t x, std::int32_t y) const noexcept {
+        return static_cast<std::size_t>(y + radius_) * stride_ +
+               static_cast<std::size_t>(x + radius_);
+    }
+
+    std::vector<float> values_{};
+    std::size_t stride_{0};
+    std::int32_t radius_{0};
+    std::int32_t width_{0};
+    std::int32_t height_{0};
+};
+
+/// build_observation with the wall plane copied from `walls`, an image of `map` built for this
+/// window's radius (window - 1) / 2: the same floats, faster when observing one map often.
+/// Preconditions: as build_observation; walls.fits(map, (window - 1) / 2).
+template<typename Cell>
+void build_observation(const basic_grid<Cell> &map, const wall_image &walls, point agent,
+                       point goal, std::int32_t window, float *out) noexcept {
+    PATHFINDER_ASSERT(window >= 1 && window % 2 == 1, "the observation window must be odd");
+    PATHFINDER_ASSERT(map.contains(agent), "the agent must be on the map");
+    const std::int32_t r = (window - 1) / 2;
+    PATHFINDER_ASSERT(walls.fits(map, r), "the wall image is not of this map and window");
+    const auto k = static_cast<std::size_t>(window);
+    for (std::int32_t j = 0; j < window; ++j) {
+        std::memcpy(out + static_cast<std::size_t>(j) * k, walls.at(agent.x - r, agent.y - r + j),
+                    k * sizeof(float));
+    }
+    detail::fill_hazard_goal_and_tail(map, agent, goal, window, out);
 }
 
 /// Fills `out` (window^2 floats, the caller's buffer; nothing is allocated) with the visit plane
@@ -5043,12 +5247,18 @@ void build_visit_plane(const basic_grid<Cell> &map, point agent, std::int32_t wi
     PATHFINDER_ASSERT(window >= 1 && window % 2 == 1, "the observation window must be odd");
     PATHFINDER_ASSERT(map.contains(agent), "the agent must be on the map");
     const std::int32_t r = (window - 1) / 2;
-    std::size_t c = 0;
-    for (std::int32_t j = -r; j <= r; ++j) {
-        const std::int32_t y = agent.y + j;
-        for (std::int32_t i = -r; i <= r; ++i, ++c) {
-            const std::int32_t x = agent.x + i;
-            out[c] = map.contains(x, y) ? visit_value(visits[map.id(x, y)]) : 0.0f;
+    const auto k = static_cast<std::size_t>(window);
+    const detail::window_columns columns = detail::window_columns_on(map, agent, r);
+    std::fill(out, out + k * k, 0.0f);
+    for (std::int32_t j = 0; j < window; ++j) {
+        const std::int32_t y = agent.y - r + j;
+        if (y < 0 || y >= map.height()) { continue; }
+        float *row = out + static_cast<std::size_t>(j) * k;
+        const std::uint8_t *counts = visits + map.id(columns.left + columns.first, y);
+        float *on_map = row + columns.first;
+        const auto count = static_cast<std::size_t>(columns.last - columns.first);
+        for (std::size_t i = 0; i < count; ++i) {
+            on_map[i] = visit_value(counts[i]);
         }
     }
 }
@@ -5158,16 +5368,14 @@ void build_lookahead_values(const basic_grid<Cell> &map, point agent, point goal
     }
 }
 
-/// Fills `out` (observation_size(window, layout) floats; nothing is allocated) with the
-/// observation of `layout`: build_observation's 3 k^2 + 4 floats; for the visits and lookahead
-/// layouts build_visit_plane's k^2 floats after them, at [3 k^2 + 4, 4 k^2 + 4); for the
-/// lookahead layout build_lookahead_values's 4 floats at [4 k^2 + 4, 4 k^2 + 8). `visits` (one
-/// count per cell id) is read only by the layouts with a visit plane and may be null for the
-/// standard one.
+namespace detail {
+
+/// The channels of `layout` after the standard 3 k^2 + 4 floats of `out`: the visit plane and
+/// the lookahead values (see the layout overload of build_observation).
 template<typename Cell>
-void build_observation(const basic_grid<Cell> &map, point agent, point goal, std::int32_t window,
-                       observation_layout layout, const std::uint8_t *visits, float *out) noexcept {
-    build_observation(map, agent, goal, window, out);
+void fill_layout_channels(const basic_grid<Cell> &map, point agent, point goal, std::int32_t window,
+                          observation_layout layout, const std::uint8_t *visits,
+                          float *out) noexcept {
     float *visit_plane = out + observation_size(window);
     if (layout == observation_layout::lookahead) {
         // The visit plane's floats are the scratch, before the visit plane overwrites them.
@@ -5178,6 +5386,32 @@ void build_observation(const basic_grid<Cell> &map, point agent, point goal, std
         PATHFINDER_ASSERT(visits != nullptr, "the visits layout needs the visit counts");
         build_visit_plane(map, agent, window, visits, visit_plane);
     }
+}
+
+} // namespace detail
+
+/// Fills `out` (observation_size(window, layout) floats; nothing is allocated) with the
+/// observation of `layout`: build_observation's 3 k^2 + 4 floats; for the visits and lookahead
+/// layouts build_visit_plane's k^2 floats after them, at [3 k^2 + 4, 4 k^2 + 4); for the
+/// lookahead layout build_lookahead_values's 4 floats at [4 k^2 + 4, 4 k^2 + 8). `visits` (one
+/// count per cell id) is read only by the layouts with a visit plane and may be null for the
+/// standard one.
+template<typename Cell>
+void build_observation(const basic_grid<Cell> &map, point agent, point goal, std::int32_t window,
+                       observation_layout layout, const std::uint8_t *visits, float *out) noexcept {
+    build_observation(map, agent, goal, window, out);
+    detail::fill_layout_channels(map, agent, goal, window, layout, visits, out);
+}
+
+/// The observation of `layout` (as the overload without `walls`) with the wall plane copied
+/// from `walls`: the same floats. Preconditions: as that overload; walls.fits(map, (window - 1)
+/// / 2).
+template<typename Cell>
+void build_observation(const basic_grid<Cell> &map, const wall_image &walls, point agent,
+                       point goal, std::int32_t window, observation_layout layout,
+                       const std::uint8_t *visits, float *out) noexcept {
+    build_observation(map, walls, agent, goal, window, out);
+    detail::fill_layout_channels(map, agent, goal, window, layout, visits, out);
 }
 
 } // namespace pathfinder
@@ -5219,41 +5453,119 @@ struct multi_map_config {
 
 namespace detail {
 
+/// draw_pair's working storage: a BFS field and its queue over a map's padded layout (see
+/// basic_grid::padded_index), sized once for the largest map so a draw allocates nothing.
+struct pair_draw_scratch {
+    std::vector<std::int32_t> steps;     ///< BFS steps by padded index, -1 where unreached.
+    std::vector<std::uint32_t> frontier; ///< The BFS queue, padded indices.
+
+    /// Room for maps of up to `padded_cells` padded cells.
+    void reserve(std::size_t padded_cells) {
+        steps.resize(std::max(steps.size(), padded_cells));
+        frontier.resize(std::max(frontier.size(), padded_cells));
+    }
+};
+
+/// The `n`-th passable cell of `map` in cell-id order. Precondition: n < the passable count.
+template<typename Cell>
+[[nodiscard]] point nth_passable(const basic_grid<Cell> &map, std::uint32_t n) noexcept {
+    for (std::int32_t y = 0; y < map.height(); ++y) {
+        const Cell *row = map.padded_data() + map.padded_index(0, y);
+        for (std::int32_t x = 0; x < map.width(); ++x) {
+            // Branch-free but for the one exit: walls are too irregular to predict.
+            const bool open = row[x] != basic_grid<Cell>::blocked;
+            if (open & (n == 0)) { return {x, y}; }
+            n -= static_cast<std::uint32_t>(open);
+        }
+    }
+    PATHFINDER_ASSERT(false, "nth_passable: n is not below the passable count");
+    return {};
+}
+
+/// 4-connected BFS steps from the passable `source` into scratch.steps by padded index (the
+/// distances bfs_distances gives): the padded layout's blocked border stands in for bounds
+/// checks. Precondition: scratch reserved for map.padded_size().
+template<typename Cell>
+void padded_bfs_steps(const basic_grid<Cell> &map, point source,
+                      pair_draw_scratch &scratch) noexcept {
+    std::int32_t *steps = scratch.steps.data();
+    std::uint32_t *frontier = scratch.frontier.data();
+    std::fill(steps, steps + map.padded_size(), std::int32_t{-1});
+    const Cell *cells = map.padded_data();
+    const auto stride = static_cast<std::uint32_t>(map.padded_width());
+    const auto origin = static_cast<std::uint32_t>(map.padded_index(source.x, source.y));
+    steps[origin] = 0;
+    frontier[0] = origin;
+    std::size_t tail = 1;
+    for (std::size_t head = 0; head < tail; ++head) {
+        const std::uint32_t current = frontier[head];
+        const std::int32_t next_steps = steps[current] + 1;
+        const std::uint32_t neighbours[4] = {current - stride, current + 1, current + stride,
+                                             current - 1};
+        for (const std::uint32_t next : neighbours) {
+            // Branch-free (a select and a conditional count): which neighbours are new is as
+            // irregular as the walls, and mispredicted branches were most of a draw's time.
+            const bool fresh = (cells[next] != basic_grid<Cell>::blocked) & (steps[next] < 0);
+            steps[next] = fresh ? next_steps : steps[next];
+            frontier[tail] = next;
+            tail += static_cast<std::size_t>(fresh);
+        }
+    }
+}
+
 /// Draws a start and a goal on `map`: the start uniform over the passable cells, the goal
-/// uniform over the cells at BFS distance >= min_distance from it. Up to 64 starts are tried;
-/// then the farthest reachable pair seen is used. Returns false when the map has fewer than
-/// two connected passable cells.
+/// uniform over the cells at BFS distance >= min_distance from it (each in cell-id order). Up
+/// to 64 starts are tried; then the farthest reachable pair seen is used. Returns false when
+/// the map has fewer than two connected passable cells. `passable` is map.passable_count();
+/// `scratch` must be reserved for map.padded_size(); nothing is allocated.
 template<typename Cell>
 bool draw_pair(const basic_grid<Cell> &map, std::int32_t min_distance, rng &generator,
-               episode_task &task) {
-    std::vector<cell_id> free;
-    for (cell_id i = 0; i < map.size(); ++i) {
-        if (map.passable(i)) { free.push_back(i); }
-    }
-    if (free.size() < 2) { return false; }
-    std::vector<cell_id> candidates;
+               episode_task &task, std::size_t passable, pair_draw_scratch &scratch) noexcept {
+    if (passable < 2) { return false; }
     episode_task best{task.map, {}, {}, 0};
+    const std::int32_t *steps = scratch.steps.data();
+    // Cell (x, y)'s steps, or -1: rows of the padded field, read in cell-id order.
+    const auto row_of = [&](std::int32_t y) noexcept { return steps + map.padded_index(0, y); };
     for (int attempt = 0; attempt < 64; ++attempt) {
         const point start =
-            map.position(free[generator.uniform_below(static_cast<std::uint32_t>(free.size()))]);
-        const std::vector<std::int32_t> steps = bfs_distances(map, start);
-        candidates.clear();
-        for (cell_id i = 0; i < map.size(); ++i) {
-            if (steps[i] >= min_distance && steps[i] > 0) { candidates.push_back(i); }
-            if (steps[i] > best.optimal_steps) {
-                best = episode_task{task.map, start, map.position(i), steps[i]};
+            nth_passable(map, generator.uniform_below(static_cast<std::uint32_t>(passable)));
+        padded_bfs_steps(map, start, scratch);
+        std::uint32_t candidates = 0;
+        for (std::int32_t y = 0; y < map.height(); ++y) {
+            const std::int32_t *row = row_of(y);
+            for (std::int32_t x = 0; x < map.width(); ++x) {
+                candidates += static_cast<std::uint32_t>((row[x] >= min_distance) & (row[x] > 0));
+                if (row[x] > best.optimal_steps) {
+                    best = episode_task{task.map, start, point{x, y}, row[x]};
+                }
             }
         }
-        if (!candidates.empty()) {
-            const cell_id goal =
-                candidates[generator.uniform_below(static_cast<std::uint32_t>(candidates.size()))];
-            task = episode_task{task.map, start, map.position(goal), steps[goal]};
-            return true;
+        if (candidates == 0) { continue; }
+        std::uint32_t pick = generator.uniform_below(candidates);
+        for (std::int32_t y = 0; y < map.height(); ++y) {
+            const std::int32_t *row = row_of(y);
+            for (std::int32_t x = 0; x < map.width(); ++x) {
+                const bool candidate = (row[x] >= min_distance) & (row[x] > 0);
+                if (candidate & (pick == 0)) {
+                    task = episode_task{task.map, start, point{x, y}, row[x]};
+                    return true;
+                }
+                pick -= static_cast<std::uint32_t>(candidate);
+            }
         }
     }
     if (best.optimal_steps == 0) { return false; }
     task = best;
     return true;
+}
+
+/// draw_pair with storage of its own (for one-off draws).
+template<typename Cell>
+bool draw_pair(const basic_grid<Cell> &map, std::int32_t min_distance, rng &generator,
+               episode_task &task) {
+    pair_draw_scratch scratch;
+    scratch.reserve(map.padded_size());
+    return draw_pair(map, min_distance, generator, task, map.passable_count(), scratch);
 }
 
 } // namespace detail
@@ -5268,11 +5580,18 @@ template<typename Cell>
                                                    std::uint64_t seed) {
     rng generator{seed};
     std::vector<episode_task> tasks;
+    std::vector<std::size_t> passable;
+    detail::pair_draw_scratch scratch;
+    for (const basic_grid<Cell> &map : maps) {
+        passable.push_back(map.passable_count());
+        scratch.reserve(map.padded_size());
+    }
     std::size_t failures = 0;
     while (tasks.size() < count && failures < 64 * count + 64) {
         episode_task task;
         task.map = generator.uniform_below(static_cast<std::uint32_t>(maps.size()));
-        if (detail::draw_pair(maps[task.map], min_distance, generator, task)) {
+        if (detail::draw_pair(maps[task.map], min_distance, generator, task, passable[task.map],
+                              scratch)) {
             tasks.push_back(task);
         } else {
             ++failures;
@@ -5289,8 +5608,10 @@ template<typename Cell>
 /// reaching max_steps otherwise truncates (step_result::terminated vs truncated, as in
 /// basic_environment). Observations are build_observation's layout (config.layout). The
 /// environment keeps the episode's trail, a visit count per cell (the start counts once, every
-/// step adds one to the cell it ends on, saturating at 255), in storage sized once at
-/// construction for the largest map, so steps and observations allocate nothing.
+/// step adds one to the cell it ends on, saturating at 255), and the working storage of the
+/// resets' draws (a BFS field and queue, 8 bytes a cell) and the current map's wall_image (4
+/// bytes a cell of the map padded by the window's radius), all sized once at construction for
+/// the largest map, so steps, observations and resets allocate nothing.
 template<typename Cell>
 class basic_multi_map_environment {
   public:
@@ -5304,9 +5625,16 @@ class basic_multi_map_environment {
         : maps_{std::move(maps)}, config_{config} {
         PATHFINDER_ASSERT(!maps_.empty(), "the map set is empty");
         std::size_t cells = 0;
+        std::int32_t width = 0;
+        std::int32_t height = 0;
         for (const grid_type &m : maps_) {
             cells = std::max(cells, static_cast<std::size_t>(m.size()));
+            width = std::max(width, m.width());
+            height = std::max(height, m.height());
+            passable_.push_back(m.passable_count());
+            scratch_.reserve(m.padded_size());
         }
+        walls_.reserve(width, height, (config_.window - 1) / 2);
         visits_.assign(cells, 0);
         PATHFINDER_ASSERT(config_.max_steps >= 1, "max_steps must be at least 1");
         PATHFINDER_ASSERT(config_.window >= 1 && config_.window % 2 == 1, "the window must be odd");
@@ -5339,11 +5667,12 @@ class basic_multi_map_environment {
     [[nodiscard]] const std::uint8_t *visit_counts() const noexcept { return visits_.data(); }
 
     /// Starts an episode on a map drawn from `generator` with a start and goal drawn as in
-    /// draw_tasks. Maps without a valid pair are redrawn.
-    void reset(rng &generator) {
+    /// draw_tasks. Maps without a valid pair are redrawn. Allocates nothing.
+    void reset(rng &generator) noexcept {
         for (;;) {
             task_.map = generator.uniform_below(static_cast<std::uint32_t>(maps_.size()));
-            if (detail::draw_pair(maps_[task_.map], config_.min_distance, generator, task_)) {
+            if (detail::draw_pair(maps_[task_.map], config_.min_distance, generator, task_,
+                                  passable_[task_.map], scratch_)) {
                 break;
             }
         }
@@ -5358,8 +5687,8 @@ class basic_multi_map_environment {
 
     /// Writes the current observation into `out` (observation_width() floats). Allocates nothing.
     void observe(float *out) const noexcept {
-        build_observation(map(), agent_, task_.goal, config_.window, config_.layout, visits_.data(),
-                          out);
+        build_observation(map(), walls_, agent_, task_.goal, config_.window, config_.layout,
+                          visits_.data(), out);
     }
 
     /// Takes `a` (0 up, 1 right, 2 down, 3 left). Allocates nothing.
@@ -5407,6 +5736,10 @@ class basic_multi_map_environment {
   private:
     /// Puts the agent on the task's start with a fresh trail (the start visited once).
     void begin_episode() noexcept {
+        if (walls_of_ != task_.map) { // within the room reserved at construction
+            walls_.assign(map(), (config_.window - 1) / 2);
+            walls_of_ = task_.map;
+        }
         agent_ = task_.start;
         steps_ = 0;
         std::fill(visits_.begin(), visits_.begin() + static_cast<std::ptrdiff_t>(map().size()),
@@ -5425,6 +5758,10 @@ class basic_multi_map_environment {
     point agent_{};
     std::uint32_t steps_{0};
     std::vector<std::uint8_t> visits_{};
+    std::vector<std::size_t> passable_{}; // passable cells of each map, for draw_pair
+    detail::pair_draw_scratch scratch_{}; // draw_pair's BFS, sized for the largest map
+    wall_image walls_{};                  // the current map's wall plane, for observe
+    std::size_t walls_of_{static_cast<std::size_t>(-1)}; // the map walls_ shows
 };
 
 /// The multi-map environment over one-byte grids.
@@ -5920,31 +6257,17 @@ class basic_double_q_learning : public detail::tabular_learner<Scalar> {
 
 /// The deep Q-network as small parts (rl/dqn/), which one training loop is templated on:
 /// the observation encoder (named in the weights file), the Q-network (MLP, Adam, target
-/// network), the uniform replay buffer, the Double-DQN learner, the policies over any Q source
+/// network, optionally behind a convolutional front over the observation's planes), the uniform
+/// replay buffer, the Double-DQN learner, the policies over any Q source
 /// (greedy, loop breaking, epsilon-greedy) and the lookahead rule, and the training loop with
 /// its greedy evaluation. See docs/dqn.md.
-// ---- begin pathfinder/rl/dqn/double_dqn.hpp ----
+// ---- begin pathfinder/rl/dqn/conv_front.hpp ----
 // SPDX-License-Identifier: MIT
-#ifndef PATHFINDER_RL_DQN_DOUBLE_DQN_HPP
-#define PATHFINDER_RL_DQN_DOUBLE_DQN_HPP
+#ifndef PATHFINDER_RL_DQN_CONV_FRONT_HPP
+#define PATHFINDER_RL_DQN_CONV_FRONT_HPP
 
 #include <cstddef>
 #include <cstdint>
-#include <vector>
-
-#include <Eigen/Core>
-
-// (../../config/config.hpp: already included)
-// (../../core/random.hpp: already included)
-// (../fwd.hpp: already included)
-// ---- begin pathfinder/rl/dqn/q_network.hpp ----
-// SPDX-License-Identifier: MIT
-#ifndef PATHFINDER_RL_DQN_Q_NETWORK_HPP
-#define PATHFINDER_RL_DQN_Q_NETWORK_HPP
-
-#include <cstddef>
-#include <cstdint>
-#include <filesystem>
 #include <string>
 #include <utility>
 #include <vector>
@@ -5952,9 +6275,6 @@ class basic_double_q_learning : public detail::tabular_learner<Scalar> {
 #include <Eigen/Core>
 
 // (../../config/config.hpp: already included)
-// (../../core/error.hpp: already included)
-// (../../core/random.hpp: already included)
-// (../environment.hpp: already included)
 // (../fwd.hpp: already included)
 // ---- begin pathfinder/rl/mlp.hpp ----
 // SPDX-License-Identifier: MIT
@@ -6247,6 +6567,7 @@ class basic_mlp {
         for (const auto &m : delta_) {
             n += static_cast<std::size_t>(m.size());
         }
+        n += static_cast<std::size_t>(input_grad_.size());
         return n * sizeof(Scalar);
     }
 
@@ -6314,9 +6635,10 @@ class basic_mlp {
     }
 
     /// Backward pass after `forward`: `grad_output` is dLoss/d(outputs) (outputs x B, same B);
-    /// overwrites the parameter gradients.
+    /// overwrites the parameter gradients, and with `input_gradient` also input_gradient() (for
+    /// a layer in front of the network, such as a conv_front).
     template<typename Derived>
-    void backward(const Eigen::MatrixBase<Derived> &grad_output) {
+    void backward(const Eigen::MatrixBase<Derived> &grad_output, bool input_gradient = false) {
         const std::size_t last = layers() - 1;
         PATHFINDER_ASSERT(grad_output.rows() == z_[last].rows() &&
                               grad_output.cols() == z_[last].cols(),
@@ -6326,10 +6648,24 @@ class basic_mlp {
         for (std::size_t l = last + 1; l-- > 0;) {
             weight_grads_[l].noalias() = delta_[l] * a_[l].transpose();
             bias_grads_[l].noalias() = delta_[l].rowwise().sum();
-            if (l == 0) { break; }
+            if (l == 0) {
+                if (input_gradient) { input_grad_.noalias() = weights_[0].transpose() * delta_[0]; }
+                break;
+            }
             delta_[l - 1].resize(weights_[l].cols(), delta_[l].cols());
             delta_[l - 1].noalias() = weights_[l].transpose() * delta_[l];
             delta_[l - 1].array() *= (z_[l - 1].array() > Scalar{0}).template cast<Scalar>();
+        }
+    }
+
+    /// dLoss/d(inputs) (inputs x B) from the last backward pass asked for it.
+    [[nodiscard]] const matrix &input_gradient() const noexcept { return input_grad_; }
+
+    /// Multiplies every parameter gradient by `scale` (a clip over several networks).
+    void scale_gradients(Scalar scale) noexcept {
+        for (std::size_t l = 0; l < layers(); ++l) {
+            weight_grads_[l] *= scale;
+            bias_grads_[l] *= scale;
         }
     }
 
@@ -6348,11 +6684,7 @@ class basic_mlp {
     Scalar clip_gradients(Scalar max_norm) noexcept {
         const Scalar norm = gradient_norm();
         if (max_norm > Scalar{0} && norm > max_norm) {
-            const Scalar scale = max_norm / (norm + static_cast<Scalar>(1e-6));
-            for (std::size_t l = 0; l < layers(); ++l) {
-                weight_grads_[l] *= scale;
-                bias_grads_[l] *= scale;
-            }
+            scale_gradients(max_norm / (norm + static_cast<Scalar>(1e-6)));
         }
         return norm;
     }
@@ -6760,6 +7092,7 @@ class basic_mlp {
     std::vector<matrix> z_{};     // pre-activations per layer
     std::vector<matrix> a_{};     // inputs of each layer (a_[0] = x)
     std::vector<matrix> delta_{}; // dLoss/dz per layer
+    matrix input_grad_{};         // dLoss/d(inputs), when backward was asked for it
 };
 
 /// The Huber function h(e) = e^2 / 2 for |e| <= delta, delta (|e| - delta / 2) otherwise.
@@ -6882,6 +7215,308 @@ using adam = basic_adam<float>;
 
 namespace pathfinder {
 
+/// Largest kernel side a conv_front accepts.
+inline constexpr std::int32_t max_conv_kernel = 9;
+/// Most filters a conv_front accepts.
+inline constexpr std::int32_t max_conv_filters = 256;
+
+/// The start of each k x k plane in an observation of `encoder`, in channel order: wall, hazard
+/// and goal at 0, k^2 and 2 k^2, then (visits, lookahead) the visit plane after the four goal
+/// floats, at 3 k^2 + 4. The other floats (goal offset and direction, lookahead values) are not
+/// planes.
+[[nodiscard]] inline std::vector<std::size_t> plane_offsets(const observation_encoder &encoder) {
+    const auto plane =
+        static_cast<std::size_t>(encoder.window()) * static_cast<std::size_t>(encoder.window());
+    std::vector<std::size_t> offsets{0, plane, 2 * plane};
+    if (has_visit_plane(encoder.layout())) { offsets.push_back(3 * plane + 4); }
+    return offsets;
+}
+
+/// A convolutional front end for a Q-network: one K x K convolution with F filters and ReLU
+/// over the C planes of an encoder's observation (stride 1, zero padding, so each filter gives a
+/// k x k map), its F k^2 outputs followed by the observation's other floats unchanged, as the
+/// input of the MLP head. Computed as im2col and one matrix product: the patches of a batch are
+/// gathered into a (C K^2) x (k^2 B) matrix, and the kernel, an F x (C K^2) weight matrix with F
+/// biases, multiplies it. The kernel is held as a one-layer basic_mlp of sizes {C K^2, F}, so
+/// it is saved, loaded, copied, blended and stepped by Adam as any network.
+///
+/// Features of sample b: the value of filter f at window position p = (y, x) at index p F + f,
+/// then the non-plane floats in their order. The front computes no gradient for its inputs (it
+/// is the first layer). Buffers keep their size between passes of one batch size.
+template<typename Scalar>
+class basic_conv_front {
+  public:
+    /// The kernel's network type.
+    using network_type = basic_mlp<Scalar>;
+    /// Column-major dynamic matrix of Scalar.
+    using matrix = typename network_type::matrix;
+
+    /// An empty front (no kernel).
+    basic_conv_front() = default;
+
+    /// A front over observations of `encoder` with a `kernel` x `kernel` convolution of
+    /// `filters` filters, initialised as nn.Linear over a patch from `seed`. Precondition:
+    /// valid(encoder, kernel, filters).
+    basic_conv_front(const observation_encoder &encoder, std::int32_t kernel, std::int32_t filters,
+                     std::uint64_t seed)
+        : basic_conv_front{
+              encoder, kernel,
+              network_type{{patch_size(encoder, kernel), static_cast<std::size_t>(filters)},
+                           seed}} {}
+
+    /// A front whose kernel is `weights` (sizes {C K^2, F}). Precondition: fits(encoder, kernel,
+    /// weights.sizes()).
+    basic_conv_front(const observation_encoder &encoder, std::int32_t kernel, network_type weights)
+        : encoder_{encoder}, kernel_size_{kernel}, kernel_{std::move(weights)} {
+        PATHFINDER_ASSERT(fits(encoder, kernel, kernel_.sizes()),
+                          "the kernel does not fit the encoder");
+        build_tables();
+    }
+
+    /// True when a front of `kernel` and `filters` suits `encoder`: the kernel odd, in [1,
+    /// max_conv_kernel] and no wider than the window, filters in [1, max_conv_filters].
+    [[nodiscard]] static constexpr bool valid(const observation_encoder &encoder,
+                                              std::int32_t kernel, std::int32_t filters) noexcept {
+        return kernel >= 1 && kernel % 2 == 1 && kernel <= max_conv_kernel &&
+               kernel <= encoder.window() && filters >= 1 && filters <= max_conv_filters;
+    }
+    /// True when a kernel network of `sizes` is one of a valid front over `encoder`.
+    [[nodiscard]] static bool fits(const observation_encoder &encoder, std::int32_t kernel,
+                                   const std::vector<std::size_t> &sizes) {
+        return sizes.size() == 2 && sizes[1] <= static_cast<std::size_t>(max_conv_filters) &&
+               valid(encoder, kernel, static_cast<std::int32_t>(sizes[1])) &&
+               sizes[0] == patch_size(encoder, kernel);
+    }
+    /// Floats in one patch: C K^2.
+    [[nodiscard]] static std::size_t patch_size(const observation_encoder &encoder,
+                                                std::int32_t kernel) {
+        return plane_offsets(encoder).size() * static_cast<std::size_t>(kernel) *
+               static_cast<std::size_t>(kernel);
+    }
+    /// Features a front of `filters` gives over `encoder`: F k^2 plus the non-plane floats.
+    [[nodiscard]] static std::size_t outputs_for(const observation_encoder &encoder,
+                                                 std::int32_t filters) {
+        const auto plane =
+            static_cast<std::size_t>(encoder.window()) * static_cast<std::size_t>(encoder.window());
+        return static_cast<std::size_t>(filters) * plane + encoder.width() -
+               plane_offsets(encoder).size() * plane;
+    }
+
+    /// The encoder of the inputs.
+    [[nodiscard]] const observation_encoder &encoder() const noexcept { return encoder_; }
+    /// The kernel side K.
+    [[nodiscard]] std::int32_t kernel_size() const noexcept { return kernel_size_; }
+    /// The filter count F.
+    [[nodiscard]] std::int32_t filters() const noexcept {
+        return static_cast<std::int32_t>(kernel_.outputs());
+    }
+    /// Input width (the encoder's).
+    [[nodiscard]] std::size_t inputs() const noexcept { return encoder_.width(); }
+    /// Output width: F k^2 plus the non-plane floats.
+    [[nodiscard]] std::size_t outputs() const { return outputs_for(encoder_, filters()); }
+    /// The kernel: weights F x (C K^2), one bias a filter, with their gradients.
+    [[nodiscard]] network_type &kernel() noexcept { return kernel_; }
+    /// The kernel.
+    [[nodiscard]] const network_type &kernel() const noexcept { return kernel_; }
+    /// Bytes of the pass buffers at the current batch size.
+    [[nodiscard]] std::size_t workspace_bytes() const noexcept {
+        return static_cast<std::size_t>(columns_.size() + pre_activation_.size() +
+                                        features_.size() + delta_.size()) *
+               sizeof(Scalar);
+    }
+    /// Bytes of the pass buffers for a batch of `batch` samples (an upper bound of
+    /// workspace_bytes, before the front is built).
+    [[nodiscard]] static double workspace_bytes_for(const observation_encoder &encoder,
+                                                    std::int32_t kernel, std::int32_t filters,
+                                                    double batch) {
+        const double positions = static_cast<double>(encoder.window()) * encoder.window();
+        const double patch = static_cast<double>(patch_size(encoder, kernel));
+        return (patch * positions + 2.0 * filters * positions +
+                static_cast<double>(outputs_for(encoder, filters))) *
+               batch * sizeof(Scalar);
+    }
+
+    /// Forward pass of a batch `x` (inputs x B): keeps what backward needs and returns the
+    /// features (outputs x B), valid until the next pass.
+    const matrix &forward(const matrix &x) {
+        PATHFINDER_ASSERT(static_cast<std::size_t>(x.rows()) == inputs(),
+                          "batch has the wrong width");
+        const Eigen::Index batch = x.cols();
+        const auto positions = static_cast<Eigen::Index>(positions_);
+        const auto patch = static_cast<Eigen::Index>(kernel_.inputs());
+        columns_.resize(patch, positions * batch);
+        padded_.resize(static_cast<Eigen::Index>(inputs()) + 1);
+        padded_(padded_.size() - 1) = Scalar{0};
+        for (Eigen::Index b = 0; b < batch; ++b) {
+            padded_.head(x.rows()) = x.col(b);
+            gather(padded_.data(), columns_.data() + b * positions * patch);
+        }
+        pre_activation_.noalias() = kernel_.weight(0) * columns_;
+        pre_activation_.colwise() += kernel_.bias(0);
+        features_.resize(static_cast<Eigen::Index>(outputs()), batch);
+        const Eigen::Index mapped = pre_activation_.rows() * positions;
+        for (Eigen::Index b = 0; b < batch; ++b) {
+            // Sample b's positions are contiguous columns, so its F k^2 values are too.
+            features_.col(b).head(mapped) =
+                Eigen::Map<const typename network_type::vector>{pre_activation_.data() + b * mapped,
+                                                                mapped}
+                    .cwiseMax(Scalar{0});
+            for (std::size_t e = 0; e < passthrough_.size(); ++e) {
+                features_(mapped + static_cast<Eigen::Index>(e), b) =
+                    x(static_cast<Eigen::Index>(passthrough_[e]), b);
+            }
+        }
+        return features_;
+    }
+
+    /// Backward pass after `forward`: `grad_features` is dLoss/d(features) (outputs x B, the
+    /// same B); overwrites the kernel's gradients.
+    template<typename Derived>
+    void backward(const Eigen::MatrixBase<Derived> &grad_features) {
+        PATHFINDER_ASSERT(grad_features.rows() == features_.rows() &&
+                              grad_features.cols() == features_.cols(),
+                          "feature gradient has the wrong shape");
+        const Eigen::Index mapped = pre_activation_.rows() * static_cast<Eigen::Index>(positions_);
+        delta_.resize(pre_activation_.rows(), pre_activation_.cols());
+        for (Eigen::Index b = 0; b < grad_features.cols(); ++b) {
+            Eigen::Map<typename network_type::vector>{delta_.data() + b * mapped, mapped} =
+                grad_features.col(b).head(mapped);
+        }
+        delta_.array() *= (pre_activation_.array() > Scalar{0}).template cast<Scalar>();
+        kernel_.weight_gradient(0).noalias() = delta_ * columns_.transpose();
+        kernel_.bias_gradient(0).noalias() = delta_.rowwise().sum();
+    }
+
+    /// The features of one sample `x` (inputs() values) into `out` (outputs() values), without
+    /// touching the batch buffers of forward and backward.
+    void predict(const Scalar *x, Scalar *out) const {
+        const auto positions = static_cast<Eigen::Index>(positions_);
+        one_padded_.resize(static_cast<Eigen::Index>(inputs()) + 1);
+        one_padded_.head(one_padded_.size() - 1) =
+            Eigen::Map<const typename network_type::vector>{x, one_padded_.size() - 1};
+        one_padded_(one_padded_.size() - 1) = Scalar{0};
+        one_columns_.resize(static_cast<Eigen::Index>(kernel_.inputs()), positions);
+        gather(one_padded_.data(), one_columns_.data());
+        one_pre_activation_.noalias() = kernel_.weight(0) * one_columns_;
+        one_pre_activation_.colwise() += kernel_.bias(0);
+        const Eigen::Index mapped = one_pre_activation_.size();
+        Eigen::Map<typename network_type::vector>{out, mapped} =
+            Eigen::Map<const typename network_type::vector>{one_pre_activation_.data(), mapped}
+                .cwiseMax(Scalar{0});
+        for (std::size_t e = 0; e < passthrough_.size(); ++e) {
+            out[static_cast<std::size_t>(mapped) + e] = x[passthrough_[e]];
+        }
+    }
+
+  private:
+    /// The patches of one sample (`padded`: its inputs and a trailing 0) into `out`, one
+    /// column of C K^2 values a window position.
+    void gather(const Scalar *padded, Scalar *out) const noexcept {
+        for (std::size_t i = 0; i < source_.size(); ++i) {
+            out[i] = padded[source_[i]];
+        }
+    }
+
+    /// source_[p C K^2 + q]: the input index that patch row q of position p reads, or inputs()
+    /// (the trailing 0) where the kernel reaches beyond the window; passthrough_: the
+    /// non-plane inputs.
+    void build_tables() {
+        const std::int32_t k = encoder_.window();
+        const std::int32_t r = kernel_size_ / 2;
+        const std::vector<std::size_t> planes = plane_offsets(encoder_);
+        positions_ = static_cast<std::size_t>(k) * static_cast<std::size_t>(k);
+        source_.clear();
+        for (std::int32_t y = 0; y < k; ++y) {
+            for (std::int32_t x = 0; x < k; ++x) {
+                for (const std::size_t plane : planes) {
+                    for (std::int32_t dy = -r; dy <= r; ++dy) {
+                        for (std::int32_t dx = -r; dx <= r; ++dx) {
+                            const bool inside =
+                                y + dy >= 0 && y + dy < k && x + dx >= 0 && x + dx < k;
+                            source_.push_back(
+                                inside ? plane + static_cast<std::size_t>((y + dy) * k + (x + dx))
+                                       : inputs());
+                        }
+                    }
+                }
+            }
+        }
+        std::vector<bool> in_plane(inputs(), false);
+        for (const std::size_t plane : planes) {
+            for (std::size_t c = 0; c < positions_; ++c) {
+                in_plane[plane + c] = true;
+            }
+        }
+        passthrough_.clear();
+        for (std::size_t i = 0; i < inputs(); ++i) {
+            if (!in_plane[i]) { passthrough_.push_back(i); }
+        }
+    }
+
+    observation_encoder encoder_{};
+    std::int32_t kernel_size_{1};
+    network_type kernel_{};
+    std::size_t positions_{0};
+    std::vector<std::size_t> source_{};
+    std::vector<std::size_t> passthrough_{};
+    matrix columns_{}, pre_activation_{}, features_{}, delta_{};
+    typename network_type::vector padded_{};
+    mutable typename network_type::vector one_padded_{};
+    mutable matrix one_columns_{}, one_pre_activation_{};
+};
+
+/// The float front the DQN uses.
+using conv_front = basic_conv_front<float>;
+
+} // namespace pathfinder
+
+#endif
+// ---- end pathfinder/rl/dqn/conv_front.hpp ----
+// ---- begin pathfinder/rl/dqn/double_dqn.hpp ----
+// SPDX-License-Identifier: MIT
+#ifndef PATHFINDER_RL_DQN_DOUBLE_DQN_HPP
+#define PATHFINDER_RL_DQN_DOUBLE_DQN_HPP
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Core>
+
+// (../../config/config.hpp: already included)
+// (../../core/random.hpp: already included)
+// (../fwd.hpp: already included)
+// ---- begin pathfinder/rl/dqn/q_network.hpp ----
+// SPDX-License-Identifier: MIT
+#ifndef PATHFINDER_RL_DQN_Q_NETWORK_HPP
+#define PATHFINDER_RL_DQN_Q_NETWORK_HPP
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include <Eigen/Core>
+
+// (../../config/config.hpp: already included)
+// (../../core/atomic_file.hpp: already included)
+// (../../core/error.hpp: already included)
+// (../../core/random.hpp: already included)
+// (../environment.hpp: already included)
+// (../fwd.hpp: already included)
+// (../mlp.hpp: already included)
+// (conv_front.hpp: already included)
+// (encoder.hpp: already included)
+
+namespace pathfinder {
+
 /// Settings of a q_network.
 struct q_network_config {
     std::vector<std::size_t> hidden{default_hidden_sizes}; ///< Hidden layer sizes (ReLU).
@@ -6889,24 +7524,79 @@ struct q_network_config {
     float huber_delta{1.0f};                               ///< Huber loss threshold.
     float max_gradient_norm{10.0f}; ///< Global gradient-norm clip; <= 0: off.
     std::uint64_t seed{0};          ///< The online network is initialised from this seed.
+    /// Filters of a convolutional front (conv_front) between the observation and the MLP; 0:
+    /// none, the MLP sees the observation. Its kernel is initialised from derive_seed(seed, 1).
+    std::int32_t conv_filters{0};
+    std::int32_t conv_kernel{3}; ///< The front's kernel side (odd), when conv_filters > 0.
+};
+
+/// What a Q-network's weights file names in its header: the observation encoder and, for a
+/// network with a convolutional front, its kernel side and filters (`visits 9 conv 3 8`).
+struct q_network_tag {
+    observation_encoder encoder{}; ///< The observation encoder.
+    std::int32_t conv_kernel{0};   ///< The front's kernel side; 0: no front.
+    std::int32_t conv_filters{0};  ///< The front's filters; 0: no front.
+
+    /// The tag: `NAME K`, followed by ` conv KERNEL FILTERS` for a front.
+    [[nodiscard]] std::string text() const {
+        std::string tag = encoder.tag();
+        if (conv_filters > 0) {
+            tag += " conv " + std::to_string(conv_kernel) + ' ' + std::to_string(conv_filters);
+        }
+        return tag;
+    }
+
+    /// The tag `text` names, or nothing when it names no valid encoder and front.
+    [[nodiscard]] static std::optional<q_network_tag> parse(std::string_view text) {
+        const std::size_t conv = text.find(" conv ");
+        q_network_tag tag;
+        const auto encoder = observation_encoder::from_tag(text.substr(0, conv));
+        if (!encoder) { return std::nullopt; }
+        tag.encoder = *encoder;
+        if (conv == std::string_view::npos) { return tag; }
+        // Two numbers of one to three digits, one space between them.
+        const std::string_view rest = text.substr(conv + 6);
+        const std::size_t space = rest.find(' ');
+        if (space == std::string_view::npos) { return std::nullopt; }
+        const auto number = [](std::string_view digits) -> std::int32_t {
+            if (digits.empty() || digits.size() > 3) { return -1; }
+            std::int32_t n = 0;
+            for (const char c : digits) {
+                if (c < '0' || c > '9') { return -1; }
+                n = 10 * n + (c - '0');
+            }
+            return n;
+        };
+        const std::int32_t numbers[2] = {number(rest.substr(0, space)),
+                                         number(rest.substr(space + 1))};
+        if (!conv_front::valid(tag.encoder, numbers[0], numbers[1])) { return std::nullopt; }
+        tag.conv_kernel = numbers[0];
+        tag.conv_filters = numbers[1];
+        return tag;
+    }
 };
 
 /// A Q-network over the observations of one encoder, with 4 outputs (one per action): the
 /// online basic_mlp, the target network it is copied to (sync_target), and Adam on the Huber
-/// loss of the chosen actions' values (train). Saved with the encoder's tag in the weights
-/// file's header, and loaded only by a reader that expects that encoder. Single-threaded and
+/// loss of the chosen actions' values (train). With config.conv_filters > 0 a convolutional
+/// front (conv_front, with its own target copy and Adam moments) turns the observation's planes
+/// into the MLP's inputs, and both are trained as one network (one gradient-norm clip over
+/// both). Saved with its tag (q_network_tag: the encoder, and the front) in the weights file's
+/// header, and loaded only by a reader that expects that encoder. Single-threaded and
 /// deterministic.
 class q_network {
   public:
     /// Number of actions (outputs).
     static constexpr std::uint32_t actions = action::count;
 
-    /// A network for observations of `encoder`, initialised from config.seed.
+    /// A network for observations of `encoder`, initialised from config.seed. Precondition:
+    /// config.conv_filters is 0 or conv_front::valid(encoder, conv_kernel, conv_filters).
     explicit q_network(observation_encoder encoder, q_network_config config = {})
-        : encoder_{encoder}, config_{std::move(config)}, online_{encoder.width(), config_.hidden,
-                                                                 actions, config_.seed},
+        : encoder_{encoder}, config_{std::move(config)}, front_{make_front(encoder_, config_)},
+          front_target_{front_}, online_{front_ ? front_->outputs() : encoder.width(),
+                                         config_.hidden, actions, config_.seed},
           target_{online_}, optimiser_{online_, config_.optimiser} {
-        online_.set_input_tag(encoder_.tag());
+        finish();
     }
     /// A network with the weights of `net` (online and target), for observations of `encoder`.
     /// Precondition: net has encoder.width() inputs and 4 outputs.
@@ -6915,24 +7605,51 @@ class q_network {
           optimiser_{online_, config_.optimiser} {
         PATHFINDER_ASSERT(net.inputs() == encoder.width() && net.outputs() == actions,
                           "the network does not fit the encoder");
-        config_.hidden.assign(net.sizes().begin() + 1, net.sizes().end() - 1);
-        online_.set_input_tag(encoder_.tag());
+        config_.conv_filters = 0;
+        finish();
+    }
+    /// A network with a convolutional front of `kernel`'s weights (side `kernel_size`) and the
+    /// head `head`, for observations of `encoder`. Precondition: they fit (see
+    /// q_network_mismatch).
+    q_network(observation_encoder encoder, std::int32_t kernel_size, const mlp &kernel,
+              const mlp &head, q_network_config config = {})
+        : encoder_{encoder}, config_{std::move(config)}, front_{conv_front{encoder, kernel_size,
+                                                                           kernel}},
+          front_target_{front_}, online_{head}, target_{head}, optimiser_{online_,
+                                                                          config_.optimiser} {
+        PATHFINDER_ASSERT(head.inputs() == front_->outputs() && head.outputs() == actions,
+                          "the head does not fit the front");
+        config_.conv_kernel = kernel_size;
+        config_.conv_filters = front_->filters();
+        finish();
     }
 
     /// The encoder of the inputs.
     [[nodiscard]] const observation_encoder &encoder() const noexcept { return encoder_; }
+    /// What the weights file's header names: the encoder and the front, if any.
+    [[nodiscard]] q_network_tag tag() const noexcept {
+        return front_ ? q_network_tag{encoder_, front_->kernel_size(), front_->filters()}
+                      : q_network_tag{encoder_, 0, 0};
+    }
     /// The settings.
     [[nodiscard]] const q_network_config &config() const noexcept { return config_; }
-    /// The online network.
+    /// The online network (the MLP head, after the front when there is one).
     [[nodiscard]] const mlp &online() const noexcept { return online_; }
-    /// The target network.
+    /// The target network (the head).
     [[nodiscard]] const mlp &target() const noexcept { return target_; }
-    /// The optimiser.
+    /// The online convolutional front, or null when there is none.
+    [[nodiscard]] const conv_front *front() const noexcept { return front_ ? &*front_ : nullptr; }
+    /// The optimiser (of the head).
     [[nodiscard]] const adam &optimiser() const noexcept { return optimiser_; }
 
     /// Q-values of one observation into `q` (4 floats), from the online network.
     void q_values(const float *observation, float *q) const {
-        online_.predict(observation, q, scratch_);
+        if (front_) {
+            front_->predict(observation, features_.data());
+            online_.predict(features_.data(), q, scratch_);
+        } else {
+            online_.predict(observation, q, scratch_);
+        }
     }
     /// As a Q source of the policies (see greedy_q_policy): the environment is not read.
     template<typename Environment>
@@ -6940,25 +7657,23 @@ class q_network {
         q_values(observation, q);
     }
     /// The online network's Q-values of a batch (one observation a column).
-    template<typename Derived>
-    const mlp::matrix &forward(const Eigen::MatrixBase<Derived> &batch) {
-        return online_.forward(batch);
+    const mlp::matrix &forward(const mlp::matrix &batch) {
+        return front_ ? online_.forward(front_->forward(batch)) : online_.forward(batch);
     }
     /// The target network's Q-values of a batch.
-    template<typename Derived>
-    const mlp::matrix &forward_target(const Eigen::MatrixBase<Derived> &batch) {
-        return target_.forward(batch);
+    const mlp::matrix &forward_target(const mlp::matrix &batch) {
+        return front_target_ ? target_.forward(front_target_->forward(batch))
+                             : target_.forward(batch);
     }
 
     /// One Adam step on the Huber loss between the online Q-values of the batch's chosen
     /// actions, Q(o_b, actions[b]), and `targets` (1 x B): forward, loss, backward, global norm
     /// clip, step. Returns the loss before the step. Allocates nothing after the first call with
     /// a batch of this size.
-    template<typename Derived>
-    float train(const Eigen::MatrixBase<Derived> &batch, const std::size_t *actions_taken,
+    float train(const mlp::matrix &batch, const std::size_t *actions_taken,
                 const mlp::matrix &targets) {
         const auto n = batch.cols();
-        const mlp::matrix &q = online_.forward(batch);
+        const mlp::matrix &q = forward(batch);
         chosen_.resize(1, n);
         for (Eigen::Index b = 0; b < n; ++b) {
             chosen_(0, b) = q(static_cast<Eigen::Index>(actions_taken[b]), b);
@@ -6968,88 +7683,254 @@ class q_network {
         for (Eigen::Index b = 0; b < n; ++b) {
             grad_(static_cast<Eigen::Index>(actions_taken[b]), b) = chosen_grad_(0, b);
         }
-        online_.backward(grad_);
-        online_.clip_gradients(config_.max_gradient_norm);
+        online_.backward(grad_, front_.has_value());
+        if (!front_) {
+            online_.clip_gradients(config_.max_gradient_norm);
+            optimiser_.step(online_);
+            return loss;
+        }
+        front_->backward(online_.input_gradient());
+        // One clip over the head and the front, as clip_grad_norm_ over all parameters.
+        mlp &kernel = front_->kernel();
+        const float head_norm = online_.gradient_norm(), kernel_norm = kernel.gradient_norm();
+        const float norm = std::sqrt(head_norm * head_norm + kernel_norm * kernel_norm);
+        if (config_.max_gradient_norm > 0.0f && norm > config_.max_gradient_norm) {
+            const float scale = config_.max_gradient_norm / (norm + 1e-6f);
+            online_.scale_gradients(scale);
+            kernel.scale_gradients(scale);
+        }
         optimiser_.step(online_);
+        front_optimiser_.step(kernel);
         return loss;
     }
 
     /// Copies the online weights into the target network (a hard update).
-    void sync_target() noexcept { target_.copy_parameters(online_); }
+    void sync_target() noexcept {
+        target_.copy_parameters(online_);
+        if (front_) { front_target_->kernel().copy_parameters(front_->kernel()); }
+    }
     /// Polyak update: target = tau online + (1 - tau) target.
-    void blend_target(float tau) noexcept { target_.blend_parameters(online_, tau); }
-    /// Replaces the online and target weights by `net`'s. Precondition: the same sizes.
+    void blend_target(float tau) noexcept {
+        target_.blend_parameters(online_, tau);
+        if (front_) { front_target_->kernel().blend_parameters(front_->kernel(), tau); }
+    }
+    /// Replaces the online and target weights by `net`'s. Precondition: the same sizes, and no
+    /// front.
     void set_weights(const mlp &net) {
-        PATHFINDER_ASSERT(net.sizes() == online_.sizes(), "network of the wrong shape");
+        PATHFINDER_ASSERT(net.sizes() == online_.sizes() && !front_, "network of the wrong shape");
         online_.copy_parameters(net);
         target_.copy_parameters(net);
     }
 
     /// Bytes of the parameters of the online and target networks (and their gradients).
     [[nodiscard]] std::size_t parameter_bytes() const noexcept {
-        return online_.parameter_bytes() + target_.parameter_bytes();
+        return online_.parameter_bytes() + target_.parameter_bytes() +
+               (front_ ? 2 * front_->kernel().parameter_bytes() : 0);
     }
     /// Bytes of the pass buffers.
     [[nodiscard]] std::size_t workspace_bytes() const noexcept {
-        return online_.workspace_bytes() + target_.workspace_bytes();
+        return online_.workspace_bytes() + target_.workspace_bytes() +
+               (front_ ? front_->workspace_bytes() + front_target_->workspace_bytes() +
+                             front_->kernel().workspace_bytes()
+                       : 0);
+    }
+    /// Bytes of Adam's moments (head and front).
+    [[nodiscard]] std::size_t optimiser_bytes() const noexcept {
+        return optimiser_.bytes() + front_optimiser_.bytes();
     }
 
-    /// Saves the online network with the encoder's tag in its header (format version 3).
-    void save(const std::filesystem::path &path) const { online_.save(path); }
+    /// The weights file's text: the online network with the tag in its header (format version
+    /// 3); with a front, the front's kernel first, then the head, each a network text of its
+    /// own with the same tag (see try_load_q_network).
+    [[nodiscard]] std::string to_text() const {
+        return front_ ? front_->kernel().to_text() + online_.to_text() : online_.to_text();
+    }
+    /// Saves to_text() atomically; throws std::runtime_error naming the file.
+    void save(const std::filesystem::path &path) const { write_file_atomically(path, to_text()); }
 
   private:
+    [[nodiscard]] static std::optional<conv_front> make_front(const observation_encoder &encoder,
+                                                              const q_network_config &config) {
+        if (config.conv_filters <= 0) { return std::nullopt; }
+        PATHFINDER_ASSERT(conv_front::valid(encoder, config.conv_kernel, config.conv_filters),
+                          "not a valid convolutional front for the encoder");
+        return conv_front{encoder, config.conv_kernel, config.conv_filters,
+                          derive_seed(config.seed, 1)};
+    }
+    void finish() {
+        const std::string tag_text = tag().text();
+        online_.set_input_tag(tag_text);
+        if (front_) {
+            front_->kernel().set_input_tag(tag_text);
+            front_target_ = front_;
+            front_optimiser_ = adam{front_->kernel(), config_.optimiser};
+            features_.resize(front_->outputs());
+        }
+    }
+
     observation_encoder encoder_;
     q_network_config config_;
+    std::optional<conv_front> front_{};
+    std::optional<conv_front> front_target_{};
     mlp online_;
     mlp target_;
     adam optimiser_;
+    adam front_optimiser_{};
     mlp::matrix grad_{}, chosen_{}, chosen_grad_{};
     mutable std::vector<mlp::vector> scratch_{};
+    mutable std::vector<float> features_{};
 };
 
-/// Why a weights file cannot be a Q-network of an encoder, or nothing when it can: a file of
-/// format 1 or 2 (no encoder named), an unknown encoder tag, another encoder than `expected`
-/// (when given), or a network whose inputs or outputs do not fit its encoder.
+namespace detail {
+
+/// True when the file at `path` begins as a weights file whose header names a convolutional
+/// front (`inputs NAME K conv ...` on line 2): then it holds two network texts. Reads at most
+/// the first 64 KiB; an unreadable file is false (the mlp reader reports it).
+[[nodiscard]] inline bool names_conv_front(const std::filesystem::path &path) {
+    auto in = open_input(path);
+    if (!in) { return false; }
+    std::string head(mlp_header_bytes, '\0');
+    in.value().read(head.data(), static_cast<std::streamsize>(head.size()));
+    head.resize(static_cast<std::size_t>(in.value().gcount()));
+    const std::size_t first = head.find('\n');
+    if (first == std::string::npos) { return false; }
+    const std::size_t second = head.find('\n', first + 1);
+    const std::string_view line = std::string_view{head}.substr(
+        first + 1, second == std::string::npos ? std::string::npos : second - first - 1);
+    return line.substr(0, 7) == "inputs " && line.find(" conv ") != std::string_view::npos;
+}
+
+} // namespace detail
+
+/// The networks of a Q-network's weights file: what its header names, the front's kernel (an
+/// empty network when there is no front) and the MLP head.
+struct q_network_weights {
+    q_network_tag tag{}; ///< The encoder and the front.
+    mlp kernel{};        ///< The convolutional front's kernel, or an empty network.
+    mlp head{};          ///< The MLP (the whole network when there is no front).
+
+    /// A q_network with these weights (online and target).
+    [[nodiscard]] std::unique_ptr<q_network> make(q_network_config config = {}) const {
+        if (tag.conv_filters > 0) {
+            return std::make_unique<q_network>(tag.encoder, tag.conv_kernel, kernel, head,
+                                               std::move(config));
+        }
+        return std::make_unique<q_network>(tag.encoder, head, std::move(config));
+    }
+};
+
+/// Why networks read from a weights file cannot be a Q-network, or nothing when they can: a
+/// file of format 1 or 2 (no encoder named), an unknown encoder or front in the tag, another
+/// encoder than `expected` (when given), a front named but not held (or held but not named), or
+/// a kernel or head that does not fit the tag (`kernel` null: the file held one network).
 [[nodiscard]] inline std::optional<std::string>
-q_network_mismatch(const mlp &net, const std::optional<observation_encoder> &expected = {}) {
-    if (net.input_tag().empty()) {
+q_network_mismatch(const mlp *kernel, const mlp &head,
+                   const std::optional<observation_encoder> &expected = {}) {
+    if (head.input_tag().empty()) {
         return std::string{"the weights name no observation encoder (format 1 or 2); retrain "
                            "with pathfinder_dqn train (format 3)"};
     }
-    const auto encoder = observation_encoder::from_tag(net.input_tag());
-    if (!encoder) {
-        return "the weights' encoder " + quote_token(net.input_tag().substr(0, 60)) +
+    const auto tag = q_network_tag::parse(head.input_tag());
+    if (!tag) {
+        return "the weights' encoder " + quote_token(head.input_tag().substr(0, 60)) +
                " is not one of standard, visits or lookahead with an odd window in [1, 63] (at "
-               "least 3 for lookahead)";
+               "least 3 for lookahead), optionally followed by 'conv K F' (an odd kernel K in [1, "
+               "9] no wider than the window, F filters in [1, 256])";
     }
-    if (expected && *encoder != *expected) {
-        return "the weights are for encoder '" + encoder->tag() + "' where '" + expected->tag() +
+    const observation_encoder &encoder = tag->encoder;
+    if (expected && encoder != *expected) {
+        return "the weights are for encoder '" + encoder.tag() + "' where '" + expected->tag() +
                "' was expected";
     }
-    if (net.inputs() != encoder->width() || net.outputs() != q_network::actions) {
-        return "a network of sizes " + mlp::shape_text(net.sizes()) + " does not fit encoder '" +
-               encoder->tag() + "' (" + std::to_string(encoder->width()) + " inputs, " +
-               std::to_string(q_network::actions) + " outputs)";
+    const bool has_front = tag->conv_filters > 0;
+    if (has_front && !kernel) {
+        return "the header names a convolutional front ('" + tag->text() +
+               "') but the file holds one network, not the front's kernel and the head";
+    }
+    if (has_front && kernel->input_tag() != head.input_tag()) {
+        return "the front's kernel is tagged " + quote_token(kernel->input_tag().substr(0, 60)) +
+               " and the head " + quote_token(head.input_tag().substr(0, 60)) +
+               " (they must name the same encoder and front)";
+    }
+    if (has_front && !conv_front::fits(encoder, tag->conv_kernel, kernel->sizes())) {
+        return "a kernel of sizes " + mlp::shape_text(kernel->sizes()) + " is not the front '" +
+               tag->text() + "' (" +
+               std::to_string(conv_front::patch_size(encoder, tag->conv_kernel)) + " inputs, " +
+               std::to_string(tag->conv_filters) + " filters)";
+    }
+    const std::size_t inputs =
+        has_front ? conv_front::outputs_for(encoder, tag->conv_filters) : encoder.width();
+    if (head.inputs() != inputs || head.outputs() != q_network::actions) {
+        return "a network of sizes " + mlp::shape_text(head.sizes()) + " does not fit " +
+               (has_front ? "front '" : "encoder '") + tag->text() + "' (" +
+               std::to_string(inputs) + " inputs, " + std::to_string(q_network::actions) +
+               " outputs)";
     }
     return std::nullopt;
 }
 
-/// Reads a Q-network's weights from `path` without throwing: the mlp reader (format 3, checked
-/// against `limits`), then q_network_mismatch against `expected`; a failure names the file and
-/// the reason (`w.txt:2: the weights are for encoder 'visits 9' where 'lookahead 9' was
-/// expected`).
-[[nodiscard]] inline parse_result<std::pair<observation_encoder, mlp>>
+namespace detail {
+
+/// `weights` checked with q_network_mismatch, their tag filled in; a mismatch is reported at
+/// the header's `inputs` line (line 2), which names what the file does not hold.
+[[nodiscard]] inline parse_result<q_network_weights>
+checked_q_network_weights(const std::string &file, q_network_weights weights,
+                          const std::optional<observation_encoder> &expected) {
+    const bool two = weights.kernel.layers() > 0;
+    if (auto why = q_network_mismatch(two ? &weights.kernel : nullptr, weights.head, expected)) {
+        return parse_failure{file, weights.head.input_tag().empty() ? 1u : 2u, 0, std::move(*why)};
+    }
+    weights.tag = *q_network_tag::parse(weights.head.input_tag());
+    return weights;
+}
+
+} // namespace detail
+
+/// Reads a Q-network's weights from `path` without throwing, and checks them with
+/// q_network_mismatch against `expected`. A file is one network text (the mlp reader, format 3,
+/// checked against `limits`) or, for a network with a convolutional front, two: the front's
+/// kernel, then the head, each with its own end marker and the same tag. A failure names the
+/// file, the line and the reason (`w.txt:2: the weights are for encoder 'visits 9' where
+/// 'lookahead 9' was expected`).
+[[nodiscard]] inline parse_result<q_network_weights>
 try_load_q_network(const std::filesystem::path &path,
                    const std::optional<observation_encoder> &expected = {},
                    const mlp_read_limits &limits = {}) {
-    auto loaded = mlp::try_load(path, {}, limits);
-    if (!loaded) { return loaded.error(); }
-    if (auto why = q_network_mismatch(loaded.value(), expected)) {
-        return parse_failure{path.string(), loaded.value().input_tag().empty() ? 1u : 2u, 0,
-                             std::move(*why)};
+    const std::string file = path.string();
+    q_network_weights weights;
+    if (!detail::names_conv_front(path)) {
+        auto loaded = mlp::try_load(path, {}, limits);
+        if (!loaded) { return loaded.error(); }
+        weights.head = std::move(loaded).value();
+    } else {
+        // The kernel's text ends with its end marker's line, where the head's begins.
+        auto text = read_file_capped(path, limits.max_bytes, "weights file");
+        if (!text) { return text.error(); }
+        const std::string_view all{text.value()};
+        const std::size_t marker = all.find("\nend fnv1a64 ");
+        const std::size_t end =
+            marker == std::string_view::npos ? marker : all.find('\n', marker + 1);
+        const std::size_t split = end == std::string_view::npos ? all.size() : end + 1;
+        const std::size_t head_line =
+            1 + static_cast<std::size_t>(std::count(
+                    all.begin(), all.begin() + static_cast<std::ptrdiff_t>(split), '\n'));
+        auto kernel = mlp::parse(all.substr(0, split), file, {}, limits);
+        if (!kernel) { return kernel.error(); }
+        if (all.find_first_not_of(" \t\r\n", split) == std::string_view::npos) {
+            // One network that names a front: q_network_mismatch says so.
+            weights.head = std::move(kernel).value();
+            return detail::checked_q_network_weights(file, std::move(weights), expected);
+        }
+        auto head = mlp::parse(all.substr(split), file, {}, limits);
+        if (!head) {
+            parse_failure failure = head.error();
+            if (failure.line > 0) { failure.line += head_line - 1; }
+            return failure;
+        }
+        weights.kernel = std::move(kernel).value();
+        weights.head = std::move(head).value();
     }
-    const auto encoder = *observation_encoder::from_tag(loaded.value().input_tag());
-    return std::pair<observation_encoder, mlp>{encoder, std::move(loaded).value()};
+    return detail::checked_q_network_weights(file, std::move(weights), expected);
 }
 
 } // namespace pathfinder
@@ -7338,22 +8219,32 @@ struct dqn_cost {
     }
 };
 
-/// The cost of a q_network of `hidden` sizes over `encoder` with a double_dqn of `config`.
+/// The cost of a q_network of `hidden` sizes over `encoder` with a double_dqn of `config`; with
+/// conv_filters > 0, of one with a convolutional front of that many filters of side
+/// conv_kernel (q_network_config::conv_filters).
 [[nodiscard]] inline dqn_cost estimate_dqn_cost(const observation_encoder &encoder,
                                                 const std::vector<std::size_t> &hidden,
-                                                const double_dqn_config &config) noexcept {
-    std::vector<std::size_t> sizes{encoder.width()};
+                                                const double_dqn_config &config,
+                                                std::int32_t conv_kernel = 0,
+                                                std::int32_t conv_filters = 0) {
+    const bool front = conv_filters > 0;
+    std::vector<std::size_t> sizes{front ? conv_front::outputs_for(encoder, conv_filters)
+                                         : encoder.width()};
     sizes.insert(sizes.end(), hidden.begin(), hidden.end());
     sizes.push_back(q_network::actions);
     const double f = sizeof(float);
-    const double net = mlp::bytes_for(sizes); // parameters and gradients
+    const double kernel = front ? mlp::bytes_for({conv_front::patch_size(encoder, conv_kernel),
+                                                  static_cast<std::size_t>(conv_filters)})
+                                : 0.0;
+    const double net = mlp::bytes_for(sizes) + kernel; // parameters and gradients
     const double width = static_cast<double>(encoder.width());
     dqn_cost cost;
     cost.networks = 2.0 * net;
     cost.optimiser = net;
     cost.replay = replay_buffer::bytes_for(static_cast<double>(config.replay_capacity), width);
     // The passes keep z, a and delta of every layer for a batch, in the online and the target
-    // network, plus the minibatch's observations, targets and indices.
+    // network, plus the minibatch's observations, targets and indices; a front adds its
+    // buffers in both networks and the head's input gradient.
     double units = 0.0;
     for (const std::size_t n : sizes) {
         units += static_cast<double>(n);
@@ -7361,6 +8252,11 @@ struct dqn_cost {
     const double batch = static_cast<double>(config.batch_size);
     cost.workspace = (2.0 * 3.0 * units + 2.0 * width + 4.0 * q_network::actions) * batch * f +
                      batch * 3.0 * sizeof(std::size_t);
+    if (front) {
+        cost.workspace +=
+            2.0 * conv_front::workspace_bytes_for(encoder, conv_kernel, conv_filters, batch) +
+            static_cast<double>(sizes[0]) * batch * f;
+    }
     return cost;
 }
 
@@ -7602,79 +8498,670 @@ using lookahead_policy = loop_breaking_q_policy<lookahead_rule>;
 
 #endif
 // ---- end pathfinder/rl/dqn.hpp ----
-// (rl/environment.hpp: already included)
-// ---- begin pathfinder/rl/expected_sarsa.hpp ----
+// ---- begin pathfinder/rl/dynamic_environment.hpp ----
 // SPDX-License-Identifier: MIT
-#ifndef PATHFINDER_RL_EXPECTED_SARSA_HPP
-#define PATHFINDER_RL_EXPECTED_SARSA_HPP
+#ifndef PATHFINDER_RL_DYNAMIC_ENVIRONMENT_HPP
+#define PATHFINDER_RL_DYNAMIC_ENVIRONMENT_HPP
 
+#include <cstdint>
+#include <utility>
+
+// (../config/config.hpp: already included)
+// (../core/point.hpp: already included)
+// (../grid/grid.hpp: already included)
+// (fwd.hpp: already included)
+// ---- begin pathfinder/rl/moving_obstacles.hpp ----
+// SPDX-License-Identifier: MIT
+#ifndef PATHFINDER_RL_MOVING_OBSTACLES_HPP
+#define PATHFINDER_RL_MOVING_OBSTACLES_HPP
+
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <cstdlib>
+#include <unordered_map>
+#include <utility>
+#include <vector>
 
+// (../config/config.hpp: already included)
+// (../core/point.hpp: already included)
+// (../core/random.hpp: already included)
+// (../grid/grid.hpp: already included)
 // (fwd.hpp: already included)
-// (learner.hpp: already included)
-// (policy.hpp: already included)
 
 namespace pathfinder {
 
-/// Expected SARSA: the target is the expectation of Q(s1, .) under the behaviour policy,
-/// r + gamma * (epsilon * mean_a Q(s1, a) + (1 - epsilon) * max_a Q(s1, a)) (see
-/// epsilon_greedy::expected_value). The learner is built with a reference to the epsilon_greedy
-/// policy that behaves (as in AI-Toolbox), reads its epsilon at each update and keeps none of
-/// its own; pass the same policy to `train`, which sets its epsilon every episode.
-template<typename Scalar>
-class basic_expected_sarsa : public detail::tabular_learner<Scalar> {
-    using base = detail::tabular_learner<Scalar>;
+/// How generated moving obstacles move.
+enum class obstacle_motion : std::uint8_t {
+    /// Each step one of five equally likely choices: up, right, down, left or stay; a move into
+    /// a wall or off the map stays.
+    random_walk,
+    /// Back and forth along a fixed route of 4-adjacent free cells, one cell a step, turning at
+    /// its ends.
+    patrol,
+};
 
+/// The name of a motion as the programs spell it: "random-walk", "patrol".
+[[nodiscard]] constexpr const char *obstacle_motion_name(obstacle_motion motion) noexcept {
+    return motion == obstacle_motion::patrol ? "patrol" : "random-walk";
+}
+
+/// K generated moving obstacles.
+struct moving_obstacles_config {
+    std::uint32_t count{0};                               ///< K, the number of obstacles.
+    obstacle_motion motion{obstacle_motion::random_walk}; ///< How they move.
+    /// Seed: obstacle i draws its cell, its route and its walk from rng(derive_seed(seed, i)),
+    /// so adding obstacles leaves the others' motion unchanged.
+    std::uint64_t seed{0};
+    /// Cells of a generated patrol route (at least 2): a shortest 4-connected path from the
+    /// obstacle's first cell to a random cell patrol_length - 1 steps away (fewer where the
+    /// free space around it is smaller).
+    std::int32_t patrol_length{8};
+};
+
+/// True when an agent moving from `from` to `to` collides with obstacles moving from `before`
+/// to `after` (same order, one cell each) in the same step: it ends the step on an obstacle's
+/// cell (entering it, or standing where one arrives) or swaps places with one. An agent may
+/// enter a cell an obstacle has just left.
+[[nodiscard]] inline bool collides(point from, point to, const std::vector<point> &before,
+                                   const std::vector<point> &after) noexcept {
+    PATHFINDER_ASSERT(before.size() == after.size(), "obstacle lists of different sizes");
+    for (std::size_t i = 0; i < after.size(); ++i) {
+        if (after[i] == to || (before[i] == to && after[i] == from)) { return true; }
+    }
+    return false;
+}
+
+/// K obstacles moving on the free cells of a static map, never inside walls, one move per time
+/// step, independent of any agent (so their future is a function of the seed alone, which is
+/// what the hindsight optimum rests on). Obstacles may share a cell. Generated obstacles start on
+/// free cells drawn uniformly, avoiding the cells given to keep clear (an agent's start and
+/// goal); explicit routes start on their first cell. Memory: 8 bytes an obstacle plus its route
+/// (8 bytes a cell); the map is not kept.
+template<typename Cell>
+class basic_moving_obstacles {
   public:
-    /// The learner reads the behaviour policy it was built with.
-    static constexpr bool needs_policy = true;
+    /// No obstacles.
+    basic_moving_obstacles() = default;
 
-    /// A learner over `states` states whose targets follow `policy` (which must outlive it).
-    basic_expected_sarsa(std::size_t states, const epsilon_greedy &policy,
-                         const learner_params &params = {})
-        : base{states, params}, policy_{&policy} {}
+    /// `config.count` generated obstacles on `map`, none starting on a cell of `keep_clear`.
+    /// Preconditions: patrol_length >= 2; when count > 0, the map has a free cell outside
+    /// keep_clear.
+    basic_moving_obstacles(const basic_grid<Cell> &map, const moving_obstacles_config &config,
+                           const std::vector<point> &keep_clear = {})
+        : width_{map.width()}, height_{map.height()} {
+        PATHFINDER_ASSERT(config.patrol_length >= 2, "patrol routes need at least 2 cells");
+        if (config.count == 0) { return; }
+        std::vector<cell_id> free;
+        for (cell_id c = 0; c < map.size(); ++c) {
+            const point p = map.position(c);
+            if (map.passable(p) &&
+                std::find(keep_clear.begin(), keep_clear.end(), p) == keep_clear.end()) {
+                free.push_back(c);
+            }
+        }
+        PATHFINDER_ASSERT(!free.empty(), "no free cell to place an obstacle on");
+        if (free.empty()) { return; }
+        passable_.assign(map.size(), 0);
+        for (cell_id c = 0; c < map.size(); ++c) {
+            passable_[c] = map.passable(c) ? 1 : 0;
+        }
+        for (std::uint32_t i = 0; i < config.count; ++i) {
+            obstacle o;
+            o.generator = rng{derive_seed(config.seed, i)};
+            o.first = map.position(
+                free[o.generator.uniform_below(static_cast<std::uint32_t>(free.size()))]);
+            if (config.motion == obstacle_motion::patrol) {
+                o.route = generate_route(map, o.first, config.patrol_length, o.generator);
+            }
+            o.walker_seed = o.generator();
+            obstacles_.push_back(std::move(o));
+        }
+        if (config.motion == obstacle_motion::patrol) { passable_.clear(); }
+        reset();
+    }
 
-    /// The behaviour policy the targets follow.
-    [[nodiscard]] const epsilon_greedy &policy() const noexcept { return *policy_; }
+    /// Obstacles patrolling the given routes (each a list of 4-adjacent cells; a route of one
+    /// cell stands still), starting on their first cells. The map is not read: the caller
+    /// checks the routes (valid_route).
+    explicit basic_moving_obstacles(const std::vector<std::vector<point>> &routes) {
+        for (const auto &route : routes) {
+            PATHFINDER_ASSERT(!route.empty(), "an empty patrol route");
+            obstacle o;
+            o.first = route.front();
+            o.route = route;
+            obstacles_.push_back(std::move(o));
+        }
+        reset();
+    }
 
-    /// One update from (s, a, r, s1); `terminated`: s1 is terminal.
-    void update(std::uint32_t s, std::uint32_t a, Scalar r, std::uint32_t s1,
-                bool terminated) noexcept {
-        Scalar target = r;
-        if (!terminated) { target += this->gamma_ * policy_->expected_value(this->table_.row(s1)); }
-        this->move_toward(this->table_, s, a, target);
+    /// True when `route` is a patrol route on `map`: non-empty, every cell free, consecutive
+    /// cells 4-adjacent.
+    [[nodiscard]] static bool valid_route(const basic_grid<Cell> &map,
+                                          const std::vector<point> &route) noexcept {
+        for (std::size_t i = 0; i < route.size(); ++i) {
+            if (!map.passable(route[i])) { return false; }
+            if (i > 0 &&
+                std::abs(route[i].x - route[i - 1].x) + std::abs(route[i].y - route[i - 1].y) !=
+                    1) {
+                return false;
+            }
+        }
+        return !route.empty();
+    }
+
+    /// K.
+    [[nodiscard]] std::size_t size() const noexcept { return obstacles_.size(); }
+    /// Where the obstacles are now, obstacle i at index i.
+    [[nodiscard]] const std::vector<point> &positions() const noexcept { return positions_; }
+    /// Where they were one step before (equal to positions() at time 0).
+    [[nodiscard]] const std::vector<point> &previous() const noexcept { return previous_; }
+    /// Steps since the last reset.
+    [[nodiscard]] std::uint64_t time() const noexcept { return time_; }
+    /// The route of obstacle i (empty for a random walker).
+    [[nodiscard]] const std::vector<point> &route(std::size_t i) const noexcept {
+        return obstacles_[i].route;
+    }
+
+    /// Back to time 0: every obstacle on its first cell, every walk restarted from its seed.
+    void reset() {
+        time_ = 0;
+        positions_.clear();
+        for (obstacle &o : obstacles_) {
+            o.walker = rng{o.walker_seed};
+            positions_.push_back(o.first);
+        }
+        previous_ = positions_;
+    }
+
+    /// One time step: every obstacle moves (or stays) once.
+    void step() {
+        previous_ = positions_;
+        ++time_;
+        for (std::size_t i = 0; i < obstacles_.size(); ++i) {
+            obstacle &o = obstacles_[i];
+            if (!o.route.empty()) {
+                positions_[i] = o.route[patrol_index(o.route.size(), time_)];
+                continue;
+            }
+            constexpr std::int32_t dx[5] = {0, 1, 0, -1, 0};
+            constexpr std::int32_t dy[5] = {-1, 0, 1, 0, 0};
+            const std::uint32_t d = o.walker.uniform_below(5);
+            const point next{positions_[i].x + dx[d], positions_[i].y + dy[d]};
+            if (next.x >= 0 && next.y >= 0 && next.x < width_ && next.y < height_ &&
+                passable_[static_cast<std::size_t>(next.y) * static_cast<std::size_t>(width_) +
+                          static_cast<std::size_t>(next.x)] != 0) {
+                positions_[i] = next;
+            }
+        }
+    }
+
+    /// The route index of a patroller at time t on a route of n cells: 0, 1, .., n - 1, n - 2,
+    /// .., 0, 1, ... (always 0 for n = 1).
+    [[nodiscard]] static constexpr std::size_t patrol_index(std::size_t n,
+                                                            std::uint64_t t) noexcept {
+        if (n <= 1) { return 0; }
+        const std::uint64_t period = 2 * (n - 1);
+        const auto phase = static_cast<std::size_t>(t % period);
+        return phase < n ? phase : period - phase;
     }
 
   private:
-    const epsilon_greedy *policy_;
+    struct obstacle {
+        point first{};
+        std::vector<point> route{};
+        rng generator{0};
+        std::uint64_t walker_seed{0};
+        rng walker{0};
+    };
+
+    /// A shortest 4-connected path from `from` to a cell drawn uniformly among the farthest
+    /// reached by a breadth-first search of depth length - 1.
+    static std::vector<point> generate_route(const basic_grid<Cell> &map, point from,
+                                             std::int32_t length, rng &generator) {
+        std::unordered_map<cell_id, cell_id> parent;
+        std::vector<cell_id> layer{map.id(from)}, next;
+        parent.emplace(map.id(from), map.id(from));
+        for (std::int32_t depth = 1; depth < length; ++depth) {
+            next.clear();
+            for (const cell_id c : layer) {
+                const point p = map.position(c);
+                const point n[4] = {{p.x, p.y - 1}, {p.x + 1, p.y}, {p.x, p.y + 1}, {p.x - 1, p.y}};
+                for (const point q : n) {
+                    if (map.passable(q) && parent.emplace(map.id(q), c).second) {
+                        next.push_back(map.id(q));
+                    }
+                }
+            }
+            if (next.empty()) { break; }
+            layer.swap(next);
+        }
+        cell_id at = layer[generator.uniform_below(static_cast<std::uint32_t>(layer.size()))];
+        std::vector<point> route{map.position(at)};
+        while (at != map.id(from)) {
+            at = parent[at];
+            route.push_back(map.position(at));
+        }
+        std::reverse(route.begin(), route.end());
+        return route;
+    }
+
+    std::int32_t width_{0};
+    std::int32_t height_{0};
+    std::vector<std::uint8_t> passable_{}; // random walkers' copy of the walls, 1 byte a cell
+    std::vector<obstacle> obstacles_{};
+    std::vector<point> positions_{};
+    std::vector<point> previous_{};
+    std::uint64_t time_{0};
 };
+
+/// Every obstacle's cell at every time 0..horizon, recorded from a copy of the obstacles reset
+/// to time 0: what a planner that knew the future would know. Memory: 12 bytes per obstacle and
+/// time step (the cells, and a copy sorted by cell for the lookups).
+class obstacle_timeline {
+  public:
+    /// The positions of `obstacles` (a copy is reset and stepped) at times 0..horizon.
+    template<typename Cell>
+    obstacle_timeline(const basic_grid<Cell> &map, basic_moving_obstacles<Cell> obstacles,
+                      std::uint64_t horizon)
+        : width_{map.width()}, count_{obstacles.size()}, horizon_{horizon} {
+        obstacles.reset();
+        const std::size_t k = count_;
+        cells_.reserve(k * static_cast<std::size_t>(horizon + 1));
+        for (std::uint64_t t = 0;; ++t) {
+            for (const point p : obstacles.positions()) {
+                cells_.push_back(map.id(p));
+            }
+            if (t == horizon) { break; }
+            obstacles.step();
+        }
+        sorted_.resize(cells_.size());
+        for (std::uint64_t t = 0; t <= horizon; ++t) {
+            const std::size_t base = static_cast<std::size_t>(t) * k;
+            for (std::size_t i = 0; i < k; ++i) {
+                sorted_[base + i] = {cells_[base + i], static_cast<std::uint32_t>(i)};
+            }
+            std::sort(sorted_.begin() + static_cast<std::ptrdiff_t>(base),
+                      sorted_.begin() + static_cast<std::ptrdiff_t>(base + k));
+        }
+    }
+
+    /// The last time recorded.
+    [[nodiscard]] std::uint64_t horizon() const noexcept { return horizon_; }
+    /// K.
+    [[nodiscard]] std::size_t obstacles() const noexcept { return count_; }
+    /// The cell id (y * width + x) of obstacle i at time t <= horizon.
+    [[nodiscard]] cell_id cell(std::size_t i, std::uint64_t t) const noexcept {
+        return cells_[static_cast<std::size_t>(t) * count_ + i];
+    }
+    /// True when some obstacle is on cell `c` at time t <= horizon. O(log K).
+    [[nodiscard]] bool occupied(cell_id c, std::uint64_t t) const noexcept {
+        const auto [first, last] = range(c, t);
+        return first != last;
+    }
+    /// `collides` for an agent moving from cell `from` at time t to cell `to` at t + 1
+    /// (t + 1 <= horizon). O(log K).
+    [[nodiscard]] bool collides(cell_id from, cell_id to, std::uint64_t t) const noexcept {
+        if (occupied(to, t + 1)) { return true; }
+        if (from == to) { return false; }
+        const auto [first, last] = range(to, t);
+        for (auto it = first; it != last; ++it) {
+            if (cell(it->second, t + 1) == from) { return true; }
+        }
+        return false;
+    }
+    /// Bytes held.
+    [[nodiscard]] std::size_t bytes() const noexcept {
+        return cells_.capacity() * sizeof(cell_id) + sorted_.capacity() * sizeof(entry);
+    }
+    /// Width of the map the cell ids refer to.
+    [[nodiscard]] std::int32_t width() const noexcept { return width_; }
+
+  private:
+    using entry = std::pair<cell_id, std::uint32_t>; // (cell, obstacle)
+    [[nodiscard]] std::pair<std::vector<entry>::const_iterator, std::vector<entry>::const_iterator>
+    range(cell_id c, std::uint64_t t) const noexcept {
+        const auto base = sorted_.begin() + static_cast<std::ptrdiff_t>(t * count_);
+        return std::equal_range(
+            base, base + static_cast<std::ptrdiff_t>(count_), entry{c, 0u},
+            [](const entry &a, const entry &b) noexcept { return a.first < b.first; });
+    }
+
+    std::int32_t width_;
+    std::size_t count_;
+    std::uint64_t horizon_;
+    std::vector<cell_id> cells_{};
+    std::vector<entry> sorted_{};
+};
+
+/// Moving obstacles on the default one-byte grid.
+using moving_obstacles = basic_moving_obstacles<std::uint8_t>;
 
 } // namespace pathfinder
 
 #endif
-// ---- end pathfinder/rl/expected_sarsa.hpp ----
-// (rl/fwd.hpp: already included)
-// (rl/learner.hpp: already included)
-// (rl/mlp.hpp: already included)
-// (rl/multi_map_environment.hpp: already included)
-// (rl/observation.hpp: already included)
-// ---- begin pathfinder/rl/optimum.hpp ----
+// ---- end pathfinder/rl/moving_obstacles.hpp ----
+
+namespace pathfinder {
+
+/// What follows a collision with a moving obstacle.
+enum class collision_mode : std::uint8_t {
+    penalise,  ///< The move happens, the collision is counted and charged; the episode goes on.
+    terminate, ///< The collision is counted and the episode ends there, a failure.
+};
+
+/// Action ids of the dynamic world: the grid world's four moves (rl/environment.hpp's
+/// `action`) and a fifth, waiting in place. A move into a wall or off the map also leaves the
+/// agent in place (a bump), so the agent's move set is the four moves and staying.
+namespace dynamic_action {
+inline constexpr std::uint32_t up = 0;    ///< y - 1.
+inline constexpr std::uint32_t right = 1; ///< x + 1.
+inline constexpr std::uint32_t down = 2;  ///< y + 1.
+inline constexpr std::uint32_t left = 3;  ///< x - 1.
+inline constexpr std::uint32_t wait = 4;  ///< Stay in place for one step.
+inline constexpr std::uint32_t count = 5; ///< Number of actions.
+} // namespace dynamic_action
+
+/// The cell an action leads to from `at` when nothing is in the way (wait: `at`).
+[[nodiscard]] constexpr point action_target(point at, std::uint32_t action) noexcept {
+    switch (action) {
+    case dynamic_action::up:
+        return point{at.x, at.y - 1};
+    case dynamic_action::right:
+        return point{at.x + 1, at.y};
+    case dynamic_action::down:
+        return point{at.x, at.y + 1};
+    case dynamic_action::left:
+        return point{at.x - 1, at.y};
+    default:
+        return at;
+    }
+}
+
+/// The action that moves from `from` to the 4-adjacent (or equal: wait) cell `to`.
+[[nodiscard]] constexpr std::uint32_t action_towards(point from, point to) noexcept {
+    return to.y < from.y   ? dynamic_action::up
+           : to.x > from.x ? dynamic_action::right
+           : to.y > from.y ? dynamic_action::down
+           : to.x < from.x ? dynamic_action::left
+                           : dynamic_action::wait;
+}
+
+/// Everything that defines a dynamic world besides the map and the obstacles.
+struct dynamic_environment_config {
+    collision_mode on_collision{collision_mode::penalise}; ///< Penalise or end the episode.
+    double step_reward{-1.0}; ///< Every step (moves, waits, bumps) but the one into the goal.
+    double goal_reward{0.0};  ///< The step into the goal, instead of step_reward.
+    double collision_penalty{-10.0}; ///< Added to a step's reward when it collides.
+    std::uint32_t max_steps{1000};   ///< Step cap: the episode is truncated there. At least 1.
+};
+
+/// What one step of the dynamic world did.
+struct dynamic_step_result {
+    point agent{};          ///< Where the agent is after the step.
+    double reward{0.0};     ///< Reward of the step.
+    bool collided{false};   ///< The step collided with an obstacle (see `collides`).
+    bool bumped{false};     ///< The move hit a wall or the map edge.
+    bool reached{false};    ///< The agent entered the goal (a success unless it collided while
+                            ///< collisions terminate).
+    bool terminated{false}; ///< The goal was reached or a terminating collision happened.
+    bool truncated{false};  ///< The step cap was reached first.
+
+    /// True when the episode is over.
+    [[nodiscard]] constexpr bool done() const noexcept { return terminated || truncated; }
+};
+
+/// The grid world with K moving obstacles: each step the agent acts (one of the five
+/// dynamic_action ids) and every obstacle moves once, at the same time; the step collides when
+/// the agent ends it on an obstacle's cell or swaps places with one (`collides`). Collisions are
+/// counted (a step counts once whatever the number of obstacles involved) and, by
+/// configuration, charged or ending the episode. Entering the goal ends the episode. The map
+/// must outlive the environment; the obstacles are its own (reset with it).
+template<typename Cell>
+class basic_dynamic_environment {
+  public:
+    /// A world on `map` from `start` to `goal` with `obstacles`. Preconditions: start and goal
+    /// free cells; max_steps >= 1.
+    basic_dynamic_environment(const basic_grid<Cell> &map, point start, point goal,
+                              basic_moving_obstacles<Cell> obstacles,
+                              dynamic_environment_config config = {})
+        : map_{&map}, start_{start}, goal_{goal}, obstacles_{std::move(obstacles)}, config_{
+                                                                                        config} {
+        PATHFINDER_ASSERT(map.passable(start) && map.passable(goal),
+                          "start and goal must be free cells");
+        PATHFINDER_ASSERT(config.max_steps >= 1, "max_steps must be at least 1");
+        reset();
+    }
+
+    /// Starts an episode: the agent on the start, the obstacles at time 0, counters at 0.
+    void reset() {
+        obstacles_.reset();
+        agent_ = start_;
+        steps_ = 0;
+        collisions_ = 0;
+        done_ = start_ == goal_;
+        success_ = done_;
+    }
+
+    /// One step with `action` (< dynamic_action::count). Precondition: the episode is not over.
+    dynamic_step_result step(std::uint32_t action) {
+        PATHFINDER_ASSERT(action < dynamic_action::count, "action out of range");
+        PATHFINDER_ASSERT(!done_, "step after the end of the episode");
+        dynamic_step_result r;
+        const point from = agent_;
+        point to = action_target(from, action);
+        if (!map_->passable(to)) {
+            r.bumped = true;
+            to = from;
+        }
+        obstacles_.step();
+        r.collided = collides(from, to, obstacles_.previous(), obstacles_.positions());
+        agent_ = to;
+        ++steps_;
+        r.agent = to;
+        r.reached = to == goal_;
+        r.reward = r.reached ? config_.goal_reward : config_.step_reward;
+        if (r.collided) {
+            ++collisions_;
+            r.reward += config_.collision_penalty;
+        }
+        const bool fatal = r.collided && config_.on_collision == collision_mode::terminate;
+        r.terminated = r.reached || fatal;
+        r.truncated = !r.terminated && steps_ >= config_.max_steps;
+        success_ = r.reached && !fatal;
+        done_ = r.done();
+        return r;
+    }
+
+    /// The static map.
+    [[nodiscard]] const basic_grid<Cell> &map() const noexcept { return *map_; }
+    /// The start cell.
+    [[nodiscard]] point start() const noexcept { return start_; }
+    /// The goal cell.
+    [[nodiscard]] point goal() const noexcept { return goal_; }
+    /// The configuration.
+    [[nodiscard]] const dynamic_environment_config &config() const noexcept { return config_; }
+    /// The obstacles, at the current time.
+    [[nodiscard]] const basic_moving_obstacles<Cell> &obstacles() const noexcept {
+        return obstacles_;
+    }
+    /// Where the agent is.
+    [[nodiscard]] point agent() const noexcept { return agent_; }
+    /// Steps since reset.
+    [[nodiscard]] std::uint32_t steps() const noexcept { return steps_; }
+    /// Collisions since reset.
+    [[nodiscard]] std::uint32_t collisions() const noexcept { return collisions_; }
+    /// True when the episode is over.
+    [[nodiscard]] bool done() const noexcept { return done_; }
+    /// True when the episode ended on the goal (and not by a terminating collision there).
+    [[nodiscard]] bool success() const noexcept { return success_; }
+
+  private:
+    const basic_grid<Cell> *map_;
+    point start_;
+    point goal_;
+    basic_moving_obstacles<Cell> obstacles_;
+    dynamic_environment_config config_;
+    point agent_{};
+    std::uint32_t steps_{0};
+    std::uint32_t collisions_{0};
+    bool done_{false};
+    bool success_{false};
+};
+
+/// The dynamic world on the default one-byte grid.
+using dynamic_environment = basic_dynamic_environment<std::uint8_t>;
+
+} // namespace pathfinder
+
+#endif
+// ---- end pathfinder/rl/dynamic_environment.hpp ----
+// ---- begin pathfinder/rl/dynamic_episodes.hpp ----
 // SPDX-License-Identifier: MIT
-#ifndef PATHFINDER_RL_OPTIMUM_HPP
-#define PATHFINDER_RL_OPTIMUM_HPP
+#ifndef PATHFINDER_RL_DYNAMIC_EPISODES_HPP
+#define PATHFINDER_RL_DYNAMIC_EPISODES_HPP
 
-// The planner reference of a grid world as configured: the map a planner searches (hazards
-// blocked, terrain weighed as the rewards weigh it) and the optimum on it, with value iteration
-// where no hazard-free path exists. (rl depends on search: docs/rl.md, "Layering".)
+#include <algorithm>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
 
+// (../config/config.hpp: already included)
+// (../core/point.hpp: already included)
+// (../core/random.hpp: already included)
+// (../grid/grid.hpp: already included)
+// (../search/distance_field.hpp: already included)
+// (dynamic_environment.hpp: already included)
+// (fwd.hpp: already included)
+// ---- begin pathfinder/rl/hindsight_optimum.hpp ----
+// SPDX-License-Identifier: MIT
+#ifndef PATHFINDER_RL_HINDSIGHT_OPTIMUM_HPP
+#define PATHFINDER_RL_HINDSIGHT_OPTIMUM_HPP
+
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <queue>
+#include <tuple>
+#include <unordered_map>
+#include <unordered_set>
+#include <vector>
+
+// (../core/point.hpp: already included)
+// (../grid/grid.hpp: already included)
+// (../search/distance_field.hpp: already included)
+// (fwd.hpp: already included)
+// (moving_obstacles.hpp: already included)
+
+namespace pathfinder {
+
+/// The fewest steps from a start to a goal through a world of moving obstacles whose every
+/// future position is known (the reference the dynamic-world agents are measured against).
+struct hindsight_result {
+    bool found{false};         ///< A collision-free walk reaches the goal within the horizon.
+    std::int64_t steps{-1};    ///< Its steps (moves and waits), -1 when not found.
+    std::vector<point> path{}; ///< The agent's cell at times 0..steps (waits repeat a cell).
+    std::uint64_t expanded{0}; ///< Space-time states expanded.
+    bool limit_reached{false}; ///< The search stopped at max_expanded without an answer.
+};
+
+/// Space-time A*: a search over (cell, time) states, knowing the obstacles' cells at every time
+/// (`timeline`), for the fewest steps from `start` at time 0 to `goal` without a collision. The
+/// agent's move set is the dynamic world's: the four moves and waiting (a bump stays, as a wait
+/// does), each a step of cost 1; a step from (c, t) to (c', t + 1) is allowed when c' is free and
+/// the step does not collide (obstacle_timeline::collides, the environment's rule). The
+/// heuristic is `goal_steps`, the 4-connected step distance to the goal on the static map
+/// (bfs_distances from the goal), which is exact without obstacles and consistent (a step changes
+/// it by at most 1 and costs 1), so the first goal state expanded is optimal; ties on f go to the
+/// larger time. Walks longer than timeline.horizon() are not considered. Memory: 16 bytes per
+/// generated state (the parent map) plus the open list; at most `max_expanded` expansions.
+template<typename Cell>
+[[nodiscard]] hindsight_result
+hindsight_optimum(const basic_grid<Cell> &map, point start, point goal,
+                  const obstacle_timeline &timeline, const std::vector<std::int32_t> &goal_steps,
+                  std::uint64_t max_expanded = std::uint64_t{1} << 24) {
+    hindsight_result result;
+    if (!map.passable(start) || !map.passable(goal) || goal_steps[map.id(start)] < 0) {
+        return result;
+    }
+    const std::uint64_t cells = map.size();
+    const auto key = [cells](cell_id c, std::uint64_t t) noexcept { return t * cells + c; };
+    // (f, -t, key): the smallest f first, then the larger t.
+    using entry = std::tuple<std::int64_t, std::int64_t, std::uint64_t>;
+    std::priority_queue<entry, std::vector<entry>, std::greater<>> open;
+    std::unordered_map<std::uint64_t, std::uint64_t> parent; // generated state -> its parent
+    const cell_id s = map.id(start);
+    const cell_id g = map.id(goal);
+    parent.emplace(key(s, 0), key(s, 0));
+    open.emplace(goal_steps[s], 0, key(s, 0));
+    std::unordered_set<std::uint64_t> closed;
+    while (!open.empty()) {
+        const auto [f, minus_t, k] = open.top();
+        open.pop();
+        (void)f;
+        if (!closed.insert(k).second) { continue; }
+        const auto t = static_cast<std::uint64_t>(-minus_t);
+        const auto c = static_cast<cell_id>(k % cells);
+        if (c == g) {
+            result.found = true;
+            result.steps = static_cast<std::int64_t>(t);
+            result.path.resize(static_cast<std::size_t>(t) + 1);
+            for (std::uint64_t at = k;; at = parent[at]) {
+                result.path[static_cast<std::size_t>(at / cells)] =
+                    map.position(static_cast<cell_id>(at % cells));
+                if (at / cells == 0) { break; }
+            }
+            return result;
+        }
+        if (++result.expanded > max_expanded) {
+            result.limit_reached = true;
+            return result;
+        }
+        if (t >= timeline.horizon()) { continue; }
+        const point p = map.position(c);
+        const point next[5] = {p, {p.x, p.y - 1}, {p.x + 1, p.y}, {p.x, p.y + 1}, {p.x - 1, p.y}};
+        for (const point q : next) {
+            if (!map.passable(q)) { continue; }
+            const cell_id n = map.id(q);
+            if (goal_steps[n] < 0 || timeline.collides(c, n, t)) { continue; }
+            const std::uint64_t nk = key(n, t + 1);
+            if (!parent.emplace(nk, k).second) { continue; } // reached before at the same time
+            open.emplace(static_cast<std::int64_t>(t + 1) + goal_steps[n],
+                         -static_cast<std::int64_t>(t + 1), nk);
+        }
+    }
+    return result;
+}
+
+/// hindsight_optimum with the step distances computed here (bfs_distances from the goal,
+/// 4 bytes a cell).
+template<typename Cell>
+[[nodiscard]] hindsight_result hindsight_optimum(const basic_grid<Cell> &map, point start,
+                                                 point goal, const obstacle_timeline &timeline) {
+    if (!map.passable(goal)) { return hindsight_result{}; }
+    return hindsight_optimum(map, start, goal, timeline, bfs_distances(map, goal));
+}
+
+} // namespace pathfinder
+
+#endif
+// ---- end pathfinder/rl/hindsight_optimum.hpp ----
+// ---- begin pathfinder/rl/hybrid_agent.hpp ----
+// SPDX-License-Identifier: MIT
+#ifndef PATHFINDER_RL_HYBRID_AGENT_HPP
+#define PATHFINDER_RL_HYBRID_AGENT_HPP
+
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
-#include <limits>
-#include <utility>
+#include <cstdlib>
+#include <optional>
 #include <vector>
 
+// (../config/config.hpp: already included)
 // (../core/point.hpp: already included)
 // (../grid/grid.hpp: already included)
 // ---- begin pathfinder/search/astar.hpp ----
@@ -8636,1461 +10123,6 @@ template<typename Cell>
 
 #endif
 // ---- end pathfinder/search/astar.hpp ----
-// (environment.hpp: already included)
-// (fwd.hpp: already included)
-// (q_table.hpp: already included)
-// ---- begin pathfinder/rl/value_iteration.hpp ----
-// SPDX-License-Identifier: MIT
-#ifndef PATHFINDER_RL_VALUE_ITERATION_HPP
-#define PATHFINDER_RL_VALUE_ITERATION_HPP
-
-#include <algorithm>
-#include <cmath>
-#include <cstddef>
-#include <cstdint>
-#include <cstdio>
-#include <limits>
-#include <string>
-#include <utility>
-#include <vector>
-
-// (environment.hpp: already included)
-// (fwd.hpp: already included)
-// (q_table.hpp: already included)
-
-namespace pathfinder {
-
-/// How value iteration runs.
-struct value_iteration_config {
-    double gamma{0.99};                    ///< Discount in [0, 1].
-    double tolerance{1e-12};               ///< Stop when max_s |V_k+1(s) - V_k(s)| <= tolerance.
-    std::uint64_t max_iterations{1000000}; ///< Stop after this many sweeps at the latest.
-};
-
-/// Q* and V* of an environment's MDP.
-struct value_iteration_result {
-    q_table q{};             ///< Q*(s, a); 0 on blocked and terminal states.
-    std::vector<double> v{}; ///< V*(s) = max_a Q*(s, a) exactly; 0 on blocked and terminal states.
-    std::uint64_t iterations{0}; ///< Sweeps done.
-    double residual{0.0};        ///< max_s |V_k+1(s) - V_k(s)| of the last sweep.
-    bool converged{false};       ///< residual <= tolerance before max_iterations.
-};
-
-/// Synchronous (Jacobi) value iteration on the environment's MDP, with its rewards, hazards and
-/// slip: Q(s, a) = sum over the actual action b (a with 1 - p, each perpendicular with p / 2) of
-/// r(s, b) + gamma * V(s'(s, b)), without the V term when the move terminates. Terminal and
-/// blocked states keep value 0. With gamma < 1 the error of V is at most
-/// residual * gamma / (1 - gamma). Deterministic: the same environment gives the same bits.
-template<typename Cell>
-[[nodiscard]] value_iteration_result value_iteration(const basic_environment<Cell> &env,
-                                                     const value_iteration_config &config = {}) {
-    const std::size_t states = env.states();
-    const double p = env.slip();
-    const double gamma = config.gamma;
-    value_iteration_result result;
-    result.q = q_table{states};
-    result.v.assign(states, 0.0);
-    std::vector<double> next(states, 0.0);
-    const auto backup = [&](std::uint32_t s, std::uint32_t a, const std::vector<double> &v) {
-        const auto value_of = [&](std::uint32_t b) {
-            const transition &t = env.transition_of(s, b);
-            return t.reward + (t.terminal ? 0.0 : gamma * v[t.next]);
-        };
-        if (p == 0.0) { return value_of(a); }
-        return (1.0 - p) * value_of(a) +
-               0.5 * p * (value_of((a + 1) & 3u) + value_of((a + 3) & 3u));
-    };
-    const auto active = [&](std::uint32_t s) { return env.passable(s) && !env.terminal(s); };
-    while (result.iterations < config.max_iterations) {
-        double residual = 0.0;
-        for (std::uint32_t s = 0; s < states; ++s) {
-            if (!active(s)) { continue; }
-            double best = backup(s, 0, result.v);
-            for (std::uint32_t a = 1; a < 4; ++a) {
-                const double q = backup(s, a, result.v);
-                best = q > best ? q : best;
-            }
-            residual = std::max(residual, std::abs(best - result.v[s]));
-            next[s] = best;
-        }
-        std::swap(result.v, next);
-        ++result.iterations;
-        result.residual = residual;
-        if (residual <= config.tolerance) {
-            result.converged = true;
-            break;
-        }
-    }
-    for (std::uint32_t s = 0; s < states; ++s) {
-        if (!active(s)) { continue; }
-        for (std::uint32_t a = 0; a < 4; ++a) {
-            result.q(s, a) = backup(s, a, result.v);
-        }
-    }
-    for (std::uint32_t s = 0; s < states; ++s) {
-        if (active(s)) { result.v[s] = result.q.max(s); }
-    }
-    return result;
-}
-
-/// The verdict of check_goal_reachable.
-struct reward_check {
-    bool ok{false};        ///< The optimal policies from the start reach the goal.
-    std::string message{}; ///< Empty when ok; otherwise why not, in one sentence.
-    double v_start{0.0};   ///< V*(start) under the configured rewards and gamma.
-    /// Value of bumping in place forever from the start: bump / (1 - gamma) (gamma 1: +-infinity
-    /// or 0 by the bump's sign).
-    double stay_value{0.0};
-    /// Value of the shortest path to the goal without slip and terrain, d steps: step * (1 +
-    /// gamma + ... + gamma^(d-2)) + gamma^(d-1) * goal; -infinity when the goal cannot be reached.
-    double arrive_value{0.0};
-    std::int32_t shortest_steps{-1}; ///< d, the shortest path's steps (goal_distances); -1: none.
-};
-
-namespace detail {
-
-/// A number for a message: up to 6 significant digits.
-inline std::string short_number(double x) {
-    char buffer[32];
-    std::snprintf(buffer, sizeof buffer, "%.6g", x);
-    return buffer;
-}
-
-} // namespace detail
-
-/// Checks, before training, that the configured rewards and `gamma` make reaching the goal
-/// optimal: value iteration on the environment's MDP (with its slip and hazards), then the
-/// optimal actions of every state (those within 1e-9 (1 + |V*|) of the maximum). Not ok when
-/// (a) no optimal policy reaches the goal from the start with positive probability, or (b) some
-/// optimal policy never reaches it (staying is exactly as good as arriving, e.g. goal 0 and step
-/// 0, or step 0 and gamma 1): a learner has then nothing that pulls it to the goal. The message
-/// names the cause: a bump worth more than a step, staying worth at least arriving (with the
-/// values), a terminating hazard worth more than arriving, an unreachable goal, or else the
-/// values themselves. Terrain is not in arrive_value. Deterministic.
-template<typename Cell>
-[[nodiscard]] reward_check check_goal_reachable(const basic_environment<Cell> &env, double gamma) {
-    reward_check check;
-    const reward_config &r = env.config().rewards;
-    const std::uint32_t start = env.start_state();
-    const std::vector<std::int32_t> distance = goal_distances(env);
-    check.shortest_steps = distance[start];
-    const double bump = r.bump();
-    check.stay_value = gamma < 1.0  ? bump / (1.0 - gamma)
-                       : bump > 0.0 ? std::numeric_limits<double>::infinity()
-                       : bump < 0.0 ? -std::numeric_limits<double>::infinity()
-                                    : 0.0;
-    if (check.shortest_steps < 0) {
-        check.arrive_value = -std::numeric_limits<double>::infinity();
-    } else if (check.shortest_steps > 0) {
-        const double d1 = static_cast<double>(check.shortest_steps - 1);
-        const double discount = std::pow(gamma, d1);
-        const double steps_value =
-            gamma < 1.0 ? r.step * (1.0 - discount) / (1.0 - gamma) : r.step * d1;
-        check.arrive_value = steps_value + discount * r.goal;
-    }
-    if (env.terminal(start)) {
-        check.ok = start == env.goal_state();
-        if (!check.ok) { check.message = "the start is a terminating hazard"; }
-        return check;
-    }
-    const value_iteration_result vi =
-        value_iteration(env, value_iteration_config{gamma, 1e-10, 100000});
-    check.v_start = vi.v[start];
-    const std::size_t states = env.states();
-    const double p = env.slip();
-    const auto optimal = [&](std::uint32_t s, std::uint32_t a) {
-        return vi.q(s, a) >= vi.v[s] - 1e-9 * (1.0 + std::abs(vi.v[s]));
-    };
-    const auto active = [&](std::uint32_t s) { return env.passable(s) && !env.terminal(s); };
-    const auto outcomes = [p](std::uint32_t a, std::uint32_t(&out)[3]) {
-        out[0] = a;
-        out[1] = (a + 1) & 3u;
-        out[2] = (a + 3) & 3u;
-        return p > 0.0 ? 3u : 1u;
-    };
-    // (a) Reach: states from which some optimal policy reaches the goal with positive probability.
-    std::vector<char> reach(states, 0);
-    reach[env.goal_state()] = 1;
-    // (b) Avoid: states from which some optimal policy never reaches it (terminating hazards
-    // absorb without reaching).
-    std::vector<char> avoid(states, 0);
-    for (std::uint32_t s = 0; s < states; ++s) {
-        avoid[s] = env.passable(s) && s != env.goal_state() ? 1 : 0;
-    }
-    for (bool changed = true; changed;) {
-        changed = false;
-        for (std::uint32_t s = 0; s < states; ++s) {
-            if (!active(s)) { continue; }
-            bool can_reach = false;
-            bool can_avoid = false;
-            for (std::uint32_t a = 0; a < 4; ++a) {
-                if (!optimal(s, a)) { continue; }
-                std::uint32_t out[3];
-                const std::uint32_t n = outcomes(a, out);
-                bool all_avoid = true;
-                for (std::uint32_t k = 0; k < n; ++k) {
-                    const std::uint32_t next = env.transition_of(s, out[k]).next;
-                    can_reach = can_reach || reach[next] != 0;
-                    all_avoid = all_avoid && avoid[next] != 0;
-                }
-                can_avoid = can_avoid || all_avoid;
-            }
-            if (can_reach && reach[s] == 0) {
-                reach[s] = 1;
-                changed = true;
-            }
-            if (!can_avoid && avoid[s] != 0) {
-                avoid[s] = 0;
-                changed = true;
-            }
-        }
-    }
-    const bool never = reach[start] == 0;
-    const bool sometimes_never = avoid[start] != 0;
-    check.ok = !never && !sometimes_never;
-    if (check.ok) { return check; }
-    using detail::short_number;
-    const std::string g = short_number(gamma);
-    if (check.shortest_steps < 0) {
-        check.message = "the goal cannot be reached from the start";
-    } else if (r.bump_extra > 0.0) {
-        check.message = "a bump (" + short_number(bump) + ") is worth more than a step (" +
-                        short_number(r.step) + "): staying forever beats arriving";
-    } else if (check.stay_value >= check.arrive_value) {
-        check.message = "goal reward " + short_number(r.goal) + " with gamma " + g + " after " +
-                        std::to_string(check.shortest_steps) + " steps of " + short_number(r.step) +
-                        " is worth " + short_number(check.arrive_value) + ", " +
-                        (check.stay_value > check.arrive_value ? "less than" : "no more than") +
-                        " bumping in place forever (" + short_number(check.stay_value) +
-                        "): staying forever beats arriving";
-    } else if (r.on_hazard == hazard_mode::terminate && r.hazard >= check.arrive_value) {
-        check.message = "a terminating hazard (" + short_number(r.hazard) +
-                        ") is worth more than arriving (" + short_number(check.arrive_value) +
-                        " with gamma " + g + ")";
-    } else {
-        check.message =
-            std::string{"the optimal policy from the start "} +
-            (never ? "never reaches the goal" : "need not reach the goal (ties with staying)") +
-            " (V*(start) = " + short_number(check.v_start) + " with gamma " + g + ")";
-    }
-    if (!never) { check.message += " (optimal policies tie between arriving and never arriving)"; }
-    return check;
-}
-
-} // namespace pathfinder
-
-#endif
-// ---- end pathfinder/rl/value_iteration.hpp ----
-
-namespace pathfinder {
-
-/// The optimum of a grid world as configured (see environment_optimum).
-struct environment_optimum_result {
-    /// True when a path from the start to the goal exists: a hazard-free one, or else the greedy
-    /// path of value iteration.
-    bool found{false};
-    /// True when the path avoids every hazard cell (a search over the non-hazard cells found
-    /// it); false when there is no hazard-free path, and the result is value iteration's.
-    bool hazard_free{false};
-    /// Moves of the optimal path; -1 when none.
-    std::int32_t steps{-1};
-    /// Its cost, the sum over its moves of the planning map's cell costs (planning_map): steps
-    /// when terrain is off.
-    double cost{0.0};
-    /// The path, start to goal inclusive (4-connected); empty when none.
-    std::vector<point> path{};
-};
-
-/// The map a planner searches for the grid world of `map` under `rewards`: hazard cells are
-/// blocked, whatever `rewards.on_hazard` says (a terminating hazard ends the episode, a restarting
-/// one sends the agent back to the start: neither can be walked through), except the start and
-/// the goal (an episode starts there or ends there). With terrain off (terrain_weight 0) every
-/// passable cell costs 1, as every move is worth a step; with terrain on, a cell of cost c costs
-/// 1 + terrain_weight * (c - 1), rounded to the nearest whole number and capped at the cell
-/// type's maximum: exactly a move's cost under the cost model (step -1) when terrain_weight *
-/// (c - 1) is a whole number below the cap. A map without hazards or terrain is returned as it is.
-template<typename Cell>
-[[nodiscard]] basic_grid<Cell> planning_map(const basic_grid<Cell> &map, point start, point goal,
-                                            const reward_config &rewards) {
-    basic_grid<Cell> out = map;
-    const double top = static_cast<double>(std::numeric_limits<Cell>::max());
-    for (std::int32_t y = 0; y < map.height(); ++y) {
-        for (std::int32_t x = 0; x < map.width(); ++x) {
-            if (!map.passable(x, y)) { continue; }
-            const point p{x, y};
-            if (map.hazard(x, y) && p != start && p != goal) {
-                out.set_cost(x, y, basic_grid<Cell>::blocked);
-                continue;
-            }
-            const double c = static_cast<double>(map.cost(x, y));
-            const double weighed = rewards.terrain_weight > 0.0
-                                       ? std::round(1.0 + rewards.terrain_weight * (c - 1.0))
-                                       : 1.0;
-            out.set_cost(x, y, static_cast<Cell>(weighed < top ? weighed : top));
-        }
-    }
-    return out;
-}
-
-namespace detail {
-
-/// The greedy path of Q from the start of `env` (ties to the lowest action id, no slip), at most
-/// env.states() moves; empty unless it ends on the goal.
-template<typename Cell>
-[[nodiscard]] std::vector<point> greedy_path(const q_table &q, const basic_environment<Cell> &env) {
-    std::vector<point> path{env.start()};
-    std::uint32_t s = env.start_state();
-    if (s == env.goal_state()) { return path; }
-    for (std::size_t moves = 0; moves < env.states(); ++moves) {
-        std::uint32_t best = 0;
-        for (std::uint32_t a = 1; a < action::count; ++a) {
-            best = q(s, a) > q(s, best) ? a : best;
-        }
-        const transition &t = env.transition_of(s, best);
-        s = t.next;
-        path.push_back(env.position(s));
-        if (t.outcome == step_outcome::goal) { return path; }
-        if (t.terminal || t.outcome == step_outcome::bumped) { break; } // a bump repeats forever
-    }
-    return {};
-}
-
-} // namespace detail
-
-/// The optimum of the grid world of `map` from `start` to `goal` as `rewards` configure it, the
-/// reference that learned paths are compared with: a 4-connected A* search of planning_map (the
-/// non-hazard cells, terrain weighed by its cost when terrain is on), so on a map without hazards
-/// and terrain it is the BFS optimum. When no hazard-free path exists, hazard_free is false and
-/// the result is value iteration's (with `gamma`, no slip): its greedy path from the start (ties
-/// to the lowest action id), found only when that path reaches the goal. As a hazard ends the
-/// episode or restarts it, the goal is then unreachable in the environment too (found false,
-/// steps -1), unless the start or the goal is itself a hazard cell, which the search allows.
-/// Preconditions: start and goal are passable cells of the map. Deterministic.
-template<typename Cell>
-[[nodiscard]] environment_optimum_result
-environment_optimum(const basic_grid<Cell> &map, point start, point goal,
-                    const reward_config &rewards, double gamma = 0.99) {
-    environment_optimum_result result;
-    const basic_grid<Cell> planned = planning_map(map, start, goal, rewards);
-    search_options options;
-    options.moves.connectivity = connectivity::four;
-    search_result found = find_path(planned, start, goal, options);
-    if (found.found()) {
-        result.found = true;
-        result.hazard_free = true;
-        result.steps = static_cast<std::int32_t>(found.path.size()) - 1;
-        result.cost = found.cost;
-        result.path = std::move(found.path);
-        return result;
-    }
-    environment_config config;
-    config.rewards = rewards;
-    config.max_steps = static_cast<std::uint32_t>(map.size() > 0 ? map.size() : 1);
-    if (map.hazard(start) && rewards.on_hazard == hazard_mode::terminate) {
-        config.rewards.on_hazard =
-            hazard_mode::restart; // the environment's precondition; no path crosses it anyway
-    }
-    const basic_environment<Cell> env{map, start, goal, config};
-    const value_iteration_result vi =
-        value_iteration(env, value_iteration_config{gamma, 1e-10, 100000});
-    result.path = detail::greedy_path(vi.q, env);
-    result.found = !result.path.empty();
-    if (!result.found) { return result; }
-    result.steps = static_cast<std::int32_t>(result.path.size()) - 1;
-    for (std::size_t i = 1; i < result.path.size(); ++i) {
-        const double c = static_cast<double>(map.cost(result.path[i]));
-        result.cost +=
-            rewards.terrain_weight > 0.0 ? 1.0 + rewards.terrain_weight * (c - 1.0) : 1.0;
-    }
-    return result;
-}
-
-} // namespace pathfinder
-
-#endif
-// ---- end pathfinder/rl/optimum.hpp ----
-// ---- begin pathfinder/rl/planner_policies.hpp ----
-// SPDX-License-Identifier: MIT
-#ifndef PATHFINDER_RL_PLANNER_POLICIES_HPP
-#define PATHFINDER_RL_PLANNER_POLICIES_HPP
-
-// Planner-based policies for execute_policy (the robustness baselines): A* open loop and A*
-// replanning. (rl depends on search: docs/rl.md, "Layering".)
-
-#include <cstddef>
-#include <cstdint>
-#include <memory>
-#include <vector>
-
-// (../core/point.hpp: already included)
-// (../grid/grid.hpp: already included)
-// (../search/astar.hpp: already included)
-// (environment.hpp: already included)
-// (fwd.hpp: already included)
-// (optimum.hpp: already included)
-// ---- begin pathfinder/rl/robustness.hpp ----
-// SPDX-License-Identifier: MIT
-#ifndef PATHFINDER_RL_ROBUSTNESS_HPP
-#define PATHFINDER_RL_ROBUSTNESS_HPP
-
-#include <cmath>
-#include <cstddef>
-#include <cstdint>
-
-// (../core/random.hpp: already included)
-// (environment.hpp: already included)
-// (fwd.hpp: already included)
-
-namespace pathfinder {
-
-/// What a policy returns to give up (e.g. an open-loop plan that has run out of actions): the
-/// agent then stays where it is until the step cap, charged a bump for every remaining step.
-inline constexpr std::uint32_t no_action = 0xFFFFFFFFu;
-
-/// How execute_policy runs.
-struct execution_config {
-    std::uint32_t runs{100}; ///< R, independent executions.
-    std::uint64_t seed{0};   ///< Run r slips with rng(derive_seed(seed, r)).
-    double gamma{0.99}; ///< Discount of the discounted return (compare with value iteration's V*).
-};
-
-/// Summary of R executions of a policy from the start.
-struct execution_stats {
-    std::uint32_t runs{0};          ///< R.
-    std::uint32_t successes{0};     ///< Runs that reached the goal within the step cap.
-    double success_rate{0.0};       ///< successes / runs.
-    double mean_steps_success{0.0}; ///< Mean steps of the successful runs (0 when none).
-    double mean_return{0.0};        ///< Mean undiscounted return.
-    double mean_discounted{0.0};    ///< Mean discounted return, sum of gamma^t r_t.
-    double sd_discounted{0.0};      ///< Its sample standard deviation (n - 1; 0 when R < 2).
-};
-
-/// Executes a policy `runs` times from the start under the environment's slip and step cap.
-/// Policy: any copyable object with `std::uint32_t operator()(std::uint32_t state)` returning
-/// an action 0..3 or no_action; each run starts from a fresh copy of `policy` (so a plan's
-/// position resets). The slip draws of run r come from rng(derive_seed(config.seed, r)) in step
-/// order, the same stream for every policy (common random numbers: policies that take the same
-/// actions see the same slips). A run ends at the goal or a terminating hazard, at the step cap,
-/// or (failure) when the policy returns no_action, after which the remaining steps to the cap
-/// are charged as bumps. Deterministic.
-template<typename Policy, typename Cell>
-[[nodiscard]] execution_stats execute_policy(const Policy &policy,
-                                             const basic_environment<Cell> &env,
-                                             const execution_config &config = {}) {
-    execution_stats stats;
-    stats.runs = config.runs;
-    const double bump = env.config().rewards.bump();
-    double steps_success = 0.0, sum_return = 0.0, sum_discounted = 0.0, sum_squares = 0.0;
-    for (std::uint32_t run = 0; run < config.runs; ++run) {
-        Policy actor = policy;
-        rng world{derive_seed(config.seed, run)};
-        std::uint32_t s = env.start_state();
-        std::uint32_t steps = 0;
-        double total = 0.0, discounted = 0.0, discount = 1.0;
-        bool success = s == env.goal_state();
-        bool stop = env.terminal(s);
-        while (!stop && steps < env.max_steps()) {
-            const std::uint32_t a = actor(s);
-            if (a == no_action) {
-                for (; steps < env.max_steps(); ++steps) {
-                    total += bump;
-                    discounted += discount * bump;
-                    discount *= config.gamma;
-                }
-                break;
-            }
-            const transition &t = env.transition_of(s, env.slipped(a & 3u, world));
-            ++steps;
-            total += t.reward;
-            discounted += discount * t.reward;
-            discount *= config.gamma;
-            s = t.next;
-            if (t.terminal) {
-                success = t.outcome == step_outcome::goal;
-                stop = true;
-            }
-        }
-        if (success) {
-            ++stats.successes;
-            steps_success += steps;
-        }
-        sum_return += total;
-        sum_discounted += discounted;
-        sum_squares += discounted * discounted;
-    }
-    if (config.runs == 0) { return stats; }
-    const double n = config.runs;
-    stats.success_rate = stats.successes / n;
-    stats.mean_steps_success = stats.successes > 0 ? steps_success / stats.successes : 0.0;
-    stats.mean_return = sum_return / n;
-    stats.mean_discounted = sum_discounted / n;
-    if (config.runs > 1) {
-        const double variance =
-            (sum_squares - n * stats.mean_discounted * stats.mean_discounted) / (n - 1.0);
-        stats.sd_discounted = variance > 0.0 ? std::sqrt(variance) : 0.0;
-    }
-    return stats;
-}
-
-} // namespace pathfinder
-
-#endif
-// ---- end pathfinder/rl/robustness.hpp ----
-
-namespace pathfinder {
-
-namespace detail {
-
-/// 4-connected A* options (the grid world's moves).
-[[nodiscard]] inline search_options four_connected() noexcept {
-    search_options options;
-    options.moves.connectivity = connectivity::four;
-    return options;
-}
-
-/// The action (0 up, 1 right, 2 down, 3 left) from `a` to its 4-neighbour `b`.
-[[nodiscard]] constexpr std::uint32_t action_between(point a, point b) noexcept {
-    return b.y < a.y ? 0u : b.x > a.x ? 1u : b.y > a.y ? 2u : 3u;
-}
-
-} // namespace detail
-
-/// A* open loop: the actions of one 4-connected A* plan from start to goal on the planning map
-/// of the environment (planning_map: hazards blocked, terrain weighed as `rewards` weigh it),
-/// replayed in order whatever happens (a slip is never corrected); no_action once they run out,
-/// or at once when there is no hazard-free path. The plan is computed at construction and shared
-/// by copies.
-class open_loop_policy {
-  public:
-    /// Plans on planning_map(map, start, goal, rewards) from `start` to `goal`.
-    template<typename Cell>
-    open_loop_policy(const basic_grid<Cell> &map, point start, point goal,
-                     const reward_config &rewards = {})
-        : actions_{std::make_shared<std::vector<std::uint32_t>>()} {
-        const search_result plan = find_path(planning_map(map, start, goal, rewards), start, goal,
-                                             detail::four_connected());
-        for (std::size_t i = 1; plan.found() && i < plan.path.size(); ++i) {
-            actions_->push_back(detail::action_between(plan.path[i - 1], plan.path[i]));
-        }
-    }
-    /// The planned actions.
-    [[nodiscard]] const std::vector<std::uint32_t> &actions() const noexcept { return *actions_; }
-    /// The next planned action, whatever the state; no_action after the last.
-    [[nodiscard]] std::uint32_t operator()(std::uint32_t /*state*/) noexcept {
-        return next_ < actions_->size() ? (*actions_)[next_++] : no_action;
-    }
-
-  private:
-    std::shared_ptr<std::vector<std::uint32_t>> actions_;
-    std::size_t next_{0};
-};
-
-/// A* with replanning: follows a 4-connected A* plan on the planning map of the environment
-/// (planning_map: hazards blocked, terrain weighed as `rewards` weigh it) and, whenever the agent
-/// is not on the plan's next cell (a slip moved it, or a slip into a wall kept it in place),
-/// plans again from the current cell. no_action when no path is left. The planning map is made
-/// at construction and shared by copies; `replans()` counts the searches made by this copy.
-template<typename Cell = std::uint8_t>
-class replanning_policy {
-  public:
-    /// Plans on planning_map(map, start, goal, rewards) toward `goal` (the first plan is made on
-    /// the first call).
-    replanning_policy(const basic_grid<Cell> &map, point start, point goal,
-                      const reward_config &rewards = {})
-        : map_{std::make_shared<const basic_grid<Cell>>(planning_map(map, start, goal, rewards))},
-          goal_{goal} {}
-
-    /// The next action from `state` (y * width + x).
-    [[nodiscard]] std::uint32_t operator()(std::uint32_t state) {
-        const auto width = static_cast<std::uint32_t>(map_->width());
-        const point here{static_cast<std::int32_t>(state % width),
-                         static_cast<std::int32_t>(state / width)};
-        if (next_ + 1 >= plan_.size() || plan_[next_] != here) {
-            search_result found = find_path(*map_, here, goal_, detail::four_connected());
-            ++replans_;
-            if (!found.found() || found.path.size() < 2) {
-                plan_.clear();
-                return no_action;
-            }
-            plan_ = std::move(found.path);
-            next_ = 0;
-        }
-        const point from = plan_[next_];
-        ++next_;
-        return detail::action_between(from, plan_[next_]);
-    }
-    /// Searches made so far.
-    [[nodiscard]] std::uint32_t replans() const noexcept { return replans_; }
-
-  private:
-    std::shared_ptr<const basic_grid<Cell>> map_;
-    point goal_;
-    std::vector<point> plan_{};
-    std::size_t next_{0};
-    std::uint32_t replans_{0};
-};
-
-} // namespace pathfinder
-
-#endif
-// ---- end pathfinder/rl/planner_policies.hpp ----
-// (rl/policy.hpp: already included)
-// ---- begin pathfinder/rl/q_learning.hpp ----
-// SPDX-License-Identifier: MIT
-#ifndef PATHFINDER_RL_Q_LEARNING_HPP
-#define PATHFINDER_RL_Q_LEARNING_HPP
-
-#include <cstddef>
-#include <cstdint>
-
-// (fwd.hpp: already included)
-// (learner.hpp: already included)
-
-namespace pathfinder {
-
-/// Watkins' Q-learning (the study's learner):
-/// Q(s, a) += alpha * (r + gamma * max_a' Q(s1, a') - Q(s, a)), without the gamma term when s1
-/// is terminal.
-template<typename Scalar>
-class basic_q_learning : public detail::tabular_learner<Scalar> {
-    using base = detail::tabular_learner<Scalar>;
-
-  public:
-    /// A learner over `states` states: (states, learner_params = {}).
-    using base::base;
-
-    /// One update from the transition (s, a, r, s1); `terminated`: s1 is terminal.
-    void update(std::uint32_t s, std::uint32_t a, Scalar r, std::uint32_t s1,
-                bool terminated) noexcept {
-        const Scalar target = terminated ? r : r + this->gamma_ * this->table_.max(s1);
-        this->move_toward(this->table_, s, a, target);
-    }
-};
-
-} // namespace pathfinder
-
-#endif
-// ---- end pathfinder/rl/q_learning.hpp ----
-// (rl/q_table.hpp: already included)
-// (rl/robustness.hpp: already included)
-// ---- begin pathfinder/rl/sarsa.hpp ----
-// SPDX-License-Identifier: MIT
-#ifndef PATHFINDER_RL_SARSA_HPP
-#define PATHFINDER_RL_SARSA_HPP
-
-#include <cstddef>
-#include <cstdint>
-
-// (fwd.hpp: already included)
-// (learner.hpp: already included)
-
-namespace pathfinder {
-
-/// SARSA (on-policy): Q(s, a) += alpha * (r + gamma * Q(s1, a1) - Q(s, a)), where a1 is the
-/// action the behaviour policy takes next in s1; without the gamma term when s1 is terminal.
-template<typename Scalar>
-class basic_sarsa : public detail::tabular_learner<Scalar> {
-    using base = detail::tabular_learner<Scalar>;
-
-  public:
-    /// The trainer chooses a1 before the update and passes it.
-    static constexpr bool needs_next_action = true;
-
-    /// A learner over `states` states: (states, learner_params = {}).
-    using base::base;
-
-    /// One update from (s, a, r, s1, a1); `terminated`: s1 is terminal (a1 is then ignored).
-    void update(std::uint32_t s, std::uint32_t a, Scalar r, std::uint32_t s1, std::uint32_t a1,
-                bool terminated) noexcept {
-        const Scalar target = terminated ? r : r + this->gamma_ * this->table_(s1, a1);
-        this->move_toward(this->table_, s, a, target);
-    }
-};
-
-} // namespace pathfinder
-
-#endif
-// ---- end pathfinder/rl/sarsa.hpp ----
-// (rl/trainer.hpp: already included)
-// (rl/value_iteration.hpp: already included)
-
-#endif
-// ---- end pathfinder/rl.hpp ----
-// ---- begin pathfinder/schedule.hpp ----
-// SPDX-License-Identifier: MIT
-#ifndef PATHFINDER_SCHEDULE_HPP
-#define PATHFINDER_SCHEDULE_HPP
-
-/// The schedule module: epsilon and alpha as functions of the episode index (standard library
-/// only, constexpr).
-// ---- begin pathfinder/schedule/fwd.hpp ----
-// SPDX-License-Identifier: MIT
-#ifndef PATHFINDER_SCHEDULE_FWD_HPP
-#define PATHFINDER_SCHEDULE_FWD_HPP
-
-#include <cstdint>
-
-namespace pathfinder {
-
-struct constant_schedule;
-struct linear_schedule;
-struct exponential_schedule;
-struct step_schedule;
-enum class schedule_kind : std::uint8_t;
-class schedule;
-
-} // namespace pathfinder
-
-#endif
-// ---- end pathfinder/schedule/fwd.hpp ----
-// (schedule/schedules.hpp: already included)
-
-#endif
-// ---- end pathfinder/schedule.hpp ----
-// ---- begin pathfinder/search.hpp ----
-// SPDX-License-Identifier: MIT
-// The search module: A*, Dijkstra, weighted A*, distance fields. Standard library only.
-#ifndef PATHFINDER_SEARCH_MODULE_HPP
-#define PATHFINDER_SEARCH_MODULE_HPP
-
-// (grid.hpp: already included)
-// (search/astar.hpp: already included)
-// (search/distance_field.hpp: already included)
-// ---- begin pathfinder/search/dstar_lite.hpp ----
-// SPDX-License-Identifier: MIT
-#ifndef PATHFINDER_SEARCH_DSTAR_LITE_HPP
-#define PATHFINDER_SEARCH_DSTAR_LITE_HPP
-
-#include <cstddef>
-#include <cstdint>
-#include <vector>
-
-// (../config/config.hpp: already included)
-// (../core/point.hpp: already included)
-// (../grid/grid.hpp: already included)
-// ---- begin pathfinder/search/incremental.hpp ----
-// SPDX-License-Identifier: MIT
-#ifndef PATHFINDER_SEARCH_INCREMENTAL_HPP
-#define PATHFINDER_SEARCH_INCREMENTAL_HPP
-
-#include <algorithm>
-#include <cmath>
-#include <cstdint>
-#include <cstring>
-#include <limits>
-#include <utility>
-#include <vector>
-
-// (../config/config.hpp: already included)
-// (../core/point.hpp: already included)
-// (../grid/grid.hpp: already included)
-// (astar.hpp: already included)
-// (best_first.hpp: already included)
-// (heuristics.hpp: already included)
-// (options.hpp: already included)
-// (result.hpp: already included)
-
-namespace pathfinder {
-
-/// Settings of an incremental search (LPA*, D* Lite): the move model and heuristic of A*. The
-/// heuristic must be consistent under the move model (every kind is, except manhattan under
-/// 8-connectivity); there is no weight and no expansion limit.
-struct incremental_options {
-    move_model moves{};                                  ///< Connectivity and corner rule.
-    heuristic_kind heuristic{heuristic_kind::automatic}; ///< Distance estimate.
-};
-
-/// Work counters of an incremental searcher since its last reset().
-struct incremental_stats {
-    std::uint64_t expanded{0};  ///< Vertices taken off the queue and made consistent.
-    std::uint64_t generated{0}; ///< Vertices inserted into the queue or re-keyed there.
-    std::uint64_t rekeyed{0};   ///< Queue entries re-keyed because the target moved (k_m).
-    std::uint64_t replans{0};   ///< Calls of compute() that searched.
-    std::uint64_t updates{0};   ///< Cells reported changed.
-};
-
-namespace detail {
-
-/// Per-cell state of an incremental search: this 24-byte record, g and rhs as exact integer
-/// parts (orth + diag sqrt(2), as A*'s search_node), the cell's position in the queue (0: not
-/// queued) and the stamp of the search that last touched it (an older stamp reads as g = rhs =
-/// infinity, not queued, so reset() is O(1)); and, in an array of its own, one byte naming the
-/// neighbour its rhs rests on, along which the path is walked.
-struct incremental_node {
-    std::uint32_t g_orth;
-    std::uint32_t g_diag;
-    std::uint32_t rhs_orth;
-    std::uint32_t rhs_diag;
-    std::uint32_t heap_pos;
-    std::uint32_t stamp;
-};
-static_assert(sizeof(incremental_node) == 24, "incremental state must stay at 24 bytes a cell");
-/// Bytes of incremental search state a map cell costs: the record and its direction byte.
-inline constexpr std::size_t incremental_bytes_per_cell = sizeof(incremental_node) + 1;
-
-/// An exact cost orth + diag sqrt(2), or infinity (infinite_parts).
-struct exact_parts {
-    std::uint32_t orth;
-    std::uint32_t diag;
-};
-/// The orth part of an infinite cost.
-inline constexpr std::uint32_t infinite_part = 0xFFFFFFFFu;
-/// Infinity as exact parts: its value (about 1.0e10) exceeds every finite cost, whose parts sum
-/// to less than 2^32 (so its value is below 1.5 * 2^32): comparisons need no test for it.
-inline constexpr exact_parts infinite_parts{infinite_part, infinite_part};
-
-/// The value of `p` (of infinite_parts: a value above every finite cost).
-[[nodiscard]] PATHFINDER_HOT_INLINE double value_of(exact_parts p) noexcept {
-    return exact_cost(p.orth, p.diag);
-}
-
-/// A cell by id and position (both, so neither is recomputed from the other).
-struct cell_ref {
-    std::uint32_t id; ///< y * width + x.
-    point p;          ///< (x, y).
-};
-
-/// The heuristic of an incremental search as exact parts: the linear kinds as A* computes them,
-/// euclidean as one irrational part.
-struct incremental_heuristic {
-    linear_heuristic linear{1, -1, 1}; ///< Coefficients unless euclidean.
-    bool euclidean{false};             ///< True for heuristics::euclidean.
-
-    /// The heuristic of `kind` under `moves` (automatic resolved).
-    [[nodiscard]] static constexpr incremental_heuristic of(heuristic_kind kind,
-                                                            connectivity moves) noexcept {
-        return resolve(kind, moves) == heuristic_kind::euclidean
-                   ? incremental_heuristic{linear_heuristic{0, 0, 0}, true}
-                   : incremental_heuristic{linear_heuristic::of(kind, moves), false};
-    }
-    /// The estimate between a and b as (a, b) meaning a + b sqrt(2).
-    [[nodiscard]] std::pair<double, double> parts(point a, point b) const noexcept {
-        const std::int32_t dx = std::abs(a.x - b.x), dy = std::abs(a.y - b.y);
-        if (euclidean) { return heuristics::euclidean{}.parts(dx, dy); }
-        return linear.parts(dx, dy);
-    }
-};
-
-/// Queue entry of an incremental search: the 128-bit key of open_entry, with one bit more in
-/// front of g. hi: the bits of k1 = min(g, rhs) + h + k_m. lo, from the top: 1 for an
-/// overconsistent vertex (rhs < g), 0 for an underconsistent one, so that among equal k1 the
-/// underconsistent ones come first; the inverted bits of min(g, rhs) as a float (31 bits: it is
-/// never negative), so that among equal k1 the larger g comes first as in A*; then the cell id
-/// (y * width + x, so the order of y, then x).
-struct incremental_entry {
-    std::uint64_t lo;
-    std::uint64_t hi;
-
-    /// The key of cell `id` with first key `k1` and `k2` = min(g, rhs).
-    [[nodiscard]] static PATHFINDER_HOT_INLINE incremental_entry make(double k1, double k2,
-                                                                      bool overconsistent,
-                                                                      std::uint32_t id) noexcept {
-        const std::uint64_t lo = (static_cast<std::uint64_t>(overconsistent) << 63) |
-                                 (static_cast<std::uint64_t>(~float_bits(k2) & 0x7FFFFFFFu) << 32) |
-                                 id;
-        return incremental_entry{lo, double_bits(k1)};
-    }
-    /// The first key.
-    [[nodiscard]] double k1() const noexcept {
-        double v = 0;
-        std::memcpy(&v, &hi, sizeof v);
-        return v;
-    }
-    /// True for an overconsistent vertex.
-    [[nodiscard]] bool overconsistent() const noexcept { return (lo >> 63) != 0; }
-    /// The cell id.
-    [[nodiscard]] std::uint32_t cell() const noexcept { return static_cast<std::uint32_t>(lo); }
-    /// Lexicographic order on (hi, lo): the smaller key leaves the queue first.
-    [[nodiscard]] friend PATHFINDER_HOT_INLINE bool operator<(const incremental_entry &a,
-                                                              const incremental_entry &b) noexcept {
-#if defined(__SIZEOF_INT128__)
-        __extension__ typedef unsigned __int128 u128; // as open_before: one compare, no branch
-        return ((static_cast<u128>(a.hi) << 64) | a.lo) < ((static_cast<u128>(b.hi) << 64) | b.lo);
-#else
-        return (a.hi < b.hi) | ((a.hi == b.hi) & (a.lo < b.lo));
-#endif
-    }
-};
-
-/// The shared core of LPA* and D* Lite (Koenig and Likhachev 2002, the optimised versions):
-/// an incremental best-first search that keeps g (cost from the source) and rhs (its one-step
-/// lookahead) for every cell it touched, and a queue of the locally inconsistent cells (g !=
-/// rhs), with decrease-key and remove (an indexed binary heap whose positions live in the
-/// cells' records). The search runs from the source towards the target: LPA* is it with source
-/// = start and target = goal, D* Lite with source = goal and target = the agent, whose moves
-/// are absorbed by the key modifier k_m instead of re-keying the queue.
-///
-/// Costs are A*'s: entering a cell costs its value, diagonals sqrt(2) times that, the corner
-/// rule as configured; `Backward` says the search runs against the moves (D* Lite: g is the
-/// cost from a cell to the source), so the entered cell of an edge is the one nearer the
-/// source. Ties on k1 go to underconsistent vertices first (needed for correctness, see
-/// compute()), then to the larger g, as A* breaks them.
-template<typename Cell, bool Backward>
-class incremental_core {
-  public:
-    /// A core over `map` (which must outlive it) with `options`.
-    incremental_core(const basic_grid<Cell> &map, incremental_options options)
-        : map_{&map}, options_{options}, heuristic_{incremental_heuristic::of(
-                                             options.heuristic, options.moves.connectivity)} {
-        PATHFINDER_ASSERT(admissible(options.heuristic, options.moves.connectivity),
-                          "incremental search needs a consistent heuristic");
-        resize();
-    }
-
-    /// The options.
-    [[nodiscard]] const incremental_options &options() const noexcept { return options_; }
-
-    /// Forgets every g and rhs (O(1): a new stamp) and starts a search from `source` towards
-    /// `target`. Resizes the state if the map's size changed. Preconditions: both on the map.
-    void reset(point source, point target) {
-        PATHFINDER_ASSERT(map_->contains(source) && map_->contains(target),
-                          "incremental search endpoints off the map");
-        resize();
-        if (stamp_ >= 0xFFFFFFFEu) {
-            for (auto &n : nodes_) {
-                n.stamp = 0;
-            }
-            stamp_ = 0;
-        }
-        ++stamp_;
-        heap_.resize(1);
-        source_ = source;
-        source_id_ = id(source);
-        target_ = target;
-        anchor_ = target;
-        km_orth_ = km_diag_ = 0.0;
-        stats_ = incremental_stats{};
-        set_rhs(touch(id(source)), exact_parts{0, 0});
-        update_vertex(cell_ref{id(source), source});
-        result_.status = search_status::no_path;
-        result_.path.clear();
-        result_.cost = 0.0;
-        result_.expanded = result_.generated = 0;
-    }
-
-    /// The source (g = 0).
-    [[nodiscard]] point source() const noexcept { return source_; }
-    /// The target the next compute() searches for.
-    [[nodiscard]] point target() const noexcept { return target_; }
-
-    /// Moves the target to `p` (D* Lite: the agent moved): O(1), the queue keeps its keys and
-    /// the next update adds h(old, new) to k_m. Precondition: on the map.
-    void set_target(point p) noexcept {
-        PATHFINDER_ASSERT(map_->contains(p), "incremental search target off the map");
-        target_ = p;
-    }
-
-    /// Moves the source to `p` (a new goal for D* Lite, a new start for LPA*): the old source
-    /// becomes an ordinary cell, `p` the new root. Precondition: on the map.
-    void set_source(point p) {
-        PATHFINDER_ASSERT(map_->contains(p), "incremental search source off the map");
-        if (p == source_) { return; }
-        sync_target();
-        const cell_ref old{id(source_), source_};
-        source_ = p;
-        source_id_ = id(p);
-        recompute_rhs(old);
-        update_vertex(old);
-        set_rhs(touch(source_id_), exact_parts{0, 0});
-        update_vertex(cell_ref{source_id_, p});
-    }
-
-    /// Tells the search that cell `p` of the map changed (blocked, opened or a new cost): the
-    /// rhs of the cell and of its neighbours are recomputed (entering costs and corner rules
-    /// read the cell), and those that became inconsistent are queued. O(1). Call it after the
-    /// change; several changes may be reported before the next compute().
-    void cell_changed(point p) {
-        PATHFINDER_ASSERT(map_->contains(p), "changed cell off the map");
-        sync_target();
-        ++stats_.updates;
-        affected_.clear();
-        add_neighbourhood(p);
-        repair_affected();
-    }
-
-    /// cell_changed for each of `cells`, the cells near several of them repaired once. Does
-    /// not allocate once its scratch list has reached 9 times the largest batch.
-    void cells_changed(const std::vector<point> &cells) {
-        sync_target();
-        affected_.clear();
-        for (const point p : cells) {
-            PATHFINDER_ASSERT(map_->contains(p), "changed cell off the map");
-            ++stats_.updates;
-            add_neighbourhood(p);
-        }
-        std::sort(affected_.begin(), affected_.end(),
-                  [](cell_ref a, cell_ref b) { return a.id < b.id; });
-        affected_.erase(std::unique(affected_.begin(), affected_.end(),
-                                    [](cell_ref a, cell_ref b) { return a.id == b.id; }),
-                        affected_.end());
-        repair_affected();
-    }
-
-    /// Brings g up to date for the target and returns the path from the target's side to the
-    /// source's (the caller orients it), its cost and this call's expansions. No path (the
-    /// target unreachable, or source or target blocked) gives no_path.
-    const search_result &compute() {
-        result_.path.clear();
-        result_.cost = 0.0;
-        result_.expanded = result_.generated = 0;
-        result_.status = search_status::no_path;
-        if (!map_->passable(source_) || !map_->passable(target_)) { return result_; }
-        sync_target();
-        ++stats_.replans;
-        const std::uint64_t expanded_before = stats_.expanded, generated_before = stats_.generated;
-        const std::uint32_t target_id = id(target_);
-        // The loop ends when the target is consistent and no queued vertex comes before it:
-        // none has a smaller k1, and none with the same k1 is underconsistent. A vertex left
-        // with k1 equal to the target's is then overconsistent, and cannot lower the target's
-        // cost or lie on a shorter path (the usual proof that g(target) is exact goes through
-        // unchanged: a vertex that could has k1 below the target's, or equal and is
-        // underconsistent). The paper breaks ties towards the smaller g, which expands every
-        // vertex of the target's k1 first; this order stops as soon as it may.
-        while (heap_.size() > 1) {
-            const incremental_node &tn = node(target_id);
-            const incremental_entry top = heap_[1];
-            if (tn.g_orth == tn.rhs_orth && tn.g_diag == tn.rhs_diag &&
-                tn.g_orth != infinite_part) {
-                const double target_k1 = exact_cost(tn.g_orth + km_orth_, tn.g_diag + km_diag_);
-                const double top_k1 = top.k1();
-                if (top_k1 > target_k1 || (top_k1 == target_k1 && top.overconsistent())) { break; }
-            }
-            const std::uint32_t uid = top.cell();
-            const cell_ref u{uid, position(uid)};
-            incremental_node &un = nodes_[uid];
-            const incremental_entry fresh = key(u, un);
-            if (top < fresh) { // stale k1 (the target moved since it was queued): re-key
-                heap_[1] = fresh;
-                sift_down(1);
-                ++stats_.generated;
-                ++stats_.rekeyed;
-                continue;
-            }
-            ++stats_.expanded;
-            const exact_parts g_old = g_of(un);
-            const exact_parts rhs = rhs_of(un);
-            if (value_of(rhs) < value_of(g_old)) { // overconsistent: g becomes final
-                un.g_orth = rhs.orth;
-                un.g_diag = rhs.diag;
-                remove(uid);
-                for_each_dependent(u, [&](cell_ref s, exact_parts link) {
-                    if (s.id == source_id_) { return; }
-                    incremental_node &sn = touch(s.id);
-                    const exact_parts through{rhs.orth + link.orth, rhs.diag + link.diag};
-                    if (value_of(through) < value_of(rhs_of(sn))) {
-                        set_rhs(sn, through);
-                        next_[s.id] = direction(s.p, u.p);
-                        update_vertex(s);
-                    }
-                });
-            } else { // underconsistent: g to infinity, then repair what rested on it
-                un.g_orth = un.g_diag = infinite_part;
-                for_each_dependent(u, [&](cell_ref s, exact_parts link) {
-                    if (s.id == source_id_) { return; }
-                    incremental_node &sn = touch(s.id);
-                    // Equal exact parts, equal costs (sqrt(2) is irrational): rhs rested on u.
-                    if (sn.rhs_orth == g_old.orth + link.orth &&
-                        sn.rhs_diag == g_old.diag + link.diag) {
-                        recompute_rhs(s);
-                        update_vertex(s);
-                    }
-                });
-                update_vertex(u);
-            }
-        }
-        result_.expanded = stats_.expanded - expanded_before;
-        result_.generated = stats_.generated - generated_before;
-        const incremental_node &tn = node(target_id);
-        if (tn.g_orth == infinite_part) { return result_; }
-        // Walk from the target to the source, each step to the neighbour minimising
-        // g + link: g falls strictly on the way, so the walk ends at the source.
-        cell_ref at{target_id, target_};
-        result_.path.push_back(target_);
-        const std::size_t most = map_->size();
-        const auto w = static_cast<std::int32_t>(width_);
-        while (at.id != source_id_ && result_.path.size() <= most) {
-            const std::int32_t d = next_[at.id], dx = d % 3 - 1, dy = d / 3 - 1;
-            at =
-                cell_ref{static_cast<std::uint32_t>(static_cast<std::int32_t>(at.id) + dy * w + dx),
-                         point{at.p.x + dx, at.p.y + dy}};
-            result_.path.push_back(at.p);
-        }
-        PATHFINDER_ASSERT(at.id == source_id_, "incremental search path walk did not end");
-        result_.cost = value_of(g_of(tn));
-        result_.status = search_status::found;
-        return result_;
-    }
-
-    /// The latest result.
-    [[nodiscard]] const search_result &result() const noexcept { return result_; }
-    /// The latest result, for the wrappers to orient its path.
-    [[nodiscard]] search_result &result() noexcept { return result_; }
-
-    /// Counters since the last reset().
-    [[nodiscard]] const incremental_stats &stats() const noexcept { return stats_; }
-
-    /// g of `p`: its cost to (D* Lite) or from (LPA*) the source as last computed, +infinity
-    /// when not known. Exact for the cells of the latest path.
-    [[nodiscard]] double g(point p) const noexcept {
-        if (!map_->contains(p)) { return std::numeric_limits<double>::infinity(); }
-        const incremental_node &n = node(id(p));
-        return n.g_orth == infinite_part ? std::numeric_limits<double>::infinity()
-                                         : value_of(g_of(n));
-    }
-
-    /// Vertices queued now.
-    [[nodiscard]] std::size_t queued() const noexcept { return heap_.size() - 1; }
-
-  private:
-    [[nodiscard]] std::uint32_t id(point p) const noexcept {
-        return static_cast<std::uint32_t>(p.y) * static_cast<std::uint32_t>(width_) +
-               static_cast<std::uint32_t>(p.x);
-    }
-    [[nodiscard]] point position(std::uint32_t i) const noexcept {
-        const auto w = static_cast<std::uint32_t>(width_);
-        return point{static_cast<std::int32_t>(i % w), static_cast<std::int32_t>(i / w)};
-    }
-
-    void resize() {
-        if (width_ == map_->width() && height_ == map_->height()) { return; }
-        width_ = map_->width();
-        height_ = map_->height();
-        nodes_.assign(map_->size(), untouched_);
-        next_.assign(map_->size(), std::uint8_t{4});
-        stamp_ = 0;
-        heap_.assign(1, incremental_entry{0, 0});
-        heap_.reserve(std::min<std::size_t>(map_->size() + 1, 1u << 12));
-    }
-
-    /// The record of cell `i`, read-only: a stale one reads as untouched.
-    [[nodiscard]] PATHFINDER_HOT_INLINE const incremental_node &
-    node(std::uint32_t i) const noexcept {
-        return nodes_[i].stamp == stamp_ ? nodes_[i] : untouched_;
-    }
-    /// The record of cell `i`, initialised for this search when stale.
-    PATHFINDER_HOT_INLINE incremental_node &touch(std::uint32_t i) noexcept {
-        incremental_node &n = nodes_[i];
-        if (n.stamp != stamp_) {
-            n = untouched_;
-            n.stamp = stamp_;
-        }
-        return n;
-    }
-    [[nodiscard]] static exact_parts g_of(const incremental_node &n) noexcept {
-        return exact_parts{n.g_orth, n.g_diag};
-    }
-    [[nodiscard]] static exact_parts rhs_of(const incremental_node &n) noexcept {
-        return exact_parts{n.rhs_orth, n.rhs_diag};
-    }
-    static void set_rhs(incremental_node &n, exact_parts p) noexcept {
-        n.rhs_orth = p.orth;
-        n.rhs_diag = p.diag;
-    }
-
-    /// Adds h(anchor, target) to k_m when the target moved since the queue's keys were made.
-    void sync_target() noexcept {
-        if (anchor_ == target_) { return; }
-        const auto [a, b] = heuristic_.parts(anchor_, target_);
-        km_orth_ += a;
-        km_diag_ += b;
-        anchor_ = target_;
-    }
-
-    /// The cost of a move entering a cell of value `c`, as exact parts.
-    [[nodiscard]] static PATHFINDER_HOT_INLINE exact_parts step(std::uint32_t c,
-                                                                bool diagonal) noexcept {
-        return diagonal ? exact_parts{0, c} : exact_parts{c, 0};
-    }
-
-    /// Calls `visit(s, own, other, diagonal)` for each neighbour s of cell `u` joined to it by
-    /// a legal move: `own` is u's value, `other` s's, `diagonal` whether the move is one. A
-    /// blocked cell has none.
-    template<typename Visit>
-    PATHFINDER_HOT_INLINE void for_each_neighbour(cell_ref u, Visit &&visit) const {
-        const std::int32_t stride = map_->padded_width();
-        const auto w = static_cast<std::uint32_t>(width_);
-        const Cell *here = map_->padded_data() + map_->padded_index(u.p.x, u.p.y);
-        const auto own = static_cast<std::uint32_t>(*here);
-        if (own == 0) { return; }
-        const Cell up = here[-stride], right = here[1], down = here[stride], left = here[-1];
-        const auto value = [](Cell c) { return static_cast<std::uint32_t>(c); };
-        const std::uint32_t i = u.id;
-        const std::int32_t x = u.p.x, y = u.p.y;
-        if (up != 0) { visit(cell_ref{i - w, {x, y - 1}}, own, value(up), false); }
-        if (right != 0) { visit(cell_ref{i + 1, {x + 1, y}}, own, value(right), false); }
-        if (down != 0) { visit(cell_ref{i + w, {x, y + 1}}, own, value(down), false); }
-        if (left != 0) { visit(cell_ref{i - 1, {x - 1, y}}, own, value(left), false); }
-        if (options_.moves.connectivity == connectivity::eight) {
-            const std::uint32_t need = options_.moves.corners == corner_rule::no_cutting ? 2u : 1u;
-            const auto diagonal = [&](Cell side_a, Cell side_b, Cell target, cell_ref s) {
-                if (target == 0) { return; }
-                const std::uint32_t sides = static_cast<std::uint32_t>(side_a != 0) +
-                                            static_cast<std::uint32_t>(side_b != 0);
-                if (sides >= need) { visit(s, own, value(target), true); }
-            };
-            diagonal(up, right, here[1 - stride], cell_ref{i - w + 1, {x + 1, y - 1}});
-            diagonal(down, right, here[1 + stride], cell_ref{i + w + 1, {x + 1, y + 1}});
-            diagonal(down, left, here[stride - 1], cell_ref{i + w - 1, {x - 1, y + 1}});
-            diagonal(up, left, here[-1 - stride], cell_ref{i - w - 1, {x - 1, y - 1}});
-        }
-    }
-
-    /// Calls `visit(s, link)` for each neighbour s whose rhs may rest on g(u), `link` being the
-    /// cost of the move between them: its entered cell is the one nearer the source when the
-    /// search runs backward (u), the other one when forward.
-    template<typename Visit>
-    PATHFINDER_HOT_INLINE void for_each_dependent(cell_ref u, Visit &&visit) const {
-        for_each_neighbour(
-            u, [&](cell_ref s, std::uint32_t own, std::uint32_t other, bool diagonal)
-                   PATHFINDER_INLINE_LAMBDA { visit(s, step(Backward ? own : other, diagonal)); });
-    }
-
-    /// The neighbour of cell `s` minimising g + link, and that sum (infinite_parts when no
-    /// neighbour has a g). The first in the neighbour order wins a tie.
-    [[nodiscard]] std::pair<cell_ref, exact_parts> best_neighbour(cell_ref s) const {
-        cell_ref best_cell = s;
-        exact_parts best = infinite_parts;
-        double best_value = value_of(infinite_parts);
-        for_each_neighbour(s, [&](cell_ref u, std::uint32_t own, std::uint32_t other,
-                                  bool diagonal) PATHFINDER_INLINE_LAMBDA {
-            const incremental_node &un = node(u.id);
-            if (un.g_orth == infinite_part) { return; }
-            const exact_parts link = step(Backward ? other : own, diagonal);
-            const exact_parts sum{un.g_orth + link.orth, un.g_diag + link.diag};
-            const double v = value_of(sum);
-            if (v < best_value) {
-                best_value = v;
-                best = sum;
-                best_cell = u;
-            }
-        });
-        return {best_cell, best};
-    }
-
-    /// Adds `p` and its neighbours on the map to affected_.
-    void add_neighbourhood(point p) {
-        for (std::int32_t dy = -1; dy <= 1; ++dy) {
-            for (std::int32_t dx = -1; dx <= 1; ++dx) {
-                const point q{p.x + dx, p.y + dy};
-                if (map_->contains(q)) { affected_.push_back(cell_ref{id(q), q}); }
-            }
-        }
-    }
-
-    /// Recomputes the rhs of each affected cell (but the source's) and queues what became
-    /// inconsistent.
-    void repair_affected() {
-        for (const cell_ref c : affected_) {
-            if (c.id != source_id_) { recompute_rhs(c); }
-            update_vertex(c);
-        }
-    }
-
-    /// The direction from `from` to its neighbour `to`: (dx + 1) + 3 (dy + 1).
-    [[nodiscard]] static std::uint8_t direction(point from, point to) noexcept {
-        return static_cast<std::uint8_t>((to.x - from.x + 1) + 3 * (to.y - from.y + 1));
-    }
-
-    /// Sets rhs of cell `s` from its neighbours' g, and the neighbour it rests on.
-    /// Precondition: not the source.
-    void recompute_rhs(cell_ref s) {
-        const auto [best_cell, best] = best_neighbour(s);
-        set_rhs(touch(s.id), best);
-        next_[s.id] = direction(s.p, best_cell.p);
-    }
-
-    /// The key of cell `u` (record `n`) now.
-    [[nodiscard]] PATHFINDER_HOT_INLINE incremental_entry
-    key(cell_ref u, const incremental_node &n) const noexcept {
-        const exact_parts g = g_of(n), rhs = rhs_of(n);
-        const bool over = value_of(rhs) < value_of(g);
-        const exact_parts m = over ? rhs : g;
-        const auto [ha, hb] = heuristic_.parts(target_, u.p);
-        const double k1 = exact_cost(m.orth + ha + km_orth_, m.diag + hb + km_diag_);
-        return incremental_entry::make(k1, exact_cost(m.orth, m.diag), over, u.id);
-    }
-
-    /// Queues cell `u`, re-keys it, or takes it off the queue, as its consistency says.
-    void update_vertex(cell_ref u) {
-        incremental_node &n = touch(u.id);
-        const bool consistent = n.g_orth == n.rhs_orth && n.g_diag == n.rhs_diag;
-        if (consistent) {
-            if (n.heap_pos != 0) { remove(u.id); }
-            return;
-        }
-        const incremental_entry k = key(u, n);
-        ++stats_.generated;
-        if (n.heap_pos == 0) {
-            heap_.push_back(k);
-            sift_up(heap_.size() - 1);
-        } else {
-            const std::size_t pos = n.heap_pos;
-            const bool earlier = k < heap_[pos];
-            heap_[pos] = k;
-            if (earlier) {
-                sift_up(pos);
-            } else {
-                sift_down(pos);
-            }
-        }
-    }
-
-    /// Takes cell `i` off the queue. Precondition: queued.
-    void remove(std::uint32_t i) noexcept {
-        const std::size_t pos = nodes_[i].heap_pos;
-        nodes_[i].heap_pos = 0;
-        const std::size_t last = heap_.size() - 1;
-        const incremental_entry moved = heap_[last];
-        heap_.pop_back();
-        if (pos == last) { return; }
-        const bool earlier = moved < heap_[pos];
-        heap_[pos] = moved;
-        if (earlier) {
-            sift_up(pos);
-        } else {
-            sift_down(pos);
-        }
-    }
-
-    PATHFINDER_HOT_INLINE void sift_up(std::size_t pos) noexcept {
-        incremental_entry *const heap = heap_.data();
-        const incremental_entry moving = heap[pos];
-        while (pos > 1 && moving < heap[pos / 2]) {
-            heap[pos] = heap[pos / 2];
-            nodes_[heap[pos].cell()].heap_pos = static_cast<std::uint32_t>(pos);
-            pos /= 2;
-        }
-        heap[pos] = moving;
-        nodes_[moving.cell()].heap_pos = static_cast<std::uint32_t>(pos);
-    }
-
-    PATHFINDER_HOT_INLINE void sift_down(std::size_t pos) noexcept {
-        incremental_entry *const heap = heap_.data();
-        const incremental_entry moving = heap[pos];
-        const std::size_t end = heap_.size();
-        for (std::size_t child = 2 * pos; child < end; child = 2 * pos) {
-            child += static_cast<std::size_t>(child + 1 < end && heap[child + 1] < heap[child]);
-            if (!(heap[child] < moving)) { break; }
-            heap[pos] = heap[child];
-            nodes_[heap[pos].cell()].heap_pos = static_cast<std::uint32_t>(pos);
-            pos = child;
-        }
-        heap[pos] = moving;
-        nodes_[moving.cell()].heap_pos = static_cast<std::uint32_t>(pos);
-    }
-
-    const basic_grid<Cell> *map_;
-    incremental_options options_;
-    incremental_heuristic heuristic_;
-    std::int32_t width_{-1};
-    std::int32_t height_{-1};
-    std::vector<incremental_node> nodes_{};
-    // Per cell, the direction ((dx + 1) + 3 (dy + 1)) of the neighbour its rhs rests on (read
-    // only where rhs is finite): the path is walked along it without scanning neighbours.
-    std::vector<std::uint8_t> next_{};
-    std::vector<cell_ref> affected_{};      // scratch of cell_changed: the cells to repair
-    std::vector<incremental_entry> heap_{}; // [0] unused
-    std::uint32_t stamp_{0};
-    point source_{};
-    std::uint32_t source_id_{0};
-    point target_{};
-    point anchor_{}; // the target when k_m was last brought up to date
-    double km_orth_{0.0};
-    double km_diag_{0.0};
-    incremental_stats stats_{};
-    search_result result_{};
-    incremental_node untouched_{infinite_part, infinite_part, infinite_part, infinite_part, 0, 0};
-};
-
-} // namespace detail
-
-} // namespace pathfinder
-
-#endif
-// ---- end pathfinder/search/incremental.hpp ----
-// (result.hpp: already included)
-
-namespace pathfinder {
-
-/// D* Lite (Koenig and Likhachev 2002, the optimised version with the key modifier k_m): an
-/// incremental search from the goal back to an agent that moves, for navigation in a world
-/// that changes or is discovered on the way. After reset(start, goal) and a first replan(),
-/// report the cells of the grid that changed (cell_changed, after changing them), move the
-/// agent (move_start), and replan() again: only the part of the search the changes reach is
-/// redone, and the agent's moves cost O(1) each (k_m), never a re-keying of the queue.
-///
-/// Same move model, costs (a cell's value is the cost of entering it, diagonals sqrt(2) times
-/// that, the corner rule as configured) and heuristics as basic_astar, so costs equal A*'s.
-/// Ties on the first key go to the larger g, as A* breaks them (after the underconsistent
-/// vertices, which correctness needs first). Memory: state_bytes_per_cell() = 25 bytes a
-/// cell (g and rhs as exact parts, the queue position, a search stamp, the direction of the
-/// path), allocated once by the constructor, plus 16 bytes per queued cell (the queue keeps its
-/// capacity); reset() is O(1), so no replan allocates once the queue and the path have reached
-/// their largest size. The grid is shared read-only and must outlive the searcher.
-template<typename Cell = std::uint8_t>
-class basic_dstar_lite {
-  public:
-    /// A searcher over `map` with `options`. Precondition: the heuristic is consistent.
-    explicit basic_dstar_lite(const basic_grid<Cell> &map, incremental_options options = {})
-        : core_{map, options} {}
-
-    /// The options.
-    [[nodiscard]] const incremental_options &options() const noexcept { return core_.options(); }
-
-    /// Forgets every previous search (O(1)) and starts one for `start` to `goal`.
-    /// Preconditions: both on the map.
-    void reset(point start, point goal) { core_.reset(goal, start); }
-
-    /// The agent is now at `p` (usually a neighbour of the last start); O(1).
-    void move_start(point p) noexcept { core_.set_target(p); }
-
-    /// A new goal: it becomes the search's root and the old one an ordinary cell; what the
-    /// change does not reach is kept. Precondition: on the map.
-    void set_goal(point p) { core_.set_source(p); }
-
-    /// Cell `p` of the grid changed (blocked, opened or a new cost); call after the change.
-    void cell_changed(point p) { core_.cell_changed(p); }
-
-    /// cell_changed for each of `cells` (a sensor's reading, say), their common neighbours
-    /// repaired once.
-    void cells_changed(const std::vector<point> &cells) { core_.cells_changed(cells); }
-
-    /// Brings the search up to date and returns the path from the start to the goal (cell by
-    /// cell), its cost and this replan's expansions; no_path when the goal cannot be reached or
-    /// start or goal is blocked. Start == goal gives a one-cell path of cost 0.
-    const search_result &replan() { return core_.compute(); }
-
-    /// The current start (the agent).
-    [[nodiscard]] point start() const noexcept { return core_.target(); }
-    /// The current goal.
-    [[nodiscard]] point goal() const noexcept { return core_.source(); }
-
-    /// The latest result.
-    [[nodiscard]] const search_result &result() const noexcept { return core_.result(); }
-    /// Expansions, queue operations, replans and reported cells since reset().
-    [[nodiscard]] const incremental_stats &stats() const noexcept { return core_.stats(); }
-    /// The cost from `p` to the goal as last computed (exact on the latest path), +infinity
-    /// where not known.
-    [[nodiscard]] double cost_to_goal(point p) const noexcept { return core_.g(p); }
-
-    /// Bytes of state per map cell (the queue holds 16 more per queued cell).
-    [[nodiscard]] static constexpr std::size_t state_bytes_per_cell() noexcept {
-        return detail::incremental_bytes_per_cell;
-    }
-
-  private:
-    detail::incremental_core<Cell, true> core_;
-};
-
-/// The D* Lite searcher for the default one-byte grid.
-using dstar_lite = basic_dstar_lite<>;
-
-} // namespace pathfinder
-
-#endif
-// ---- end pathfinder/search/dstar_lite.hpp ----
-// (search/heuristics.hpp: already included)
-// (search/incremental.hpp: already included)
 // ---- begin pathfinder/search/jps.hpp ----
 // SPDX-License-Identifier: MIT
 #ifndef PATHFINDER_SEARCH_JPS_HPP
@@ -11097,227 +11129,6 @@ using jps_plus = basic_jps_plus<>;
 
 #endif
 // ---- end pathfinder/search/jps_plus.hpp ----
-// ---- begin pathfinder/search/lpa_star.hpp ----
-// SPDX-License-Identifier: MIT
-#ifndef PATHFINDER_SEARCH_LPA_STAR_HPP
-#define PATHFINDER_SEARCH_LPA_STAR_HPP
-
-#include <algorithm>
-#include <cstddef>
-#include <cstdint>
-#include <vector>
-
-// (../config/config.hpp: already included)
-// (../core/point.hpp: already included)
-// (../grid/grid.hpp: already included)
-// (incremental.hpp: already included)
-// (result.hpp: already included)
-
-namespace pathfinder {
-
-/// Lifelong Planning A* (Koenig, Likhachev and Furcy 2004): A* that repairs its previous
-/// search when cells change instead of starting again, for a fixed start and goal on a map that
-/// changes (a door closes, terrain gets dearer). After reset(start, goal) and a first
-/// replan(), report the changed cells (cell_changed, after changing them) and replan():
-/// only the vertices whose cost the changes reach are expanded again.
-///
-/// Same move model, costs, heuristics and tie-breaking (the larger g first among equal f) as
-/// basic_astar, so its costs equal A*'s. Memory: 25 bytes a cell (state_bytes_per_cell(): g
-/// and rhs as exact parts, the queue position, a search stamp, the direction of the path),
-/// allocated once, plus 16 bytes
-/// per queued cell; reset() is O(1), so no replan allocates once the queue and the path have
-/// reached their largest size. For an agent that moves, use basic_dstar_lite, whose start moves
-/// cost O(1); here set_start() moves the search's root, which usually redoes most of it.
-template<typename Cell = std::uint8_t>
-class basic_lpa_star {
-  public:
-    /// A searcher over `map` with `options`. Precondition: the heuristic is consistent.
-    explicit basic_lpa_star(const basic_grid<Cell> &map, incremental_options options = {})
-        : core_{map, options} {}
-
-    /// The options.
-    [[nodiscard]] const incremental_options &options() const noexcept { return core_.options(); }
-
-    /// Forgets every previous search (O(1)) and starts one for `start` to `goal`.
-    /// Preconditions: both on the map.
-    void reset(point start, point goal) { core_.reset(start, goal); }
-
-    /// Cell `p` of the grid changed (blocked, opened or a new cost); call after the change.
-    void cell_changed(point p) { core_.cell_changed(p); }
-
-    /// cell_changed for each of `cells` (a sensor's reading, say), their common neighbours
-    /// repaired once.
-    void cells_changed(const std::vector<point> &cells) { core_.cells_changed(cells); }
-
-    /// A new start: the search's root moves (what the change does not reach is kept).
-    void set_start(point p) { core_.set_source(p); }
-
-    /// A new goal: the queue's keys are kept, corrected by the key modifier k_m.
-    void set_goal(point p) noexcept { core_.set_target(p); }
-
-    /// Brings the search up to date and returns the path from the start to the goal (cell by
-    /// cell), its cost and this replan's expansions; no_path when the goal cannot be reached or
-    /// start or goal is blocked. Start == goal gives a one-cell path of cost 0.
-    const search_result &replan() {
-        search_result &result = core_.result();
-        core_.compute();
-        std::reverse(result.path.begin(), result.path.end()); // the walk runs goal to start
-        return result;
-    }
-
-    /// The start.
-    [[nodiscard]] point start() const noexcept { return core_.source(); }
-    /// The goal.
-    [[nodiscard]] point goal() const noexcept { return core_.target(); }
-
-    /// The latest result.
-    [[nodiscard]] const search_result &result() const noexcept { return core_.result(); }
-    /// Expansions, queue operations, replans and reported cells since reset().
-    [[nodiscard]] const incremental_stats &stats() const noexcept { return core_.stats(); }
-    /// The cost from the start to `p` as last computed (exact on the latest path), +infinity
-    /// where not known.
-    [[nodiscard]] double cost_from_start(point p) const noexcept { return core_.g(p); }
-
-    /// Bytes of state per map cell (the queue holds 16 more per queued cell).
-    [[nodiscard]] static constexpr std::size_t state_bytes_per_cell() noexcept {
-        return detail::incremental_bytes_per_cell;
-    }
-
-  private:
-    detail::incremental_core<Cell, false> core_;
-};
-
-/// The LPA* searcher for the default one-byte grid.
-using lpa_star = basic_lpa_star<>;
-
-} // namespace pathfinder
-
-#endif
-// ---- end pathfinder/search/lpa_star.hpp ----
-// (search/options.hpp: already included)
-// (search/result.hpp: already included)
-// ---- begin pathfinder/search/smoothing.hpp ----
-// SPDX-License-Identifier: MIT
-#ifndef PATHFINDER_SEARCH_SMOOTHING_HPP
-#define PATHFINDER_SEARCH_SMOOTHING_HPP
-
-#include <cmath>
-#include <cstddef>
-#include <cstdint>
-#include <cstdlib>
-#include <vector>
-
-// (../core/point.hpp: already included)
-// (../grid/grid.hpp: already included)
-// (jps.hpp: already included)
-
-namespace pathfinder {
-
-/// Keeps only the endpoints and the turning points of `path` (the points where the step
-/// direction changes), so straight runs become one segment. Works on cell steps and on jump
-/// points alike (collinear jump points are merged); repeated points are dropped.
-[[nodiscard]] inline std::vector<point> compress_path(const std::vector<point> &path) {
-    std::vector<point> kept;
-    for (const point p : path) {
-        if (!kept.empty() && kept.back() == p) { continue; }
-        if (kept.size() >= 2) {
-            const point a = kept[kept.size() - 2], b = kept.back();
-            // b lies between a and p on one straight line, in that order: drop it.
-            const std::int64_t cross = static_cast<std::int64_t>(b.x - a.x) * (p.y - b.y) -
-                                       static_cast<std::int64_t>(b.y - a.y) * (p.x - b.x);
-            const std::int64_t dot = static_cast<std::int64_t>(b.x - a.x) * (p.x - b.x) +
-                                     static_cast<std::int64_t>(b.y - a.y) * (p.y - b.y);
-            if (cross == 0 && dot > 0) {
-                kept.back() = p;
-                continue;
-            }
-        }
-        kept.push_back(p);
-    }
-    return kept;
-}
-
-/// True when the straight segment between the centres of cells `a` and `b` is walkable on `map`
-/// under the no-corner-cutting rule: every cell whose interior it crosses is free, and where it
-/// passes exactly through a cell corner, the two cells beside that corner are free too (it never
-/// squeezes between diagonal blocked cells). Between adjacent cells this is exactly the move
-/// rule of path_cost. Both endpoints must be free.
-template<typename Cell>
-[[nodiscard]] bool line_of_sight(const basic_grid<Cell> &map, point a, point b) {
-    if (!map.passable(a) || !map.passable(b)) { return false; }
-    const std::int32_t sx = b.x > a.x ? 1 : -1, sy = b.y > a.y ? 1 : -1;
-    const std::int64_t ax = std::abs(b.x - a.x), ay = std::abs(b.y - a.y);
-    std::int32_t x = a.x, y = a.y;
-    std::int64_t i = 0, j = 0; // vertical and horizontal cell boundaries crossed so far
-    while (i < ax || j < ay) {
-        // The next vertical boundary is crossed at t = (2i + 1) / (2 ax), the next horizontal
-        // one at (2j + 1) / (2 ay); compare them without division.
-        const std::int64_t tx = (2 * i + 1) * ay, ty = (2 * j + 1) * ax;
-        if (j == ay || (i < ax && tx < ty)) {
-            x += sx;
-            ++i;
-        } else if (i == ax || ty < tx) {
-            y += sy;
-            ++j;
-        } else { // through a corner: both cells beside it must be free
-            if (!map.passable(x + sx, y) || !map.passable(x, y + sy)) { return false; }
-            x += sx;
-            y += sy;
-            ++i;
-            ++j;
-        }
-        if (!map.passable(x, y)) { return false; }
-    }
-    return true;
-}
-
-/// Euclidean length of the polyline `path` (0 for fewer than two points): the cost of a
-/// smoothed path, whose segments are any-angle.
-[[nodiscard]] inline double euclidean_length(const std::vector<point> &path) noexcept {
-    double total = 0.0;
-    for (std::size_t i = 1; i < path.size(); ++i) {
-        const double dx = path[i].x - path[i - 1].x, dy = path[i].y - path[i - 1].y;
-        total += std::sqrt(dx * dx + dy * dy);
-    }
-    return total;
-}
-
-/// A smoothed path and its cost.
-struct smoothed_path {
-    std::vector<point> path{}; ///< Start to goal; consecutive points are in line of sight.
-    double cost{0.0};          ///< euclidean_length(path).
-};
-
-/// Line-of-sight smoothing (string pulling) of a legal 8-connected path without corner
-/// cutting, given as cell steps or as JPS jump points (those are expanded first): from each
-/// kept point, the next kept one is the farthest later cell of the path still in line_of_sight.
-/// Every segment replaces a stretch of the path it shortcuts, so the cost is at most the
-/// path's cost. An empty path gives an empty result.
-template<typename Cell>
-[[nodiscard]] smoothed_path smooth_path(const basic_grid<Cell> &map,
-                                        const std::vector<point> &path) {
-    smoothed_path result;
-    if (path.empty()) { return result; }
-    const std::vector<point> cells = expand_path(path);
-    result.path.push_back(cells.front());
-    std::size_t anchor = 0;
-    while (anchor + 1 < cells.size()) {
-        std::size_t next = anchor + 1;
-        while (next + 1 < cells.size() && line_of_sight(map, cells[anchor], cells[next + 1])) {
-            ++next;
-        }
-        result.path.push_back(cells[next]);
-        anchor = next;
-    }
-    result.path = compress_path(result.path);
-    result.cost = euclidean_length(result.path);
-    return result;
-}
-
-} // namespace pathfinder
-
-#endif
-// ---- end pathfinder/search/smoothing.hpp ----
 // ---- begin pathfinder/search/unknown_terrain.hpp ----
 // SPDX-License-Identifier: MIT
 #ifndef PATHFINDER_SEARCH_UNKNOWN_TERRAIN_HPP
@@ -11333,7 +11144,739 @@ template<typename Cell>
 // (../core/point.hpp: already included)
 // (../grid/grid.hpp: already included)
 // (astar.hpp: already included)
-// (dstar_lite.hpp: already included)
+// ---- begin pathfinder/search/dstar_lite.hpp ----
+// SPDX-License-Identifier: MIT
+#ifndef PATHFINDER_SEARCH_DSTAR_LITE_HPP
+#define PATHFINDER_SEARCH_DSTAR_LITE_HPP
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+// (../config/config.hpp: already included)
+// (../core/point.hpp: already included)
+// (../grid/grid.hpp: already included)
+// ---- begin pathfinder/search/incremental.hpp ----
+// SPDX-License-Identifier: MIT
+#ifndef PATHFINDER_SEARCH_INCREMENTAL_HPP
+#define PATHFINDER_SEARCH_INCREMENTAL_HPP
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <utility>
+#include <vector>
+
+// (../config/config.hpp: already included)
+// (../core/point.hpp: already included)
+// (../grid/grid.hpp: already included)
+// (astar.hpp: already included)
+// (best_first.hpp: already included)
+// (heuristics.hpp: already included)
+// (options.hpp: already included)
+// (result.hpp: already included)
+
+namespace pathfinder {
+
+/// Settings of an incremental search (LPA*, D* Lite): the move model and heuristic of A*. The
+/// heuristic must be consistent under the move model (every kind is, except manhattan under
+/// 8-connectivity); there is no weight and no expansion limit.
+struct incremental_options {
+    move_model moves{};                                  ///< Connectivity and corner rule.
+    heuristic_kind heuristic{heuristic_kind::automatic}; ///< Distance estimate.
+};
+
+/// Work counters of an incremental searcher since its last reset().
+struct incremental_stats {
+    std::uint64_t expanded{0};  ///< Vertices taken off the queue and made consistent.
+    std::uint64_t generated{0}; ///< Vertices inserted into the queue or re-keyed there.
+    std::uint64_t rekeyed{0};   ///< Queue entries re-keyed because the target moved (k_m).
+    std::uint64_t replans{0};   ///< Calls of compute() that searched.
+    std::uint64_t updates{0};   ///< Cells reported changed.
+};
+
+namespace detail {
+
+/// Per-cell state of an incremental search: this 24-byte record, g and rhs as exact integer
+/// parts (orth + diag sqrt(2), as A*'s search_node), the cell's position in the queue (0: not
+/// queued) and the stamp of the search that last touched it (an older stamp reads as g = rhs =
+/// infinity, not queued, so reset() is O(1)); and, in an array of its own, one byte naming the
+/// neighbour its rhs rests on, along which the path is walked.
+struct incremental_node {
+    std::uint32_t g_orth;
+    std::uint32_t g_diag;
+    std::uint32_t rhs_orth;
+    std::uint32_t rhs_diag;
+    std::uint32_t heap_pos;
+    std::uint32_t stamp;
+};
+static_assert(sizeof(incremental_node) == 24, "incremental state must stay at 24 bytes a cell");
+/// Bytes of incremental search state a map cell costs: the record and its direction byte.
+inline constexpr std::size_t incremental_bytes_per_cell = sizeof(incremental_node) + 1;
+
+/// An exact cost orth + diag sqrt(2), or infinity (infinite_parts).
+struct exact_parts {
+    std::uint32_t orth;
+    std::uint32_t diag;
+};
+/// The orth part of an infinite cost.
+inline constexpr std::uint32_t infinite_part = 0xFFFFFFFFu;
+/// Infinity as exact parts: its value (about 1.0e10) exceeds every finite cost, whose parts sum
+/// to less than 2^32 (so its value is below 1.5 * 2^32): comparisons need no test for it.
+inline constexpr exact_parts infinite_parts{infinite_part, infinite_part};
+
+/// The value of `p` (of infinite_parts: a value above every finite cost).
+[[nodiscard]] PATHFINDER_HOT_INLINE double value_of(exact_parts p) noexcept {
+    return exact_cost(p.orth, p.diag);
+}
+
+/// A cell by id and position (both, so neither is recomputed from the other).
+struct cell_ref {
+    std::uint32_t id; ///< y * width + x.
+    point p;          ///< (x, y).
+};
+
+/// The heuristic of an incremental search as exact parts: the linear kinds as A* computes them,
+/// euclidean as one irrational part.
+struct incremental_heuristic {
+    linear_heuristic linear{1, -1, 1}; ///< Coefficients unless euclidean.
+    bool euclidean{false};             ///< True for heuristics::euclidean.
+
+    /// The heuristic of `kind` under `moves` (automatic resolved).
+    [[nodiscard]] static constexpr incremental_heuristic of(heuristic_kind kind,
+                                                            connectivity moves) noexcept {
+        return resolve(kind, moves) == heuristic_kind::euclidean
+                   ? incremental_heuristic{linear_heuristic{0, 0, 0}, true}
+                   : incremental_heuristic{linear_heuristic::of(kind, moves), false};
+    }
+    /// The estimate between a and b as (a, b) meaning a + b sqrt(2).
+    [[nodiscard]] std::pair<double, double> parts(point a, point b) const noexcept {
+        const std::int32_t dx = std::abs(a.x - b.x), dy = std::abs(a.y - b.y);
+        if (euclidean) { return heuristics::euclidean{}.parts(dx, dy); }
+        return linear.parts(dx, dy);
+    }
+};
+
+/// Queue entry of an incremental search: the 128-bit key of open_entry, with one bit more in
+/// front of g. hi: the bits of k1 = min(g, rhs) + h + k_m. lo, from the top: 1 for an
+/// overconsistent vertex (rhs < g), 0 for an underconsistent one, so that among equal k1 the
+/// underconsistent ones come first; the inverted bits of min(g, rhs) as a float (31 bits: it is
+/// never negative), so that among equal k1 the larger g comes first as in A*; then the cell id
+/// (y * width + x, so the order of y, then x).
+struct incremental_entry {
+    std::uint64_t lo;
+    std::uint64_t hi;
+
+    /// The key of cell `id` with first key `k1` and `k2` = min(g, rhs).
+    [[nodiscard]] static PATHFINDER_HOT_INLINE incremental_entry make(double k1, double k2,
+                                                                      bool overconsistent,
+                                                                      std::uint32_t id) noexcept {
+        const std::uint64_t lo = (static_cast<std::uint64_t>(overconsistent) << 63) |
+                                 (static_cast<std::uint64_t>(~float_bits(k2) & 0x7FFFFFFFu) << 32) |
+                                 id;
+        return incremental_entry{lo, double_bits(k1)};
+    }
+    /// The first key.
+    [[nodiscard]] double k1() const noexcept {
+        double v = 0;
+        std::memcpy(&v, &hi, sizeof v);
+        return v;
+    }
+    /// True for an overconsistent vertex.
+    [[nodiscard]] bool overconsistent() const noexcept { return (lo >> 63) != 0; }
+    /// The cell id.
+    [[nodiscard]] std::uint32_t cell() const noexcept { return static_cast<std::uint32_t>(lo); }
+    /// Lexicographic order on (hi, lo): the smaller key leaves the queue first.
+    [[nodiscard]] friend PATHFINDER_HOT_INLINE bool operator<(const incremental_entry &a,
+                                                              const incremental_entry &b) noexcept {
+#if defined(__SIZEOF_INT128__)
+        __extension__ typedef unsigned __int128 u128; // as open_before: one compare, no branch
+        return ((static_cast<u128>(a.hi) << 64) | a.lo) < ((static_cast<u128>(b.hi) << 64) | b.lo);
+#else
+        return (a.hi < b.hi) | ((a.hi == b.hi) & (a.lo < b.lo));
+#endif
+    }
+};
+
+/// The shared core of LPA* and D* Lite (Koenig and Likhachev 2002, the optimised versions):
+/// an incremental best-first search that keeps g (cost from the source) and rhs (its one-step
+/// lookahead) for every cell it touched, and a queue of the locally inconsistent cells (g !=
+/// rhs), with decrease-key and remove (an indexed binary heap whose positions live in the
+/// cells' records). The search runs from the source towards the target: LPA* is it with source
+/// = start and target = goal, D* Lite with source = goal and target = the agent, whose moves
+/// are absorbed by the key modifier k_m instead of re-keying the queue.
+///
+/// Costs are A*'s: entering a cell costs its value, diagonals sqrt(2) times that, the corner
+/// rule as configured; `Backward` says the search runs against the moves (D* Lite: g is the
+/// cost from a cell to the source), so the entered cell of an edge is the one nearer the
+/// source. Ties on k1 go to underconsistent vertices first (needed for correctness, see
+/// compute()), then to the larger g, as A* breaks them.
+template<typename Cell, bool Backward>
+class incremental_core {
+  public:
+    /// A core over `map` (which must outlive it) with `options`.
+    incremental_core(const basic_grid<Cell> &map, incremental_options options)
+        : map_{&map}, options_{options}, heuristic_{incremental_heuristic::of(
+                                             options.heuristic, options.moves.connectivity)} {
+        PATHFINDER_ASSERT(admissible(options.heuristic, options.moves.connectivity),
+                          "incremental search needs a consistent heuristic");
+        resize();
+    }
+
+    /// The options.
+    [[nodiscard]] const incremental_options &options() const noexcept { return options_; }
+
+    /// Forgets every g and rhs (O(1): a new stamp) and starts a search from `source` towards
+    /// `target`. Resizes the state if the map's size changed. Preconditions: both on the map.
+    void reset(point source, point target) {
+        PATHFINDER_ASSERT(map_->contains(source) && map_->contains(target),
+                          "incremental search endpoints off the map");
+        resize();
+        if (stamp_ >= 0xFFFFFFFEu) {
+            for (auto &n : nodes_) {
+                n.stamp = 0;
+            }
+            stamp_ = 0;
+        }
+        ++stamp_;
+        heap_.resize(1);
+        source_ = source;
+        source_id_ = id(source);
+        target_ = target;
+        anchor_ = target;
+        km_orth_ = km_diag_ = 0.0;
+        stats_ = incremental_stats{};
+        set_rhs(touch(id(source)), exact_parts{0, 0});
+        update_vertex(cell_ref{id(source), source});
+        result_.status = search_status::no_path;
+        result_.path.clear();
+        result_.cost = 0.0;
+        result_.expanded = result_.generated = 0;
+    }
+
+    /// The source (g = 0).
+    [[nodiscard]] point source() const noexcept { return source_; }
+    /// The target the next compute() searches for.
+    [[nodiscard]] point target() const noexcept { return target_; }
+
+    /// Moves the target to `p` (D* Lite: the agent moved): O(1), the queue keeps its keys and
+    /// the next update adds h(old, new) to k_m. Precondition: on the map.
+    void set_target(point p) noexcept {
+        PATHFINDER_ASSERT(map_->contains(p), "incremental search target off the map");
+        target_ = p;
+    }
+
+    /// Moves the source to `p` (a new goal for D* Lite, a new start for LPA*): the old source
+    /// becomes an ordinary cell, `p` the new root. Precondition: on the map.
+    void set_source(point p) {
+        PATHFINDER_ASSERT(map_->contains(p), "incremental search source off the map");
+        if (p == source_) { return; }
+        sync_target();
+        const cell_ref old{id(source_), source_};
+        source_ = p;
+        source_id_ = id(p);
+        recompute_rhs(old);
+        update_vertex(old);
+        set_rhs(touch(source_id_), exact_parts{0, 0});
+        update_vertex(cell_ref{source_id_, p});
+    }
+
+    /// Tells the search that cell `p` of the map changed (blocked, opened or a new cost): the
+    /// rhs of the cell and of its neighbours are recomputed (entering costs and corner rules
+    /// read the cell), and those that became inconsistent are queued. O(1). Call it after the
+    /// change; several changes may be reported before the next compute().
+    void cell_changed(point p) {
+        PATHFINDER_ASSERT(map_->contains(p), "changed cell off the map");
+        sync_target();
+        ++stats_.updates;
+        affected_.clear();
+        add_neighbourhood(p);
+        repair_affected();
+    }
+
+    /// cell_changed for each of `cells`, the cells near several of them repaired once. Does
+    /// not allocate once its scratch list has reached 9 times the largest batch.
+    void cells_changed(const std::vector<point> &cells) {
+        sync_target();
+        affected_.clear();
+        for (const point p : cells) {
+            PATHFINDER_ASSERT(map_->contains(p), "changed cell off the map");
+            ++stats_.updates;
+            add_neighbourhood(p);
+        }
+        std::sort(affected_.begin(), affected_.end(),
+                  [](cell_ref a, cell_ref b) { return a.id < b.id; });
+        affected_.erase(std::unique(affected_.begin(), affected_.end(),
+                                    [](cell_ref a, cell_ref b) { return a.id == b.id; }),
+                        affected_.end());
+        repair_affected();
+    }
+
+    /// Brings g up to date for the target and returns the path from the target's side to the
+    /// source's (the caller orients it), its cost and this call's expansions. No path (the
+    /// target unreachable, or source or target blocked) gives no_path.
+    const search_result &compute() {
+        result_.path.clear();
+        result_.cost = 0.0;
+        result_.expanded = result_.generated = 0;
+        result_.status = search_status::no_path;
+        if (!map_->passable(source_) || !map_->passable(target_)) { return result_; }
+        sync_target();
+        ++stats_.replans;
+        const std::uint64_t expanded_before = stats_.expanded, generated_before = stats_.generated;
+        const std::uint32_t target_id = id(target_);
+        // The loop ends when the target is consistent and no queued vertex comes before it:
+        // none has a smaller k1, and none with the same k1 is underconsistent. A vertex left
+        // with k1 equal to the target's is then overconsistent, and cannot lower the target's
+        // cost or lie on a shorter path (the usual proof that g(target) is exact goes through
+        // unchanged: a vertex that could has k1 below the target's, or equal and is
+        // underconsistent). The paper breaks ties towards the smaller g, which expands every
+        // vertex of the target's k1 first; this order stops as soon as it may.
+        while (heap_.size() > 1) {
+            const incremental_node &tn = node(target_id);
+            const incremental_entry top = heap_[1];
+            if (tn.g_orth == tn.rhs_orth && tn.g_diag == tn.rhs_diag &&
+                tn.g_orth != infinite_part) {
+                const double target_k1 = exact_cost(tn.g_orth + km_orth_, tn.g_diag + km_diag_);
+                const double top_k1 = top.k1();
+                if (top_k1 > target_k1 || (top_k1 == target_k1 && top.overconsistent())) { break; }
+            }
+            const std::uint32_t uid = top.cell();
+            const cell_ref u{uid, position(uid)};
+            incremental_node &un = nodes_[uid];
+            const incremental_entry fresh = key(u, un);
+            if (top < fresh) { // stale k1 (the target moved since it was queued): re-key
+                heap_[1] = fresh;
+                sift_down(1);
+                ++stats_.generated;
+                ++stats_.rekeyed;
+                continue;
+            }
+            ++stats_.expanded;
+            const exact_parts g_old = g_of(un);
+            const exact_parts rhs = rhs_of(un);
+            if (value_of(rhs) < value_of(g_old)) { // overconsistent: g becomes final
+                un.g_orth = rhs.orth;
+                un.g_diag = rhs.diag;
+                remove(uid);
+                for_each_dependent(u, [&](cell_ref s, exact_parts link) {
+                    if (s.id == source_id_) { return; }
+                    incremental_node &sn = touch(s.id);
+                    const exact_parts through{rhs.orth + link.orth, rhs.diag + link.diag};
+                    if (value_of(through) < value_of(rhs_of(sn))) {
+                        set_rhs(sn, through);
+                        next_[s.id] = direction(s.p, u.p);
+                        update_vertex(s);
+                    }
+                });
+            } else { // underconsistent: g to infinity, then repair what rested on it
+                un.g_orth = un.g_diag = infinite_part;
+                for_each_dependent(u, [&](cell_ref s, exact_parts link) {
+                    if (s.id == source_id_) { return; }
+                    incremental_node &sn = touch(s.id);
+                    // Equal exact parts, equal costs (sqrt(2) is irrational): rhs rested on u.
+                    if (sn.rhs_orth == g_old.orth + link.orth &&
+                        sn.rhs_diag == g_old.diag + link.diag) {
+                        recompute_rhs(s);
+                        update_vertex(s);
+                    }
+                });
+                update_vertex(u);
+            }
+        }
+        result_.expanded = stats_.expanded - expanded_before;
+        result_.generated = stats_.generated - generated_before;
+        const incremental_node &tn = node(target_id);
+        if (tn.g_orth == infinite_part) { return result_; }
+        // Walk from the target to the source, each step to the neighbour minimising
+        // g + link: g falls strictly on the way, so the walk ends at the source.
+        cell_ref at{target_id, target_};
+        result_.path.push_back(target_);
+        const std::size_t most = map_->size();
+        const auto w = static_cast<std::int32_t>(width_);
+        while (at.id != source_id_ && result_.path.size() <= most) {
+            const std::int32_t d = next_[at.id], dx = d % 3 - 1, dy = d / 3 - 1;
+            at =
+                cell_ref{static_cast<std::uint32_t>(static_cast<std::int32_t>(at.id) + dy * w + dx),
+                         point{at.p.x + dx, at.p.y + dy}};
+            result_.path.push_back(at.p);
+        }
+        PATHFINDER_ASSERT(at.id == source_id_, "incremental search path walk did not end");
+        result_.cost = value_of(g_of(tn));
+        result_.status = search_status::found;
+        return result_;
+    }
+
+    /// The latest result.
+    [[nodiscard]] const search_result &result() const noexcept { return result_; }
+    /// The latest result, for the wrappers to orient its path.
+    [[nodiscard]] search_result &result() noexcept { return result_; }
+
+    /// Counters since the last reset().
+    [[nodiscard]] const incremental_stats &stats() const noexcept { return stats_; }
+
+    /// g of `p`: its cost to (D* Lite) or from (LPA*) the source as last computed, +infinity
+    /// when not known. Exact for the cells of the latest path.
+    [[nodiscard]] double g(point p) const noexcept {
+        if (!map_->contains(p)) { return std::numeric_limits<double>::infinity(); }
+        const incremental_node &n = node(id(p));
+        return n.g_orth == infinite_part ? std::numeric_limits<double>::infinity()
+                                         : value_of(g_of(n));
+    }
+
+    /// Vertices queued now.
+    [[nodiscard]] std::size_t queued() const noexcept { return heap_.size() - 1; }
+
+  private:
+    [[nodiscard]] std::uint32_t id(point p) const noexcept {
+        return static_cast<std::uint32_t>(p.y) * static_cast<std::uint32_t>(width_) +
+               static_cast<std::uint32_t>(p.x);
+    }
+    [[nodiscard]] point position(std::uint32_t i) const noexcept {
+        const auto w = static_cast<std::uint32_t>(width_);
+        return point{static_cast<std::int32_t>(i % w), static_cast<std::int32_t>(i / w)};
+    }
+
+    void resize() {
+        if (width_ == map_->width() && height_ == map_->height()) { return; }
+        width_ = map_->width();
+        height_ = map_->height();
+        nodes_.assign(map_->size(), untouched_);
+        next_.assign(map_->size(), std::uint8_t{4});
+        stamp_ = 0;
+        heap_.assign(1, incremental_entry{0, 0});
+        heap_.reserve(std::min<std::size_t>(map_->size() + 1, 1u << 12));
+    }
+
+    /// The record of cell `i`, read-only: a stale one reads as untouched.
+    [[nodiscard]] PATHFINDER_HOT_INLINE const incremental_node &
+    node(std::uint32_t i) const noexcept {
+        return nodes_[i].stamp == stamp_ ? nodes_[i] : untouched_;
+    }
+    /// The record of cell `i`, initialised for this search when stale.
+    PATHFINDER_HOT_INLINE incremental_node &touch(std::uint32_t i) noexcept {
+        incremental_node &n = nodes_[i];
+        if (n.stamp != stamp_) {
+            n = untouched_;
+            n.stamp = stamp_;
+        }
+        return n;
+    }
+    [[nodiscard]] static exact_parts g_of(const incremental_node &n) noexcept {
+        return exact_parts{n.g_orth, n.g_diag};
+    }
+    [[nodiscard]] static exact_parts rhs_of(const incremental_node &n) noexcept {
+        return exact_parts{n.rhs_orth, n.rhs_diag};
+    }
+    static void set_rhs(incremental_node &n, exact_parts p) noexcept {
+        n.rhs_orth = p.orth;
+        n.rhs_diag = p.diag;
+    }
+
+    /// Adds h(anchor, target) to k_m when the target moved since the queue's keys were made.
+    void sync_target() noexcept {
+        if (anchor_ == target_) { return; }
+        const auto [a, b] = heuristic_.parts(anchor_, target_);
+        km_orth_ += a;
+        km_diag_ += b;
+        anchor_ = target_;
+    }
+
+    /// The cost of a move entering a cell of value `c`, as exact parts.
+    [[nodiscard]] static PATHFINDER_HOT_INLINE exact_parts step(std::uint32_t c,
+                                                                bool diagonal) noexcept {
+        return diagonal ? exact_parts{0, c} : exact_parts{c, 0};
+    }
+
+    /// Calls `visit(s, own, other, diagonal)` for each neighbour s of cell `u` joined to it by
+    /// a legal move: `own` is u's value, `other` s's, `diagonal` whether the move is one. A
+    /// blocked cell has none.
+    template<typename Visit>
+    PATHFINDER_HOT_INLINE void for_each_neighbour(cell_ref u, Visit &&visit) const {
+        const std::int32_t stride = map_->padded_width();
+        const auto w = static_cast<std::uint32_t>(width_);
+        const Cell *here = map_->padded_data() + map_->padded_index(u.p.x, u.p.y);
+        const auto own = static_cast<std::uint32_t>(*here);
+        if (own == 0) { return; }
+        const Cell up = here[-stride], right = here[1], down = here[stride], left = here[-1];
+        const auto value = [](Cell c) { return static_cast<std::uint32_t>(c); };
+        const std::uint32_t i = u.id;
+        const std::int32_t x = u.p.x, y = u.p.y;
+        if (up != 0) { visit(cell_ref{i - w, {x, y - 1}}, own, value(up), false); }
+        if (right != 0) { visit(cell_ref{i + 1, {x + 1, y}}, own, value(right), false); }
+        if (down != 0) { visit(cell_ref{i + w, {x, y + 1}}, own, value(down), false); }
+        if (left != 0) { visit(cell_ref{i - 1, {x - 1, y}}, own, value(left), false); }
+        if (options_.moves.connectivity == connectivity::eight) {
+            const std::uint32_t need = options_.moves.corners == corner_rule::no_cutting ? 2u : 1u;
+            const auto diagonal = [&](Cell side_a, Cell side_b, Cell target, cell_ref s) {
+                if (target == 0) { return; }
+                const std::uint32_t sides = static_cast<std::uint32_t>(side_a != 0) +
+                                            static_cast<std::uint32_t>(side_b != 0);
+                if (sides >= need) { visit(s, own, value(target), true); }
+            };
+            diagonal(up, right, here[1 - stride], cell_ref{i - w + 1, {x + 1, y - 1}});
+            diagonal(down, right, here[1 + stride], cell_ref{i + w + 1, {x + 1, y + 1}});
+            diagonal(down, left, here[stride - 1], cell_ref{i + w - 1, {x - 1, y + 1}});
+            diagonal(up, left, here[-1 - stride], cell_ref{i - w - 1, {x - 1, y - 1}});
+        }
+    }
+
+    /// Calls `visit(s, link)` for each neighbour s whose rhs may rest on g(u), `link` being the
+    /// cost of the move between them: its entered cell is the one nearer the source when the
+    /// search runs backward (u), the other one when forward.
+    template<typename Visit>
+    PATHFINDER_HOT_INLINE void for_each_dependent(cell_ref u, Visit &&visit) const {
+        for_each_neighbour(
+            u, [&](cell_ref s, std::uint32_t own, std::uint32_t other, bool diagonal)
+                   PATHFINDER_INLINE_LAMBDA { visit(s, step(Backward ? own : other, diagonal)); });
+    }
+
+    /// The neighbour of cell `s` minimising g + link, and that sum (infinite_parts when no
+    /// neighbour has a g). The first in the neighbour order wins a tie.
+    [[nodiscard]] std::pair<cell_ref, exact_parts> best_neighbour(cell_ref s) const {
+        cell_ref best_cell = s;
+        exact_parts best = infinite_parts;
+        double best_value = value_of(infinite_parts);
+        for_each_neighbour(s, [&](cell_ref u, std::uint32_t own, std::uint32_t other,
+                                  bool diagonal) PATHFINDER_INLINE_LAMBDA {
+            const incremental_node &un = node(u.id);
+            if (un.g_orth == infinite_part) { return; }
+            const exact_parts link = step(Backward ? other : own, diagonal);
+            const exact_parts sum{un.g_orth + link.orth, un.g_diag + link.diag};
+            const double v = value_of(sum);
+            if (v < best_value) {
+                best_value = v;
+                best = sum;
+                best_cell = u;
+            }
+        });
+        return {best_cell, best};
+    }
+
+    /// Adds `p` and its neighbours on the map to affected_.
+    void add_neighbourhood(point p) {
+        for (std::int32_t dy = -1; dy <= 1; ++dy) {
+            for (std::int32_t dx = -1; dx <= 1; ++dx) {
+                const point q{p.x + dx, p.y + dy};
+                if (map_->contains(q)) { affected_.push_back(cell_ref{id(q), q}); }
+            }
+        }
+    }
+
+    /// Recomputes the rhs of each affected cell (but the source's) and queues what became
+    /// inconsistent.
+    void repair_affected() {
+        for (const cell_ref c : affected_) {
+            if (c.id != source_id_) { recompute_rhs(c); }
+            update_vertex(c);
+        }
+    }
+
+    /// The direction from `from` to its neighbour `to`: (dx + 1) + 3 (dy + 1).
+    [[nodiscard]] static std::uint8_t direction(point from, point to) noexcept {
+        return static_cast<std::uint8_t>((to.x - from.x + 1) + 3 * (to.y - from.y + 1));
+    }
+
+    /// Sets rhs of cell `s` from its neighbours' g, and the neighbour it rests on.
+    /// Precondition: not the source.
+    void recompute_rhs(cell_ref s) {
+        const auto [best_cell, best] = best_neighbour(s);
+        set_rhs(touch(s.id), best);
+        next_[s.id] = direction(s.p, best_cell.p);
+    }
+
+    /// The key of cell `u` (record `n`) now.
+    [[nodiscard]] PATHFINDER_HOT_INLINE incremental_entry
+    key(cell_ref u, const incremental_node &n) const noexcept {
+        const exact_parts g = g_of(n), rhs = rhs_of(n);
+        const bool over = value_of(rhs) < value_of(g);
+        const exact_parts m = over ? rhs : g;
+        const auto [ha, hb] = heuristic_.parts(target_, u.p);
+        const double k1 = exact_cost(m.orth + ha + km_orth_, m.diag + hb + km_diag_);
+        return incremental_entry::make(k1, exact_cost(m.orth, m.diag), over, u.id);
+    }
+
+    /// Queues cell `u`, re-keys it, or takes it off the queue, as its consistency says.
+    void update_vertex(cell_ref u) {
+        incremental_node &n = touch(u.id);
+        const bool consistent = n.g_orth == n.rhs_orth && n.g_diag == n.rhs_diag;
+        if (consistent) {
+            if (n.heap_pos != 0) { remove(u.id); }
+            return;
+        }
+        const incremental_entry k = key(u, n);
+        ++stats_.generated;
+        if (n.heap_pos == 0) {
+            heap_.push_back(k);
+            sift_up(heap_.size() - 1);
+        } else {
+            const std::size_t pos = n.heap_pos;
+            const bool earlier = k < heap_[pos];
+            heap_[pos] = k;
+            if (earlier) {
+                sift_up(pos);
+            } else {
+                sift_down(pos);
+            }
+        }
+    }
+
+    /// Takes cell `i` off the queue. Precondition: queued.
+    void remove(std::uint32_t i) noexcept {
+        const std::size_t pos = nodes_[i].heap_pos;
+        nodes_[i].heap_pos = 0;
+        const std::size_t last = heap_.size() - 1;
+        const incremental_entry moved = heap_[last];
+        heap_.pop_back();
+        if (pos == last) { return; }
+        const bool earlier = moved < heap_[pos];
+        heap_[pos] = moved;
+        if (earlier) {
+            sift_up(pos);
+        } else {
+            sift_down(pos);
+        }
+    }
+
+    PATHFINDER_HOT_INLINE void sift_up(std::size_t pos) noexcept {
+        incremental_entry *const heap = heap_.data();
+        const incremental_entry moving = heap[pos];
+        while (pos > 1 && moving < heap[pos / 2]) {
+            heap[pos] = heap[pos / 2];
+            nodes_[heap[pos].cell()].heap_pos = static_cast<std::uint32_t>(pos);
+            pos /= 2;
+        }
+        heap[pos] = moving;
+        nodes_[moving.cell()].heap_pos = static_cast<std::uint32_t>(pos);
+    }
+
+    PATHFINDER_HOT_INLINE void sift_down(std::size_t pos) noexcept {
+        incremental_entry *const heap = heap_.data();
+        const incremental_entry moving = heap[pos];
+        const std::size_t end = heap_.size();
+        for (std::size_t child = 2 * pos; child < end; child = 2 * pos) {
+            child += static_cast<std::size_t>(child + 1 < end && heap[child + 1] < heap[child]);
+            if (!(heap[child] < moving)) { break; }
+            heap[pos] = heap[child];
+            nodes_[heap[pos].cell()].heap_pos = static_cast<std::uint32_t>(pos);
+            pos = child;
+        }
+        heap[pos] = moving;
+        nodes_[moving.cell()].heap_pos = static_cast<std::uint32_t>(pos);
+    }
+
+    const basic_grid<Cell> *map_;
+    incremental_options options_;
+    incremental_heuristic heuristic_;
+    std::int32_t width_{-1};
+    std::int32_t height_{-1};
+    std::vector<incremental_node> nodes_{};
+    // Per cell, the direction ((dx + 1) + 3 (dy + 1)) of the neighbour its rhs rests on (read
+    // only where rhs is finite): the path is walked along it without scanning neighbours.
+    std::vector<std::uint8_t> next_{};
+    std::vector<cell_ref> affected_{};      // scratch of cell_changed: the cells to repair
+    std::vector<incremental_entry> heap_{}; // [0] unused
+    std::uint32_t stamp_{0};
+    point source_{};
+    std::uint32_t source_id_{0};
+    point target_{};
+    point anchor_{}; // the target when k_m was last brought up to date
+    double km_orth_{0.0};
+    double km_diag_{0.0};
+    incremental_stats stats_{};
+    search_result result_{};
+    incremental_node untouched_{infinite_part, infinite_part, infinite_part, infinite_part, 0, 0};
+};
+
+} // namespace detail
+
+} // namespace pathfinder
+
+#endif
+// ---- end pathfinder/search/incremental.hpp ----
+// (result.hpp: already included)
+
+namespace pathfinder {
+
+/// D* Lite (Koenig and Likhachev 2002, the optimised version with the key modifier k_m): an
+/// incremental search from the goal back to an agent that moves, for navigation in a world
+/// that changes or is discovered on the way. After reset(start, goal) and a first replan(),
+/// report the cells of the grid that changed (cell_changed, after changing them), move the
+/// agent (move_start), and replan() again: only the part of the search the changes reach is
+/// redone, and the agent's moves cost O(1) each (k_m), never a re-keying of the queue.
+///
+/// Same move model, costs (a cell's value is the cost of entering it, diagonals sqrt(2) times
+/// that, the corner rule as configured) and heuristics as basic_astar, so costs equal A*'s.
+/// Ties on the first key go to the larger g, as A* breaks them (after the underconsistent
+/// vertices, which correctness needs first). Memory: state_bytes_per_cell() = 25 bytes a
+/// cell (g and rhs as exact parts, the queue position, a search stamp, the direction of the
+/// path), allocated once by the constructor, plus 16 bytes per queued cell (the queue keeps its
+/// capacity); reset() is O(1), so no replan allocates once the queue and the path have reached
+/// their largest size. The grid is shared read-only and must outlive the searcher.
+template<typename Cell = std::uint8_t>
+class basic_dstar_lite {
+  public:
+    /// A searcher over `map` with `options`. Precondition: the heuristic is consistent.
+    explicit basic_dstar_lite(const basic_grid<Cell> &map, incremental_options options = {})
+        : core_{map, options} {}
+
+    /// The options.
+    [[nodiscard]] const incremental_options &options() const noexcept { return core_.options(); }
+
+    /// Forgets every previous search (O(1)) and starts one for `start` to `goal`.
+    /// Preconditions: both on the map.
+    void reset(point start, point goal) { core_.reset(goal, start); }
+
+    /// The agent is now at `p` (usually a neighbour of the last start); O(1).
+    void move_start(point p) noexcept { core_.set_target(p); }
+
+    /// A new goal: it becomes the search's root and the old one an ordinary cell; what the
+    /// change does not reach is kept. Precondition: on the map.
+    void set_goal(point p) { core_.set_source(p); }
+
+    /// Cell `p` of the grid changed (blocked, opened or a new cost); call after the change.
+    void cell_changed(point p) { core_.cell_changed(p); }
+
+    /// cell_changed for each of `cells` (a sensor's reading, say), their common neighbours
+    /// repaired once.
+    void cells_changed(const std::vector<point> &cells) { core_.cells_changed(cells); }
+
+    /// Brings the search up to date and returns the path from the start to the goal (cell by
+    /// cell), its cost and this replan's expansions; no_path when the goal cannot be reached or
+    /// start or goal is blocked. Start == goal gives a one-cell path of cost 0.
+    const search_result &replan() { return core_.compute(); }
+
+    /// The current start (the agent).
+    [[nodiscard]] point start() const noexcept { return core_.target(); }
+    /// The current goal.
+    [[nodiscard]] point goal() const noexcept { return core_.source(); }
+
+    /// The latest result.
+    [[nodiscard]] const search_result &result() const noexcept { return core_.result(); }
+    /// Expansions, queue operations, replans and reported cells since reset().
+    [[nodiscard]] const incremental_stats &stats() const noexcept { return core_.stats(); }
+    /// The cost from `p` to the goal as last computed (exact on the latest path), +infinity
+    /// where not known.
+    [[nodiscard]] double cost_to_goal(point p) const noexcept { return core_.g(p); }
+
+    /// Bytes of state per map cell (the queue holds 16 more per queued cell).
+    [[nodiscard]] static constexpr std::size_t state_bytes_per_cell() noexcept {
+        return detail::incremental_bytes_per_cell;
+    }
+
+  private:
+    detail::incremental_core<Cell, true> core_;
+};
+
+/// The D* Lite searcher for the default one-byte grid.
+using dstar_lite = basic_dstar_lite<>;
+
+} // namespace pathfinder
+
+#endif
+// ---- end pathfinder/search/dstar_lite.hpp ----
 // (incremental.hpp: already included)
 // (jps.hpp: already included)
 // (options.hpp: already included)
@@ -11688,6 +12231,2032 @@ template<typename Cell, typename Planner>
 
 #endif
 // ---- end pathfinder/search/unknown_terrain.hpp ----
+// (dynamic_environment.hpp: already included)
+// (fwd.hpp: already included)
+// (hindsight_optimum.hpp: already included)
+// (moving_obstacles.hpp: already included)
+
+namespace pathfinder {
+
+/// The global planner of a hybrid agent.
+enum class global_planner : std::uint8_t {
+    none,            ///< No global plan: the local policy's target is the goal itself.
+    a_star,          ///< 4-connected A* (the agent's own moves: its plan is walkable as it is).
+    jump_point,      ///< Jump Point Search, 8-connected; a diagonal step is walked as two moves.
+    jump_point_plus, ///< JPS+ (a jump table built from the known map, rebuilt after it changes).
+};
+
+/// The planner's name as the programs spell it: "none", "astar", "jps", "jps-plus".
+[[nodiscard]] constexpr const char *global_planner_name(global_planner planner) noexcept {
+    switch (planner) {
+    case global_planner::none:
+        return "none";
+    case global_planner::a_star:
+        return "astar";
+    case global_planner::jump_point:
+        return "jps";
+    case global_planner::jump_point_plus:
+        return "jps-plus";
+    }
+    return "astar";
+}
+
+/// How a hybrid agent plans and follows.
+struct hybrid_config {
+    global_planner planner{global_planner::a_star}; ///< The global planner.
+    /// 0: the agent knows the whole static map and sees every obstacle. r >= 1: it knows only
+    /// the walls its sensor (Chebyshev radius r, search/unknown_terrain.hpp) has shown, plans
+    /// under the free-space assumption, and sees the obstacles within r.
+    std::int32_t sensor_radius{0};
+    /// The local target is the path cell `lookahead` cells past the furthest path cell reached
+    /// (the goal at the end). At least 1.
+    std::int32_t lookahead{2};
+    /// The stuck rule: when the furthest path cell reached has not advanced for this many
+    /// decisions, the agent plans globally again from where it stands. At least 1.
+    std::uint32_t stuck_steps{8};
+    /// Most global-search expansions in one decision; a longer (re)plan goes on over the next
+    /// decisions while the agent follows the old plan. 0: a plan always finishes in the decision
+    /// that needs it. The first plan is made in begin(), whole.
+    std::uint64_t slice_expansions{512};
+};
+
+/// What a hybrid agent did in an episode.
+struct hybrid_stats {
+    std::uint64_t decisions{0};       ///< decide() calls.
+    std::uint64_t global_plans{0};    ///< Global searches finished (the first one included).
+    std::uint64_t sensed_replans{0};  ///< Replans because a revealed wall touched the plan.
+    std::uint64_t stuck_replans{0};   ///< Replans by the stuck rule.
+    std::uint64_t global_expanded{0}; ///< Expansions of every global search.
+    double first_plan_micros{0.0};    ///< Time of begin() (the first global plan).
+    bool unreachable{false};          ///< The known map has no path to the goal.
+};
+
+/// What a local policy sees at one decision: the static map as the agent knows it, the
+/// obstacles it sees, where it is, its target (the next waypoint) and the goal. Valid during
+/// the decide() call it is passed to.
+template<typename Cell>
+class local_situation {
+  public:
+    /// A situation; `stamps` holds `stamp` on the cells where a seen obstacle stands.
+    local_situation(const basic_grid<Cell> &map, point agent, point target, point goal,
+                    const std::vector<point> &obstacles, const std::uint32_t *stamps,
+                    std::uint32_t stamp) noexcept
+        : map_{&map}, agent_{agent}, target_{target}, goal_{goal},
+          obstacles_{&obstacles}, stamps_{stamps}, stamp_{stamp} {}
+
+    /// The static map as known.
+    [[nodiscard]] const basic_grid<Cell> &map() const noexcept { return *map_; }
+    /// The agent's cell.
+    [[nodiscard]] point agent() const noexcept { return agent_; }
+    /// The next waypoint (the goal when there is no plan).
+    [[nodiscard]] point target() const noexcept { return target_; }
+    /// The goal.
+    [[nodiscard]] point goal() const noexcept { return goal_; }
+    /// The cells of the obstacles seen (may repeat a cell).
+    [[nodiscard]] const std::vector<point> &obstacles() const noexcept { return *obstacles_; }
+    /// True when a seen obstacle stands on `p` (false off the map). O(1).
+    [[nodiscard]] bool obstacle_at(point p) const noexcept {
+        return map_->contains(p) && stamps_[map_->id(p)] == stamp_;
+    }
+    /// True when `p` is free of walls (as known) and of seen obstacles.
+    [[nodiscard]] bool clear(point p) const noexcept {
+        return map_->passable(p) && !obstacle_at(p);
+    }
+
+  private:
+    const basic_grid<Cell> *map_;
+    point agent_;
+    point target_;
+    point goal_;
+    const std::vector<point> *obstacles_;
+    const std::uint32_t *stamps_;
+    std::uint32_t stamp_;
+};
+
+/// Fills `out` (window^2 floats, the caller's; nothing is allocated) with the obstacle plane of
+/// a situation: 1 where a seen obstacle stands, 0 elsewhere, at build_observation's cell index
+/// c = (j + r) * k + (i + r) for the cell (agent.x + i, agent.y + j). With build_observation
+/// (rl/observation.hpp) of the known map, the agent and the target as the goal, it is the input
+/// of a learned (DQN) local policy. Precondition: window odd and >= 1.
+template<typename Cell>
+void build_obstacle_plane(const local_situation<Cell> &situation, std::int32_t window,
+                          float *out) noexcept {
+    PATHFINDER_ASSERT(window >= 1 && window % 2 == 1, "the observation window must be odd");
+    const std::int32_t r = (window - 1) / 2;
+    std::size_t c = 0;
+    const point a = situation.agent();
+    for (std::int32_t j = -r; j <= r; ++j) {
+        for (std::int32_t i = -r; i <= r; ++i, ++c) {
+            out[c] = situation.obstacle_at(point{a.x + i, a.y + j}) ? 1.0f : 0.0f;
+        }
+    }
+}
+
+/// The hybrid agent of the paper's section IX.A: a global path on the static map as known (A*,
+/// JPS or JPS+) and a local policy that heads for the next waypoint and steps around what the
+/// plan did not know (moving obstacles, walls the sensor reveals). Each decision:
+/// 1. sense (sensor_radius >= 1): reveal walls; a revealed wall on the rest of the plan asks
+///    for a global replan; tell the local policy which known cells changed;
+/// 2. progress: the furthest path cell the agent has stood on (the agent may rejoin the path
+///    further on); the stuck rule (hybrid_config::stuck_steps) asks for a replan when it has
+///    not advanced;
+/// 3. global search: a requested replan starts from the agent's cell, and runs at most
+///    slice_expansions expansions a decision; a finished plan is adopted when every cell is
+///    still free on the known map (else searched again);
+/// 4. target: the first path cell at least `lookahead` past the furthest reached that is not
+///    a known wall (the goal without a plan, or when the known map has no path);
+/// 5. the local policy's action for that situation.
+///
+/// The local policy is a type with
+///
+///     void begin(const basic_grid<Cell> &known, point start, point goal);  // a new episode
+///     void cells_changed(const std::vector<point> &cells);  // known cells that changed
+///     std::uint32_t decide(const local_situation<Cell> &s);  // a dynamic_action id
+///
+/// (rl/local_policies.hpp has A* replanning with obstacles blocked and tabular Q-learning over
+/// an egocentric state; a learned DQN policy is a third such type). The true map and the
+/// local policy must outlive the agent, which is neither copied nor moved (its searchers point
+/// into it). Memory: 8 bytes a cell (path marks and obstacle stamps), the known map (1 byte a
+/// cell, with a sensor) and the global searcher's state (A*: 16 bytes a cell).
+template<typename Cell, typename Local>
+class basic_hybrid_agent {
+  public:
+    /// An agent on `truth` deciding with `local`. Preconditions: lookahead >= 1,
+    /// stuck_steps >= 1, sensor_radius >= 0; JPS and JPS+ need a uniform-cost map.
+    basic_hybrid_agent(const basic_grid<Cell> &truth, Local &local, hybrid_config config = {})
+        : truth_{&truth}, local_{&local}, config_{config}, marks_(truth.size(), 0),
+          stamps_(truth.size(), 0) {
+        PATHFINDER_ASSERT(config.lookahead >= 1, "lookahead must be at least 1");
+        PATHFINDER_ASSERT(config.stuck_steps >= 1, "stuck_steps must be at least 1");
+        PATHFINDER_ASSERT(config.sensor_radius >= 0, "sensor radius must be >= 0");
+        if (config.sensor_radius > 0) { known_.emplace(truth, sensor{config.sensor_radius}); }
+        const basic_grid<Cell> &map = known();
+        const std::uint64_t limit =
+            config.slice_expansions == 0 ? unlimited_expansions : config.slice_expansions;
+        switch (config.planner) {
+        case global_planner::none:
+            break;
+        case global_planner::a_star: {
+            search_options options;
+            options.moves.connectivity = connectivity::four;
+            options.expansion_limit = limit;
+            astar_.emplace(map, options);
+            break;
+        }
+        case global_planner::jump_point:
+            jps_.emplace(map, jps_options{true, limit});
+            break;
+        case global_planner::jump_point_plus: {
+            jps_plus_options options;
+            options.expand_path = true;
+            options.expansion_limit = limit;
+            jps_plus_.emplace(map, options);
+            break;
+        }
+        }
+    }
+    basic_hybrid_agent(const basic_hybrid_agent &) = delete;
+    basic_hybrid_agent &operator=(const basic_hybrid_agent &) = delete;
+
+    /// The static map as the agent knows it.
+    [[nodiscard]] const basic_grid<Cell> &known() const noexcept {
+        return known_ ? known_->map() : *truth_;
+    }
+    /// The configuration.
+    [[nodiscard]] const hybrid_config &config() const noexcept { return config_; }
+    /// What the agent did since begin().
+    [[nodiscard]] const hybrid_stats &stats() const noexcept { return stats_; }
+    /// The current global path (empty without one), its start first.
+    [[nodiscard]] const std::vector<point> &path() const noexcept { return path_; }
+
+    /// A new episode from `start` to `goal`: forgets what the sensor showed, senses at the
+    /// start and makes the first global plan (whole, timed in stats().first_plan_micros).
+    void begin(point start, point goal) {
+        const auto t0 = clock::now();
+        goal_ = goal;
+        stats_ = hybrid_stats{};
+        clear_path();
+        searching_ = false;
+        if (known_) {
+            known_->forget();
+            (void)known_->sense(start);
+        }
+        local_->begin(known(), start, goal);
+        if (config_.planner != global_planner::none) {
+            start_search(start);
+            while (searching_) {
+                advance_search(unlimited_expansions);
+            }
+        }
+        stats_.first_plan_micros = micros_since(t0);
+    }
+
+    /// One decision for an agent on `at` with the obstacles on `obstacles` (all of them: the
+    /// agent keeps those its sensor sees). Returns a dynamic_action id.
+    std::uint32_t decide(point at, const std::vector<point> &obstacles) {
+        ++stats_.decisions;
+        if (known_) {
+            const std::vector<point> &changed = known_->sense(at);
+            if (!changed.empty()) {
+                local_->cells_changed(changed);
+                for (const point p : changed) {
+                    const std::uint32_t mark = marks_[truth_->id(p)];
+                    if (mark != 0 && mark - 1 >= reached_ && !known().passable(p)) {
+                        replan_ = true;
+                        ++stats_.sensed_replans;
+                        break;
+                    }
+                }
+            }
+        }
+        if (!path_.empty()) {
+            const std::uint32_t mark = marks_[truth_->id(at)];
+            if (mark != 0 && mark - 1 > reached_) {
+                reached_ = mark - 1;
+                since_progress_ = 0;
+            } else if (++since_progress_ >= config_.stuck_steps && !searching_ && !replan_) {
+                replan_ = true;
+                since_progress_ = 0;
+                ++stats_.stuck_replans;
+            }
+        }
+        if (config_.planner != global_planner::none) {
+            if (replan_ && !searching_) { start_search(at); }
+            if (searching_) {
+                advance_search(config_.slice_expansions == 0 ? unlimited_expansions
+                                                             : config_.slice_expansions);
+            }
+        }
+        // The obstacles seen, stamped for O(1) lookups.
+        if (++stamp_ == 0) {
+            std::fill(stamps_.begin(), stamps_.end(), 0u);
+            stamp_ = 1;
+        }
+        seen_.clear();
+        const std::int32_t r = config_.sensor_radius;
+        for (const point o : obstacles) {
+            if (r == 0 || (std::abs(o.x - at.x) <= r && std::abs(o.y - at.y) <= r)) {
+                seen_.push_back(o);
+                stamps_[truth_->id(o)] = stamp_;
+            }
+        }
+        const local_situation<Cell> situation{known(),        at,    target(), goal_, seen_,
+                                              stamps_.data(), stamp_};
+        return local_->decide(situation);
+    }
+
+  private:
+    using clock = std::chrono::steady_clock;
+    [[nodiscard]] static double micros_since(clock::time_point t0) noexcept {
+        return std::chrono::duration<double, std::micro>(clock::now() - t0).count();
+    }
+
+    /// The waypoint: see the class comment, step 4.
+    [[nodiscard]] point target() const noexcept {
+        if (path_.empty()) { return goal_; }
+        std::size_t i = std::min<std::size_t>(
+            reached_ + static_cast<std::size_t>(config_.lookahead), path_.size() - 1);
+        while (i + 1 < path_.size() && !known().passable(path_[i])) {
+            ++i;
+        }
+        return path_[i];
+    }
+
+    void start_search(point from) {
+        replan_ = false;
+        searching_ = true;
+        const search_result &r = astar_ ? astar_->find_path(from, goal_)
+                                 : jps_ ? jps_->find_path(from, goal_)
+                                        : jps_plus_->find_path(from, goal_);
+        finish_if_done(r);
+    }
+
+    void advance_search(std::uint64_t budget) {
+        const search_result &r = astar_ ? astar_->resume(budget)
+                                 : jps_ ? jps_->resume(budget)
+                                        : jps_plus_->resume(budget);
+        finish_if_done(r);
+    }
+
+    /// Expansions are counted when a search ends (resume() reports the running total).
+    void finish_if_done(const search_result &r) {
+        if (r.status == search_status::limit_reached) { return; }
+        searching_ = false;
+        stats_.global_expanded += r.expanded;
+        ++stats_.global_plans;
+        if (!r.found()) {
+            stats_.unreachable = true;
+            clear_path();
+            return;
+        }
+        stats_.unreachable = false;
+        for (const point p : r.path) {
+            if (!known().passable(p)) { // the map changed under a sliced search
+                replan_ = true;
+                return;
+            }
+        }
+        adopt(r.path);
+    }
+
+    void clear_path() {
+        for (const point p : path_) {
+            marks_[truth_->id(p)] = 0;
+        }
+        path_.clear();
+        reached_ = 0;
+        since_progress_ = 0;
+    }
+
+    void adopt(const std::vector<point> &path) {
+        clear_path();
+        path_ = path;
+        for (std::size_t i = 0; i < path_.size(); ++i) {
+            marks_[truth_->id(path_[i])] = static_cast<std::uint32_t>(i + 1);
+        }
+    }
+
+    const basic_grid<Cell> *truth_;
+    Local *local_;
+    hybrid_config config_;
+    std::optional<basic_known_map<Cell>> known_{};
+    std::optional<basic_astar<Cell>> astar_{};
+    std::optional<basic_jps<Cell>> jps_{};
+    std::optional<basic_jps_plus<Cell>> jps_plus_{};
+    std::vector<std::uint32_t> marks_;  // path index + 1 on the cells of the current path
+    std::vector<std::uint32_t> stamps_; // stamp_ where a seen obstacle stands
+    std::uint32_t stamp_{0};
+    std::vector<point> seen_{};
+    std::vector<point> path_{};
+    std::size_t reached_{0};
+    std::uint32_t since_progress_{0};
+    bool replan_{false};
+    bool searching_{false};
+    point goal_{};
+    hybrid_stats stats_{};
+};
+
+/// The median, 99th percentile and largest of a set of decision times (nearest rank: the
+/// value at rank ceil(q n) of the sorted times; 0 for an empty set).
+struct decision_time_summary {
+    double median_micros{0.0}; ///< 50th percentile.
+    double p99_micros{0.0};    ///< 99th percentile.
+    double max_micros{0.0};    ///< Largest.
+    std::size_t decisions{0};  ///< How many.
+};
+
+/// The summary of `micros` (copied and sorted).
+[[nodiscard]] inline decision_time_summary summarize_decisions(std::vector<double> micros) {
+    decision_time_summary s;
+    s.decisions = micros.size();
+    if (micros.empty()) { return s; }
+    std::sort(micros.begin(), micros.end());
+    const auto rank = [&micros](double q) {
+        const auto k = static_cast<std::size_t>(std::ceil(q * static_cast<double>(micros.size())));
+        return micros[std::max<std::size_t>(k, 1) - 1];
+    };
+    s.median_micros = rank(0.5);
+    s.p99_micros = rank(0.99);
+    s.max_micros = micros.back();
+    return s;
+}
+
+/// What one episode of an agent in a dynamic world did.
+struct dynamic_episode_result {
+    bool success{false};         ///< Reached the goal (and not by a terminating collision).
+    bool truncated{false};       ///< Stopped by the step cap.
+    std::uint32_t steps{0};      ///< Steps taken.
+    std::uint32_t collisions{0}; ///< Steps that collided.
+    std::vector<point> walk{};   ///< The agent's cell at times 0..steps.
+    std::vector<double> decision_micros{}; ///< Each decide() call's time.
+    hybrid_stats agent{};                  ///< The agent's own counts (begin()'s time among them).
+};
+
+/// Runs one episode of `agent` (a basic_hybrid_agent, or any type with its begin, decide and
+/// stats) in `env` (reset first): begin(start, goal), then decide / step until the episode
+/// ends. Every decision is timed (steady_clock).
+template<typename Cell, typename Agent>
+[[nodiscard]] dynamic_episode_result run_dynamic_episode(basic_dynamic_environment<Cell> &env,
+                                                         Agent &agent) {
+    using clock = std::chrono::steady_clock;
+    env.reset();
+    dynamic_episode_result result;
+    result.walk.push_back(env.agent());
+    agent.begin(env.start(), env.goal());
+    result.decision_micros.reserve(env.config().max_steps);
+    while (!env.done()) {
+        const auto t0 = clock::now();
+        const std::uint32_t action = agent.decide(env.agent(), env.obstacles().positions());
+        result.decision_micros.push_back(
+            std::chrono::duration<double, std::micro>(clock::now() - t0).count());
+        const dynamic_step_result step = env.step(action);
+        result.walk.push_back(step.agent);
+        result.truncated = step.truncated;
+    }
+    result.success = env.success();
+    result.steps = env.steps();
+    result.collisions = env.collisions();
+    result.agent = agent.stats();
+    return result;
+}
+
+/// The hindsight optimum of an episode of `env`: hindsight_optimum over the obstacles' cells at
+/// times 0..max_steps (a copy of env's obstacles, reset). Walks longer than the step cap count
+/// as no walk.
+template<typename Cell>
+[[nodiscard]] hindsight_result hindsight_optimum(const basic_dynamic_environment<Cell> &env) {
+    const obstacle_timeline timeline{env.map(), env.obstacles(), env.config().max_steps};
+    return hindsight_optimum(env.map(), env.start(), env.goal(), timeline);
+}
+
+} // namespace pathfinder
+
+#endif
+// ---- end pathfinder/rl/hybrid_agent.hpp ----
+// ---- begin pathfinder/rl/local_policies.hpp ----
+// SPDX-License-Identifier: MIT
+#ifndef PATHFINDER_RL_LOCAL_POLICIES_HPP
+#define PATHFINDER_RL_LOCAL_POLICIES_HPP
+
+#include <cstddef>
+#include <cstdint>
+#include <cstdlib>
+#include <optional>
+#include <vector>
+
+// (../config/config.hpp: already included)
+// (../core/point.hpp: already included)
+// (../core/random.hpp: already included)
+// (../grid/generate.hpp: already included)
+// (../grid/grid.hpp: already included)
+// (../schedule/schedules.hpp: already included)
+// (../search/astar.hpp: already included)
+// (../search/distance_field.hpp: already included)
+// (dynamic_environment.hpp: already included)
+// (fwd.hpp: already included)
+// (hybrid_agent.hpp: already included)
+// (moving_obstacles.hpp: already included)
+
+namespace pathfinder {
+
+namespace detail {
+
+/// Of the five actions, the one whose cell is clear (no known wall, no seen obstacle) and
+/// nearest the target (Manhattan), waiting on ties with a move that gets no nearer; waiting
+/// when nothing is clear.
+template<typename Cell>
+[[nodiscard]] std::uint32_t nearest_clear_action(const local_situation<Cell> &s) noexcept {
+    const point a = s.agent(), t = s.target();
+    const auto distance = [t](point p) noexcept {
+        return std::abs(p.x - t.x) + std::abs(p.y - t.y);
+    };
+    std::uint32_t best = dynamic_action::wait;
+    std::int32_t best_distance = distance(a);
+    for (std::uint32_t action = 0; action < 4; ++action) {
+        const point p = action_target(a, action);
+        if (s.clear(p) && distance(p) < best_distance) {
+            best = action;
+            best_distance = distance(p);
+        }
+    }
+    return best;
+}
+
+} // namespace detail
+
+/// The planners' answer as a local policy: every decision, 4-connected A* from the agent to its
+/// target on the known map with the cells of the obstacles it sees blocked, and the first move
+/// of that path. Without a path within `expansion_limit` (the target itself occupied, or walled
+/// off by obstacles) it takes the clear move nearest the target, or waits. It knows where the
+/// obstacles are, never where they go. With the hybrid agent's planner `none` the target is the
+/// goal and this is "A* replanning every step", the benchmark's peer. Memory: a copy of the
+/// known map (1 byte a cell) and A*'s state (16 bytes a cell).
+template<typename Cell>
+class basic_astar_local_policy {
+  public:
+    /// A policy whose searches stop after `expansion_limit` expansions.
+    explicit basic_astar_local_policy(std::uint64_t expansion_limit = unlimited_expansions)
+        : limit_{expansion_limit} {}
+    basic_astar_local_policy(const basic_astar_local_policy &) = delete;
+    basic_astar_local_policy &operator=(const basic_astar_local_policy &) = delete;
+
+    /// A new episode on `known` (copied; it must outlive the episode for cells_changed).
+    void begin(const basic_grid<Cell> &known, point /*start*/, point /*goal*/) {
+        known_ = &known;
+        work_ = known;
+        if (!search_) {
+            search_options options;
+            options.moves.connectivity = connectivity::four;
+            options.expansion_limit = limit_;
+            search_.emplace(work_, options);
+        }
+    }
+    /// Copies the changed known cells.
+    void cells_changed(const std::vector<point> &cells) noexcept {
+        for (const point p : cells) {
+            work_.set_cost(p.x, p.y, known_->cost(p));
+        }
+    }
+    /// The first move of A* to the target with the seen obstacles blocked.
+    std::uint32_t decide(const local_situation<Cell> &s) {
+        const point a = s.agent();
+        for (const point o : s.obstacles()) {
+            if (o != a) { work_.set_blocked(o.x, o.y); }
+        }
+        const search_result &r = search_->find_path(a, s.target());
+        const bool found = r.found() && r.path.size() >= 2;
+        const point next = found ? r.path[1] : a;
+        for (const point o : s.obstacles()) {
+            work_.set_cost(o.x, o.y, known_->cost(o));
+        }
+        expanded_ += r.expanded;
+        return found ? action_towards(a, next) : detail::nearest_clear_action(s);
+    }
+    /// Expansions of all searches so far.
+    [[nodiscard]] std::uint64_t expanded() const noexcept { return expanded_; }
+
+  private:
+    std::uint64_t limit_;
+    const basic_grid<Cell> *known_{nullptr};
+    basic_grid<Cell> work_{};
+    std::optional<basic_astar<Cell>> search_{};
+    std::uint64_t expanded_{0};
+};
+
+/// q_local_policy's learning parameters.
+struct q_local_learning {
+    double alpha{0.1};              ///< Step size in (0, 1].
+    double gamma{0.9};              ///< Discount in [0, 1].
+    double collision_penalty{-5.0}; ///< Added to the progress reward of a colliding step.
+};
+
+/// States of q_local_policy's egocentric encoding: 9 target directions x 4^4 neighbour codes x
+/// 2 (own cell threatened or not).
+inline constexpr std::uint32_t q_local_states = 9 * 256 * 2;
+
+/// Tabular Q-learning as a local policy (the paper's learner, Watkins' update with
+/// epsilon-greedy exploration) over a small egocentric state, with the dynamic world's five
+/// actions (the four moves and waiting). The state, 4608 values:
+/// - the target's direction: the signs of its x and y offsets from the agent (9 values);
+/// - for each of the four neighbouring cells: 0 clear, 1 a known wall or off the map, 2 a seen
+///   obstacle on it, 3 a seen obstacle next to it (4-adjacent), so one that may step onto it;
+/// - whether a seen obstacle is next to the agent's own cell (it may step onto a waiting agent).
+/// Why this state: an obstacle moves at most one cell a step, so these cells are exactly the
+/// ones that decide whether each of the five actions can collide this step, and the direction
+/// says which moves make progress; nothing in it names a cell of the map, so what is learned on
+/// small generated maps carries over to any map (the paper's table, one row per cell, is
+/// learned per map and forgets nothing about obstacles, which move). Learning reward (see
+/// feedback): the decrease of the Manhattan distance to the target the step started with
+/// (+1 towards, 0 waiting, -1 away) plus collision_penalty on a collision. Memory: the table,
+/// 4608 x 5 doubles (184 kB). Ties and exploration draw from a generator reseeded at begin()
+/// from the seed, the start and the goal, so an episode reproduces whatever ran before it.
+class q_local_policy {
+  public:
+    /// A policy with a zero table; `seed` for its tie-breaking and exploration.
+    explicit q_local_policy(std::uint64_t seed = 0)
+        : table_(static_cast<std::size_t>(q_local_states) * dynamic_action::count, 0.0),
+          seed_{seed} {}
+
+    /// Switches learning on with exploration rate `epsilon` (decide() then explores and
+    /// updates; the caller reports every step's outcome through feedback()), or off.
+    void set_learning(bool on, double epsilon = 0.0, q_local_learning params = {}) noexcept {
+        learning_ = on;
+        epsilon_ = epsilon;
+        params_ = params;
+    }
+
+    /// A new episode (the map is not needed: the state is egocentric).
+    template<typename Cell>
+    void begin(const basic_grid<Cell> & /*known*/, point start, point goal) noexcept {
+        const auto key = [](point p) noexcept {
+            return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(p.x)) << 32) |
+                   static_cast<std::uint32_t>(p.y);
+        };
+        generator_.reseed(derive_seed(derive_seed(seed_, key(start)), key(goal)));
+        has_previous_ = false;
+    }
+    /// Nothing to do: the state reads the known map at each decision.
+    void cells_changed(const std::vector<point> & /*cells*/) noexcept {}
+
+    /// The state of a situation (see the class comment).
+    template<typename Cell>
+    [[nodiscard]] static std::uint32_t state_of(const local_situation<Cell> &s) noexcept {
+        const point a = s.agent(), t = s.target();
+        const auto sign = [](std::int32_t v) noexcept { return v > 0 ? 2u : v < 0 ? 0u : 1u; };
+        std::uint32_t code = sign(t.x - a.x) * 3 + sign(t.y - a.y);
+        const auto threatened = [&s](point p) noexcept {
+            return s.obstacle_at({p.x, p.y - 1}) || s.obstacle_at({p.x + 1, p.y}) ||
+                   s.obstacle_at({p.x, p.y + 1}) || s.obstacle_at({p.x - 1, p.y});
+        };
+        for (std::uint32_t action = 0; action < 4; ++action) {
+            const point n = action_target(a, action);
+            const std::uint32_t status = !s.map().passable(n) ? 1u
+                                         : s.obstacle_at(n)   ? 2u
+                                         : threatened(n)      ? 3u
+                                                              : 0u;
+            code = code * 4 + status;
+        }
+        return code * 2 + (threatened(a) ? 1u : 0u);
+    }
+
+    /// The action for a situation: greedy (ties at random), or epsilon-greedy while learning,
+    /// after the update of the previous step when learning.
+    template<typename Cell>
+    std::uint32_t decide(const local_situation<Cell> &s) noexcept {
+        const std::uint32_t state = state_of(s);
+        if (learning_ && has_previous_) { update(state); }
+        std::uint32_t action;
+        if (learning_ && generator_.bernoulli(epsilon_)) {
+            action = generator_.uniform_below(dynamic_action::count);
+        } else {
+            action = greedy(state);
+        }
+        previous_state_ = state;
+        previous_action_ = action;
+        previous_agent_ = s.agent();
+        previous_target_ = s.target();
+        has_previous_ = true;
+        return action;
+    }
+
+    /// While learning: the outcome of the step that followed the last decision (its reward is
+    /// computed from it and learned from at the next decision). The last step of an episode is
+    /// not learned from: following waypoints is a task that goes on past any one goal, and
+    /// treating the goal as terminal (no bootstrap) left the values of the states before it
+    /// small and their order noise: with random start-goal pairs on the 24 x 24 training maps
+    /// the greedy action of a "target straight down, wall on the left" state was the bump into
+    /// the wall (Q 3.160 against 3.157 for moving down).
+    void feedback(const dynamic_step_result &step) noexcept {
+        if (!learning_ || !has_previous_) { return; }
+        const point t = previous_target_;
+        const std::int32_t before =
+            std::abs(previous_agent_.x - t.x) + std::abs(previous_agent_.y - t.y);
+        const std::int32_t after = std::abs(step.agent.x - t.x) + std::abs(step.agent.y - t.y);
+        previous_reward_ =
+            static_cast<double>(before - after) + (step.collided ? params_.collision_penalty : 0.0);
+        if (step.done()) { has_previous_ = false; }
+    }
+
+    /// Q(s, a).
+    [[nodiscard]] double value(std::uint32_t state, std::uint32_t action) const noexcept {
+        return table_[static_cast<std::size_t>(state) * dynamic_action::count + action];
+    }
+    /// States whose row has been updated at least once.
+    [[nodiscard]] std::size_t states_visited() const noexcept {
+        std::size_t n = 0;
+        for (std::size_t s = 0; s < q_local_states; ++s) {
+            for (std::uint32_t a = 0; a < dynamic_action::count; ++a) {
+                if (table_[s * dynamic_action::count + a] != 0.0) {
+                    ++n;
+                    break;
+                }
+            }
+        }
+        return n;
+    }
+
+  private:
+    [[nodiscard]] std::uint32_t greedy(std::uint32_t state) noexcept {
+        const double *row = &table_[static_cast<std::size_t>(state) * dynamic_action::count];
+        double best = row[0];
+        std::uint32_t ties[dynamic_action::count] = {0};
+        std::uint32_t n = 1;
+        for (std::uint32_t a = 1; a < dynamic_action::count; ++a) {
+            if (row[a] > best) {
+                best = row[a];
+                ties[0] = a;
+                n = 1;
+            } else if (row[a] == best) {
+                ties[n++] = a;
+            }
+        }
+        return n == 1 ? ties[0] : ties[generator_.uniform_below(n)];
+    }
+
+    void update(std::uint32_t next_state) noexcept {
+        const double *row = &table_[static_cast<std::size_t>(next_state) * dynamic_action::count];
+        double best = row[0];
+        for (std::uint32_t a = 1; a < dynamic_action::count; ++a) {
+            best = row[a] > best ? row[a] : best;
+        }
+        const double target = previous_reward_ + params_.gamma * best;
+        double &q = table_[static_cast<std::size_t>(previous_state_) * dynamic_action::count +
+                           previous_action_];
+        q += params_.alpha * (target - q);
+    }
+
+    std::vector<double> table_;
+    std::uint64_t seed_;
+    rng generator_{0};
+    bool learning_{false};
+    double epsilon_{0.0};
+    q_local_learning params_{};
+    bool has_previous_{false};
+    std::uint32_t previous_state_{0};
+    std::uint32_t previous_action_{0};
+    double previous_reward_{0.0};
+    point previous_agent_{};
+    point previous_target_{};
+};
+
+/// How train_q_local_policy trains.
+struct q_local_training {
+    std::uint64_t episodes{4000}; ///< Training episodes.
+    /// Exploration rate per episode; empty: exponential_schedule::halving_at_midpoint(1,
+    /// episodes), the study's.
+    std::optional<schedule> epsilon{};
+    q_local_learning params{};    ///< alpha 0.1, gamma 0.9, collision penalty -5.
+    std::uint32_t maps{16};       ///< Generated training maps, used in turn.
+    std::int32_t map_side{24};    ///< Their side.
+    double density{0.2};          ///< Their wall density (random_obstacle_map).
+    std::uint32_t obstacles{12};  ///< K per episode; random walkers and patrollers alternate.
+    std::uint32_t max_steps{400}; ///< Step cap per episode.
+    std::int32_t lookahead{2};    ///< The hybrid agent's lookahead while training.
+    /// Root seed: map m from derive_seed(seed, m); episode e's start, goal and obstacles from
+    /// derive_seed(seed, 1000000 + e). Keep it apart from the seeds of the evaluation episodes.
+    std::uint64_t seed{0};
+};
+
+/// What train_q_local_policy did.
+struct q_local_training_result {
+    std::uint64_t episodes{0};   ///< Episodes run.
+    std::uint64_t steps{0};      ///< Steps over all episodes.
+    std::uint64_t successes{0};  ///< Episodes that reached the goal.
+    std::uint64_t collisions{0}; ///< Collisions over all episodes.
+};
+
+/// Trains `policy` inside the hybrid agent (4-connected A* global plan, full knowledge) on
+/// generated maps with moving obstacles: each episode a random start and goal joined by a path
+/// and K obstacles, collisions penalised, not ending the episode. Same training, same table.
+inline q_local_training_result train_q_local_policy(q_local_policy &policy,
+                                                    const q_local_training &training) {
+    PATHFINDER_ASSERT(training.maps >= 1 && training.map_side >= 2, "no training maps");
+    std::vector<grid> maps;
+    for (std::uint32_t m = 0; m < training.maps; ++m) {
+        obstacle_map_spec spec;
+        spec.width = spec.height = training.map_side;
+        spec.density = training.density;
+        spec.start = {0, 0};
+        spec.goal = {training.map_side - 1, training.map_side - 1};
+        spec.seed = derive_seed(training.seed, m);
+        maps.push_back(random_obstacle_map(spec));
+    }
+    std::vector<std::vector<point>> reachable(maps.size());
+    for (std::size_t m = 0; m < maps.size(); ++m) {
+        const std::vector<std::int32_t> steps = bfs_distances(maps[m], point{0, 0});
+        for (cell_id c = 0; c < maps[m].size(); ++c) {
+            if (steps[c] >= 0) { reachable[m].push_back(maps[m].position(c)); }
+        }
+    }
+    // The default schedule is kept as its own type: copying an optional schedule's variant out
+    // makes g++ -O2 warn of a maybe-uninitialised member.
+    const exponential_schedule halving =
+        exponential_schedule::halving_at_midpoint(1.0, training.episodes);
+    hybrid_config config;
+    config.lookahead = training.lookahead;
+    config.slice_expansions = 0;
+    q_local_training_result result;
+    dynamic_environment_config world;
+    world.max_steps = training.max_steps;
+    for (std::uint64_t e = 0; e < training.episodes; ++e) {
+        const std::size_t m = static_cast<std::size_t>(e % maps.size());
+        const grid &map = maps[m];
+        const std::vector<point> &cells = reachable[m];
+        rng draw{derive_seed(training.seed, 1000000 + e)};
+        const point start = cells[draw.uniform_below(static_cast<std::uint32_t>(cells.size()))];
+        point goal = start;
+        while (goal == start && cells.size() > 1) {
+            goal = cells[draw.uniform_below(static_cast<std::uint32_t>(cells.size()))];
+        }
+        moving_obstacles_config motion;
+        motion.count = training.obstacles;
+        motion.motion = e % 2 == 0 ? obstacle_motion::random_walk : obstacle_motion::patrol;
+        motion.seed = draw();
+        basic_dynamic_environment<std::uint8_t> env{
+            map, start, goal, moving_obstacles{map, motion, {start, goal}}, world};
+        policy.set_learning(true, training.epsilon ? (*training.epsilon)(e) : halving(e),
+                            training.params);
+        basic_hybrid_agent<std::uint8_t, q_local_policy> agent{map, policy, config};
+        agent.begin(start, goal);
+        while (!env.done()) {
+            const std::uint32_t action = agent.decide(env.agent(), env.obstacles().positions());
+            policy.feedback(env.step(action));
+        }
+        ++result.episodes;
+        result.steps += env.steps();
+        result.collisions += env.collisions();
+        result.successes += env.success() ? 1 : 0;
+    }
+    policy.set_learning(false);
+    return result;
+}
+
+/// The A* local policy on the default one-byte grid.
+using astar_local_policy = basic_astar_local_policy<std::uint8_t>;
+
+} // namespace pathfinder
+
+#endif
+// ---- end pathfinder/rl/local_policies.hpp ----
+// (moving_obstacles.hpp: already included)
+
+namespace pathfinder {
+
+/// The agents an episode set compares.
+enum class dynamic_agent_kind : std::uint8_t {
+    hybrid_astar,     ///< The hybrid agent with the A* local policy.
+    hybrid_q,         ///< The hybrid agent with the trained tabular Q-learning local policy.
+    replanning_astar, ///< No global plan, A* to the goal every step (the planners' answer).
+};
+
+/// The name as the programs spell it: "hybrid-astar", "hybrid-q", "replanning-astar".
+[[nodiscard]] constexpr const char *dynamic_agent_name(dynamic_agent_kind kind) noexcept {
+    switch (kind) {
+    case dynamic_agent_kind::hybrid_astar:
+        return "hybrid-astar";
+    case dynamic_agent_kind::hybrid_q:
+        return "hybrid-q";
+    case dynamic_agent_kind::replanning_astar:
+        return "replanning-astar";
+    }
+    return "hybrid-astar";
+}
+
+/// One episode of a set: where the agent starts, where it goes, and its obstacles.
+struct dynamic_task {
+    point start{};                     ///< Start cell.
+    point goal{};                      ///< Goal cell.
+    moving_obstacles_config obstacles; ///< K, motion and the episode's own seed.
+};
+
+/// `count` tasks on `map`: task e draws from rng(derive_seed(seed, e)) a start among the free
+/// cells and a goal among the cells at least `min_steps` 4-connected steps from it (the
+/// farthest reachable cell when none is that far; redrawn from another start when the start
+/// reaches nothing), and its obstacles get `obstacles` with seed derive_seed(seed, e) + 1.
+/// Precondition: the map has two 4-adjacent free cells.
+template<typename Cell>
+[[nodiscard]] std::vector<dynamic_task>
+draw_dynamic_tasks(const basic_grid<Cell> &map, std::uint32_t count, std::int32_t min_steps,
+                   moving_obstacles_config obstacles, std::uint64_t seed) {
+    std::vector<cell_id> free;
+    for (cell_id c = 0; c < map.size(); ++c) {
+        if (map.passable(c)) { free.push_back(c); }
+    }
+    std::vector<dynamic_task> tasks;
+    if (free.empty()) { return tasks; }
+    std::vector<std::int32_t> steps(map.size());
+    std::vector<cell_id> frontier(map.size());
+    for (std::uint32_t e = 0; e < count; ++e) {
+        rng draw{derive_seed(seed, e)};
+        for (int attempt = 0; attempt < 1000; ++attempt) {
+            const point start =
+                map.position(free[draw.uniform_below(static_cast<std::uint32_t>(free.size()))]);
+            fill_bfs_distances(map, start, steps.data(), frontier.data());
+            std::vector<cell_id> far;
+            cell_id farthest = map.id(start);
+            for (const cell_id c : free) {
+                if (steps[c] >= min_steps) { far.push_back(c); }
+                if (steps[c] > steps[farthest]) { farthest = c; }
+            }
+            if (farthest == map.id(start)) { continue; }
+            const cell_id goal =
+                far.empty() ? farthest
+                            : far[draw.uniform_below(static_cast<std::uint32_t>(far.size()))];
+            dynamic_task task{start, map.position(goal), obstacles};
+            task.obstacles.seed = derive_seed(seed, e) + 1;
+            tasks.push_back(task);
+            break;
+        }
+    }
+    return tasks;
+}
+
+/// The world of a task: `map` (which must outlive it), its obstacles (kept off the start and
+/// the goal) and `world`.
+template<typename Cell>
+[[nodiscard]] basic_dynamic_environment<Cell>
+task_environment(const basic_grid<Cell> &map, const dynamic_task &task,
+                 const dynamic_environment_config &world) {
+    return basic_dynamic_environment<Cell>{
+        map, task.start, task.goal,
+        basic_moving_obstacles<Cell>{map, task.obstacles, {task.start, task.goal}}, world};
+}
+
+/// Runs `kind` on `env` (one episode, run_dynamic_episode) with the hybrid settings `agent`
+/// (the planner is ignored for replanning_astar, which has none). `learned` is the trained
+/// Q-learning local policy, required for hybrid_q and used read-only (set_learning(false)).
+/// `local_expansions` bounds the A* local policy's search (the replanning agent's is
+/// unbounded).
+template<typename Cell>
+[[nodiscard]] dynamic_episode_result run_dynamic_agent(basic_dynamic_environment<Cell> &env,
+                                                       dynamic_agent_kind kind, hybrid_config agent,
+                                                       q_local_policy *learned = nullptr,
+                                                       std::uint64_t local_expansions = 256) {
+    switch (kind) {
+    case dynamic_agent_kind::hybrid_q: {
+        PATHFINDER_ASSERT(learned != nullptr, "hybrid_q needs the trained local policy");
+        basic_hybrid_agent<Cell, q_local_policy> hybrid{env.map(), *learned, agent};
+        return run_dynamic_episode(env, hybrid);
+    }
+    case dynamic_agent_kind::replanning_astar: {
+        agent.planner = global_planner::none;
+        basic_astar_local_policy<Cell> local{unlimited_expansions};
+        basic_hybrid_agent<Cell, basic_astar_local_policy<Cell>> replanner{env.map(), local, agent};
+        return run_dynamic_episode(env, replanner);
+    }
+    case dynamic_agent_kind::hybrid_astar:
+    default: {
+        basic_astar_local_policy<Cell> local{local_expansions};
+        basic_hybrid_agent<Cell, basic_astar_local_policy<Cell>> hybrid{env.map(), local, agent};
+        return run_dynamic_episode(env, hybrid);
+    }
+    }
+}
+
+/// What an agent did over an episode set.
+struct dynamic_set_summary {
+    std::size_t episodes{0};     ///< Episodes run.
+    std::size_t successes{0};    ///< Episodes that reached the goal.
+    std::size_t collided{0};     ///< Episodes with at least one collision.
+    std::uint64_t collisions{0}; ///< Collisions over all episodes.
+    std::uint64_t steps{0};      ///< Steps over all episodes.
+    /// Over the successful episodes whose hindsight optimum was found: the mean of
+    /// steps / optimum - 1 (0 when there are none), and how many.
+    double mean_excess{0.0};
+    std::size_t excess_episodes{0};    ///< Episodes in mean_excess.
+    std::uint64_t global_plans{0};     ///< Global searches finished.
+    std::uint64_t stuck_replans{0};    ///< Replans by the stuck rule.
+    std::uint64_t sensed_replans{0};   ///< Replans after revealed walls.
+    double max_first_plan_micros{0.0}; ///< Slowest begin() (the first global plan).
+    decision_time_summary decisions{}; ///< Every decision of every episode.
+};
+
+/// Accumulates episodes into a dynamic_set_summary.
+class dynamic_set_accumulator {
+  public:
+    /// Adds one episode and its task's hindsight optimum.
+    void add(const dynamic_episode_result &r, const hindsight_result &optimum) {
+        ++s_.episodes;
+        s_.successes += r.success ? 1 : 0;
+        s_.collided += r.collisions > 0 ? 1 : 0;
+        s_.collisions += r.collisions;
+        s_.steps += r.steps;
+        if (r.success && optimum.found && optimum.steps > 0) {
+            excess_ += static_cast<double>(r.steps) / static_cast<double>(optimum.steps) - 1.0;
+            ++s_.excess_episodes;
+        }
+        s_.global_plans += r.agent.global_plans;
+        s_.stuck_replans += r.agent.stuck_replans;
+        s_.sensed_replans += r.agent.sensed_replans;
+        s_.max_first_plan_micros = std::max(s_.max_first_plan_micros, r.agent.first_plan_micros);
+        micros_.insert(micros_.end(), r.decision_micros.begin(), r.decision_micros.end());
+    }
+    /// The summary so far.
+    [[nodiscard]] dynamic_set_summary summary() const {
+        dynamic_set_summary s = s_;
+        s.mean_excess =
+            s.excess_episodes > 0 ? excess_ / static_cast<double>(s.excess_episodes) : 0.0;
+        s.decisions = summarize_decisions(micros_);
+        return s;
+    }
+
+  private:
+    dynamic_set_summary s_{};
+    double excess_{0.0};
+    std::vector<double> micros_{};
+};
+
+} // namespace pathfinder
+
+#endif
+// ---- end pathfinder/rl/dynamic_episodes.hpp ----
+// (rl/environment.hpp: already included)
+// ---- begin pathfinder/rl/expected_sarsa.hpp ----
+// SPDX-License-Identifier: MIT
+#ifndef PATHFINDER_RL_EXPECTED_SARSA_HPP
+#define PATHFINDER_RL_EXPECTED_SARSA_HPP
+
+#include <cstddef>
+#include <cstdint>
+
+// (fwd.hpp: already included)
+// (learner.hpp: already included)
+// (policy.hpp: already included)
+
+namespace pathfinder {
+
+/// Expected SARSA: the target is the expectation of Q(s1, .) under the behaviour policy,
+/// r + gamma * (epsilon * mean_a Q(s1, a) + (1 - epsilon) * max_a Q(s1, a)) (see
+/// epsilon_greedy::expected_value). The learner is built with a reference to the epsilon_greedy
+/// policy that behaves (as in AI-Toolbox), reads its epsilon at each update and keeps none of
+/// its own; pass the same policy to `train`, which sets its epsilon every episode.
+template<typename Scalar>
+class basic_expected_sarsa : public detail::tabular_learner<Scalar> {
+    using base = detail::tabular_learner<Scalar>;
+
+  public:
+    /// The learner reads the behaviour policy it was built with.
+    static constexpr bool needs_policy = true;
+
+    /// A learner over `states` states whose targets follow `policy` (which must outlive it).
+    basic_expected_sarsa(std::size_t states, const epsilon_greedy &policy,
+                         const learner_params &params = {})
+        : base{states, params}, policy_{&policy} {}
+
+    /// The behaviour policy the targets follow.
+    [[nodiscard]] const epsilon_greedy &policy() const noexcept { return *policy_; }
+
+    /// One update from (s, a, r, s1); `terminated`: s1 is terminal.
+    void update(std::uint32_t s, std::uint32_t a, Scalar r, std::uint32_t s1,
+                bool terminated) noexcept {
+        Scalar target = r;
+        if (!terminated) { target += this->gamma_ * policy_->expected_value(this->table_.row(s1)); }
+        this->move_toward(this->table_, s, a, target);
+    }
+
+  private:
+    const epsilon_greedy *policy_;
+};
+
+} // namespace pathfinder
+
+#endif
+// ---- end pathfinder/rl/expected_sarsa.hpp ----
+// (rl/fwd.hpp: already included)
+// (rl/hindsight_optimum.hpp: already included)
+// (rl/hybrid_agent.hpp: already included)
+// (rl/learner.hpp: already included)
+// (rl/local_policies.hpp: already included)
+// (rl/mlp.hpp: already included)
+// (rl/moving_obstacles.hpp: already included)
+// (rl/multi_map_environment.hpp: already included)
+// (rl/observation.hpp: already included)
+// ---- begin pathfinder/rl/optimum.hpp ----
+// SPDX-License-Identifier: MIT
+#ifndef PATHFINDER_RL_OPTIMUM_HPP
+#define PATHFINDER_RL_OPTIMUM_HPP
+
+// The planner reference of a grid world as configured: the map a planner searches (hazards
+// blocked, terrain weighed as the rewards weigh it) and the optimum on it, with value iteration
+// where no hazard-free path exists. (rl depends on search: docs/rl.md, "Layering".)
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <utility>
+#include <vector>
+
+// (../core/point.hpp: already included)
+// (../grid/grid.hpp: already included)
+// (../search/astar.hpp: already included)
+// (environment.hpp: already included)
+// (fwd.hpp: already included)
+// (q_table.hpp: already included)
+// ---- begin pathfinder/rl/value_iteration.hpp ----
+// SPDX-License-Identifier: MIT
+#ifndef PATHFINDER_RL_VALUE_ITERATION_HPP
+#define PATHFINDER_RL_VALUE_ITERATION_HPP
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <cstdio>
+#include <limits>
+#include <string>
+#include <utility>
+#include <vector>
+
+// (environment.hpp: already included)
+// (fwd.hpp: already included)
+// (q_table.hpp: already included)
+
+namespace pathfinder {
+
+/// How value iteration runs.
+struct value_iteration_config {
+    double gamma{0.99};                    ///< Discount in [0, 1].
+    double tolerance{1e-12};               ///< Stop when max_s |V_k+1(s) - V_k(s)| <= tolerance.
+    std::uint64_t max_iterations{1000000}; ///< Stop after this many sweeps at the latest.
+};
+
+/// Q* and V* of an environment's MDP.
+struct value_iteration_result {
+    q_table q{};             ///< Q*(s, a); 0 on blocked and terminal states.
+    std::vector<double> v{}; ///< V*(s) = max_a Q*(s, a) exactly; 0 on blocked and terminal states.
+    std::uint64_t iterations{0}; ///< Sweeps done.
+    double residual{0.0};        ///< max_s |V_k+1(s) - V_k(s)| of the last sweep.
+    bool converged{false};       ///< residual <= tolerance before max_iterations.
+};
+
+/// Synchronous (Jacobi) value iteration on the environment's MDP, with its rewards, hazards and
+/// slip: Q(s, a) = sum over the actual action b (a with 1 - p, each perpendicular with p / 2) of
+/// r(s, b) + gamma * V(s'(s, b)), without the V term when the move terminates. Terminal and
+/// blocked states keep value 0. With gamma < 1 the error of V is at most
+/// residual * gamma / (1 - gamma). Deterministic: the same environment gives the same bits.
+template<typename Cell>
+[[nodiscard]] value_iteration_result value_iteration(const basic_environment<Cell> &env,
+                                                     const value_iteration_config &config = {}) {
+    const std::size_t states = env.states();
+    const double p = env.slip();
+    const double gamma = config.gamma;
+    value_iteration_result result;
+    result.q = q_table{states};
+    result.v.assign(states, 0.0);
+    std::vector<double> next(states, 0.0);
+    const auto backup = [&](std::uint32_t s, std::uint32_t a, const std::vector<double> &v) {
+        const auto value_of = [&](std::uint32_t b) {
+            const transition &t = env.transition_of(s, b);
+            return t.reward + (t.terminal ? 0.0 : gamma * v[t.next]);
+        };
+        if (p == 0.0) { return value_of(a); }
+        return (1.0 - p) * value_of(a) +
+               0.5 * p * (value_of((a + 1) & 3u) + value_of((a + 3) & 3u));
+    };
+    const auto active = [&](std::uint32_t s) { return env.passable(s) && !env.terminal(s); };
+    while (result.iterations < config.max_iterations) {
+        double residual = 0.0;
+        for (std::uint32_t s = 0; s < states; ++s) {
+            if (!active(s)) { continue; }
+            double best = backup(s, 0, result.v);
+            for (std::uint32_t a = 1; a < 4; ++a) {
+                const double q = backup(s, a, result.v);
+                best = q > best ? q : best;
+            }
+            residual = std::max(residual, std::abs(best - result.v[s]));
+            next[s] = best;
+        }
+        std::swap(result.v, next);
+        ++result.iterations;
+        result.residual = residual;
+        if (residual <= config.tolerance) {
+            result.converged = true;
+            break;
+        }
+    }
+    for (std::uint32_t s = 0; s < states; ++s) {
+        if (!active(s)) { continue; }
+        for (std::uint32_t a = 0; a < 4; ++a) {
+            result.q(s, a) = backup(s, a, result.v);
+        }
+    }
+    for (std::uint32_t s = 0; s < states; ++s) {
+        if (active(s)) { result.v[s] = result.q.max(s); }
+    }
+    return result;
+}
+
+/// The verdict of check_goal_reachable.
+struct reward_check {
+    bool ok{false};        ///< The optimal policies from the start reach the goal.
+    std::string message{}; ///< Empty when ok; otherwise why not, in one sentence.
+    double v_start{0.0};   ///< V*(start) under the configured rewards and gamma.
+    /// Value of bumping in place forever from the start: bump / (1 - gamma) (gamma 1: +-infinity
+    /// or 0 by the bump's sign).
+    double stay_value{0.0};
+    /// Value of the shortest path to the goal without slip and terrain, d steps: step * (1 +
+    /// gamma + ... + gamma^(d-2)) + gamma^(d-1) * goal; -infinity when the goal cannot be reached.
+    double arrive_value{0.0};
+    std::int32_t shortest_steps{-1}; ///< d, the shortest path's steps (goal_distances); -1: none.
+};
+
+namespace detail {
+
+/// A number for a message: up to 6 significant digits.
+inline std::string short_number(double x) {
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.6g", x);
+    return buffer;
+}
+
+} // namespace detail
+
+/// Checks, before training, that the configured rewards and `gamma` make reaching the goal
+/// optimal: value iteration on the environment's MDP (with its slip and hazards), then the
+/// optimal actions of every state (those within 1e-9 (1 + |V*|) of the maximum). Not ok when
+/// (a) no optimal policy reaches the goal from the start with positive probability, or (b) some
+/// optimal policy never reaches it (staying is exactly as good as arriving, e.g. goal 0 and step
+/// 0, or step 0 and gamma 1): a learner has then nothing that pulls it to the goal. The message
+/// names the cause: a bump worth more than a step, staying worth at least arriving (with the
+/// values), a terminating hazard worth more than arriving, an unreachable goal, or else the
+/// values themselves. Terrain is not in arrive_value. Deterministic.
+template<typename Cell>
+[[nodiscard]] reward_check check_goal_reachable(const basic_environment<Cell> &env, double gamma) {
+    reward_check check;
+    const reward_config &r = env.config().rewards;
+    const std::uint32_t start = env.start_state();
+    const std::vector<std::int32_t> distance = goal_distances(env);
+    check.shortest_steps = distance[start];
+    const double bump = r.bump();
+    check.stay_value = gamma < 1.0  ? bump / (1.0 - gamma)
+                       : bump > 0.0 ? std::numeric_limits<double>::infinity()
+                       : bump < 0.0 ? -std::numeric_limits<double>::infinity()
+                                    : 0.0;
+    if (check.shortest_steps < 0) {
+        check.arrive_value = -std::numeric_limits<double>::infinity();
+    } else if (check.shortest_steps > 0) {
+        const double d1 = static_cast<double>(check.shortest_steps - 1);
+        const double discount = std::pow(gamma, d1);
+        const double steps_value =
+            gamma < 1.0 ? r.step * (1.0 - discount) / (1.0 - gamma) : r.step * d1;
+        check.arrive_value = steps_value + discount * r.goal;
+    }
+    if (env.terminal(start)) {
+        check.ok = start == env.goal_state();
+        if (!check.ok) { check.message = "the start is a terminating hazard"; }
+        return check;
+    }
+    const value_iteration_result vi =
+        value_iteration(env, value_iteration_config{gamma, 1e-10, 100000});
+    check.v_start = vi.v[start];
+    const std::size_t states = env.states();
+    const double p = env.slip();
+    const auto optimal = [&](std::uint32_t s, std::uint32_t a) {
+        return vi.q(s, a) >= vi.v[s] - 1e-9 * (1.0 + std::abs(vi.v[s]));
+    };
+    const auto active = [&](std::uint32_t s) { return env.passable(s) && !env.terminal(s); };
+    const auto outcomes = [p](std::uint32_t a, std::uint32_t(&out)[3]) {
+        out[0] = a;
+        out[1] = (a + 1) & 3u;
+        out[2] = (a + 3) & 3u;
+        return p > 0.0 ? 3u : 1u;
+    };
+    // (a) Reach: states from which some optimal policy reaches the goal with positive probability.
+    std::vector<char> reach(states, 0);
+    reach[env.goal_state()] = 1;
+    // (b) Avoid: states from which some optimal policy never reaches it (terminating hazards
+    // absorb without reaching).
+    std::vector<char> avoid(states, 0);
+    for (std::uint32_t s = 0; s < states; ++s) {
+        avoid[s] = env.passable(s) && s != env.goal_state() ? 1 : 0;
+    }
+    for (bool changed = true; changed;) {
+        changed = false;
+        for (std::uint32_t s = 0; s < states; ++s) {
+            if (!active(s)) { continue; }
+            bool can_reach = false;
+            bool can_avoid = false;
+            for (std::uint32_t a = 0; a < 4; ++a) {
+                if (!optimal(s, a)) { continue; }
+                std::uint32_t out[3];
+                const std::uint32_t n = outcomes(a, out);
+                bool all_avoid = true;
+                for (std::uint32_t k = 0; k < n; ++k) {
+                    const std::uint32_t next = env.transition_of(s, out[k]).next;
+                    can_reach = can_reach || reach[next] != 0;
+                    all_avoid = all_avoid && avoid[next] != 0;
+                }
+                can_avoid = can_avoid || all_avoid;
+            }
+            if (can_reach && reach[s] == 0) {
+                reach[s] = 1;
+                changed = true;
+            }
+            if (!can_avoid && avoid[s] != 0) {
+                avoid[s] = 0;
+                changed = true;
+            }
+        }
+    }
+    const bool never = reach[start] == 0;
+    const bool sometimes_never = avoid[start] != 0;
+    check.ok = !never && !sometimes_never;
+    if (check.ok) { return check; }
+    using detail::short_number;
+    const std::string g = short_number(gamma);
+    if (check.shortest_steps < 0) {
+        check.message = "the goal cannot be reached from the start";
+    } else if (r.bump_extra > 0.0) {
+        check.message = "a bump (" + short_number(bump) + ") is worth more than a step (" +
+                        short_number(r.step) + "): staying forever beats arriving";
+    } else if (check.stay_value >= check.arrive_value) {
+        check.message = "goal reward " + short_number(r.goal) + " with gamma " + g + " after " +
+                        std::to_string(check.shortest_steps) + " steps of " + short_number(r.step) +
+                        " is worth " + short_number(check.arrive_value) + ", " +
+                        (check.stay_value > check.arrive_value ? "less than" : "no more than") +
+                        " bumping in place forever (" + short_number(check.stay_value) +
+                        "): staying forever beats arriving";
+    } else if (r.on_hazard == hazard_mode::terminate && r.hazard >= check.arrive_value) {
+        check.message = "a terminating hazard (" + short_number(r.hazard) +
+                        ") is worth more than arriving (" + short_number(check.arrive_value) +
+                        " with gamma " + g + ")";
+    } else {
+        check.message =
+            std::string{"the optimal policy from the start "} +
+            (never ? "never reaches the goal" : "need not reach the goal (ties with staying)") +
+            " (V*(start) = " + short_number(check.v_start) + " with gamma " + g + ")";
+    }
+    if (!never) { check.message += " (optimal policies tie between arriving and never arriving)"; }
+    return check;
+}
+
+} // namespace pathfinder
+
+#endif
+// ---- end pathfinder/rl/value_iteration.hpp ----
+
+namespace pathfinder {
+
+/// The optimum of a grid world as configured (see environment_optimum).
+struct environment_optimum_result {
+    /// True when a path from the start to the goal exists: a hazard-free one, or else the greedy
+    /// path of value iteration.
+    bool found{false};
+    /// True when the path avoids every hazard cell (a search over the non-hazard cells found
+    /// it); false when there is no hazard-free path, and the result is value iteration's.
+    bool hazard_free{false};
+    /// Moves of the optimal path; -1 when none.
+    std::int32_t steps{-1};
+    /// Its cost, the sum over its moves of the planning map's cell costs (planning_map): steps
+    /// when terrain is off.
+    double cost{0.0};
+    /// The path, start to goal inclusive (4-connected); empty when none.
+    std::vector<point> path{};
+};
+
+/// The map a planner searches for the grid world of `map` under `rewards`: hazard cells are
+/// blocked, whatever `rewards.on_hazard` says (a terminating hazard ends the episode, a restarting
+/// one sends the agent back to the start: neither can be walked through), except the start and
+/// the goal (an episode starts there or ends there). With terrain off (terrain_weight 0) every
+/// passable cell costs 1, as every move is worth a step; with terrain on, a cell of cost c costs
+/// 1 + terrain_weight * (c - 1), rounded to the nearest whole number and capped at the cell
+/// type's maximum: exactly a move's cost under the cost model (step -1) when terrain_weight *
+/// (c - 1) is a whole number below the cap. A map without hazards or terrain is returned as it is.
+template<typename Cell>
+[[nodiscard]] basic_grid<Cell> planning_map(const basic_grid<Cell> &map, point start, point goal,
+                                            const reward_config &rewards) {
+    basic_grid<Cell> out = map;
+    const double top = static_cast<double>(std::numeric_limits<Cell>::max());
+    for (std::int32_t y = 0; y < map.height(); ++y) {
+        for (std::int32_t x = 0; x < map.width(); ++x) {
+            if (!map.passable(x, y)) { continue; }
+            const point p{x, y};
+            if (map.hazard(x, y) && p != start && p != goal) {
+                out.set_cost(x, y, basic_grid<Cell>::blocked);
+                continue;
+            }
+            const double c = static_cast<double>(map.cost(x, y));
+            const double weighed = rewards.terrain_weight > 0.0
+                                       ? std::round(1.0 + rewards.terrain_weight * (c - 1.0))
+                                       : 1.0;
+            out.set_cost(x, y, static_cast<Cell>(weighed < top ? weighed : top));
+        }
+    }
+    return out;
+}
+
+namespace detail {
+
+/// The greedy path of Q from the start of `env` (ties to the lowest action id, no slip), at most
+/// env.states() moves; empty unless it ends on the goal.
+template<typename Cell>
+[[nodiscard]] std::vector<point> greedy_path(const q_table &q, const basic_environment<Cell> &env) {
+    std::vector<point> path{env.start()};
+    std::uint32_t s = env.start_state();
+    if (s == env.goal_state()) { return path; }
+    for (std::size_t moves = 0; moves < env.states(); ++moves) {
+        std::uint32_t best = 0;
+        for (std::uint32_t a = 1; a < action::count; ++a) {
+            best = q(s, a) > q(s, best) ? a : best;
+        }
+        const transition &t = env.transition_of(s, best);
+        s = t.next;
+        path.push_back(env.position(s));
+        if (t.outcome == step_outcome::goal) { return path; }
+        if (t.terminal || t.outcome == step_outcome::bumped) { break; } // a bump repeats forever
+    }
+    return {};
+}
+
+} // namespace detail
+
+/// The optimum of the grid world of `map` from `start` to `goal` as `rewards` configure it, the
+/// reference that learned paths are compared with: a 4-connected A* search of planning_map (the
+/// non-hazard cells, terrain weighed by its cost when terrain is on), so on a map without hazards
+/// and terrain it is the BFS optimum. When no hazard-free path exists, hazard_free is false and
+/// the result is value iteration's (with `gamma`, no slip): its greedy path from the start (ties
+/// to the lowest action id), found only when that path reaches the goal. As a hazard ends the
+/// episode or restarts it, the goal is then unreachable in the environment too (found false,
+/// steps -1), unless the start or the goal is itself a hazard cell, which the search allows.
+/// Preconditions: start and goal are passable cells of the map. Deterministic.
+template<typename Cell>
+[[nodiscard]] environment_optimum_result
+environment_optimum(const basic_grid<Cell> &map, point start, point goal,
+                    const reward_config &rewards, double gamma = 0.99) {
+    environment_optimum_result result;
+    const basic_grid<Cell> planned = planning_map(map, start, goal, rewards);
+    search_options options;
+    options.moves.connectivity = connectivity::four;
+    search_result found = find_path(planned, start, goal, options);
+    if (found.found()) {
+        result.found = true;
+        result.hazard_free = true;
+        result.steps = static_cast<std::int32_t>(found.path.size()) - 1;
+        result.cost = found.cost;
+        result.path = std::move(found.path);
+        return result;
+    }
+    environment_config config;
+    config.rewards = rewards;
+    config.max_steps = static_cast<std::uint32_t>(map.size() > 0 ? map.size() : 1);
+    if (map.hazard(start) && rewards.on_hazard == hazard_mode::terminate) {
+        config.rewards.on_hazard =
+            hazard_mode::restart; // the environment's precondition; no path crosses it anyway
+    }
+    const basic_environment<Cell> env{map, start, goal, config};
+    const value_iteration_result vi =
+        value_iteration(env, value_iteration_config{gamma, 1e-10, 100000});
+    result.path = detail::greedy_path(vi.q, env);
+    result.found = !result.path.empty();
+    if (!result.found) { return result; }
+    result.steps = static_cast<std::int32_t>(result.path.size()) - 1;
+    for (std::size_t i = 1; i < result.path.size(); ++i) {
+        const double c = static_cast<double>(map.cost(result.path[i]));
+        result.cost +=
+            rewards.terrain_weight > 0.0 ? 1.0 + rewards.terrain_weight * (c - 1.0) : 1.0;
+    }
+    return result;
+}
+
+} // namespace pathfinder
+
+#endif
+// ---- end pathfinder/rl/optimum.hpp ----
+// ---- begin pathfinder/rl/planner_policies.hpp ----
+// SPDX-License-Identifier: MIT
+#ifndef PATHFINDER_RL_PLANNER_POLICIES_HPP
+#define PATHFINDER_RL_PLANNER_POLICIES_HPP
+
+// Planner-based policies for execute_policy (the robustness baselines): A* open loop and A*
+// replanning. (rl depends on search: docs/rl.md, "Layering".)
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+// (../core/point.hpp: already included)
+// (../grid/grid.hpp: already included)
+// (../search/astar.hpp: already included)
+// (environment.hpp: already included)
+// (fwd.hpp: already included)
+// (optimum.hpp: already included)
+// ---- begin pathfinder/rl/robustness.hpp ----
+// SPDX-License-Identifier: MIT
+#ifndef PATHFINDER_RL_ROBUSTNESS_HPP
+#define PATHFINDER_RL_ROBUSTNESS_HPP
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+
+// (../core/random.hpp: already included)
+// (environment.hpp: already included)
+// (fwd.hpp: already included)
+
+namespace pathfinder {
+
+/// What a policy returns to give up (e.g. an open-loop plan that has run out of actions): the
+/// agent then stays where it is until the step cap, charged a bump for every remaining step.
+inline constexpr std::uint32_t no_action = 0xFFFFFFFFu;
+
+/// How execute_policy runs.
+struct execution_config {
+    std::uint32_t runs{100}; ///< R, independent executions.
+    std::uint64_t seed{0};   ///< Run r slips with rng(derive_seed(seed, r)).
+    double gamma{0.99}; ///< Discount of the discounted return (compare with value iteration's V*).
+};
+
+/// Summary of R executions of a policy from the start.
+struct execution_stats {
+    std::uint32_t runs{0};          ///< R.
+    std::uint32_t successes{0};     ///< Runs that reached the goal within the step cap.
+    double success_rate{0.0};       ///< successes / runs.
+    double mean_steps_success{0.0}; ///< Mean steps of the successful runs (0 when none).
+    double mean_return{0.0};        ///< Mean undiscounted return.
+    double mean_discounted{0.0};    ///< Mean discounted return, sum of gamma^t r_t.
+    double sd_discounted{0.0};      ///< Its sample standard deviation (n - 1; 0 when R < 2).
+};
+
+/// Executes a policy `runs` times from the start under the environment's slip and step cap.
+/// Policy: any copyable object with `std::uint32_t operator()(std::uint32_t state)` returning
+/// an action 0..3 or no_action; each run starts from a fresh copy of `policy` (so a plan's
+/// position resets). The slip draws of run r come from rng(derive_seed(config.seed, r)) in step
+/// order, the same stream for every policy (common random numbers: policies that take the same
+/// actions see the same slips). A run ends at the goal or a terminating hazard, at the step cap,
+/// or (failure) when the policy returns no_action, after which the remaining steps to the cap
+/// are charged as bumps. Deterministic.
+template<typename Policy, typename Cell>
+[[nodiscard]] execution_stats execute_policy(const Policy &policy,
+                                             const basic_environment<Cell> &env,
+                                             const execution_config &config = {}) {
+    execution_stats stats;
+    stats.runs = config.runs;
+    const double bump = env.config().rewards.bump();
+    double steps_success = 0.0, sum_return = 0.0, sum_discounted = 0.0, sum_squares = 0.0;
+    for (std::uint32_t run = 0; run < config.runs; ++run) {
+        Policy actor = policy;
+        rng world{derive_seed(config.seed, run)};
+        std::uint32_t s = env.start_state();
+        std::uint32_t steps = 0;
+        double total = 0.0, discounted = 0.0, discount = 1.0;
+        bool success = s == env.goal_state();
+        bool stop = env.terminal(s);
+        while (!stop && steps < env.max_steps()) {
+            const std::uint32_t a = actor(s);
+            if (a == no_action) {
+                for (; steps < env.max_steps(); ++steps) {
+                    total += bump;
+                    discounted += discount * bump;
+                    discount *= config.gamma;
+                }
+                break;
+            }
+            const transition &t = env.transition_of(s, env.slipped(a & 3u, world));
+            ++steps;
+            total += t.reward;
+            discounted += discount * t.reward;
+            discount *= config.gamma;
+            s = t.next;
+            if (t.terminal) {
+                success = t.outcome == step_outcome::goal;
+                stop = true;
+            }
+        }
+        if (success) {
+            ++stats.successes;
+            steps_success += steps;
+        }
+        sum_return += total;
+        sum_discounted += discounted;
+        sum_squares += discounted * discounted;
+    }
+    if (config.runs == 0) { return stats; }
+    const double n = config.runs;
+    stats.success_rate = stats.successes / n;
+    stats.mean_steps_success = stats.successes > 0 ? steps_success / stats.successes : 0.0;
+    stats.mean_return = sum_return / n;
+    stats.mean_discounted = sum_discounted / n;
+    if (config.runs > 1) {
+        const double variance =
+            (sum_squares - n * stats.mean_discounted * stats.mean_discounted) / (n - 1.0);
+        stats.sd_discounted = variance > 0.0 ? std::sqrt(variance) : 0.0;
+    }
+    return stats;
+}
+
+} // namespace pathfinder
+
+#endif
+// ---- end pathfinder/rl/robustness.hpp ----
+
+namespace pathfinder {
+
+namespace detail {
+
+/// 4-connected A* options (the grid world's moves).
+[[nodiscard]] inline search_options four_connected() noexcept {
+    search_options options;
+    options.moves.connectivity = connectivity::four;
+    return options;
+}
+
+/// The action (0 up, 1 right, 2 down, 3 left) from `a` to its 4-neighbour `b`.
+[[nodiscard]] constexpr std::uint32_t action_between(point a, point b) noexcept {
+    return b.y < a.y ? 0u : b.x > a.x ? 1u : b.y > a.y ? 2u : 3u;
+}
+
+} // namespace detail
+
+/// A* open loop: the actions of one 4-connected A* plan from start to goal on the planning map
+/// of the environment (planning_map: hazards blocked, terrain weighed as `rewards` weigh it),
+/// replayed in order whatever happens (a slip is never corrected); no_action once they run out,
+/// or at once when there is no hazard-free path. The plan is computed at construction and shared
+/// by copies.
+class open_loop_policy {
+  public:
+    /// Plans on planning_map(map, start, goal, rewards) from `start` to `goal`.
+    template<typename Cell>
+    open_loop_policy(const basic_grid<Cell> &map, point start, point goal,
+                     const reward_config &rewards = {})
+        : actions_{std::make_shared<std::vector<std::uint32_t>>()} {
+        const search_result plan = find_path(planning_map(map, start, goal, rewards), start, goal,
+                                             detail::four_connected());
+        for (std::size_t i = 1; plan.found() && i < plan.path.size(); ++i) {
+            actions_->push_back(detail::action_between(plan.path[i - 1], plan.path[i]));
+        }
+    }
+    /// The planned actions.
+    [[nodiscard]] const std::vector<std::uint32_t> &actions() const noexcept { return *actions_; }
+    /// The next planned action, whatever the state; no_action after the last.
+    [[nodiscard]] std::uint32_t operator()(std::uint32_t /*state*/) noexcept {
+        return next_ < actions_->size() ? (*actions_)[next_++] : no_action;
+    }
+
+  private:
+    std::shared_ptr<std::vector<std::uint32_t>> actions_;
+    std::size_t next_{0};
+};
+
+/// A* with replanning: follows a 4-connected A* plan on the planning map of the environment
+/// (planning_map: hazards blocked, terrain weighed as `rewards` weigh it) and, whenever the agent
+/// is not on the plan's next cell (a slip moved it, or a slip into a wall kept it in place),
+/// plans again from the current cell. no_action when no path is left. The planning map is made
+/// at construction and shared by copies; `replans()` counts the searches made by this copy.
+template<typename Cell = std::uint8_t>
+class replanning_policy {
+  public:
+    /// Plans on planning_map(map, start, goal, rewards) toward `goal` (the first plan is made on
+    /// the first call).
+    replanning_policy(const basic_grid<Cell> &map, point start, point goal,
+                      const reward_config &rewards = {})
+        : map_{std::make_shared<const basic_grid<Cell>>(planning_map(map, start, goal, rewards))},
+          goal_{goal} {}
+
+    /// The next action from `state` (y * width + x).
+    [[nodiscard]] std::uint32_t operator()(std::uint32_t state) {
+        const auto width = static_cast<std::uint32_t>(map_->width());
+        const point here{static_cast<std::int32_t>(state % width),
+                         static_cast<std::int32_t>(state / width)};
+        if (next_ + 1 >= plan_.size() || plan_[next_] != here) {
+            search_result found = find_path(*map_, here, goal_, detail::four_connected());
+            ++replans_;
+            if (!found.found() || found.path.size() < 2) {
+                plan_.clear();
+                return no_action;
+            }
+            plan_ = std::move(found.path);
+            next_ = 0;
+        }
+        const point from = plan_[next_];
+        ++next_;
+        return detail::action_between(from, plan_[next_]);
+    }
+    /// Searches made so far.
+    [[nodiscard]] std::uint32_t replans() const noexcept { return replans_; }
+
+  private:
+    std::shared_ptr<const basic_grid<Cell>> map_;
+    point goal_;
+    std::vector<point> plan_{};
+    std::size_t next_{0};
+    std::uint32_t replans_{0};
+};
+
+} // namespace pathfinder
+
+#endif
+// ---- end pathfinder/rl/planner_policies.hpp ----
+// (rl/policy.hpp: already included)
+// ---- begin pathfinder/rl/q_learning.hpp ----
+// SPDX-License-Identifier: MIT
+#ifndef PATHFINDER_RL_Q_LEARNING_HPP
+#define PATHFINDER_RL_Q_LEARNING_HPP
+
+#include <cstddef>
+#include <cstdint>
+
+// (fwd.hpp: already included)
+// (learner.hpp: already included)
+
+namespace pathfinder {
+
+/// Watkins' Q-learning (the study's learner):
+/// Q(s, a) += alpha * (r + gamma * max_a' Q(s1, a') - Q(s, a)), without the gamma term when s1
+/// is terminal.
+template<typename Scalar>
+class basic_q_learning : public detail::tabular_learner<Scalar> {
+    using base = detail::tabular_learner<Scalar>;
+
+  public:
+    /// A learner over `states` states: (states, learner_params = {}).
+    using base::base;
+
+    /// One update from the transition (s, a, r, s1); `terminated`: s1 is terminal.
+    void update(std::uint32_t s, std::uint32_t a, Scalar r, std::uint32_t s1,
+                bool terminated) noexcept {
+        const Scalar target = terminated ? r : r + this->gamma_ * this->table_.max(s1);
+        this->move_toward(this->table_, s, a, target);
+    }
+};
+
+} // namespace pathfinder
+
+#endif
+// ---- end pathfinder/rl/q_learning.hpp ----
+// (rl/q_table.hpp: already included)
+// (rl/robustness.hpp: already included)
+// ---- begin pathfinder/rl/sarsa.hpp ----
+// SPDX-License-Identifier: MIT
+#ifndef PATHFINDER_RL_SARSA_HPP
+#define PATHFINDER_RL_SARSA_HPP
+
+#include <cstddef>
+#include <cstdint>
+
+// (fwd.hpp: already included)
+// (learner.hpp: already included)
+
+namespace pathfinder {
+
+/// SARSA (on-policy): Q(s, a) += alpha * (r + gamma * Q(s1, a1) - Q(s, a)), where a1 is the
+/// action the behaviour policy takes next in s1; without the gamma term when s1 is terminal.
+template<typename Scalar>
+class basic_sarsa : public detail::tabular_learner<Scalar> {
+    using base = detail::tabular_learner<Scalar>;
+
+  public:
+    /// The trainer chooses a1 before the update and passes it.
+    static constexpr bool needs_next_action = true;
+
+    /// A learner over `states` states: (states, learner_params = {}).
+    using base::base;
+
+    /// One update from (s, a, r, s1, a1); `terminated`: s1 is terminal (a1 is then ignored).
+    void update(std::uint32_t s, std::uint32_t a, Scalar r, std::uint32_t s1, std::uint32_t a1,
+                bool terminated) noexcept {
+        const Scalar target = terminated ? r : r + this->gamma_ * this->table_(s1, a1);
+        this->move_toward(this->table_, s, a, target);
+    }
+};
+
+} // namespace pathfinder
+
+#endif
+// ---- end pathfinder/rl/sarsa.hpp ----
+// (rl/trainer.hpp: already included)
+// (rl/value_iteration.hpp: already included)
+
+#endif
+// ---- end pathfinder/rl.hpp ----
+// ---- begin pathfinder/schedule.hpp ----
+// SPDX-License-Identifier: MIT
+#ifndef PATHFINDER_SCHEDULE_HPP
+#define PATHFINDER_SCHEDULE_HPP
+
+/// The schedule module: epsilon and alpha as functions of the episode index (standard library
+/// only, constexpr).
+// ---- begin pathfinder/schedule/fwd.hpp ----
+// SPDX-License-Identifier: MIT
+#ifndef PATHFINDER_SCHEDULE_FWD_HPP
+#define PATHFINDER_SCHEDULE_FWD_HPP
+
+#include <cstdint>
+
+namespace pathfinder {
+
+struct constant_schedule;
+struct linear_schedule;
+struct exponential_schedule;
+struct step_schedule;
+enum class schedule_kind : std::uint8_t;
+class schedule;
+
+} // namespace pathfinder
+
+#endif
+// ---- end pathfinder/schedule/fwd.hpp ----
+// (schedule/schedules.hpp: already included)
+
+#endif
+// ---- end pathfinder/schedule.hpp ----
+// ---- begin pathfinder/search.hpp ----
+// SPDX-License-Identifier: MIT
+// The search module: A*, Dijkstra, weighted A*, distance fields. Standard library only.
+#ifndef PATHFINDER_SEARCH_MODULE_HPP
+#define PATHFINDER_SEARCH_MODULE_HPP
+
+// (grid.hpp: already included)
+// (search/astar.hpp: already included)
+// (search/distance_field.hpp: already included)
+// (search/dstar_lite.hpp: already included)
+// (search/heuristics.hpp: already included)
+// (search/incremental.hpp: already included)
+// (search/jps.hpp: already included)
+// (search/jps_plus.hpp: already included)
+// ---- begin pathfinder/search/lpa_star.hpp ----
+// SPDX-License-Identifier: MIT
+#ifndef PATHFINDER_SEARCH_LPA_STAR_HPP
+#define PATHFINDER_SEARCH_LPA_STAR_HPP
+
+#include <algorithm>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+// (../config/config.hpp: already included)
+// (../core/point.hpp: already included)
+// (../grid/grid.hpp: already included)
+// (incremental.hpp: already included)
+// (result.hpp: already included)
+
+namespace pathfinder {
+
+/// Lifelong Planning A* (Koenig, Likhachev and Furcy 2004): A* that repairs its previous
+/// search when cells change instead of starting again, for a fixed start and goal on a map that
+/// changes (a door closes, terrain gets dearer). After reset(start, goal) and a first
+/// replan(), report the changed cells (cell_changed, after changing them) and replan():
+/// only the vertices whose cost the changes reach are expanded again.
+///
+/// Same move model, costs, heuristics and tie-breaking (the larger g first among equal f) as
+/// basic_astar, so its costs equal A*'s. Memory: 25 bytes a cell (state_bytes_per_cell(): g
+/// and rhs as exact parts, the queue position, a search stamp, the direction of the path),
+/// allocated once, plus 16 bytes
+/// per queued cell; reset() is O(1), so no replan allocates once the queue and the path have
+/// reached their largest size. For an agent that moves, use basic_dstar_lite, whose start moves
+/// cost O(1); here set_start() moves the search's root, which usually redoes most of it.
+template<typename Cell = std::uint8_t>
+class basic_lpa_star {
+  public:
+    /// A searcher over `map` with `options`. Precondition: the heuristic is consistent.
+    explicit basic_lpa_star(const basic_grid<Cell> &map, incremental_options options = {})
+        : core_{map, options} {}
+
+    /// The options.
+    [[nodiscard]] const incremental_options &options() const noexcept { return core_.options(); }
+
+    /// Forgets every previous search (O(1)) and starts one for `start` to `goal`.
+    /// Preconditions: both on the map.
+    void reset(point start, point goal) { core_.reset(start, goal); }
+
+    /// Cell `p` of the grid changed (blocked, opened or a new cost); call after the change.
+    void cell_changed(point p) { core_.cell_changed(p); }
+
+    /// cell_changed for each of `cells` (a sensor's reading, say), their common neighbours
+    /// repaired once.
+    void cells_changed(const std::vector<point> &cells) { core_.cells_changed(cells); }
+
+    /// A new start: the search's root moves (what the change does not reach is kept).
+    void set_start(point p) { core_.set_source(p); }
+
+    /// A new goal: the queue's keys are kept, corrected by the key modifier k_m.
+    void set_goal(point p) noexcept { core_.set_target(p); }
+
+    /// Brings the search up to date and returns the path from the start to the goal (cell by
+    /// cell), its cost and this replan's expansions; no_path when the goal cannot be reached or
+    /// start or goal is blocked. Start == goal gives a one-cell path of cost 0.
+    const search_result &replan() {
+        search_result &result = core_.result();
+        core_.compute();
+        std::reverse(result.path.begin(), result.path.end()); // the walk runs goal to start
+        return result;
+    }
+
+    /// The start.
+    [[nodiscard]] point start() const noexcept { return core_.source(); }
+    /// The goal.
+    [[nodiscard]] point goal() const noexcept { return core_.target(); }
+
+    /// The latest result.
+    [[nodiscard]] const search_result &result() const noexcept { return core_.result(); }
+    /// Expansions, queue operations, replans and reported cells since reset().
+    [[nodiscard]] const incremental_stats &stats() const noexcept { return core_.stats(); }
+    /// The cost from the start to `p` as last computed (exact on the latest path), +infinity
+    /// where not known.
+    [[nodiscard]] double cost_from_start(point p) const noexcept { return core_.g(p); }
+
+    /// Bytes of state per map cell (the queue holds 16 more per queued cell).
+    [[nodiscard]] static constexpr std::size_t state_bytes_per_cell() noexcept {
+        return detail::incremental_bytes_per_cell;
+    }
+
+  private:
+    detail::incremental_core<Cell, false> core_;
+};
+
+/// The LPA* searcher for the default one-byte grid.
+using lpa_star = basic_lpa_star<>;
+
+} // namespace pathfinder
+
+#endif
+// ---- end pathfinder/search/lpa_star.hpp ----
+// (search/options.hpp: already included)
+// (search/result.hpp: already included)
+// ---- begin pathfinder/search/smoothing.hpp ----
+// SPDX-License-Identifier: MIT
+#ifndef PATHFINDER_SEARCH_SMOOTHING_HPP
+#define PATHFINDER_SEARCH_SMOOTHING_HPP
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <cstdlib>
+#include <vector>
+
+// (../core/point.hpp: already included)
+// (../grid/grid.hpp: already included)
+// (jps.hpp: already included)
+
+namespace pathfinder {
+
+/// Keeps only the endpoints and the turning points of `path` (the points where the step
+/// direction changes), so straight runs become one segment. Works on cell steps and on jump
+/// points alike (collinear jump points are merged); repeated points are dropped.
+[[nodiscard]] inline std::vector<point> compress_path(const std::vector<point> &path) {
+    std::vector<point> kept;
+    for (const point p : path) {
+        if (!kept.empty() && kept.back() == p) { continue; }
+        if (kept.size() >= 2) {
+            const point a = kept[kept.size() - 2], b = kept.back();
+            // b lies between a and p on one straight line, in that order: drop it.
+            const std::int64_t cross = static_cast<std::int64_t>(b.x - a.x) * (p.y - b.y) -
+                                       static_cast<std::int64_t>(b.y - a.y) * (p.x - b.x);
+            const std::int64_t dot = static_cast<std::int64_t>(b.x - a.x) * (p.x - b.x) +
+                                     static_cast<std::int64_t>(b.y - a.y) * (p.y - b.y);
+            if (cross == 0 && dot > 0) {
+                kept.back() = p;
+                continue;
+            }
+        }
+        kept.push_back(p);
+    }
+    return kept;
+}
+
+/// True when the straight segment between the centres of cells `a` and `b` is walkable on `map`
+/// under the no-corner-cutting rule: every cell whose interior it crosses is free, and where it
+/// passes exactly through a cell corner, the two cells beside that corner are free too (it never
+/// squeezes between diagonal blocked cells). Between adjacent cells this is exactly the move
+/// rule of path_cost. Both endpoints must be free.
+template<typename Cell>
+[[nodiscard]] bool line_of_sight(const basic_grid<Cell> &map, point a, point b) {
+    if (!map.passable(a) || !map.passable(b)) { return false; }
+    const std::int32_t sx = b.x > a.x ? 1 : -1, sy = b.y > a.y ? 1 : -1;
+    const std::int64_t ax = std::abs(b.x - a.x), ay = std::abs(b.y - a.y);
+    std::int32_t x = a.x, y = a.y;
+    std::int64_t i = 0, j = 0; // vertical and horizontal cell boundaries crossed so far
+    while (i < ax || j < ay) {
+        // The next vertical boundary is crossed at t = (2i + 1) / (2 ax), the next horizontal
+        // one at (2j + 1) / (2 ay); compare them without division.
+        const std::int64_t tx = (2 * i + 1) * ay, ty = (2 * j + 1) * ax;
+        if (j == ay || (i < ax && tx < ty)) {
+            x += sx;
+            ++i;
+        } else if (i == ax || ty < tx) {
+            y += sy;
+            ++j;
+        } else { // through a corner: both cells beside it must be free
+            if (!map.passable(x + sx, y) || !map.passable(x, y + sy)) { return false; }
+            x += sx;
+            y += sy;
+            ++i;
+            ++j;
+        }
+        if (!map.passable(x, y)) { return false; }
+    }
+    return true;
+}
+
+/// Euclidean length of the polyline `path` (0 for fewer than two points): the cost of a
+/// smoothed path, whose segments are any-angle.
+[[nodiscard]] inline double euclidean_length(const std::vector<point> &path) noexcept {
+    double total = 0.0;
+    for (std::size_t i = 1; i < path.size(); ++i) {
+        const double dx = path[i].x - path[i - 1].x, dy = path[i].y - path[i - 1].y;
+        total += std::sqrt(dx * dx + dy * dy);
+    }
+    return total;
+}
+
+/// A smoothed path and its cost.
+struct smoothed_path {
+    std::vector<point> path{}; ///< Start to goal; consecutive points are in line of sight.
+    double cost{0.0};          ///< euclidean_length(path).
+};
+
+/// Line-of-sight smoothing (string pulling) of a legal 8-connected path without corner
+/// cutting, given as cell steps or as JPS jump points (those are expanded first): from each
+/// kept point, the next kept one is the farthest later cell of the path still in line_of_sight.
+/// Every segment replaces a stretch of the path it shortcuts, so the cost is at most the
+/// path's cost. An empty path gives an empty result.
+template<typename Cell>
+[[nodiscard]] smoothed_path smooth_path(const basic_grid<Cell> &map,
+                                        const std::vector<point> &path) {
+    smoothed_path result;
+    if (path.empty()) { return result; }
+    const std::vector<point> cells = expand_path(path);
+    result.path.push_back(cells.front());
+    std::size_t anchor = 0;
+    while (anchor + 1 < cells.size()) {
+        std::size_t next = anchor + 1;
+        while (next + 1 < cells.size() && line_of_sight(map, cells[anchor], cells[next + 1])) {
+            ++next;
+        }
+        result.path.push_back(cells[next]);
+        anchor = next;
+    }
+    result.path = compress_path(result.path);
+    result.cost = euclidean_length(result.path);
+    return result;
+}
+
+} // namespace pathfinder
+
+#endif
+// ---- end pathfinder/search/smoothing.hpp ----
+// (search/unknown_terrain.hpp: already included)
 
 #endif
 // ---- end pathfinder/search.hpp ----
