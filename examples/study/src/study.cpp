@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "study.hpp"
+#include "report_tex.hpp"
 
 #include <system_error>
 
@@ -124,9 +125,12 @@ void write_study_outputs(const std::filesystem::path &dir, const study_data &d,
         written.files.push_back(f.file);
         written.files.push_back(f.file.substr(0, f.file.size() - 4) + ".dat");
     }
-    put("report.md", report_md(d, sum, figures, info,
-                               findings_md(d, found) + quality_md(d, sum.quality) +
-                                   robustness_md(d, robust) + adaptation_md(d, adapted)));
+    const std::string report = report_md(d, sum, figures, info,
+                                         findings_md(d, found) + quality_md(d, sum.quality) +
+                                             robustness_md(d, robust) + adaptation_md(d, adapted));
+    put("report.md", report);
+    // The paper-style PDF's source typesets report.md itself, so it states no verdict of its own.
+    put("report.tex", report_tex(report));
     write_manifest(dir, d, written);
 }
 
