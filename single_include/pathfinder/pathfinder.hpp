@@ -4580,9 +4580,10 @@ train_result train(Learner &learner, const basic_environment<Cell> &env, const t
         PATHFINDER_ASSERT(&learner.policy() == &behaviour,
                           "the learner reads another behaviour policy");
     }
-    const schedule epsilon =
-        config.epsilon ? *config.epsilon
-                       : schedule{exponential_schedule::halving_at_midpoint(1.0, config.episodes)};
+    // A reference, not a copy: copying the variant made g++ -O2 see an uninitialised member
+    // (-Wmaybe-uninitialized, a false positive).
+    const schedule fallback{exponential_schedule::halving_at_midpoint(1.0, config.episodes)};
+    const schedule &epsilon = config.epsilon ? *config.epsilon : fallback;
     rng agent{derive_seed(config.seed, 0)};
     rng world{derive_seed(config.seed, 1)};
     const std::uint64_t check_seed = derive_seed(config.seed, 5);
