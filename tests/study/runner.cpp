@@ -912,6 +912,59 @@ TEST_CASE("findings: table_coverage.tex has coverage.csv's rows, rounded, with t
     CHECK(tex.find("\\end{tabular}") != std::string::npos);
 }
 
+TEST_CASE("findings: table_sample_complexity.tex shows sample_complexity.csv's Kaplan-Meier "
+          "medians and censored counts, as report.md does",
+          "[study]") {
+    const study_data d = finished_study();
+    const study_summary sum = summarise_study(d);
+    const std::string tex = sample_complexity_tex(d, sum.findings);
+    const std::string csv = sample_complexity_csv(d, sum.findings);
+    REQUIRE(!sum.findings.complexity.empty());
+    CHECK(tex.find("Kaplan-Meier") != std::string::npos);
+    CHECK(tex.find(" t interval") == std::string::npos);
+    // Oracle: sample_complexity.csv, found by column name.
+    std::istringstream lines{csv};
+    std::string line;
+    std::getline(lines, line);
+    const auto split = [](const std::string &text) {
+        std::vector<std::string> c;
+        std::istringstream cells{text};
+        for (std::string cell; std::getline(cells, cell, ',');) {
+            c.push_back(cell);
+        }
+        if (!text.empty() && text.back() == ',') { c.emplace_back(); }
+        return c;
+    };
+    const std::vector<std::string> header = split(line);
+    const auto column = [&header](const std::string &name) {
+        const auto at = std::find(header.begin(), header.end(), name);
+        REQUIRE(at != header.end());
+        return static_cast<std::size_t>(at - header.begin());
+    };
+    const std::size_t median = column("to_optimal_km_median"), low = column("to_optimal_km_low"),
+                      high = column("to_optimal_km_high"), censored = column("to_optimal_censored");
+    std::size_t rows = 0;
+    while (std::getline(lines, line)) {
+        const std::vector<std::string> c = split(line);
+        REQUIRE(c.size() == header.size());
+        const auto bound = [](const std::string &v) {
+            return v.empty() ? std::string{"--"} : fmt::format("{:.0f}", std::stod(v));
+        };
+        const std::string episodes = c[median].empty()
+                                         ? std::string{"not reached"}
+                                         : fmt::format("{:.0f} [{}, {}]", std::stod(c[median]),
+                                                       bound(c[low]), bound(c[high]));
+        const std::string prefix = fmt::format("{} & {} & {} & {} & ", c[0], c[1], c[2], c[3]);
+        const auto at = tex.find(prefix);
+        REQUIRE(at != std::string::npos);
+        const std::string row = tex.substr(at, tex.find('\\', at) - at);
+        INFO(line << "\n" << row);
+        CHECK(row.find(fmt::format(" & {} ({}) & ", episodes, c[censored])) != std::string::npos);
+        ++rows;
+    }
+    CHECK(rows == sum.findings.complexity.size());
+}
+
 TEST_CASE("journal: a journal file cut at every byte reads back only whole, consistent runs",
           "[study][journal]") {
     const study_data d = finished_study();
