@@ -4,6 +4,8 @@
 #   - search: A*, Dijkstra, JPS, JPS+ and Boost.Graph on the MovingAI sample (bench_search);
 #   - unknown terrain: D* Lite, repeated A* and repeated JPS navigating the MovingAI sample
 #     under a sensor (bench_unknown_terrain);
+#   - dynamic worlds: the hybrid agent's decision time among moving obstacles on a 512 x 512 map
+#     against A* replanning every step, with the map known and under a sensor (bench_dynamic);
 #   - learning: Q-learning training steps per second next to a plain reference loop (bench_rl);
 #   - the DQN: gradient updates, the roofline (the update's GFLOP/s against Eigen's GEMM on the
 #     same shapes) and environment steps per second next to PyTorch on OpenBLAS (bench_dqn);
@@ -36,6 +38,11 @@ echo
 echo "== bench_unknown_terrain (unknown terrain: D* Lite against repeated A* and repeated JPS, #25)"
 cmake --build --preset release --target bench_unknown_terrain
 "$build/benchmarks/search/bench_unknown_terrain" --markdown "$build/bench_unknown_terrain.md"
+echo
+echo "== bench_dynamic (the hybrid agent among moving obstacles against A* replanning every step, #25)"
+cmake --build --preset release --target bench_dynamic
+"$build/benchmarks/dynamic/bench_dynamic" --seed 31
+"$build/benchmarks/dynamic/bench_dynamic" --seed 31 --sensor 3
 echo
 echo "== bench_rl"
 "$build/benchmarks/rl/bench_rl" --benchmark_min_time=0.5
