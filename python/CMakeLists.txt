@@ -50,19 +50,16 @@ pybind11_add_module(pathfinder_python MODULE
   src/module.cpp src/grid.cpp src/search.cpp src/incremental.cpp src/rl.cpp src/vector_env.cpp src/stats.cpp)
 target_link_libraries(pathfinder_python PRIVATE pathfinder::pathfinder)
 target_compile_features(pathfinder_python PRIVATE cxx_std_17)
-# Optimised also in the Debug-based test preset, whose pytest suite steps environments and runs
-# batches; -O2 where the figures of record come from (python/install.sh builds Release), -O1 in
-# the test preset (the same results; about half the compile time). Preconditions stay checked
-# (src/common.hpp routes PATHFINDER_ASSERT to an exception), whatever NDEBUG says.
+# Always optimised, also in the Debug-based test preset: its pytest suite runs the MovingAI
+# scenarios, batches and environments through the module.
+# Preconditions stay checked (src/common.hpp routes PATHFINDER_ASSERT to an exception),
+# whatever NDEBUG says.
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   if(PATHFINDER_UNITY_TESTS)
-    set(python_optimisation -O1)
     # The seven units each parse pybind11, numpy's headers and the library: two units instead.
     set_target_properties(pathfinder_python PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 4)
-  else()
-    set(python_optimisation -O2)
   endif()
-  target_compile_options(pathfinder_python PRIVATE ${python_optimisation} -Wall -Wextra -Wshadow -ffp-contract=off)
+  target_compile_options(pathfinder_python PRIVATE -O2 -Wall -Wextra -Wshadow -ffp-contract=off)
   if(PATHFINDER_WARNINGS_AS_ERRORS)
     target_compile_options(pathfinder_python PRIVATE -Werror)
   endif()
