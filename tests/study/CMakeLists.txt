@@ -60,11 +60,13 @@ function(pathfinder_study_cli_tests)
       COMMAND ${PATHFINDER_BASH} "${dir}/full_disk.sh" $<TARGET_FILE:pathfinder_study> "${work}/full_disk"
         "${dir}/data/quick.toml" --seeds 12)
     set_tests_properties("pathfinder_study: a failed journal write, then --resume" PROPERTIES LABELS "study;program" TIMEOUT 600)
-    # Any journal file cut at any byte (the bytes around its header and end, and 8 positions
+    # Any journal file cut at any byte (the bytes around its header and end, and 3 positions
     # drawn with a fixed seed), or a value edited in it, then --resume: the uninterrupted
-    # study's files, byte for byte (#21, item 4).
+    # study's files, byte for byte (#21, item 4). Three random cuts a file, not eight: with the
+    # seven run files of the four run kinds the test was a quarter of ctest's time;
+    # test_study's "journal: a journal file cut at every byte" covers every byte in-process.
     add_test(NAME "pathfinder_study: a journal cut at any byte, then --resume"
-      COMMAND ${PATHFINDER_BASH} "${dir}/truncate_journal.sh" $<TARGET_FILE:pathfinder_study> "${work}/truncate" 8
+      COMMAND ${PATHFINDER_BASH} "${dir}/truncate_journal.sh" $<TARGET_FILE:pathfinder_study> "${work}/truncate" 3
         "${dir}/data/quick.toml" --seeds 2)
     set_tests_properties("pathfinder_study: a journal cut at any byte, then --resume" PROPERTIES LABELS "study;program"
       TIMEOUT 600 COST 30)
