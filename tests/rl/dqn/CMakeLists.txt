@@ -48,6 +48,9 @@ if(TARGET pathfinder_dqn)
       "-DARGS=train^--size^8^--train-maps^5^--window^3^--observation^visits^--conv-filters^2^--conv-kernel^5^--out^${out}cw"
       -DEXPECT_CODE=2 "-DEXPECT_STDERR=--conv-filters 2 --conv-kernel 5: expected filters in \\[1, 256\\] and an odd kernel in \\[1, 9\\] no wider than --window 3"
       -P ${run_expect})
+  # A program test: the sanitize preset, which builds no program, leaves it out by this label.
+  set_tests_properties("pathfinder_dqn: a conv front wider than the window is refused" PROPERTIES
+    LABELS "rl;dqn;program")
   # The lookahead encoder (the default), named in the weights file.
   add_test(NAME "pathfinder_dqn: train lookahead" COMMAND ${dqn} train --size 8 --density 0.1,0.2 --train-maps 5
     --map-seed 1 --seed 1 --steps 2000 --eval-period 1000 --window 3 --hidden 16 --minutes 5
