@@ -62,11 +62,11 @@ std::string shown(const over_maps &v, int digits = 1, double scale = 1.0) {
 }
 
 /// A Kaplan-Meier median for the report: "m [low, high]", "not reached" when fewer than half the
-/// runs got there, a bound beyond the data as "-".
-std::string km_shown(const stats::kaplan_meier_result &k) {
+/// runs got there, a bound beyond the data as `beyond` ("-" in Markdown, "--" in LaTeX).
+std::string km_shown(const stats::kaplan_meier_result &k, const char *beyond = "-") {
     if (std::isnan(k.median)) { return "not reached"; }
-    const auto bound = [](double v) {
-        return std::isnan(v) ? std::string{"-"} : fmt::format("{:.0f}", v);
+    const auto bound = [beyond](double v) {
+        return std::isnan(v) ? std::string{beyond} : fmt::format("{:.0f}", v);
     };
     return fmt::format("{:.0f} [{}, {}]", k.median, bound(k.median_low), bound(k.median_high));
 }
@@ -593,11 +593,7 @@ std::string sample_complexity_tex(const study_data &d, const study_findings &f) 
     o += "Size & Rewards & Budget & Maps & Success (\\%) & Episodes to optimal (censored) & "
          "Excess (\\%) \\\\\n\\hline\n";
     for (const complexity_row &r : f.complexity) {
-        std::string to_optimal = km_shown(r.to_optimal_km);
-        for (std::string::size_type at = 0; (at = to_optimal.find('-', at)) != std::string::npos;
-             at += 2) {
-            to_optimal.replace(at, 1, "--");
-        }
+        const std::string to_optimal = km_shown(r.to_optimal_km, "--");
         o += fmt::format("{} & {} & {} & {} & {} & {} ({}) & {} \\\\\n", r.key.size,
                          tex_text(d.settings.reward_models[r.key.rewards].name), r.key.episodes,
                          r.success.maps, tex_over_maps(r.success, 1, 100.0), to_optimal,
